@@ -1,0 +1,3 @@
+#include "vtkPointGIRepresentation.h"
+#include "vtkObjectFactory.h"
+vtkStandardNewMacro(vtkPointGIRepresentation);

@@ -1,0 +1,46 @@
+set(classes
+  vtkPointGICameraGBufferPass
+  vtkPointGIComposePass
+  vtkPointGIDirectLightingPass
+  vtkPointGIFrameResources
+  vtkPointGILightGBufferPass
+  vtkPointGIPass
+  vtkPointGIPointBuffer
+  vtkPointGISceneSource
+  vtkPointGIStagePass)
+
+# Not wrapped (it includes GLM): C++ only.
+set(private_headers
+  vtkPointGIFormulas.h)
+
+# Every stage's GLSL lives in Shaders/; each file is embedded as a C string
+# named after the file (Shaders/pointgi_direct_fs.glsl -> pointgi_direct_fs).
+set(shader_files
+  pointgi_formulas.glsl
+  pointgi_splat_vs.glsl
+  pointgi_gbuffer_fs.glsl
+  pointgi_fullscreen_vs.glsl
+  pointgi_direct_fs.glsl
+  pointgi_compose_fs.glsl)
+
+set(sources)
+foreach (shader IN LISTS shader_files)
+  vtk_encode_string(
+    INPUT         "${POINTGI_SHADER_DIR}/${shader}"
+    EXPORT_SYMBOL "POINTGIRENDERING_NO_EXPORT"
+    EXPORT_HEADER "PointGIRenderingModule.h"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND sources "${source}")
+  list(APPEND private_headers "${header}")
+endforeach ()
+
+vtk_module_add_module(PointGI::Rendering
+  CLASSES ${classes}
+  SOURCES ${sources}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_include(PointGI::Rendering PUBLIC
+  "$<BUILD_INTERFACE:${POINTGI_SHADER_DIR}>")
+vtk_module_link(PointGI::Rendering PUBLIC glm::glm)
+vtk_module_definitions(PointGI::Rendering PRIVATE
+  GLM_FORCE_CXX17)

@@ -1,0 +1,16 @@
+#include "vtkPointGICameraGBufferPass.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkPointGIFrameResources.h"
+
+vtkStandardNewMacro(vtkPointGICameraGBufferPass);
+
+//------------------------------------------------------------------------------
+void vtkPointGICameraGBufferPass::Render(const vtkRenderState*)
+{
+  vtkPointGIFrameResources* r = this->Resources;
+  r->BeginStage(this->GetStageName());
+  r->EnsureGBuffer(r->CameraGBuffer, r->ViewportSize[0], r->ViewportSize[1]);
+  r->RasterizeGBuffer(r->CameraGBuffer, r->Camera, 0);
+  r->EndStage(this->GetStageName());
+}

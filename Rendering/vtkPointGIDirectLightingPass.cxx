@@ -1,0 +1,78 @@
+#include "vtkPointGIDirectLightingPass.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkPointGIFrameResources.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "pointgi_direct_fs.h"
+#include "pointgi_fullscreen_vs.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkPointGIDirectLightingPass);
+
+//------------------------------------------------------------------------------
+void vtkPointGIDirectLightingPass::Render(const vtkRenderState*)
+{
+  vtkPointGIFrameResources* r = this->Resources;
+  r->BeginStage(this->GetStageName());
+  const int w = r->ViewportSize[0];
+  const int h = r->ViewportSize[1];
+  r->EnsureRadiance(w, h);
+
+  vtkOpenGLState* ostate = r->Context->GetState();
+  ostate->PushFramebufferBindings();
+  r->RadianceFBO->Bind();
+  r->RadianceFBO->ActivateDrawBuffers(1);
+  vtkOpenGLState::ScopedglViewport vsaver(ostate);
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_BLEND);
+
+  vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_direct_fs);
+  if (p)
+  {
+    vtkPointGIFrameResources::GBuffer& cam = r->CameraGBuffer;
+    vtkPointGIFrameResources::GBuffer& light = r->LightGBuffer;
+    cam.Albedo->Activate();
+    cam.Normal->Activate();
+    cam.Position->Activate();
+    light.Position->Activate();
+    p->SetUniformi("uAlbedo", cam.Albedo->GetTextureUnit());
+    p->SetUniformi("uNormal", cam.Normal->GetTextureUnit());
+    p->SetUniformi("uPosition", cam.Position->GetTextureUnit());
+    p->SetUniformi("uShadowMap", light.Position->GetTextureUnit());
+    p->SetUniform3f("uEye", r->Camera.Eye);
+    p->SetUniform3f("uViewDir", r->Camera.ViewDirection);
+    p->SetUniformi("uOrtho", r->Camera.Orthographic);
+    const vtkPointGIFrameResources::Light& spot = r->Spot;
+    p->SetUniform3f("uLightPos", spot.Position);
+    p->SetUniform3f("uSpotDir", spot.Direction);
+    p->SetUniform3f("uIntensity", spot.Intensity);
+    p->SetUniformf("uBeamAngle", spot.BeamAngle);
+    p->SetUniformf("uCutoffAngle", spot.CutoffAngle);
+    p->SetUniformMatrix4x4("uLightWorldToClip", const_cast<float*>(spot.LightView.WorldToClip));
+    const int res = light.Size[0] > 0 ? light.Size[0] : 1;
+    p->SetUniformf("uShadowTexelAngle", static_cast<float>(2.0 * std::tan(spot.CutoffAngle) / res));
+    p->SetUniformf("uShadowBias", static_cast<float>(r->Frame.ShadowBias));
+    p->SetUniformi("uShadows", r->Frame.Shadows ? 1 : 0);
+    float sms[2] = { static_cast<float>(light.Size[0]), static_cast<float>(light.Size[1]) };
+    p->SetUniform2f("uShadowMapSize", sms);
+    r->DrawFullScreen();
+    light.Position->Deactivate();
+    cam.Position->Deactivate();
+    cam.Normal->Deactivate();
+    cam.Albedo->Deactivate();
+  }
+  ostate->PopFramebufferBindings();
+  r->EndStage(this->GetStageName());
+}

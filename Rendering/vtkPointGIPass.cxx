@@ -1,0 +1,647 @@
+#include "vtkPointGIPass.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkInformation.h"
+#include "vtkInformationDoubleKey.h"
+#include "vtkInformationIntegerKey.h"
+#include "vtkInformationStringKey.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMapper.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLRenderer.h"
+#include "vtkOpenGLState.h"
+#include "vtkPointGICameraGBufferPass.h"
+#include "vtkPointGIComposePass.h"
+#include "vtkPointGIDirectLightingPass.h"
+#include "vtkPointGIFrameResources.h"
+#include "vtkPointGILightGBufferPass.h"
+#include "vtkPointGIPointBuffer.h"
+#include "vtkPointSet.h"
+#include "vtkProp.h"
+#include "vtkProperty.h"
+#include "vtkRenderState.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkPointGIPass);
+vtkCxxSetObjectMacro(vtkPointGIPass, DelegatePass, vtkRenderPass);
+
+vtkInformationKeyMacro(vtkPointGIPass, GI_PROP, Integer);
+vtkInformationKeyMacro(vtkPointGIPass, ALBEDO_ARRAY, String);
+vtkInformationKeyMacro(vtkPointGIPass, RADIUS_ARRAY, String);
+vtkInformationKeyMacro(vtkPointGIPass, SPLAT_SCALE, Double);
+
+struct vtkPointGIPass::Internals
+{
+  vtkNew<vtkPointGIFrameResources> Resources;
+  vtkNew<vtkPointGIPointBuffer> Points;
+  vtkNew<vtkPointGICameraGBufferPass> CameraGBuffer;
+  vtkNew<vtkPointGILightGBufferPass> LightGBuffer;
+  vtkNew<vtkPointGIDirectLightingPass> DirectLighting;
+  vtkNew<vtkPointGIComposePass> Compose;
+  vtkNew<vtkCamera> LightCamera;
+  std::vector<vtkPointGIPointBuffer::Input> Inputs;
+  vtkOpenGLRenderWindow* Context = nullptr;
+  bool HaveHDR = false;
+  bool WarnedUnsupported = false;
+
+  std::vector<vtkPointGIStagePass*> Stages()
+  {
+    return { this->CameraGBuffer, this->LightGBuffer, this->DirectLighting, this->Compose };
+  }
+};
+
+namespace
+{
+// world (relative to origin) -> clip, column-major floats
+void ToGLMatrix(vtkMatrix4x4* worldToClip, const double origin[3], float out[16])
+{
+  vtkNew<vtkMatrix4x4> t;
+  t->SetElement(0, 3, origin[0]);
+  t->SetElement(1, 3, origin[1]);
+  t->SetElement(2, 3, origin[2]);
+  vtkNew<vtkMatrix4x4> m;
+  vtkMatrix4x4::Multiply4x4(worldToClip, t, m);
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      out[c * 4 + r] = static_cast<float>(m->GetElement(r, c));
+    }
+  }
+}
+
+void Relative(const double p[3], const double origin[3], float out[3])
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    out[i] = static_cast<float>(p[i] - origin[i]);
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+vtkPointGIPass::vtkPointGIPass()
+  : Impl(new Internals)
+{
+  this->Impl->Resources->Points = this->Impl->Points;
+  for (vtkPointGIStagePass* st : this->Impl->Stages())
+  {
+    st->SetResources(this->Impl->Resources);
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPointGIPass::~vtkPointGIPass()
+{
+  this->SetDelegatePass(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::MarkGIProp(vtkProp* prop, bool gi)
+{
+  if (!prop)
+  {
+    return;
+  }
+  vtkInformation* keys = prop->GetPropertyKeys();
+  if (!keys)
+  {
+    vtkNew<vtkInformation> info;
+    prop->SetPropertyKeys(info);
+    keys = info;
+  }
+  if (gi)
+  {
+    keys->Set(GI_PROP(), 1);
+  }
+  else
+  {
+    keys->Remove(GI_PROP());
+  }
+  prop->Modified();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGIPass::IsGIProp(vtkProp* prop)
+{
+  vtkInformation* keys = prop ? prop->GetPropertyKeys() : nullptr;
+  return keys && keys->Has(GI_PROP()) && keys->Get(GI_PROP()) != 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::SetLightIntensity(double intensity)
+{
+  if (!std::isfinite(intensity) || intensity < 0.0)
+  {
+    vtkErrorMacro("LightIntensity must be a finite value >= 0 (W/sr); got "
+      << intensity << ". Keeping " << this->LightIntensity << ".");
+    return;
+  }
+  if (this->LightIntensity != intensity)
+  {
+    this->LightIntensity = intensity;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkPointGIPass::GetToneMappingName(int op)
+{
+  switch (op)
+  {
+    case TONEMAP_CLAMP:
+      return "clamp";
+    case TONEMAP_REINHARD:
+      return "reinhard";
+    case TONEMAP_EXPONENTIAL:
+      return "exponential";
+    case TONEMAP_ACES:
+      return "aces";
+    case TONEMAP_NONE:
+      return "none";
+    default:
+      return "unknown";
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkPointGIPass::GetToneMappingFromName(const char* name)
+{
+  if (!name)
+  {
+    return -1;
+  }
+  for (int op = TONEMAP_CLAMP; op <= TONEMAP_NONE; ++op)
+  {
+    if (std::string(name) == GetToneMappingName(op))
+    {
+      return op;
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+const std::map<std::string, double>& vtkPointGIPass::GetLastStageTimes() const
+{
+  return this->Impl->Resources->StageTimes;
+}
+
+//------------------------------------------------------------------------------
+const std::map<std::string, long>& vtkPointGIPass::GetStageRuns() const
+{
+  return this->Impl->Resources->StageRuns;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPointGIPass::GetNumberOfGIPoints() const
+{
+  return this->Impl->Points->GetNumberOfPoints();
+}
+
+//------------------------------------------------------------------------------
+vtkPointGIPointBuffer* vtkPointGIPass::GetPointBuffer() const
+{
+  return this->Impl->Points;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::GetLastLight(
+  double position[3], double focalPoint[3], double& cutoffDeg, double& beamDeg, double& intensity) const
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    position[i] = this->LastLight[i];
+    focalPoint[i] = this->LastLight[3 + i];
+  }
+  cutoffDeg = this->LastLight[6];
+  beamDeg = this->LastLight[7];
+  intensity = this->LastLight[8];
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::RenderDelegate(const vtkRenderState* s, vtkProp** props, int count)
+{
+  if (!this->DelegatePass)
+  {
+    vtkNew<vtkRenderStepsPass> steps;
+    this->SetDelegatePass(steps);
+  }
+  vtkRenderState s2(s->GetRenderer());
+  s2.SetPropArrayAndCount(props, count);
+  s2.SetFrameBuffer(s->GetFrameBuffer());
+  s2.SetRequiredKeys(s->GetRequiredKeys());
+  this->DelegatePass->Render(&s2);
+  this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+}
+
+//------------------------------------------------------------------------------
+int vtkPointGIPass::GatherGIProps(
+  const vtkRenderState* s, std::vector<vtkProp*>& others, std::vector<vtkProp*>& overlays)
+{
+  this->Impl->Inputs.clear();
+  int count = 0;
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* p = s->GetPropArray()[i];
+    if (!IsGIProp(p))
+    {
+      if (p->IsA("vtkActor2D"))
+      {
+        overlays.push_back(p);
+      }
+      else
+      {
+        others.push_back(p);
+      }
+      continue;
+    }
+    vtkActor* actor = vtkActor::SafeDownCast(p);
+    if (!actor || !actor->GetVisibility() || !actor->GetMapper())
+    {
+      continue;
+    }
+    vtkMapper* mapper = actor->GetMapper();
+    mapper->Update();
+    vtkDataObject* dobj = mapper->GetInputDataObject(0, 0);
+    if (!dobj)
+    {
+      continue;
+    }
+    vtkPointGIPointBuffer::Input in;
+    vtkMatrix4x4* m = actor->GetMatrix();
+    in.Matrix = (m && !m->IsIdentity()) ? m : nullptr;
+    vtkProperty* prop = actor->GetProperty();
+    prop->GetDiffuseColor(in.Color);
+    in.Specular = prop->GetSpecular();
+    in.SpecularPower = prop->GetSpecularPower();
+    vtkInformation* keys = p->GetPropertyKeys();
+    if (keys->Has(ALBEDO_ARRAY()))
+    {
+      in.AlbedoArray = keys->Get(ALBEDO_ARRAY()) ? keys->Get(ALBEDO_ARRAY()) : "";
+    }
+    if (keys->Has(RADIUS_ARRAY()))
+    {
+      in.RadiusArray = keys->Get(RADIUS_ARRAY()) ? keys->Get(RADIUS_ARRAY()) : "";
+    }
+    if (keys->Has(SPLAT_SCALE()))
+    {
+      double sc = keys->Get(SPLAT_SCALE());
+      in.SplatScale = (std::isfinite(sc) && sc > 0.0) ? std::min(sc, 100.0) : 1.0;
+    }
+    ++count;
+    if (auto ps = vtkPointSet::SafeDownCast(dobj))
+    {
+      in.Data = ps;
+      this->Impl->Inputs.push_back(in);
+    }
+    else if (auto cds = vtkCompositeDataSet::SafeDownCast(dobj))
+    {
+      vtkSmartPointer<vtkCompositeDataIterator> it;
+      it.TakeReference(cds->NewIterator());
+      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+      {
+        if (auto leaf = vtkPointSet::SafeDownCast(it->GetCurrentDataObject()))
+        {
+          in.Data = leaf;
+          this->Impl->Inputs.push_back(in);
+        }
+      }
+    }
+  }
+  return count;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::ComputeView(vtkRenderer* ren)
+{
+  vtkPointGIFrameResources* r = this->Impl->Resources;
+  const double* origin = this->Impl->Points->GetOrigin();
+  vtkCamera* cam = ren->GetActiveCamera();
+  double aspect = ren->GetTiledAspectRatio();
+  ToGLMatrix(cam->GetCompositeProjectionTransformMatrix(aspect, -1, 1), origin, r->Camera.WorldToClip);
+  Relative(cam->GetPosition(), origin, r->Camera.Eye);
+  double dop[3];
+  cam->GetDirectionOfProjection(dop);
+  for (int i = 0; i < 3; ++i)
+  {
+    r->Camera.ViewDirection[i] = static_cast<float>(dop[i]);
+  }
+  r->Camera.Orthographic = cam->GetParallelProjection() ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
+{
+  vtkPointGIFrameResources* r = this->Impl->Resources;
+  vtkPointGIPointBuffer* pts = this->Impl->Points;
+  const double* origin = pts->GetOrigin();
+  const double* b = pts->GetBounds();
+  double pos[3], fp[3], cutoff, beam, intensity;
+  double color[3] = { this->LightColor[0], this->LightColor[1], this->LightColor[2] };
+  int mode = this->LightMode;
+  vtkLight* follow = nullptr;
+  if (mode == LIGHT_FOLLOW)
+  {
+    vtkLightCollection* lights = ren->GetLights();
+    lights->InitTraversal();
+    while (vtkLight* l = lights->GetNextItem())
+    {
+      if (l->GetSwitch() && l->GetPositional() && l->GetConeAngle() < 90.0)
+      {
+        follow = l;
+        break;
+      }
+    }
+    if (!follow)
+    {
+      mode = LIGHT_AUTOMATIC;
+    }
+  }
+  if (mode == LIGHT_FOLLOW)
+  {
+    follow->GetTransformedPosition(pos);
+    follow->GetTransformedFocalPoint(fp);
+    cutoff = std::max(0.1, std::min(89.0, follow->GetConeAngle()));
+    beam = std::min(this->LightBeamAngle, cutoff);
+    intensity = follow->GetIntensity() * this->LightIntensity;
+    follow->GetDiffuseColor(color);
+  }
+  else if (mode == LIGHT_AUTOMATIC)
+  {
+    double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+    double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
+    if (!(diag > 0.0))
+    {
+      diag = std::max(pts->GetMaximumRadius() * 10.0, 1e-6);
+    }
+    double up[3];
+    ren->GetActiveCamera()->GetViewUp(up);
+    vtkMath::Normalize(up);
+    const double d = 1.5 * diag;
+    for (int i = 0; i < 3; ++i)
+    {
+      pos[i] = c[i] + d * up[i];
+      fp[i] = c[i];
+    }
+    cutoff = std::min(89.0, 1.15 * vtkMath::DegreesFromRadians(std::atan(0.5 * diag / d)));
+    beam = 0.8 * cutoff;
+    intensity = this->LightIntensity * d * d;
+  }
+  else
+  {
+    std::copy(this->LightPosition, this->LightPosition + 3, pos);
+    std::copy(this->LightFocalPoint, this->LightFocalPoint + 3, fp);
+    cutoff = this->LightCutoffAngle;
+    beam = std::min(this->LightBeamAngle, cutoff);
+    intensity = this->LightIntensity;
+  }
+  std::copy(pos, pos + 3, this->LastLight);
+  std::copy(fp, fp + 3, this->LastLight + 3);
+  this->LastLight[6] = cutoff;
+  this->LastLight[7] = beam;
+  this->LastLight[8] = intensity;
+
+  double dir[3] = { fp[0] - pos[0], fp[1] - pos[1], fp[2] - pos[2] };
+  if (vtkMath::Normalize(dir) <= 0.0)
+  {
+    dir[0] = 0.0;
+    dir[1] = 0.0;
+    dir[2] = -1.0;
+    fp[0] = pos[0];
+    fp[1] = pos[1];
+    fp[2] = pos[2] - 1.0;
+  }
+  // Light camera: square frustum with field of view 2 x cutoff, near/far from the bounds.
+  double farDist = 0.0;
+  for (int i = 0; i < 8; ++i)
+  {
+    double corner[3] = { b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)] };
+    farDist = std::max(farDist, std::sqrt(vtkMath::Distance2BetweenPoints(corner, pos)));
+  }
+  farDist = farDist * 1.01 + 1e-6;
+  vtkCamera* lc = this->Impl->LightCamera;
+  lc->SetPosition(pos);
+  lc->SetFocalPoint(fp);
+  double upHint[3] = { 0, 0, 1 };
+  if (std::fabs(dir[2]) > 0.9)
+  {
+    upHint[1] = 1;
+    upHint[2] = 0;
+  }
+  lc->SetViewUp(upHint);
+  lc->SetViewAngle(2.0 * cutoff);
+  lc->SetClippingRange(farDist * 1e-4, farDist);
+  ToGLMatrix(lc->GetCompositeProjectionTransformMatrix(1.0, -1, 1), origin, r->Spot.LightView.WorldToClip);
+  Relative(pos, origin, r->Spot.LightView.Eye);
+  Relative(pos, origin, r->Spot.Position);
+  for (int i = 0; i < 3; ++i)
+  {
+    r->Spot.LightView.ViewDirection[i] = static_cast<float>(dir[i]);
+    r->Spot.Direction[i] = static_cast<float>(dir[i]);
+    r->Spot.Intensity[i] = static_cast<float>(intensity * std::max(0.0, color[i]));
+  }
+  r->Spot.LightView.Orthographic = 0;
+  r->Spot.CutoffAngle = static_cast<float>(vtkMath::RadiansFromDegrees(cutoff));
+  r->Spot.BeamAngle = static_cast<float>(vtkMath::RadiansFromDegrees(beam));
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::Render(const vtkRenderState* s)
+{
+  this->NumberOfRenderedProps = 0;
+  this->LastFrameRanGI = false;
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLRenderWindow* win = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+
+  // Selection and picking: the actors' own mappers draw everything.
+  if (ren->GetSelector() || !win)
+  {
+    this->RenderDelegate(s, s->GetPropArray(), s->GetPropArrayCount());
+    return;
+  }
+
+  std::vector<vtkProp*> others;
+  std::vector<vtkProp*> overlays;
+  if (this->GatherGIProps(s, others, overlays) == 0)
+  {
+    this->RenderDelegate(s, s->GetPropArray(), s->GetPropArrayCount());
+    return;
+  }
+
+  // Capabilities: SSBOs (OpenGL 4.3) for vertex pulling.
+  GLint major = 0, minor = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  if (major * 10 + minor < 43)
+  {
+    if (!this->Impl->WarnedUnsupported)
+    {
+      vtkErrorMacro("PointGI needs OpenGL 4.3 (shader storage buffers); this context has "
+        << major << "." << minor << ". Falling back to plain point rendering.");
+      this->Impl->WarnedUnsupported = true;
+    }
+    this->RenderDelegate(s, s->GetPropArray(), s->GetPropArrayCount());
+    return;
+  }
+
+  this->RenderDelegate(s, others.data(), static_cast<int>(others.size()));
+
+  vtkPointGIFrameResources* r = this->Impl->Resources;
+  if (this->Impl->Context && this->Impl->Context != win)
+  {
+    this->ReleaseGraphicsResources(this->Impl->Context);
+  }
+  this->Impl->Context = win;
+  r->Context = win;
+
+  vtkPointGIPointBuffer* pts = this->Impl->Points;
+  if (pts->Update(this->Impl->Inputs))
+  {
+    if (pts->GetNumberOfDroppedPoints() > 0)
+    {
+      vtkWarningMacro("PointGI: dropped " << pts->GetNumberOfDroppedPoints()
+                                          << " point(s) with NaN or Inf coordinates.");
+    }
+    if (pts->GetNumberOfPoints() > 0 && pts->GetNumberOfPointsWithoutNormals() > 0)
+    {
+      vtkWarningMacro("PointGI: " << pts->GetNumberOfPointsWithoutNormals() << " of "
+        << pts->GetNumberOfPoints()
+        << " point(s) have no usable normal (no 'Normals' array, or zero/NaN vectors); they are "
+           "drawn as disks facing the viewer and lit as such. Estimate normals first (for "
+           "example with vtkPCANormalEstimation).");
+    }
+  }
+  int size[2], origin[2];
+  if (auto fbo = vtkOpenGLFramebufferObject::SafeDownCast(s->GetFrameBuffer()))
+  {
+    fbo->GetLastSize(size);
+    origin[0] = origin[1] = 0;
+  }
+  else
+  {
+    ren->GetTiledSizeAndOrigin(size, size + 1, origin, origin + 1);
+  }
+  if (pts->GetNumberOfPoints() > 0 && size[0] > 0 && size[1] > 0)
+  {
+    pts->Upload(win);
+    r->ViewportOrigin[0] = origin[0];
+    r->ViewportOrigin[1] = origin[1];
+    r->ViewportSize[0] = size[0];
+    r->ViewportSize[1] = size[1];
+    r->Frame.Exposure = this->Exposure;
+    r->Frame.ToneMapping = this->ToneMapping;
+    r->Frame.ShadowMapResolution = this->ShadowMapResolution;
+    r->Frame.ShadowBias = this->ShadowBias;
+    r->Frame.Shadows = this->Shadows;
+    r->CollectTimings = this->CollectTimings;
+    this->ComputeView(ren);
+    this->ComputeLight(ren);
+
+    for (vtkPointGIStagePass* st : this->Impl->Stages())
+    {
+      st->Render(s);
+    }
+    if (this->CollectTimings)
+    {
+      r->GatherTimings();
+    }
+    this->Impl->HaveHDR = true;
+    this->LastFrameRanGI = true;
+    this->NumberOfRenderedProps += 1;
+  }
+
+  if (!overlays.empty())
+  {
+    vtkOpenGLState* ostate = win->GetState();
+    vtkOpenGLState::ScopedglViewport vsaver(ostate);
+    vtkOpenGLState::ScopedglScissor ssaver(ostate);
+    ostate->vtkglViewport(origin[0], origin[1], size[0], size[1]);
+    ostate->vtkglScissor(origin[0], origin[1], size[0], size[1]);
+    for (vtkProp* p : overlays)
+    {
+      if (p->GetVisibility())
+      {
+        this->NumberOfRenderedProps += p->RenderOverlay(ren);
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGIPass::ReadHDRImage(
+  vtkRenderer* ren, std::vector<float>& rgb, int& width, int& height)
+{
+  vtkPointGIFrameResources* r = this->Impl->Resources;
+  if (!this->Impl->HaveHDR || !r->RadianceFBO || !r->Radiance || !ren)
+  {
+    return false;
+  }
+  vtkOpenGLRenderWindow* win = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!win)
+  {
+    return false;
+  }
+  win->MakeCurrent();
+  width = static_cast<int>(r->Radiance->GetWidth());
+  height = static_cast<int>(r->Radiance->GetHeight());
+  rgb.assign(static_cast<size_t>(width) * height * 3, 0.0f);
+  vtkOpenGLState* ostate = win->GetState();
+  ostate->PushReadFramebufferBinding();
+  r->RadianceFBO->Bind(GL_READ_FRAMEBUFFER);
+  r->RadianceFBO->ActivateReadBuffer(0);
+  ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_FLOAT, rgb.data());
+  ostate->PopReadFramebufferBinding();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  this->Impl->Resources->ReleaseGraphicsResources(w);
+  for (vtkPointGIStagePass* st : this->Impl->Stages())
+  {
+    st->ReleaseGraphicsResources(w);
+  }
+  if (this->DelegatePass)
+  {
+    this->DelegatePass->ReleaseGraphicsResources(w);
+  }
+  this->Impl->HaveHDR = false;
+  this->Impl->Context = nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "LightMode: " << this->LightMode << "\n";
+  os << indent << "LightPosition: " << this->LightPosition[0] << " " << this->LightPosition[1]
+     << " " << this->LightPosition[2] << "\n";
+  os << indent << "LightFocalPoint: " << this->LightFocalPoint[0] << " "
+     << this->LightFocalPoint[1] << " " << this->LightFocalPoint[2] << "\n";
+  os << indent << "LightCutoffAngle: " << this->LightCutoffAngle << "\n";
+  os << indent << "LightBeamAngle: " << this->LightBeamAngle << "\n";
+  os << indent << "LightIntensity: " << this->LightIntensity << "\n";
+  os << indent << "Exposure: " << this->Exposure << "\n";
+  os << indent << "ToneMapping: " << GetToneMappingName(this->ToneMapping) << "\n";
+  os << indent << "ShadowMapResolution: " << this->ShadowMapResolution << "\n";
+  os << indent << "DelegatePass: " << this->DelegatePass << "\n";
+}

@@ -1,0 +1,258 @@
+/**
+ * @class   vtkPointGIPass
+ * @brief   Root of the PointGI render-pass chain: global illumination on point clouds.
+ *
+ * Set it on a vtkOpenGLRenderer (renderer->SetPass(giPass)) and mark the
+ * actors whose points are to be lit with MarkGIProp(actor). Each frame:
+ *
+ *  1. the delegate pass (default: a vtkRenderStepsPass) renders every other
+ *     3D prop as usual, clearing the framebuffer and drawing the background;
+ *  2. the GI stages run on the marked props' points, drawn by their own
+ *     shader programs from one vtkPointGIPointBuffer:
+ *       camera G-buffer -> light G-buffer (shadow map) -> direct lighting ->
+ *       compose (exposure, tone mapping, depth composite);
+ *  3. 2D props (vtkActor2D: text, scalar bars) are drawn last, on top.
+ *
+ * GI points are depth-composited with the delegate's props, never shaded by
+ * VTK's lights. During hardware selection (picking), and when no GI prop is
+ * visible, the pass only runs the delegate, with every prop, so selection sees
+ * the points as the actor's own mapper draws them.
+ *
+ * Units: positions in scene units (treated as metres), spot light radiant
+ * intensity in W/sr, linear radiance [W/(m^2 sr)] in the HDR target
+ * (ReadHDRImage()); exposure and tone mapping apply only to the displayed image.
+ *
+ * Per-prop settings are information keys on the prop (GetPropertyKeys()):
+ * ALBEDO_ARRAY (default "albedo"), RADIUS_ARRAY (default "radius"),
+ * SPLAT_SCALE (default 1). The solid albedo of a prop without an albedo array
+ * is its vtkProperty's diffuse colour; its specular albedo and shininess are the
+ * property's Specular and SpecularPower.
+ */
+#ifndef vtkPointGIPass_h
+#define vtkPointGIPass_h
+
+#include "vtkOpenGLRenderPass.h"
+#include "PointGIRenderingModule.h" // for export macro
+
+#include <map>    // for std::map
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkInformationDoubleKey;
+class vtkInformationIntegerKey;
+class vtkInformationStringKey;
+class vtkPointGIFrameResources;
+class vtkPointGIPointBuffer;
+class vtkProp;
+class vtkRenderer;
+
+class POINTGIRENDERING_EXPORT vtkPointGIPass : public vtkOpenGLRenderPass
+{
+public:
+  static vtkPointGIPass* New();
+  vtkTypeMacro(vtkPointGIPass, vtkOpenGLRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  //@{
+  /**
+   * The pass that renders the non-GI props. If none is set, a
+   * vtkRenderStepsPass is created on first use.
+   */
+  virtual void SetDelegatePass(vtkRenderPass* delegatePass);
+  vtkGetObjectMacro(DelegatePass, vtkRenderPass);
+  //@}
+
+  //@{
+  /// Information keys marking a prop as a GI point cloud and carrying its settings.
+  static vtkInformationIntegerKey* GI_PROP();
+  static vtkInformationStringKey* ALBEDO_ARRAY();
+  static vtkInformationStringKey* RADIUS_ARRAY();
+  static vtkInformationDoubleKey* SPLAT_SCALE();
+  /// Mark (or unmark) a prop as a GI point cloud.
+  static void MarkGIProp(vtkProp* prop, bool gi = true);
+  static bool IsGIProp(vtkProp* prop);
+  //@}
+
+  enum LightModes
+  {
+    LIGHT_EXPLICIT = 0,  ///< LightPosition, LightFocalPoint, angles and intensity as set
+    LIGHT_AUTOMATIC = 1, ///< above the GI points' centre along the view-up, covering them
+    LIGHT_FOLLOW = 2     ///< the renderer's first switched-on positional (spot) vtkLight
+  };
+
+  //@{
+  /**
+   * How the spot light is placed. Default LIGHT_AUTOMATIC: the spot sits above
+   * the centre of the GI points' bounds (along the camera's view-up) at 1.5 x
+   * their diagonal, aims at the centre and its cutoff covers the bounds; the
+   * intensity is then LightIntensity x d^2, so LightIntensity is the irradiance
+   * [W/m^2] at the aim point. LIGHT_EXPLICIT uses the settings below as given.
+   * LIGHT_FOLLOW takes position, focal point, cone angle (as the cutoff),
+   * colour and intensity (times LightIntensity, in W/sr) from the renderer's
+   * first switched-on positional light whose cone angle is below 90 degrees,
+   * falling back to LIGHT_AUTOMATIC when there is none.
+   */
+  vtkSetClampMacro(LightMode, int, LIGHT_EXPLICIT, LIGHT_FOLLOW);
+  vtkGetMacro(LightMode, int);
+  //@}
+
+  //@{
+  /// Spot light position and aim point in world coordinates. Default (0,0,1) and (0,0,0).
+  vtkSetVector3Macro(LightPosition, double);
+  vtkGetVector3Macro(LightPosition, double);
+  vtkSetVector3Macro(LightFocalPoint, double);
+  vtkGetVector3Macro(LightFocalPoint, double);
+  //@}
+
+  //@{
+  /**
+   * Cutoff half-angle in degrees (no light beyond it) and beam half-angle (full
+   * intensity inside it); linear in angle between them, as Mitsuba's spot.
+   * Cutoff is clamped to [0.1, 89] (the shadow map is one perspective view),
+   * the beam to [0, cutoff]. Defaults 45 and 35.
+   */
+  vtkSetClampMacro(LightCutoffAngle, double, 0.1, 89.0);
+  vtkGetMacro(LightCutoffAngle, double);
+  vtkSetClampMacro(LightBeamAngle, double, 0.0, 89.0);
+  vtkGetMacro(LightBeamAngle, double);
+  //@}
+
+  //@{
+  /**
+   * Radiant intensity in W/sr (see LightMode for its meaning in automatic
+   * mode). Negative or non-finite values are rejected with an error and the
+   * previous value is kept. Default pi.
+   */
+  virtual void SetLightIntensity(double intensity);
+  vtkGetMacro(LightIntensity, double);
+  //@}
+
+  //@{
+  /// Linear RGB colour multiplying the intensity, each in [0, 1]. Default (1,1,1).
+  vtkSetVector3Macro(LightColor, double);
+  vtkGetVector3Macro(LightColor, double);
+  //@}
+
+  //@{
+  /// Shadows from the shadow map (the light G-buffer). Default on.
+  vtkSetMacro(Shadows, bool);
+  vtkGetMacro(Shadows, bool);
+  vtkBooleanMacro(Shadows, bool);
+  //@}
+
+  //@{
+  /// Shadow-map (light G-buffer) resolution in texels, [64, 8192]. Default 1024.
+  vtkSetClampMacro(ShadowMapResolution, int, 64, 8192);
+  vtkGetMacro(ShadowMapResolution, int);
+  //@}
+
+  //@{
+  /// Shadow bias in shadow-map texels (slope-scaled), [0, 100]. Default 1.5.
+  vtkSetClampMacro(ShadowBias, double, 0.0, 100.0);
+  vtkGetMacro(ShadowBias, double);
+  //@}
+
+  //@{
+  /// Exposure: linear multiplier applied to radiance before tone mapping, [0, 1e6]. Default 1.
+  vtkSetClampMacro(Exposure, double, 0.0, 1.0e6);
+  vtkGetMacro(Exposure, double);
+  //@}
+
+  enum ToneMappingOperators
+  {
+    TONEMAP_CLAMP = 0,
+    TONEMAP_REINHARD = 1,
+    TONEMAP_EXPONENTIAL = 2,
+    TONEMAP_ACES = 3,
+    TONEMAP_NONE = 4 ///< linear output for an outer tone-mapping pass (no sRGB encoding)
+  };
+
+  //@{
+  /**
+   * Tone-mapping operator for the displayed image (the HDR target is never
+   * tone-mapped). Default TONEMAP_ACES. All but NONE end with sRGB encoding.
+   */
+  vtkSetClampMacro(ToneMapping, int, TONEMAP_CLAMP, TONEMAP_NONE);
+  vtkGetMacro(ToneMapping, int);
+  static const char* GetToneMappingName(int op);
+  /// Operator by name ("clamp", "reinhard", "exponential", "aces", "none"); -1 if unknown.
+  static int GetToneMappingFromName(const char* name);
+  //@}
+
+  //@{
+  /// Measure per-stage GPU times with timer queries (waits for them each frame). Default off.
+  vtkSetMacro(CollectTimings, bool);
+  vtkGetMacro(CollectTimings, bool);
+  vtkBooleanMacro(CollectTimings, bool);
+  //@}
+
+  /// Stage name -> GPU milliseconds of the last frame (CollectTimings on).
+  const std::map<std::string, double>& GetLastStageTimes() const;
+
+  /// Stage name -> number of times the stage ran.
+  const std::map<std::string, long>& GetStageRuns() const;
+
+  /// Number of GI points drawn in the last frame.
+  vtkIdType GetNumberOfGIPoints() const;
+
+  /// The shared point buffer (for diagnostics: dropped points, spacing, builds).
+  vtkPointGIPointBuffer* GetPointBuffer() const;
+
+  /// Whether the last frame ran the GI stages (false: delegate only).
+  bool GetLastFrameRanGI() const { return this->LastFrameRanGI; }
+
+  /// The spot light used in the last frame, world coordinates (after LightMode).
+  void GetLastLight(double position[3], double focalPoint[3], double& cutoffDeg,
+    double& beamDeg, double& intensity) const;
+
+  /**
+   * Read the linear HDR radiance of the last GI frame: width x height RGB
+   * floats, bottom row first (OpenGL order). Pixels without a GI point are 0.
+   * Must be called with the renderer's context current, after Render().
+   * Returns false if no GI frame was rendered.
+   */
+  bool ReadHDRImage(vtkRenderer* renderer, std::vector<float>& rgb, int& width, int& height);
+
+protected:
+  vtkPointGIPass();
+  ~vtkPointGIPass() override;
+
+  /// Collect visible GI props and fill the point buffer; returns the number of GI props.
+  int GatherGIProps(const vtkRenderState* s, std::vector<vtkProp*>& others,
+    std::vector<vtkProp*>& overlays);
+  void ComputeLight(vtkRenderer* ren);
+  void ComputeView(vtkRenderer* ren);
+  void RenderDelegate(const vtkRenderState* s, vtkProp** props, int count);
+
+  vtkRenderPass* DelegatePass = nullptr;
+
+  int LightMode = LIGHT_AUTOMATIC;
+  double LightPosition[3] = { 0.0, 0.0, 1.0 };
+  double LightFocalPoint[3] = { 0.0, 0.0, 0.0 };
+  double LightCutoffAngle = 45.0;
+  double LightBeamAngle = 35.0;
+  double LightIntensity = 3.14159265358979;
+  double LightColor[3] = { 1.0, 1.0, 1.0 };
+  bool Shadows = true;
+  int ShadowMapResolution = 1024;
+  double ShadowBias = 1.5;
+  double Exposure = 1.0;
+  int ToneMapping = TONEMAP_ACES;
+  bool CollectTimings = false;
+  bool LastFrameRanGI = false;
+
+  double LastLight[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+
+private:
+  vtkPointGIPass(const vtkPointGIPass&) = delete;
+  void operator=(const vtkPointGIPass&) = delete;
+};
+
+#endif

@@ -1,0 +1,349 @@
+#include "vtkPointGISceneSource.h"
+
+#include "vtkCellArray.h"
+#include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkPointGISceneSource);
+
+namespace
+{
+struct Rect
+{
+  double Origin[3]; // a corner
+  double U[3];      // first edge
+  double V[3];      // second edge
+  double Normal[3]; // unit, into the room
+  double Albedo[3];
+  double Area() const
+  {
+    double c[3];
+    vtkMath::Cross(U, V, c);
+    return vtkMath::Norm(c);
+  }
+};
+
+Rect MakeRect(const double o[3], const double u[3], const double v[3], const double n[3],
+  const double a[3])
+{
+  Rect r;
+  for (int i = 0; i < 3; ++i)
+  {
+    r.Origin[i] = o[i];
+    r.U[i] = u[i];
+    r.V[i] = v[i];
+    r.Normal[i] = n[i];
+    r.Albedo[i] = a[i];
+  }
+  return r;
+}
+
+// Five faces (no bottom) of a box standing on y = 0, turned by angle (degrees) about y.
+void AddBox(std::vector<Rect>& rects, double cx, double cz, double sx, double sy, double sz,
+  double angle, const double albedo[3])
+{
+  const double t = vtkMath::RadiansFromDegrees(angle);
+  const double ex[3] = { std::cos(t), 0, -std::sin(t) };
+  const double ez[3] = { std::sin(t), 0, std::cos(t) };
+  const double ey[3] = { 0, 1, 0 };
+  auto at = [&](double a, double b, double c, double out[3]) {
+    for (int i = 0; i < 3; ++i)
+    {
+      out[i] = (i == 0 ? cx : (i == 2 ? cz : 0.0)) + a * ex[i] + b * ey[i] + c * ez[i];
+    }
+  };
+  const double hx = 0.5 * sx, hz = 0.5 * sz;
+  double o[3], u[3], v[3], n[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    u[i] = sx * ex[i];
+    v[i] = sy * ey[i];
+  }
+  // +z face and -z face
+  at(-hx, 0, hz, o);
+  rects.push_back(MakeRect(o, u, v, ez, albedo));
+  at(-hx, 0, -hz, o);
+  for (int i = 0; i < 3; ++i)
+  {
+    n[i] = -ez[i];
+  }
+  rects.push_back(MakeRect(o, u, v, n, albedo));
+  // +x face and -x face
+  for (int i = 0; i < 3; ++i)
+  {
+    u[i] = sz * ez[i];
+  }
+  at(hx, 0, -hz, o);
+  rects.push_back(MakeRect(o, u, v, ex, albedo));
+  at(-hx, 0, -hz, o);
+  for (int i = 0; i < 3; ++i)
+  {
+    n[i] = -ex[i];
+  }
+  rects.push_back(MakeRect(o, u, v, n, albedo));
+  // top
+  for (int i = 0; i < 3; ++i)
+  {
+    u[i] = sx * ex[i];
+    v[i] = sz * ez[i];
+  }
+  at(-hx, sy, -hz, o);
+  rects.push_back(MakeRect(o, u, v, ey, albedo));
+}
+}
+
+//------------------------------------------------------------------------------
+vtkPointGISceneSource::vtkPointGISceneSource()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkPointGISceneSource::GetSceneName(int scene)
+{
+  switch (scene)
+  {
+    case CORNELL:
+      return "cornell";
+    case SPHERE:
+      return "sphere";
+    case PLANE:
+      return "plane";
+    default:
+      return "unknown";
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGISceneSource::SetSceneByName(const char* name)
+{
+  for (int s = CORNELL; s <= PLANE; ++s)
+  {
+    if (name && std::string(name) == GetSceneName(s))
+    {
+      this->SetScene(s);
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGISceneSource::GetDefaultCamera(
+  double position[3], double focalPoint[3], double viewUp[3], double& viewAngle) const
+{
+  viewUp[0] = 0;
+  viewUp[1] = 1;
+  viewUp[2] = 0;
+  switch (this->Scene)
+  {
+    case SPHERE:
+      position[0] = 0;
+      position[1] = 0.2;
+      position[2] = 0.6;
+      focalPoint[0] = 0;
+      focalPoint[1] = -0.6;
+      focalPoint[2] = -0.6;
+      viewAngle = 70;
+      break;
+    case PLANE:
+      position[0] = 0;
+      position[1] = 6;
+      position[2] = 0.001;
+      focalPoint[0] = focalPoint[1] = focalPoint[2] = 0;
+      viewUp[1] = 0;
+      viewUp[2] = -1;
+      viewAngle = 45;
+      break;
+    default:
+      position[0] = 0;
+      position[1] = 1;
+      position[2] = 1.45;
+      focalPoint[0] = 0;
+      focalPoint[1] = 1;
+      focalPoint[2] = -1.5;
+      viewAngle = 55;
+      break;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGISceneSource::GetDefaultLight(double position[3], double focalPoint[3],
+  double& cutoffDeg, double& beamDeg, double& intensity) const
+{
+  focalPoint[0] = focalPoint[2] = 0;
+  position[0] = position[2] = 0;
+  switch (this->Scene)
+  {
+    case SPHERE:
+      position[1] = 0;
+      focalPoint[1] = -1;
+      cutoffDeg = 30;
+      beamDeg = 20;
+      intensity = 1;
+      break;
+    case PLANE:
+      position[1] = 2;
+      focalPoint[1] = 0;
+      cutoffDeg = 40;
+      beamDeg = 25;
+      intensity = 5;
+      break;
+    default:
+      position[1] = 1.95;
+      focalPoint[1] = 0;
+      cutoffDeg = 50;
+      beamDeg = 40;
+      intensity = 10;
+      break;
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkPointGISceneSource::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  std::mt19937 rng(this->Seed);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  vtkNew<vtkFloatArray> albedo;
+  albedo->SetName("albedo");
+  albedo->SetNumberOfComponents(3);
+  auto add = [&](const double p[3], const double n[3], const double a[3]) {
+    points->InsertNextPoint(p);
+    normals->InsertNextTuple(n);
+    albedo->InsertNextTuple(a);
+  };
+
+  if (this->Scene == SPHERE)
+  {
+    // Jittered Fibonacci lattice on the unit sphere: uniform density.
+    const vtkIdType n = this->NumberOfPoints;
+    const double golden = vtkMath::Pi() * (3.0 - std::sqrt(5.0));
+    const double a[3] = { 0.5, 0.5, 0.5 };
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double y = 1.0 - 2.0 * (i + 0.25 + 0.5 * uni(rng)) / static_cast<double>(n);
+      double r = std::sqrt(std::max(0.0, 1.0 - y * y));
+      double phi = golden * i + 0.3 * (uni(rng) - 0.5) * golden;
+      double p[3] = { r * std::cos(phi), y, r * std::sin(phi) };
+      double nin[3] = { -p[0], -p[1], -p[2] };
+      add(p, nin, a);
+    }
+  }
+  else
+  {
+    std::vector<Rect> rects;
+    if (this->Scene == PLANE)
+    {
+      const double a[3] = { PlaneAlbedo, PlaneAlbedo, PlaneAlbedo };
+      const double o[3] = { -2, 0, -2 }, u[3] = { 4, 0, 0 }, v[3] = { 0, 0, 4 }, n[3] = { 0, 1, 0 };
+      rects.push_back(MakeRect(o, u, v, n, a));
+      if (this->Occluder)
+      {
+        const double o2[3] = { 0.4, PlaneOccluderHeight, -0.2 }, u2[3] = { 0.4, 0, 0 },
+                     v2[3] = { 0, 0, 0.4 };
+        rects.push_back(MakeRect(o2, u2, v2, n, a));
+      }
+    }
+    else
+    {
+      const double white[3] = { 0.7, 0.7, 0.7 };
+      const double red[3] = { 0.7, 0.1, 0.1 };
+      const double green[3] = { 0.1, 0.7, 0.1 };
+      {
+        const double o[3] = { -1, 0, -1.5 }, u[3] = { 2, 0, 0 }, v[3] = { 0, 0, 3 }, n[3] = { 0, 1, 0 };
+        rects.push_back(MakeRect(o, u, v, n, white)); // floor
+      }
+      {
+        const double o[3] = { -1, 2, -1.5 }, u[3] = { 2, 0, 0 }, v[3] = { 0, 0, 3 }, n[3] = { 0, -1, 0 };
+        rects.push_back(MakeRect(o, u, v, n, white)); // ceiling
+      }
+      {
+        const double o[3] = { -1, 0, -1.5 }, u[3] = { 2, 0, 0 }, v[3] = { 0, 2, 0 }, n[3] = { 0, 0, 1 };
+        rects.push_back(MakeRect(o, u, v, n, white)); // back
+      }
+      {
+        const double o[3] = { -1, 0, 1.5 }, u[3] = { 2, 0, 0 }, v[3] = { 0, 2, 0 }, n[3] = { 0, 0, -1 };
+        rects.push_back(MakeRect(o, u, v, n, white)); // front
+      }
+      {
+        const double o[3] = { -1, 0, -1.5 }, u[3] = { 0, 0, 3 }, v[3] = { 0, 2, 0 }, n[3] = { 1, 0, 0 };
+        rects.push_back(MakeRect(o, u, v, n, red)); // left
+      }
+      {
+        const double o[3] = { 1, 0, -1.5 }, u[3] = { 0, 0, 3 }, v[3] = { 0, 2, 0 }, n[3] = { -1, 0, 0 };
+        rects.push_back(MakeRect(o, u, v, n, green)); // right
+      }
+      AddBox(rects, -0.4, -0.55, 0.6, 1.2, 0.6, 20.0, white);
+      AddBox(rects, 0.45, 0.15, 0.6, 0.6, 0.6, -18.0, white);
+    }
+    double total = 0.0;
+    for (const Rect& r : rects)
+    {
+      total += r.Area();
+    }
+    const double density = static_cast<double>(this->NumberOfPoints) / total;
+    for (const Rect& r : rects)
+    {
+      const double lu = vtkMath::Norm(r.U), lv = vtkMath::Norm(r.V);
+      const double cell = 1.0 / std::sqrt(density);
+      const int nu = std::max(1, static_cast<int>(std::lround(lu / cell)));
+      const int nv = std::max(1, static_cast<int>(std::lround(lv / cell)));
+      for (int j = 0; j < nv; ++j)
+      {
+        for (int i = 0; i < nu; ++i)
+        {
+          const double s = (i + uni(rng)) / nu;
+          const double t = (j + uni(rng)) / nv;
+          double p[3];
+          for (int c = 0; c < 3; ++c)
+          {
+            p[c] = r.Origin[c] + s * r.U[c] + t * r.V[c];
+          }
+          add(p, r.Normal, r.Albedo);
+        }
+      }
+    }
+  }
+
+  const vtkIdType n = points->GetNumberOfPoints();
+  vtkNew<vtkCellArray> verts;
+  verts->AllocateExact(n, n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    verts->InsertNextCell(1, &i);
+  }
+  output->SetPoints(points);
+  output->SetVerts(verts);
+  output->GetPointData()->SetNormals(normals);
+  output->GetPointData()->AddArray(albedo);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGISceneSource::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Scene: " << GetSceneName(this->Scene) << "\n";
+  os << indent << "NumberOfPoints: " << this->NumberOfPoints << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+}

@@ -1,0 +1,66 @@
+// PointGI splat vertex shader: every GI point becomes an oriented disk.
+//
+// Used by the camera G-buffer and the light G-buffer stages. Points are pulled
+// from the shared vtkPointGIPointBuffer (SSBOs, positions float32 relative to a
+// double-precision origin); no vertex attributes are bound. Each point is drawn
+// as two triangles (6 vertices, gl_VertexID / 6 = point index) spanning the
+// square [-r, r]^2 in the point's tangent plane; the fragment shader discards
+// outside the unit disk. Because the quad is real geometry in world space, the
+// splat is perspective-correct by construction and its depth is the depth of
+// the tangent plane, with any camera (perspective or orthographic).
+//
+// Two-sided: the normal is flipped to face the eye. Points without a normal
+// (stored as 0,0,0) become disks facing the eye.
+
+layout(std430, binding = 0) readonly buffer PointGIPositions { vec4 pgiPosRadius[]; };
+layout(std430, binding = 1) readonly buffer PointGINormals { vec4 pgiNormalKs[]; };
+layout(std430, binding = 2) readonly buffer PointGIMaterials { vec4 pgiAlbedoShininess[]; };
+
+uniform mat4 uWorldToClip;   // world (relative to the buffer origin) -> clip
+uniform vec3 uEye;           // eye / light position, relative to the origin
+uniform vec3 uViewDir;       // unit view direction (used when uOrtho == 1)
+uniform int uOrtho;          // 1 for a parallel projection
+uniform float uRadiusScale;  // user splat size scale
+
+out vec2 vLocal;             // position in the splat, unit disk
+out vec3 vWorld;             // world position relative to the origin
+flat out vec3 vNormal;
+flat out vec4 vAlbedoShininess;
+flat out float vKs;
+
+const vec2 pgiCorners[6] = vec2[](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(1.0, 1.0),
+  vec2(-1.0, -1.0), vec2(1.0, 1.0), vec2(-1.0, 1.0));
+
+void main()
+{
+  int id = gl_VertexID / 6;
+  vec2 corner = pgiCorners[gl_VertexID - 6 * id];
+  vec4 pr = pgiPosRadius[id];
+  vec4 nk = pgiNormalKs[id];
+
+  vec3 toEye = (uOrtho == 1) ? -uViewDir : normalize(uEye - pr.xyz);
+  vec3 n = nk.xyz;
+  if (dot(n, n) < 0.25)
+  {
+    n = toEye;
+  }
+  else if (dot(n, toEye) < 0.0)
+  {
+    n = -n;
+  }
+  // Orthonormal basis around n (Duff et al. 2017, branchless).
+  float s = (n.z >= 0.0) ? 1.0 : -1.0;
+  float a = -1.0 / (s + n.z);
+  float b = n.x * n.y * a;
+  vec3 t1 = vec3(1.0 + s * n.x * n.x * a, s * b, -s * n.x);
+  vec3 t2 = vec3(b, s + n.y * n.y * a, -n.y);
+
+  float r = pr.w * uRadiusScale;
+  vec3 w = pr.xyz + r * (corner.x * t1 + corner.y * t2);
+  vLocal = corner;
+  vWorld = w;
+  vNormal = n;
+  vAlbedoShininess = pgiAlbedoShininess[id];
+  vKs = nk.w;
+  gl_Position = uWorldToClip * vec4(w, 1.0);
+}
