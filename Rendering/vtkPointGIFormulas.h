@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp> // vec3, dot, normalize, ... with GLSL semantics
 
+#define PGI_FN inline
 namespace pointgi
 {
 using namespace glm;

@@ -188,7 +188,8 @@ void vtkPointGIFrameResources::DrawSplats()
 }
 
 //------------------------------------------------------------------------------
-void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, int depthMode)
+void vtkPointGIFrameResources::RasterizeGBuffer(
+  GBuffer& g, const View& view, int depthMode, bool twoSided)
 {
   vtkOpenGLState* ostate = this->Context->GetState();
   ostate->PushFramebufferBindings();
@@ -219,8 +220,9 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
   if (program)
   {
     SetViewUniforms(program, view);
-    program->SetUniformf("uRadiusScale", 1.0f);
+    program->SetUniformf("uRadiusScale", depthMode == 1 ? 0.7f : 1.0f);
     program->SetUniformi("uDepthMode", depthMode);
+    program->SetUniformi("uTwoSided", twoSided ? 1 : 0);
     this->DrawSplats();
   }
   ostate->PopFramebufferBindings();

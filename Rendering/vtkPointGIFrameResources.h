@@ -87,6 +87,7 @@ public:
     int ShadowMapResolution = 1024;
     double ShadowBias = 1.0;
     bool Shadows = true;
+    bool TwoSided = false;
   };
 
   //@{
@@ -129,10 +130,11 @@ public:
 
   /**
    * Clear a G-buffer and rasterize all points into it as splats seen from
-   * `view` (depthMode 0: view-axis depth, 1: distance to the eye). Shared by the
+   * `view` (depthMode 0: view-axis depth, 1: distance to the eye; twoSided: flip
+   * back-facing splats instead of culling them). Shared by the
    * camera and light G-buffer stages.
    */
-  void RasterizeGBuffer(GBuffer& g, const View& view, int depthMode);
+  void RasterizeGBuffer(GBuffer& g, const View& view, int depthMode, bool twoSided);
 
   /// Draw one full-screen triangle with the bound program.
   void DrawFullScreen();

@@ -12,6 +12,6 @@ void vtkPointGILightGBufferPass::Render(const vtkRenderState*)
   r->BeginStage(this->GetStageName());
   const int res = r->Frame.ShadowMapResolution;
   r->EnsureGBuffer(r->LightGBuffer, res, res);
-  r->RasterizeGBuffer(r->LightGBuffer, r->Spot.LightView, 1);
+  r->RasterizeGBuffer(r->LightGBuffer, r->Spot.LightView, 1, true);
   r->EndStage(this->GetStageName());
 }

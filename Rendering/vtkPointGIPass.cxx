@@ -346,6 +346,35 @@ void vtkPointGIPass::ComputeView(vtkRenderer* ren)
 }
 
 //------------------------------------------------------------------------------
+void vtkPointGIPass::ComputeAutomaticLight(const double b[6], const double viewUp[3],
+  double irradiance, double pos[3], double fp[3], double& cutoff, double& beam, double& intensity)
+{
+  double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+    (b[5] - b[4]) * (b[5] - b[4]));
+  if (!(diag > 0.0) || !std::isfinite(diag))
+  {
+    diag = 1.0; // a single point (or all coincident): a unit-sized light placement
+  }
+  double up[3] = { viewUp[0], viewUp[1], viewUp[2] };
+  if (vtkMath::Normalize(up) <= 0.0)
+  {
+    up[0] = 0.0;
+    up[1] = 1.0;
+    up[2] = 0.0;
+  }
+  const double d = 1.5 * diag;
+  for (int i = 0; i < 3; ++i)
+  {
+    pos[i] = c[i] + d * up[i];
+    fp[i] = c[i];
+  }
+  cutoff = std::min(89.0, 1.15 * vtkMath::DegreesFromRadians(std::atan(0.5 * diag / d)));
+  beam = 0.8 * cutoff;
+  intensity = irradiance * d * d;
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
 {
   vtkPointGIFrameResources* r = this->Impl->Resources;
@@ -384,25 +413,9 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
   }
   else if (mode == LIGHT_AUTOMATIC)
   {
-    double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-    double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-      (b[5] - b[4]) * (b[5] - b[4]));
-    if (!(diag > 0.0))
-    {
-      diag = std::max(pts->GetMaximumRadius() * 10.0, 1e-6);
-    }
     double up[3];
     ren->GetActiveCamera()->GetViewUp(up);
-    vtkMath::Normalize(up);
-    const double d = 1.5 * diag;
-    for (int i = 0; i < 3; ++i)
-    {
-      pos[i] = c[i] + d * up[i];
-      fp[i] = c[i];
-    }
-    cutoff = std::min(89.0, 1.15 * vtkMath::DegreesFromRadians(std::atan(0.5 * diag / d)));
-    beam = 0.8 * cutoff;
-    intensity = this->LightIntensity * d * d;
+    ComputeAutomaticLight(b, up, this->LightIntensity, pos, fp, cutoff, beam, intensity);
   }
   else
   {
@@ -550,6 +563,7 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
     r->Frame.ShadowMapResolution = this->ShadowMapResolution;
     r->Frame.ShadowBias = this->ShadowBias;
     r->Frame.Shadows = this->Shadows;
+    r->Frame.TwoSided = this->TwoSided;
     r->CollectTimings = this->CollectTimings;
     this->ComputeView(ren);
     this->ComputeLight(ren);
@@ -574,6 +588,14 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
     vtkOpenGLState::ScopedglScissor ssaver(ostate);
     ostate->vtkglViewport(origin[0], origin[1], size[0], size[1]);
     ostate->vtkglScissor(origin[0], origin[1], size[0], size[1]);
+    // 2D props prepare their geometry (e.g. text textures) in the opaque step.
+    for (vtkProp* p : overlays)
+    {
+      if (p->GetVisibility())
+      {
+        p->RenderOpaqueGeometry(ren);
+      }
+    }
     for (vtkProp* p : overlays)
     {
       if (p->GetVisibility())

@@ -145,6 +145,19 @@ public:
   //@}
 
   //@{
+  /**
+   * Draw back-facing splats (normal pointing away from the camera) with their
+   * normal flipped, instead of culling them. Off (default) suits oriented
+   * clouds: the back of a surface is hidden and splats of a face seen from
+   * behind do not poke out past its edges. Turn on for clouds whose normals are
+   * not consistently oriented. The shadow map always uses both sides.
+   */
+  vtkSetMacro(TwoSided, bool);
+  vtkGetMacro(TwoSided, bool);
+  vtkBooleanMacro(TwoSided, bool);
+  //@}
+
+  //@{
   /// Shadow-map (light G-buffer) resolution in texels, [64, 8192]. Default 1024.
   vtkSetClampMacro(ShadowMapResolution, int, 64, 8192);
   vtkGetMacro(ShadowMapResolution, int);
@@ -205,6 +218,15 @@ public:
   /// Whether the last frame ran the GI stages (false: delegate only).
   bool GetLastFrameRanGI() const { return this->LastFrameRanGI; }
 
+  /**
+   * The automatic light placement (see LightMode) for world bounds and a view-up
+   * direction: position, aim point, cutoff and beam (degrees), and the
+   * intensity in W/sr for an irradiance `irradiance` [W/m^2] at the aim point.
+   */
+  static void ComputeAutomaticLight(const double bounds[6], const double viewUp[3],
+    double irradiance, double position[3], double focalPoint[3], double& cutoffDeg,
+    double& beamDeg, double& intensity);
+
   /// The spot light used in the last frame, world coordinates (after LightMode).
   void GetLastLight(double position[3], double focalPoint[3], double& cutoffDeg,
     double& beamDeg, double& intensity) const;
@@ -238,6 +260,7 @@ protected:
   double LightIntensity = 3.14159265358979;
   double LightColor[3] = { 1.0, 1.0, 1.0 };
   bool Shadows = true;
+  bool TwoSided = false;
   int ShadowMapResolution = 1024;
   double ShadowBias = 1.5;
   double Exposure = 1.0;

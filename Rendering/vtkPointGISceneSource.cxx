@@ -169,11 +169,11 @@ void vtkPointGISceneSource::GetDefaultCamera(
       break;
     default:
       position[0] = 0;
-      position[1] = 1;
+      position[1] = 1.6;
       position[2] = 1.45;
       focalPoint[0] = 0;
-      focalPoint[1] = 1;
-      focalPoint[2] = -1.5;
+      focalPoint[1] = 0.6;
+      focalPoint[2] = -1;
       viewAngle = 55;
       break;
   }

@@ -17,7 +17,7 @@
  *   about y and a short box 0.6 x 0.6 x 0.6 centred at (0.45, 0.3, 0.15) turned
  *   -18 degrees, both white 0.7, without bottom faces. Spot at (0, 1.95, 0)
  *   aiming at (0, 0, 0), cutoff 50, beam 40 degrees, 10 W/sr. Camera inside at
- *   (0, 1, 1.45) looking at (0, 1, -1.5), view angle 55 degrees.
+ *   (0, 1.6, 1.45) looking at (0, 0.6, -1), view angle 55 degrees.
  * - SPHERE: closed sphere of radius 1 about the origin, normals facing in,
  *   albedo 0.5 (grey); spot at the centre aiming down -y, cutoff 30, beam 20
  *   degrees, 1 W/sr. Camera at (0, 0.2, 0.6) looking at (0, -0.6, -0.6), view

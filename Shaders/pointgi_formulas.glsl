@@ -14,6 +14,11 @@
 #ifndef POINTGI_FORMULAS_GLSL
 #define POINTGI_FORMULAS_GLSL
 
+// PGI_FN marks every function: empty in GLSL, `inline` in C++.
+#ifndef PGI_FN
+#define PGI_FN
+#endif
+
 #define PGI_PI 3.14159265358979f
 #define PGI_INV_PI 0.318309886183791f
 
@@ -21,7 +26,7 @@
 // intensity inside the beam half-angle, falling linearly *in angle* to zero at
 // the cutoff half-angle. cosTheta is the cosine between the spot axis and the
 // direction from the light to the receiver; angles are in radians.
-float pgiSpotFalloff(float cosTheta, float beamAngle, float cutoffAngle)
+PGI_FN float pgiSpotFalloff(float cosTheta, float beamAngle, float cutoffAngle)
 {
   float theta = acos(clamp(cosTheta, -1.0f, 1.0f));
   if (theta >= cutoffAngle)
@@ -35,21 +40,24 @@ float pgiSpotFalloff(float cosTheta, float beamAngle, float cutoffAngle)
   return (cutoffAngle - theta) / (cutoffAngle - beamAngle);
 }
 
-// Normalized (energy-conserving) Blinn-Phong lobe f_s = ks (n + 8) / (8 pi) cos^n(theta_h).
-// ks is the specular albedo (0 disables the lobe), n the shininess.
-float pgiSpecularLobe(vec3 N, vec3 L, vec3 V, float ks, float shininess)
+// Normalized Phong lobe (Lafortune and Willems 1994, "modified Phong"):
+//   f_s = ks (n + 2) / (2 pi) max(0, dot(R, L))^n,   R = reflect(-V, N)
+// Its hemispherical integral of f_s cos(theta_l) is at most ks for every view
+// direction and shininess n (equal to ks at normal incidence), so the lobe never
+// reflects more than its specular albedo ks (0 disables it).
+PGI_FN float pgiSpecularLobe(vec3 N, vec3 L, vec3 V, float ks, float shininess)
 {
   if (ks <= 0.0f)
   {
     return 0.0f;
   }
-  vec3 H = normalize(L + V);
-  float cosH = max(dot(N, H), 0.0f);
-  return ks * (shininess + 8.0f) / (8.0f * PGI_PI) * pow(cosH, shininess);
+  vec3 R = 2.0f * dot(N, V) * N - V;
+  float cosR = max(dot(R, L), 0.0f);
+  return ks * (shininess + 2.0f) / (2.0f * PGI_PI) * pow(cosR, shininess);
 }
 
 // BRDF of a PointGI surface: Lambertian diffuse albedo/pi plus the lobe above.
-vec3 pgiBRDF(vec3 albedo, float ks, float shininess, vec3 N, vec3 L, vec3 V)
+PGI_FN vec3 pgiBRDF(vec3 albedo, float ks, float shininess, vec3 N, vec3 L, vec3 V)
 {
   return albedo * PGI_INV_PI + vec3(pgiSpecularLobe(N, L, V, ks, shininess));
 }
@@ -58,7 +66,7 @@ vec3 pgiBRDF(vec3 albedo, float ks, float shininess, vec3 N, vec3 L, vec3 V)
 // at lightPos (axis spotDir, unit) with intensity I [W/sr, RGB]:
 //   L = f(l, v) * I * falloff(theta) * max(cos_surface, 0) / d^2
 // Visibility (the shadow map) is applied by the caller.
-vec3 pgiSpotRadiance(vec3 P, vec3 N, vec3 V, vec3 albedo, float ks, float shininess,
+PGI_FN vec3 pgiSpotRadiance(vec3 P, vec3 N, vec3 V, vec3 albedo, float ks, float shininess,
   vec3 lightPos, vec3 spotDir, vec3 intensity, float beamAngle, float cutoffAngle)
 {
   vec3 toLight = lightPos - P;

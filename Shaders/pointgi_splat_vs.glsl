@@ -9,8 +9,12 @@
 // splat is perspective-correct by construction and its depth is the depth of
 // the tangent plane, with any camera (perspective or orthographic).
 //
-// Two-sided: the normal is flipped to face the eye. Points without a normal
-// (stored as 0,0,0) become disks facing the eye.
+// Back faces: with uTwoSided = 0 a splat whose normal faces away from the eye
+// is culled (the camera G-buffer's default: the back of an oriented surface is
+// not seen, and splats of a face seen from behind do not poke out past its
+// edges); with uTwoSided = 1 its normal is flipped to face the eye (the light
+// G-buffer always: every surface occludes the light, whatever its orientation).
+// Points without a normal (stored as 0,0,0) become disks facing the eye.
 
 layout(std430, binding = 0) readonly buffer PointGIPositions { vec4 pgiPosRadius[]; };
 layout(std430, binding = 1) readonly buffer PointGINormals { vec4 pgiNormalKs[]; };
@@ -21,6 +25,7 @@ uniform vec3 uEye;           // eye / light position, relative to the origin
 uniform vec3 uViewDir;       // unit view direction (used when uOrtho == 1)
 uniform int uOrtho;          // 1 for a parallel projection
 uniform float uRadiusScale;  // user splat size scale
+uniform int uTwoSided;       // 1: flip back-facing splats, 0: cull them
 
 out vec2 vLocal;             // position in the splat, unit disk
 out vec3 vWorld;             // world position relative to the origin
@@ -46,6 +51,16 @@ void main()
   }
   else if (dot(n, toEye) < 0.0)
   {
+    if (uTwoSided == 0)
+    {
+      gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume: culled
+      vLocal = vec2(2.0);
+      vWorld = pr.xyz;
+      vNormal = n;
+      vAlbedoShininess = vec4(0.0);
+      vKs = 0.0;
+      return;
+    }
     n = -n;
   }
   // Orthonormal basis around n (Duff et al. 2017, branchless).

@@ -1,0 +1,833 @@
+// pointgi-render: render a point cloud (or a built-in scene) with PointGI, or
+// with VTK's plain point mapper (--plain), to PNG, EXR and a timings JSON.
+// `./pointgi render ...` runs it (under Xvfb when there is no display).
+// Run with --help for the flags; they are a stable contract.
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkGenericDataObjectReader.h"
+#include "vtkInformation.h"
+#include "vtkInformationDoubleKey.h"
+#include "vtkInformationStringKey.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPLYReader.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkPointGIPass.h"
+#include "vtkPointGIPointBuffer.h"
+#include "vtkPointGISceneSource.h"
+#include "vtkPointSet.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLGenericDataObjectReader.h"
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+const char* kUsage =
+  R"(usage: pointgi render [INPUT.vtp|.vtk|.ply] [options]
+
+Renders a point cloud with PointGI (spot light, shadows; global illumination
+stages as they land) or, with --plain, with VTK's ordinary point mapper.
+Without INPUT, renders a built-in scene (--scene, default cornell).
+
+Input
+  INPUT                      .vtp/.vtu (VTK XML), .vtk (legacy) or .ply; points
+                             are used whatever cells they have. Normals: the
+                             active normals or an array named Normals.
+  --scene NAME               built-in scene: cornell | sphere | plane
+  --points N                 points of the built-in scene (default 100000)
+  --seed S                   sampling seed of the built-in scene (default 1)
+
+Image
+  --width W  --height H      image size in pixels (default 800 x 600)
+  --out FILE.png             tone-mapped LDR image (sRGB)
+  --hdr FILE.exr             linear radiance, RGB float32 OpenEXR, top row first
+  --timings FILE.json        median frame time over --frames, per-stage GPU times
+  --frames F                 frames to render (default 1)
+  --plain                    VTK's plain point mapper instead of PointGI (the
+                             baseline for speed ratios)
+
+Camera (defaults: the scene's camera, or outside the data looking at it)
+  --camera-position x,y,z  --camera-focal-point x,y,z  --camera-view-up x,y,z
+  --camera-view-angle DEG    VTK's vertical view angle
+
+Spot light (defaults: the scene's spot, or above the data's centre covering it)
+  --light-position x,y,z  --light-focal-point x,y,z
+  --light-cutoff-angle DEG   half-angle beyond which there is no light
+  --light-beam-angle DEG     half-angle of full intensity (linear falloff between)
+  --light-intensity W_PER_SR radiant intensity (default for files: pi d^2, so a
+                             white surface at the aim point has radiance 1)
+  --light-color r,g,b        linear colour multiplying the intensity (default 1,1,1)
+  --no-shadows               disable the shadow map
+  --shadow-map-resolution R  light G-buffer size (default 1024)
+
+Material and splats
+  --albedo-array NAME        float RGB array (linear [0,1]) or unsigned char RGB
+                             (sRGB); default "albedo" when present, else solid
+  --albedo-color r,g,b       solid albedo when there is no albedo array (default 0.7)
+  --splat-scale S            multiplies the splat radius (default 1)
+  --two-sided                draw back-facing splats (flipped) instead of culling
+                             them; for clouds without consistently oriented normals
+
+Light transport and display
+  --bounces K                indirect bounces; this build supports 0 (direct only)
+  --exposure E               linear multiplier before tone mapping (default 1)
+  --tone-mapping NAME        aces | reinhard | exponential | clamp (default aces)
+
+  -h, --help                 this text
+)";
+
+struct Options
+{
+  std::string Input;
+  std::string Scene;
+  long Points = 100000;
+  long Seed = 1;
+  int Width = 800;
+  int Height = 600;
+  std::string Out, Hdr, Timings;
+  int Frames = 1;
+  bool Plain = false;
+  bool HasCamPos = false, HasCamFocal = false, HasCamUp = false, HasCamAngle = false;
+  double CamPos[3], CamFocal[3], CamUp[3], CamAngle = 30;
+  bool HasLightPos = false, HasLightFocal = false, HasCutoff = false, HasBeam = false,
+       HasIntensity = false;
+  double LightPos[3], LightFocal[3], Cutoff = 45, Beam = 35, Intensity = 1;
+  double LightColor[3] = { 1, 1, 1 };
+  bool Shadows = true;
+  int ShadowRes = 1024;
+  std::string AlbedoArray;
+  bool HasAlbedoColor = false;
+  double AlbedoColor[3] = { 0.7, 0.7, 0.7 };
+  double SplatScale = 1.0;
+  bool TwoSided = false;
+  int Bounces = 0;
+  double Exposure = 1.0;
+  std::string ToneMapping = "aces";
+};
+
+struct UsageError
+{
+  std::string Message;
+};
+
+bool ParseDouble(const std::string& s, double& v)
+{
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return !s.empty() && end && *end == '\0';
+}
+
+bool ParseLong(const std::string& s, long& v)
+{
+  char* end = nullptr;
+  v = std::strtol(s.c_str(), &end, 10);
+  return !s.empty() && end && *end == '\0';
+}
+
+Options Parse(int argc, char* argv[])
+{
+  Options o;
+  auto need = [&](int& i, const std::string& flag) -> std::string {
+    if (i + 1 >= argc)
+    {
+      throw UsageError{ "option " + flag + " needs a value" };
+    }
+    return argv[++i];
+  };
+  auto num = [&](int& i, const std::string& flag, double lo, double hi) {
+    std::string v = need(i, flag);
+    double d;
+    if (!ParseDouble(v, d) || !std::isfinite(d))
+    {
+      throw UsageError{ "option " + flag + " needs a number, got '" + v + "'" };
+    }
+    if (d < lo || d > hi)
+    {
+      std::ostringstream m;
+      m << "option " << flag << " must be in [" << lo << ", " << hi << "], got " << v;
+      throw UsageError{ m.str() };
+    }
+    return d;
+  };
+  auto integer = [&](int& i, const std::string& flag, long lo, long hi) {
+    std::string v = need(i, flag);
+    long d;
+    if (!ParseLong(v, d))
+    {
+      throw UsageError{ "option " + flag + " needs an integer, got '" + v + "'" };
+    }
+    if (d < lo || d > hi)
+    {
+      std::ostringstream m;
+      m << "option " << flag << " must be in [" << lo << ", " << hi << "], got " << v;
+      throw UsageError{ m.str() };
+    }
+    return d;
+  };
+  auto vec3 = [&](int& i, const std::string& flag, double out[3]) {
+    std::string v = need(i, flag);
+    std::stringstream ss(v);
+    std::string part;
+    int n = 0;
+    while (std::getline(ss, part, ','))
+    {
+      double d;
+      if (n >= 3 || !ParseDouble(part, d) || !std::isfinite(d))
+      {
+        n = -1;
+        break;
+      }
+      out[n++] = d;
+    }
+    if (n != 3)
+    {
+      throw UsageError{ "option " + flag + " needs three numbers x,y,z, got '" + v + "'" };
+    }
+  };
+  for (int i = 1; i < argc; ++i)
+  {
+    std::string a = argv[i];
+    if (a == "-h" || a == "--help")
+    {
+      std::cout << kUsage;
+      std::exit(0);
+    }
+    else if (a == "--scene")
+    {
+      o.Scene = need(i, a);
+    }
+    else if (a == "--points")
+    {
+      o.Points = integer(i, a, 1, 100000000);
+    }
+    else if (a == "--seed")
+    {
+      o.Seed = integer(i, a, 0, 4294967295L);
+    }
+    else if (a == "--width")
+    {
+      o.Width = static_cast<int>(integer(i, a, 1, 16384));
+    }
+    else if (a == "--height")
+    {
+      o.Height = static_cast<int>(integer(i, a, 1, 16384));
+    }
+    else if (a == "--out")
+    {
+      o.Out = need(i, a);
+    }
+    else if (a == "--hdr")
+    {
+      o.Hdr = need(i, a);
+    }
+    else if (a == "--timings")
+    {
+      o.Timings = need(i, a);
+    }
+    else if (a == "--frames")
+    {
+      o.Frames = static_cast<int>(integer(i, a, 1, 1000000));
+    }
+    else if (a == "--plain")
+    {
+      o.Plain = true;
+    }
+    else if (a == "--camera-position")
+    {
+      vec3(i, a, o.CamPos);
+      o.HasCamPos = true;
+    }
+    else if (a == "--camera-focal-point")
+    {
+      vec3(i, a, o.CamFocal);
+      o.HasCamFocal = true;
+    }
+    else if (a == "--camera-view-up")
+    {
+      vec3(i, a, o.CamUp);
+      o.HasCamUp = true;
+    }
+    else if (a == "--camera-view-angle")
+    {
+      o.CamAngle = num(i, a, 0.01, 179.0);
+      o.HasCamAngle = true;
+    }
+    else if (a == "--light-position")
+    {
+      vec3(i, a, o.LightPos);
+      o.HasLightPos = true;
+    }
+    else if (a == "--light-focal-point")
+    {
+      vec3(i, a, o.LightFocal);
+      o.HasLightFocal = true;
+    }
+    else if (a == "--light-cutoff-angle")
+    {
+      o.Cutoff = num(i, a, 0.1, 89.0);
+      o.HasCutoff = true;
+    }
+    else if (a == "--light-beam-angle")
+    {
+      o.Beam = num(i, a, 0.0, 89.0);
+      o.HasBeam = true;
+    }
+    else if (a == "--light-intensity")
+    {
+      o.Intensity = num(i, a, 0.0, 1e30);
+      o.HasIntensity = true;
+    }
+    else if (a == "--light-color")
+    {
+      vec3(i, a, o.LightColor);
+      for (double c : o.LightColor)
+      {
+        if (c < 0.0)
+        {
+          throw UsageError{ "option --light-color needs non-negative components" };
+        }
+      }
+    }
+    else if (a == "--no-shadows")
+    {
+      o.Shadows = false;
+    }
+    else if (a == "--shadow-map-resolution")
+    {
+      o.ShadowRes = static_cast<int>(integer(i, a, 64, 8192));
+    }
+    else if (a == "--albedo-array")
+    {
+      o.AlbedoArray = need(i, a);
+    }
+    else if (a == "--albedo-color")
+    {
+      vec3(i, a, o.AlbedoColor);
+      o.HasAlbedoColor = true;
+    }
+    else if (a == "--two-sided")
+    {
+      o.TwoSided = true;
+    }
+    else if (a == "--splat-scale")
+    {
+      o.SplatScale = num(i, a, 1e-3, 100.0);
+    }
+    else if (a == "--bounces")
+    {
+      o.Bounces = static_cast<int>(integer(i, a, 0, 8));
+    }
+    else if (a == "--exposure")
+    {
+      o.Exposure = num(i, a, 0.0, 1e6);
+    }
+    else if (a == "--tone-mapping")
+    {
+      o.ToneMapping = need(i, a);
+      if (vtkPointGIPass::GetToneMappingFromName(o.ToneMapping.c_str()) < 0 ||
+        o.ToneMapping == "none")
+      {
+        throw UsageError{ "unknown --tone-mapping '" + o.ToneMapping +
+          "' (choose aces, reinhard, exponential or clamp)" };
+      }
+    }
+    else if (!a.empty() && a[0] == '-')
+    {
+      throw UsageError{ "unknown option '" + a + "'" };
+    }
+    else if (o.Input.empty())
+    {
+      o.Input = a;
+    }
+    else
+    {
+      throw UsageError{ "more than one INPUT given ('" + o.Input + "' and '" + a + "')" };
+    }
+  }
+  if (!o.Input.empty() && !o.Scene.empty())
+  {
+    throw UsageError{ "give either INPUT or --scene, not both" };
+  }
+  if (o.Bounces > 0)
+  {
+    throw UsageError{ "--bounces " + std::to_string(o.Bounces) +
+      ": indirect bounces are not available in this build yet; use --bounces 0" };
+  }
+  return o;
+}
+
+// Collects VTK error messages of a reader.
+class ErrorCatcher : public vtkCommand
+{
+public:
+  static ErrorCatcher* New() { return new ErrorCatcher; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    if (data)
+    {
+      this->Messages += static_cast<const char*>(data);
+      this->Messages += "\n";
+    }
+  }
+  std::string Messages;
+};
+
+std::string Lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+vtkSmartPointer<vtkPointSet> ReadInput(const std::string& path)
+{
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe)
+  {
+    throw std::runtime_error("cannot read '" + path + "': no such file or not readable");
+  }
+  std::string head(4096, '\0');
+  probe.read(&head[0], head.size());
+  head.resize(probe.gcount());
+  probe.close();
+  std::string ext = Lower(path.substr(path.find_last_of('.') == std::string::npos ? path.size()
+                                                                                   : path.find_last_of('.')));
+  vtkNew<ErrorCatcher> errors;
+  vtkSmartPointer<vtkDataObject> out;
+  if (ext == ".vtp" || ext == ".vtu" || ext == ".vts" || ext == ".vtm")
+  {
+    vtkNew<vtkXMLGenericDataObjectReader> r;
+    r->AddObserver(vtkCommand::ErrorEvent, errors);
+    r->SetFileName(path.c_str());
+    r->Update();
+    out = r->GetOutputDataObject(0);
+    if (!errors->Messages.empty())
+    {
+      std::ifstream all(path, std::ios::binary);
+      std::string content((std::istreambuf_iterator<char>(all)), std::istreambuf_iterator<char>());
+      if (content.find("<AppendedData") != std::string::npos)
+      {
+        throw std::runtime_error("cannot read '" + path +
+          "': it stores its arrays as XML 'appended data', which the VTK 9.2 XML parser of "
+          "Debian's ParaView 5.11 rejects ('not well-formed'). Save it with inline binary data "
+          "(vtkXMLPolyDataWriter::SetDataModeToBinary(), or ParaView's 'Data Mode: Binary'), "
+          "or as .vtk or .ply.");
+      }
+      throw std::runtime_error("cannot read '" + path + "': " + errors->Messages);
+    }
+  }
+  else if (ext == ".vtk")
+  {
+    vtkNew<vtkGenericDataObjectReader> r;
+    r->AddObserver(vtkCommand::ErrorEvent, errors);
+    r->SetFileName(path.c_str());
+    r->Update();
+    out = r->GetOutput();
+  }
+  else if (ext == ".ply")
+  {
+    vtkNew<vtkPLYReader> r;
+    r->AddObserver(vtkCommand::ErrorEvent, errors);
+    r->SetFileName(path.c_str());
+    r->Update();
+    out = r->GetOutput();
+  }
+  else
+  {
+    throw std::runtime_error("cannot read '" + path + "': unsupported file type '" + ext +
+      "' (use .vtp, .vtu, .vtk or .ply)");
+  }
+  if (!errors->Messages.empty())
+  {
+    throw std::runtime_error("cannot read '" + path + "': " + errors->Messages);
+  }
+  vtkPointSet* ps = vtkPointSet::SafeDownCast(out);
+  if (!ps)
+  {
+    throw std::runtime_error("'" + path + "' holds no point set (polydata or unstructured grid)");
+  }
+  if (ps->GetNumberOfPoints() == 0)
+  {
+    throw std::runtime_error("'" + path + "' has no points: nothing to render");
+  }
+  return ps;
+}
+
+void WriteEXR(const std::string& path, const std::vector<float>& rgbBottomUp, int w, int h)
+{
+  // OpenEXR wants the top row first.
+  std::vector<float> r(static_cast<size_t>(w) * h), g(r.size()), b(r.size());
+  for (int y = 0; y < h; ++y)
+  {
+    const float* src = &rgbBottomUp[static_cast<size_t>(h - 1 - y) * w * 3];
+    for (int x = 0; x < w; ++x)
+    {
+      size_t o = static_cast<size_t>(y) * w + x;
+      r[o] = src[3 * x];
+      g[o] = src[3 * x + 1];
+      b[o] = src[3 * x + 2];
+    }
+  }
+  Imf::Header header(w, h);
+  header.channels().insert("R", Imf::Channel(Imf::FLOAT));
+  header.channels().insert("G", Imf::Channel(Imf::FLOAT));
+  header.channels().insert("B", Imf::Channel(Imf::FLOAT));
+  Imf::OutputFile file(path.c_str(), header);
+  Imf::FrameBuffer fb;
+  const size_t xs = sizeof(float), ys = sizeof(float) * w;
+  fb.insert("R", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(r.data()), xs, ys));
+  fb.insert("G", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(g.data()), xs, ys));
+  fb.insert("B", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(b.data()), xs, ys));
+  file.setFrameBuffer(fb);
+  file.writePixels(h);
+}
+
+double Median(std::vector<double> v)
+{
+  if (v.empty())
+  {
+    return 0.0;
+  }
+  std::sort(v.begin(), v.end());
+  size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string JsonEscape(const std::string& s)
+{
+  std::string o;
+  for (char c : s)
+  {
+    if (c == '"' || c == '\\')
+    {
+      o += '\\';
+    }
+    o += c;
+  }
+  return o;
+}
+
+int Run(const Options& o)
+{
+  // Data
+  vtkSmartPointer<vtkPointSet> data;
+  vtkNew<vtkPointGISceneSource> scene;
+  bool builtin = o.Input.empty();
+  if (builtin)
+  {
+    std::string name = o.Scene.empty() ? "cornell" : o.Scene;
+    if (!scene->SetSceneByName(name.c_str()))
+    {
+      throw UsageError{ "unknown --scene '" + name + "' (choose cornell, sphere or plane)" };
+    }
+    scene->SetNumberOfPoints(o.Points);
+    scene->SetSeed(static_cast<unsigned int>(o.Seed));
+    scene->Update();
+    data = scene->GetOutput();
+  }
+  else
+  {
+    data = ReadInput(o.Input);
+  }
+  std::string albedoArray = o.AlbedoArray.empty() ? "albedo" : o.AlbedoArray;
+  if (!o.AlbedoArray.empty())
+  {
+    vtkDataArray* a = data->GetPointData()->GetArray(o.AlbedoArray.c_str());
+    if (!a || a->GetNumberOfComponents() < 3)
+    {
+      throw std::runtime_error("--albedo-array '" + o.AlbedoArray +
+        "': the input has no point array of that name with 3 or 4 components");
+    }
+  }
+
+  vtkNew<vtkRenderer> ren;
+  vtkNew<vtkRenderWindow> win;
+  win->SetOffScreenRendering(1);
+  win->SetMultiSamples(0);
+  win->SetSize(o.Width, o.Height);
+  win->AddRenderer(ren);
+  ren->SetBackground(0.0, 0.0, 0.0);
+
+  vtkNew<vtkActor> actor;
+  vtkNew<vtkPolyDataMapper> mapper;
+  vtkSmartPointer<vtkPolyData> poly = vtkPolyData::SafeDownCast(data);
+  if (!poly || poly->GetNumberOfVerts() == 0)
+  {
+    // The plain mapper needs vertex cells; PointGI uses the points directly.
+    vtkSmartPointer<vtkPolyData> pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->SetPoints(data->GetPoints());
+    pd->GetPointData()->ShallowCopy(data->GetPointData());
+    vtkNew<vtkCellArray> verts;
+    const vtkIdType n = data->GetNumberOfPoints();
+    verts->AllocateExact(n, n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      verts->InsertNextCell(1, &i);
+    }
+    pd->SetVerts(verts);
+    poly = pd;
+  }
+  mapper->SetInputData(poly);
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(o.AlbedoColor[0], o.AlbedoColor[1], o.AlbedoColor[2]);
+  actor->GetProperty()->SetPointSize(2);
+  ren->AddActor(actor);
+
+  vtkNew<vtkPointGIPass> gi;
+  if (o.Plain)
+  {
+    vtkDataArray* a = poly->GetPointData()->GetArray(albedoArray.c_str());
+    if (a && a->GetNumberOfComponents() >= 3)
+    {
+      mapper->SetScalarModeToUsePointFieldData();
+      mapper->SelectColorArray(albedoArray.c_str());
+      mapper->SetColorModeToDirectScalars();
+      mapper->ScalarVisibilityOn();
+    }
+    else
+    {
+      mapper->ScalarVisibilityOff();
+    }
+  }
+  else
+  {
+    mapper->ScalarVisibilityOff();
+    vtkPointGIPass::MarkGIProp(actor);
+    actor->GetPropertyKeys()->Set(vtkPointGIPass::ALBEDO_ARRAY(), albedoArray.c_str());
+    actor->GetPropertyKeys()->Set(vtkPointGIPass::SPLAT_SCALE(), o.SplatScale);
+    ren->SetPass(gi);
+  }
+
+  // Camera
+  vtkCamera* cam = ren->GetActiveCamera();
+  if (builtin)
+  {
+    double p[3], f[3], u[3], angle;
+    scene->GetDefaultCamera(p, f, u, angle);
+    cam->SetPosition(p);
+    cam->SetFocalPoint(f);
+    cam->SetViewUp(u);
+    cam->SetViewAngle(angle);
+  }
+  else
+  {
+    ren->ResetCamera(data->GetBounds());
+  }
+  if (o.HasCamPos)
+  {
+    cam->SetPosition(o.CamPos);
+  }
+  if (o.HasCamFocal)
+  {
+    cam->SetFocalPoint(o.CamFocal);
+  }
+  if (o.HasCamUp)
+  {
+    cam->SetViewUp(o.CamUp);
+  }
+  if (o.HasCamAngle)
+  {
+    cam->SetViewAngle(o.CamAngle);
+  }
+  cam->OrthogonalizeViewUp();
+
+  // Light
+  double lp[3], lf[3], cutoff, beam, intensity;
+  if (builtin)
+  {
+    scene->GetDefaultLight(lp, lf, cutoff, beam, intensity);
+  }
+  else
+  {
+    double up[3];
+    cam->GetViewUp(up);
+    vtkPointGIPass::ComputeAutomaticLight(
+      data->GetBounds(), up, vtkMath::Pi(), lp, lf, cutoff, beam, intensity);
+  }
+  if (o.HasLightPos)
+  {
+    std::copy(o.LightPos, o.LightPos + 3, lp);
+  }
+  if (o.HasLightFocal)
+  {
+    std::copy(o.LightFocal, o.LightFocal + 3, lf);
+  }
+  if (o.HasCutoff)
+  {
+    cutoff = o.Cutoff;
+  }
+  if (o.HasBeam)
+  {
+    beam = o.Beam;
+  }
+  if (o.HasIntensity)
+  {
+    intensity = o.Intensity;
+  }
+  gi->SetLightMode(vtkPointGIPass::LIGHT_EXPLICIT);
+  gi->SetLightPosition(lp);
+  gi->SetLightFocalPoint(lf);
+  gi->SetLightCutoffAngle(cutoff);
+  gi->SetLightBeamAngle(std::min(beam, cutoff));
+  gi->SetLightIntensity(intensity);
+  gi->SetLightColor(o.LightColor[0], o.LightColor[1], o.LightColor[2]);
+  gi->SetShadows(o.Shadows);
+  gi->SetTwoSided(o.TwoSided);
+  gi->SetShadowMapResolution(o.ShadowRes);
+  gi->SetExposure(o.Exposure);
+  gi->SetToneMapping(vtkPointGIPass::GetToneMappingFromName(o.ToneMapping.c_str()));
+  gi->SetCollectTimings(!o.Timings.empty());
+
+  // Frames
+  std::vector<double> frameMs;
+  std::map<std::string, std::vector<double>> stageMs;
+  for (int f = 0; f < o.Frames; ++f)
+  {
+    auto t0 = std::chrono::steady_clock::now();
+    win->Render();
+    win->WaitForCompletion();
+    auto t1 = std::chrono::steady_clock::now();
+    frameMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    if (!o.Plain)
+    {
+      for (const auto& st : gi->GetLastStageTimes())
+      {
+        stageMs[st.first].push_back(st.second);
+      }
+    }
+  }
+  if (!o.Plain && !gi->GetLastFrameRanGI())
+  {
+    throw std::runtime_error("PointGI did not run (see the messages above); nothing to write");
+  }
+
+  if (!o.Out.empty())
+  {
+    vtkNew<vtkWindowToImageFilter> w2i;
+    w2i->SetInput(win);
+    w2i->SetInputBufferTypeToRGB();
+    w2i->ReadFrontBufferOff();
+    w2i->ShouldRerenderOff();
+    w2i->Update();
+    vtkNew<vtkPNGWriter> png;
+    png->SetFileName(o.Out.c_str());
+    png->SetInputConnection(w2i->GetOutputPort());
+    png->Write();
+    if (png->GetErrorCode())
+    {
+      throw std::runtime_error("cannot write '" + o.Out + "'");
+    }
+  }
+  if (!o.Hdr.empty())
+  {
+    if (o.Plain)
+    {
+      throw UsageError{ "--hdr needs PointGI; --plain renders no radiance" };
+    }
+    std::vector<float> rgb;
+    int w = 0, h = 0;
+    if (!gi->ReadHDRImage(ren, rgb, w, h))
+    {
+      throw std::runtime_error("no HDR image to write");
+    }
+    for (float v : rgb)
+    {
+      if (!std::isfinite(v))
+      {
+        throw std::runtime_error("the HDR image holds a non-finite value (a bug: please report)");
+      }
+    }
+    WriteEXR(o.Hdr, rgb, w, h);
+  }
+  if (!o.Timings.empty())
+  {
+    std::ofstream js(o.Timings);
+    if (!js)
+    {
+      throw std::runtime_error("cannot write '" + o.Timings + "'");
+    }
+    js << "{\n";
+    js << "  \"mode\": \"" << (o.Plain ? "plain" : "pointgi") << "\",\n";
+    js << "  \"input\": \"" << JsonEscape(builtin ? ("scene:" + (o.Scene.empty() ? std::string("cornell") : o.Scene)) : o.Input) << "\",\n";
+    js << "  \"points\": " << data->GetNumberOfPoints() << ",\n";
+    js << "  \"width\": " << o.Width << ",\n  \"height\": " << o.Height << ",\n";
+    js << "  \"frames\": " << o.Frames << ",\n";
+    js << "  \"bounces_requested\": " << o.Bounces << ",\n";
+    js << "  \"bounces_run\": 0,\n";
+    js << "  \"median_frame_ms\": " << Median(frameMs) << ",\n";
+    js << "  \"first_frame_ms\": " << frameMs.front() << ",\n";
+    js << "  \"frame_ms\": [";
+    for (size_t i = 0; i < frameMs.size(); ++i)
+    {
+      js << (i ? ", " : "") << frameMs[i];
+    }
+    js << "],\n  \"stages_gpu_ms\": {";
+    bool first = true;
+    for (const auto& st : stageMs)
+    {
+      js << (first ? "" : ",") << "\n    \"" << st.first << "\": " << Median(st.second);
+      first = false;
+    }
+    js << (first ? "" : "\n  ") << "},\n  \"stage_runs\": {";
+    first = true;
+    for (const auto& st : gi->GetStageRuns())
+    {
+      js << (first ? "" : ",") << "\n    \"" << st.first << "\": " << st.second;
+      first = false;
+    }
+    js << (first ? "" : "\n  ") << "}\n}\n";
+  }
+  std::cerr << "pointgi render: " << data->GetNumberOfPoints() << " points, " << o.Width << "x"
+            << o.Height << ", median frame " << Median(frameMs) << " ms ("
+            << (o.Plain ? "plain" : "PointGI") << ")\n";
+  gi->ReleaseGraphicsResources(win);
+  return 0;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  try
+  {
+    Options o = Parse(argc, argv);
+    return Run(o);
+  }
+  catch (const UsageError& e)
+  {
+    std::cerr << "pointgi render: error: " << e.Message << " (see --help)\n";
+    return 2;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "pointgi render: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,31 @@
+# CLI contract tests: --help, bad input gives a clear message and a non-zero
+# exit code, and a small render writes PNG, EXR and timings JSON.
+set(cli $<TARGET_FILE:pointgi-render>)
+set(tmp "${POINTGI_TEST_TEMP_DIR}")
+function (pointgi_cli_test name rc regex)
+  add_test(NAME PointGI.CLI.${name}
+    COMMAND ${CMAKE_COMMAND}
+      "-DCOMMAND=${ARGN}" "-DEXPECT_RC=${rc}" "-DEXPECT_REGEX=${regex}"
+      ${POINTGI_CLI_EXTRA}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake")
+  set_tests_properties(PointGI.CLI.${name} PROPERTIES LABELS "cli")
+endfunction ()
+
+pointgi_cli_test(Help 0 "usage: pointgi render.*--light-intensity" ${cli} --help)
+pointgi_cli_test(BadFlag 2 "unknown option '--bogus'" ${cli} --bogus)
+pointgi_cli_test(BadNumber 2 "--width needs an integer" ${cli} --width abc)
+pointgi_cli_test(OutOfRange 2 "--light-cutoff-angle must be in" ${cli} --light-cutoff-angle 120)
+pointgi_cli_test(BadToneMapping 2 "unknown --tone-mapping 'sepia'" ${cli} --tone-mapping sepia)
+pointgi_cli_test(UnreadableFile 1 "cannot read '.*no-such-file.vtp': no such file" ${cli} "${tmp}/no-such-file.vtp")
+pointgi_cli_test(UnknownExtension 1 "unsupported file type '.xyz'" ${cli} "${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake.xyz")
+pointgi_cli_test(EmptyFile 1 "has no points" ${cli} "${POINTGI_TEST_DATA_DIR}/empty.vtk")
+pointgi_cli_test(MissingAlbedoArray 1 "--albedo-array 'nope'" ${cli} --scene plane --points 1000 --albedo-array nope)
+
+set(POINTGI_CLI_EXTRA
+  "-DEXPECT_FILES=${tmp}/cli_sphere.png\;${tmp}/cli_sphere.exr\;${tmp}/cli_sphere.json"
+  "-DJSON=${tmp}/cli_sphere.json"
+  "-DJSON_KEYS=median_frame_ms\;frames\;stages_gpu_ms\;bounces_run")
+pointgi_cli_test(RenderSphere 0 "median frame"
+  ${cli} --scene sphere --points 20000 --width 96 --height 64 --frames 2
+  --out "${tmp}/cli_sphere.png" --hdr "${tmp}/cli_sphere.exr" --timings "${tmp}/cli_sphere.json")
+set(POINTGI_CLI_EXTRA)

@@ -1,0 +1,43 @@
+# VTK-style C++ tests: int TestXxx(int argc, char* argv[]) in TestXxx.cxx, one
+# driver executable, vtkRegressionTestImage against Data/Baseline/TestXxx.png.
+# A missing or failing image is written to build/Testing/Temporary/.
+set(image_tests
+  TestPointGICornellDirect
+  TestPointGIComposite)
+set(plain_tests
+  TestPointGIAnalyticPlane
+  TestPointGIFormulas)
+
+set(all_tests ${image_tests} ${plain_tests})
+set(test_sources)
+foreach (t IN LISTS all_tests)
+  list(APPEND test_sources "${t}.cxx")
+endforeach ()
+create_test_sourcelist(driver_sources PointGICxxTests.cxx ${test_sources})
+add_executable(PointGICxxTests ${driver_sources})
+target_link_libraries(PointGICxxTests PRIVATE
+  PointGI::Rendering
+  VTK::CommonCore
+  VTK::FiltersSources
+  VTK::RenderingCore
+  VTK::RenderingFreeType
+  VTK::RenderingOpenGL2
+  VTK::RenderingUI
+  VTK::InteractionStyle
+  VTK::TestingRendering
+  VTK::glew)
+vtk_module_autoinit(
+  TARGETS PointGICxxTests
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::RenderingUI)
+
+foreach (t IN LISTS image_tests)
+  add_test(NAME PointGI.${t}
+    COMMAND PointGICxxTests ${t}
+      -T "${POINTGI_TEST_TEMP_DIR}"
+      -V "${POINTGI_BASELINE_DIR}/${t}.png")
+  set_tests_properties(PointGI.${t} PROPERTIES LABELS "rendering")
+endforeach ()
+foreach (t IN LISTS plain_tests)
+  add_test(NAME PointGI.${t} COMMAND PointGICxxTests ${t} -T "${POINTGI_TEST_TEMP_DIR}")
+  set_tests_properties(PointGI.${t} PROPERTIES LABELS "rendering")
+endforeach ()

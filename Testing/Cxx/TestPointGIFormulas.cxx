@@ -1,0 +1,67 @@
+// Checks of the shared formula header (Shaders/pointgi_formulas.glsl) on the CPU:
+// the spot profile is 1 inside the beam, linear in angle to 0 at the cutoff, 0
+// beyond it; the Lambertian part integrates to the albedo; the normalized lobe
+// reflects no more than its specular albedo.
+#include "vtkPointGIFormulas.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <initializer_list>
+
+int TestPointGIFormulas(int, char*[])
+{
+  using namespace pointgi;
+  int failures = 0;
+  auto check = [&](bool ok, const char* what, double got, double want) {
+    if (!ok)
+    {
+      std::printf("FAIL %s: got %.9g, want %.9g\n", what, got, want);
+      ++failures;
+    }
+  };
+  const float beam = 0.3f, cutoff = 0.5f;
+  float f0 = pgiSpotFalloff(std::cos(0.1f), beam, cutoff);
+  check(std::fabs(f0 - 1.0f) < 1e-6f, "falloff inside the beam", f0, 1.0);
+  float fmid = pgiSpotFalloff(std::cos(0.4f), beam, cutoff);
+  check(std::fabs(fmid - 0.5f) < 1e-4f, "falloff halfway (linear in angle)", fmid, 0.5);
+  float fq = pgiSpotFalloff(std::cos(0.45f), beam, cutoff);
+  check(std::fabs(fq - 0.25f) < 1e-4f, "falloff at three quarters", fq, 0.25);
+  float fout = pgiSpotFalloff(std::cos(0.51f), beam, cutoff);
+  check(fout == 0.0f, "falloff beyond the cutoff", fout, 0.0);
+
+  // Point light at distance 2 above a plane, on the axis: L = rho/pi * I / d^2.
+  vec3 Lo = pgiSpotRadiance(vec3(0.0f), vec3(0, 1, 0), vec3(0, 1, 0), vec3(0.5f), 0.0f, 1.0f,
+    vec3(0, 2, 0), vec3(0, -1, 0), vec3(4.0f), beam, cutoff);
+  double want = 0.5 / M_PI * 4.0 / 4.0;
+  check(std::fabs(Lo.x - want) < 1e-6 * want + 1e-9, "on-axis radiance", Lo.x, want);
+
+  // Hemispherical integrals of f cos (uniform grid in theta, phi).
+  const vec3 N(0, 0, 1), V = normalize(vec3(0.3f, 0.0f, 1.0f));
+  for (float n : { 1.0f, 10.0f, 100.0f, 1000.0f })
+  {
+    double diffuse = 0.0, spec = 0.0;
+    const int nt = 2000, np = 400;
+    for (int it = 0; it < nt; ++it)
+    {
+      double th = (it + 0.5) * (M_PI / 2) / nt;
+      for (int ip = 0; ip < np; ++ip)
+      {
+        double ph = (ip + 0.5) * 2 * M_PI / np;
+        vec3 Ld(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+        double dw = std::sin(th) * (M_PI / 2 / nt) * (2 * M_PI / np);
+        diffuse += pgiBRDF(vec3(0.8f), 0.0f, n, N, Ld, V).x * std::cos(th) * dw;
+        spec += pgiSpecularLobe(N, Ld, V, 0.95f, n) * std::cos(th) * dw;
+      }
+    }
+    if (n == 1.0f)
+    {
+      check(std::fabs(diffuse - 0.8) < 2e-3, "Lambertian albedo", diffuse, 0.8);
+    }
+    char what[64];
+    std::snprintf(what, sizeof(what), "specular albedo <= ks (n = %g)", n);
+    check(spec <= 0.95 * 1.001, what, spec, 0.95);
+    std::printf("shininess %g: reflected fraction %.4f of ks 0.95\n", n, spec);
+  }
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
