@@ -6,4 +6,8 @@ paraview_add_plugin(PointGI
   MODULE_FILES
     "${PROJECT_SOURCE_DIR}/Rendering/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
+  # The "PointGI Scene" source (vtkPointGISceneSource). The representation's
+  # XML (Plugin/Representation/PointGI.xml) comes in through its module
+  # (paraview_add_server_manager_xmls in Plugin/Representation/CMakeLists.txt).
+  SERVER_MANAGER_XML "${CMAKE_CURRENT_SOURCE_DIR}/PointGISources.xml"
   XML_DOCUMENTATION OFF)

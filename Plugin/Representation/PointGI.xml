@@ -1,2 +1,359 @@
 <ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <!--
+      The "Point Cloud GI" representation. Its base is SurfaceRepresentationBase
+      (the proxy SurfaceRepresentation is built on) rather than
+      SurfaceRepresentation itself: SurfaceRepresentation's class is
+      vtkGeometryRepresentationWithFaces and adds Backface* properties whose
+      commands a vtkGeometryRepresentation subclass does not have.
+    -->
+    <RepresentationProxy name="PointGIRepresentation"
+                         class="vtkPointGIRepresentation"
+                         processes="client|renderserver|dataserver"
+                         base_proxygroup="internal_representations"
+                         base_proxyname="SurfaceRepresentationBase">
+      <Documentation
+        short_help="Point cloud lit with global illumination (PointGI).">
+        Shows the input's points as splats lit by a spot light with shadows
+        (PointGI's render pass), composited with the rest of the scene.
+        Points need a "Normals" point array (estimate normals first, e.g. with
+        the Point Dataset Normals / PCA normal estimation filters); points
+        without normals are lit as disks facing the viewer. Selection and
+        picking work on the points as ParaView draws them.
+      </Documentation>
+
+      <InputProperty command="SetInputConnection" name="Input">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <InputArrayDomain attribute_type="any" name="input_array_any"/>
+        <InputArrayDomain attribute_type="cell" name="input_array_cell" optional="1"/>
+        <InputArrayDomain attribute_type="point" name="input_array_point" optional="1"/>
+        <InputArrayDomain attribute_type="cell" name="input_array_cell_1" number_of_components="1" optional="1"/>
+        <InputArrayDomain attribute_type="point" name="input_array_point_1" number_of_components="1" optional="1"/>
+        <InputArrayDomain attribute_type="point" name="input_array_point_2" number_of_components="2" optional="1"/>
+        <InputArrayDomain attribute_type="cell" name="input_array_cell_3" number_of_components="3" optional="1"/>
+        <InputArrayDomain attribute_type="point" name="input_array_point_3" number_of_components="3" optional="1"/>
+        <Documentation>Set the input to the representation.</Documentation>
+      </InputProperty>
+
+
+      <!-- ===================== Light ===================== -->
+      <IntVectorProperty name="GILightMode"
+                         label="Light Mode"
+                         command="SetGILightMode"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Explicit"/>
+          <Entry value="1" text="Automatic"/>
+          <Entry value="2" text="Follow view's first spot light"/>
+        </EnumerationDomain>
+        <Documentation>
+          How the GI spot light is placed. Default Automatic: above the centre
+          of the points' bounds (along the camera's view-up) at 1.5 times their
+          diagonal, aimed at the centre, cutoff covering the bounds; Light
+          Intensity is then the irradiance in W/m^2 at the aim point, so any
+          data set is lit sensibly. Explicit: Light Position, Light Focal
+          Point, Light Cutoff/Beam Angle and Light Intensity (W/sr) as given.
+          Follow view's first spot light: position, focal point, cone angle
+          (as cutoff), colour and intensity of the view's first switched-on
+          positional light with a cone angle below 90 degrees (add one with
+          the Light Inspector, Type Positional); falls back to Automatic
+          when there is none. Changing the light re-renders the light's
+          shadow map (cost: one extra pass over the points).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="GILightPosition"
+                            label="Light Position"
+                            command="SetGILightPosition"
+                            number_of_elements="3"
+                            default_values="0 0 1">
+        <Documentation>
+          Explicit mode only: spot light position in world coordinates (scene
+          units). Default (0, 0, 1).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GILightFocalPoint"
+                            label="Light Focal Point"
+                            command="SetGILightFocalPoint"
+                            number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>
+          Explicit mode only: the point the spot aims at, world coordinates.
+          Default (0, 0, 0).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GILightCutoffAngle"
+                            label="Light Cutoff Angle"
+                            command="SetGILightCutoffAngle"
+                            number_of_elements="1"
+                            default_values="45">
+        <DoubleRangeDomain name="range" min="0.1" max="89"/>
+        <Documentation>
+          Explicit mode only: spot cutoff half-angle in degrees, no light beyond
+          it; [0.1, 89] (the shadow map is one perspective view). Default 45.
+          Wider cones spread the shadow map's texels over more area (softer,
+          blockier shadows at the same resolution).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GILightBeamAngle"
+                            label="Light Beam Angle"
+                            command="SetGILightBeamAngle"
+                            number_of_elements="1"
+                            default_values="35">
+        <DoubleRangeDomain name="range" min="0" max="89"/>
+        <Documentation>
+          Spot beam half-angle in degrees: full intensity inside it, falling
+          linearly in angle to zero at the cutoff (the profile of Mitsuba's
+          spot emitter); clamped to the cutoff. Default 35. Used in Explicit
+          and Follow modes (Automatic uses 0.8 x its cutoff). No cost.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="1" inverse="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GILightIntensity"
+                            label="Light Intensity"
+                            command="SetGILightIntensity"
+                            number_of_elements="1"
+                            default_values="3.14159265358979">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Light strength, finite and &gt;= 0. Explicit mode: radiant intensity
+          in W/sr. Automatic mode: irradiance in W/m^2 at the aim point (the
+          radiant intensity is this times the squared light distance), so a
+          white Lambertian point facing the light shows radiance albedo x
+          value / pi. Follow mode: a factor on the followed light's
+          Intensity. Default pi (about 3.14159). No cost.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GILightColor"
+                            label="Light Color"
+                            command="SetGILightColor"
+                            number_of_elements="3"
+                            default_values="1 1 1">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
+        <Documentation>
+          Linear RGB colour multiplying the light intensity, each in [0, 1].
+          Default white (1, 1, 1). Ignored in Follow mode (the followed
+          light's diffuse colour is used).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="2" inverse="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="GIShadows"
+                         label="Shadows"
+                         command="SetGIShadows"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Shadows from the spot's shadow map. Default on. Off saves the
+          shadow-map lookups in the lighting stage (the light G-buffer is still
+          drawn for the light's view); points then receive light through
+          occluders.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GIShadowMapResolution"
+                         label="Shadow Map Resolution"
+                         command="SetGIShadowMapResolution"
+                         number_of_elements="1"
+                         default_values="1024">
+        <IntRangeDomain name="range" min="64" max="8192"/>
+        <Documentation>
+          Shadow-map (light G-buffer) size in texels per side, [64, 8192].
+          Default 1024. Higher: sharper shadow edges and fewer light leaks
+          between nearby surfaces; costs GPU memory (about 24 bytes per texel:
+          1024 -> 24 MiB, 4096 -> 384 MiB) and fill time when the light or
+          the points change.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="GIShadowBias"
+                            label="Shadow Bias"
+                            command="SetGIShadowBias"
+                            number_of_elements="1"
+                            default_values="1.5"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>
+          Shadow depth bias in shadow-map texels (slope-scaled), [0, 100].
+          Default 1.5. Raise it if lit surfaces show speckled self-shadowing
+          ("shadow acne"); lower it if shadows detach from their occluders.
+          No cost.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <!-- ===================== Image ===================== -->
+      <DoubleVectorProperty name="GIExposure"
+                            label="Exposure"
+                            command="SetGIExposure"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="16"/>
+        <Documentation>
+          Linear factor applied to the radiance before tone mapping
+          (dimensionless; 2 = one photographic stop brighter), [0, 1e6].
+          Default 1. No cost. Does not change the linear HDR image.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="GIToneMapping"
+                         label="Tone Mapping"
+                         command="SetGIToneMapping"
+                         number_of_elements="1"
+                         default_values="3">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Clamp"/>
+          <Entry value="1" text="Reinhard"/>
+          <Entry value="2" text="Exponential"/>
+          <Entry value="3" text="ACES"/>
+        </EnumerationDomain>
+        <Documentation>
+          Operator mapping exposed radiance to display values, followed by sRGB
+          encoding. Clamp: values above 1 saturate (physically faithful below
+          1). Reinhard: x/(1+x), never saturates, flattens highlights.
+          Exponential: 1-exp(-x). ACES: filmic curve with good contrast
+          (default). All cost the same (one full-screen pass that runs
+          anyway). When the view's own tone mapping is on (View > Tone
+          Mapping), this setting is ignored and the GI image is handed to the
+          view's tone mapping as linear radiance, so it is tone-mapped once.
+        </Documentation>
+      </IntVectorProperty>
+
+      <!-- ===================== Material ===================== -->
+      <StringVectorProperty name="GIAlbedoArray"
+                            label="Albedo Array"
+                            command="SetGIAlbedoArray"
+                            number_of_elements="1"
+                            default_values="Solid Color"
+                            no_custom_default="1">
+        <ArrayListDomain name="array_list"
+                         input_domain_name="input_array_point_3"
+                         none_string="Solid Color">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Point array with 3 components giving each point's diffuse albedo as
+          linear RGB in [0, 1] (the fraction of light reflected; values are
+          clamped). "Solid Color" (default): every point uses the
+          representation's Diffuse Color (Solid Color in the Coloring
+          section). Colour mapping through a lookup table does not apply to GI
+          points. No cost beyond a re-upload of the points when changed.
+        </Documentation>
+      </StringVectorProperty>
+
+      <DoubleVectorProperty name="GISplatScale"
+                            label="Splat Scale"
+                            command="SetGISplatScale"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0.01" max="100"/>
+        <Documentation>
+          Factor on every point's splat radius, (0, 100]. Default 1 (radius
+          from the local point spacing, or from the radius array). Larger
+          splats close holes between sparse points but blur detail and cost
+          fill time (roughly the square of the factor).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <StringVectorProperty name="GIRadiusArray"
+                            label="Radius Array"
+                            command="SetGIRadiusArray"
+                            number_of_elements="1"
+                            default_values="None"
+                            no_custom_default="1">
+        <ArrayListDomain name="array_list"
+                         input_domain_name="input_array_point_1"
+                         none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Point array with 1 component giving each point's splat radius in
+          scene units (e.g. from a scanner's footprint). "None" (default): radii
+          from the local point spacing. Changing it re-uploads the points.
+        </Documentation>
+      </StringVectorProperty>
+    </RepresentationProxy>
+
+    <Extension name="GeometryRepresentation">
+      <Documentation>
+        Adds the "Point Cloud GI" representation type (PointGI plugin).
+      </Documentation>
+      <RepresentationType subproxy="PointGIRepresentation" text="Point Cloud GI"/>
+      <SubProxy>
+        <Proxy name="PointGIRepresentation"
+               proxygroup="representations"
+               proxyname="PointGIRepresentation"/>
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input"/>
+          <Exception name="Visibility"/>
+          <Exception name="Representation"/>
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Point Cloud GI Light">
+            <Property name="GILightMode"/>
+            <Property name="GILightPosition"/>
+            <Property name="GILightFocalPoint"/>
+            <Property name="GILightCutoffAngle"/>
+            <Property name="GILightBeamAngle"/>
+            <Property name="GILightIntensity"/>
+            <Property name="GILightColor"/>
+            <Property name="GIShadows"/>
+            <Property name="GIShadowMapResolution"/>
+            <Property name="GIShadowBias"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Point Cloud GI"/>
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Point Cloud GI Image">
+            <Property name="GIExposure"/>
+            <Property name="GIToneMapping"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Point Cloud GI"/>
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Point Cloud GI Material">
+            <Property name="GIAlbedoArray"/>
+            <Property name="GISplatScale"/>
+            <Property name="GIRadiusArray"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Point Cloud GI"/>
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,3 +1,668 @@
 #include "vtkPointGIRepresentation.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCameraPass.h"
+#include "vtkCommand.h"
+#include "vtkImageProcessingPass.h"
+#include "vtkInformation.h"
+#include "vtkInformationDoubleKey.h"
+#include "vtkInformationStringKey.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPVLODActor.h"
+#include "vtkPVRenderView.h"
+#include "vtkPVView.h"
+#include "vtkPointGIPass.h"
+#include "vtkRenderPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkWeakPointer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <vector>
+
+//============================================================================
+// The representation's actor. vtkPVDefaultPass (the camera pass's delegate in
+// ParaView) renders all of the renderer's props whatever the render state
+// says, so while the GI pass draws this actor's points the actor itself
+// draws nothing -- except during hardware selection, when ParaView's mapper
+// must draw pickable points.
+class vtkPointGIActor : public vtkPVLODActor
+{
+public:
+  static vtkPointGIActor* New();
+  vtkTypeMacro(vtkPointGIActor, vtkPVLODActor);
+
+  bool GIActive = false;
+  vtkWeakPointer<vtkRenderer> GIRenderer;
+
+  bool Suppressed(vtkViewport* vp)
+  {
+    if (!this->GIActive)
+    {
+      return false;
+    }
+    vtkRenderer* ren = vtkRenderer::SafeDownCast(vp);
+    if (!ren)
+    {
+      ren = this->GIRenderer;
+    }
+    if (!ren || ren != this->GIRenderer || ren->GetSelector())
+    {
+      return false;
+    }
+    return true;
+  }
+
+  int RenderOpaqueGeometry(vtkViewport* vp) override
+  {
+    return this->Suppressed(vp) ? 0 : this->Superclass::RenderOpaqueGeometry(vp);
+  }
+  int RenderTranslucentPolygonalGeometry(vtkViewport* vp) override
+  {
+    return this->Suppressed(vp) ? 0 : this->Superclass::RenderTranslucentPolygonalGeometry(vp);
+  }
+  vtkTypeBool HasTranslucentPolygonalGeometry() override
+  {
+    return this->Suppressed(nullptr) ? 0 : this->Superclass::HasTranslucentPolygonalGeometry();
+  }
+
+protected:
+  vtkPointGIActor() = default;
+  ~vtkPointGIActor() override = default;
+
+private:
+  vtkPointGIActor(const vtkPointGIActor&) = delete;
+  void operator=(const vtkPointGIActor&) = delete;
+};
+vtkStandardNewMacro(vtkPointGIActor);
+
+//============================================================================
+// One GI pass per renderer (i.e. per render view), shared by every visible GI
+// representation in it.
+struct vtkPointGIRepresentationRegistry
+{
+  struct Entry
+  {
+    vtkWeakPointer<vtkRenderer> Renderer;
+    vtkSmartPointer<vtkPointGIPass> Pass;
+    std::vector<vtkPointGIRepresentation*> Users; // in the order they were shown
+    vtkSmartPointer<vtkCallbackCommand> Observer;
+    unsigned long ObserverTag = 0;
+    bool Installed = false;
+    bool Warned = false;
+  };
+
+  static std::map<vtkRenderer*, Entry>& Entries()
+  {
+    static std::map<vtkRenderer*, Entry> entries;
+    return entries;
+  }
+
+  static Entry* Find(vtkRenderer* ren)
+  {
+    auto& m = Entries();
+    auto it = m.find(ren);
+    return it == m.end() ? nullptr : &it->second;
+  }
+
+  static void OnStart(vtkObject* caller, unsigned long, void*, void*)
+  {
+    if (Entry* e = Find(static_cast<vtkRenderer*>(caller)))
+    {
+      Install(*e);
+    }
+  }
+
+  /// Walk renderer -> image-processing passes -> camera pass.
+  static vtkCameraPass* FindCameraPass(vtkRenderer* ren, bool& toneMappingAbove)
+  {
+    toneMappingAbove = false;
+    vtkRenderPass* p = ren ? ren->GetPass() : nullptr;
+    for (int guard = 0; p && guard < 32; ++guard)
+    {
+      if (auto cam = vtkCameraPass::SafeDownCast(p))
+      {
+        return cam;
+      }
+      if (p->IsA("vtkToneMappingPass"))
+      {
+        toneMappingAbove = true;
+      }
+      auto ip = vtkImageProcessingPass::SafeDownCast(p);
+      if (!ip)
+      {
+        return nullptr;
+      }
+      p = ip->GetDelegatePass();
+    }
+    return nullptr;
+  }
+
+  static void Install(Entry& e)
+  {
+    vtkRenderer* ren = e.Renderer;
+    if (!ren || e.Users.empty())
+    {
+      return;
+    }
+    bool toneAbove = false;
+    vtkCameraPass* cam = FindCameraPass(ren, toneAbove);
+    bool ok = false;
+    std::string why;
+    if (!cam)
+    {
+      why = "the renderer's pass chain has no vtkCameraPass reachable through image-processing "
+            "passes";
+    }
+    else if (cam->GetDelegatePass() == e.Pass)
+    {
+      ok = true;
+    }
+    else if (cam->GetDelegatePass() && cam->GetDelegatePass()->IsA("vtkPVDefaultPass"))
+    {
+      e.Pass->SetDelegatePass(cam->GetDelegatePass());
+      cam->SetDelegatePass(e.Pass);
+      ok = true;
+    }
+    else
+    {
+      why = std::string("the view's camera pass delegates to ") +
+        (cam->GetDelegatePass() ? cam->GetDelegatePass()->GetClassName() : "nothing") +
+        " (for example ambient occlusion, a value pass or ray tracing is on)";
+    }
+    e.Installed = ok;
+    if (!ok && !e.Warned)
+    {
+      vtkGenericWarningMacro("Point Cloud GI: global illumination is off in this view because "
+        << why << "; the points are drawn as plain points.");
+      e.Warned = true;
+    }
+    if (ok)
+    {
+      e.Warned = false;
+    }
+
+    // Pass-level settings: the most recently shown GI representation wins.
+    vtkPointGIRepresentation* o = e.Users.back();
+    vtkPointGIPass* pass = e.Pass;
+    pass->SetLightMode(o->GILightMode);
+    pass->SetLightPosition(o->GILightPosition);
+    pass->SetLightFocalPoint(o->GILightFocalPoint);
+    pass->SetLightCutoffAngle(o->GILightCutoffAngle);
+    pass->SetLightBeamAngle(std::min(o->GILightBeamAngle, o->GILightCutoffAngle));
+    if (pass->GetLightIntensity() != o->GILightIntensity)
+    {
+      pass->SetLightIntensity(o->GILightIntensity);
+    }
+    pass->SetLightColor(o->GILightColor);
+    pass->SetShadows(o->GIShadows != 0);
+    pass->SetShadowMapResolution(o->GIShadowMapResolution);
+    pass->SetShadowBias(o->GIShadowBias);
+    pass->SetExposure(o->GIExposure);
+    pass->SetToneMapping(toneAbove ? vtkPointGIPass::TONEMAP_NONE : o->GIToneMapping);
+
+    for (vtkPointGIRepresentation* u : e.Users)
+    {
+      if (auto a = vtkPointGIActor::SafeDownCast(u->GetActor()))
+      {
+        a->GIActive = ok;
+        a->GIRenderer = ren;
+      }
+    }
+  }
+
+  static void Uninstall(Entry& e)
+  {
+    vtkRenderer* ren = e.Renderer;
+    if (ren)
+    {
+      bool toneAbove = false;
+      vtkCameraPass* cam = FindCameraPass(ren, toneAbove);
+      if (cam && cam->GetDelegatePass() == e.Pass)
+      {
+        cam->SetDelegatePass(e.Pass->GetDelegatePass());
+      }
+      if (vtkRenderWindow* win = ren->GetRenderWindow())
+      {
+        if (vtkOpenGLRenderWindow::SafeDownCast(win))
+        {
+          win->MakeCurrent();
+        }
+        e.Pass->ReleaseGraphicsResources(win);
+      }
+      if (e.ObserverTag)
+      {
+        ren->RemoveObserver(e.ObserverTag);
+      }
+    }
+    e.Pass->SetDelegatePass(nullptr);
+    e.Installed = false;
+  }
+
+  static void Add(vtkPointGIRepresentation* rep, vtkRenderer* ren)
+  {
+    auto& m = Entries();
+    auto it = m.find(ren);
+    if (it == m.end())
+    {
+      Entry e;
+      e.Renderer = ren;
+      e.Pass = vtkSmartPointer<vtkPointGIPass>::New();
+      e.Observer = vtkSmartPointer<vtkCallbackCommand>::New();
+      e.Observer->SetCallback(&vtkPointGIRepresentationRegistry::OnStart);
+      // High priority: before anything else looks at the pass chain.
+      e.ObserverTag = ren->AddObserver(vtkCommand::StartEvent, e.Observer, 10.0f);
+      it = m.emplace(ren, std::move(e)).first;
+    }
+    Entry& e = it->second;
+    e.Users.erase(std::remove(e.Users.begin(), e.Users.end(), rep), e.Users.end());
+    e.Users.push_back(rep);
+    Install(e);
+  }
+
+  static void Remove(vtkPointGIRepresentation* rep, vtkRenderer* ren)
+  {
+    auto& m = Entries();
+    auto it = m.find(ren);
+    if (it == m.end())
+    {
+      return;
+    }
+    Entry& e = it->second;
+    e.Users.erase(std::remove(e.Users.begin(), e.Users.end(), rep), e.Users.end());
+    if (auto a = vtkPointGIActor::SafeDownCast(rep->GetActor()))
+    {
+      a->GIActive = false;
+      a->GIRenderer = nullptr;
+    }
+    if (e.Users.empty())
+    {
+      Uninstall(e);
+      m.erase(it);
+    }
+    else
+    {
+      Install(e);
+    }
+  }
+};
+
+//============================================================================
 vtkStandardNewMacro(vtkPointGIRepresentation);
+
+//----------------------------------------------------------------------------
+vtkPointGIRepresentation::vtkPointGIRepresentation()
+{
+  // Replace the superclass's actor by one that steps aside while the GI pass
+  // draws its points, then redo the wiring (mappers, property, keys).
+  this->Actor->Delete();
+  this->Actor = vtkPointGIActor::New();
+  this->SetupDefaults();
+
+  this->Representation = POINTS;
+  this->SuppressLOD = true;
+  this->UpdatePropKeys();
+}
+
+//----------------------------------------------------------------------------
+vtkPointGIRepresentation::~vtkPointGIRepresentation()
+{
+  this->Detach();
+}
+
+//----------------------------------------------------------------------------
+void vtkPointGIRepresentation::SetRepresentation(int)
+{
+  this->Superclass::SetRepresentation(POINTS);
+}
+
+//----------------------------------------------------------------------------
+void vtkPointGIRepresentation::SetRepresentation(const char*)
+{
+  this->Superclass::SetRepresentation(POINTS);
+}
+
+//----------------------------------------------------------------------------
+void vtkPointGIRepresentation::SetSuppressLOD(bool)
+{
+  this->SuppressLOD = true;
+}
+
+//----------------------------------------------------------------------------
+bool vtkPointGIRepresentation::AddToView(vtkView* view)
+{
+  if (!this->Superclass::AddToView(view))
+  {
+    return false;
+  }
+  if (this->GetVisibility())
+  {
+    this->Attach();
+  }
+  return true;
+}
+
+//----------------------------------------------------------------------------
+bool vtkPointGIRepresentation::RemoveFromView(vtkView* view)
+{
+  this->Detach();
+  return this->Superclass::RemoveFromView(view);
+}
+
+//----------------------------------------------------------------------------
+void vtkPointGIRepresentation::SetVisibility(bool val)
+{
+  this->Superclass::SetVisibility(val);
+  if (val)
+  {
+    this->Attach();
+  }
+  else
+  {
+    this->Detach();
+  }
+}
+
+//----------------------------------------------------------------------------
+int vtkPointGIRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
+  {
+    return 0;
+  }
+  if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    // The pass chain may have been rebuilt (FXAA / tone mapping toggled).
+    if (!this->AttachedRenderer)
+    {
+      this->Attach();
+    }
+    else if (auto e = vtkPointGIRepresentationRegistry::Find(this->AttachedRenderer))
+    {
+      vtkPointGIRepresentationRegistry::Install(*e);
+    }
+  }
+  return 1;
+}
+
+//----------------------------------------------------------------------------
+void vtkPointGIRepresentation::Attach()
+{
+  vtkPVRenderView* rview = vtkPVRenderView::SafeDownCast(this->GetView());
+  vtkRenderer* ren = rview ? rview->GetRenderer() : nullptr;
+  if (!ren || !this->GetVisibility())
+  {
+    return;
+  }
+  if (this->AttachedRenderer && this->AttachedRenderer != ren)
+  {
+    this->Detach();
+  }
+  if (this->AttachedRenderer == ren)
+  {
+    return;
+  }
+  vtkPointGIPass::MarkGIProp(this->Actor, true);
+  this->UpdatePropKeys();
+  this->AttachedRenderer = ren;
+  vtkPointGIRepresentationRegistry::Add(this, ren);
+}
+
+//----------------------------------------------------------------------------
+void vtkPointGIRepresentation::Detach()
+{
+  if (!this->AttachedRenderer)
+  {
+    return;
+  }
+  vtkRenderer* ren = this->AttachedRenderer;
+  this->AttachedRenderer = nullptr;
+  vtkPointGIPass::MarkGIProp(this->Actor, false);
+  vtkPointGIRepresentationRegistry::Remove(this, ren);
+}
+
+//----------------------------------------------------------------------------
+vtkPointGIPass* vtkPointGIRepresentation::GetGIPass()
+{
+  auto e = this->AttachedRenderer
+    ? vtkPointGIRepresentationRegistry::Find(this->AttachedRenderer)
+    : nullptr;
+  return e ? e->Pass.GetPointer() : nullptr;
+}
+
+//----------------------------------------------------------------------------
+bool vtkPointGIRepresentation::GetGIPassInstalled()
+{
+  auto e = this->AttachedRenderer
+    ? vtkPointGIRepresentationRegistry::Find(this->AttachedRenderer)
+    : nullptr;
+  return e && e->Installed;
+}
+
+//----------------------------------------------------------------------------
+void vtkPointGIRepresentation::UpdatePropKeys()
+{
+  vtkInformation* keys = this->Actor->GetPropertyKeys();
+  if (!keys)
+  {
+    return;
+  }
+  auto isNone = [](const std::string& s) {
+    return s.empty() || s == "Solid Color" || s == "None";
+  };
+  keys->Set(vtkPointGIPass::ALBEDO_ARRAY(),
+    isNone(this->GIAlbedoArray) ? "" : this->GIAlbedoArray.c_str());
+  keys->Set(vtkPointGIPass::RADIUS_ARRAY(),
+    isNone(this->GIRadiusArray) ? "" : this->GIRadiusArray.c_str());
+  keys->Set(vtkPointGIPass::SPLAT_SCALE(), this->GISplatScale);
+  this->Actor->Modified();
+}
+
+//----------------------------------------------------------------------------
+void vtkPointGIRepresentation::SettingsChanged()
+{
+  this->Modified();
+  if (auto e = this->AttachedRenderer
+        ? vtkPointGIRepresentationRegistry::Find(this->AttachedRenderer)
+        : nullptr)
+  {
+    vtkPointGIRepresentationRegistry::Install(*e);
+  }
+}
+
+//----------------------------------------------------------------------------
+namespace
+{
+template <typename T>
+bool Assign(T& dst, T v)
+{
+  if (dst == v)
+  {
+    return false;
+  }
+  dst = v;
+  return true;
+}
+
+bool Assign3(double dst[3], double x, double y, double z)
+{
+  if (dst[0] == x && dst[1] == y && dst[2] == z)
+  {
+    return false;
+  }
+  dst[0] = x;
+  dst[1] = y;
+  dst[2] = z;
+  return true;
+}
+}
+
+void vtkPointGIRepresentation::SetGILightMode(int mode)
+{
+  mode = std::max(0, std::min(2, mode));
+  if (Assign(this->GILightMode, mode))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGILightPosition(double x, double y, double z)
+{
+  if (Assign3(this->GILightPosition, x, y, z))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGILightFocalPoint(double x, double y, double z)
+{
+  if (Assign3(this->GILightFocalPoint, x, y, z))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGILightCutoffAngle(double deg)
+{
+  if (!std::isfinite(deg))
+  {
+    return;
+  }
+  if (Assign(this->GILightCutoffAngle, std::max(0.1, std::min(89.0, deg))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGILightBeamAngle(double deg)
+{
+  if (!std::isfinite(deg))
+  {
+    return;
+  }
+  if (Assign(this->GILightBeamAngle, std::max(0.0, std::min(89.0, deg))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGILightIntensity(double v)
+{
+  if (!std::isfinite(v) || v < 0.0)
+  {
+    vtkErrorMacro("GILightIntensity must be a finite value >= 0; got " << v << ". Keeping "
+                                                                      << this->GILightIntensity);
+    return;
+  }
+  if (Assign(this->GILightIntensity, v))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGILightColor(double r, double g, double b)
+{
+  auto c = [](double v) { return std::isfinite(v) ? std::max(0.0, std::min(1.0, v)) : 1.0; };
+  if (Assign3(this->GILightColor, c(r), c(g), c(b)))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIShadows(int on)
+{
+  if (Assign(this->GIShadows, on ? 1 : 0))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIShadowMapResolution(int res)
+{
+  if (Assign(this->GIShadowMapResolution, std::max(64, std::min(8192, res))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIShadowBias(double bias)
+{
+  if (!std::isfinite(bias))
+  {
+    return;
+  }
+  if (Assign(this->GIShadowBias, std::max(0.0, std::min(100.0, bias))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIExposure(double e)
+{
+  if (!std::isfinite(e))
+  {
+    return;
+  }
+  if (Assign(this->GIExposure, std::max(0.0, std::min(1.0e6, e))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIToneMapping(int op)
+{
+  if (Assign(this->GIToneMapping, std::max(0, std::min(3, op))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIAlbedoArray(const char* name)
+{
+  if (Assign(this->GIAlbedoArray, std::string(name ? name : "")))
+  {
+    this->UpdatePropKeys();
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIRadiusArray(const char* name)
+{
+  if (Assign(this->GIRadiusArray, std::string(name ? name : "")))
+  {
+    this->UpdatePropKeys();
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGISplatScale(double s)
+{
+  if (!std::isfinite(s) || s <= 0.0)
+  {
+    return;
+  }
+  if (Assign(this->GISplatScale, std::min(100.0, s)))
+  {
+    this->UpdatePropKeys();
+    this->SettingsChanged();
+  }
+}
+
+//----------------------------------------------------------------------------
+void vtkPointGIRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "GILightMode: " << this->GILightMode << "\n";
+  os << indent << "GILightIntensity: " << this->GILightIntensity << "\n";
+  os << indent << "GIExposure: " << this->GIExposure << "\n";
+  os << indent << "GIToneMapping: " << this->GIToneMapping << "\n";
+  os << indent << "GIAlbedoArray: " << this->GIAlbedoArray << "\n";
+  os << indent << "GIRadiusArray: " << this->GIRadiusArray << "\n";
+  os << indent << "GISplatScale: " << this->GISplatScale << "\n";
+  os << indent << "Attached: " << (this->AttachedRenderer ? "yes" : "no") << "\n";
+}

@@ -1,17 +1,235 @@
+/**
+ * @class   vtkPointGIRepresentation
+ * @brief   The "Point Cloud GI" representation: a point set lit by PointGI's
+ *          global-illumination render pass inside a ParaView render view.
+ *
+ * A vtkGeometryRepresentation that shows its input as points (Representation
+ * POINTS, so that ParaView's own mapper draws pickable points during hardware
+ * selection) and marks its actor as a GI prop (vtkPointGIPass::MarkGIProp).
+ *
+ * While the representation is visible in a vtkPVRenderView it installs one
+ * vtkPointGIPass in the view's renderer, between ParaView's vtkCameraPass and
+ * its delegate (vtkPVDefaultPass):
+ *
+ *   renderer -> [vtkOpenGLFXAAPass ->] [vtkToneMappingPass / EDL ->]
+ *     vtkCameraPass -> vtkPointGIPass -> vtkPVDefaultPass
+ *
+ * vtkPVSynchronizedRenderer::SetupPasses() rebuilds that chain whenever FXAA,
+ * tone mapping or another image-processing pass is toggled, so the chain is
+ * re-checked on every render (REQUEST_RENDER and the renderer's StartEvent).
+ * When ParaView's own tone mapping (vtkToneMappingPass) is in the chain above
+ * the camera pass, the GI pass writes linear radiance (ToneMapping NONE) so
+ * that the image is tone-mapped once, by the view; otherwise GIToneMapping is
+ * used. When the camera pass's delegate is not a vtkPVDefaultPass (for example
+ * the view's SSAO, a value pass for "render view with values", or ray tracing)
+ * the GI pass is not installed, a warning is printed once, and the points are
+ * drawn as plain ParaView points.
+ *
+ * vtkPVDefaultPass renders every prop of the renderer whatever the render
+ * state's prop list says, so the representation's actor (a vtkPVLODActor
+ * subclass) draws nothing itself while the GI pass is active and no hardware
+ * selection is running; during selection it draws as a normal point actor.
+ *
+ * Several GI representations in one render view share one pass: pass-level
+ * settings (light, shadows, exposure, tone mapping) come from the most
+ * recently shown GI representation in that view (the last one made visible or
+ * added wins); per-representation settings (albedo array, radius array, splat
+ * scale, solid colour) stay per representation. Each render view gets its own
+ * pass. Hiding the representation (or switching its representation type away
+ * from "Point Cloud GI") or removing it from the view restores the camera
+ * pass's original delegate and releases the pass's graphics resources when it
+ * was the last GI representation in that view.
+ *
+ * Level of detail is suppressed: the GI pass uploads the full point set once
+ * and re-uses it while the camera moves.
+ *
+ * Limitations: works in builtin sessions (pvpython, the GUI without a server,
+ * pvbatch with one rank). Under IceT compositing (MPI, client-server with
+ * several ranks) ParaView forwards its passes to vtkIceTSynchronizedRenderers
+ * and the renderer's chain is not the one described above.
+ */
 #ifndef vtkPointGIRepresentation_h
 #define vtkPointGIRepresentation_h
+
+#include "PointGIParaViewRepresentationModule.h" // for export macro
 #include "vtkGeometryRepresentation.h"
-#include "PointGIParaViewRepresentationModule.h"
-class POINTGIPARAVIEWREPRESENTATION_EXPORT vtkPointGIRepresentation : public vtkGeometryRepresentation
+
+#include <string> // for std::string
+
+class vtkPointGIPass;
+class vtkRenderer;
+
+class POINTGIPARAVIEWREPRESENTATION_EXPORT vtkPointGIRepresentation
+  : public vtkGeometryRepresentation
 {
 public:
   static vtkPointGIRepresentation* New();
   vtkTypeMacro(vtkPointGIRepresentation, vtkGeometryRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
+  /// Showing installs the GI pass in the view, hiding removes it.
+  void SetVisibility(bool val) override;
+
+  //@{
+  /**
+   * Always POINTS, whatever is asked: the GI pass draws the points as lit
+   * splats, and during hardware selection ParaView's mapper draws them as
+   * plain, pickable points.
+   */
+  void SetRepresentation(int) override;
+  void SetRepresentation(const char*) override;
+  //@}
+
+  /// Level of detail stays off for GI points (see class documentation).
+  void SetSuppressLOD(bool) override;
+
+  //@{
+  /**
+   * Spot light placement: 0 explicit (GILightPosition, GILightFocalPoint,
+   * GILightCutoffAngle, GILightBeamAngle, GILightIntensity in W/sr), 1
+   * automatic (default: above the points' bounds along the view-up, aimed at
+   * their centre; GILightIntensity is then the irradiance in W/m^2 at the aim
+   * point), 2 follow the view's first switched-on positional light with a cone
+   * angle below 90 degrees (GILightIntensity multiplies its intensity).
+   */
+  void SetGILightMode(int mode);
+  vtkGetMacro(GILightMode, int);
+  //@}
+
+  //@{
+  /// Explicit mode: spot position and aim point, world coordinates. Defaults (0,0,1), (0,0,0).
+  void SetGILightPosition(double x, double y, double z);
+  vtkGetVector3Macro(GILightPosition, double);
+  void SetGILightFocalPoint(double x, double y, double z);
+  vtkGetVector3Macro(GILightFocalPoint, double);
+  //@}
+
+  //@{
+  /// Spot cutoff and beam half-angles in degrees. Defaults 45 and 35.
+  void SetGILightCutoffAngle(double deg);
+  vtkGetMacro(GILightCutoffAngle, double);
+  void SetGILightBeamAngle(double deg);
+  vtkGetMacro(GILightBeamAngle, double);
+  //@}
+
+  //@{
+  /// Light intensity (W/sr explicit, W/m^2 automatic, factor follow). Default pi.
+  void SetGILightIntensity(double v);
+  vtkGetMacro(GILightIntensity, double);
+  //@}
+
+  //@{
+  /// Linear RGB light colour. Default (1,1,1).
+  void SetGILightColor(double r, double g, double b);
+  vtkGetVector3Macro(GILightColor, double);
+  //@}
+
+  //@{
+  /// Shadows from the spot's shadow map. Default on.
+  void SetGIShadows(int on);
+  vtkGetMacro(GIShadows, int);
+  //@}
+
+  //@{
+  /// Shadow-map resolution in texels, [64, 8192]. Default 1024.
+  void SetGIShadowMapResolution(int res);
+  vtkGetMacro(GIShadowMapResolution, int);
+  //@}
+
+  //@{
+  /// Shadow bias in shadow-map texels (slope-scaled). Default 1.5.
+  void SetGIShadowBias(double bias);
+  vtkGetMacro(GIShadowBias, double);
+  //@}
+
+  //@{
+  /// Exposure: linear factor on radiance before tone mapping. Default 1.
+  void SetGIExposure(double e);
+  vtkGetMacro(GIExposure, double);
+  //@}
+
+  //@{
+  /**
+   * Tone-mapping operator: 0 clamp, 1 Reinhard, 2 exponential, 3 ACES
+   * (default). Ignored (linear output) while the view's own tone mapping is on.
+   */
+  void SetGIToneMapping(int op);
+  vtkGetMacro(GIToneMapping, int);
+  //@}
+
+  //@{
+  /**
+   * Point array (3 components, linear RGB in [0,1]) used as diffuse albedo.
+   * Empty, "Solid Color" or "None": the representation's DiffuseColor.
+   * Default "Solid Color".
+   */
+  void SetGIAlbedoArray(const char* name);
+  const char* GetGIAlbedoArray() { return this->GIAlbedoArray.c_str(); }
+  //@}
+
+  //@{
+  /**
+   * Point array (1 component, scene units) giving each point's splat radius.
+   * Empty or "None": radii from the local point spacing. Default "None".
+   */
+  void SetGIRadiusArray(const char* name);
+  const char* GetGIRadiusArray() { return this->GIRadiusArray.c_str(); }
+  //@}
+
+  //@{
+  /// Factor on every splat radius, (0, 100]. Default 1.
+  void SetGISplatScale(double s);
+  vtkGetMacro(GISplatScale, double);
+  //@}
+
+  /**
+   * The GI pass installed for this representation's view, or nullptr when the
+   * representation is hidden, not in a render view, or the view's pass chain
+   * is not one the pass can be inserted into. For tests and diagnostics.
+   */
+  vtkPointGIPass* GetGIPass();
+
+  /// Whether the GI pass is currently inserted in this representation's view.
+  bool GetGIPassInstalled();
+
 protected:
-  vtkPointGIRepresentation() = default;
-  ~vtkPointGIRepresentation() override = default;
+  vtkPointGIRepresentation();
+  ~vtkPointGIRepresentation() override;
+
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+
+  void Attach();
+  void Detach();
+  void UpdatePropKeys();
+  void SettingsChanged();
+
+  int GILightMode = 1;
+  double GILightPosition[3] = { 0.0, 0.0, 1.0 };
+  double GILightFocalPoint[3] = { 0.0, 0.0, 0.0 };
+  double GILightCutoffAngle = 45.0;
+  double GILightBeamAngle = 35.0;
+  double GILightIntensity = 3.14159265358979;
+  double GILightColor[3] = { 1.0, 1.0, 1.0 };
+  int GIShadows = 1;
+  int GIShadowMapResolution = 1024;
+  double GIShadowBias = 1.5;
+  double GIExposure = 1.0;
+  int GIToneMapping = 3;
+  std::string GIAlbedoArray = "Solid Color";
+  std::string GIRadiusArray = "None";
+  double GISplatScale = 1.0;
+
+  vtkRenderer* AttachedRenderer = nullptr;
+
+  friend struct vtkPointGIRepresentationRegistry;
+
 private:
   vtkPointGIRepresentation(const vtkPointGIRepresentation&) = delete;
   void operator=(const vtkPointGIRepresentation&) = delete;
 };
+
 #endif

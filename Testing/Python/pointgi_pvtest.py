@@ -1,0 +1,215 @@
+"""Shared helpers for PointGI's pvpython tests (Testing/Python/Test*.py).
+
+Every test is run by ctest as
+
+    pvpython TestXxx.py --plugin <PointGI.so> --baseline-dir <dir> --temp-dir <dir>
+                        [--update-baselines]
+
+(the whole ctest run is under Xvfb). Baselines are PNGs in Testing/Data/Baseline/;
+with --update-baselines (or the environment variable POINTGI_UPDATE_BASELINES=1)
+the rendered image is written as the new baseline and the comparison passes;
+look at it before committing it. A missing baseline is a failure (the image is
+left in the temp dir).
+
+Image comparison: vtkImageDifference (VTK's regression metric: per-pixel colour
+difference, searched over 1-pixel shifts, with per-pixel differences below
+Threshold 16 (of 255) ignored); the test passes when GetThresholdedError() <=
+IMAGE_THRESHOLD = 10, the classic default of vtkRegressionTestImage. Measured
+here: 0.0 for a re-run on the same machine (llvmpipe is deterministic), about
+68 for the same view at exposure 1 instead of 1.5 and 10 W/sr instead of 14
+(i.e. a 2x dimmer image fails clearly).
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+from paraview import servermanager
+import paraview.simple as pvs
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+from vtkmodules.vtkImagingCore import vtkImageDifference
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+IMAGE_THRESHOLD = 10.0
+SIZE = [200, 150]
+
+# The Cornell scene of vtkPointGISceneSource (Rendering/vtkPointGISceneSource.h).
+CORNELL_CAMERA = dict(position=[0.0, 1.0, 1.45], focal=[0.0, 1.0, -1.5], up=[0.0, 1.0, 0.0], angle=55.0)
+CORNELL_LIGHT = dict(position=[0.0, 1.95, 0.0], focal=[0.0, 0.0, 0.0], cutoff=50.0, beam=40.0, intensity=10.0)
+
+
+def parse_args():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--plugin", required=True, help="absolute path of PointGI.so")
+    ap.add_argument("--baseline-dir", default="", help="absolute path of Testing/Data/Baseline")
+    ap.add_argument("--temp-dir", default="", help="where rendered images are written")
+    ap.add_argument("--update-baselines", action="store_true")
+    args = ap.parse_args()
+    if os.environ.get("POINTGI_UPDATE_BASELINES", "") not in ("", "0"):
+        args.update_baselines = True
+    if args.temp_dir:
+        os.makedirs(args.temp_dir, exist_ok=True)
+    return args
+
+
+def load_plugin(args, ns):
+    pvs.LoadPlugin(args.plugin, remote=False, ns=ns)
+    # The plugin's source proxy ("PointGI Scene") for the helpers below too.
+    if "PointGIScene" not in ns:
+        fail("the plugin did not register the PointGIScene source")
+    pvs.PointGIScene = ns["PointGIScene"]
+    pvs._DisableFirstRenderCameraReset()
+
+
+def fail(msg):
+    print("FAILED: " + msg)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    # Leave without tearing down views and contexts in an arbitrary order
+    # (that ends in GLXBadContext, pitfall 3, and hides the real message).
+    os._exit(1)
+
+
+def check(cond, msg):
+    if not cond:
+        fail(msg)
+    print("ok: " + msg)
+
+
+def cornell_source(points=40000):
+    return pvs.PointGIScene(Scene="Cornell", NumberOfPoints=points, Seed=1)
+
+
+def make_view(size=SIZE):
+    view = pvs.CreateView("RenderView")
+    view.ViewSize = list(size)
+    view.OrientationAxesVisibility = 0
+    view.Background = [0.0, 0.0, 0.0]
+    try:
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:
+        pass
+    return view
+
+
+def cornell_camera(view):
+    view.CameraPosition = CORNELL_CAMERA["position"]
+    view.CameraFocalPoint = CORNELL_CAMERA["focal"]
+    view.CameraViewUp = CORNELL_CAMERA["up"]
+    view.CameraViewAngle = CORNELL_CAMERA["angle"]
+    view.CameraParallelProjection = 0
+
+
+def cornell_gi(display):
+    """Point Cloud GI with the scene's own spot light (explicit mode)."""
+    display.SetRepresentationType("Point Cloud GI")
+    display.GIAlbedoArray = "albedo"
+    display.GILightMode = "Explicit"
+    display.GILightPosition = CORNELL_LIGHT["position"]
+    display.GILightFocalPoint = CORNELL_LIGHT["focal"]
+    display.GILightCutoffAngle = CORNELL_LIGHT["cutoff"]
+    display.GILightBeamAngle = CORNELL_LIGHT["beam"]
+    display.GILightIntensity = CORNELL_LIGHT["intensity"]
+
+
+def pass_chain(view):
+    """Class names from the renderer's pass down to the camera pass's delegate."""
+    ren = view.GetClientSideObject().GetRenderer()
+    out = []
+    p = ren.GetPass()
+    while p is not None and len(out) < 16:
+        out.append(p.GetClassName())
+        getter = getattr(p, "GetDelegatePass", None)
+        p = getter() if getter else None
+    return out
+
+
+def gi_pass_count(view):
+    return pass_chain(view).count("vtkPointGIPass")
+
+
+def grab(view, path):
+    """Render and save a screenshot; return it as an (h, w, 3) uint8 array."""
+    pvs.Render(view)
+    pvs.SaveScreenshot(path, view, ImageResolution=list(view.ViewSize), TransparentBackground=0)
+    return read_png(path)
+
+
+def read_png(path):
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    img = r.GetOutput()
+    w, h, _ = img.GetDimensions()
+    a = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)
+    return a[:, :, :3].copy()
+
+
+def lit_fraction(img, level=24):
+    """Fraction of pixels whose brightest channel exceeds level (of 255)."""
+    return float((img.max(axis=2) > level).mean())
+
+
+def check_lit(img, what, min_fraction=0.15, min_mean=8.0):
+    frac = lit_fraction(img)
+    mean = float(img.mean())
+    print("%s: lit fraction %.3f, mean %.1f" % (what, frac, mean))
+    check(frac >= min_fraction and mean >= min_mean,
+          "%s is a lit, non-black image (lit fraction %.3f >= %.2f, mean %.1f >= %.1f)"
+          % (what, frac, min_fraction, mean, min_mean))
+
+
+def compare_baseline(args, image_path, name):
+    """Compare image_path with <baseline-dir>/<name>.png (see module doc)."""
+    baseline = os.path.join(args.baseline_dir, name + ".png")
+    if not args.update_baselines and not os.path.exists(baseline):
+        check(False, "baseline %s exists (rendered image: %s; rerun with "
+              "POINTGI_UPDATE_BASELINES=1 to create it)" % (baseline, image_path))
+        return float("inf")
+    if args.update_baselines:
+        os.makedirs(args.baseline_dir, exist_ok=True)
+        r = vtkPNGReader()
+        r.SetFileName(image_path)
+        r.Update()
+        w = vtkPNGWriter()
+        w.SetFileName(baseline)
+        w.SetInputConnection(r.GetOutputPort())
+        w.Write()
+        print("WARNING: wrote baseline %s (look at it before committing)" % baseline)
+        return 0.0
+    ra = vtkPNGReader()
+    ra.SetFileName(image_path)
+    rb = vtkPNGReader()
+    rb.SetFileName(baseline)
+    diff = vtkImageDifference()
+    diff.SetInputConnection(ra.GetOutputPort())
+    diff.SetImageConnection(rb.GetOutputPort())
+    diff.SetThreshold(16)
+    diff.Update()
+    err = diff.GetThresholdedError()
+    print("%s: thresholded error %.4f against %s (max %.2f)" % (name, err, baseline, IMAGE_THRESHOLD))
+    if err > IMAGE_THRESHOLD and args.temp_dir:
+        w = vtkPNGWriter()
+        w.SetFileName(os.path.join(args.temp_dir, name + ".diff.png"))
+        w.SetInputConnection(diff.GetOutputPort())
+        w.Write()
+    check(err <= IMAGE_THRESHOLD, "%s matches its baseline" % name)
+    return err
+
+
+def out_path(args, name):
+    d = args.temp_dir or os.getcwd()
+    return os.path.join(d, name + ".png")
+
+
+def finish(displays=(), views=(), sources=()):
+    """Delete displays, then views, then sources (pitfall 3: GLXBadContext at exit)."""
+    for d in displays:
+        pvs.Delete(d)
+    for v in views:
+        pvs.Delete(v)
+    for s in sources:
+        pvs.Delete(s)
+    print("PASSED")
+    sys.stdout.flush()
