@@ -7,6 +7,7 @@
 #include "vtkCamera.h"
 #include "vtkConeSource.h"
 #include "vtkNew.h"
+#include "PointGITestUtilities.h"
 #include "vtkPointGIPass.h"
 #include "vtkPointGISceneSource.h"
 #include "vtkPolyDataMapper.h"
@@ -53,14 +54,7 @@ int TestPointGIComposite(int argc, char* argv[])
   ren->AddActor(cone);
   ren->AddActor2D(text);
   vtkNew<vtkPointGIPass> gi;
-  gi->SetLightMode(vtkPointGIPass::LIGHT_EXPLICIT);
-  double lp[3], lf[3], cutoff, beam, intensity;
-  scene->GetDefaultLight(lp, lf, cutoff, beam, intensity);
-  gi->SetLightPosition(lp);
-  gi->SetLightFocalPoint(lf);
-  gi->SetLightCutoffAngle(cutoff);
-  gi->SetLightBeamAngle(beam);
-  gi->SetLightIntensity(intensity);
+  PointGIUseSceneLight(scene, gi);
   gi->SetToneMapping(vtkPointGIPass::TONEMAP_REINHARD);
   ren->SetPass(gi);
   vtkCamera* cam = ren->GetActiveCamera();

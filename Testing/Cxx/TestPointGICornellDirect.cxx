@@ -3,6 +3,7 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkNew.h"
+#include "PointGITestUtilities.h"
 #include "vtkPointGIPass.h"
 #include "vtkPointGISceneSource.h"
 #include "vtkPolyDataMapper.h"
@@ -26,23 +27,10 @@ int TestPointGICornellDirect(int argc, char* argv[])
   vtkNew<vtkRenderer> ren;
   ren->AddActor(actor);
   vtkNew<vtkPointGIPass> gi;
-  gi->SetLightMode(vtkPointGIPass::LIGHT_EXPLICIT);
-  double lp[3], lf[3], cutoff, beam, intensity;
-  scene->GetDefaultLight(lp, lf, cutoff, beam, intensity);
-  gi->SetLightPosition(lp);
-  gi->SetLightFocalPoint(lf);
-  gi->SetLightCutoffAngle(cutoff);
-  gi->SetLightBeamAngle(beam);
-  gi->SetLightIntensity(intensity);
+  PointGIUseSceneLight(scene, gi);
   ren->SetPass(gi);
 
-  double cp[3], cf[3], up[3], angle;
-  scene->GetDefaultCamera(cp, cf, up, angle);
-  vtkCamera* cam = ren->GetActiveCamera();
-  cam->SetPosition(cp);
-  cam->SetFocalPoint(cf);
-  cam->SetViewUp(up);
-  cam->SetViewAngle(angle);
+  PointGIUseSceneCamera(scene, ren->GetActiveCamera());
 
   vtkNew<vtkRenderWindow> win;
   win->SetMultiSamples(0);
