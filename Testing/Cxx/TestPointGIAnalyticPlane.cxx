@@ -11,6 +11,7 @@
 #include "vtkCamera.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "PointGITestUtilities.h"
 #include "vtkPointGIFormulas.h"
 #include "vtkPointGIPass.h"
 #include "vtkPointGIPointBuffer.h"
@@ -38,12 +39,7 @@ int TestPointGIAnalyticPlane(int, char*[])
   double lp[3], lf[3], cutoff, beam, intensity;
   scene->GetDefaultLight(lp, lf, cutoff, beam, intensity);
   vtkNew<vtkPointGIPass> gi;
-  gi->SetLightMode(vtkPointGIPass::LIGHT_EXPLICIT);
-  gi->SetLightPosition(lp);
-  gi->SetLightFocalPoint(lf);
-  gi->SetLightCutoffAngle(cutoff);
-  gi->SetLightBeamAngle(beam);
-  gi->SetLightIntensity(intensity);
+  PointGIUseSceneLight(scene, gi);
 
   vtkNew<vtkRenderer> ren;
   ren->AddActor(actor);

@@ -11,11 +11,7 @@ from paraview.simple import *
 args = t.parse_args()
 t.load_plugin(args, globals())
 
-src = t.cornell_source()
-view = t.make_view()
-t.cornell_camera(view)
-display = Show(src, view)
-t.cornell_gi(display)
+src, view, display = t.cornell_scene()
 
 # Every documented property is there and settable by name.
 for name in ["GILightMode", "GILightPosition", "GILightFocalPoint", "GILightCutoffAngle",

@@ -13,11 +13,7 @@ from paraview.simple import *
 args = t.parse_args()
 t.load_plugin(args, globals())
 
-src = t.cornell_source()
-view = t.make_view()
-t.cornell_camera(view)
-display = Show(src, view)
-t.cornell_gi(display)
+src, view, display = t.cornell_scene()
 
 plain = t.grab(view, t.out_path(args, "passes_plain"))
 t.check_lit(plain, "GI image")

@@ -113,6 +113,16 @@ def cornell_gi(display):
     display.GILightIntensity = CORNELL_LIGHT["intensity"]
 
 
+def cornell_scene():
+    """The Cornell source in a new view with the scene's camera, shown as Point Cloud GI."""
+    src = cornell_source()
+    view = make_view()
+    cornell_camera(view)
+    display = pvs.Show(src, view)
+    cornell_gi(display)
+    return src, view, display
+
+
 def pass_chain(view):
     """Class names from the renderer's pass down to the camera pass's delegate."""
     ren = view.GetClientSideObject().GetRenderer()
