@@ -18,3 +18,20 @@ target_link_libraries(pointgi-render PRIVATE
 vtk_module_autoinit(
   TARGETS pointgi-render
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::RenderingUI)
+
+# pointgi-scene: the analytic scene description (JSON) behind the accuracy references.
+add_executable(pointgi-scene pointgi_scene.cxx)
+target_link_libraries(pointgi-scene PRIVATE PointGI::Rendering VTK::CommonCore)
+
+# pointgi-prepare (issue 7): LAS/LAZ or VTK/PLY in, normals + splat radius +
+# albedo out, as the binary legacy .vtk that `./pointgi render` hands to
+# pointgi-render.
+add_executable(pointgi-prepare pointgi_prepare.cxx)
+target_link_libraries(pointgi-prepare PRIVATE
+  PointGI::Filters
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonSystem
+  VTK::IOLegacy
+  VTK::IOPLY
+  VTK::IOXML)

@@ -98,7 +98,17 @@ Material and splats
                              them; for clouds without consistently oriented normals
 
 Light transport and display
-  --bounces K                indirect bounces; this build supports 0 (direct only)
+  --bounces K                indirect bounces: 0 (direct only) or 1 (default 1)
+  --vpls N                   virtual point lights, 1..1024 (default 256)
+  --ism-resolution R         imperfect shadow map tile size, 8..512 (default 64)
+  --interleave S             S x S interleaved sampling, 1|2|4|8 (default 4)
+  --pull-push P              ISM pull-push iterations, 0..8 (default 2)
+  --ism-bias B               ISM depth bias, relative to the distance (default 0.03)
+  --clamp C                  geometry-term clamp: VPL distance >= C x the mean
+                             point spacing (default 3; 0 = none)
+  --no-filter                skip the geometry-aware filter (interleave pattern stays)
+  --no-direct                write indirect light only
+  --no-indirect-visibility   treat every VPL as visible (for reference comparisons)
   --exposure E               linear multiplier before tone mapping (default 1)
   --tone-mapping NAME        aces | reinhard | exponential | clamp (default aces)
 
@@ -129,7 +139,16 @@ struct Options
   double AlbedoColor[3] = { 0.7, 0.7, 0.7 };
   double SplatScale = 1.0;
   bool TwoSided = false;
-  int Bounces = 0;
+  int Bounces = 1;
+  int VPLs = 256;
+  int ISMRes = 64;
+  int Interleave = 4;
+  int PullPush = 2;
+  double ISMBias = 0.03;
+  double Clamp = 3.0;
+  bool Filter = true;
+  bool Direct = true;
+  bool IndirectVisibility = true;
   double Exposure = 1.0;
   std::string ToneMapping = "aces";
 };
@@ -346,6 +365,46 @@ Options Parse(int argc, char* argv[])
     {
       o.Bounces = static_cast<int>(integer(i, a, 0, 8));
     }
+    else if (a == "--vpls")
+    {
+      o.VPLs = static_cast<int>(integer(i, a, 1, 1024));
+    }
+    else if (a == "--ism-resolution")
+    {
+      o.ISMRes = static_cast<int>(integer(i, a, 8, 512));
+    }
+    else if (a == "--interleave")
+    {
+      o.Interleave = static_cast<int>(integer(i, a, 1, 8));
+      if (o.Interleave != 1 && o.Interleave != 2 && o.Interleave != 4 && o.Interleave != 8)
+      {
+        throw UsageError{ "option --interleave must be 1, 2, 4 or 8" };
+      }
+    }
+    else if (a == "--pull-push")
+    {
+      o.PullPush = static_cast<int>(integer(i, a, 0, 8));
+    }
+    else if (a == "--ism-bias")
+    {
+      o.ISMBias = num(i, a, 0.0, 1.0);
+    }
+    else if (a == "--clamp")
+    {
+      o.Clamp = num(i, a, 0.0, 1000.0);
+    }
+    else if (a == "--no-filter")
+    {
+      o.Filter = false;
+    }
+    else if (a == "--no-direct")
+    {
+      o.Direct = false;
+    }
+    else if (a == "--no-indirect-visibility")
+    {
+      o.IndirectVisibility = false;
+    }
     else if (a == "--exposure")
     {
       o.Exposure = num(i, a, 0.0, 1e6);
@@ -377,10 +436,10 @@ Options Parse(int argc, char* argv[])
   {
     throw UsageError{ "give either INPUT or --scene, not both" };
   }
-  if (o.Bounces > 0)
+  if (o.Bounces > 1)
   {
     throw UsageError{ "--bounces " + std::to_string(o.Bounces) +
-      ": indirect bounces are not available in this build yet; use --bounces 0" };
+      ": this build renders at most one indirect bounce; use --bounces 0 or 1" };
   }
   return o;
 }
@@ -705,6 +764,16 @@ int Run(const Options& o)
   gi->SetExposure(o.Exposure);
   gi->SetToneMapping(vtkPointGIPass::GetToneMappingFromName(o.ToneMapping.c_str()));
   gi->SetCollectTimings(!o.Timings.empty());
+  gi->SetBounces(o.Bounces);
+  gi->SetNumberOfVPLs(o.VPLs);
+  gi->SetISMResolution(o.ISMRes);
+  gi->SetInterleave(o.Interleave);
+  gi->SetPullPushIterations(o.PullPush);
+  gi->SetISMBias(o.ISMBias);
+  gi->SetGeometryClamp(o.Clamp);
+  gi->SetFilter(o.Filter);
+  gi->SetDirectLighting(o.Direct);
+  gi->SetIndirectVisibility(o.IndirectVisibility);
 
   // Frames
   std::vector<double> frameMs;
@@ -781,7 +850,9 @@ int Run(const Options& o)
     js << "  \"width\": " << o.Width << ",\n  \"height\": " << o.Height << ",\n";
     js << "  \"frames\": " << o.Frames << ",\n";
     js << "  \"bounces_requested\": " << o.Bounces << ",\n";
-    js << "  \"bounces_run\": 0,\n";
+    js << "  \"bounces_run\": " << (o.Plain ? 0 : o.Bounces) << ",\n";
+    js << "  \"vpls\": " << o.VPLs << ",\n  \"interleave\": " << o.Interleave << ",\n";
+    js << "  \"ism_resolution\": " << o.ISMRes << ",\n  \"pull_push\": " << o.PullPush << ",\n";
     js << "  \"median_frame_ms\": " << Median(frameMs) << ",\n";
     js << "  \"first_frame_ms\": " << frameMs.front() << ",\n";
     js << "  \"frame_ms\": [";

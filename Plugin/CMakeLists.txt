@@ -2,10 +2,11 @@
 # the ParaView representation module (Plugin/Representation/).
 paraview_add_plugin(PointGI
   VERSION "${PointGI_VERSION}"
-  MODULES PointGI::Rendering PointGI::ParaViewRepresentation
+  MODULES PointGI::Rendering PointGI::ParaViewRepresentation PointGI::Filters
   MODULE_FILES
     "${PROJECT_SOURCE_DIR}/Rendering/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
+    "${PROJECT_SOURCE_DIR}/Filters/vtk.module" # LiDAR reader + normal estimation (issue 7)
   # The "PointGI Scene" source (vtkPointGISceneSource). The representation's
   # XML (Plugin/Representation/PointGI.xml) comes in through its module
   # (paraview_add_server_manager_xmls in Plugin/Representation/CMakeLists.txt).

@@ -2,12 +2,17 @@ set(classes
   vtkPointGICameraGBufferPass
   vtkPointGIComposePass
   vtkPointGIDirectLightingPass
+  vtkPointGIFilterPass
   vtkPointGIFrameResources
+  vtkPointGIIndirectShadingPass
+  vtkPointGIISMPass
   vtkPointGILightGBufferPass
   vtkPointGIPass
   vtkPointGIPointBuffer
+  vtkPointGIPullPushPass
   vtkPointGISceneSource
-  vtkPointGIStagePass)
+  vtkPointGIStagePass
+  vtkPointGIVPLSeedingPass)
 
 # Not wrapped (it includes GLM): C++ only.
 set(private_headers
@@ -21,7 +26,13 @@ set(shader_files
   pointgi_gbuffer_fs.glsl
   pointgi_fullscreen_vs.glsl
   pointgi_direct_fs.glsl
-  pointgi_compose_fs.glsl)
+  pointgi_compose_fs.glsl
+  pointgi_vpl_seed_fs.glsl
+  pointgi_ism_vs.glsl
+  pointgi_ism_fs.glsl
+  pointgi_pullpush_fs.glsl
+  pointgi_indirect_fs.glsl
+  pointgi_filter_fs.glsl)
 
 set(sources)
 foreach (shader IN LISTS shader_files)

@@ -38,6 +38,16 @@ void vtkPointGIDirectLightingPass::Render(const vtkRenderState*)
   ostate->vtkglDisable(GL_DEPTH_TEST);
   ostate->vtkglDisable(GL_BLEND);
 
+  if (!r->Frame.Direct)
+  {
+    // Indirect light only: the radiance starts at zero.
+    vtkOpenGLState::ScopedglClearColor ccSaver(ostate);
+    ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+    ostate->PopFramebufferBindings();
+    r->EndStage(this->GetStageName());
+    return;
+  }
   vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_direct_fs);
   if (p)
   {

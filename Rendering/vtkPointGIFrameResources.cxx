@@ -15,6 +15,7 @@
 #include "pointgi_gbuffer_fs.h"
 #include "pointgi_splat_vs.h"
 
+#include <cmath>
 #include <vector>
 
 vtkStandardNewMacro(vtkPointGIFrameResources);
@@ -39,7 +40,7 @@ vtkPointGIFrameResources::vtkPointGIFrameResources()
 //------------------------------------------------------------------------------
 vtkPointGIFrameResources::~vtkPointGIFrameResources()
 {
-  if (this->CameraGBuffer.FBO || this->LightGBuffer.FBO || this->RadianceFBO ||
+  if (this->CameraGBuffer.FBO || this->LightGBuffer.FBO || this->RadianceFBO || this->VPLs.FBO ||
     this->Impl->EmptyVAO)
   {
     vtkWarningMacro("vtkPointGIFrameResources destroyed before ReleaseGraphicsResources().");
@@ -69,9 +70,9 @@ vtkTextureObject* MakeTarget(vtkOpenGLRenderWindow* ctx, int w, int h, unsigned 
 }
 
 //------------------------------------------------------------------------------
-void vtkPointGIFrameResources::EnsureGBuffer(GBuffer& g, int width, int height)
+void vtkPointGIFrameResources::EnsureGBuffer(GBuffer& g, int width, int height, bool importance)
 {
-  if (g.FBO && g.Size[0] == width && g.Size[1] == height)
+  if (g.FBO && g.Size[0] == width && g.Size[1] == height && (g.Importance != nullptr) == importance)
   {
     return;
   }
@@ -97,7 +98,24 @@ void vtkPointGIFrameResources::EnsureGBuffer(GBuffer& g, int width, int height)
   g.FBO->AddColorAttachment(1, g.Normal);
   g.FBO->AddColorAttachment(2, g.Position);
   g.FBO->AddDepthAttachment(g.Depth);
-  g.FBO->ActivateDrawBuffers(3);
+  if (importance)
+  {
+    // Mipmapped for hierarchical warping; the resolution is a power of two.
+    g.Importance = MakeTarget(ctx, width, height, GL_RGBA32F);
+    g.Importance->SetMinificationFilter(vtkTextureObject::NearestMipmapNearest);
+    int levels = 0;
+    while ((1 << levels) < width)
+    {
+      ++levels;
+    }
+    g.Importance->SetMaxLevel(levels);
+    g.Importance->Bind();
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, levels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    g.FBO->AddColorAttachment(3, g.Importance);
+  }
+  g.FBO->ActivateDrawBuffers(importance ? 4 : 3);
   if (!g.FBO->CheckFrameBufferStatus(GL_FRAMEBUFFER))
   {
     vtkErrorMacro("PointGI G-buffer framebuffer is incomplete (" << width << "x" << height << ").");
@@ -105,6 +123,86 @@ void vtkPointGIFrameResources::EnsureGBuffer(GBuffer& g, int width, int height)
   ostate->PopFramebufferBindings();
   g.Size[0] = width;
   g.Size[1] = height;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFrameResources::EnsureTarget(
+  Target& t, int width, int height, int count, unsigned int internalFormat, bool depth)
+{
+  if (t.FBO && t.Size[0] == width && t.Size[1] == height &&
+    static_cast<int>(t.Textures.size()) == count && (t.Depth != nullptr) == depth)
+  {
+    return;
+  }
+  this->ReleaseTarget(t, this->Context);
+  vtkOpenGLRenderWindow* ctx = this->Context;
+  t.FBO = vtkOpenGLFramebufferObject::New();
+  t.FBO->SetContext(ctx);
+  vtkOpenGLState* ostate = ctx->GetState();
+  ostate->PushFramebufferBindings();
+  t.FBO->Bind();
+  for (int i = 0; i < count; ++i)
+  {
+    vtkTextureObject* tex = MakeTarget(ctx, width, height, internalFormat);
+    t.Textures.push_back(tex);
+    t.FBO->AddColorAttachment(i, tex);
+  }
+  if (depth)
+  {
+    t.Depth = vtkTextureObject::New();
+    t.Depth->SetContext(ctx);
+    t.Depth->AllocateDepth(width, height, vtkTextureObject::Float32);
+    t.FBO->AddDepthAttachment(t.Depth);
+  }
+  t.FBO->ActivateDrawBuffers(count);
+  if (!t.FBO->CheckFrameBufferStatus(GL_FRAMEBUFFER))
+  {
+    vtkErrorMacro("PointGI framebuffer is incomplete (" << width << "x" << height << ").");
+  }
+  ostate->PopFramebufferBindings();
+  t.Size[0] = width;
+  t.Size[1] = height;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFrameResources::ReleaseTarget(Target& t, vtkWindow* win)
+{
+  for (vtkTextureObject* tex : t.Textures)
+  {
+    if (win)
+    {
+      tex->ReleaseGraphicsResources(win);
+    }
+    tex->Delete();
+  }
+  t.Textures.clear();
+  if (t.Depth)
+  {
+    if (win)
+    {
+      t.Depth->ReleaseGraphicsResources(win);
+    }
+    t.Depth->Delete();
+    t.Depth = nullptr;
+  }
+  if (t.FBO)
+  {
+    if (win)
+    {
+      t.FBO->ReleaseGraphicsResources(win);
+    }
+    t.FBO->Delete();
+    t.FBO = nullptr;
+  }
+  t.Size[0] = t.Size[1] = 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFrameResources::BindTarget(Target& t)
+{
+  t.FBO->Bind();
+  t.FBO->ActivateDrawBuffers(static_cast<unsigned int>(t.Textures.size()));
+  this->Context->GetState()->vtkglViewport(0, 0, t.Size[0], t.Size[1]);
 }
 
 //------------------------------------------------------------------------------
@@ -189,12 +287,12 @@ void vtkPointGIFrameResources::DrawSplats()
 
 //------------------------------------------------------------------------------
 void vtkPointGIFrameResources::RasterizeGBuffer(
-  GBuffer& g, const View& view, int depthMode, bool twoSided)
+  GBuffer& g, const View& view, int depthMode, bool twoSided, const Light* importanceOf)
 {
   vtkOpenGLState* ostate = this->Context->GetState();
   ostate->PushFramebufferBindings();
   g.FBO->Bind();
-  g.FBO->ActivateDrawBuffers(3);
+  g.FBO->ActivateDrawBuffers(g.Importance ? 4 : 3);
   vtkOpenGLState::ScopedglViewport vsaver(ostate);
   vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
@@ -220,12 +318,94 @@ void vtkPointGIFrameResources::RasterizeGBuffer(
   if (program)
   {
     SetViewUniforms(program, view);
-    program->SetUniformf("uRadiusScale", depthMode == 1 ? 0.7f : 1.0f);
+    program->SetUniformf("uRadiusScale", 1.0f);
     program->SetUniformi("uDepthMode", depthMode);
     program->SetUniformi("uTwoSided", twoSided ? 1 : 0);
+    program->SetUniformi("uImportance", (importanceOf && g.Importance) ? 1 : 0);
+    if (importanceOf)
+    {
+      const float* I = importanceOf->Intensity;
+      program->SetUniformf("uIntensityLum", 0.2126f * I[0] + 0.7152f * I[1] + 0.0722f * I[2]);
+      const double w = 2.0 * std::tan(importanceOf->CutoffAngle) / g.Size[0];
+      program->SetUniformf("uTexelArea", static_cast<float>(w * w));
+      program->SetUniformf("uBeamAngle", importanceOf->BeamAngle);
+      program->SetUniformf("uCutoffAngle", importanceOf->CutoffAngle);
+    }
     this->DrawSplats();
   }
   ostate->PopFramebufferBindings();
+  if (importanceOf && g.Importance)
+  {
+    g.Importance->Bind();
+    glGenerateMipmap(GL_TEXTURE_2D);
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPointGIFrameResources::GetShadingISM()
+{
+  if (!this->ISMFilled.empty() && !this->ISMFilled[0].Textures.empty())
+  {
+    return this->ISMFilled[0].Textures[0];
+  }
+  if (!this->ISMLevels.empty() && !this->ISMLevels[0].Textures.empty())
+  {
+    return this->ISMLevels[0].Textures[0];
+  }
+  return nullptr;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPointGIFrameResources::GetNamedTexture(const std::string& name)
+{
+  const char* vplNames[5] = { "vpl-position", "vpl-normal", "vpl-albedo", "vpl-flux",
+    "vpl-incident" };
+  for (int i = 0; i < 5; ++i)
+  {
+    if (name == vplNames[i])
+    {
+      return static_cast<int>(this->VPLs.Textures.size()) > i ? this->VPLs.Textures[i] : nullptr;
+    }
+  }
+  if (name == "camera-albedo")
+    return this->CameraGBuffer.Albedo;
+  if (name == "camera-normal")
+    return this->CameraGBuffer.Normal;
+  if (name == "camera-position")
+    return this->CameraGBuffer.Position;
+  if (name == "light-position")
+    return this->LightGBuffer.Position;
+  if (name == "light-importance")
+    return this->LightGBuffer.Importance;
+  if (name == "radiance")
+    return this->Radiance;
+  if (name == "indirect")
+    return this->Indirect.Textures.empty() ? nullptr : this->Indirect.Textures[0];
+  if (name == "ism")
+    return this->GetShadingISM();
+  if (name == "ism-raw")
+    return (this->ISMLevels.empty() || this->ISMLevels[0].Textures.empty())
+      ? nullptr
+      : this->ISMLevels[0].Textures[0];
+  return nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFrameResources::DrawPoints()
+{
+  if (!this->Impl->EmptyVAO)
+  {
+    glGenVertexArrays(1, &this->Impl->EmptyVAO);
+  }
+  vtkIdType n = this->Points ? this->Points->GetNumberOfPoints() : 0;
+  if (n <= 0)
+  {
+    return;
+  }
+  this->Points->Bind();
+  glBindVertexArray(this->Impl->EmptyVAO);
+  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
+  glBindVertexArray(0);
 }
 
 //------------------------------------------------------------------------------
@@ -290,7 +470,7 @@ void vtkPointGIFrameResources::GatherTimings()
 //------------------------------------------------------------------------------
 void vtkPointGIFrameResources::ReleaseGBuffer(GBuffer& g, vtkWindow* win)
 {
-  vtkTextureObject** texs[4] = { &g.Albedo, &g.Normal, &g.Position, &g.Depth };
+  vtkTextureObject** texs[5] = { &g.Albedo, &g.Normal, &g.Position, &g.Depth, &g.Importance };
   for (vtkTextureObject** t : texs)
   {
     if (*t)
@@ -332,6 +512,18 @@ void vtkPointGIFrameResources::ReleaseGraphicsResources(vtkWindow* win)
     this->Radiance->Delete();
     this->Radiance = nullptr;
   }
+  this->ReleaseTarget(this->VPLs, win);
+  this->ReleaseTarget(this->Indirect, win);
+  for (Target& t : this->ISMLevels)
+  {
+    this->ReleaseTarget(t, win);
+  }
+  for (Target& t : this->ISMFilled)
+  {
+    this->ReleaseTarget(t, win);
+  }
+  this->ISMLevels.clear();
+  this->ISMFilled.clear();
   if (this->Impl->EmptyVAO)
   {
     glDeleteVertexArrays(1, &this->Impl->EmptyVAO);

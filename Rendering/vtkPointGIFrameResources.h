@@ -14,7 +14,12 @@
  * | CameraDepth         | DEPTH32F | camera G-buffer       | compose (gl_FragDepth)   |
  * | LightAlbedo/Normal  | RGBA16F  | light G-buffer        | VPL seeding              |
  * | LightPosition       | RGBA32F  | light G-buffer        | direct (shadow map)      |
- * | Radiance            | RGBA32F  | direct (+ indirect)   | compose, HDR read-back   |
+ * | LightImportance     | RGBA32F, mipmapped | light G-buffer | VPL seeding (r: importance, g: flux weight) |
+ * | VPLPosition/Normal/Albedo/Flux/Incident | RGBA32F, N x 1 | VPL seeding | ISM, indirect |
+ * | ISMLevels[k]        | R32F     | ISM (k = 0), pull (k > 0) | pull-push            |
+ * | ISMFilled[k]        | R32F     | push                  | indirect (k = 0)         |
+ * | Indirect            | RGBA32F  | indirect shading      | merge + filter           |
+ * | Radiance            | RGBA32F  | direct, + filter (additive) | compose, HDR read-back |
  *
  * Float formats: positions and distances need 24 bits of mantissa (RGBA32F);
  * albedo, normals and material fit half floats; radiance is RGBA32F so HDR
@@ -32,6 +37,7 @@
 #include <map>    // for std::map
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderTimer;
@@ -55,6 +61,16 @@ public:
     vtkTextureObject* Albedo = nullptr;
     vtkTextureObject* Normal = nullptr;
     vtkTextureObject* Position = nullptr;
+    vtkTextureObject* Depth = nullptr;
+    vtkTextureObject* Importance = nullptr; ///< light G-buffer only, mipmapped
+    int Size[2] = { 0, 0 };
+  };
+
+  /// A render target: one texture (or several, for the VPL buffer) in one FBO.
+  struct Target
+  {
+    vtkOpenGLFramebufferObject* FBO = nullptr;
+    std::vector<vtkTextureObject*> Textures;
     vtkTextureObject* Depth = nullptr;
     int Size[2] = { 0, 0 };
   };
@@ -88,6 +104,17 @@ public:
     double ShadowBias = 1.0;
     bool Shadows = true;
     bool TwoSided = false;
+    int Bounces = 0;
+    int NumberOfVPLs = 256;
+    int ISMResolution = 64;
+    int Interleave = 4;
+    int PullPushIterations = 2;
+    double ISMBias = 0.03;
+    double GeometryClamp = 3.0;
+    bool Filter = true;
+    bool Direct = true;
+    bool IndirectVisibility = true;
+    double MeanSpacing = 0.0;
   };
 
   //@{
@@ -107,10 +134,26 @@ public:
   GBuffer LightGBuffer;
   vtkOpenGLFramebufferObject* RadianceFBO = nullptr;
   vtkTextureObject* Radiance = nullptr;
+  Target VPLs;                 ///< 5 attachments: position, normal, albedo, flux, incident
+  std::vector<Target> ISMLevels; ///< level 0 has the depth attachment
+  std::vector<Target> ISMFilled; ///< filled levels; [0] is what shading reads
+  Target Indirect;
+  int ISMTilesPerRow = 1;
   //@}
 
+  /**
+   * Create or resize a target of `count` colour textures (internal format
+   * `internalFormat`), optionally with a DEPTH32F attachment.
+   */
+  void EnsureTarget(Target& t, int width, int height, int count, unsigned int internalFormat,
+    bool depth);
+  void ReleaseTarget(Target& t, vtkWindow* win);
+
+  /// Bind a target's FBO for drawing into all its colour attachments, viewport = its size.
+  void BindTarget(Target& t);
+
   /// Create or resize a G-buffer's textures (no-op when the size is unchanged).
-  void EnsureGBuffer(GBuffer& g, int width, int height);
+  void EnsureGBuffer(GBuffer& g, int width, int height, bool importance = false);
 
   /// Create or resize the radiance target.
   void EnsureRadiance(int width, int height);
@@ -134,7 +177,17 @@ public:
    * back-facing splats instead of culling them). Shared by the
    * camera and light G-buffer stages.
    */
-  void RasterizeGBuffer(GBuffer& g, const View& view, int depthMode, bool twoSided);
+  void RasterizeGBuffer(GBuffer& g, const View& view, int depthMode, bool twoSided,
+    const Light* importanceOf = nullptr);
+
+  /// The ISM atlas the indirect stage reads (filled level 0, or the raw one).
+  vtkTextureObject* GetShadingISM();
+
+  /// A named resource as a texture ("camera-position", "vpl-flux", "ism", ...; nullptr if none).
+  vtkTextureObject* GetNamedTexture(const std::string& name);
+
+  /// Draw all points as GL_POINTS (one vertex each) with the bound program.
+  void DrawPoints();
 
   /// Draw one full-screen triangle with the bound program.
   void DrawFullScreen();

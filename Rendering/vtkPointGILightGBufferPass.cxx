@@ -11,7 +11,8 @@ void vtkPointGILightGBufferPass::Render(const vtkRenderState*)
   vtkPointGIFrameResources* r = this->Resources;
   r->BeginStage(this->GetStageName());
   const int res = r->Frame.ShadowMapResolution;
-  r->EnsureGBuffer(r->LightGBuffer, res, res);
-  r->RasterizeGBuffer(r->LightGBuffer, r->Spot.LightView, 1, true);
+  const bool importance = r->Frame.Bounces > 0;
+  r->EnsureGBuffer(r->LightGBuffer, res, res, importance);
+  r->RasterizeGBuffer(r->LightGBuffer, r->Spot.LightView, 1, true, importance ? &r->Spot : nullptr);
   r->EndStage(this->GetStageName());
 }

@@ -22,6 +22,11 @@
 #include "vtkPointGICameraGBufferPass.h"
 #include "vtkPointGIComposePass.h"
 #include "vtkPointGIDirectLightingPass.h"
+#include "vtkPointGIFilterPass.h"
+#include "vtkPointGIISMPass.h"
+#include "vtkPointGIIndirectShadingPass.h"
+#include "vtkPointGIPullPushPass.h"
+#include "vtkPointGIVPLSeedingPass.h"
 #include "vtkPointGIFrameResources.h"
 #include "vtkPointGILightGBufferPass.h"
 #include "vtkPointGIPointBuffer.h"
@@ -52,6 +57,11 @@ struct vtkPointGIPass::Internals
   vtkNew<vtkPointGICameraGBufferPass> CameraGBuffer;
   vtkNew<vtkPointGILightGBufferPass> LightGBuffer;
   vtkNew<vtkPointGIDirectLightingPass> DirectLighting;
+  vtkNew<vtkPointGIVPLSeedingPass> VPLSeeding;
+  vtkNew<vtkPointGIISMPass> ISM;
+  vtkNew<vtkPointGIPullPushPass> PullPush;
+  vtkNew<vtkPointGIIndirectShadingPass> IndirectShading;
+  vtkNew<vtkPointGIFilterPass> Filter;
   vtkNew<vtkPointGIComposePass> Compose;
   vtkNew<vtkCamera> LightCamera;
   std::vector<vtkPointGIPointBuffer::Input> Inputs;
@@ -59,9 +69,20 @@ struct vtkPointGIPass::Internals
   bool HaveHDR = false;
   bool WarnedUnsupported = false;
 
+  /// All stages, in frame order.
   std::vector<vtkPointGIStagePass*> Stages()
   {
-    return { this->CameraGBuffer, this->LightGBuffer, this->DirectLighting, this->Compose };
+    return { this->CameraGBuffer, this->LightGBuffer, this->VPLSeeding, this->ISM, this->PullPush,
+      this->DirectLighting, this->IndirectShading, this->Filter, this->Compose };
+  }
+  /// The stages this frame needs.
+  std::vector<vtkPointGIStagePass*> ActiveStages(int bounces)
+  {
+    if (bounces <= 0)
+    {
+      return { this->CameraGBuffer, this->LightGBuffer, this->DirectLighting, this->Compose };
+    }
+    return this->Stages();
   }
 };
 
@@ -155,6 +176,17 @@ void vtkPointGIPass::SetLightIntensity(double intensity)
   if (this->LightIntensity != intensity)
   {
     this->LightIntensity = intensity;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::SetInterleave(int s)
+{
+  int v = s >= 8 ? 8 : (s >= 4 ? 4 : (s >= 2 ? 2 : 1));
+  if (v != this->Interleave)
+  {
+    this->Interleave = v;
     this->Modified();
   }
 }
@@ -564,11 +596,38 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
     r->Frame.ShadowBias = this->ShadowBias;
     r->Frame.Shadows = this->Shadows;
     r->Frame.TwoSided = this->TwoSided;
+    r->Frame.Bounces = this->Bounces;
+    r->Frame.NumberOfVPLs = this->NumberOfVPLs;
+    int ismRes = 8;
+    while (ismRes * 2 <= this->ISMResolution)
+    {
+      ismRes *= 2;
+    }
+    r->Frame.ISMResolution = ismRes;
+    r->Frame.Interleave = this->Interleave;
+    r->Frame.PullPushIterations = this->PullPushIterations;
+    r->Frame.ISMBias = this->ISMBias;
+    r->Frame.GeometryClamp = this->GeometryClamp;
+    r->Frame.Filter = this->Filter;
+    r->Frame.Direct = this->DirectLighting;
+    r->Frame.IndirectVisibility = this->IndirectVisibility;
+    r->Frame.MeanSpacing = pts->GetLastMeanSpacing() > 0.0 ? pts->GetLastMeanSpacing()
+                                                           : pts->GetMaximumRadius() / 1.3;
+    // Hierarchical warping needs a power-of-two light G-buffer.
+    if (this->Bounces > 0)
+    {
+      int res = 64;
+      while (res * 2 <= this->ShadowMapResolution)
+      {
+        res *= 2;
+      }
+      r->Frame.ShadowMapResolution = res;
+    }
     r->CollectTimings = this->CollectTimings;
     this->ComputeView(ren);
     this->ComputeLight(ren);
 
-    for (vtkPointGIStagePass* st : this->Impl->Stages())
+    for (vtkPointGIStagePass* st : this->Impl->ActiveStages(this->Bounces))
     {
       st->Render(s);
     }
@@ -635,6 +694,27 @@ bool vtkPointGIPass::ReadHDRImage(
 }
 
 //------------------------------------------------------------------------------
+bool vtkPointGIPass::ReadResource(
+  vtkRenderer* ren, const char* name, std::vector<float>& rgba, int& width, int& height)
+{
+  vtkTextureObject* t = name ? this->Impl->Resources->GetNamedTexture(name) : nullptr;
+  vtkOpenGLRenderWindow* win =
+    ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
+  if (!t || !win || !this->Impl->HaveHDR)
+  {
+    return false;
+  }
+  win->MakeCurrent();
+  width = static_cast<int>(t->GetWidth());
+  height = static_cast<int>(t->GetHeight());
+  rgba.assign(static_cast<size_t>(width) * height * 4, 0.0f);
+  t->Bind();
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, rgba.data());
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   this->Impl->Resources->ReleaseGraphicsResources(w);
@@ -665,5 +745,12 @@ void vtkPointGIPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Exposure: " << this->Exposure << "\n";
   os << indent << "ToneMapping: " << GetToneMappingName(this->ToneMapping) << "\n";
   os << indent << "ShadowMapResolution: " << this->ShadowMapResolution << "\n";
+  os << indent << "Bounces: " << this->Bounces << "\n";
+  os << indent << "NumberOfVPLs: " << this->NumberOfVPLs << "\n";
+  os << indent << "ISMResolution: " << this->ISMResolution << "\n";
+  os << indent << "Interleave: " << this->Interleave << "\n";
+  os << indent << "PullPushIterations: " << this->PullPushIterations << "\n";
+  os << indent << "ISMBias: " << this->ISMBias << "\n";
+  os << indent << "GeometryClamp: " << this->GeometryClamp << "\n";
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";
 }

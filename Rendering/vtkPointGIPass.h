@@ -9,8 +9,10 @@
  *     3D prop as usual, clearing the framebuffer and drawing the background;
  *  2. the GI stages run on the marked props' points, drawn by their own
  *     shader programs from one vtkPointGIPointBuffer:
- *       camera G-buffer -> light G-buffer (shadow map) -> direct lighting ->
- *       compose (exposure, tone mapping, depth composite);
+ *       camera G-buffer -> light G-buffer (shadow map, importance) ->
+ *       [VPL seeding -> imperfect shadow maps -> pull-push] -> direct lighting
+ *       -> [indirect shading -> merge + filter] -> compose (exposure, tone
+ *       mapping, depth composite); the bracketed stages run with Bounces >= 1;
  *  3. 2D props (vtkActor2D: text, scalar bars) are drawn last, on top.
  *
  * GI points are depth-composited with the delegate's props, never shaded by
@@ -170,6 +172,97 @@ public:
   //@}
 
   //@{
+  /**
+   * Indirect bounces: 0 (direct light only) or 1 (one bounce from virtual point
+   * lights). Default 1. Costs the VPL seeding, ISM and indirect shading stages.
+   */
+  vtkSetClampMacro(Bounces, int, 0, 1);
+  vtkGetMacro(Bounces, int);
+  //@}
+
+  //@{
+  /**
+   * Number of virtual point lights, [1, 1024]. Default 256. More VPLs: less
+   * noise and fewer blotches, indirect shading cost grows linearly (divided by
+   * Interleave^2); the ISM stage cost does not depend on it.
+   */
+  vtkSetClampMacro(NumberOfVPLs, int, 1, 1024);
+  vtkGetMacro(NumberOfVPLs, int);
+  //@}
+
+  //@{
+  /**
+   * Resolution of each VPL's imperfect shadow map (tile side in texels; rounded
+   * down to a power of two), [8, 512]. Default 64. The atlas is
+   * ceil(sqrt(VPLs)) tiles wide, at most 8192 texels (the tile shrinks to fit).
+   */
+  vtkSetClampMacro(ISMResolution, int, 8, 512);
+  vtkGetMacro(ISMResolution, int);
+  //@}
+
+  //@{
+  /**
+   * Interleaved sampling: S x S sub-images, each shaded by 1/S^2 of the VPLs.
+   * One of 1, 2, 4, 8 (other values are rounded down to one of these). Default
+   * 4: indirect shading costs 1/16 of S = 1, at the price of detail the
+   * geometry-aware filter must smooth.
+   */
+  virtual void SetInterleave(int s);
+  vtkGetMacro(Interleave, int);
+  //@}
+
+  //@{
+  /// Pull-push iterations filling ISM holes, [0, 8]. Default 2 (the paper: 2-3 suffice).
+  vtkSetClampMacro(PullPushIterations, int, 0, 8);
+  vtkGetMacro(PullPushIterations, int);
+  //@}
+
+  //@{
+  /**
+   * ISM depth bias, relative to the distance to the VPL, [0, 1]. Default 0.03.
+   * Higher: less false self-shadowing, thinner indirect shadows.
+   */
+  vtkSetClampMacro(ISMBias, double, 0.0, 1.0);
+  vtkGetMacro(ISMBias, double);
+  //@}
+
+  //@{
+  /**
+   * Geometry-term clamp: the VPL-receiver distance in the 1/d^2 term is taken
+   * as at least GeometryClamp x the cloud's mean point spacing, [0, 1000]. 0
+   * disables it. Default 3. Bounds the singularity of VPLs next to receivers
+   * (fireflies) at the price of a small energy loss near corners; its bias is
+   * measured on the sphere furnace (see the README).
+   */
+  vtkSetClampMacro(GeometryClamp, double, 0.0, 1000.0);
+  vtkGetMacro(GeometryClamp, double);
+  //@}
+
+  //@{
+  /// Geometry-aware filter merging the interleaved sub-images. Default on.
+  vtkSetMacro(Filter, bool);
+  vtkGetMacro(Filter, bool);
+  vtkBooleanMacro(Filter, bool);
+  //@}
+
+  //@{
+  /// Direct light in the output; off = indirect light only. Default on.
+  vtkSetMacro(DirectLighting, bool);
+  vtkGetMacro(DirectLighting, bool);
+  vtkBooleanMacro(DirectLighting, bool);
+  //@}
+
+  //@{
+  /**
+   * ISM visibility for indirect light. Default on; off treats every VPL as
+   * visible (for comparisons with references that ignore visibility).
+   */
+  vtkSetMacro(IndirectVisibility, bool);
+  vtkGetMacro(IndirectVisibility, bool);
+  vtkBooleanMacro(IndirectVisibility, bool);
+  //@}
+
+  //@{
   /// Exposure: linear multiplier applied to radiance before tone mapping, [0, 1e6]. Default 1.
   vtkSetClampMacro(Exposure, double, 0.0, 1.0e6);
   vtkGetMacro(Exposure, double);
@@ -239,6 +332,17 @@ public:
    */
   bool ReadHDRImage(vtkRenderer* renderer, std::vector<float>& rgb, int& width, int& height);
 
+  /**
+   * Read a named GPU resource of the last frame as RGBA floats, bottom row
+   * first: "camera-albedo", "camera-normal", "camera-position",
+   * "light-position", "light-importance", "vpl-position", "vpl-normal",
+   * "vpl-albedo", "vpl-flux", "vpl-incident", "ism", "ism-raw", "indirect",
+   * "radiance". Positions are relative to GetPointBuffer()->GetOrigin(). For
+   * tests and diagnostics; returns false if the resource does not exist.
+   */
+  bool ReadResource(vtkRenderer* renderer, const char* name, std::vector<float>& rgba, int& width,
+    int& height);
+
 protected:
   vtkPointGIPass();
   ~vtkPointGIPass() override;
@@ -261,6 +365,16 @@ protected:
   double LightColor[3] = { 1.0, 1.0, 1.0 };
   bool Shadows = true;
   bool TwoSided = false;
+  int Bounces = 1;
+  int NumberOfVPLs = 256;
+  int ISMResolution = 64;
+  int Interleave = 4;
+  int PullPushIterations = 2;
+  double ISMBias = 0.03;
+  double GeometryClamp = 3.0;
+  bool Filter = true;
+  bool DirectLighting = true;
+  bool IndirectVisibility = true;
   int ShadowMapResolution = 1024;
   double ShadowBias = 1.5;
   double Exposure = 1.0;

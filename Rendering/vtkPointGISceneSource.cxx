@@ -11,8 +11,12 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iomanip>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -101,6 +105,59 @@ void AddBox(std::vector<Rect>& rects, double cx, double cz, double sx, double sy
   }
   at(-hx, sy, -hz, o);
   rects.push_back(MakeRect(o, u, v, ey, albedo));
+}
+
+// The rectangles of a rectangle scene (PLANE, CORNELL): the one description that
+// both the point sampler and the analytic scene description (JSON) use.
+std::vector<Rect> BuildRects(int scene, bool occluder)
+{
+  std::vector<Rect> rects;
+  if (scene == vtkPointGISceneSource::PLANE)
+  {
+    const double pa = vtkPointGISceneSource::PlaneAlbedo;
+    const double a[3] = { pa, pa, pa };
+    const double o[3] = { -2, 0, -2 }, u[3] = { 4, 0, 0 }, v[3] = { 0, 0, 4 }, n[3] = { 0, 1, 0 };
+    rects.push_back(MakeRect(o, u, v, n, a));
+    if (occluder)
+    {
+      const double o2[3] = { 0.4, vtkPointGISceneSource::PlaneOccluderHeight, -0.2 },
+                   u2[3] = { 0.4, 0, 0 }, v2[3] = { 0, 0, 0.4 };
+      rects.push_back(MakeRect(o2, u2, v2, n, a));
+    }
+  }
+  else
+  {
+    const double white[3] = { 0.7, 0.7, 0.7 };
+    const double red[3] = { 0.7, 0.1, 0.1 };
+    const double green[3] = { 0.1, 0.7, 0.1 };
+    {
+      const double o[3] = { -1, 0, -1.5 }, u[3] = { 2, 0, 0 }, v[3] = { 0, 0, 3 }, n[3] = { 0, 1, 0 };
+      rects.push_back(MakeRect(o, u, v, n, white)); // floor
+    }
+    {
+      const double o[3] = { -1, 2, -1.5 }, u[3] = { 2, 0, 0 }, v[3] = { 0, 0, 3 }, n[3] = { 0, -1, 0 };
+      rects.push_back(MakeRect(o, u, v, n, white)); // ceiling
+    }
+    {
+      const double o[3] = { -1, 0, -1.5 }, u[3] = { 2, 0, 0 }, v[3] = { 0, 2, 0 }, n[3] = { 0, 0, 1 };
+      rects.push_back(MakeRect(o, u, v, n, white)); // back
+    }
+    {
+      const double o[3] = { -1, 0, 1.5 }, u[3] = { 2, 0, 0 }, v[3] = { 0, 2, 0 }, n[3] = { 0, 0, -1 };
+      rects.push_back(MakeRect(o, u, v, n, white)); // front
+    }
+    {
+      const double o[3] = { -1, 0, -1.5 }, u[3] = { 0, 0, 3 }, v[3] = { 0, 2, 0 }, n[3] = { 1, 0, 0 };
+      rects.push_back(MakeRect(o, u, v, n, red)); // left
+    }
+    {
+      const double o[3] = { 1, 0, -1.5 }, u[3] = { 0, 0, 3 }, v[3] = { 0, 2, 0 }, n[3] = { -1, 0, 0 };
+      rects.push_back(MakeRect(o, u, v, n, green)); // right
+    }
+    AddBox(rects, -0.4, -0.55, 0.6, 1.2, 0.6, 20.0, white);
+    AddBox(rects, 0.45, 0.15, 0.6, 0.6, 0.6, -18.0, white);
+  }
+  return rects;
 }
 }
 
@@ -251,51 +308,7 @@ int vtkPointGISceneSource::RequestData(
   }
   else
   {
-    std::vector<Rect> rects;
-    if (this->Scene == PLANE)
-    {
-      const double a[3] = { PlaneAlbedo, PlaneAlbedo, PlaneAlbedo };
-      const double o[3] = { -2, 0, -2 }, u[3] = { 4, 0, 0 }, v[3] = { 0, 0, 4 }, n[3] = { 0, 1, 0 };
-      rects.push_back(MakeRect(o, u, v, n, a));
-      if (this->Occluder)
-      {
-        const double o2[3] = { 0.4, PlaneOccluderHeight, -0.2 }, u2[3] = { 0.4, 0, 0 },
-                     v2[3] = { 0, 0, 0.4 };
-        rects.push_back(MakeRect(o2, u2, v2, n, a));
-      }
-    }
-    else
-    {
-      const double white[3] = { 0.7, 0.7, 0.7 };
-      const double red[3] = { 0.7, 0.1, 0.1 };
-      const double green[3] = { 0.1, 0.7, 0.1 };
-      {
-        const double o[3] = { -1, 0, -1.5 }, u[3] = { 2, 0, 0 }, v[3] = { 0, 0, 3 }, n[3] = { 0, 1, 0 };
-        rects.push_back(MakeRect(o, u, v, n, white)); // floor
-      }
-      {
-        const double o[3] = { -1, 2, -1.5 }, u[3] = { 2, 0, 0 }, v[3] = { 0, 0, 3 }, n[3] = { 0, -1, 0 };
-        rects.push_back(MakeRect(o, u, v, n, white)); // ceiling
-      }
-      {
-        const double o[3] = { -1, 0, -1.5 }, u[3] = { 2, 0, 0 }, v[3] = { 0, 2, 0 }, n[3] = { 0, 0, 1 };
-        rects.push_back(MakeRect(o, u, v, n, white)); // back
-      }
-      {
-        const double o[3] = { -1, 0, 1.5 }, u[3] = { 2, 0, 0 }, v[3] = { 0, 2, 0 }, n[3] = { 0, 0, -1 };
-        rects.push_back(MakeRect(o, u, v, n, white)); // front
-      }
-      {
-        const double o[3] = { -1, 0, -1.5 }, u[3] = { 0, 0, 3 }, v[3] = { 0, 2, 0 }, n[3] = { 1, 0, 0 };
-        rects.push_back(MakeRect(o, u, v, n, red)); // left
-      }
-      {
-        const double o[3] = { 1, 0, -1.5 }, u[3] = { 0, 0, 3 }, v[3] = { 0, 2, 0 }, n[3] = { -1, 0, 0 };
-        rects.push_back(MakeRect(o, u, v, n, green)); // right
-      }
-      AddBox(rects, -0.4, -0.55, 0.6, 1.2, 0.6, 20.0, white);
-      AddBox(rects, 0.45, 0.15, 0.6, 0.6, 0.6, -18.0, white);
-    }
+    const std::vector<Rect> rects = BuildRects(this->Scene, this->Occluder);
     double total = 0.0;
     for (const Rect& r : rects)
     {
@@ -346,4 +359,111 @@ void vtkPointGISceneSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Scene: " << GetSceneName(this->Scene) << "\n";
   os << indent << "NumberOfPoints: " << this->NumberOfPoints << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+void JsonVec(std::ostream& os, const double v[3])
+{
+  os << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
+}
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPointGISceneSource::GetSceneDescriptionJSON(int width, int height) const
+{
+  double cp[3], cf[3], cu[3], angle;
+  this->GetDefaultCamera(cp, cf, cu, angle);
+  double lp[3], lf[3], cutoff, beam, intensity;
+  this->GetDefaultLight(lp, lf, cutoff, beam, intensity);
+  const double color[3] = { 1, 1, 1 };
+  return this->GetSceneDescriptionJSON(
+    width, height, cp, cf, cu, angle, lp, lf, cutoff, beam, intensity, color);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPointGISceneSource::GetSceneDescriptionJSON(int width, int height,
+  const double cameraPosition[3], const double cameraFocalPoint[3], const double cameraViewUp[3],
+  double viewAngle, const double lightPosition[3], const double lightFocalPoint[3],
+  double cutoffDeg, double beamDeg, double intensity, const double lightColor[3]) const
+{
+  std::ostringstream os;
+  os << std::setprecision(17);
+  os << "{\n  \"format\": \"pointgi-scene\",\n  \"version\": 1,\n";
+  os << "  \"scene\": \"" << GetSceneName(this->Scene) << "\",\n";
+  os << "  \"units\": {\"length\": \"m\", \"intensity\": \"W/sr\", \"angles\": \"degrees\"},\n";
+  os << "  \"occluder\": " << (this->Occluder ? "true" : "false") << ",\n";
+  os << "  \"rectangles\": [";
+  const std::vector<Rect> rects =
+    this->Scene == SPHERE ? std::vector<Rect>() : BuildRects(this->Scene, this->Occluder);
+  for (size_t i = 0; i < rects.size(); ++i)
+  {
+    const Rect& r = rects[i];
+    os << (i ? ",\n" : "\n") << "    {\"origin\": ";
+    JsonVec(os, r.Origin);
+    os << ", \"u\": ";
+    JsonVec(os, r.U);
+    os << ", \"v\": ";
+    JsonVec(os, r.V);
+    os << ", \"normal\": ";
+    JsonVec(os, r.Normal);
+    os << ", \"albedo\": ";
+    JsonVec(os, r.Albedo);
+    os << "}";
+  }
+  os << (rects.empty() ? "],\n" : "\n  ],\n");
+  os << "  \"spheres\": [";
+  if (this->Scene == SPHERE)
+  {
+    const double c[3] = { 0, 0, 0 };
+    const double a[3] = { SphereAlbedo, SphereAlbedo, SphereAlbedo };
+    os << "\n    {\"center\": ";
+    JsonVec(os, c);
+    os << ", \"radius\": " << SphereRadius << ", \"inward\": true, \"albedo\": ";
+    JsonVec(os, a);
+    os << "}\n  ],\n";
+  }
+  else
+  {
+    os << "],\n";
+  }
+  os << "  \"light\": {\"type\": \"spot\", \"position\": ";
+  JsonVec(os, lightPosition);
+  os << ", \"focal_point\": ";
+  JsonVec(os, lightFocalPoint);
+  os << ",\n    \"cutoff_angle\": " << cutoffDeg << ", \"beam_angle\": " << std::min(beamDeg, cutoffDeg)
+     << ", \"intensity\": " << intensity << ", \"color\": ";
+  JsonVec(os, lightColor);
+  os << ",\n    \"falloff\": \"linear in angle from beam_angle (full) to cutoff_angle (zero)\"},\n";
+  os << "  \"camera\": {\"position\": ";
+  JsonVec(os, cameraPosition);
+  os << ", \"focal_point\": ";
+  JsonVec(os, cameraFocalPoint);
+  os << ", \"view_up\": ";
+  JsonVec(os, cameraViewUp);
+  os << ",\n    \"view_angle\": " << viewAngle << ", \"view_angle_axis\": \"vertical\"";
+  if (width > 0 && height > 0)
+  {
+    os << ", \"width\": " << width << ", \"height\": " << height;
+  }
+  os << "},\n";
+  os << "  \"image\": {\"origin\": \"top row first\", \"radiance\": \"linear RGB\"}\n}\n";
+  return os.str();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGISceneSource::WriteSceneDescriptionJSON(const char* fileName, int width, int height) const
+{
+  if (!fileName)
+  {
+    return false;
+  }
+  std::ofstream f(fileName);
+  if (!f)
+  {
+    return false;
+  }
+  f << this->GetSceneDescriptionJSON(width, height);
+  return static_cast<bool>(f);
 }

@@ -34,6 +34,8 @@
 #include "PointGIRenderingModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <string> // for std::string
+
 class POINTGIRENDERING_EXPORT vtkPointGISceneSource : public vtkPolyDataAlgorithm
 {
 public:
@@ -86,6 +88,31 @@ public:
   /// The PLANE scene's albedo, and the y of its floor and occluder (for analytic tests).
   static constexpr double PlaneAlbedo = 0.5;
   static constexpr double PlaneOccluderHeight = 0.5;
+  /// The SPHERE scene's radius and albedo (centre at the origin).
+  static constexpr double SphereRadius = 1.0;
+  static constexpr double SphereAlbedo = 0.5;
+
+  //@{
+  /**
+   * The analytic description of the scene as JSON: the one source of truth that
+   * path-traced references (pointgi_accuracy/) are built from. Holds every
+   * rectangle (origin corner, edge vectors u and v, unit normal facing the lit
+   * side, linear RGB albedo), the spheres (centre, radius, inward normals,
+   * albedo), the spot (position, focal point, cutoff and beam half-angles in
+   * degrees, W/sr, colour) and the camera (position, focal point, view up, VTK
+   * vertical view angle in degrees; width and height when given, > 0). The
+   * first form uses the scene's default camera and light; the second takes
+   * them explicitly (e.g. the CLI's overrides). Geometry follows Scene and
+   * Occluder; the sampler's NumberOfPoints and Seed do not enter.
+   */
+  std::string GetSceneDescriptionJSON(int width = 0, int height = 0) const;
+  std::string GetSceneDescriptionJSON(int width, int height, const double cameraPosition[3],
+    const double cameraFocalPoint[3], const double cameraViewUp[3], double viewAngle,
+    const double lightPosition[3], const double lightFocalPoint[3], double cutoffDeg,
+    double beamDeg, double intensity, const double lightColor[3]) const;
+  /// Writes GetSceneDescriptionJSON(width, height) to a file; false on failure.
+  bool WriteSceneDescriptionJSON(const char* fileName, int width = 0, int height = 0) const;
+  //@}
 
 protected:
   vtkPointGISceneSource();

@@ -85,4 +85,100 @@ PGI_FN vec3 pgiSpotRadiance(vec3 P, vec3 N, vec3 V, vec3 albedo, float ks, float
   return pgiBRDF(albedo, ks, shininess, N, l, V) * intensity * (falloff * cosSurface / d2);
 }
 
+// Luminance (Rec. 709) of a linear RGB colour.
+PGI_FN float pgiLuminance(vec3 c)
+{
+  return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
+}
+
+// The 2D Halton point of index i >= 1 (radical inverses in bases 2 and 3).
+PGI_FN vec2 pgiHalton2D(int i)
+{
+  float h2 = 0.0f;
+  float f = 0.5f;
+  int n = i;
+  while (n > 0)
+  {
+    h2 += f * float(n % 2);
+    n /= 2;
+    f *= 0.5f;
+  }
+  float h3 = 0.0f;
+  f = 1.0f / 3.0f;
+  n = i;
+  while (n > 0)
+  {
+    h3 += f * float(n % 3);
+    n /= 3;
+    f /= 3.0f;
+  }
+  return vec2(h2, h3);
+}
+
+// Orthonormal basis (t1, t2, n) around a unit normal n (Duff et al. 2017).
+PGI_FN vec3 pgiTangent1(vec3 n)
+{
+  float s = (n.z >= 0.0f) ? 1.0f : -1.0f;
+  float a = -1.0f / (s + n.z);
+  return vec3(1.0f + s * n.x * n.x * a, s * n.x * n.y * a, -s * n.x);
+}
+PGI_FN vec3 pgiTangent2(vec3 n)
+{
+  float s = (n.z >= 0.0f) ? 1.0f : -1.0f;
+  float a = -1.0f / (s + n.z);
+  return vec3(n.x * n.y * a, s + n.y * n.y * a, -n.y);
+}
+
+// Paraboloid map of the hemisphere around n (Brabec et al. 2002): a unit
+// direction d with local coordinates (x, y, z) = (d.t1, d.t2, d.n), z >= 0, maps
+// to m = (x, y) / (1 + z) in the unit disk; the centre is n, the rim the horizon.
+PGI_FN vec2 pgiParaboloidProject(vec3 d, vec3 n)
+{
+  vec3 l = vec3(dot(d, pgiTangent1(n)), dot(d, pgiTangent2(n)), dot(d, n));
+  return vec2(l.x, l.y) / (1.0f + l.z);
+}
+// Inverse: the unit direction of map point m (|m| <= 1).
+PGI_FN vec3 pgiParaboloidUnproject(vec2 m, vec3 n)
+{
+  float r2 = dot(m, m);
+  float z = (1.0f - r2) / (1.0f + r2);
+  vec2 xy = m * (1.0f + z);
+  return xy.x * pgiTangent1(n) + xy.y * pgiTangent2(n) + z * n;
+}
+// Solid angle per unit map area at map point m: d(omega) = 4 / (1 + |m|^2)^2 dm
+// (4 at the centre, 1 at the rim).
+PGI_FN float pgiParaboloidJacobian(vec2 m)
+{
+  float q = 1.0f + dot(m, m);
+  return 4.0f / (q * q);
+}
+
+// One-bounce radiance at a receiver X from one virtual point light (VPL) at Y,
+// visibility excluded (the caller multiplies by the ISM test):
+//   L = Phi * f_Y(w_in, -w) * f_X(w, v) * cos_X * cos_Y / max(d^2, dMin2)
+// Phi [W, RGB] is the flux the VPL carries (already divided by N p, see the
+// seeding stage), w_in the unit direction from the VPL towards where its light
+// came from, w the unit direction from the receiver to the VPL. dMin2 bounds
+// the geometry term (the named clamp; 0 = none).
+PGI_FN vec3 pgiVPLRadiance(vec3 X, vec3 NX, vec3 V, vec3 albedoX, float ksX, float shinX,
+  vec3 Y, vec3 NY, vec3 albedoY, float ksY, float shinY, vec3 inY, vec3 flux, float dMin2)
+{
+  vec3 dv = Y - X;
+  float d2 = dot(dv, dv);
+  if (d2 <= 0.0f)
+  {
+    return vec3(0.0f);
+  }
+  vec3 w = dv / sqrt(d2);
+  float cosX = dot(NX, w);
+  float cosY = -dot(NY, w);
+  if (cosX <= 0.0f || cosY <= 0.0f)
+  {
+    return vec3(0.0f);
+  }
+  vec3 fY = pgiBRDF(albedoY, ksY, shinY, NY, inY, -w);
+  vec3 fX = pgiBRDF(albedoX, ksX, shinX, NX, w, V);
+  return flux * fY * fX * (cosX * cosY / max(d2, dMin2));
+}
+
 #endif

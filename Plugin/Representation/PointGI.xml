@@ -208,6 +208,93 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <!-- ===================== Indirect ===================== -->
+      <IntVectorProperty name="GIBounces"
+                         label="Bounces"
+                         command="SetGIBounces"
+                         number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Indirect bounces: 0 (direct light only) or 1 (one bounce from virtual point lights). Default 1. One bounce adds VPL seeding, imperfect shadow maps and indirect shading: about 2-3x the direct-only frame time here.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GIVPLs"
+                         label="VPLs"
+                         command="SetGIVPLs"
+                         number_of_elements="1"
+                         default_values="256">
+        <IntRangeDomain name="range" min="1" max="1024"/>
+        <Documentation>Number of virtual point lights, 1-1024. Default 256. More VPLs: smoother indirect light and shadows; indirect shading cost grows linearly (divided by Interleave squared), the shadow-map stage cost does not.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GIISMResolution"
+                         label="ISM Resolution"
+                         command="SetGIISMResolution"
+                         number_of_elements="1"
+                         default_values="64"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="8" max="512"/>
+        <Documentation>Side of each VPL's imperfect shadow map in texels (a power of two), 8-512. Default 64. Higher: sharper indirect shadows, more memory (the atlas is ceil(sqrt(VPLs)) tiles wide, at most 8192 texels).</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GIInterleave"
+                         label="Interleave"
+                         command="SetGIInterleave"
+                         number_of_elements="1"
+                         default_values="4">
+        <EnumerationDomain name="enum"><Entry value="1" text="1"/><Entry value="2" text="2"/><Entry value="4" text="4"/><Entry value="8" text="8"/></EnumerationDomain>
+        <Documentation>Interleaved sampling: S x S sub-images, each shaded by 1/S^2 of the VPLs (1, 2, 4 or 8). Default 4: indirect shading costs 1/16 of S = 1; the geometry-aware filter merges the sub-images.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GIPullPush"
+                         label="Pull-Push Iterations"
+                         command="SetGIPullPush"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="8"/>
+        <Documentation>Pull-push iterations filling holes in the imperfect shadow maps, 0-8. Default 2 (the paper: 2-3 suffice). Cheap.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="GIISMBias"
+                         label="ISM Bias"
+                         command="SetGIISMBias"
+                         number_of_elements="1"
+                         default_values="0.03"
+                         panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Imperfect-shadow-map depth bias, relative to the distance to the VPL (a slope-scaled part is added automatically). Default 0.03. Higher: less false indirect shadowing, thinner indirect shadows.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GIGeometryClamp"
+                         label="Geometry Clamp"
+                         command="SetGIGeometryClamp"
+                         number_of_elements="1"
+                         default_values="3"
+                         panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Geometry-term clamp: the VPL-receiver distance in 1/d^2 is at least this many mean point spacings (0 = none). Default 3. Removes fireflies from VPLs next to receivers at the price of a little energy in corners.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="GIFilter"
+                         label="Geometry-Aware Filter"
+                         command="SetGIFilter"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Geometry-aware filter merging the interleaved sub-images (respects depth and normal edges). Default on; off shows the interleave pattern.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GIDirect"
+                         label="Direct Light"
+                         command="SetGIDirect"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Direct light in the image; off shows the indirect light alone. Default on.</Documentation>
+      </IntVectorProperty>
+
       <!-- ===================== Image ===================== -->
       <DoubleVectorProperty name="GIExposure"
                             label="Exposure"
@@ -330,6 +417,21 @@
             <Property name="GIShadows"/>
             <Property name="GIShadowMapResolution"/>
             <Property name="GIShadowBias"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Point Cloud GI"/>
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Point Cloud GI Indirect">
+            <Property name="GIBounces"/>
+            <Property name="GIVPLs"/>
+            <Property name="GIISMResolution"/>
+            <Property name="GIInterleave"/>
+            <Property name="GIPullPush"/>
+            <Property name="GIISMBias"/>
+            <Property name="GIGeometryClamp"/>
+            <Property name="GIFilter"/>
+            <Property name="GIDirect"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Point Cloud GI"/>

@@ -202,6 +202,15 @@ struct vtkPointGIRepresentationRegistry
     pass->SetShadows(o->GIShadows != 0);
     pass->SetShadowMapResolution(o->GIShadowMapResolution);
     pass->SetShadowBias(o->GIShadowBias);
+    pass->SetBounces(o->GIBounces);
+    pass->SetNumberOfVPLs(o->GIVPLs);
+    pass->SetISMResolution(o->GIISMResolution);
+    pass->SetInterleave(o->GIInterleave);
+    pass->SetPullPushIterations(o->GIPullPush);
+    pass->SetISMBias(o->GIISMBias);
+    pass->SetGeometryClamp(o->GIGeometryClamp);
+    pass->SetFilter(o->GIFilter != 0);
+    pass->SetDirectLighting(o->GIDirect != 0);
     pass->SetExposure(o->GIExposure);
     pass->SetToneMapping(toneAbove ? vtkPointGIPass::TONEMAP_NONE : o->GIToneMapping);
 
@@ -585,6 +594,114 @@ void vtkPointGIRepresentation::SetGIShadows(int on)
 void vtkPointGIRepresentation::SetGIShadowMapResolution(int res)
 {
   if (Assign(this->GIShadowMapResolution, std::max(64, std::min(8192, res))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIBounces(int v)
+{
+  if (!std::isfinite(static_cast<double>(v)))
+  {
+    return;
+  }
+  if (Assign(this->GIBounces, std::max(static_cast<int>(0), std::min(static_cast<int>(1), v))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIVPLs(int v)
+{
+  if (!std::isfinite(static_cast<double>(v)))
+  {
+    return;
+  }
+  if (Assign(this->GIVPLs, std::max(static_cast<int>(1), std::min(static_cast<int>(1024), v))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIISMResolution(int v)
+{
+  if (!std::isfinite(static_cast<double>(v)))
+  {
+    return;
+  }
+  if (Assign(this->GIISMResolution, std::max(static_cast<int>(8), std::min(static_cast<int>(512), v))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIInterleave(int v)
+{
+  if (!std::isfinite(static_cast<double>(v)))
+  {
+    return;
+  }
+  if (Assign(this->GIInterleave, std::max(static_cast<int>(1), std::min(static_cast<int>(8), v))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIPullPush(int v)
+{
+  if (!std::isfinite(static_cast<double>(v)))
+  {
+    return;
+  }
+  if (Assign(this->GIPullPush, std::max(static_cast<int>(0), std::min(static_cast<int>(8), v))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIISMBias(double v)
+{
+  if (!std::isfinite(static_cast<double>(v)))
+  {
+    return;
+  }
+  if (Assign(this->GIISMBias, std::max(static_cast<double>(0), std::min(static_cast<double>(1), v))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIGeometryClamp(double v)
+{
+  if (!std::isfinite(static_cast<double>(v)))
+  {
+    return;
+  }
+  if (Assign(this->GIGeometryClamp, std::max(static_cast<double>(0), std::min(static_cast<double>(1000), v))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIFilter(int v)
+{
+  if (!std::isfinite(static_cast<double>(v)))
+  {
+    return;
+  }
+  if (Assign(this->GIFilter, std::max(static_cast<int>(0), std::min(static_cast<int>(1), v))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIDirect(int v)
+{
+  if (!std::isfinite(static_cast<double>(v)))
+  {
+    return;
+  }
+  if (Assign(this->GIDirect, std::max(static_cast<int>(0), std::min(static_cast<int>(1), v))))
   {
     this->SettingsChanged();
   }

@@ -146,6 +146,60 @@ public:
   //@}
 
   //@{
+  /// Indirect bounces: 0 (direct light only) or 1 (one bounce from virtual point lights). Default 1. One bounce adds VPL seeding, imperfect shadow maps and indirect shading: about 2-3x the direct-only frame time here.
+  void SetGIBounces(int v);
+  vtkGetMacro(GIBounces, int);
+  //@}
+
+  //@{
+  /// Number of virtual point lights, 1-1024. Default 256. More VPLs: smoother indirect light and shadows; indirect shading cost grows linearly (divided by Interleave squared), the shadow-map stage cost does not.
+  void SetGIVPLs(int v);
+  vtkGetMacro(GIVPLs, int);
+  //@}
+
+  //@{
+  /// Side of each VPL's imperfect shadow map in texels (a power of two), 8-512. Default 64. Higher: sharper indirect shadows, more memory (the atlas is ceil(sqrt(VPLs)) tiles wide, at most 8192 texels).
+  void SetGIISMResolution(int v);
+  vtkGetMacro(GIISMResolution, int);
+  //@}
+
+  //@{
+  /// Interleaved sampling: S x S sub-images, each shaded by 1/S^2 of the VPLs (1, 2, 4 or 8). Default 4: indirect shading costs 1/16 of S = 1; the geometry-aware filter merges the sub-images.
+  void SetGIInterleave(int v);
+  vtkGetMacro(GIInterleave, int);
+  //@}
+
+  //@{
+  /// Pull-push iterations filling holes in the imperfect shadow maps, 0-8. Default 2 (the paper: 2-3 suffice). Cheap.
+  void SetGIPullPush(int v);
+  vtkGetMacro(GIPullPush, int);
+  //@}
+
+  //@{
+  /// Imperfect-shadow-map depth bias, relative to the distance to the VPL (a slope-scaled part is added automatically). Default 0.03. Higher: less false indirect shadowing, thinner indirect shadows.
+  void SetGIISMBias(double v);
+  vtkGetMacro(GIISMBias, double);
+  //@}
+
+  //@{
+  /// Geometry-term clamp: the VPL-receiver distance in 1/d^2 is at least this many mean point spacings (0 = none). Default 3. Removes fireflies from VPLs next to receivers at the price of a little energy in corners.
+  void SetGIGeometryClamp(double v);
+  vtkGetMacro(GIGeometryClamp, double);
+  //@}
+
+  //@{
+  /// Geometry-aware filter merging the interleaved sub-images (respects depth and normal edges). Default on; off shows the interleave pattern.
+  void SetGIFilter(int v);
+  vtkGetMacro(GIFilter, int);
+  //@}
+
+  //@{
+  /// Direct light in the image; off shows the indirect light alone. Default on.
+  void SetGIDirect(int v);
+  vtkGetMacro(GIDirect, int);
+  //@}
+
+  //@{
   /// Exposure: linear factor on radiance before tone mapping. Default 1.
   void SetGIExposure(double e);
   vtkGetMacro(GIExposure, double);
@@ -217,6 +271,15 @@ protected:
   int GIShadows = 1;
   int GIShadowMapResolution = 1024;
   double GIShadowBias = 1.5;
+  int GIBounces = 1;
+  int GIVPLs = 256;
+  int GIISMResolution = 64;
+  int GIInterleave = 4;
+  int GIPullPush = 2;
+  double GIISMBias = 0.03;
+  double GIGeometryClamp = 3;
+  int GIFilter = 1;
+  int GIDirect = 1;
   double GIExposure = 1.0;
   int GIToneMapping = 3;
   std::string GIAlbedoArray = "Solid Color";

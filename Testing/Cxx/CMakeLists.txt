@@ -6,9 +6,12 @@ set(image_tests
   TestPointGIComposite)
 set(plain_tests
   TestPointGIAnalyticPlane
-  TestPointGIFormulas)
+  TestPointGIFormulas
+  TestPointGISphereFurnace)
+set(extra_sources
+  TestPointGICornellGI)
 
-set(all_tests ${image_tests} ${plain_tests})
+set(all_tests ${image_tests} ${plain_tests} ${extra_sources})
 set(test_sources)
 foreach (t IN LISTS all_tests)
   list(APPEND test_sources "${t}.cxx")
@@ -36,6 +39,13 @@ foreach (t IN LISTS image_tests)
       -T "${POINTGI_TEST_TEMP_DIR}"
       -V "${POINTGI_BASELINE_DIR}/${t}.png")
   set_tests_properties(PointGI.${t} PROPERTIES LABELS "rendering")
+endforeach ()
+foreach (s IN ITEMS 1 4)
+  add_test(NAME PointGI.TestPointGICornellGI-interleave${s}
+    COMMAND PointGICxxTests TestPointGICornellGI --interleave ${s}
+      -T "${POINTGI_TEST_TEMP_DIR}"
+      -V "${POINTGI_BASELINE_DIR}/TestPointGICornellGI-interleave${s}.png")
+  set_tests_properties(PointGI.TestPointGICornellGI-interleave${s} PROPERTIES LABELS "rendering")
 endforeach ()
 foreach (t IN LISTS plain_tests)
   add_test(NAME PointGI.${t} COMMAND PointGICxxTests ${t} -T "${POINTGI_TEST_TEMP_DIR}")

@@ -40,6 +40,7 @@ int TestPointGIAnalyticPlane(int, char*[])
   scene->GetDefaultLight(lp, lf, cutoff, beam, intensity);
   vtkNew<vtkPointGIPass> gi;
   PointGIUseSceneLight(scene, gi);
+  gi->SetBounces(0); // direct light only
 
   vtkNew<vtkRenderer> ren;
   ren->AddActor(actor);

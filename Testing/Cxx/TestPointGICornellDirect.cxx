@@ -28,6 +28,7 @@ int TestPointGICornellDirect(int argc, char* argv[])
   ren->AddActor(actor);
   vtkNew<vtkPointGIPass> gi;
   PointGIUseSceneLight(scene, gi);
+  gi->SetBounces(0); // direct light only
   ren->SetPass(gi);
 
   PointGIUseSceneCamera(scene, ren->GetActiveCamera());

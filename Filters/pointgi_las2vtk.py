@@ -1,0 +1,157 @@
+#!/usr/bin/env python3
+"""Convert a LAS/LAZ file to a binary legacy .vtk POLYDATA (PointGI, issue 7).
+
+    pointgi_las2vtk.py INPUT.las|.laz OUTPUT.vtk
+
+Decoding is laspy's (LAS 1.0-1.4, point formats 0-10) with the lazrs backend for
+LAZ; this script only lays the result out for VTK, so that the C++ reader
+vtkPointGILASReader (ParaView's File > Open, pvpython, pointgi-prepare) can run
+it in the project's venv without ParaView's Python.
+
+Output: double-precision points (scaled and offset coordinates, exactly as in
+the file), one vertex cell per point, and point arrays
+  RGB             unsigned char x3 (from LAS 16-bit colour: values > 255 are
+                  shifted down by 8 bits; files that store 8-bit values in
+                  the 16-bit fields are kept as they are); formats with colour only
+  Intensity       unsigned short
+  Classification  unsigned char
+  ReturnNumber    unsigned char
+  NumberOfReturns unsigned char
+Field data: LASVersion, LASPointFormat, LASScale, LASOffset.
+
+Errors (unreadable, not LAS, corrupt or truncated) print one line starting
+with "pointgi-las: error:" on stderr and exit with status 1.
+"""
+import os
+import sys
+
+
+def fail(msg):
+    sys.stderr.write("pointgi-las: error: %s\n" % msg)
+    sys.exit(1)
+
+
+class LasError(Exception):
+    """A LAS/LAZ file that cannot be used, with a message for the user."""
+
+
+def read_las(path):
+    """Return a dict of numpy arrays read from a LAS/LAZ file (raises LasError)."""
+    try:
+        import numpy as np
+        import laspy
+    except ImportError as e:
+        raise LasError(
+            "laspy is not installed in this Python (%s): run ./pointgi setup (%s)"
+            % (sys.executable, e))
+    if not os.path.isfile(path):
+        raise LasError("cannot read '%s': no such file" % path)
+    size = os.path.getsize(path)
+    try:
+        with laspy.open(path) as f:
+            header = f.header
+            expected = int(header.point_count)
+            if not header.are_points_compressed:
+                need = int(header.offset_to_point_data) + expected * int(header.point_format.size)
+                if size < need:
+                    raise LasError(
+                        "'%s' is truncated: %d points of %d bytes after byte %d need %d bytes, "
+                        "the file has %d" % (path, expected, header.point_format.size,
+                                             header.offset_to_point_data, need, size))
+            las = f.read()
+    except LasError:
+        raise
+    except Exception as e:  # laspy/lazrs raise several types for bad data
+        kind = type(e).__name__
+        raise LasError(
+            "'%s' is not a readable LAS/LAZ file or is corrupt/truncated (%d bytes): %s: %s"
+            % (path, size, kind, e))
+    n = len(las.points)
+    if n != expected:
+        raise LasError(
+            "'%s' is truncated: the header announces %d points, %d could be read"
+            % (path, expected, n))
+    x = np.asarray(las.x, dtype=np.float64)
+    y = np.asarray(las.y, dtype=np.float64)
+    z = np.asarray(las.z, dtype=np.float64)
+    out = {
+        "points": np.column_stack([x, y, z]),
+        "Intensity": np.asarray(las.intensity, dtype=np.uint16),
+        "Classification": np.asarray(las.classification, dtype=np.uint8),
+        "ReturnNumber": np.asarray(las.return_number, dtype=np.uint8),
+        "NumberOfReturns": np.asarray(las.number_of_returns, dtype=np.uint8),
+        "version": str(header.version),
+        "point_format": int(header.point_format.id),
+        "scales": np.asarray(header.scales, dtype=np.float64),
+        "offsets": np.asarray(header.offsets, dtype=np.float64),
+    }
+    names = set(las.point_format.dimension_names)
+    if {"red", "green", "blue"} <= names:
+        rgb = np.column_stack([np.asarray(las.red), np.asarray(las.green),
+                               np.asarray(las.blue)]).astype(np.uint16)
+        if n and rgb.max() > 255:
+            rgb = rgb >> 8
+        out["RGB"] = rgb.astype(np.uint8)
+    if n and not np.all(np.isfinite(out["points"])):
+        raise LasError("'%s' has non-finite coordinates (corrupt header scales/offsets?)" % path)
+    return out
+
+
+def write_vtk(data, path):
+    """Binary legacy VTK (big-endian), classic cell layout (readable by VTK 9.2)."""
+    import numpy as np
+    pts = data["points"]
+    n = pts.shape[0]
+    with open(path, "wb") as f:
+        w = f.write
+        w(b"# vtk DataFile Version 3.0\nPointGI LAS/LAZ import\nBINARY\nDATASET POLYDATA\n")
+        w(b"FIELD FieldData 4\n")
+        for name, arr, typ in (("LASScale", data["scales"], "double"),
+                               ("LASOffset", data["offsets"], "double")):
+            w(("%s 3 1 %s\n" % (name, typ)).encode())
+            w(np.asarray(arr, dtype=">f8").tobytes())
+            w(b"\n")
+        w(b"LASPointFormat 1 1 int\n")
+        w(np.asarray([data["point_format"]], dtype=">i4").tobytes())
+        w(b"\n")
+        major, minor = (data["version"].split(".") + ["0"])[:2]
+        w(b"LASVersion 2 1 int\n")
+        w(np.asarray([int(major), int(minor)], dtype=">i4").tobytes())
+        w(b"\n")
+        w(("POINTS %d double\n" % n).encode())
+        w(np.ascontiguousarray(pts, dtype=">f8").tobytes())
+        w(b"\n")
+        if n:
+            cells = np.empty((n, 2), dtype=">i4")
+            cells[:, 0] = 1
+            cells[:, 1] = np.arange(n, dtype=np.int64)
+            w(("VERTICES %d %d\n" % (n, 2 * n)).encode())
+            w(cells.tobytes())
+            w(b"\n")
+        arrays = [(k, data[k], t) for k, t in (
+            ("RGB", "unsigned_char"), ("Intensity", "unsigned_short"),
+            ("Classification", "unsigned_char"), ("ReturnNumber", "unsigned_char"),
+            ("NumberOfReturns", "unsigned_char")) if k in data]
+        w(("POINT_DATA %d\nFIELD PointArrays %d\n" % (n, len(arrays))).encode())
+        be = {"unsigned_char": ">u1", "unsigned_short": ">u2"}
+        for name, arr, typ in arrays:
+            comps = arr.shape[1] if arr.ndim == 2 else 1
+            w(("%s %d %d %s\n" % (name, comps, n, typ)).encode())
+            w(np.ascontiguousarray(arr, dtype=be[typ]).tobytes())
+            w(b"\n")
+
+
+def main(argv):
+    if len(argv) != 3 or argv[1] in ("-h", "--help"):
+        sys.stderr.write("usage: pointgi_las2vtk.py INPUT.las|.laz OUTPUT.vtk\n")
+        return 2
+    try:
+        data = read_las(argv[1])
+    except LasError as e:
+        fail(str(e))
+    write_vtk(data, argv[2])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

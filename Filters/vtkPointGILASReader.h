@@ -1,0 +1,59 @@
+/**
+ * @class   vtkPointGILASReader
+ * @brief   Reads ASPRS LAS/LAZ LiDAR files (LAS 1.0-1.4, point formats 0-10).
+ *
+ * Decoding is done by laspy (with the lazrs LAZ backend) in the project's venv:
+ * the reader runs Filters/pointgi_las2vtk.py in that Python (POINTGI_PYTHON and
+ * POINTGI_LAS2VTK override the build-time paths) into a temporary binary
+ * legacy .vtk and reads it back. This keeps ParaView's own Python out of the
+ * way (Debian's ParaView 5.11 Python-algorithm decorators fail under Python
+ * 3.11: `inspect.getargspec` is gone) and works the same in the GUI, pvpython,
+ * pvserver and the CLI.
+ *
+ * Output: vtkPolyData with double-precision points (the file's scaled
+ * coordinates, georeferenced values kept), one vertex cell per point, point
+ * arrays RGB (unsigned char x3; only for formats with colour), Intensity
+ * (unsigned short), Classification, ReturnNumber, NumberOfReturns (unsigned
+ * char), field data LASScale, LASOffset, LASPointFormat, LASVersion.
+ * Unreadable, corrupt or truncated files give an error naming the file and the
+ * cause (GetLastErrorMessage()) and an empty output.
+ */
+#ifndef vtkPointGILASReader_h
+#define vtkPointGILASReader_h
+
+#include "PointGIFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string> // for error message
+
+class POINTGIFILTERS_EXPORT vtkPointGILASReader : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkPointGILASReader* New();
+  vtkTypeMacro(vtkPointGILASReader, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+
+  /// 1 when the name ends in .las or .laz (case-insensitive).
+  static int CanReadFile(const char* fname);
+
+  /// Message of the last failure ("" after a success).
+  const char* GetLastErrorMessage() const { return this->LastError.c_str(); }
+
+protected:
+  vtkPointGILASReader();
+  ~vtkPointGILASReader() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* FileName = nullptr;
+  std::string LastError;
+
+private:
+  vtkPointGILASReader(const vtkPointGILASReader&) = delete;
+  void operator=(const vtkPointGILASReader&) = delete;
+};
+
+#endif

@@ -1,0 +1,65 @@
+#include "vtkPointGIFilterPass.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkPointGIFrameResources.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "pointgi_filter_fs.h"
+#include "pointgi_fullscreen_vs.h"
+
+vtkStandardNewMacro(vtkPointGIFilterPass);
+
+//------------------------------------------------------------------------------
+void vtkPointGIFilterPass::Render(const vtkRenderState*)
+{
+  vtkPointGIFrameResources* r = this->Resources;
+  if (r->Indirect.Textures.empty())
+  {
+    return;
+  }
+  r->BeginStage(this->GetStageName());
+  const int w = r->ViewportSize[0];
+  const int h = r->ViewportSize[1];
+  vtkOpenGLState* ostate = r->Context->GetState();
+  ostate->PushFramebufferBindings();
+  vtkOpenGLState::ScopedglViewport vsaver(ostate);
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglBlendFuncSeparate bfSaver(ostate);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFunc(GL_ONE, GL_ONE); // added to the direct light
+  r->RadianceFBO->Bind();
+  r->RadianceFBO->ActivateDrawBuffers(1);
+  ostate->vtkglViewport(0, 0, w, h);
+  vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_filter_fs);
+  if (p)
+  {
+    vtkTextureObject* ind = r->Indirect.Textures[0];
+    ind->Activate();
+    r->CameraGBuffer.Normal->Activate();
+    r->CameraGBuffer.Position->Activate();
+    p->SetUniformi("uIndirect", ind->GetTextureUnit());
+    p->SetUniformi("uNormal", r->CameraGBuffer.Normal->GetTextureUnit());
+    p->SetUniformi("uPosition", r->CameraGBuffer.Position->GetTextureUnit());
+    p->SetUniformi("uInterleave", r->Frame.Interleave);
+    p->SetUniformi("uFilter", r->Frame.Filter ? 1 : 0);
+    p->SetUniformf("uDepthTolerance", 0.05f);
+    p->SetUniformf("uNormalTolerance", 0.9f);
+    float size[2] = { static_cast<float>(w), static_cast<float>(h) };
+    p->SetUniform2f("uSize", size);
+    r->DrawFullScreen();
+    r->CameraGBuffer.Position->Deactivate();
+    r->CameraGBuffer.Normal->Deactivate();
+    ind->Deactivate();
+  }
+  ostate->PopFramebufferBindings();
+  r->EndStage(this->GetStageName());
+}

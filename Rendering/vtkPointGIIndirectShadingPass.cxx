@@ -1,0 +1,74 @@
+#include "vtkPointGIIndirectShadingPass.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkPointGIFrameResources.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "pointgi_fullscreen_vs.h"
+#include "pointgi_indirect_fs.h"
+
+#include <vector>
+
+vtkStandardNewMacro(vtkPointGIIndirectShadingPass);
+
+//------------------------------------------------------------------------------
+void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
+{
+  vtkPointGIFrameResources* r = this->Resources;
+  r->BeginStage(this->GetStageName());
+  const int w = r->ViewportSize[0];
+  const int h = r->ViewportSize[1];
+  r->EnsureTarget(r->Indirect, w, h, 1, GL_RGBA32F, false);
+  vtkTextureObject* ism = r->GetShadingISM();
+
+  vtkOpenGLState* ostate = r->Context->GetState();
+  ostate->PushFramebufferBindings();
+  vtkOpenGLState::ScopedglViewport vsaver(ostate);
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_BLEND);
+  r->BindTarget(r->Indirect);
+  vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_indirect_fs);
+  if (p && ism && r->VPLs.Textures.size() == 5)
+  {
+    vtkPointGIFrameResources::GBuffer& cam = r->CameraGBuffer;
+    std::vector<std::pair<const char*, vtkTextureObject*>> textures = { { "uAlbedo", cam.Albedo },
+      { "uNormal", cam.Normal }, { "uPosition", cam.Position },
+      { "uVPLPosition", r->VPLs.Textures[0] }, { "uVPLNormal", r->VPLs.Textures[1] },
+      { "uVPLAlbedo", r->VPLs.Textures[2] }, { "uVPLFlux", r->VPLs.Textures[3] },
+      { "uVPLIncident", r->VPLs.Textures[4] }, { "uISM", ism } };
+    for (auto& t : textures)
+    {
+      t.second->Activate();
+      p->SetUniformi(t.first, t.second->GetTextureUnit());
+    }
+    const double spacing = r->Frame.MeanSpacing;
+    const double dmin = r->Frame.GeometryClamp * spacing;
+    p->SetUniformi("uNumberOfVPLs", r->Frame.NumberOfVPLs);
+    p->SetUniformi("uInterleave", r->Frame.Interleave);
+    p->SetUniformi("uTilesPerRow", r->ISMTilesPerRow);
+    p->SetUniformf("uTileResolution", static_cast<float>(r->Frame.ISMResolution));
+    p->SetUniformf("uISMBias", static_cast<float>(r->Frame.ISMBias));
+    p->SetUniformf("uFilledScale", static_cast<float>(1 << r->ISMFilled.size()));
+    p->SetUniformf("uISMSlack", static_cast<float>(spacing));
+    p->SetUniformi("uVisibility", r->Frame.IndirectVisibility ? 1 : 0);
+    p->SetUniformf("uMinDistance2", static_cast<float>(dmin * dmin));
+    p->SetUniform3f("uEye", r->Camera.Eye);
+    p->SetUniform3f("uViewDir", r->Camera.ViewDirection);
+    p->SetUniformi("uOrtho", r->Camera.Orthographic);
+    r->DrawFullScreen();
+    for (auto& t : textures)
+    {
+      t.second->Deactivate();
+    }
+  }
+  ostate->PopFramebufferBindings();
+  r->EndStage(this->GetStageName());
+}

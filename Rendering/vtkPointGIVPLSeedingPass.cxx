@@ -1,0 +1,63 @@
+#include "vtkPointGIVPLSeedingPass.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkPointGIFrameResources.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "pointgi_fullscreen_vs.h"
+#include "pointgi_vpl_seed_fs.h"
+
+vtkStandardNewMacro(vtkPointGIVPLSeedingPass);
+
+//------------------------------------------------------------------------------
+void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
+{
+  vtkPointGIFrameResources* r = this->Resources;
+  r->BeginStage(this->GetStageName());
+  const int n = r->Frame.NumberOfVPLs;
+  r->EnsureTarget(r->VPLs, n, 1, 5, GL_RGBA32F, false);
+  vtkPointGIFrameResources::GBuffer& light = r->LightGBuffer;
+
+  vtkOpenGLState* ostate = r->Context->GetState();
+  ostate->PushFramebufferBindings();
+  vtkOpenGLState::ScopedglViewport vsaver(ostate);
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_BLEND);
+  r->BindTarget(r->VPLs);
+  vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_vpl_seed_fs);
+  if (p && light.Importance)
+  {
+    int levels = 0;
+    while ((1 << levels) < light.Size[0])
+    {
+      ++levels;
+    }
+    light.Importance->Activate();
+    light.Albedo->Activate();
+    light.Normal->Activate();
+    light.Position->Activate();
+    p->SetUniformi("uImportance", light.Importance->GetTextureUnit());
+    p->SetUniformi("uLightAlbedo", light.Albedo->GetTextureUnit());
+    p->SetUniformi("uLightNormal", light.Normal->GetTextureUnit());
+    p->SetUniformi("uLightPosition", light.Position->GetTextureUnit());
+    p->SetUniformi("uLevels", levels);
+    p->SetUniformi("uNumberOfVPLs", n);
+    p->SetUniform3f("uIntensity", r->Spot.Intensity);
+    p->SetUniform3f("uLightPos", r->Spot.Position);
+    r->DrawFullScreen();
+    light.Position->Deactivate();
+    light.Normal->Deactivate();
+    light.Albedo->Deactivate();
+    light.Importance->Deactivate();
+  }
+  ostate->PopFramebufferBindings();
+  r->EndStage(this->GetStageName());
+}

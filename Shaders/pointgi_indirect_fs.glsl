@@ -1,0 +1,110 @@
+// PointGI indirect shading: one bounce from the VPLs, per camera G-buffer texel.
+//
+//   L_ind(x) = sum_j pgiVPLRadiance(x, VPL j) * V_j(x)
+//
+// Interleaved sampling (Keller and Heidrich 2001; paper, 4.4): the image is S x S
+// interleaved sub-images; pixel (px, py) belongs to sub-image k = (px mod S) +
+// S (py mod S) and is shaded only by the VPLs j = k, k + S^2, k + 2 S^2, ... The
+// subset's sum is scaled by N / |subset| so that every sub-image is an unbiased
+// estimate; the geometry-aware filter then merges neighbouring sub-images. (The
+// sub-images are not copied into separate tiles: on a CPU rasterizer that copy
+// buys nothing, the arithmetic is the same.)
+//
+// Visibility V_j from VPL j's imperfect shadow map: the receiver is lit when its
+// distance to the VPL is at most the map's distance s in that direction times
+// (1 + b), plus one point spacing; a hole (0) counts as lit. The relative bias
+//   b = uISMBias + tan(theta) * dtheta,   dtheta = (4 / R) / (1 + |m|^2) * 2^k
+// adds the change of the distance across one texel of a surface seen at angle
+// theta from the VPL's normal (dtheta: the texel's angular size; k = 0 for a
+// splatted texel, k = pull-push levels for a filled one, stored negated).
+
+in vec2 vUV;
+
+uniform sampler2D uAlbedo;
+uniform sampler2D uNormal;
+uniform sampler2D uPosition;
+uniform sampler2D uVPLPosition;
+uniform sampler2D uVPLNormal;
+uniform sampler2D uVPLAlbedo;
+uniform sampler2D uVPLFlux;
+uniform sampler2D uVPLIncident;
+uniform sampler2D uISM;          // filled atlas level 0 (distance)
+uniform int uNumberOfVPLs;
+uniform int uInterleave;
+uniform int uTilesPerRow;
+uniform float uTileResolution;
+uniform float uFilledScale;      // 2^(pull-push levels)
+uniform float uISMBias;
+uniform float uISMSlack;         // world units
+uniform int uVisibility;         // 0: V = 1 (reference comparisons)
+uniform float uMinDistance2;     // geometry-term clamp: d^2 >= this
+uniform vec3 uEye;
+uniform vec3 uViewDir;
+uniform int uOrtho;
+
+layout(location = 0) out vec4 outIndirect;
+
+float pgiISMVisibility(int j, vec3 X, vec3 Y, vec3 nY)
+{
+  vec3 d = X - Y;
+  float dist = length(d);
+  vec2 m = pgiParaboloidProject(d / dist, nY);
+  vec2 tile = vec2(float(j % uTilesPerRow), float(j / uTilesPerRow)) * uTileResolution;
+  vec2 pix = tile + (0.5 * m + 0.5) * uTileResolution;
+  ivec2 t = clamp(ivec2(pix), ivec2(tile), ivec2(tile) + ivec2(int(uTileResolution) - 1));
+  float stored = texelFetch(uISM, t, 0).r;
+  if (stored == 0.0)
+  {
+    return 1.0;
+  }
+  float z = max(dot(d / dist, nY), 1e-3);
+  float tanTheta = min(sqrt(max(1.0 - z * z, 0.0)) / z, 10.0);
+  float dTheta = (4.0 / uTileResolution) / (1.0 + dot(m, m)) * (stored < 0.0 ? uFilledScale : 1.0);
+  float b = uISMBias + tanTheta * dTheta;
+  return (dist <= abs(stored) * (1.0 + b) + uISMSlack) ? 1.0 : 0.0;
+}
+
+void main()
+{
+  ivec2 pix = ivec2(gl_FragCoord.xy);
+  vec4 pos = texelFetch(uPosition, pix, 0);
+  if (pos.a <= 0.0)
+  {
+    outIndirect = vec4(0.0);
+    return;
+  }
+  vec4 alb = texelFetch(uAlbedo, pix, 0);
+  vec4 nrm = texelFetch(uNormal, pix, 0);
+  vec3 N = normalize(nrm.xyz);
+  vec3 V = (uOrtho == 1) ? -uViewDir : normalize(uEye - pos.xyz);
+  int S = uInterleave;
+  int K = S * S;
+  int k = (pix.x % S) + S * (pix.y % S);
+  vec3 L = vec3(0.0);
+  int count = 0;
+  for (int j = k; j < uNumberOfVPLs; j += K)
+  {
+    ++count;
+    vec4 Y = texelFetch(uVPLPosition, ivec2(j, 0), 0);
+    if (Y.a <= 0.0)
+    {
+      continue;
+    }
+    vec4 nY = texelFetch(uVPLNormal, ivec2(j, 0), 0);
+    vec4 aY = texelFetch(uVPLAlbedo, ivec2(j, 0), 0);
+    vec3 flux = texelFetch(uVPLFlux, ivec2(j, 0), 0).rgb;
+    vec3 inY = texelFetch(uVPLIncident, ivec2(j, 0), 0).xyz;
+    vec3 c = pgiVPLRadiance(pos.xyz, N, V, alb.rgb, alb.a, nrm.a, Y.xyz, nY.xyz, aY.rgb, nY.a,
+      aY.a, inY, flux, uMinDistance2);
+    if (uVisibility == 1 && (c.r + c.g + c.b) > 0.0)
+    {
+      c *= pgiISMVisibility(j, pos.xyz, Y.xyz, nY.xyz);
+    }
+    L += c;
+  }
+  if (count > 0)
+  {
+    L *= float(uNumberOfVPLs) / float(count);
+  }
+  outIndirect = vec4(L, 1.0);
+}

@@ -1,0 +1,34 @@
+# LiDAR tests (issue 7), label "lidar", on real airborne data shipped in laspy's
+# source distribution (Testing/Data/LiDAR/README.md): the reader, normals on
+# ground points, and a GI render through `./pointgi render` against a baseline.
+# Run under Xvfb: xvfb-run -a -s "-screen 0 1280x1024x24" ctest -L lidar
+set(_tile "${POINTGI_TEST_DATA_DIR}/LiDAR/autzen_trim.laz")
+set(_tmp "${POINTGI_TEST_TEMP_DIR}/LiDAR")
+file(MAKE_DIRECTORY "${_tmp}")
+
+find_program(POINTGI_PVPYTHON NAMES pvpython HINTS /usr/bin)
+if (POINTGI_PVPYTHON)
+  foreach (_test IN ITEMS TestLiDARReader TestLiDARGroundNormals)
+    add_test(NAME PointGI.LiDAR.${_test}
+      COMMAND "${POINTGI_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/${_test}.py"
+        --plugin "$<TARGET_FILE:PointGI>" --data "${_tile}" --temp-dir "${_tmp}")
+    set_tests_properties(PointGI.LiDAR.${_test} PROPERTIES
+      LABELS "lidar" TIMEOUT 120
+      FAIL_REGULAR_EXPRESSION "FAILED:;Traceback")
+  endforeach ()
+endif ()
+
+add_executable(pointgi-lidar-check-image pointgi_lidar_check_image.cxx)
+target_link_libraries(pointgi-lidar-check-image PRIVATE
+  VTK::CommonCore VTK::IOImage VTK::ImagingCore OpenEXR::OpenEXR)
+
+# The render goes through the user's command, ./pointgi render, with this build.
+add_test(NAME PointGI.LiDAR.Render
+  COMMAND ${CMAKE_COMMAND}
+    "-DPOINTGI=${PROJECT_SOURCE_DIR}/pointgi" "-DBUILD=${CMAKE_BINARY_DIR}"
+    "-DTILE=${_tile}" "-DOUT=${_tmp}/lidar_render"
+    "-DCHECK=$<TARGET_FILE:pointgi-lidar-check-image>"
+    "-DBASELINE=${POINTGI_BASELINE_DIR}/lidar_autzen_rgb.png"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/check_lidar_render.cmake")
+set_tests_properties(PointGI.LiDAR.Render PROPERTIES
+  LABELS "lidar" TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAILED:")

@@ -1,0 +1,81 @@
+"""LAS/LAZ reader of the PointGI plugin (issue 7) on real data: laspy's
+autzen_trim.laz (110,000 airborne points, Testing/Data/LiDAR/README.md).
+Opens it through ParaView's reader factory (File > Open), checks point count,
+precision and attribute ranges, and that truncated/corrupt files give a clear error."""
+import argparse
+import os
+import sys
+
+from paraview.simple import LoadPlugin, OpenDataFile, servermanager
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--plugin", required=True)
+ap.add_argument("--data", required=True)
+ap.add_argument("--temp-dir", required=True)
+args = ap.parse_args()
+os.makedirs(args.temp_dir, exist_ok=True)
+LoadPlugin(args.plugin, remote=False, ns=globals())
+
+failures = []
+
+
+def check(cond, msg):
+    print(("ok: " if cond else "FAILED: ") + msg)
+    if not cond:
+        failures.append(msg)
+
+
+reader = OpenDataFile(args.data)
+check(reader is not None and reader.GetXMLName() == "PointGILASReader",
+      "OpenDataFile picks the PointGI LAS/LAZ reader (got %s)" % (reader and reader.GetXMLName()))
+reader.UpdatePipeline()
+d = servermanager.Fetch(reader)
+check(d.GetNumberOfPoints() == 110000, "110000 points (got %d)" % d.GetNumberOfPoints())
+check(d.GetNumberOfVerts() == 110000, "one vertex cell per point")
+check(d.GetPoints().GetDataType() == 11, "double-precision points")
+b = d.GetBounds()
+check(abs(b[0] - 636001.76) < 0.006 and abs(b[1] - 637179.22) < 0.006 and abs(b[4] - 406.26) < 0.006,
+      "georeferenced bounds kept to the file's 0.01 scale: %s" % (b,))
+p = d.GetPoint(5)
+check(abs(p[0] * 100 - round(p[0] * 100)) < 1e-4, "coordinates on the 0.01 grid (x = %.6f)" % p[0])
+pd = d.GetPointData()
+expect = {  # name: (VTK type name, components, min, max)
+    "RGB": ("unsigned char", 3, 40, 236),
+    "Intensity": ("unsigned short", 1, 0, 254),
+    "Classification": ("unsigned char", 1, 1, 2),
+    "ReturnNumber": ("unsigned char", 1, 1, 4),
+}
+for name, (typ, comps, lo, hi) in expect.items():
+    a = pd.GetArray(name)
+    if a is None:
+        check(False, "array %s present" % name)
+        continue
+    rng = [a.GetRange(c) for c in range(comps)]
+    check(a.GetDataTypeAsString() == typ and a.GetNumberOfComponents() == comps,
+          "%s is %s x%d" % (name, typ, comps))
+    check(min(r[0] for r in rng) == lo and max(r[1] for r in rng) == hi,
+          "%s range [%g, %g] (got %s)" % (name, lo, hi, rng))
+ground = sum(1 for i in range(d.GetNumberOfPoints()) if pd.GetArray("Classification").GetValue(i) == 2)
+check(ground == 26107, "26107 ground (class 2) points (got %d)" % ground)
+
+# corrupt and truncated files: a clear error, no crash, empty output
+with open(args.data, "rb") as f:
+    blob = f.read()
+cases = {
+    "truncated.laz": (blob[: len(blob) // 2], "corrupt/truncated"),
+    "notlas.las": (b"this is not a LAS file at all" * 10, "Invalid file signature"),
+}
+for name, (content, needle) in cases.items():
+    path = os.path.join(args.temp_dir, name)
+    with open(path, "wb") as f:
+        f.write(content)
+    r = OpenDataFile(path)
+    r.UpdatePipeline()
+    r.UpdatePropertyInformation()
+    msg = r.GetProperty("LastErrorMessage").GetElement(0)
+    check(needle in msg and name in msg, "%s: clear error (%r)" % (name, msg))
+    check(servermanager.Fetch(r).GetNumberOfPoints() == 0, "%s: empty output" % name)
+
+if failures:
+    sys.exit(1)
+print("all reader checks passed")

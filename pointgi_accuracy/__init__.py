@@ -1,0 +1,7 @@
+"""PointGI accuracy tools (issue 5): path-traced references (Mitsuba 3) built from
+the scene description that `pointgi-scene` prints, error metrics, and the analytic
+checks (furnace sphere, lit plane).
+
+Modules: scene (JSON, camera rays, analytic values), exr (read/write), metrics,
+reference (Mitsuba renders, per-bounce images, noise, cache).
+"""
