@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""PointGI benchmarks (run on demand: ./pointgi bench [direct]; never by ctest).
+"""PointGI benchmarks (run on demand: ./pointgi bench [direct|indirect]; never by ctest).
 
 direct: for 100k and 1M points of the Cornell scene at 1280x720, the median
 frame time of VTK's plain point mapper (--plain) and of PointGI direct lighting,
@@ -60,9 +60,65 @@ def direct(opts):
         opts.frames, opts.repeats, opts.width, opts.height, out))
 
 
+def furnace(args):
+    """Runs the sphere-furnace check (the test driver prints its measurement)."""
+    exe = os.path.join(BUILD, "bin", "PointGICxxTests")
+    out = subprocess.run([exe, "TestPointGISphereFurnace"] + args, stdout=subprocess.PIPE,
+                         stderr=subprocess.STDOUT, text=True).stdout
+    for line in out.splitlines():
+        if line.startswith("furnace:"):
+            off = float(line.split("(")[1].split("%")[0])
+            spread = float(line.split("spread sd/mean ")[1].split("%")[0])
+            return off, spread
+    raise RuntimeError("furnace run failed:\n" + out)
+
+
+def indirect(opts):
+    """One bounce: ISM stage time against VPL count (fixed point count), frame
+    time and furnace error against interleave and VPL count, clamp bias."""
+    common = ["--scene", "cornell", "--points", str(opts.points[0]), "--width", str(opts.width),
+              "--height", str(opts.height), "--bounces", "1"]
+    res = {"ism": [], "sweep": [], "clamp": []}
+    print("ISM stage (GPU ms) against VPL count, %d points:\n" % opts.points[0])
+    print("| VPLs | ISM (ms) | pull-push (ms) | ratio to 64 VPLs |")
+    print("|---|---|---|---|")
+    base = None
+    for n in (64, 256, 1024):
+        runs = [render(common + ["--vpls", str(n)], opts.frames) for _ in range(opts.repeats)]
+        ism = sorted(r["stages_gpu_ms"]["ism"] for r in runs)[len(runs) // 2]
+        pp = sorted(r["stages_gpu_ms"].get("pull-push", 0) for r in runs)[len(runs) // 2]
+        base = base or ism
+        res["ism"].append({"vpls": n, "ism_ms": ism, "pull_push_ms": pp})
+        print("| %d | %.1f | %.1f | %.2f |" % (n, ism, pp, ism / base))
+    print("\nFrame time (Cornell, %dx%d) and sphere-furnace error against interleave S and VPLs:\n"
+          % (opts.width, opts.height))
+    print("| VPLs | S | frame (ms) | indirect shading (ms) | furnace error | furnace spread |")
+    print("|---|---|---|---|---|---|")
+    for n in (64, 256, 1024):
+        for s in (1, 2, 4, 8):
+            r = render(common + ["--vpls", str(n), "--interleave", str(s)], opts.frames)
+            off, spread = furnace(["--vpls", str(n), "--interleave", str(s)])
+            res["sweep"].append({"vpls": n, "interleave": s, "frame_ms": r["median_frame_ms"],
+                                 "indirect_ms": r["stages_gpu_ms"]["indirect-shading"],
+                                 "furnace_error_pct": off, "furnace_spread_pct": spread})
+            print("| %d | %d | %.0f | %.0f | %+.2f%% | %.2f%% |" % (
+                n, s, r["median_frame_ms"], r["stages_gpu_ms"]["indirect-shading"], off, spread))
+    print("\nBias of the geometry-term clamp on the furnace (pixels beyond the lit cap):\n")
+    print("| clamp (mean spacings) | furnace error |")
+    print("|---|---|")
+    for c in (0, 1, 3, 10, 30):
+        off, spread = furnace(["--clamp", str(c)])
+        res["clamp"].append({"clamp": c, "furnace_error_pct": off})
+        print("| %g | %+.2f%% |" % (c, off))
+    out = os.path.join(ROOT, "Benchmarks", "results", "indirect.json")
+    with open(out, "w") as f:
+        json.dump(res, f, indent=2)
+    print("\n(median of %d frames; JSON in %s)" % (opts.frames, out))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("suite", nargs="?", default="direct", choices=["direct"])
+    ap.add_argument("suite", nargs="?", default="direct", choices=["direct", "indirect"])
     ap.add_argument("--points", type=int, nargs="+", default=[100000, 1000000])
     ap.add_argument("--width", type=int, default=1280)
     ap.add_argument("--height", type=int, default=720)
@@ -71,7 +127,10 @@ def main():
     opts = ap.parse_args()
     if not os.path.exists(RENDER):
         sys.exit("pointgi bench: %s is not built; run ./pointgi setup" % RENDER)
-    direct(opts)
+    if opts.suite == "indirect":
+        indirect(opts)
+    else:
+        direct(opts)
 
 
 if __name__ == "__main__":
