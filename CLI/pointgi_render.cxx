@@ -717,6 +717,9 @@ int Run(const Options& o)
     cam->SetViewAngle(o.CamAngle);
   }
   cam->OrthogonalizeViewUp();
+  // Near/far planes from the data (VTK does not reset them when the camera moves;
+  // stale ones would let the frustum culler drop the cloud).
+  ren->ResetCameraClippingRange(data->GetBounds());
 
   // Light
   double lp[3], lf[3], cutoff, beam, intensity;

@@ -7,7 +7,11 @@ set(image_tests
 set(plain_tests
   TestPointGIAnalyticPlane
   TestPointGIFormulas
-  TestPointGISphereFurnace)
+  TestPointGISphereFurnace
+  TestPointGIVPLReference
+  TestPointGIISMUnits
+  TestPointGIVPLSeeding
+  TestPointGIIndirectShadow)
 set(extra_sources
   TestPointGICornellGI)
 
