@@ -16,6 +16,8 @@
 // texelArea: the texel's area on the image plane at unit distance), times how
 // much of it the surface reflects, raised for glossy surfaces (paper, 4.1):
 //   importance = lum(I) * g * (lum(albedo) + ks * min(1 + shininess / 16, 16)).
+// A splat the light sees from behind (its normal flipped) occludes the light
+// but receives none: importance and flux weight 0, so no VPL sits on it.
 // VPL seeding samples texels in proportion to it; the VPLs carry
 // I * g / (N p), which keeps the estimator unbiased for any importance.
 
@@ -24,6 +26,7 @@ in vec3 vWorld;
 flat in vec3 vNormal;
 flat in vec4 vAlbedoShininess;
 flat in float vKs;
+flat in float vFlipped;
 
 uniform vec3 uEye;
 uniform vec3 uViewDir;
@@ -49,7 +52,7 @@ void main()
   outAlbedo = vec4(vAlbedoShininess.rgb, vKs);
   outNormal = vec4(vNormal, vAlbedoShininess.a);
   outPosition = vec4(vWorld, max(depth, 1e-30));
-  if (uImportance == 1)
+  if (uImportance == 1 && vFlipped < 0.5)
   {
     vec3 toP = normalize(vWorld - uEye);
     float cosA = max(dot(toP, uViewDir), 0.0);

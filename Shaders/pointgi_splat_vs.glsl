@@ -32,6 +32,7 @@ out vec3 vWorld;             // world position relative to the origin
 flat out vec3 vNormal;
 flat out vec4 vAlbedoShininess;
 flat out float vKs;
+flat out float vFlipped;     // 1 when the normal was flipped to face the eye
 
 const vec2 pgiCorners[6] = vec2[](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(1.0, 1.0),
   vec2(-1.0, -1.0), vec2(1.0, 1.0), vec2(-1.0, 1.0));
@@ -45,6 +46,7 @@ void main()
 
   vec3 toEye = (uOrtho == 1) ? -uViewDir : normalize(uEye - pr.xyz);
   vec3 n = nk.xyz;
+  vFlipped = 0.0;
   if (dot(n, n) < 0.25)
   {
     n = toEye;
@@ -62,6 +64,7 @@ void main()
       return;
     }
     n = -n;
+    vFlipped = 1.0;
   }
   // Orthonormal basis around n (Duff et al. 2017, branchless).
   float s = (n.z >= 0.0) ? 1.0 : -1.0;
