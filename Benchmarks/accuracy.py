@@ -148,7 +148,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="pointgi bench accuracy", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("suite", nargs="?", default="accuracy", choices=["accuracy"])
-    ap.add_argument("--scenes", nargs="+", default=["cornell"], choices=["cornell", "sphere", "plane"])
+    ap.add_argument("--scenes", nargs="+", default=["cornell"], choices=scn.SCENES)
     for name, (flag, typ) in AXES.items():
         ap.add_argument(flag, dest=name, type=typ, nargs="+", default=None)
     ap.add_argument("--width", type=int, default=256)

@@ -20,6 +20,7 @@
 #include "vtkPointData.h"
 #include "vtkPointGIPass.h"
 #include "vtkPointGIPointBuffer.h"
+#include "vtkPointGIPreset.h"
 #include "vtkPointGISceneSource.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
@@ -62,7 +63,8 @@ Input
   INPUT                      .vtp/.vtu (VTK XML), .vtk (legacy) or .ply; points
                              are used whatever cells they have. Normals: the
                              active normals or an array named Normals.
-  --scene NAME               built-in scene: cornell | sphere | plane
+  --scene NAME               built-in scene: cornell | sphere | plane |
+                             cornell-glossy (the tall box glossy: Phong lobe)
   --points N                 points of the built-in scene (default 100000)
   --seed S                   sampling seed of the built-in scene (default 1)
 
@@ -98,7 +100,17 @@ Material and splats
                              them; for clouds without consistently oriented normals
 
 Light transport and display
-  --bounces K                indirect bounces: 0 (direct only) or 1 (default 1)
+  --preset NAME              fast | balanced | quality | custom: sets --bounces,
+                             --vpls, --interleave, --ism-resolution, --pull-push and
+                             --shadow-map-resolution from the measured presets
+                             (README, Presets); flags after it override, custom
+                             changes nothing
+  --bounces K                indirect bounces, 0 (direct only) to 8 (default 2)
+  --bounce-threshold T       stop bouncing when the next bounce carries less than T x
+                             the first bounce's flux, [0, 1] (default 0.01; 0: never)
+  --previous-vpl-only        VPLs pass on only their previous VPL's light (Knecht's
+                             chain; every bounce shades the image) instead of that
+                             plus the spot's direct light (default)
   --vpls N                   virtual point lights, 1..1024 (default 256)
   --ism-resolution R         imperfect shadow map tile size, 8..512 (default 64)
   --interleave S             S x S interleaved sampling, 1|2|4|8 (default 4)
@@ -139,7 +151,9 @@ struct Options
   double AlbedoColor[3] = { 0.7, 0.7, 0.7 };
   double SplatScale = 1.0;
   bool TwoSided = false;
-  int Bounces = 1;
+  int Bounces = 2;
+  double BounceThreshold = 0.01;
+  bool PreviousVPLOnly = false;
   int VPLs = 256;
   int ISMRes = 64;
   int Interleave = 4;
@@ -151,6 +165,7 @@ struct Options
   bool IndirectVisibility = true;
   double Exposure = 1.0;
   std::string ToneMapping = "aces";
+  std::string Preset = "custom";
 };
 
 struct UsageError
@@ -401,6 +416,35 @@ Options Parse(int argc, char* argv[])
     {
       o.Direct = false;
     }
+    else if (a == "--preset")
+    {
+      std::string v = need(i, a);
+      const int preset = vtkPointGIPreset::GetPresetFromName(v.c_str());
+      if (preset < 0)
+      {
+        throw UsageError{ "unknown --preset '" + v + "' (choose " +
+          vtkPointGIPreset::GetPresetNames() + ")" };
+      }
+      o.Preset = vtkPointGIPreset::GetPresetName(preset);
+      vtkPointGIPreset::Settings ps;
+      if (vtkPointGIPreset::GetSettings(preset, ps))
+      {
+        o.Bounces = ps.Bounces;
+        o.VPLs = ps.NumberOfVPLs;
+        o.Interleave = ps.Interleave;
+        o.ISMRes = ps.ISMResolution;
+        o.PullPush = ps.PullPushIterations;
+        o.ShadowRes = ps.ShadowMapResolution;
+      }
+    }
+    else if (a == "--bounce-threshold")
+    {
+      o.BounceThreshold = num(i, a, 0.0, 1.0);
+    }
+    else if (a == "--previous-vpl-only")
+    {
+      o.PreviousVPLOnly = true;
+    }
     else if (a == "--no-indirect-visibility")
     {
       o.IndirectVisibility = false;
@@ -435,11 +479,6 @@ Options Parse(int argc, char* argv[])
   if (!o.Input.empty() && !o.Scene.empty())
   {
     throw UsageError{ "give either INPUT or --scene, not both" };
-  }
-  if (o.Bounces > 1)
-  {
-    throw UsageError{ "--bounces " + std::to_string(o.Bounces) +
-      ": this build renders at most one indirect bounce; use --bounces 0 or 1" };
   }
   return o;
 }
@@ -605,7 +644,8 @@ int Run(const Options& o)
     std::string name = o.Scene.empty() ? "cornell" : o.Scene;
     if (!scene->SetSceneByName(name.c_str()))
     {
-      throw UsageError{ "unknown --scene '" + name + "' (choose cornell, sphere or plane)" };
+      throw UsageError{ "unknown --scene '" + name + "' (choose " +
+        vtkPointGISceneSource::GetSceneNames() + ")" };
     }
     scene->SetNumberOfPoints(o.Points);
     scene->SetSeed(static_cast<unsigned int>(o.Seed));
@@ -768,6 +808,8 @@ int Run(const Options& o)
   gi->SetToneMapping(vtkPointGIPass::GetToneMappingFromName(o.ToneMapping.c_str()));
   gi->SetCollectTimings(!o.Timings.empty());
   gi->SetBounces(o.Bounces);
+  gi->SetBounceThreshold(o.BounceThreshold);
+  gi->SetPreviousVPLOnly(o.PreviousVPLOnly);
   gi->SetNumberOfVPLs(o.VPLs);
   gi->SetISMResolution(o.ISMRes);
   gi->SetInterleave(o.Interleave);
@@ -853,9 +895,20 @@ int Run(const Options& o)
     js << "  \"width\": " << o.Width << ",\n  \"height\": " << o.Height << ",\n";
     js << "  \"frames\": " << o.Frames << ",\n";
     js << "  \"bounces_requested\": " << o.Bounces << ",\n";
-    js << "  \"bounces_run\": " << (o.Plain ? 0 : o.Bounces) << ",\n";
-    js << "  \"vpls\": " << o.VPLs << ",\n  \"interleave\": " << o.Interleave << ",\n";
-    js << "  \"ism_resolution\": " << o.ISMRes << ",\n  \"pull_push\": " << o.PullPush << ",\n";
+    js << "  \"bounces_run\": " << (o.Plain ? 0 : gi->GetLastBouncesRun()) << ",\n";
+    js << "  \"bounce_threshold\": " << o.BounceThreshold << ",\n";
+    js << "  \"previous_vpl_only\": " << (o.PreviousVPLOnly ? "true" : "false") << ",\n";
+    js << "  \"bounce_flux\": [";
+    for (size_t b = 0; !o.Plain && b < gi->GetLastBounceFlux().size(); ++b)
+    {
+      js << (b ? ", " : "") << gi->GetLastBounceFlux()[b];
+    }
+    js << "],\n";
+    // the values the pass holds (after --preset and the flags)
+    js << "  \"preset\": \"" << o.Preset << "\",\n";
+    js << "  \"vpls\": " << gi->GetNumberOfVPLs() << ",\n  \"interleave\": " << gi->GetInterleave() << ",\n";
+    js << "  \"ism_resolution\": " << gi->GetISMResolution() << ",\n  \"pull_push\": " << gi->GetPullPushIterations() << ",\n";
+    js << "  \"shadow_map_resolution\": " << gi->GetShadowMapResolution() << ",\n";
     js << "  \"median_frame_ms\": " << Median(frameMs) << ",\n";
     js << "  \"first_frame_ms\": " << frameMs.front() << ",\n";
     js << "  \"frame_ms\": [";

@@ -9,7 +9,9 @@ set(classes
   vtkPointGILightGBufferPass
   vtkPointGIPass
   vtkPointGIPointBuffer
+  vtkPointGIPreset
   vtkPointGIPullPushPass
+  vtkPointGIRedistributionPass
   vtkPointGISceneSource
   vtkPointGIStagePass
   vtkPointGIVPLSeedingPass)
@@ -32,7 +34,12 @@ set(shader_files
   pointgi_ism_fs.glsl
   pointgi_pullpush_fs.glsl
   pointgi_indirect_fs.glsl
-  pointgi_filter_fs.glsl)
+  pointgi_filter_fs.glsl
+  pointgi_visibility.glsl
+  pointgi_redistribute.glsl
+  pointgi_redistribute_vs.glsl
+  pointgi_redistribute_fs.glsl
+  pointgi_redistribute_finalize_fs.glsl)
 
 set(sources)
 foreach (shader IN LISTS shader_files)

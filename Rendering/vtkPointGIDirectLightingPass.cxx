@@ -52,15 +52,13 @@ void vtkPointGIDirectLightingPass::Render(const vtkRenderState*)
   if (p)
   {
     vtkPointGIFrameResources::GBuffer& cam = r->CameraGBuffer;
-    vtkPointGIFrameResources::GBuffer& light = r->LightGBuffer;
     cam.Albedo->Activate();
     cam.Normal->Activate();
     cam.Position->Activate();
-    light.Position->Activate();
+    vtkTextureObject* shadowMap = r->SetShadowUniforms(p);
     p->SetUniformi("uAlbedo", cam.Albedo->GetTextureUnit());
     p->SetUniformi("uNormal", cam.Normal->GetTextureUnit());
     p->SetUniformi("uPosition", cam.Position->GetTextureUnit());
-    p->SetUniformi("uShadowMap", light.Position->GetTextureUnit());
     p->SetUniform3f("uEye", r->Camera.Eye);
     p->SetUniform3f("uViewDir", r->Camera.ViewDirection);
     p->SetUniformi("uOrtho", r->Camera.Orthographic);
@@ -70,15 +68,12 @@ void vtkPointGIDirectLightingPass::Render(const vtkRenderState*)
     p->SetUniform3f("uIntensity", spot.Intensity);
     p->SetUniformf("uBeamAngle", spot.BeamAngle);
     p->SetUniformf("uCutoffAngle", spot.CutoffAngle);
-    p->SetUniformMatrix4x4("uLightWorldToClip", const_cast<float*>(spot.LightView.WorldToClip));
-    const int res = light.Size[0] > 0 ? light.Size[0] : 1;
-    p->SetUniformf("uShadowTexelAngle", static_cast<float>(2.0 * std::tan(spot.CutoffAngle) / res));
-    p->SetUniformf("uShadowBias", static_cast<float>(r->Frame.ShadowBias));
-    p->SetUniformi("uShadows", r->Frame.Shadows ? 1 : 0);
-    float sms[2] = { static_cast<float>(light.Size[0]), static_cast<float>(light.Size[1]) };
-    p->SetUniform2f("uShadowMapSize", sms);
+    p->SetUniformi("uShadows", (r->Frame.Shadows && shadowMap) ? 1 : 0);
     r->DrawFullScreen();
-    light.Position->Deactivate();
+    if (shadowMap)
+    {
+      shadowMap->Deactivate();
+    }
     cam.Position->Deactivate();
     cam.Normal->Deactivate();
     cam.Albedo->Deactivate();

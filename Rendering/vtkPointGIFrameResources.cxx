@@ -14,6 +14,7 @@
 #include "pointgi_formulas.h"
 #include "pointgi_gbuffer_fs.h"
 #include "pointgi_splat_vs.h"
+#include "pointgi_visibility.h"
 
 #include <cmath>
 #include <vector>
@@ -23,10 +24,11 @@ vtkStandardNewMacro(vtkPointGIFrameResources);
 struct vtkPointGIFrameResources::Internals
 {
   GLuint EmptyVAO = 0;
+  /// One query per run of the stage in a frame (stages of bounces run several times).
   struct Timer
   {
-    vtkOpenGLRenderTimer* Query = nullptr;
-    bool Pending = false;
+    std::vector<vtkOpenGLRenderTimer*> Queries;
+    size_t Used = 0;
   };
   std::map<std::string, Timer> Timers;
 };
@@ -47,7 +49,10 @@ vtkPointGIFrameResources::~vtkPointGIFrameResources()
   }
   for (auto& t : this->Impl->Timers)
   {
-    delete t.second.Query;
+    for (vtkOpenGLRenderTimer* q : t.second.Queries)
+    {
+      delete q;
+    }
   }
 }
 
@@ -237,10 +242,18 @@ void vtkPointGIFrameResources::EnsureRadiance(int width, int height)
 }
 
 //------------------------------------------------------------------------------
-vtkShaderProgram* vtkPointGIFrameResources::ReadyProgram(const char* vs, const char* fs)
+vtkShaderProgram* vtkPointGIFrameResources::ReadyProgram(
+  const char* vs, const char* fs, const char* library)
 {
   std::string header = "#version 450 core\n";
   header += pointgi_formulas;
+  header += "\n";
+  header += pointgi_visibility;
+  if (library)
+  {
+    header += "\n";
+    header += library;
+  }
   header += "\n#line 1\n";
   std::string v = header + vs;
   std::string f = header + fs;
@@ -250,6 +263,44 @@ vtkShaderProgram* vtkPointGIFrameResources::ReadyProgram(const char* vs, const c
     vtkErrorMacro("A PointGI shader failed to compile or link; see the messages above.");
   }
   return p;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPointGIFrameResources::SetShadowUniforms(vtkShaderProgram* p)
+{
+  GBuffer& light = this->LightGBuffer;
+  if (!light.Position)
+  {
+    return nullptr;
+  }
+  light.Position->Activate();
+  p->SetUniformi("uShadowMap", light.Position->GetTextureUnit());
+  p->SetUniformMatrix4x4("uLightWorldToClip", this->Spot.LightView.WorldToClip);
+  const int res = light.Size[0] > 0 ? light.Size[0] : 1;
+  p->SetUniformf(
+    "uShadowTexelAngle", static_cast<float>(2.0 * std::tan(this->Spot.CutoffAngle) / res));
+  p->SetUniformf("uShadowBias", static_cast<float>(this->Frame.ShadowBias));
+  float sms[2] = { static_cast<float>(light.Size[0]), static_cast<float>(light.Size[1]) };
+  p->SetUniform2f("uShadowMapSize", sms);
+  return light.Position;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPointGIFrameResources::SetISMUniforms(vtkShaderProgram* p)
+{
+  vtkTextureObject* ism = this->GetShadingISM();
+  if (!ism)
+  {
+    return nullptr;
+  }
+  ism->Activate();
+  p->SetUniformi("uISM", ism->GetTextureUnit());
+  p->SetUniformi("uTilesPerRow", this->ISMTilesPerRow);
+  p->SetUniformf("uTileResolution", static_cast<float>(this->Frame.ISMResolution));
+  p->SetUniformf("uISMBias", static_cast<float>(this->Frame.ISMBias));
+  p->SetUniformf("uFilledScale", static_cast<float>(1 << this->ISMFilled.size()));
+  p->SetUniformf("uISMSlack", static_cast<float>(this->Frame.MeanSpacing));
+  return ism;
 }
 
 //------------------------------------------------------------------------------
@@ -358,9 +409,9 @@ vtkTextureObject* vtkPointGIFrameResources::GetShadingISM()
 //------------------------------------------------------------------------------
 vtkTextureObject* vtkPointGIFrameResources::GetNamedTexture(const std::string& name)
 {
-  const char* vplNames[5] = { "vpl-position", "vpl-normal", "vpl-albedo", "vpl-flux",
-    "vpl-incident" };
-  for (int i = 0; i < 5; ++i)
+  const char* vplNames[NumberOfVPLTextures] = { "vpl-position", "vpl-normal", "vpl-albedo",
+    "vpl-flux", "vpl-incident", "vpl-direct", "vpl-direct-incident" };
+  for (int i = 0; i < NumberOfVPLTextures; ++i)
   {
     if (name == vplNames[i])
     {
@@ -409,6 +460,12 @@ void vtkPointGIFrameResources::DrawPoints()
 }
 
 //------------------------------------------------------------------------------
+void vtkPointGIFrameResources::VertexFetchBarrier()
+{
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIFrameResources::DrawFullScreen()
 {
   if (!this->Impl->EmptyVAO)
@@ -429,12 +486,13 @@ void vtkPointGIFrameResources::BeginStage(const char* name)
     return;
   }
   Internals::Timer& t = this->Impl->Timers[name];
-  if (!t.Query)
+  if (t.Used == t.Queries.size())
   {
-    t.Query = new vtkOpenGLRenderTimer;
+    t.Queries.push_back(new vtkOpenGLRenderTimer);
   }
-  t.Query->Reset();
-  t.Query->Start();
+  vtkOpenGLRenderTimer* q = t.Queries[t.Used];
+  q->Reset();
+  q->Start();
 }
 
 //------------------------------------------------------------------------------
@@ -445,10 +503,10 @@ void vtkPointGIFrameResources::EndStage(const char* name)
     return;
   }
   Internals::Timer& t = this->Impl->Timers[name];
-  if (t.Query && t.Query->Started())
+  if (t.Used < t.Queries.size() && t.Queries[t.Used]->Started())
   {
-    t.Query->Stop();
-    t.Pending = true;
+    t.Queries[t.Used]->Stop();
+    ++t.Used;
   }
 }
 
@@ -459,10 +517,15 @@ void vtkPointGIFrameResources::GatherTimings()
   for (auto& it : this->Impl->Timers)
   {
     Internals::Timer& t = it.second;
-    if (t.Pending && t.Query)
+    if (t.Used > 0)
     {
-      this->StageTimes[it.first] = t.Query->GetElapsedMilliseconds(); // waits for the query
-      t.Pending = false;
+      double ms = 0.0;
+      for (size_t q = 0; q < t.Used; ++q)
+      {
+        ms += t.Queries[q]->GetElapsedMilliseconds(); // waits for the query
+      }
+      this->StageTimes[it.first] = ms; // all runs of the stage in the frame
+      t.Used = 0;
     }
   }
 }
@@ -513,6 +576,9 @@ void vtkPointGIFrameResources::ReleaseGraphicsResources(vtkWindow* win)
     this->Radiance = nullptr;
   }
   this->ReleaseTarget(this->VPLs, win);
+  this->ReleaseTarget(this->NextVPLs, win);
+  this->ReleaseTarget(this->RedistributionWeights, win);
+  this->ReleaseTarget(this->RedistributionChoice, win);
   this->ReleaseTarget(this->Indirect, win);
   for (Target& t : this->ISMLevels)
   {
@@ -531,10 +597,10 @@ void vtkPointGIFrameResources::ReleaseGraphicsResources(vtkWindow* win)
   }
   for (auto& t : this->Impl->Timers)
   {
-    if (t.second.Query)
+    for (vtkOpenGLRenderTimer* q : t.second.Queries)
     {
-      t.second.Query->ReleaseGraphicsResources();
-      delete t.second.Query;
+      q->ReleaseGraphicsResources();
+      delete q;
     }
   }
   this->Impl->Timers.clear();

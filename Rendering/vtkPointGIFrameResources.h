@@ -15,7 +15,10 @@
  * | LightAlbedo/Normal  | RGBA16F  | light G-buffer        | VPL seeding              |
  * | LightPosition       | RGBA32F  | light G-buffer        | direct (shadow map)      |
  * | LightImportance     | RGBA32F, mipmapped | light G-buffer | VPL seeding (r: importance, g: flux weight) |
- * | VPLPosition/Normal/Albedo/Flux/Incident | RGBA32F, N x 1 | VPL seeding | ISM, indirect |
+ * | VPLs: Position, Normal, Albedo, Flux, Incident, Direct, DirectIncident | RGBA32F, N x 1 | VPL seeding, redistribution | ISM, indirect, redistribution |
+ * | NextVPLs            | as VPLs  | redistribution (then swapped with VPLs) | -    |
+ * | RedistributionWeights | RGBA32F, N x 1 | redistribution (additive) | redistribution |
+ * | RedistributionChoice  | RGBA32F + DEPTH32F, N x 1 | redistribution (depth test) | redistribution |
  * | ISMLevels[k]        | R32F     | ISM (k = 0), pull (k > 0) | pull-push            |
  * | ISMFilled[k]        | R32F     | push                  | indirect (k = 0)         |
  * | Indirect            | RGBA32F  | indirect shading      | merge + filter           |
@@ -134,7 +137,19 @@ public:
   GBuffer LightGBuffer;
   vtkOpenGLFramebufferObject* RadianceFBO = nullptr;
   vtkTextureObject* Radiance = nullptr;
-  Target VPLs;                 ///< 5 attachments: position, normal, albedo, flux, incident
+  /**
+   * The current VPL set, NumberOfVPLTextures attachments: 0 position (a: 1
+   * valid), 1 normal (a: ks), 2 albedo (a: shininess), 3 flux from the
+   * previous VPL or, for the first set, from the spot [W] (a: the probability
+   * the set's sampler gave it), 4 unit direction that flux came from, 5 flux
+   * reaching it directly from the spot [W] (a: luminance flux of the newest
+   * order of reflection it carries), 6 unit direction to the spot.
+   */
+  Target VPLs;
+  Target NextVPLs;             ///< the set the redistribution stage writes
+  Target RedistributionWeights;
+  Target RedistributionChoice;
+  static constexpr int NumberOfVPLTextures = 7;
   std::vector<Target> ISMLevels; ///< level 0 has the depth attachment
   std::vector<Target> ISMFilled; ///< filled levels; [0] is what shading reads
   Target Indirect;
@@ -163,7 +178,20 @@ public:
    * made of "#version 450", Shaders/pointgi_formulas.glsl and the given stage
    * sources. Returns nullptr (and reports the compiler log) on failure.
    */
-  vtkShaderProgram* ReadyProgram(const char* vertexSource, const char* fragmentSource);
+  vtkShaderProgram* ReadyProgram(
+    const char* vertexSource, const char* fragmentSource, const char* library = nullptr);
+
+  /**
+   * Bind the shadow map and set the uniforms of pgiShadowVisibility
+   * (Shaders/pointgi_visibility.glsl); returns the texture to Deactivate().
+   */
+  vtkTextureObject* SetShadowUniforms(vtkShaderProgram* program);
+
+  /**
+   * Bind the shading ISM atlas and set the uniforms of pgiISMVisibility;
+   * returns the texture to Deactivate() (nullptr: no ISM yet).
+   */
+  vtkTextureObject* SetISMUniforms(vtkShaderProgram* program);
 
   /// Set the uniforms of a view (uWorldToClip, uEye, uViewDir, uOrtho).
   static void SetViewUniforms(vtkShaderProgram* program, const View& view);
@@ -188,6 +216,16 @@ public:
 
   /// Draw all points as GL_POINTS (one vertex each) with the bound program.
   void DrawPoints();
+
+  /**
+   * Make what the previous draws rendered visible to vertex shaders that
+   * sample it (the ISM and redistribution stages read the VPL set and the
+   * redistribution weights in their vertex shaders). The GL orders render-to-
+   * texture before sampling; Mesa's llvmpipe does not for vertex-shader
+   * sampling (measured: later bounces came out different run to run), so this
+   * issues a texture-fetch memory barrier, which makes llvmpipe finish.
+   */
+  void VertexFetchBarrier();
 
   /// Draw one full-screen triangle with the bound program.
   void DrawFullScreen();

@@ -22,8 +22,10 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
   r->BeginStage(this->GetStageName());
   const int w = r->ViewportSize[0];
   const int h = r->ViewportSize[1];
-  r->EnsureTarget(r->Indirect, w, h, 1, GL_RGBA32F, false);
-  vtkTextureObject* ism = r->GetShadingISM();
+  if (!this->Accumulate)
+  {
+    r->EnsureTarget(r->Indirect, w, h, 1, GL_RGBA32F, false);
+  }
 
   vtkOpenGLState* ostate = r->Context->GetState();
   ostate->PushFramebufferBindings();
@@ -33,17 +35,28 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
   vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
   ostate->vtkglDisable(GL_SCISSOR_TEST);
   ostate->vtkglDisable(GL_DEPTH_TEST);
-  ostate->vtkglDisable(GL_BLEND);
+  vtkOpenGLState::ScopedglBlendFuncSeparate bfSaver(ostate);
+  if (this->Accumulate)
+  {
+    // a later bounce adds its light to what the earlier ones left
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+  }
+  else
+  {
+    ostate->vtkglDisable(GL_BLEND);
+  }
   r->BindTarget(r->Indirect);
   vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_indirect_fs);
-  if (p && ism && r->VPLs.Textures.size() == 5)
+  vtkTextureObject* ism = p ? r->SetISMUniforms(p) : nullptr;
+  if (p && ism && r->VPLs.Textures.size() == vtkPointGIFrameResources::NumberOfVPLTextures)
   {
     vtkPointGIFrameResources::GBuffer& cam = r->CameraGBuffer;
     std::vector<std::pair<const char*, vtkTextureObject*>> textures = { { "uAlbedo", cam.Albedo },
       { "uNormal", cam.Normal }, { "uPosition", cam.Position },
       { "uVPLPosition", r->VPLs.Textures[0] }, { "uVPLNormal", r->VPLs.Textures[1] },
       { "uVPLAlbedo", r->VPLs.Textures[2] }, { "uVPLFlux", r->VPLs.Textures[3] },
-      { "uVPLIncident", r->VPLs.Textures[4] }, { "uISM", ism } };
+      { "uVPLIncident", r->VPLs.Textures[4] } };
     for (auto& t : textures)
     {
       t.second->Activate();
@@ -53,11 +66,6 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
     const double dmin = r->Frame.GeometryClamp * spacing;
     p->SetUniformi("uNumberOfVPLs", r->Frame.NumberOfVPLs);
     p->SetUniformi("uInterleave", r->Frame.Interleave);
-    p->SetUniformi("uTilesPerRow", r->ISMTilesPerRow);
-    p->SetUniformf("uTileResolution", static_cast<float>(r->Frame.ISMResolution));
-    p->SetUniformf("uISMBias", static_cast<float>(r->Frame.ISMBias));
-    p->SetUniformf("uFilledScale", static_cast<float>(1 << r->ISMFilled.size()));
-    p->SetUniformf("uISMSlack", static_cast<float>(spacing));
     p->SetUniformi("uVisibility", r->Frame.IndirectVisibility ? 1 : 0);
     p->SetUniformf("uMinDistance2", static_cast<float>(dmin * dmin));
     p->SetUniform3f("uEye", r->Camera.Eye);
@@ -68,6 +76,10 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
     {
       t.second->Deactivate();
     }
+  }
+  if (ism)
+  {
+    ism->Deactivate();
   }
   ostate->PopFramebufferBindings();
   r->EndStage(this->GetStageName());

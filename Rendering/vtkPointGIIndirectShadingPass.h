@@ -22,9 +22,18 @@ public:
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "indirect-shading"; }
 
+  /**
+   * Off (the first shading pass of a frame): write the Indirect target. On:
+   * add to it (later bounces).
+   */
+  void SetAccumulate(bool on) { this->Accumulate = on; }
+  bool GetAccumulate() const { return this->Accumulate; }
+
 protected:
   vtkPointGIIndirectShadingPass() = default;
   ~vtkPointGIIndirectShadingPass() override = default;
+
+  bool Accumulate = false;
 
 private:
   vtkPointGIIndirectShadingPass(const vtkPointGIIndirectShadingPass&) = delete;

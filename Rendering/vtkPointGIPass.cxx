@@ -26,12 +26,14 @@
 #include "vtkPointGIISMPass.h"
 #include "vtkPointGIIndirectShadingPass.h"
 #include "vtkPointGIPullPushPass.h"
+#include "vtkPointGIRedistributionPass.h"
 #include "vtkPointGIVPLSeedingPass.h"
 #include "vtkPointGIFrameResources.h"
 #include "vtkPointGILightGBufferPass.h"
 #include "vtkPointGIPointBuffer.h"
 #include "vtkPointSet.h"
 #include "vtkProp.h"
+#include "vtkPropCollection.h"
 #include "vtkProperty.h"
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
@@ -61,6 +63,7 @@ struct vtkPointGIPass::Internals
   vtkNew<vtkPointGIISMPass> ISM;
   vtkNew<vtkPointGIPullPushPass> PullPush;
   vtkNew<vtkPointGIIndirectShadingPass> IndirectShading;
+  vtkNew<vtkPointGIRedistributionPass> Redistribution;
   vtkNew<vtkPointGIFilterPass> Filter;
   vtkNew<vtkPointGIComposePass> Compose;
   vtkNew<vtkCamera> LightCamera;
@@ -68,21 +71,14 @@ struct vtkPointGIPass::Internals
   vtkOpenGLRenderWindow* Context = nullptr;
   bool HaveHDR = false;
   bool WarnedUnsupported = false;
+  bool WarnedBadLight = false;
 
   /// All stages, in frame order.
   std::vector<vtkPointGIStagePass*> Stages()
   {
     return { this->CameraGBuffer, this->LightGBuffer, this->VPLSeeding, this->ISM, this->PullPush,
-      this->DirectLighting, this->IndirectShading, this->Filter, this->Compose };
-  }
-  /// The stages this frame needs.
-  std::vector<vtkPointGIStagePass*> ActiveStages(int bounces)
-  {
-    if (bounces <= 0)
-    {
-      return { this->CameraGBuffer, this->LightGBuffer, this->DirectLighting, this->Compose };
-    }
-    return this->Stages();
+      this->IndirectShading, this->Redistribution, this->DirectLighting, this->Filter,
+      this->Compose };
   }
 };
 
@@ -192,6 +188,35 @@ void vtkPointGIPass::SetInterleave(int s)
 }
 
 //------------------------------------------------------------------------------
+// Clamped double settings. Unlike vtkSetClampMacro (which passes NaN through:
+// a NaN shadow bias shadowed every pixel, a NaN cutoff made the image NaN), NaN
+// is rejected with an error and the previous value kept; +-Inf clamps.
+#define POINTGI_SET_CLAMPED(name, lo, hi)                                                          \
+  void vtkPointGIPass::Set##name(double value)                                                     \
+  {                                                                                                \
+    if (std::isnan(value))                                                                         \
+    {                                                                                              \
+      vtkErrorMacro(#name " must be a number in [" << (lo) << ", " << (hi) << "]; got NaN. Keeping " \
+                          << this->name << ".");                                                   \
+      return;                                                                                      \
+    }                                                                                              \
+    value = std::min(std::max(value, static_cast<double>(lo)), static_cast<double>(hi));           \
+    if (this->name != value)                                                                       \
+    {                                                                                              \
+      this->name = value;                                                                          \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }
+POINTGI_SET_CLAMPED(LightCutoffAngle, 0.1, 89.0)
+POINTGI_SET_CLAMPED(LightBeamAngle, 0.0, 89.0)
+POINTGI_SET_CLAMPED(ShadowBias, 0.0, 100.0)
+POINTGI_SET_CLAMPED(BounceThreshold, 0.0, 1.0)
+POINTGI_SET_CLAMPED(ISMBias, 0.0, 1.0)
+POINTGI_SET_CLAMPED(GeometryClamp, 0.0, 1000.0)
+POINTGI_SET_CLAMPED(Exposure, 0.0, 1.0e6)
+#undef POINTGI_SET_CLAMPED
+
+//------------------------------------------------------------------------------
 const char* vtkPointGIPass::GetToneMappingName(int op)
 {
   switch (op)
@@ -288,9 +313,22 @@ int vtkPointGIPass::GatherGIProps(
 {
   this->Impl->Inputs.clear();
   int count = 0;
-  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  // GI props come from the renderer's view props, not only from the culled list
+  // of the render state: the frustum culler drops a cloud whose mapper bounds
+  // are invalid (no cells: vtkPolyDataMapper bounds only the points of cells; a
+  // NaN/Inf coordinate), and a cloud outside the view still lights the scene.
+  std::vector<vtkProp*> props(s->GetPropArray(), s->GetPropArray() + s->GetPropArrayCount());
+  vtkCollectionSimpleIterator pit;
+  vtkPropCollection* viewProps = s->GetRenderer()->GetViewProps();
+  for (viewProps->InitTraversal(pit); vtkProp* vp = viewProps->GetNextProp(pit);)
   {
-    vtkProp* p = s->GetPropArray()[i];
+    if (IsGIProp(vp) && vp->GetVisibility() && std::find(props.begin(), props.end(), vp) == props.end())
+    {
+      props.push_back(vp);
+    }
+  }
+  for (vtkProp* p : props)
+  {
     if (!IsGIProp(p))
     {
       if (p->IsA("vtkActor2D"))
@@ -456,6 +494,31 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
     cutoff = this->LightCutoffAngle;
     beam = std::min(this->LightBeamAngle, cutoff);
     intensity = this->LightIntensity;
+  }
+  // A NaN or Inf in the light (position, aim, angles, colour: their setters do
+  // not check; or a followed vtkLight) would put NaN into every pixel. Report it
+  // once and use the automatic placement, white, until it is fixed.
+  bool finiteLight = std::isfinite(cutoff) && std::isfinite(beam) && std::isfinite(intensity);
+  for (int i = 0; i < 3; ++i)
+  {
+    finiteLight = finiteLight && std::isfinite(pos[i]) && std::isfinite(fp[i]) && std::isfinite(color[i]);
+  }
+  if (!finiteLight)
+  {
+    if (!this->Impl->WarnedBadLight)
+    {
+      vtkErrorMacro("PointGI: the spot light has a NaN or Inf position, focal point, angle, "
+                    "colour or intensity; using the automatic light (white) until it is fixed.");
+      this->Impl->WarnedBadLight = true;
+    }
+    double up[3];
+    ren->GetActiveCamera()->GetViewUp(up);
+    ComputeAutomaticLight(b, up, this->LightIntensity, pos, fp, cutoff, beam, intensity);
+    color[0] = color[1] = color[2] = 1.0;
+  }
+  else
+  {
+    this->Impl->WarnedBadLight = false;
   }
   std::copy(pos, pos + 3, this->LastLight);
   std::copy(fp, fp + 3, this->LastLight + 3);
@@ -627,10 +690,7 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
     this->ComputeView(ren);
     this->ComputeLight(ren);
 
-    for (vtkPointGIStagePass* st : this->Impl->ActiveStages(this->Bounces))
-    {
-      st->Render(s);
-    }
+    this->RenderStages(s);
     if (this->CollectTimings)
     {
       r->GatherTimings();
@@ -663,6 +723,95 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
       }
     }
   }
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// Sum of the newest-order luminance flux of a VPL set (target 5, alpha).
+double NewestFlux(vtkPointGIFrameResources* r)
+{
+  vtkPointGIFrameResources::Target& v = r->VPLs;
+  if (static_cast<int>(v.Textures.size()) != vtkPointGIFrameResources::NumberOfVPLTextures)
+  {
+    return 0.0;
+  }
+  std::vector<float> texels(static_cast<size_t>(v.Size[0]) * v.Size[1] * 4, 0.0f);
+  v.Textures[5]->Bind();
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, texels.data());
+  double sum = 0.0;
+  for (size_t i = 3; i < texels.size(); i += 4)
+  {
+    if (std::isfinite(texels[i]))
+    {
+      sum += texels[i];
+    }
+  }
+  return sum;
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::RenderStages(const vtkRenderState* s)
+{
+  Internals& im = *this->Impl;
+  vtkPointGIFrameResources* r = im.Resources;
+  this->LastBouncesRun = 0;
+  this->LastBounceFlux.clear();
+  im.CameraGBuffer->Render(s);
+  im.LightGBuffer->Render(s);
+  if (this->Bounces > 0)
+  {
+    // Bounce k: ISMs of set k, shading with set k (every set for the previous-
+    // VPL-only chain; the first and the last for full transport, see
+    // Shaders/pointgi_redistribute.glsl), then set k + 1 from set k.
+    const bool chain = this->PreviousVPLOnly;
+    im.VPLSeeding->Render(s);
+    this->LastBounceFlux.push_back(NewestFlux(r));
+    int k = 1;
+    bool shadedLast = false;
+    for (;;)
+    {
+      im.ISM->Render(s);
+      im.PullPush->Render(s);
+      shadedLast = chain || k == 1;
+      if (shadedLast)
+      {
+        im.IndirectShading->SetAccumulate(k > 1);
+        im.IndirectShading->Render(s);
+      }
+      if (k >= this->Bounces)
+      {
+        break;
+      }
+      im.Redistribution->SetBounce(k);
+      im.Redistribution->SetCarryDirect(!chain);
+      im.Redistribution->Render(s);
+      std::swap(r->VPLs, r->NextVPLs);
+      const double flux = NewestFlux(r);
+      const double first = this->LastBounceFlux.front();
+      if (!(flux > 0.0) || !(first > 0.0) || flux < this->BounceThreshold * first)
+      {
+        std::swap(r->VPLs, r->NextVPLs); // the set that would add too little is dropped
+        break;
+      }
+      this->LastBounceFlux.push_back(flux);
+      ++k;
+    }
+    if (!shadedLast)
+    {
+      im.IndirectShading->SetAccumulate(true);
+      im.IndirectShading->Render(s);
+    }
+    this->LastBouncesRun = k;
+  }
+  im.DirectLighting->Render(s);
+  if (this->Bounces > 0)
+  {
+    im.Filter->Render(s);
+  }
+  im.Compose->Render(s);
 }
 
 //------------------------------------------------------------------------------

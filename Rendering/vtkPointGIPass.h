@@ -117,9 +117,9 @@ public:
    * Cutoff is clamped to [0.1, 89] (the shadow map is one perspective view),
    * the beam to [0, cutoff]. Defaults 45 and 35.
    */
-  vtkSetClampMacro(LightCutoffAngle, double, 0.1, 89.0);
+  virtual void SetLightCutoffAngle(double value); ///< clamped to [0.1, 89.0]; NaN is rejected (error, value kept)
   vtkGetMacro(LightCutoffAngle, double);
-  vtkSetClampMacro(LightBeamAngle, double, 0.0, 89.0);
+  virtual void SetLightBeamAngle(double value); ///< clamped to [0.0, 89.0]; NaN is rejected (error, value kept)
   vtkGetMacro(LightBeamAngle, double);
   //@}
 
@@ -167,17 +167,47 @@ public:
 
   //@{
   /// Shadow bias in shadow-map texels (slope-scaled), [0, 100]. Default 1.5.
-  vtkSetClampMacro(ShadowBias, double, 0.0, 100.0);
+  virtual void SetShadowBias(double value); ///< clamped to [0.0, 100.0]; NaN is rejected (error, value kept)
   vtkGetMacro(ShadowBias, double);
   //@}
 
   //@{
   /**
-   * Indirect bounces: 0 (direct light only) or 1 (one bounce from virtual point
-   * lights). Default 1. Costs the VPL seeding, ISM and indirect shading stages.
+   * Indirect bounces, [0, 8]: 0 is direct light only; K >= 1 renders light that
+   * reached the visible surface after up to K reflections, through K sets of
+   * virtual point lights (each new set drawn from the previous one by the
+   * redistribution stage). Default 2 (chosen by measurement: on the Cornell
+   * box the third bounce adds under 5% of the indirect light; see the README).
+   * Every bounce costs one ISM + pull-push + redistribution; the indirect
+   * shading runs once per bounce (PreviousVPLOnly) or twice in all (default).
    */
-  vtkSetClampMacro(Bounces, int, 0, 1);
+  vtkSetClampMacro(Bounces, int, 0, 8);
   vtkGetMacro(Bounces, int);
+  //@}
+
+  //@{
+  /**
+   * Adaptive bounce count: bouncing stops early when the flux the next VPL set
+   * would carry into the scene falls below BounceThreshold x the flux of the
+   * first set, [0, 1]. Default 0.01 (1%). 0 always runs Bounces bounces.
+   */
+  virtual void SetBounceThreshold(double value); ///< clamped to [0.0, 1.0]; NaN is rejected (error, value kept)
+  vtkGetMacro(BounceThreshold, double);
+  //@}
+
+  //@{
+  /**
+   * VPL transport across bounces. Off (default): every VPL caches both the
+   * light reaching it from its previous VPL and the light reaching it directly
+   * from the spot (the paper's figure 3), and passes both on to the next set;
+   * the camera is then shaded by the first and the last set (see
+   * Shaders/pointgi_redistribute.glsl for the estimator). On: a VPL passes on
+   * only what came from its previous VPL (Knecht's chain) and every set shades
+   * the camera (K shading passes), for comparison.
+   */
+  vtkSetMacro(PreviousVPLOnly, bool);
+  vtkGetMacro(PreviousVPLOnly, bool);
+  vtkBooleanMacro(PreviousVPLOnly, bool);
   //@}
 
   //@{
@@ -222,7 +252,7 @@ public:
    * ISM depth bias, relative to the distance to the VPL, [0, 1]. Default 0.03.
    * Higher: less false self-shadowing, thinner indirect shadows.
    */
-  vtkSetClampMacro(ISMBias, double, 0.0, 1.0);
+  virtual void SetISMBias(double value); ///< clamped to [0.0, 1.0]; NaN is rejected (error, value kept)
   vtkGetMacro(ISMBias, double);
   //@}
 
@@ -234,7 +264,7 @@ public:
    * (fireflies) at the price of a small energy loss near corners; its bias is
    * measured on the sphere furnace (see the README).
    */
-  vtkSetClampMacro(GeometryClamp, double, 0.0, 1000.0);
+  virtual void SetGeometryClamp(double value); ///< clamped to [0.0, 1000.0]; NaN is rejected (error, value kept)
   vtkGetMacro(GeometryClamp, double);
   //@}
 
@@ -264,7 +294,7 @@ public:
 
   //@{
   /// Exposure: linear multiplier applied to radiance before tone mapping, [0, 1e6]. Default 1.
-  vtkSetClampMacro(Exposure, double, 0.0, 1.0e6);
+  virtual void SetExposure(double value); ///< clamped to [0.0, 1.0e6]; NaN is rejected (error, value kept)
   vtkGetMacro(Exposure, double);
   //@}
 
@@ -311,6 +341,17 @@ public:
   /// Whether the last frame ran the GI stages (false: delegate only).
   bool GetLastFrameRanGI() const { return this->LastFrameRanGI; }
 
+  /// Indirect bounces the last frame ran (<= Bounces; fewer when BounceThreshold stopped it).
+  int GetLastBouncesRun() const { return this->LastBouncesRun; }
+
+  /**
+   * Flux [W, luminance] each VPL set of the last frame carried into the scene,
+   * newest order of reflection only: entry k is the light that had been
+   * reflected k times when it reached set k+1 (entry 0: the spot's flux on the
+   * lit surfaces). Its ratio to entry 0 is what BounceThreshold compares.
+   */
+  const std::vector<double>& GetLastBounceFlux() const { return this->LastBounceFlux; }
+
   /**
    * The automatic light placement (see LightMode) for world bounds and a view-up
    * direction: position, aim point, cutoff and beam (degrees), and the
@@ -352,6 +393,8 @@ protected:
     std::vector<vtkProp*>& overlays);
   void ComputeLight(vtkRenderer* ren);
   void ComputeView(vtkRenderer* ren);
+  /// Run the GI stages of one frame (bounce loop included).
+  void RenderStages(const vtkRenderState* s);
   void RenderDelegate(const vtkRenderState* s, vtkProp** props, int count);
 
   vtkRenderPass* DelegatePass = nullptr;
@@ -365,7 +408,11 @@ protected:
   double LightColor[3] = { 1.0, 1.0, 1.0 };
   bool Shadows = true;
   bool TwoSided = false;
-  int Bounces = 1;
+  int Bounces = 2;
+  double BounceThreshold = 0.01;
+  bool PreviousVPLOnly = false;
+  int LastBouncesRun = 0;
+  std::vector<double> LastBounceFlux;
   int NumberOfVPLs = 256;
   int ISMResolution = 64;
   int Interleave = 4;

@@ -26,9 +26,10 @@ struct vtkPointGIPointBuffer::Internals
   std::vector<float> Positions; // 4 per point
   std::vector<float> Normals;   // 4 per point
   std::vector<float> Materials; // 4 per point
+  std::vector<float> Areas;     // 1 per point: surface area it stands for
   std::vector<double> Signature;
   bool CPUChanged = false;
-  GLuint Buffers[3] = { 0, 0, 0 };
+  GLuint Buffers[4] = { 0, 0, 0, 0 };
   vtkOpenGLRenderWindow* Context = nullptr;
 };
 
@@ -104,6 +105,8 @@ bool vtkPointGIPointBuffer::Update(const std::vector<Input>& inputs)
     sig.push_back(in.SplatScale);
     sig.push_back(static_cast<double>(std::hash<std::string>()(in.AlbedoArray)));
     sig.push_back(static_cast<double>(std::hash<std::string>()(in.RadiusArray)));
+    sig.push_back(static_cast<double>(std::hash<std::string>()(in.SpecularArray)));
+    sig.push_back(static_cast<double>(std::hash<std::string>()(in.ShininessArray)));
   }
   if (sig == this->Impl->Signature && this->NumberOfBuilds > 0)
   {
@@ -147,6 +150,12 @@ double vtkPointGIPointBuffer::EstimateMeanSpacing(vtkPointSet* data)
   locator->BuildLocator();
 
   const int k = static_cast<int>(std::min<vtkIdType>(8, n - 1));
+  // Points closer than this (relative to the bounds, about float precision) coincide.
+  double pb[6];
+  pts->GetBounds(pb);
+  const double diag2 = (pb[1] - pb[0]) * (pb[1] - pb[0]) + (pb[3] - pb[2]) * (pb[3] - pb[2]) +
+    (pb[5] - pb[4]) * (pb[5] - pb[4]);
+  const double tol2 = 1e-14 * diag2;
   const vtkIdType samples = std::min<vtkIdType>(2000, n);
   const double stride = static_cast<double>(n) / static_cast<double>(samples);
   std::vector<double> h;
@@ -157,8 +166,31 @@ double vtkPointGIPointBuffer::EstimateMeanSpacing(vtkPointSet* data)
     vtkIdType id = static_cast<vtkIdType>(s * stride);
     double p[3];
     pts->GetPoint(id, p);
-    locator->FindClosestNPoints(k + 1, p, ids);
-    if (ids->GetNumberOfIds() < 2)
+    // Coincident points (duplicates, overlapping scans) do not sample the
+    // surface more densely: take the k-th neighbour at a distinct position
+    // (otherwise a cloud with every point twice got splats 1/sqrt(2) too small
+    // and showed holes). The query grows by the coincident count it finds.
+    vtkIdType want = k + 1;
+    vtkIdType same = 0;
+    for (int attempt = 0; attempt < 4; ++attempt)
+    {
+      locator->FindClosestNPoints(static_cast<int>(want), p, ids);
+      same = 0;
+      for (vtkIdType j = 0; j < ids->GetNumberOfIds(); ++j)
+      {
+        double q[3];
+        pts->GetPoint(ids->GetId(j), q);
+        same += vtkMath::Distance2BetweenPoints(p, q) <= tol2 ? 1 : 0;
+      }
+      const vtkIdType next = std::min<vtkIdType>(std::min<vtkIdType>(n, 256), k + same);
+      if (same <= 1 || next <= want)
+      {
+        break;
+      }
+      want = next;
+    }
+    const vtkIdType distinct = ids->GetNumberOfIds() - same;
+    if (distinct < 1)
     {
       continue;
     }
@@ -167,7 +199,7 @@ double vtkPointGIPointBuffer::EstimateMeanSpacing(vtkPointSet* data)
     double rk = std::sqrt(vtkMath::Distance2BetweenPoints(p, q));
     if (rk > 0.0 && std::isfinite(rk))
     {
-      h.push_back(rk * std::sqrt(vtkMath::Pi() / (ids->GetNumberOfIds() - 1)));
+      h.push_back(rk * std::sqrt(vtkMath::Pi() / static_cast<double>(distinct)));
     }
   }
   if (h.empty())
@@ -180,6 +212,60 @@ double vtkPointGIPointBuffer::EstimateMeanSpacing(vtkPointSet* data)
 }
 
 //------------------------------------------------------------------------------
+double vtkPointGIPointBuffer::EstimateAreaPerPoint(vtkPointSet* data, double spacing)
+{
+  if (!data || data->GetNumberOfPoints() < 2 || !(spacing > 0.0))
+  {
+    return spacing * spacing;
+  }
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  const vtkIdType n0 = data->GetNumberOfPoints();
+  pts->Allocate(n0);
+  for (vtkIdType i = 0; i < n0; ++i)
+  {
+    double p[3];
+    data->GetPoint(i, p);
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      pts->InsertNextPoint(p);
+    }
+  }
+  const vtkIdType n = pts->GetNumberOfPoints();
+  if (n < 2)
+  {
+    return spacing * spacing;
+  }
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(pd);
+  locator->BuildLocator();
+  const double R = 5.0 * spacing;
+  const vtkIdType samples = std::min<vtkIdType>(2000, n);
+  const double stride = static_cast<double>(n) / static_cast<double>(samples);
+  std::vector<double> a;
+  a.reserve(samples);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType s = 0; s < samples; ++s)
+  {
+    double p[3];
+    pts->GetPoint(static_cast<vtkIdType>(s * stride), p);
+    locator->FindPointsWithinRadius(R, p, ids);
+    if (ids->GetNumberOfIds() >= 2)
+    {
+      a.push_back(vtkMath::Pi() * R * R / (ids->GetNumberOfIds() - 0.5));
+    }
+  }
+  if (a.empty())
+  {
+    return spacing * spacing;
+  }
+  std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
+  return a[a.size() / 2];
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
 {
   ++this->NumberOfBuilds;
@@ -187,6 +273,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
   im.Positions.clear();
   im.Normals.clear();
   im.Materials.clear();
+  im.Areas.clear();
   im.CPUChanged = true;
   this->NumberOfDroppedPoints = 0;
   this->NumberOfPointsWithoutNormals = 0;
@@ -259,6 +346,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
   im.Positions.reserve(4 * total);
   im.Normals.reserve(4 * total);
   im.Materials.reserve(4 * total);
+  im.Areas.reserve(total);
 
   // Pass 2: the arrays.
   for (const Input& in : inputs)
@@ -310,9 +398,20 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
       }
       this->LastMeanSpacing = spacing;
     }
+    // Surface area per point (for the VPL redistribution): estimated from the
+    // point density when the radius is ours, else from the given radius
+    // (assumed to be 1.3 x the local spacing, as ours is).
+    const double areaPerPoint =
+      radius ? 0.0 : EstimateAreaPerPoint(data, spacing / scale) * scale * scale;
     const double defaultRadius = 1.3 * spacing * in.SplatScale;
     const float ks = static_cast<float>(Clamp01(in.Specular));
     const float shininess = static_cast<float>(std::max(0.0, std::min(in.SpecularPower, 1.0e4)));
+    auto scalarArray = [pd](const std::string& name) -> vtkDataArray* {
+      vtkDataArray* a = name.empty() ? nullptr : pd->GetArray(name.c_str());
+      return (a && a->GetNumberOfComponents() == 1) ? a : nullptr;
+    };
+    vtkDataArray* ksArray = scalarArray(in.SpecularArray);
+    vtkDataArray* shininessArray = scalarArray(in.ShininessArray);
 
     for (vtkIdType i = 0; i < n; ++i)
     {
@@ -334,6 +433,8 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
         }
       }
       this->MaximumRadius = std::max(this->MaximumRadius, r);
+      const double h = r / (1.3 * in.SplatScale);
+      im.Areas.push_back(static_cast<float>(radius ? h * h : areaPerPoint));
       im.Positions.push_back(static_cast<float>(w[0] - this->Origin[0]));
       im.Positions.push_back(static_cast<float>(w[1] - this->Origin[1]));
       im.Positions.push_back(static_cast<float>(w[2] - this->Origin[2]));
@@ -368,7 +469,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
       im.Normals.push_back(static_cast<float>(nw[0]));
       im.Normals.push_back(static_cast<float>(nw[1]));
       im.Normals.push_back(static_cast<float>(nw[2]));
-      im.Normals.push_back(ks);
+      im.Normals.push_back(ksArray ? static_cast<float>(Clamp01(ksArray->GetComponent(i, 0))) : ks);
 
       double rgb[3] = { in.Color[0], in.Color[1], in.Color[2] };
       if (albedo)
@@ -382,7 +483,10 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
       im.Materials.push_back(static_cast<float>(Clamp01(rgb[0])));
       im.Materials.push_back(static_cast<float>(Clamp01(rgb[1])));
       im.Materials.push_back(static_cast<float>(Clamp01(rgb[2])));
-      im.Materials.push_back(shininess);
+      double ni = shininessArray ? shininessArray->GetComponent(i, 0) : 0.0;
+      im.Materials.push_back(shininessArray
+          ? static_cast<float>(std::isfinite(ni) ? std::max(0.0, std::min(ni, 1.0e4)) : 0.0)
+          : shininess);
     }
   }
 }
@@ -398,15 +502,15 @@ void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
   im.Context = win;
   if (im.Buffers[0] == 0)
   {
-    glGenBuffers(3, im.Buffers);
+    glGenBuffers(4, im.Buffers);
     im.CPUChanged = true;
   }
   if (!im.CPUChanged)
   {
     return;
   }
-  const std::vector<float>* arrays[3] = { &im.Positions, &im.Normals, &im.Materials };
-  for (int b = 0; b < 3; ++b)
+  const std::vector<float>* arrays[4] = { &im.Positions, &im.Normals, &im.Materials, &im.Areas };
+  for (int b = 0; b < 4; ++b)
   {
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.Buffers[b]);
     // An empty buffer still gets 16 bytes so that binding it is valid.
@@ -423,7 +527,7 @@ void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
 //------------------------------------------------------------------------------
 void vtkPointGIPointBuffer::Bind()
 {
-  for (int b = 0; b < 3; ++b)
+  for (int b = 0; b < 4; ++b)
   {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b, this->Impl->Buffers[b]);
   }
@@ -440,8 +544,8 @@ void vtkPointGIPointBuffer::ReleaseGraphicsResources(vtkWindow* win)
     {
       glw->MakeCurrent();
     }
-    glDeleteBuffers(3, im.Buffers);
-    im.Buffers[0] = im.Buffers[1] = im.Buffers[2] = 0;
+    glDeleteBuffers(4, im.Buffers);
+    im.Buffers[0] = im.Buffers[1] = im.Buffers[2] = im.Buffers[3] = 0;
   }
   im.CPUChanged = true;
   im.Context = nullptr;

@@ -24,7 +24,11 @@
  * present (times the splat scale), else 1.3 x the cloud's mean spacing (times
  * the splat scale); the spacing is estimated once per data change from the
  * distance to the 8th nearest neighbour of up to 2000 sample points
- * (h = r8 sqrt(pi / 8), the side of the mean area per point).
+ * (h = r8 sqrt(pi / 8), the side of the mean area per point). Specular
+ * albedo ks and shininess n of the normalized Phong lobe: per-point float
+ * arrays named by Input::SpecularArray / ShininessArray ("specular",
+ * "shininess", 1 component, e.g. the cornell-glossy scene's) where present,
+ * else the prop's Specular and SpecularPower.
  *
  * The user's data is never modified.
  */
@@ -60,6 +64,10 @@ public:
     double Color[3] = { 0.7, 0.7, 0.7 }; ///< solid albedo (linear) when no albedo array
     double Specular = 0.0;               ///< specular albedo ks
     double SpecularPower = 1.0;          ///< shininess
+    /// Per-point specular albedo ks (1 component, [0,1]); replaces Specular where present.
+    std::string SpecularArray = "specular";
+    /// Per-point shininess (1 component, >= 0); replaces SpecularPower where present.
+    std::string ShininessArray = "shininess";
     double SplatScale = 1.0;
   };
 
@@ -73,7 +81,7 @@ public:
   /// Upload to the GPU if the CPU copy is newer than the GPU copy.
   void Upload(vtkOpenGLRenderWindow* win);
 
-  /// Bind the three SSBOs to bindings 0, 1, 2.
+  /// Bind the SSBOs: 0 position + radius, 1 normal + ks, 2 albedo + shininess, 3 area per point.
   void Bind();
 
   /// Number of points in the buffer (after dropping non-finite ones).
@@ -102,6 +110,17 @@ public:
    * so that tests and filters can use the same estimate.
    */
   static double EstimateMeanSpacing(vtkPointSet* data);
+
+  /**
+   * Estimate the surface area each point of a point set stands for: the median
+   * over up to 2000 sample points of pi R^2 / (n - 1/2), n the number of points
+   * within R = 5 x spacing (the point itself included; the 1/2 splits the
+   * difference between lattices, which count it, and random samplings, which
+   * do not). Unlike spacing^2 from a k-th neighbour distance, it hardly depends
+   * on the sampling pattern (regular, hexagonal, random: within about 2%).
+   * The VPL redistribution weighs each point by this area.
+   */
+  static double EstimateAreaPerPoint(vtkPointSet* data, double spacing);
 
   void ReleaseGraphicsResources(vtkWindow* win);
 

@@ -31,6 +31,8 @@ struct Rect
   double V[3];      // second edge
   double Normal[3]; // unit, into the room
   double Albedo[3];
+  double Specular = 0.0;  // ks of the normalized Phong lobe (0: diffuse only)
+  double Shininess = 0.0; // its exponent n
   double Area() const
   {
     double c[3];
@@ -56,8 +58,9 @@ Rect MakeRect(const double o[3], const double u[3], const double v[3], const dou
 
 // Five faces (no bottom) of a box standing on y = 0, turned by angle (degrees) about y.
 void AddBox(std::vector<Rect>& rects, double cx, double cz, double sx, double sy, double sz,
-  double angle, const double albedo[3])
+  double angle, const double albedo[3], double specular = 0.0, double shininess = 0.0)
 {
+  const size_t first = rects.size();
   const double t = vtkMath::RadiansFromDegrees(angle);
   const double ex[3] = { std::cos(t), 0, -std::sin(t) };
   const double ez[3] = { std::sin(t), 0, std::cos(t) };
@@ -105,6 +108,11 @@ void AddBox(std::vector<Rect>& rects, double cx, double cz, double sx, double sy
   }
   at(-hx, sy, -hz, o);
   rects.push_back(MakeRect(o, u, v, ey, albedo));
+  for (size_t i = first; i < rects.size(); ++i)
+  {
+    rects[i].Specular = specular;
+    rects[i].Shininess = shininess;
+  }
 }
 
 // The rectangles of a rectangle scene (PLANE, CORNELL): the one description that
@@ -154,7 +162,17 @@ std::vector<Rect> BuildRects(int scene, bool occluder)
       const double o[3] = { 1, 0, -1.5 }, u[3] = { 0, 0, 3 }, v[3] = { 0, 2, 0 }, n[3] = { -1, 0, 0 };
       rects.push_back(MakeRect(o, u, v, n, green)); // right
     }
-    AddBox(rects, -0.4, -0.55, 0.6, 1.2, 0.6, 20.0, white);
+    if (scene == vtkPointGISceneSource::CORNELL_GLOSSY)
+    {
+      const double kd = vtkPointGISceneSource::GlossyDiffuse;
+      const double grey[3] = { kd, kd, kd };
+      AddBox(rects, -0.4, -0.55, 0.6, 1.2, 0.6, 20.0, grey, vtkPointGISceneSource::GlossySpecular,
+        vtkPointGISceneSource::GlossyShininess);
+    }
+    else
+    {
+      AddBox(rects, -0.4, -0.55, 0.6, 1.2, 0.6, 20.0, white);
+    }
     AddBox(rects, 0.45, 0.15, 0.6, 0.6, 0.6, -18.0, white);
   }
   return rects;
@@ -178,15 +196,23 @@ const char* vtkPointGISceneSource::GetSceneName(int scene)
       return "sphere";
     case PLANE:
       return "plane";
+    case CORNELL_GLOSSY:
+      return "cornell-glossy";
     default:
       return "unknown";
   }
 }
 
 //------------------------------------------------------------------------------
+const char* vtkPointGISceneSource::GetSceneNames()
+{
+  return "cornell, sphere, plane, cornell-glossy";
+}
+
+//------------------------------------------------------------------------------
 bool vtkPointGISceneSource::SetSceneByName(const char* name)
 {
-  for (int s = CORNELL; s <= PLANE; ++s)
+  for (int s = CORNELL; s <= CORNELL_GLOSSY; ++s)
   {
     if (name && std::string(name) == GetSceneName(s))
     {
@@ -284,10 +310,22 @@ int vtkPointGISceneSource::RequestData(
   vtkNew<vtkFloatArray> albedo;
   albedo->SetName("albedo");
   albedo->SetNumberOfComponents(3);
+  // Glossy scenes: per-point ks and shininess (read by vtkPointGIPointBuffer).
+  const bool glossy = this->Scene == CORNELL_GLOSSY;
+  vtkNew<vtkFloatArray> specular;
+  specular->SetName("specular");
+  vtkNew<vtkFloatArray> shininess;
+  shininess->SetName("shininess");
+  double ks = 0.0, ns = 0.0;
   auto add = [&](const double p[3], const double n[3], const double a[3]) {
     points->InsertNextPoint(p);
     normals->InsertNextTuple(n);
     albedo->InsertNextTuple(a);
+    if (glossy)
+    {
+      specular->InsertNextValue(static_cast<float>(ks));
+      shininess->InsertNextValue(static_cast<float>(ns));
+    }
   };
 
   if (this->Scene == SPHERE)
@@ -332,6 +370,8 @@ int vtkPointGISceneSource::RequestData(
           {
             p[c] = r.Origin[c] + s * r.U[c] + t * r.V[c];
           }
+          ks = r.Specular;
+          ns = r.Shininess;
           add(p, r.Normal, r.Albedo);
         }
       }
@@ -349,6 +389,11 @@ int vtkPointGISceneSource::RequestData(
   output->SetVerts(verts);
   output->GetPointData()->SetNormals(normals);
   output->GetPointData()->AddArray(albedo);
+  if (glossy)
+  {
+    output->GetPointData()->AddArray(specular);
+    output->GetPointData()->AddArray(shininess);
+  }
   return 1;
 }
 
@@ -410,9 +455,19 @@ std::string vtkPointGISceneSource::GetSceneDescriptionJSON(int width, int height
     JsonVec(os, r.Normal);
     os << ", \"albedo\": ";
     JsonVec(os, r.Albedo);
+    if (r.Specular > 0.0)
+    {
+      os << ", \"specular\": " << r.Specular << ", \"shininess\": " << r.Shininess;
+    }
     os << "}";
   }
   os << (rects.empty() ? "],\n" : "\n  ],\n");
+  if (std::any_of(rects.begin(), rects.end(), [](const Rect& r) { return r.Specular > 0.0; }))
+  {
+    os << "  \"specular_lobe\": \"normalized Phong (Lafortune): f = albedo / pi + specular "
+          "(shininess + 2) / (2 pi) max(0, cos(angle between the mirror direction of the "
+          "view and the light))^shininess\",\n";
+  }
   os << "  \"spheres\": [";
   if (this->Scene == SPHERE)
   {

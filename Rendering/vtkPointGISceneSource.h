@@ -22,6 +22,13 @@
  *   albedo 0.5 (grey); spot at the centre aiming down -y, cutoff 30, beam 20
  *   degrees, 1 W/sr. Camera at (0, 0.2, 0.6) looking at (0, -0.6, -0.6), view
  *   angle 70 degrees.
+ * - CORNELL_GLOSSY ("cornell-glossy"): CORNELL with a glossy tall box: diffuse
+ *   albedo GlossyDiffuse (0.3 grey) plus a normalized Phong (Lafortune) lobe
+ *   f_s = ks (n + 2) / (2 pi) cos^n(angle to the mirror direction) with
+ *   ks = GlossySpecular (0.5) and n = GlossyShininess (30); every point also
+ *   carries float arrays "specular" (ks) and "shininess" (n), 0 and 0 on the
+ *   diffuse surfaces, which vtkPointGIPointBuffer reads per point. Same light
+ *   and camera as CORNELL.
  * - PLANE: a 4 x 4 floor (y = 0, normal +y, albedo 0.5) and, when Occluder is
  *   on, a 0.4 x 0.4 occluder square at y = 0.5 centred at (0.6, 0.5, 0); spot
  *   at (0, 2, 0) aiming down, cutoff 40, beam 25 degrees, 5 W/sr. Camera at
@@ -47,14 +54,15 @@ public:
   {
     CORNELL = 0,
     SPHERE = 1,
-    PLANE = 2
+    PLANE = 2,
+    CORNELL_GLOSSY = 3
   };
 
   //@{
   /// Which scene. Default CORNELL.
-  vtkSetClampMacro(Scene, int, CORNELL, PLANE);
+  vtkSetClampMacro(Scene, int, CORNELL, CORNELL_GLOSSY);
   vtkGetMacro(Scene, int);
-  /// Scene by name ("cornell", "sphere", "plane"); returns false if unknown.
+  /// Scene by name ("cornell", "sphere", "plane", "cornell-glossy"); false if unknown.
   bool SetSceneByName(const char* name);
   static const char* GetSceneName(int scene);
   //@}
@@ -91,13 +99,20 @@ public:
   /// The SPHERE scene's radius and albedo (centre at the origin).
   static constexpr double SphereRadius = 1.0;
   static constexpr double SphereAlbedo = 0.5;
+  /// The CORNELL_GLOSSY tall box: diffuse albedo, specular albedo ks, Phong shininess n.
+  static constexpr double GlossyDiffuse = 0.3;
+  static constexpr double GlossySpecular = 0.5;
+  static constexpr double GlossyShininess = 30.0;
+  /// Names of the built-in scenes, "cornell, sphere, plane, cornell-glossy" (for messages).
+  static const char* GetSceneNames();
 
   //@{
   /**
    * The analytic description of the scene as JSON: the one source of truth that
    * path-traced references (pointgi_accuracy/) are built from. Holds every
    * rectangle (origin corner, edge vectors u and v, unit normal facing the lit
-   * side, linear RGB albedo), the spheres (centre, radius, inward normals,
+   * side, linear RGB albedo; glossy ones also "specular" ks and "shininess" n
+   * of the normalized Phong lobe, see "specular_lobe"), the spheres (centre, radius, inward normals,
    * albedo), the spot (position, focal point, cutoff and beam half-angles in
    * degrees, W/sr, colour) and the camera (position, focal point, view up, VTK
    * vertical view angle in degrees; width and height when given, > 0). The

@@ -19,7 +19,8 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
   vtkPointGIFrameResources* r = this->Resources;
   r->BeginStage(this->GetStageName());
   const int n = r->Frame.NumberOfVPLs;
-  r->EnsureTarget(r->VPLs, n, 1, 5, GL_RGBA32F, false);
+  r->EnsureTarget(
+    r->VPLs, n, 1, vtkPointGIFrameResources::NumberOfVPLTextures, GL_RGBA32F, false);
   vtkPointGIFrameResources::GBuffer& light = r->LightGBuffer;
 
   vtkOpenGLState* ostate = r->Context->GetState();
@@ -53,6 +54,7 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
     p->SetUniform3f("uIntensity", r->Spot.Intensity);
     p->SetUniform3f("uLightPos", r->Spot.Position);
     r->DrawFullScreen();
+    r->VertexFetchBarrier(); // the ISM stage reads the VPLs in its vertex shader
     light.Position->Deactivate();
     light.Normal->Deactivate();
     light.Albedo->Deactivate();

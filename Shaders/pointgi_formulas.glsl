@@ -22,6 +22,12 @@
 #define PGI_PI 3.14159265358979f
 #define PGI_INV_PI 0.318309886183791f
 
+// Luminance (Rec. 709) of a linear RGB colour.
+PGI_FN float pgiLuminance(vec3 c)
+{
+  return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
+}
+
 // Spot light angular profile (the same as Mitsuba 3's `spot` emitter): full
 // intensity inside the beam half-angle, falling linearly *in angle* to zero at
 // the cutoff half-angle. cosTheta is the cosine between the spot axis and the
@@ -52,7 +58,11 @@ PGI_FN float pgiSpecularLobe(vec3 N, vec3 L, vec3 V, float ks, float shininess)
     return 0.0f;
   }
   vec3 R = 2.0f * dot(N, V) * N - V;
-  float cosR = max(dot(R, L), 0.0f);
+  float cosR = dot(R, L);
+  if (cosR <= 0.0f)
+  {
+    return 0.0f; // also keeps pow(0, 0) (undefined in GLSL, NaN on some GPUs) out
+  }
   return ks * (shininess + 2.0f) / (2.0f * PGI_PI) * pow(cosR, shininess);
 }
 
@@ -62,12 +72,12 @@ PGI_FN vec3 pgiBRDF(vec3 albedo, float ks, float shininess, vec3 N, vec3 L, vec3
   return albedo * PGI_INV_PI + vec3(pgiSpecularLobe(N, L, V, ks, shininess));
 }
 
-// Radiance reflected towards V at a surface point P with normal N lit by a spot
-// at lightPos (axis spotDir, unit) with intensity I [W/sr, RGB]:
-//   L = f(l, v) * I * falloff(theta) * max(cos_surface, 0) / d^2
+// Irradiance [W/m^2, RGB] at a surface point P with normal N from a spot at
+// lightPos (axis spotDir, unit) with intensity I [W/sr, RGB]:
+//   E = I * falloff(theta) * max(cos_surface, 0) / d^2
 // Visibility (the shadow map) is applied by the caller.
-PGI_FN vec3 pgiSpotRadiance(vec3 P, vec3 N, vec3 V, vec3 albedo, float ks, float shininess,
-  vec3 lightPos, vec3 spotDir, vec3 intensity, float beamAngle, float cutoffAngle)
+PGI_FN vec3 pgiSpotIrradiance(vec3 P, vec3 N, vec3 lightPos, vec3 spotDir, vec3 intensity,
+  float beamAngle, float cutoffAngle)
 {
   vec3 toLight = lightPos - P;
   float d2 = dot(toLight, toLight);
@@ -82,14 +92,37 @@ PGI_FN vec3 pgiSpotRadiance(vec3 P, vec3 N, vec3 V, vec3 albedo, float ks, float
     return vec3(0.0f);
   }
   float falloff = pgiSpotFalloff(dot(-l, spotDir), beamAngle, cutoffAngle);
-  return pgiBRDF(albedo, ks, shininess, N, l, V) * intensity * (falloff * cosSurface / d2);
+  return intensity * (falloff * cosSurface / d2);
 }
 
-// Luminance (Rec. 709) of a linear RGB colour.
-PGI_FN float pgiLuminance(vec3 c)
+// Radiance reflected towards V at a surface point P lit by the spot above:
+//   L = f(l, v) * E
+PGI_FN vec3 pgiSpotRadiance(vec3 P, vec3 N, vec3 V, vec3 albedo, float ks, float shininess,
+  vec3 lightPos, vec3 spotDir, vec3 intensity, float beamAngle, float cutoffAngle)
 {
-  return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
+  vec3 toLight = lightPos - P;
+  float d2 = dot(toLight, toLight);
+  if (d2 <= 0.0f)
+  {
+    return vec3(0.0f);
+  }
+  vec3 l = toLight / sqrt(d2);
+  return pgiBRDF(albedo, ks, shininess, N, l, V) *
+    pgiSpotIrradiance(P, N, lightPos, spotDir, intensity, beamAngle, cutoffAngle);
 }
+
+// How much a surface is worth as a virtual point light, per unit of the light
+// it receives (paper, 4.1: "reflection indicators"): its diffuse albedo's
+// luminance plus its specular albedo, raised for glossy lobes (a sharp lobe
+// throws its light into a small solid angle, where it matters more):
+//   reflectivity = lum(albedo) + ks * min(1 + shininess / 16, 16).
+// Used by the light G-buffer's importance and the VPL redistribution; any
+// positive weight keeps both estimators unbiased, this one only steers samples.
+PGI_FN float pgiReflectivity(vec3 albedo, float ks, float shininess)
+{
+  return pgiLuminance(albedo) + ks * min(1.0f + shininess / 16.0f, 16.0f);
+}
+
 
 // The 2D Halton point of index i >= 1 (radical inverses in bases 2 and 3).
 PGI_FN vec2 pgiHalton2D(int i)

@@ -15,7 +15,7 @@
 // (alpha: angle between the spot axis and the direction to the texel;
 // texelArea: the texel's area on the image plane at unit distance), times how
 // much of it the surface reflects, raised for glossy surfaces (paper, 4.1):
-//   importance = lum(I) * g * (lum(albedo) + ks * min(1 + shininess / 16, 16)).
+//   importance = lum(I) * g * pgiReflectivity(albedo, ks, shininess).
 // A splat the light sees from behind (its normal flipped) occludes the light
 // but receives none: importance and flux weight 0, so no VPL sits on it.
 // VPL seeding samples texels in proportion to it; the VPLs carry
@@ -57,8 +57,7 @@ void main()
     vec3 toP = normalize(vWorld - uEye);
     float cosA = max(dot(toP, uViewDir), 0.0);
     float g = pgiSpotFalloff(cosA, uBeamAngle, uCutoffAngle) * uTexelArea * cosA * cosA * cosA;
-    float reflectivity = pgiLuminance(vAlbedoShininess.rgb) +
-      vKs * min(1.0 + vAlbedoShininess.a / 16.0, 16.0);
+    float reflectivity = pgiReflectivity(vAlbedoShininess.rgb, vKs, vAlbedoShininess.a);
     outImportance = vec4(uIntensityLum * g * reflectivity, g, 0.0, 1.0);
   }
   else

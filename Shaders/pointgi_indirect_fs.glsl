@@ -10,13 +10,7 @@
 // sub-images are not copied into separate tiles: on a CPU rasterizer that copy
 // buys nothing, the arithmetic is the same.)
 //
-// Visibility V_j from VPL j's imperfect shadow map: the receiver is lit when its
-// distance to the VPL is at most the map's distance s in that direction times
-// (1 + b), plus one point spacing; a hole (0) counts as lit. The relative bias
-//   b = uISMBias + tan(theta) * dtheta,   dtheta = (4 / R) / (1 + |m|^2) * 2^k
-// adds the change of the distance across one texel of a surface seen at angle
-// theta from the VPL's normal (dtheta: the texel's angular size; k = 0 for a
-// splatted texel, k = pull-push levels for a filled one, stored negated).
+// Visibility V_j: pgiISMVisibility (Shaders/pointgi_visibility.glsl).
 
 in vec2 vUV;
 
@@ -28,14 +22,8 @@ uniform sampler2D uVPLNormal;
 uniform sampler2D uVPLAlbedo;
 uniform sampler2D uVPLFlux;
 uniform sampler2D uVPLIncident;
-uniform sampler2D uISM;          // filled atlas level 0 (distance)
 uniform int uNumberOfVPLs;
 uniform int uInterleave;
-uniform int uTilesPerRow;
-uniform float uTileResolution;
-uniform float uFilledScale;      // 2^(pull-push levels)
-uniform float uISMBias;
-uniform float uISMSlack;         // world units
 uniform int uVisibility;         // 0: V = 1 (reference comparisons)
 uniform float uMinDistance2;     // geometry-term clamp: d^2 >= this
 uniform vec3 uEye;
@@ -43,26 +31,6 @@ uniform vec3 uViewDir;
 uniform int uOrtho;
 
 layout(location = 0) out vec4 outIndirect;
-
-float pgiISMVisibility(int j, vec3 X, vec3 Y, vec3 nY)
-{
-  vec3 d = X - Y;
-  float dist = length(d);
-  vec2 m = pgiParaboloidProject(d / dist, nY);
-  vec2 tile = vec2(float(j % uTilesPerRow), float(j / uTilesPerRow)) * uTileResolution;
-  vec2 pix = tile + (0.5 * m + 0.5) * uTileResolution;
-  ivec2 t = clamp(ivec2(pix), ivec2(tile), ivec2(tile) + ivec2(int(uTileResolution) - 1));
-  float stored = texelFetch(uISM, t, 0).r;
-  if (stored == 0.0)
-  {
-    return 1.0;
-  }
-  float z = max(dot(d / dist, nY), 1e-3);
-  float tanTheta = min(sqrt(max(1.0 - z * z, 0.0)) / z, 10.0);
-  float dTheta = (4.0 / uTileResolution) / (1.0 + dot(m, m)) * (stored < 0.0 ? uFilledScale : 1.0);
-  float b = uISMBias + tanTheta * dTheta;
-  return (dist <= abs(stored) * (1.0 + b) + uISMSlack) ? 1.0 : 0.0;
-}
 
 void main()
 {

@@ -7,7 +7,6 @@ flat in vec3 vPoint;
 flat in vec3 vPointN;
 flat in vec3 vVPLN;
 flat in float vDiskRadius;
-uniform float uTileResolution;
 uniform float uMaxDistance;
 layout(location = 0) out vec4 outDistance;
 void main()

@@ -36,8 +36,6 @@ uniform sampler2D uVPLPosition;
 uniform sampler2D uVPLNormal;
 uniform int uNumberOfVPLs;
 uniform int uOffset;
-uniform int uTilesPerRow;
-uniform float uTileResolution;
 uniform float uAtlasResolution;
 uniform float uMaxDistance;
 uniform float uMaxPointSize;

@@ -20,6 +20,10 @@
 // Targets: 0 position (xyz, relative to the origin; a = 1 valid, 0 none)
 //          1 normal (xyz), a = ks      2 albedo (rgb), a = shininess
 //          3 flux (rgb, W), a = p_i    4 unit direction to where the light came from
+//          5 direct flux: 0 for this first set (its flux above is the spot's), a =
+//            lum(flux): the newest order of reflection it carries (order 0)
+//          6 unit direction to the spot
+// (the layout of every VPL set; Shaders/pointgi_redistribute.glsl writes the later ones)
 
 uniform sampler2D uImportance;  // mipmapped, r = importance, g = flux weight
 uniform sampler2D uLightAlbedo;
@@ -35,6 +39,8 @@ layout(location = 1) out vec4 outNormal;
 layout(location = 2) out vec4 outAlbedo;
 layout(location = 3) out vec4 outFlux;
 layout(location = 4) out vec4 outIncident;
+layout(location = 5) out vec4 outDirect;
+layout(location = 6) out vec4 outDirectIncident;
 
 void pgiNoVPL()
 {
@@ -43,6 +49,8 @@ void pgiNoVPL()
   outAlbedo = vec4(0.0);
   outFlux = vec4(0.0);
   outIncident = vec4(0.0, 0.0, 1.0, 0.0);
+  outDirect = vec4(0.0);
+  outDirectIncident = vec4(0.0, 0.0, 1.0, 0.0);
 }
 
 void main()
@@ -108,4 +116,6 @@ void main()
   outAlbedo = vec4(texelFetch(uLightAlbedo, t, 0).rgb, n.a);
   outFlux = vec4(uIntensity * (imp.g / (float(uNumberOfVPLs) * p)), p);
   outIncident = vec4(normalize(uLightPos - pos.xyz), 0.0);
+  outDirect = vec4(0.0, 0.0, 0.0, pgiLuminance(outFlux.rgb));
+  outDirectIncident = outIncident;
 }

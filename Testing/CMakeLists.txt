@@ -7,6 +7,7 @@ file(MAKE_DIRECTORY "${POINTGI_TEST_TEMP_DIR}")
 
 add_subdirectory(Cxx)
 add_subdirectory(CLI)
+add_subdirectory(Stress)
 add_subdirectory(Accuracy)
 if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Python/CMakeLists.txt")
   add_subdirectory(Python)

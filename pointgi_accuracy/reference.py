@@ -29,6 +29,7 @@ import time
 import numpy as np
 
 from . import exr
+from . import phong
 from . import scene as scn
 
 LLVM19 = "/usr/lib/x86_64-linux-gnu/libLLVM.so.19.1"
@@ -56,6 +57,7 @@ def mitsuba(variant=None):
         try:
             mi.set_variant(v)
             mi.set_log_level(mi.LogLevel.Error)
+            phong.register(mi)
             _mi = mi
             return mi
         except Exception as e:  # variant missing or LLVM not loadable
@@ -95,8 +97,12 @@ def scene_dict(desc, width, height, spp=16, seed=0, max_depth=2, albedo_override
     cam = desc["camera"]
     light = desc["light"]
 
-    def bsdf(albedo):
-        a = albedo if albedo_override is None else [albedo_override] * 3
+    def bsdf(obj):
+        """Diffuse, or PointGI's diffuse + normalized Phong lobe (phong.py) where the JSON gives a
+        specular albedo (glossy scenes); albedo_override (the coverage mask) makes all diffuse."""
+        if albedo_override is None and float(obj.get("specular", 0.0)) > 0.0:
+            return phong.bsdf_dict(obj["albedo"], obj["specular"], obj.get("shininess", 1.0))
+        a = obj["albedo"] if albedo_override is None else [albedo_override] * 3
         return {"type": "diffuse", "reflectance": {"type": "rgb", "value": [float(x) for x in a]}}
 
     d = {"type": "scene",
@@ -110,11 +116,11 @@ def scene_dict(desc, width, height, spp=16, seed=0, max_depth=2, albedo_override
                     "sampler": {"type": "multijitter", "sample_count": int(spp), "seed": int(seed)}}}
     for i, r in enumerate(desc["rectangles"]):
         d["rect_%03d" % i] = {"type": "rectangle", "to_world": T(_rect_matrix(r).tolist()),
-                              "bsdf": bsdf(r["albedo"])}
+                              "bsdf": bsdf(r)}
     for i, s in enumerate(desc["spheres"]):
         d["sphere_%03d" % i] = {"type": "sphere", "center": [float(x) for x in s["center"]],
                                 "radius": float(s["radius"]), "flip_normals": bool(s.get("inward", False)),
-                                "bsdf": bsdf(s["albedo"])}
+                                "bsdf": bsdf(s)}
     lp = np.array(light["position"], float)
     lf = np.array(light["focal_point"], float)
     color = np.array(light.get("color", [1, 1, 1]), float) * light["intensity"]
@@ -160,6 +166,8 @@ def settings_key(desc, width, height, spp, seeds, depths, variant):
          "seeds": list(seeds), "depths": sorted(depths, key=lambda d: 1e9 if d < 0 else d),
          "variant": variant, "integrator": "path", "sampler": "multijitter", "rfilter": "box",
          "format": 1}
+    if any(float(r.get("specular", 0.0)) > 0.0 for r in desc.get("rectangles", []) + desc.get("spheres", [])):
+        s["bsdf_plugin"] = "pointgi_phong 1"   # bump when phong.py's lobe or sampling changes
     return hashlib.sha256(json.dumps(s, sort_keys=True).encode()).hexdigest()[:16]
 
 
@@ -353,7 +361,7 @@ def check_direct_analytic(ref, log=print, sub=4, tol_rel=0.02):
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="pointgi reference", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--scene", default="cornell", choices=["cornell", "sphere", "plane"])
+    ap.add_argument("--scene", default="cornell", choices=scn.SCENES)
     ap.add_argument("--spp", type=int, default=256)
     ap.add_argument("--width", type=int, default=256)
     ap.add_argument("--height", type=int, default=192)
@@ -363,7 +371,8 @@ def main(argv=None):
     ap.add_argument("--cache", default=None, help="cache folder (default Benchmarks/references/cache)")
     ap.add_argument("--force", action="store_true", help="render even if cached")
     ap.add_argument("--check", action="store_true",
-                    help="check against analytic values (sphere: furnace; plane, cornell: direct light)")
+                    help="check against analytic values (sphere: furnace; plane, cornell, cornell-glossy: "
+                         "direct light, glossy lobe included)")
     ap.add_argument("--variant", default=None, help="Mitsuba variant (default llvm_ad_rgb, else scalar_rgb)")
     ap.add_argument("--scene-args", default="", help="extra pointgi-scene flags (camera/light overrides)")
     o = ap.parse_args(argv)

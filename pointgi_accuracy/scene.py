@@ -13,6 +13,8 @@ import subprocess
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# The built-in scenes (vtkPointGISceneSource::GetSceneName).
+SCENES = ["cornell", "sphere", "plane", "cornell-glossy"]
 
 
 def find_tool(name):
@@ -114,8 +116,10 @@ def _hit_rect(o, dirs, r):
 
 def analytic_direct_rectangles(desc, width, height, sub=4):
     """Exact direct radiance (box-filtered over sub x sub samples per pixel) of a scene made of
-    rectangles (one-sided diffuse, lit from the normal side), with shadows by the other rectangles.
+    rectangles (one-sided, lit from the normal side; diffuse, plus the normalized Phong lobe of
+    phong.py where a rectangle has "specular"), with shadows by the other rectangles.
     Returns (HxWx3 image, HxW coverage)."""
+    from . import phong
     cam = desc["camera"]
     o, dirs = camera_rays(cam, width, height, sub)
     rects = desc["rectangles"]
@@ -152,7 +156,12 @@ def analytic_direct_rectangles(desc, width, height, sub=4):
             tq, _ = _hit_rect(lp, -wl, q)
             vis &= ~(tq < dist - 1e-6)
         E = light["intensity"] * f * cos_i / dist ** 2 * vis
-        L[sel] = (np.array(r["albedo"], float) / math.pi)[None, :] * E[:, None] * col[None, :]
+        ks = float(r.get("specular", 0.0))
+        if ks > 0.0:
+            f = phong.eval_numpy(r["albedo"], ks, float(r.get("shininess", 1.0)), n, -dirs[sel], wl)
+        else:
+            f = (np.array(r["albedo"], float) / math.pi)[None, :]
+        L[sel] = f * E[:, None] * col[None, :]
     return L.mean(axis=2), hit.mean(axis=2)
 
 

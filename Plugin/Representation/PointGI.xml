@@ -191,6 +191,10 @@
           1024 -> 24 MiB, 4096 -> 384 MiB) and fill time when the light or
           the points change.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GIPreset" value="0"/>
+        </Hints>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="GIShadowBias"
@@ -209,13 +213,61 @@
       </DoubleVectorProperty>
 
       <!-- ===================== Indirect ===================== -->
+      <IntVectorProperty name="GIPreset"
+                         label="Preset"
+                         command="SetGIPreset"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Custom"/>
+          <Entry value="1" text="Fast"/>
+          <Entry value="2" text="Balanced"/>
+          <Entry value="3" text="Quality"/>
+        </EnumerationDomain>
+        <Documentation>
+          Quality preset picked from the measured time-against-error front (README, Presets;
+          the table lives in vtkPointGIPreset). Custom (default): the individual settings below
+          apply. Fast: 1 bounce, 64 VPLs, interleave 4, ISM 32, pull-push 2, shadow map 512.
+          Balanced: 2 bounces, 256 VPLs, interleave 4, ISM 64, pull-push 2, shadow map 1024.
+          Quality: 3 bounces, 1024 VPLs, interleave 2, ISM 64, pull-push 2, shadow map 1024.
+          While a preset other than Custom is chosen, its values replace Bounces, VPLs,
+          Interleave, ISM Resolution, Pull-Push Iterations and Shadow Map Resolution (those
+          properties are hidden and keep their own values for when Custom is chosen again);
+          all other settings stay as set.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="GIBounces"
                          label="Bounces"
                          command="SetGIBounces"
                          number_of_elements="1"
-                         default_values="1">
-        <IntRangeDomain name="range" min="0" max="1"/>
-        <Documentation>Indirect bounces: 0 (direct light only) or 1 (one bounce from virtual point lights). Default 1. One bounce adds VPL seeding, imperfect shadow maps and indirect shading: about 2-3x the direct-only frame time here.</Documentation>
+                         default_values="2">
+        <IntRangeDomain name="range" min="0" max="8"/>
+        <Documentation>Indirect bounces, 0-8: 0 is direct light only; K adds light reflected up to K times, through K sets of virtual point lights. Default 2. Each bounce adds an imperfect-shadow-map and a redistribution stage (see the README's bounce table for the cost).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GIPreset" value="0"/>
+        </Hints>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="GIBounceThreshold"
+                         label="Bounce Threshold"
+                         command="SetGIBounceThreshold"
+                         number_of_elements="1"
+                         default_values="0.01"
+                         panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Adaptive bounces: stop when the next bounce would carry less than this fraction of the first bounce's flux, 0-1. Default 0.01; 0 always runs all Bounces. Saves the stages of bounces that would add nothing visible.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="GIPreviousVPLOnly"
+                         label="Previous VPL Only"
+                         command="SetGIPreviousVPLOnly"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>VPLs pass on only the light of their previous VPL (Knecht's chain; every bounce shades the image) instead of that plus the spot's direct light (the paper's method, default). For comparison: both converge to the same image; the default needs two shading passes whatever the bounce count.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="GIVPLs"
@@ -225,6 +277,10 @@
                          default_values="256">
         <IntRangeDomain name="range" min="1" max="1024"/>
         <Documentation>Number of virtual point lights, 1-1024. Default 256. More VPLs: smoother indirect light and shadows; indirect shading cost grows linearly (divided by Interleave squared), the shadow-map stage cost does not.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GIPreset" value="0"/>
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="GIISMResolution"
@@ -235,6 +291,10 @@
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="8" max="512"/>
         <Documentation>Side of each VPL's imperfect shadow map in texels (a power of two), 8-512. Default 64. Higher: sharper indirect shadows, more memory (the atlas is ceil(sqrt(VPLs)) tiles wide, at most 8192 texels).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GIPreset" value="0"/>
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="GIInterleave"
@@ -244,6 +304,10 @@
                          default_values="4">
         <EnumerationDomain name="enum"><Entry value="1" text="1"/><Entry value="2" text="2"/><Entry value="4" text="4"/><Entry value="8" text="8"/></EnumerationDomain>
         <Documentation>Interleaved sampling: S x S sub-images, each shaded by 1/S^2 of the VPLs (1, 2, 4 or 8). Default 4: indirect shading costs 1/16 of S = 1; the geometry-aware filter merges the sub-images.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GIPreset" value="0"/>
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="GIPullPush"
@@ -254,6 +318,10 @@
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="8"/>
         <Documentation>Pull-push iterations filling holes in the imperfect shadow maps, 0-8. Default 2 (the paper: 2-3 suffice). Cheap.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GIPreset" value="0"/>
+        </Hints>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="GIISMBias"
@@ -423,7 +491,10 @@
             </Hints>
           </PropertyGroup>
           <PropertyGroup label="Point Cloud GI Indirect">
+            <Property name="GIPreset"/>
             <Property name="GIBounces"/>
+            <Property name="GIBounceThreshold"/>
+            <Property name="GIPreviousVPLOnly"/>
             <Property name="GIVPLs"/>
             <Property name="GIISMResolution"/>
             <Property name="GIInterleave"/>

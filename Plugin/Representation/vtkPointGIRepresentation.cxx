@@ -13,6 +13,7 @@
 #include "vtkPVRenderView.h"
 #include "vtkPVView.h"
 #include "vtkPointGIPass.h"
+#include "vtkPointGIPreset.h"
 #include "vtkRenderPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -203,6 +204,8 @@ struct vtkPointGIRepresentationRegistry
     pass->SetShadowMapResolution(o->GIShadowMapResolution);
     pass->SetShadowBias(o->GIShadowBias);
     pass->SetBounces(o->GIBounces);
+    pass->SetBounceThreshold(o->GIBounceThreshold);
+    pass->SetPreviousVPLOnly(o->GIPreviousVPLOnly != 0);
     pass->SetNumberOfVPLs(o->GIVPLs);
     pass->SetISMResolution(o->GIISMResolution);
     pass->SetInterleave(o->GIInterleave);
@@ -213,6 +216,8 @@ struct vtkPointGIRepresentationRegistry
     pass->SetDirectLighting(o->GIDirect != 0);
     pass->SetExposure(o->GIExposure);
     pass->SetToneMapping(toneAbove ? vtkPointGIPass::TONEMAP_NONE : o->GIToneMapping);
+    // A preset other than Custom replaces the individual settings it covers.
+    vtkPointGIPreset::Apply(pass, o->GIPreset);
 
     for (vtkPointGIRepresentation* u : e.Users)
     {
@@ -605,7 +610,27 @@ void vtkPointGIRepresentation::SetGIBounces(int v)
   {
     return;
   }
-  if (Assign(this->GIBounces, std::max(static_cast<int>(0), std::min(static_cast<int>(1), v))))
+  if (Assign(this->GIBounces, std::max(static_cast<int>(0), std::min(static_cast<int>(8), v))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIBounceThreshold(double v)
+{
+  if (!std::isfinite(v))
+  {
+    return;
+  }
+  if (Assign(this->GIBounceThreshold, std::max(0.0, std::min(1.0, v))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIPreviousVPLOnly(int v)
+{
+  if (Assign(this->GIPreviousVPLOnly, v != 0 ? 1 : 0))
   {
     this->SettingsChanged();
   }
@@ -678,6 +703,16 @@ void vtkPointGIRepresentation::SetGIGeometryClamp(double v)
     return;
   }
   if (Assign(this->GIGeometryClamp, std::max(static_cast<double>(0), std::min(static_cast<double>(1000), v))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIPreset(int preset)
+{
+  preset = std::max(static_cast<int>(vtkPointGIPreset::CUSTOM),
+    std::min(static_cast<int>(vtkPointGIPreset::QUALITY), preset));
+  if (Assign(this->GIPreset, preset))
   {
     this->SettingsChanged();
   }
@@ -778,6 +813,7 @@ void vtkPointGIRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GILightIntensity: " << this->GILightIntensity << "\n";
   os << indent << "GIExposure: " << this->GIExposure << "\n";
   os << indent << "GIToneMapping: " << this->GIToneMapping << "\n";
+  os << indent << "GIPreset: " << vtkPointGIPreset::GetPresetName(this->GIPreset) << "\n";
   os << indent << "GIAlbedoArray: " << this->GIAlbedoArray << "\n";
   os << indent << "GIRadiusArray: " << this->GIRadiusArray << "\n";
   os << indent << "GISplatScale: " << this->GISplatScale << "\n";

@@ -146,9 +146,21 @@ public:
   //@}
 
   //@{
-  /// Indirect bounces: 0 (direct light only) or 1 (one bounce from virtual point lights). Default 1. One bounce adds VPL seeding, imperfect shadow maps and indirect shading: about 2-3x the direct-only frame time here.
+  /// Indirect bounces, 0-8: 0 is direct light only; K adds light reflected up to K times, through K sets of virtual point lights. Default 2. Each bounce adds an imperfect-shadow-map and a redistribution stage (see the README's bounce table for the cost).
   void SetGIBounces(int v);
   vtkGetMacro(GIBounces, int);
+  //@}
+
+  //@{
+  /// Adaptive bounces: stop when the next bounce would carry less than this fraction of the first bounce's flux, 0-1. Default 0.01; 0 always runs all Bounces. Saves the stages of bounces that would add nothing visible.
+  void SetGIBounceThreshold(double v);
+  vtkGetMacro(GIBounceThreshold, double);
+  //@}
+
+  //@{
+  /// VPLs pass on only the light of their previous VPL (Knecht's chain; every bounce shades the image) instead of that plus the spot's direct light (the paper's method, default). For comparison: both converge to the same image; the default needs two shading passes whatever the bounce count.
+  void SetGIPreviousVPLOnly(int v);
+  vtkGetMacro(GIPreviousVPLOnly, int);
   //@}
 
   //@{
@@ -185,6 +197,19 @@ public:
   /// Geometry-term clamp: the VPL-receiver distance in 1/d^2 is at least this many mean point spacings (0 = none). Default 3. Removes fireflies from VPLs next to receivers at the price of a little energy in corners.
   void SetGIGeometryClamp(double v);
   vtkGetMacro(GIGeometryClamp, double);
+  //@}
+
+  //@{
+  /**
+   * Quality preset (vtkPointGIPreset): 0 Custom (default), 1 Fast, 2 Balanced,
+   * 3 Quality. While it is not Custom, the preset's values replace GIBounces,
+   * GIVPLs, GIInterleave, GIISMResolution, GIPullPush and
+   * GIShadowMapResolution on the pass (those properties keep their own values
+   * and apply again when the preset goes back to Custom; the panel hides them
+   * meanwhile). Other settings stay as set.
+   */
+  void SetGIPreset(int preset);
+  vtkGetMacro(GIPreset, int);
   //@}
 
   //@{
@@ -269,9 +294,12 @@ protected:
   double GILightIntensity = 3.14159265358979;
   double GILightColor[3] = { 1.0, 1.0, 1.0 };
   int GIShadows = 1;
+  int GIPreset = 0; // vtkPointGIPreset::CUSTOM
   int GIShadowMapResolution = 1024;
   double GIShadowBias = 1.5;
-  int GIBounces = 1;
+  int GIBounces = 2;
+  double GIBounceThreshold = 0.01;
+  int GIPreviousVPLOnly = 0;
   int GIVPLs = 256;
   int GIISMResolution = 64;
   int GIInterleave = 4;

@@ -29,3 +29,41 @@ pointgi_cli_test(RenderSphere 0 "median frame"
   ${cli} --scene sphere --points 20000 --width 96 --height 64 --frames 2
   --out "${tmp}/cli_sphere.png" --hdr "${tmp}/cli_sphere.exr" --timings "${tmp}/cli_sphere.json")
 set(POINTGI_CLI_EXTRA)
+
+# Presets (vtkPointGIPreset): an unknown name is a usage error naming the choices; each
+# preset renders and sets the values documented in Rendering/vtkPointGIPreset.h (read
+# back from the pass into the timings JSON); flags after --preset override it.
+pointgi_cli_test(PresetBogus 2 "unknown --preset 'bogus' \\(choose fast, balanced, quality, custom\\)"
+  ${cli} --preset bogus)
+set(_pgi_preset_values
+  "fast:bounces_requested=1\;vpls=64\;interleave=4\;ism_resolution=32\;pull_push=2\;shadow_map_resolution=512"
+  "balanced:bounces_requested=2\;vpls=256\;interleave=4\;ism_resolution=64\;pull_push=2\;shadow_map_resolution=1024"
+  "quality:bounces_requested=3\;vpls=1024\;interleave=2\;ism_resolution=64\;pull_push=2\;shadow_map_resolution=1024")
+foreach (entry IN LISTS _pgi_preset_values)
+  string(FIND "${entry}" ":" colon)
+  string(SUBSTRING "${entry}" 0 ${colon} preset)
+  math(EXPR colon "${colon} + 1")
+  string(SUBSTRING "${entry}" ${colon} -1 values)
+  set(POINTGI_CLI_EXTRA
+    "-DEXPECT_FILES=${tmp}/cli_preset_${preset}.png"
+    "-DJSON=${tmp}/cli_preset_${preset}.json"
+    "-DJSON_VALUES=preset=${preset}\;${values}")
+  pointgi_cli_test(Preset_${preset} 0 "median frame"
+    ${cli} --scene plane --points 2000 --width 48 --height 32 --preset ${preset}
+    --out "${tmp}/cli_preset_${preset}.png" --timings "${tmp}/cli_preset_${preset}.json")
+endforeach ()
+set(POINTGI_CLI_EXTRA
+  "-DJSON=${tmp}/cli_preset_override.json"
+  "-DJSON_VALUES=preset=quality\;vpls=32\;interleave=2\;bounces_requested=1")
+pointgi_cli_test(PresetOverride 0 "median frame"
+  ${cli} --scene plane --points 2000 --width 48 --height 32 --preset quality --vpls 32 --bounces 1
+  --timings "${tmp}/cli_preset_override.json")
+set(POINTGI_CLI_EXTRA
+  "-DJSON=${tmp}/cli_glossy.json"
+  "-DJSON_VALUES=input=scene:cornell-glossy")
+pointgi_cli_test(SceneCornellGlossy 0 "median frame"
+  ${cli} --scene cornell-glossy --points 5000 --width 48 --height 32 --bounces 1
+  --timings "${tmp}/cli_glossy.json")
+set(POINTGI_CLI_EXTRA)
+pointgi_cli_test(UnknownScene 2 "unknown --scene 'nope' \\(choose cornell, sphere, plane, cornell-glossy\\)"
+  ${cli} --scene nope)

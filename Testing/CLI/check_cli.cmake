@@ -1,6 +1,6 @@
 # Runs a pointgi-render command line and checks its exit code and messages.
 #   -DCOMMAND="exe;arg;..." -DEXPECT_RC=<int> -DEXPECT_REGEX=<regex on stdout+stderr>
-#   [-DEXPECT_FILES="a;b"] [-DJSON=<file> -DJSON_KEYS="k1;k2"]
+#   [-DEXPECT_FILES="a;b"] [-DJSON=<file> -DJSON_KEYS="k1;k2"] [-DJSON_VALUES="k1=v1;k2=v2"]
 execute_process(COMMAND ${COMMAND}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 300)
 set(all "${out}${err}")
@@ -27,5 +27,14 @@ if (DEFINED JSON)
       message(FATAL_ERROR "timings JSON lacks '${k}': ${jerr}")
     endif ()
     message("${k} = ${v}")
+  endforeach ()
+  foreach (kv IN LISTS JSON_VALUES)
+    string(REPLACE "=" ";" kv "${kv}")
+    list(GET kv 0 k)
+    list(GET kv 1 want)
+    string(JSON v ERROR_VARIABLE jerr GET "${json}" ${k})
+    if (jerr OR NOT "${v}" STREQUAL "${want}")
+      message(FATAL_ERROR "timings JSON: '${k}' is '${v}', expected '${want}' ${jerr}")
+    endif ()
   endforeach ()
 endif ()

@@ -1,0 +1,167 @@
+#include "vtkPointGIRedistributionPass.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkPointGIFrameResources.h"
+#include "vtkPointGIPointBuffer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "pointgi_fullscreen_vs.h"
+#include "pointgi_redistribute.h"
+#include "pointgi_redistribute_finalize_fs.h"
+#include "pointgi_redistribute_fs.h"
+#include "pointgi_redistribute_vs.h"
+
+#include <utility>
+#include <vector>
+
+vtkStandardNewMacro(vtkPointGIRedistributionPass);
+
+namespace
+{
+// The uniforms of pgiEvaluate (Shaders/pointgi_redistribute.glsl). Returns the
+// textures it activated.
+std::vector<vtkTextureObject*> SetCandidateUniforms(
+  vtkPointGIFrameResources* r, vtkShaderProgram* p, int bounce, bool carryDirect)
+{
+  static const char* names[vtkPointGIFrameResources::NumberOfVPLTextures] = { "uVPLPosition",
+    "uVPLNormal", "uVPLAlbedo", "uVPLFlux", "uVPLIncident", "uVPLDirect",
+    "uVPLDirectIncident" };
+  std::vector<vtkTextureObject*> active;
+  for (int t = 0; t < vtkPointGIFrameResources::NumberOfVPLTextures; ++t)
+  {
+    vtkTextureObject* tex = r->VPLs.Textures[t];
+    tex->Activate();
+    p->SetUniformi(names[t], tex->GetTextureUnit());
+    active.push_back(tex);
+  }
+  if (vtkTextureObject* ism = r->SetISMUniforms(p))
+  {
+    active.push_back(ism);
+  }
+  if (vtkTextureObject* sm = r->SetShadowUniforms(p))
+  {
+    active.push_back(sm);
+  }
+  const int n = r->Frame.NumberOfVPLs;
+  const double dmin = r->Frame.GeometryClamp * r->Frame.MeanSpacing;
+  p->SetUniformi("uNumberOfVPLs", n);
+  // A different dealing each bounce decorrelates a VPL's subset from its ISM's.
+  p->SetUniformi("uOffset", (bounce * 7919) % n);
+  p->SetUniformi("uBounce", bounce);
+  p->SetUniformi("uCarryDirect", carryDirect ? 1 : 0);
+  p->SetUniformi("uVisibility", r->Frame.IndirectVisibility ? 1 : 0);
+  p->SetUniformf("uMinDistance2", static_cast<float>(dmin * dmin));
+  p->SetUniformi("uShadows", r->Frame.Shadows ? 1 : 0);
+  const vtkPointGIFrameResources::Light& spot = r->Spot;
+  p->SetUniform3f("uLightPos", spot.Position);
+  p->SetUniform3f("uSpotDir", spot.Direction);
+  p->SetUniform3f("uIntensity", spot.Intensity);
+  p->SetUniformf("uBeamAngle", spot.BeamAngle);
+  p->SetUniformf("uCutoffAngle", spot.CutoffAngle);
+  return active;
+}
+
+void Deactivate(std::vector<vtkTextureObject*>& textures)
+{
+  for (vtkTextureObject* t : textures)
+  {
+    t->Deactivate();
+  }
+  textures.clear();
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
+{
+  vtkPointGIFrameResources* r = this->Resources;
+  const int n = r->Frame.NumberOfVPLs;
+  if (!r->Points || r->Points->GetNumberOfPoints() <= 0 ||
+    static_cast<int>(r->VPLs.Textures.size()) != vtkPointGIFrameResources::NumberOfVPLTextures)
+  {
+    return;
+  }
+  r->BeginStage(this->GetStageName());
+  r->EnsureTarget(r->RedistributionWeights, n, 1, 1, GL_RGBA32F, false);
+  r->EnsureTarget(r->RedistributionChoice, n, 1, 1, GL_RGBA32F, true);
+  r->EnsureTarget(
+    r->NextVPLs, n, 1, vtkPointGIFrameResources::NumberOfVPLTextures, GL_RGBA32F, false);
+
+  vtkOpenGLState* ostate = r->Context->GetState();
+  ostate->PushFramebufferBindings();
+  vtkOpenGLState::ScopedglViewport vsaver(ostate);
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglBlendFuncSeparate bfSaver(ostate);
+  vtkOpenGLState::ScopedglDepthMask dmSaver(ostate);
+  vtkOpenGLState::ScopedglDepthFunc dfSaver(ostate);
+  vtkOpenGLState::ScopedglClearColor ccSaver(ostate);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+
+  vtkShaderProgram* p =
+    r->ReadyProgram(pointgi_redistribute_vs, pointgi_redistribute_fs, pointgi_redistribute);
+  if (p)
+  {
+    std::vector<vtkTextureObject*> active =
+      SetCandidateUniforms(r, p, this->Bounce, this->CarryDirect);
+    // Weights: W_j = sum of w_i over VPL j's points.
+    r->BindTarget(r->RedistributionWeights);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+    p->SetUniformi("uPass", 0);
+    glEnable(GL_PROGRAM_POINT_SIZE); // one texel per point (gl_PointSize = 1)
+    r->DrawPoints();
+
+    // Choice: the exponential race on the depth test.
+    r->VertexFetchBarrier(); // the vertex shader reads W_j
+    vtkTextureObject* weights = r->RedistributionWeights.Textures[0];
+    weights->Activate();
+    active.push_back(weights);
+    p->SetUniformi("uWeights", weights->GetTextureUnit());
+    r->BindTarget(r->RedistributionChoice);
+    ostate->vtkglDisable(GL_BLEND);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthMask(GL_TRUE);
+    ostate->vtkglDepthFunc(GL_GREATER);
+    ostate->vtkglClearDepth(0.0);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    ostate->vtkglClearDepth(1.0);
+    p->SetUniformi("uPass", 1);
+    r->DrawPoints();
+    glDisable(GL_PROGRAM_POINT_SIZE);
+    Deactivate(active);
+  }
+
+  vtkShaderProgram* f = r->ReadyProgram(
+    pointgi_fullscreen_vs, pointgi_redistribute_finalize_fs, pointgi_redistribute);
+  if (f)
+  {
+    std::vector<vtkTextureObject*> active =
+      SetCandidateUniforms(r, f, this->Bounce, this->CarryDirect);
+    vtkTextureObject* weights = r->RedistributionWeights.Textures[0];
+    vtkTextureObject* choice = r->RedistributionChoice.Textures[0];
+    weights->Activate();
+    choice->Activate();
+    active.push_back(weights);
+    active.push_back(choice);
+    f->SetUniformi("uWeights", weights->GetTextureUnit());
+    f->SetUniformi("uChoice", choice->GetTextureUnit());
+    r->BindTarget(r->NextVPLs);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglDisable(GL_BLEND);
+    r->Points->Bind();
+    r->DrawFullScreen();
+    Deactivate(active);
+    r->VertexFetchBarrier(); // the next ISM and redistribution read the set in vertex shaders
+  }
+  ostate->PopFramebufferBindings();
+  r->EndStage(this->GetStageName());
+}

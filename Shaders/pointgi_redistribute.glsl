@@ -1,0 +1,167 @@
+// PointGI VPL redistribution (paper, 4.5): the next bounce's VPL set, drawn
+// from the points, one new VPL per current VPL, so the count stays N.
+//
+// Every point i is dealt to one current VPL, j = (i + offset) mod N, so VPL j
+// owns the subset S_j (an even 1/N subsample of the cloud). Within S_j the new
+// VPL is one point drawn with probability proportional to a weight w_i:
+//
+//   weights pass: additive blending sums W_j = sum_{i in S_j} w_i;
+//   choice pass:  each point writes the depth key 1 / (1 + x_i), x_i = -ln(u_i) W_j / w_i
+//                 (u_i uniform in (0, 1), a hash of i and the bounce), and the
+//                 depth test (GREATER) keeps the smallest x_i. The x_i are
+//                 exponential variables of rates w_i / W_j, so the smallest is
+//                 point i with probability exactly w_i / W_j (the exponential
+//                 race; "keep the best candidate" would be biased);
+//   finalize:     one texel per VPL reads the winner back and writes the set.
+//
+// Estimator. Point i stands for the surface area a_i around it (area per
+// point of the cloud, vtkPointGIPointBuffer::EstimateAreaPerPoint), so S_j
+// stands for N a_i each. Let
+//   P_i = [sum over the channels c of VPL j: Phi_c f_j(in_c, w) ] cos_j cos_i / max(d^2, dMin^2) V_j(i) * N a_i
+// be the flux VPL j sends onto the area point i stands for (w: unit direction
+// from VPL j to the point, V_j the ISM test of VPL j, the channels as below),
+// and, with the spot's irradiance E_spot (pgiSpotIrradiance, shadow map),
+//   D_i = E_spot(i) * N a_i / N = E_spot(i) a_i
+// the spot's flux onto the area point i stands for, shared by the N new VPLs.
+// With w_i = (lum(P_i) + lum(D_i)) * reflectivity_i (pgiReflectivity: steers
+// VPLs to surfaces that pass more light on, glossy ones first), the new VPL,
+// point z, carries
+//   Phi_P = P_z W_j / w_z,   Phi_D = D_z W_j / w_z,
+// an unbiased estimate of the flux VPL j sends into the scene and of 1/N of
+// the spot's flux on the surfaces (E[Phi_P] = sum_i P_i over S_j, the sampler
+// being proportional to w). Phi_P arrives from VPL j (incident direction: to
+// VPL j), Phi_D from the spot (incident direction: to the spot); both are
+// reflected by the new VPL's full BRDF, diffuse and specular (paper, figure 4),
+// when they are passed on or shade the camera.
+//
+// Channels passed on. Full transport (default, the paper's figure 3): VPL j
+// passes on its flux from the previous VPL and its direct flux, so a set k VPL
+// (k >= 2) carries light reflected 1 .. k-1 times in Phi_P (and 0 times in
+// Phi_D). Shading the camera with every set would count light reflected m
+// times once per set k >= m; instead the camera is shaded with the first set
+// (light reflected once: importance-sampled from the spot) and with the last
+// set's Phi_P (light reflected 2 .. K times), which counts every order of
+// reflection once: the image converges to the K-bounce solution.
+// Previous-VPL-only (Knecht's chain): VPL j passes on only Phi_P, a set k VPL
+// carries light reflected exactly k-1 times, and every set shades the camera.
+//
+// Newest order. Phi_D.a carries the luminance flux of the newest order in the
+// VPL (reflected k-1 times for set k): for full transport the share of
+// Phi_P(j)'s newest order, newest_j / lum(Phi_P(j)), of what VPL j passes on
+// from its Phi_P. The pass sums it per set to stop bouncing (BounceThreshold).
+
+layout(std430, binding = 0) readonly buffer PointGIPositions { vec4 pgiPosRadius[]; };
+layout(std430, binding = 1) readonly buffer PointGINormals { vec4 pgiNormalKs[]; };
+layout(std430, binding = 2) readonly buffer PointGIMaterials { vec4 pgiAlbedoShininess[]; };
+layout(std430, binding = 3) readonly buffer PointGIAreas { float pgiArea[]; };
+
+uniform sampler2D uVPLPosition;
+uniform sampler2D uVPLNormal;
+uniform sampler2D uVPLAlbedo;
+uniform sampler2D uVPLFlux;
+uniform sampler2D uVPLIncident;
+uniform sampler2D uVPLDirect;
+uniform sampler2D uVPLDirectIncident;
+uniform int uNumberOfVPLs;
+uniform int uOffset;          // dealing offset of this bounce
+uniform int uBounce;          // seeds the hash
+uniform int uCarryDirect;     // 1: full transport, 0: previous VPL only
+uniform int uVisibility;      // 0: every VPL sees every point (reference comparisons)
+uniform float uMinDistance2;  // geometry-term clamp, as in indirect shading
+uniform int uShadows;
+uniform vec3 uLightPos;
+uniform vec3 uSpotDir;
+uniform vec3 uIntensity;
+uniform float uBeamAngle;
+uniform float uCutoffAngle;
+
+struct pgiCandidate
+{
+  vec3 P;         // flux from VPL j onto the point's area (times N: see above)
+  vec3 D;         // the spot's flux onto the point's area
+  float newest;   // luminance of P's newest order
+  float w;        // sampling weight
+};
+
+int pgiOwner(int i)
+{
+  return (i + uOffset) % uNumberOfVPLs;
+}
+
+// A uniform number in (0, 1) from a point index and the bounce (PCG hash).
+float pgiUniform(int i, int bounce)
+{
+  uint v = uint(i) * 747796405u + uint(bounce) * 2891336453u + 12345u;
+  uint word = ((v >> ((v >> 28u) + 4u)) ^ v) * 277803737u;
+  word = (word >> 22u) ^ word;
+  return (float(word >> 8u) + 0.5) / 16777216.0;
+}
+
+pgiCandidate pgiEvaluate(int i)
+{
+  pgiCandidate c;
+  c.P = vec3(0.0);
+  c.D = vec3(0.0);
+  c.newest = 0.0;
+  c.w = 0.0;
+  int j = pgiOwner(i);
+  vec4 Y = texelFetch(uVPLPosition, ivec2(j, 0), 0);
+  vec4 pr = pgiPosRadius[i];
+  if (Y.a <= 0.0 || pr.w <= 0.0)
+  {
+    return c;
+  }
+  vec4 nk = pgiNormalKs[i];
+  vec4 mat = pgiAlbedoShininess[i];
+  float reflectivity = pgiReflectivity(mat.rgb, nk.w, mat.a);
+  if (reflectivity <= 0.0)
+  {
+    return c; // a black point passes nothing on
+  }
+  bool hasNormal = dot(nk.xyz, nk.xyz) > 0.25;
+  float area = pgiArea[i];
+
+  vec3 dv = pr.xyz - Y.xyz;
+  float d2 = dot(dv, dv);
+  if (d2 > 0.0)
+  {
+    vec3 w = dv / sqrt(d2);
+    vec4 nY = texelFetch(uVPLNormal, ivec2(j, 0), 0);
+    float cosY = dot(nY.xyz, w);
+    // a point without a normal faces its VPL
+    float cosZ = hasNormal ? -dot(nk.xyz, w) : 1.0;
+    if (cosY > 0.0 && cosZ > 0.0)
+    {
+      vec4 aY = texelFetch(uVPLAlbedo, ivec2(j, 0), 0);
+      vec4 fluxP = texelFetch(uVPLFlux, ivec2(j, 0), 0);
+      vec3 inP = texelFetch(uVPLIncident, ivec2(j, 0), 0).xyz;
+      vec3 fromP = fluxP.rgb * pgiBRDF(aY.rgb, nY.a, aY.a, nY.xyz, inP, w);
+      vec3 sent = fromP;
+      vec4 direct = texelFetch(uVPLDirect, ivec2(j, 0), 0);
+      if (uCarryDirect == 1)
+      {
+        vec3 inD = texelFetch(uVPLDirectIncident, ivec2(j, 0), 0).xyz;
+        sent += direct.rgb * pgiBRDF(aY.rgb, nY.a, aY.a, nY.xyz, inD, w);
+      }
+      float g = cosY * cosZ / max(d2, uMinDistance2);
+      float v = (uVisibility == 1) ? pgiISMVisibility(j, pr.xyz, Y.xyz, nY.xyz) : 1.0;
+      float s = g * v * float(uNumberOfVPLs) * area;
+      c.P = sent * s;
+      float lumP = pgiLuminance(fluxP.rgb);
+      float share = (uCarryDirect == 1) ? (lumP > 0.0 ? direct.a / lumP : 0.0) : 1.0;
+      c.newest = pgiLuminance(fromP) * s * share;
+    }
+  }
+  if (uCarryDirect == 1 && hasNormal)
+  {
+    vec3 E = pgiSpotIrradiance(pr.xyz, nk.xyz, uLightPos, uSpotDir, uIntensity, uBeamAngle,
+      uCutoffAngle);
+    if (uShadows == 1 && (E.r + E.g + E.b) > 0.0)
+    {
+      E *= pgiShadowVisibility(pr.xyz, nk.xyz, uLightPos);
+    }
+    c.D = E * area;
+  }
+  c.w = (pgiLuminance(c.P) + pgiLuminance(c.D)) * reflectivity;
+  return c;
+}

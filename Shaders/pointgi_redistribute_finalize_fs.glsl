@@ -1,0 +1,59 @@
+// PointGI VPL redistribution, finalize pass: one fragment per VPL (N x 1)
+// writes the next set from the point each VPL chose (see
+// Shaders/pointgi_redistribute.glsl for the estimator); same layout as the
+// seeding stage's targets.
+
+uniform sampler2D uWeights;   // r = W_j
+uniform sampler2D uChoice;    // r, g = chosen index, a = 1 if any
+
+layout(location = 0) out vec4 outPosition;
+layout(location = 1) out vec4 outNormal;
+layout(location = 2) out vec4 outAlbedo;
+layout(location = 3) out vec4 outFlux;
+layout(location = 4) out vec4 outIncident;
+layout(location = 5) out vec4 outDirect;
+layout(location = 6) out vec4 outDirectIncident;
+
+void pgiNoVPL()
+{
+  outPosition = vec4(0.0);
+  outNormal = vec4(0.0, 0.0, 1.0, 0.0);
+  outAlbedo = vec4(0.0);
+  outFlux = vec4(0.0);
+  outIncident = vec4(0.0, 0.0, 1.0, 0.0);
+  outDirect = vec4(0.0);
+  outDirectIncident = vec4(0.0, 0.0, 1.0, 0.0);
+}
+
+void main()
+{
+  int j = int(gl_FragCoord.x);
+  vec4 choice = texelFetch(uChoice, ivec2(j, 0), 0);
+  float W = texelFetch(uWeights, ivec2(j, 0), 0).r;
+  if (choice.a <= 0.0 || !(W > 0.0) || isinf(W))
+  {
+    pgiNoVPL();
+    return;
+  }
+  int i = int(choice.r) + 4096 * int(choice.g);
+  pgiCandidate c = pgiEvaluate(i);
+  if (!(c.w > 0.0))
+  {
+    pgiNoVPL();
+    return;
+  }
+  float s = W / c.w;
+  vec4 pr = pgiPosRadius[i];
+  vec4 nk = pgiNormalKs[i];
+  vec4 mat = pgiAlbedoShininess[i];
+  vec3 Y = texelFetch(uVPLPosition, ivec2(j, 0), 0).xyz;
+  vec3 toY = normalize(Y - pr.xyz);
+  vec3 n = dot(nk.xyz, nk.xyz) > 0.25 ? nk.xyz : toY;
+  outPosition = vec4(pr.xyz, 1.0);
+  outNormal = vec4(n, nk.w);
+  outAlbedo = mat;
+  outFlux = vec4(c.P * s, c.w / W);
+  outIncident = vec4(toY, 0.0);
+  outDirect = vec4(c.D * s, c.newest * s);
+  outDirectIncident = vec4(normalize(uLightPos - pr.xyz), 0.0);
+}
