@@ -1,5 +1,10 @@
 #!/usr/bin/env python3
-"""PointGI benchmarks (run on demand: ./pointgi bench [direct|indirect]; never by ctest).
+"""PointGI benchmarks (run on demand: ./pointgi bench [direct|indirect|bounces]; never by ctest).
+
+bounces: frame time against bounces (1-4) and VPL count (64, 128, 256) on the
+Cornell scene at 1280x720, previous-VPL-only (default) and full transport, with
+a --plain frame of the same cloud measured in the same run (as the paper's
+figure 10). Writes Benchmarks/results/bounces.json.
 
 direct: for 100k and 1M points of the Cornell scene at 1280x720, the median
 frame time of VTK's plain point mapper (--plain) and of PointGI direct lighting,
@@ -116,9 +121,47 @@ def indirect(opts):
     print("\n(median of %d frames; JSON in %s)" % (opts.frames, out))
 
 
+def bounces(opts):
+    n = opts.points[0]
+    common = ["--scene", "cornell", "--points", str(n), "--width", str(opts.width),
+              "--height", str(opts.height), "--bounce-threshold", "0"]
+    plain = sorted(render(common + ["--plain"], opts.frames)["median_frame_ms"]
+                   for _ in range(opts.repeats))[opts.repeats // 2]
+    rows = []
+    for transport in ("previous", "full"):
+        flag = ["--previous-vpl-only"] if transport == "previous" else ["--direct-and-previous"]
+        for v in (64, 128, 256):
+            for b in (1, 2, 3, 4):
+                runs = [render(common + flag + ["--bounces", str(b), "--vpls", str(v)], opts.frames)
+                        for _ in range(opts.repeats)]
+                runs.sort(key=lambda r: r["median_frame_ms"])
+                r = runs[len(runs) // 2]
+                rows.append({"transport": transport, "vpls": v, "bounces": b,
+                             "frame_ms": r["median_frame_ms"], "ratio_to_plain": r["median_frame_ms"] / plain,
+                             "bounces_run": r["bounces_run"], "stages_gpu_ms": r["stages_gpu_ms"]})
+    print("Frame time (ms) against bounces and VPLs; Cornell, %s points, %dx%d; plain %.0f ms\n"
+          % ("{:,}".format(n), opts.width, opts.height, plain))
+    for transport in ("previous", "full"):
+        print("%s transport:\n" % ("previous-VPL-only (default)" if transport == "previous"
+                                   else "direct + previous (full)"))
+        print("| VPLs | 1 bounce | 2 bounces | 3 bounces | 4 bounces |")
+        print("|---|---|---|---|---|")
+        for v in (64, 128, 256):
+            cells = ["%.0f (%.1fx)" % (r["frame_ms"], r["ratio_to_plain"]) for r in rows
+                     if r["transport"] == transport and r["vpls"] == v]
+            print("| %d | %s |" % (v, " | ".join(cells)))
+        print()
+    out = os.path.join(ROOT, "Benchmarks", "results", "bounces.json")
+    with open(out, "w") as f:
+        json.dump({"points": n, "width": opts.width, "height": opts.height, "plain_ms": plain,
+                   "frames": opts.frames, "repeats": opts.repeats, "rows": rows}, f, indent=2)
+    print("(median of %d frames, median of %d runs; ratio = frame / plain frame; JSON in %s)"
+          % (opts.frames, opts.repeats, out))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("suite", nargs="?", default="direct", choices=["direct", "indirect"])
+    ap.add_argument("suite", nargs="?", default="direct", choices=["direct", "indirect", "bounces"])
     ap.add_argument("--points", type=int, nargs="+", default=[100000, 1000000])
     ap.add_argument("--width", type=int, default=1280)
     ap.add_argument("--height", type=int, default=720)
@@ -129,6 +172,8 @@ def main():
         sys.exit("pointgi bench: %s is not built; run ./pointgi setup" % RENDER)
     if opts.suite == "indirect":
         indirect(opts)
+    elif opts.suite == "bounces":
+        bounces(opts)
     else:
         direct(opts)
 

@@ -105,12 +105,14 @@ Light transport and display
                              --shadow-map-resolution from the measured presets
                              (README, Presets); flags after it override, custom
                              changes nothing
-  --bounces K                indirect bounces, 0 (direct only) to 8 (default 2)
+  --bounces K                indirect bounces, 0 (direct only) to 8 (default 3)
   --bounce-threshold T       stop bouncing when the next bounce carries less than T x
                              the first bounce's flux, [0, 1] (default 0.01; 0: never)
+  --direct-and-previous      VPLs pass on their previous VPL's light and the spot's
+                             direct light (the paper's figure 3; 2 shading passes
+                             for any bounce count, noisier per bounce)
   --previous-vpl-only        VPLs pass on only their previous VPL's light (Knecht's
-                             chain; every bounce shades the image) instead of that
-                             plus the spot's direct light (default)
+                             chain; every bounce shades the image; the default)
   --vpls N                   virtual point lights, 1..1024 (default 256)
   --ism-resolution R         imperfect shadow map tile size, 8..512 (default 64)
   --interleave S             S x S interleaved sampling, 1|2|4|8 (default 4)
@@ -151,9 +153,9 @@ struct Options
   double AlbedoColor[3] = { 0.7, 0.7, 0.7 };
   double SplatScale = 1.0;
   bool TwoSided = false;
-  int Bounces = 2;
+  int Bounces = 3;
   double BounceThreshold = 0.01;
-  bool PreviousVPLOnly = false;
+  bool PreviousVPLOnly = true;
   int VPLs = 256;
   int ISMRes = 64;
   int Interleave = 4;
@@ -441,6 +443,10 @@ Options Parse(int argc, char* argv[])
     {
       o.BounceThreshold = num(i, a, 0.0, 1.0);
     }
+    else if (a == "--direct-and-previous")
+    {
+      o.PreviousVPLOnly = false;
+    }
     else if (a == "--previous-vpl-only")
     {
       o.PreviousVPLOnly = true;
@@ -608,6 +614,33 @@ void WriteEXR(const std::string& path, const std::vector<float>& rgbBottomUp, in
   file.writePixels(h);
 }
 
+// Bounds of the finite points only: vtkPointSet::GetBounds() takes NaN/Inf
+// coordinates in, and a camera or light placed from such bounds showed a
+// black image (PointGI itself drops those points).
+void FiniteBounds(vtkPointSet* data, double b[6])
+{
+  b[0] = b[2] = b[4] = VTK_DOUBLE_MAX;
+  b[1] = b[3] = b[5] = -VTK_DOUBLE_MAX;
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    data->GetPoint(i, p);
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        b[2 * c] = std::min(b[2 * c], p[c]);
+        b[2 * c + 1] = std::max(b[2 * c + 1], p[c]);
+      }
+    }
+  }
+  if (b[0] > b[1])
+  {
+    b[0] = b[2] = b[4] = -1.0; // no finite point: a unit box
+    b[1] = b[3] = b[5] = 1.0;
+  }
+}
+
 double Median(std::vector<double> v)
 {
   if (v.empty())
@@ -726,6 +759,8 @@ int Run(const Options& o)
   }
 
   // Camera
+  double finiteBounds[6];
+  FiniteBounds(data, finiteBounds);
   vtkCamera* cam = ren->GetActiveCamera();
   if (builtin)
   {
@@ -738,7 +773,7 @@ int Run(const Options& o)
   }
   else
   {
-    ren->ResetCamera(data->GetBounds());
+    ren->ResetCamera(finiteBounds);
   }
   if (o.HasCamPos)
   {
@@ -759,7 +794,7 @@ int Run(const Options& o)
   cam->OrthogonalizeViewUp();
   // Near/far planes from the data (VTK does not reset them when the camera moves;
   // stale ones would let the frustum culler drop the cloud).
-  ren->ResetCameraClippingRange(data->GetBounds());
+  ren->ResetCameraClippingRange(finiteBounds);
 
   // Light
   double lp[3], lf[3], cutoff, beam, intensity;
@@ -772,7 +807,7 @@ int Run(const Options& o)
     double up[3];
     cam->GetViewUp(up);
     vtkPointGIPass::ComputeAutomaticLight(
-      data->GetBounds(), up, vtkMath::Pi(), lp, lf, cutoff, beam, intensity);
+      finiteBounds, up, vtkMath::Pi(), lp, lf, cutoff, beam, intensity);
   }
   if (o.HasLightPos)
   {

@@ -17,7 +17,14 @@ the file), one vertex cell per point, and point arrays
   Classification  unsigned char
   ReturnNumber    unsigned char
   NumberOfReturns unsigned char
-Field data: LASVersion, LASPointFormat, LASScale, LASOffset.
+Field data: LASVersion, LASPointFormat, LASScale, LASOffset, and when the file
+has a coordinate reference system, CRSBytes and CRSSourceBytes: the CRS as text
+(UTF-8 bytes; vtkPointGILASReader turns them into the string arrays "CRS" and
+"CRSSource"). The CRS comes from the OGC WKT VLR (LASF_Projection 2112, LAS 1.4
+and many 1.2 files) when present, verbatim; else from the GeoTIFF keys
+(LASF_Projection 34735-34737): as WKT when pyproj is importable
+(laspy's header.parse_crs()), otherwise "EPSG:<code>" of the projected or
+geographic CRS key, or the GeoTIFF citation of a user-defined CRS.
 
 Errors (unreadable, not LAS, corrupt or truncated) print one line starting
 with "pointgi-las: error:" on stderr and exit with status 1.
@@ -85,6 +92,7 @@ def read_las(path):
         "scales": np.asarray(header.scales, dtype=np.float64),
         "offsets": np.asarray(header.offsets, dtype=np.float64),
     }
+    out["crs"], out["crs_source"] = read_crs(header)
     names = set(las.point_format.dimension_names)
     if {"red", "green", "blue"} <= names:
         rgb = np.column_stack([np.asarray(las.red), np.asarray(las.green),
@@ -97,6 +105,32 @@ def read_las(path):
     return out
 
 
+def read_crs(header):
+    """(crs text, source) of a laspy header, or ("", "") when the file has none."""
+    vlrs = list(header.vlrs) + list(getattr(header, "evlrs", None) or [])
+    for v in vlrs:
+        if type(v).__name__ == "WktCoordinateSystemVlr" and getattr(v, "string", ""):
+            return v.string.strip("\x00 \n"), "LAS WKT VLR (LASF_Projection 2112)"
+    geokeys = [v for v in vlrs if type(v).__name__ == "GeoKeyDirectoryVlr"]
+    if not geokeys:
+        return "", ""
+    try:
+        crs = header.parse_crs()
+        if crs is not None:
+            return crs.to_wkt(), "LAS GeoTIFF keys (LASF_Projection 34735), via pyproj"
+    except Exception:  # pyproj missing or keys it cannot read
+        pass
+    keys = {k.id: k for k in geokeys[0].geo_keys}
+    for key_id in (3072, 2048):   # ProjectedCSTypeGeoKey, GeographicTypeGeoKey
+        k = keys.get(key_id)
+        if k is not None and k.tiff_tag_location == 0 and 0 < k.value_offset < 32767:
+            return "EPSG:%d" % k.value_offset, "LAS GeoTIFF keys (LASF_Projection 34735)"
+    ascii_vlr = [v for v in vlrs if type(v).__name__ == "GeoAsciiParamsVlr"]
+    citation = "|".join(s for s in (ascii_vlr[0].strings if ascii_vlr else []) if s).strip("|")
+    return ("GeoTIFF user-defined CRS: " + citation if citation else "GeoTIFF user-defined CRS"), \
+        "LAS GeoTIFF keys (LASF_Projection 34735)"
+
+
 def write_vtk(data, path):
     """Binary legacy VTK (big-endian), classic cell layout (readable by VTK 9.2)."""
     import numpy as np
@@ -105,7 +139,13 @@ def write_vtk(data, path):
     with open(path, "wb") as f:
         w = f.write
         w(b"# vtk DataFile Version 3.0\nPointGI LAS/LAZ import\nBINARY\nDATASET POLYDATA\n")
-        w(b"FIELD FieldData 4\n")
+        crs = [(name, text.encode("utf-8")) for name, text in (
+            ("CRSBytes", data.get("crs", "")), ("CRSSourceBytes", data.get("crs_source", ""))) if text]
+        w(("FIELD FieldData %d\n" % (4 + len(crs))).encode())
+        for name, raw in crs:
+            w(("%s 1 %d unsigned_char\n" % (name, len(raw))).encode())
+            w(raw)
+            w(b"\n")
         for name, arr, typ in (("LASScale", data["scales"], "double"),
                                ("LASOffset", data["offsets"], "double")):
             w(("%s 3 1 %s\n" % (name, typ)).encode())

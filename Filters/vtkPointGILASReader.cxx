@@ -1,6 +1,9 @@
 #include "vtkPointGILASReader.h"
 
 #include "vtkCellArray.h"
+#include "vtkFieldData.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -165,6 +168,23 @@ int vtkPointGILASReader::RequestData(
       return 1; // a valid file without points
     }
     return fail(std::string("could not read back the decoded '") + this->FileName + "'");
+  }
+  // The CRS travels as UTF-8 bytes (legacy .vtk strings are fragile): make strings of them.
+  if (vtkFieldData* fd = data->GetFieldData())
+  {
+    const char* names[2][2] = { { "CRSBytes", "CRS" }, { "CRSSourceBytes", "CRSSource" } };
+    for (const auto& n : names)
+    {
+      if (auto bytes = vtkUnsignedCharArray::SafeDownCast(fd->GetAbstractArray(n[0])))
+      {
+        vtkNew<vtkStringArray> text;
+        text->SetName(n[1]);
+        text->InsertNextValue(std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+          static_cast<size_t>(bytes->GetNumberOfValues())));
+        fd->RemoveArray(n[0]);
+        fd->AddArray(text);
+      }
+    }
   }
   output->ShallowCopy(data);
   this->UpdateProgress(1.0);

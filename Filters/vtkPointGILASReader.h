@@ -14,7 +14,11 @@
  * coordinates, georeferenced values kept), one vertex cell per point, point
  * arrays RGB (unsigned char x3; only for formats with colour), Intensity
  * (unsigned short), Classification, ReturnNumber, NumberOfReturns (unsigned
- * char), field data LASScale, LASOffset, LASPointFormat, LASVersion.
+ * char), field data LASScale, LASOffset, LASPointFormat, LASVersion and,
+ * when the file declares a coordinate reference system, the string arrays
+ * "CRS" (the OGC WKT of the file's WKT VLR verbatim; else from its GeoTIFF
+ * keys: WKT via pyproj when installed, otherwise "EPSG:<code>" or the
+ * GeoTIFF citation) and "CRSSource" (which record it came from).
  * Unreadable, corrupt or truncated files give an error naming the file and the
  * cause (GetLastErrorMessage()) and an empty output.
  */

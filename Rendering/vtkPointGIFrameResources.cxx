@@ -370,6 +370,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(
   {
     SetViewUniforms(program, view);
     program->SetUniformf("uRadiusScale", 1.0f);
+    program->SetUniformf("uTargetHeight", static_cast<float>(g.Size[1]));
     program->SetUniformi("uDepthMode", depthMode);
     program->SetUniformi("uTwoSided", twoSided ? 1 : 0);
     program->SetUniformi("uImportance", (importanceOf && g.Importance) ? 1 : 0);

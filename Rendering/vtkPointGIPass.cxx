@@ -597,12 +597,15 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
   GLint major = 0, minor = 0;
   glGetIntegerv(GL_MAJOR_VERSION, &major);
   glGetIntegerv(GL_MINOR_VERSION, &minor);
-  if (major * 10 + minor < 43)
+  if (major * 10 + minor < 43 || this->SimulateMissingCapability)
   {
     if (!this->Impl->WarnedUnsupported)
     {
       vtkErrorMacro("PointGI needs OpenGL 4.3 (shader storage buffers); this context has "
-        << major << "." << minor << ". Falling back to plain point rendering.");
+        << major << "." << minor
+        << (this->SimulateMissingCapability ? " (SimulateMissingCapability: treated as lacking it)"
+                                            : "")
+        << ". Falling back to plain point rendering.");
       this->Impl->WarnedUnsupported = true;
     }
     this->RenderDelegate(s, s->GetPropArray(), s->GetPropArrayCount());
@@ -769,6 +772,7 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     const bool chain = this->PreviousVPLOnly;
     im.VPLSeeding->Render(s);
     this->LastBounceFlux.push_back(NewestFlux(r));
+    im.Redistribution->BeginFrame(this->LastBounceFlux.front());
     int k = 1;
     bool shadedLast = false;
     for (;;)

@@ -10,9 +10,11 @@
  *  2. the GI stages run on the marked props' points, drawn by their own
  *     shader programs from one vtkPointGIPointBuffer:
  *       camera G-buffer -> light G-buffer (shadow map, importance) ->
- *       [VPL seeding -> imperfect shadow maps -> pull-push] -> direct lighting
- *       -> [indirect shading -> merge + filter] -> compose (exposure, tone
- *       mapping, depth composite); the bracketed stages run with Bounces >= 1;
+ *       [VPL seeding -> per bounce k = 1..K: { imperfect shadow maps ->
+ *       pull-push -> indirect shading (accumulating) -> redistribution (the
+ *       set for bounce k + 1) }] -> direct lighting -> [merge + filter] ->
+ *       compose (exposure, tone mapping, depth composite); the bracketed
+ *       stages run with Bounces >= 1 (RenderStages() has the exact order);
  *  3. 2D props (vtkActor2D: text, scalar bars) are drawn last, on top.
  *
  * GI points are depth-composited with the delegate's props, never shaded by
@@ -176,10 +178,11 @@ public:
    * Indirect bounces, [0, 8]: 0 is direct light only; K >= 1 renders light that
    * reached the visible surface after up to K reflections, through K sets of
    * virtual point lights (each new set drawn from the previous one by the
-   * redistribution stage). Default 2 (chosen by measurement: on the Cornell
-   * box the third bounce adds under 5% of the indirect light; see the README).
-   * Every bounce costs one ISM + pull-push + redistribution; the indirect
-   * shading runs once per bounce (PreviousVPLOnly) or twice in all (default).
+   * redistribution stage). Default 3, chosen by measurement on the Cornell
+   * box (README, "Bounces"): bounce 2 adds 43% to the indirect light, bounce
+   * 3 another 19%, bounce 4 only 10% (3% of the image) for 30% more time.
+   * Every bounce costs one ISM + pull-push + redistribution + indirect
+   * shading (with PreviousVPLOnly off, the shading runs twice in all).
    */
   vtkSetClampMacro(Bounces, int, 0, 8);
   vtkGetMacro(Bounces, int);
@@ -197,13 +200,17 @@ public:
 
   //@{
   /**
-   * VPL transport across bounces. Off (default): every VPL caches both the
-   * light reaching it from its previous VPL and the light reaching it directly
-   * from the spot (the paper's figure 3), and passes both on to the next set;
-   * the camera is then shaded by the first and the last set (see
-   * Shaders/pointgi_redistribute.glsl for the estimator). On: a VPL passes on
-   * only what came from its previous VPL (Knecht's chain) and every set shades
-   * the camera (K shading passes), for comparison.
+   * VPL transport across bounces (see Shaders/pointgi_redistribute.glsl for
+   * both estimators). On (default): a VPL passes on only what came from its
+   * previous VPL (Knecht's chain) and every set shades the camera (K shading
+   * passes): each bounce is its own estimate, within 1% of the analytic value
+   * per bounce on the sphere furnace. Off: every VPL caches both the light
+   * reaching it from its previous VPL and the light reaching it directly from
+   * the spot (the paper's figure 3) and passes both on; the camera is shaded
+   * by the first and the last set only (2 shading passes for any bounce
+   * count). Both converge to the same image; off is cheaper from 3 bounces on
+   * but noisier per bounce (measured: up to 8% per bounce, 1.4% in the sum of
+   * 4, on the furnace with 256 VPLs), hence the default.
    */
   vtkSetMacro(PreviousVPLOnly, bool);
   vtkGetMacro(PreviousVPLOnly, bool);
@@ -326,6 +333,19 @@ public:
   vtkBooleanMacro(CollectTimings, bool);
   //@}
 
+  //@{
+  /**
+   * Testing and diagnostics: behave as if the OpenGL context lacked what
+   * PointGI needs (OpenGL 4.3: shader storage buffers), so that the fallback
+   * can be exercised on any machine: one error, then plain rendering of every
+   * prop by the delegate (the GI props through their own mappers), never a
+   * black view. Default off.
+   */
+  vtkSetMacro(SimulateMissingCapability, bool);
+  vtkGetMacro(SimulateMissingCapability, bool);
+  vtkBooleanMacro(SimulateMissingCapability, bool);
+  //@}
+
   /// Stage name -> GPU milliseconds of the last frame (CollectTimings on).
   const std::map<std::string, double>& GetLastStageTimes() const;
 
@@ -408,9 +428,9 @@ protected:
   double LightColor[3] = { 1.0, 1.0, 1.0 };
   bool Shadows = true;
   bool TwoSided = false;
-  int Bounces = 2;
+  int Bounces = 3;
   double BounceThreshold = 0.01;
-  bool PreviousVPLOnly = false;
+  bool PreviousVPLOnly = true;
   int LastBouncesRun = 0;
   std::vector<double> LastBounceFlux;
   int NumberOfVPLs = 256;
@@ -427,6 +447,7 @@ protected:
   double Exposure = 1.0;
   int ToneMapping = TONEMAP_ACES;
   bool CollectTimings = false;
+  bool SimulateMissingCapability = false;
   bool LastFrameRanGI = false;
 
   double LastLight[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };

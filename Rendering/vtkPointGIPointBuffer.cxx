@@ -17,6 +17,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 vtkStandardNewMacro(vtkPointGIPointBuffer);
@@ -156,6 +157,10 @@ double vtkPointGIPointBuffer::EstimateMeanSpacing(vtkPointSet* data)
   const double diag2 = (pb[1] - pb[0]) * (pb[1] - pb[0]) + (pb[3] - pb[2]) * (pb[3] - pb[2]) +
     (pb[5] - pb[4]) * (pb[5] - pb[4]);
   const double tol2 = 1e-14 * diag2;
+  if (!(diag2 > 0.0))
+  {
+    return 0.0; // all points coincide
+  }
   const vtkIdType samples = std::min<vtkIdType>(2000, n);
   const double stride = static_cast<double>(n) / static_cast<double>(samples);
   std::vector<double> h;
@@ -169,37 +174,45 @@ double vtkPointGIPointBuffer::EstimateMeanSpacing(vtkPointSet* data)
     // Coincident points (duplicates, overlapping scans) do not sample the
     // surface more densely: take the k-th neighbour at a distinct position
     // (otherwise a cloud with every point twice got splats 1/sqrt(2) too small
-    // and showed holes). The query grows by the coincident count it finds.
+    // and showed holes). The query doubles until it holds k distinct
+    // neighbours (at most 256 points).
     vtkIdType want = k + 1;
-    vtkIdType same = 0;
-    for (int attempt = 0; attempt < 4; ++attempt)
+    std::vector<std::array<double, 3>> distinct;
+    for (;;)
     {
       locator->FindClosestNPoints(static_cast<int>(want), p, ids);
-      same = 0;
-      for (vtkIdType j = 0; j < ids->GetNumberOfIds(); ++j)
+      distinct.clear();
+      distinct.push_back({ p[0], p[1], p[2] });
+      for (vtkIdType j = 0; j < ids->GetNumberOfIds() && static_cast<int>(distinct.size()) <= k; ++j)
       {
-        double q[3];
-        pts->GetPoint(ids->GetId(j), q);
-        same += vtkMath::Distance2BetweenPoints(p, q) <= tol2 ? 1 : 0;
+        std::array<double, 3> q;
+        pts->GetPoint(ids->GetId(j), q.data());
+        bool isNew = true;
+        for (const auto& d : distinct)
+        {
+          isNew = isNew && vtkMath::Distance2BetweenPoints(d.data(), q.data()) > tol2;
+        }
+        if (isNew)
+        {
+          distinct.push_back(q);
+        }
       }
-      const vtkIdType next = std::min<vtkIdType>(std::min<vtkIdType>(n, 256), k + same);
-      if (same <= 1 || next <= want)
+      const vtkIdType next = std::min<vtkIdType>(std::min<vtkIdType>(n, 256), 2 * want);
+      if (static_cast<int>(distinct.size()) > k || next <= want ||
+        (distinct.size() == 1 && want >= 64))
       {
         break;
       }
       want = next;
     }
-    const vtkIdType distinct = ids->GetNumberOfIds() - same;
-    if (distinct < 1)
+    if (distinct.size() < 2)
     {
       continue;
     }
-    double q[3];
-    pts->GetPoint(ids->GetId(ids->GetNumberOfIds() - 1), q);
-    double rk = std::sqrt(vtkMath::Distance2BetweenPoints(p, q));
+    double rk = std::sqrt(vtkMath::Distance2BetweenPoints(p, distinct.back().data()));
     if (rk > 0.0 && std::isfinite(rk))
     {
-      h.push_back(rk * std::sqrt(vtkMath::Pi() / static_cast<double>(distinct)));
+      h.push_back(rk * std::sqrt(vtkMath::Pi() / static_cast<double>(distinct.size() - 1)));
     }
   }
   if (h.empty())

@@ -15,6 +15,7 @@
 #include "pointgi_redistribute_fs.h"
 #include "pointgi_redistribute_vs.h"
 
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -119,6 +120,23 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
     p->SetUniformi("uPass", 0);
     glEnable(GL_PROGRAM_POINT_SIZE); // one texel per point (gl_PointSize = 1)
     r->DrawPoints();
+    if (this->AreaCalibration <= 0.0)
+    {
+      // The spot's flux on the surfaces as the points see it (b, summed over all VPLs).
+      std::vector<float> texels(static_cast<size_t>(n) * 4, 0.0f);
+      r->RedistributionWeights.Textures[0]->Bind();
+      glPixelStorei(GL_PACK_ALIGNMENT, 1);
+      glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, texels.data());
+      double points = 0.0;
+      for (int j = 0; j < n; ++j)
+      {
+        points += std::isfinite(texels[4 * j + 2]) ? texels[4 * j + 2] : 0.0;
+      }
+      // Bounded: a wildly different estimate means the lit area is not typical
+      // of the cloud (or nothing is lit); keep the density estimate then.
+      const double k = (points > 0.0 && this->SeededFlux > 0.0) ? this->SeededFlux / points : 1.0;
+      this->AreaCalibration = (k >= 0.5 && k <= 2.0) ? k : 1.0;
+    }
 
     // Choice: the exponential race on the depth test.
     r->VertexFetchBarrier(); // the vertex shader reads W_j
@@ -154,6 +172,7 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
     active.push_back(choice);
     f->SetUniformi("uWeights", weights->GetTextureUnit());
     f->SetUniformi("uChoice", choice->GetTextureUnit());
+    f->SetUniformf("uAreaCalibration", static_cast<float>(this->AreaCalibration));
     r->BindTarget(r->NextVPLs);
     ostate->vtkglDisable(GL_DEPTH_TEST);
     ostate->vtkglDisable(GL_BLEND);

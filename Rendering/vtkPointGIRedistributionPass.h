@@ -30,8 +30,22 @@ public:
   /// Which bounce's set is being drawn (1: the first set -> the second); seeds the hash.
   void SetBounce(int b) { this->Bounce = b; }
 
-  /// Full transport (VPLs pass on their direct light too; default) or previous VPL only.
+  /// Full transport (VPLs pass on their direct light too) or previous VPL only.
   void SetCarryDirect(bool on) { this->CarryDirect = on; }
+
+  /**
+   * Start a frame: the first Render() after this measures the area calibration
+   * (see Shaders/pointgi_redistribute.glsl) against `seededFlux`, the luminance
+   * flux of the first VPL set (the spot's flux on the surfaces, from the light
+   * G-buffer); later bounces of the frame reuse it.
+   */
+  void BeginFrame(double seededFlux)
+  {
+    this->SeededFlux = seededFlux;
+    this->AreaCalibration = 0.0;
+  }
+  /// The calibration factor of this frame (0 before the first Render()).
+  double GetAreaCalibration() const { return this->AreaCalibration; }
 
 protected:
   vtkPointGIRedistributionPass() = default;
@@ -39,6 +53,8 @@ protected:
 
   int Bounce = 1;
   bool CarryDirect = true;
+  double SeededFlux = 0.0;
+  double AreaCalibration = 0.0;
 
 private:
   vtkPointGIRedistributionPass(const vtkPointGIRedistributionPass&) = delete;

@@ -3,15 +3,15 @@
 //
 // Every point i is dealt to one current VPL, j = (i + offset) mod N, so VPL j
 // owns the subset S_j (an even 1/N subsample of the cloud). Within S_j the new
-// VPL is one point drawn with probability proportional to a weight w_i:
+// VPL is one point drawn with probability q_i (below):
 //
-//   weights pass: additive blending sums W_j = sum_{i in S_j} w_i;
-//   choice pass:  each point writes the depth key 1 / (1 + x_i), x_i = -ln(u_i) W_j / w_i
+//   weights pass: additive blending sums the weights' totals over S_j;
+//   choice pass:  each point writes the depth key 1 / (1 + x_i), x_i = -ln(u_i) / q_i
 //                 (u_i uniform in (0, 1), a hash of i and the bounce), and the
 //                 depth test (GREATER) keeps the smallest x_i. The x_i are
-//                 exponential variables of rates w_i / W_j, so the smallest is
-//                 point i with probability exactly w_i / W_j (the exponential
-//                 race; "keep the best candidate" would be biased);
+//                 exponential variables of rates q_i (sum 1), so the smallest is
+//                 point i with probability exactly q_i (the exponential race;
+//                 "keep the best candidate" would be biased);
 //   finalize:     one texel per VPL reads the winner back and writes the set.
 //
 // Estimator. Point i stands for the surface area a_i around it (area per
@@ -23,16 +23,29 @@
 // and, with the spot's irradiance E_spot (pgiSpotIrradiance, shadow map),
 //   D_i = E_spot(i) * N a_i / N = E_spot(i) a_i
 // the spot's flux onto the area point i stands for, shared by the N new VPLs.
-// With w_i = (lum(P_i) + lum(D_i)) * reflectivity_i (pgiReflectivity: steers
-// VPLs to surfaces that pass more light on, glossy ones first), the new VPL,
-// point z, carries
-//   Phi_P = P_z W_j / w_z,   Phi_D = D_z W_j / w_z,
-// an unbiased estimate of the flux VPL j sends into the scene and of 1/N of
-// the spot's flux on the surfaces (E[Phi_P] = sum_i P_i over S_j, the sampler
-// being proportional to w). Phi_P arrives from VPL j (incident direction: to
+// With the weights wP_i = lum(P_i) r_i and wD_i = lum(D_i) r_i (r_i =
+// pgiReflectivity: steers VPLs to surfaces that pass more light on, glossy
+// ones first) and their totals WP, WD over S_j, the point is drawn from the
+// even mixture of the two proportional samplers (one-sample MIS, balance
+// heuristic), q_i = (wP_i / WP + wD_i / WD) / 2 (a term whose total is 0 is
+// dropped and the other taken whole), and the new VPL, point z, carries
+//   Phi_P = P_z / q_z,   Phi_D = D_z / q_z,
+// unbiased estimates of the flux VPL j sends into the scene and of 1/N of the
+// spot's flux on the surfaces (E[Phi_P] = sum_i q_i P_i / q_i = sum_i P_i over
+// S_j). Each stays within twice what a sampler of its own channel alone would
+// give (q_i >= wP_i / (2 WP)), so neither channel's variance explodes where the
+// other dominates. Phi_P arrives from VPL j (incident direction: to
 // VPL j), Phi_D from the spot (incident direction: to the spot); both are
 // reflected by the new VPL's full BRDF, diffuse and specular (paper, figure 4),
 // when they are passed on or shade the camera.
+//
+// Area calibration. The per-point areas come from a density estimate whose
+// error (a few % on small faces and at edges) would scale every later bounce.
+// The first redistribution of a frame therefore also sums lum(D_i) over all
+// points, the spot's flux on the surfaces as the points see it, and the root
+// pass compares it with the same flux as the light G-buffer measures it
+// (exact texel solid angles: the first set's total flux); their ratio
+// uAreaCalibration multiplies the areas, i.e. the written Phi_P, Phi_D.
 //
 // Channels passed on. Full transport (default, the paper's figure 3): VPL j
 // passes on its flux from the previous VPL and its direct flux, so a set k VPL
@@ -74,14 +87,36 @@ uniform vec3 uSpotDir;
 uniform vec3 uIntensity;
 uniform float uBeamAngle;
 uniform float uCutoffAngle;
+uniform float uAreaCalibration; // finalize: scales the areas (see above)
 
 struct pgiCandidate
 {
   vec3 P;         // flux from VPL j onto the point's area (times N: see above)
   vec3 D;         // the spot's flux onto the point's area
   float newest;   // luminance of P's newest order
-  float w;        // sampling weight
+  float wP;       // sampling weight of the P channel
+  float wD;       // sampling weight of the D channel
 };
+
+// The probability q_i of drawing the candidate, given the totals (WP, WD) of its VPL's subset.
+float pgiChoiceProbability(pgiCandidate c, vec2 totals)
+{
+  bool p = totals.x > 0.0 && !isinf(totals.x);
+  bool d = totals.y > 0.0 && !isinf(totals.y);
+  if (p && d)
+  {
+    return 0.5 * (c.wP / totals.x + c.wD / totals.y);
+  }
+  if (p)
+  {
+    return c.wP / totals.x;
+  }
+  if (d)
+  {
+    return c.wD / totals.y;
+  }
+  return 0.0;
+}
 
 int pgiOwner(int i)
 {
@@ -103,7 +138,8 @@ pgiCandidate pgiEvaluate(int i)
   c.P = vec3(0.0);
   c.D = vec3(0.0);
   c.newest = 0.0;
-  c.w = 0.0;
+  c.wP = 0.0;
+  c.wD = 0.0;
   int j = pgiOwner(i);
   vec4 Y = texelFetch(uVPLPosition, ivec2(j, 0), 0);
   vec4 pr = pgiPosRadius[i];
@@ -152,7 +188,7 @@ pgiCandidate pgiEvaluate(int i)
       c.newest = pgiLuminance(fromP) * s * share;
     }
   }
-  if (uCarryDirect == 1 && hasNormal)
+  if (hasNormal) // computed for the calibration even when not passed on
   {
     vec3 E = pgiSpotIrradiance(pr.xyz, nk.xyz, uLightPos, uSpotDir, uIntensity, uBeamAngle,
       uCutoffAngle);
@@ -162,6 +198,7 @@ pgiCandidate pgiEvaluate(int i)
     }
     c.D = E * area;
   }
-  c.w = (pgiLuminance(c.P) + pgiLuminance(c.D)) * reflectivity;
+  c.wP = pgiLuminance(c.P) * reflectivity;
+  c.wD = (uCarryDirect == 1) ? pgiLuminance(c.D) * reflectivity : 0.0;
   return c;
 }

@@ -3,7 +3,7 @@
 // Shaders/pointgi_redistribute.glsl for the estimator); same layout as the
 // seeding stage's targets.
 
-uniform sampler2D uWeights;   // r = W_j
+uniform sampler2D uWeights;   // r, g = the totals WP, WD of VPL j
 uniform sampler2D uChoice;    // r, g = chosen index, a = 1 if any
 
 layout(location = 0) out vec4 outPosition;
@@ -29,20 +29,20 @@ void main()
 {
   int j = int(gl_FragCoord.x);
   vec4 choice = texelFetch(uChoice, ivec2(j, 0), 0);
-  float W = texelFetch(uWeights, ivec2(j, 0), 0).r;
-  if (choice.a <= 0.0 || !(W > 0.0) || isinf(W))
+  if (choice.a <= 0.0)
   {
     pgiNoVPL();
     return;
   }
   int i = int(choice.r) + 4096 * int(choice.g);
   pgiCandidate c = pgiEvaluate(i);
-  if (!(c.w > 0.0))
+  float q = pgiChoiceProbability(c, texelFetch(uWeights, ivec2(j, 0), 0).rg);
+  if (!(q > 0.0))
   {
     pgiNoVPL();
     return;
   }
-  float s = W / c.w;
+  float s = uAreaCalibration / q;
   vec4 pr = pgiPosRadius[i];
   vec4 nk = pgiNormalKs[i];
   vec4 mat = pgiAlbedoShininess[i];
@@ -52,8 +52,8 @@ void main()
   outPosition = vec4(pr.xyz, 1.0);
   outNormal = vec4(n, nk.w);
   outAlbedo = mat;
-  outFlux = vec4(c.P * s, c.w / W);
+  outFlux = vec4(c.P * s, q);
   outIncident = vec4(toY, 0.0);
-  outDirect = vec4(c.D * s, c.newest * s);
+  outDirect = (uCarryDirect == 1) ? vec4(c.D * s, c.newest * s) : vec4(0.0, 0.0, 0.0, c.newest * s);
   outDirectIncident = vec4(normalize(uLightPos - pr.xyz), 0.0);
 }

@@ -1,11 +1,12 @@
 // PointGI VPL redistribution, weights and choice passes (see the vertex shader).
-//   pass 0: r = w_i (summed by additive blending), g = 1 (candidate count)
+//   pass 0: r = wP_i, g = wD_i, b = lum(D_i) (for the area calibration), a = 1
+//           (candidate count), all summed by additive blending
 //   pass 1: the point index, split so that float32 holds it exactly: r = i mod 4096,
 //           g = i / 4096, a = 1 (a choice was made)
 
 uniform int uPass;
 
-flat in float vWeight;
+flat in vec3 vWeight;
 flat in int vIndex;
 
 layout(location = 0) out vec4 outValue;
@@ -14,7 +15,7 @@ void main()
 {
   if (uPass == 0)
   {
-    outValue = vec4(vWeight, 1.0, 0.0, 0.0);
+    outValue = vec4(vWeight, 1.0);
   }
   else
   {

@@ -1,14 +1,14 @@
 // PointGI VPL redistribution, weights and choice passes: every point is one
 // GL_POINT on texel j (its VPL) of an N x 1 target. See
 // Shaders/pointgi_redistribute.glsl for the estimator.
-//   uPass 0 (weights): additive blending sums w_i per VPL.
-//   uPass 1 (choice):  depth 1 / (1 + x_i), x_i = -ln(u_i) W_j / w_i, depth test
-//                      GREATER: the texel keeps a point drawn with probability w_i / W_j.
+//   uPass 0 (weights): additive blending sums wP_i and wD_i per VPL.
+//   uPass 1 (choice):  depth 1 / (1 + x_i), x_i = -ln(u_i) / q_i, depth test
+//                      GREATER: the texel keeps a point drawn with probability q_i.
 
 uniform int uPass;
-uniform sampler2D uWeights;   // pass 1: W_j in r
+uniform sampler2D uWeights;   // pass 1: the totals WP, WD of VPL j in r, g
 
-flat out float vWeight;
+flat out vec3 vWeight;
 flat out int vIndex;
 
 void main()
@@ -16,11 +16,12 @@ void main()
   int i = gl_VertexID;
   pgiCandidate c = pgiEvaluate(i);
   int j = pgiOwner(i);
-  vWeight = c.w;
+  vWeight = vec3(c.wP, c.wD, pgiLuminance(c.D));
   vIndex = i;
   gl_PointSize = 1.0;
   float x = (float(j) + 0.5) / float(uNumberOfVPLs) * 2.0 - 1.0;
-  if (!(c.w > 0.0) || isinf(c.w))
+  float w = c.wP + c.wD + vWeight.z;
+  if (!(w > 0.0) || isinf(w))
   {
     gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // nothing to pass on: culled
     return;
@@ -28,8 +29,13 @@ void main()
   float depth = 0.5;
   if (uPass == 1)
   {
-    float W = texelFetch(uWeights, ivec2(j, 0), 0).r;
-    float key = -log(pgiUniform(i, uBounce)) * (W / c.w);
+    float q = pgiChoiceProbability(c, texelFetch(uWeights, ivec2(j, 0), 0).rg);
+    if (!(q > 0.0))
+    {
+      gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+      return;
+    }
+    float key = -log(pgiUniform(i, uBounce)) / q;
     depth = 1.0 / (1.0 + key);
   }
   gl_Position = vec4(x, 0.0, depth * 2.0 - 1.0, 1.0);

@@ -25,6 +25,7 @@ uniform vec3 uEye;           // eye / light position, relative to the origin
 uniform vec3 uViewDir;       // unit view direction (used when uOrtho == 1)
 uniform int uOrtho;          // 1 for a parallel projection
 uniform float uRadiusScale;  // user splat size scale
+uniform float uTargetHeight; // target height in pixels (0: no minimum splat size)
 uniform int uTwoSided;       // 1: flip back-facing splats, 0: cull them
 
 out vec2 vLocal;             // position in the splat, unit disk
@@ -74,6 +75,17 @@ void main()
   vec3 t2 = vec3(b, s + n.y * n.y * a, -n.y);
 
   float r = pr.w * uRadiusScale;
+  if (uTargetHeight > 0.0)
+  {
+    // A splat under about a pixel covers no pixel centre and vanishes (a tiny
+    // splat scale made the whole cloud black): keep its radius at least 0.75
+    // pixel at its depth. clip.w is the view depth (1 for parallel views); the
+    // length of the matrix's second row is the projection's y scale.
+    float p11 = length(vec3(uWorldToClip[0][1], uWorldToClip[1][1], uWorldToClip[2][1]));
+    float cw = uWorldToClip[0][3] * pr.x + uWorldToClip[1][3] * pr.y + uWorldToClip[2][3] * pr.z +
+      uWorldToClip[3][3];
+    r = max(r, 1.5 * max(cw, 0.0) / (uTargetHeight * max(p11, 1e-30)));
+  }
   vec3 w = pr.xyz + r * (corner.x * t1 + corner.y * t2);
   vLocal = corner;
   vWorld = w;

@@ -213,6 +213,18 @@
       </DoubleVectorProperty>
 
       <!-- ===================== Indirect ===================== -->
+      <IntVectorProperty name="GIAppliedSettings"
+                         command="GetGIAppliedSettings"
+                         information_only="1"
+                         number_of_elements="6"
+                         default_values="0 0 0 0 0 0"
+                         panel_visibility="never">
+        <SimpleIntInformationHelper/>
+        <Documentation>
+          Diagnostics: Bounces, VPLs, Interleave, ISM resolution, pull-push iterations and
+          shadow-map resolution as the view's GI pass holds them (after GIPreset).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="GIPreset"
                          label="Preset"
                          command="SetGIPreset"
@@ -241,9 +253,9 @@
                          label="Bounces"
                          command="SetGIBounces"
                          number_of_elements="1"
-                         default_values="2">
+                         default_values="3">
         <IntRangeDomain name="range" min="0" max="8"/>
-        <Documentation>Indirect bounces, 0-8: 0 is direct light only; K adds light reflected up to K times, through K sets of virtual point lights. Default 2. Each bounce adds an imperfect-shadow-map and a redistribution stage (see the README's bounce table for the cost).</Documentation>
+        <Documentation>Indirect bounces, 0-8: 0 is direct light only; K adds light reflected up to K times, through K sets of virtual point lights. Default 3 (the 4th bounce adds about 3% to the Cornell box's image). Each bounce adds an imperfect-shadow-map and a redistribution stage (see the README's bounce table for the cost).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="GIPreset" value="0"/>
@@ -264,10 +276,10 @@
                          label="Previous VPL Only"
                          command="SetGIPreviousVPLOnly"
                          number_of_elements="1"
-                         default_values="0"
+                         default_values="1"
                          panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>VPLs pass on only the light of their previous VPL (Knecht's chain; every bounce shades the image) instead of that plus the spot's direct light (the paper's method, default). For comparison: both converge to the same image; the default needs two shading passes whatever the bounce count.</Documentation>
+        <Documentation>On (default): VPLs pass on only the light of their previous VPL (Knecht's chain; every bounce shades the image, one shading pass per bounce; within 1% per bounce on the sphere furnace). Off: they pass on that plus the spot's direct light (the paper's figure 3; two shading passes whatever the bounce count, cheaper from 3 bounces on, noisier per bounce). Both converge to the same image.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="GIVPLs"
@@ -492,6 +504,7 @@
           </PropertyGroup>
           <PropertyGroup label="Point Cloud GI Indirect">
             <Property name="GIPreset"/>
+            <Property name="GIAppliedSettings"/>
             <Property name="GIBounces"/>
             <Property name="GIBounceThreshold"/>
             <Property name="GIPreviousVPLOnly"/>

@@ -459,6 +459,17 @@ bool vtkPointGIRepresentation::GetGIPassInstalled()
 }
 
 //----------------------------------------------------------------------------
+int* vtkPointGIRepresentation::GetGIAppliedSettings()
+{
+  vtkPointGIPass* p = this->GetGIPass();
+  const int v[6] = { p ? p->GetBounces() : 0, p ? p->GetNumberOfVPLs() : 0,
+    p ? p->GetInterleave() : 0, p ? p->GetISMResolution() : 0,
+    p ? p->GetPullPushIterations() : 0, p ? p->GetShadowMapResolution() : 0 };
+  std::copy(v, v + 6, this->GIAppliedSettings);
+  return this->GIAppliedSettings;
+}
+
+//----------------------------------------------------------------------------
 void vtkPointGIRepresentation::UpdatePropKeys()
 {
   vtkInformation* keys = this->Actor->GetPropertyKeys();

@@ -146,7 +146,7 @@ public:
   //@}
 
   //@{
-  /// Indirect bounces, 0-8: 0 is direct light only; K adds light reflected up to K times, through K sets of virtual point lights. Default 2. Each bounce adds an imperfect-shadow-map and a redistribution stage (see the README's bounce table for the cost).
+  /// Indirect bounces, 0-8: 0 is direct light only; K adds light reflected up to K times, through K sets of virtual point lights. Default 3 (the 4th bounce adds about 3% to the Cornell box's image). Each bounce adds an imperfect-shadow-map and a redistribution stage (see the README's bounce table for the cost).
   void SetGIBounces(int v);
   vtkGetMacro(GIBounces, int);
   //@}
@@ -158,7 +158,7 @@ public:
   //@}
 
   //@{
-  /// VPLs pass on only the light of their previous VPL (Knecht's chain; every bounce shades the image) instead of that plus the spot's direct light (the paper's method, default). For comparison: both converge to the same image; the default needs two shading passes whatever the bounce count.
+  /// On (default): VPLs pass on only the light of their previous VPL (Knecht's chain; every bounce shades the image, one shading pass per bounce; within 1% per bounce on the sphere furnace). Off: they pass on that plus the spot's direct light (the paper's figure 3; two shading passes whatever the bounce count, cheaper from 3 bounces on, noisier per bounce). Both converge to the same image.
   void SetGIPreviousVPLOnly(int v);
   vtkGetMacro(GIPreviousVPLOnly, int);
   //@}
@@ -274,6 +274,14 @@ public:
   /// Whether the GI pass is currently inserted in this representation's view.
   bool GetGIPassInstalled();
 
+  /**
+   * The settings a preset covers as the view's GI pass holds them now:
+   * Bounces, NumberOfVPLs, Interleave, ISMResolution, PullPushIterations,
+   * ShadowMapResolution (all 0 without a pass). For tests and diagnostics
+   * (information-only property GIAppliedSettings).
+   */
+  int* GetGIAppliedSettings() VTK_SIZEHINT(6);
+
 protected:
   vtkPointGIRepresentation();
   ~vtkPointGIRepresentation() override;
@@ -297,9 +305,9 @@ protected:
   int GIPreset = 0; // vtkPointGIPreset::CUSTOM
   int GIShadowMapResolution = 1024;
   double GIShadowBias = 1.5;
-  int GIBounces = 2;
+  int GIBounces = 3;
   double GIBounceThreshold = 0.01;
-  int GIPreviousVPLOnly = 0;
+  int GIPreviousVPLOnly = 1;
   int GIVPLs = 256;
   int GIISMResolution = 64;
   int GIInterleave = 4;
@@ -315,6 +323,7 @@ protected:
   double GISplatScale = 1.0;
 
   vtkRenderer* AttachedRenderer = nullptr;
+  int GIAppliedSettings[6] = { 0, 0, 0, 0, 0, 0 };
 
   friend struct vtkPointGIRepresentationRegistry;
 

@@ -14,7 +14,8 @@ set(_pgi_acc_tests
   metrics:test_metrics.py
   reference:test_reference.py
   pointgi_direct:test_pointgi_direct.py
-  sweep:test_sweep.py)
+  sweep:test_sweep.py
+  phong:test_phong.py)
 foreach (entry IN LISTS _pgi_acc_tests)
   string(REPLACE ":" ";" parts "${entry}")
   list(GET parts 0 name)

@@ -36,14 +36,15 @@ set(POINTGI_CLI_EXTRA)
 pointgi_cli_test(PresetBogus 2 "unknown --preset 'bogus' \\(choose fast, balanced, quality, custom\\)"
   ${cli} --preset bogus)
 set(_pgi_preset_values
-  "fast:bounces_requested=1\;vpls=64\;interleave=4\;ism_resolution=32\;pull_push=2\;shadow_map_resolution=512"
-  "balanced:bounces_requested=2\;vpls=256\;interleave=4\;ism_resolution=64\;pull_push=2\;shadow_map_resolution=1024"
-  "quality:bounces_requested=3\;vpls=1024\;interleave=2\;ism_resolution=64\;pull_push=2\;shadow_map_resolution=1024")
+  "fast:bounces_requested=1,vpls=64,interleave=4,ism_resolution=32,pull_push=2,shadow_map_resolution=512"
+  "balanced:bounces_requested=2,vpls=256,interleave=4,ism_resolution=64,pull_push=2,shadow_map_resolution=1024"
+  "quality:bounces_requested=3,vpls=1024,interleave=2,ism_resolution=64,pull_push=2,shadow_map_resolution=1024")
 foreach (entry IN LISTS _pgi_preset_values)
   string(FIND "${entry}" ":" colon)
   string(SUBSTRING "${entry}" 0 ${colon} preset)
   math(EXPR colon "${colon} + 1")
   string(SUBSTRING "${entry}" ${colon} -1 values)
+  string(REPLACE "," "\\;" values "${values}")
   set(POINTGI_CLI_EXTRA
     "-DEXPECT_FILES=${tmp}/cli_preset_${preset}.png"
     "-DJSON=${tmp}/cli_preset_${preset}.json"

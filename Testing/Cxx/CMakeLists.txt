@@ -8,6 +8,8 @@ set(plain_tests
   TestPointGIAnalyticPlane
   TestPointGIFormulas
   TestPointGISphereFurnace
+  TestPointGIFurnaceBounces
+  TestPointGICornellBounces
   TestPointGIVPLReference
   TestPointGIISMUnits
   TestPointGIVPLSeeding
@@ -50,6 +52,13 @@ foreach (s IN ITEMS 1 4)
       -T "${POINTGI_TEST_TEMP_DIR}"
       -V "${POINTGI_BASELINE_DIR}/TestPointGICornellGI-interleave${s}.png")
   set_tests_properties(PointGI.TestPointGICornellGI-interleave${s} PROPERTIES LABELS "rendering")
+endforeach ()
+foreach (k IN ITEMS 2 3 4)
+  add_test(NAME PointGI.TestPointGICornellGI-bounces${k}
+    COMMAND PointGICxxTests TestPointGICornellGI --bounces ${k}
+      -T "${POINTGI_TEST_TEMP_DIR}"
+      -V "${POINTGI_BASELINE_DIR}/TestPointGICornellGI-bounces${k}.png")
+  set_tests_properties(PointGI.TestPointGICornellGI-bounces${k} PROPERTIES LABELS "rendering")
 endforeach ()
 foreach (t IN LISTS plain_tests)
   add_test(NAME PointGI.${t} COMMAND PointGICxxTests ${t} -T "${POINTGI_TEST_TEMP_DIR}")

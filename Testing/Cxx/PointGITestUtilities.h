@@ -4,6 +4,8 @@
 #define PointGITestUtilities_h
 
 #include "vtkCamera.h"
+
+#include <cmath>
 #include "vtkPointGIPass.h"
 #include "vtkPointGISceneSource.h"
 
@@ -27,6 +29,22 @@ inline void PointGIUseSceneCamera(vtkPointGISceneSource* scene, vtkCamera* cam)
   cam->SetFocalPoint(cf);
   cam->SetViewUp(up);
   cam->SetViewAngle(angle);
+}
+
+// Flux of a spot per unit intensity [sr]: 2 pi int_0^cutoff falloff(theta)
+// sin(theta) dtheta, with the linear-in-angle profile of pgiSpotFalloff
+// (angles in radians).
+inline double PointGISpotSolidAngle(double beam, double cutoff)
+{
+  const int n = 200000;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    double t = (i + 0.5) * cutoff / n;
+    double f = t <= beam ? 1.0 : (cutoff - t) / (cutoff - beam);
+    sum += f * std::sin(t) * cutoff / n;
+  }
+  return 2.0 * 3.14159265358979323846 * sum;
 }
 
 #endif

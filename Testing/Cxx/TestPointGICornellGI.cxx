@@ -1,6 +1,8 @@
-// One indirect bounce on the built-in Cornell scene (256 VPLs, imperfect shadow
+// Indirect light on the built-in Cornell scene (256 VPLs, imperfect shadow
 // maps, geometry-aware filter) against a PNG baseline; `--interleave S` picks
-// the interleaving (the ctest entries run S = 1 and S = 4). The HDR output must
+// the interleaving, `--bounces K` the bounce count (default 1; the ctest
+// entries run one bounce with S = 1 and S = 4, and 2, 3, 4 bounces with S = 4,
+// as the paper's figure 9). The HDR output must
 // be finite, and the indirect light must reach the parts of the room the spot
 // does not light directly (the ceiling).
 #include "PointGITestUtilities.h"
@@ -19,12 +21,16 @@
 
 int TestPointGICornellGI(int argc, char* argv[])
 {
-  int interleave = 4;
+  int interleave = 4, bounces = 1;
   for (int i = 1; i + 1 < argc; ++i)
   {
     if (std::string(argv[i]) == "--interleave")
     {
       interleave = std::atoi(argv[i + 1]);
+    }
+    if (std::string(argv[i]) == "--bounces")
+    {
+      bounces = std::atoi(argv[i + 1]);
     }
   }
   vtkNew<vtkPointGISceneSource> scene;
@@ -40,7 +46,8 @@ int TestPointGICornellGI(int argc, char* argv[])
   ren->AddActor(actor);
   vtkNew<vtkPointGIPass> gi;
   PointGIUseSceneLight(scene, gi);
-  gi->SetBounces(1);
+  gi->SetBounces(bounces);
+  gi->SetBounceThreshold(0.0);
   gi->SetNumberOfVPLs(256);
   gi->SetInterleave(interleave);
   ren->SetPass(gi);

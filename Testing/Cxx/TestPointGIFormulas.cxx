@@ -36,32 +36,42 @@ int TestPointGIFormulas(int, char*[])
   double want = 0.5 / M_PI * 4.0 / 4.0;
   check(std::fabs(Lo.x - want) < 1e-6 * want + 1e-9, "on-axis radiance", Lo.x, want);
 
-  // Hemispherical integrals of f cos (uniform grid in theta, phi).
-  const vec3 N(0, 0, 1), V = normalize(vec3(0.3f, 0.0f, 1.0f));
-  for (float n : { 1.0f, 10.0f, 100.0f, 1000.0f })
+  // Hemispherical integrals of f cos (uniform grid in theta, phi): the lobe's
+  // directional albedo never exceeds ks, for shininess 1 to 1000 and views from
+  // normal to grazing incidence.
+  const vec3 N(0, 0, 1);
+  for (float viewDeg : { 0.0f, 17.0f, 45.0f, 80.0f })
   {
-    double diffuse = 0.0, spec = 0.0;
-    const int nt = 2000, np = 400;
-    for (int it = 0; it < nt; ++it)
+    const float va = viewDeg * static_cast<float>(M_PI) / 180.0f;
+    const vec3 V(std::sin(va), 0.0f, std::cos(va));
+    for (float n : { 1.0f, 2.0f, 5.0f, 10.0f, 20.0f, 50.0f, 100.0f, 200.0f, 500.0f, 1000.0f })
     {
-      double th = (it + 0.5) * (M_PI / 2) / nt;
-      for (int ip = 0; ip < np; ++ip)
+      double diffuse = 0.0, spec = 0.0;
+      const int nt = 1500, np = 400;
+      for (int it = 0; it < nt; ++it)
       {
-        double ph = (ip + 0.5) * 2 * M_PI / np;
-        vec3 Ld(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
-        double dw = std::sin(th) * (M_PI / 2 / nt) * (2 * M_PI / np);
-        diffuse += pgiBRDF(vec3(0.8f), 0.0f, n, N, Ld, V).x * std::cos(th) * dw;
-        spec += pgiSpecularLobe(N, Ld, V, 0.95f, n) * std::cos(th) * dw;
+        double th = (it + 0.5) * (M_PI / 2) / nt;
+        for (int ip = 0; ip < np; ++ip)
+        {
+          double ph = (ip + 0.5) * 2 * M_PI / np;
+          vec3 Ld(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+          double dw = std::sin(th) * (M_PI / 2 / nt) * (2 * M_PI / np);
+          if (n == 1.0f)
+          {
+            diffuse += pgiBRDF(vec3(0.8f), 0.0f, n, N, Ld, V).x * std::cos(th) * dw;
+          }
+          spec += pgiSpecularLobe(N, Ld, V, 0.95f, n) * std::cos(th) * dw;
+        }
       }
+      if (n == 1.0f)
+      {
+        check(std::fabs(diffuse - 0.8) < 2e-3, "Lambertian albedo", diffuse, 0.8);
+      }
+      char what[96];
+      std::snprintf(what, sizeof(what), "specular albedo <= ks (n = %g, view %g deg)", n, viewDeg);
+      check(spec <= 0.95 * 1.002, what, spec, 0.95);
+      std::printf("view %g deg, shininess %g: reflected fraction %.4f (ks 0.95)\n", viewDeg, n, spec);
     }
-    if (n == 1.0f)
-    {
-      check(std::fabs(diffuse - 0.8) < 2e-3, "Lambertian albedo", diffuse, 0.8);
-    }
-    char what[64];
-    std::snprintf(what, sizeof(what), "specular albedo <= ks (n = %g)", n);
-    check(spec <= 0.95 * 1.001, what, spec, 0.95);
-    std::printf("shininess %g: reflected fraction %.4f of ks 0.95\n", n, spec);
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

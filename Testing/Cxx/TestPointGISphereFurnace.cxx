@@ -21,23 +21,6 @@
 #include <cstdio>
 #include <vector>
 
-namespace
-{
-// Flux of the spot per unit intensity: 2 pi int_0^cutoff falloff(theta) sin(theta) dtheta.
-double SpotSolidAngle(double beam, double cutoff)
-{
-  const int n = 200000;
-  double sum = 0.0;
-  for (int i = 0; i < n; ++i)
-  {
-    double t = (i + 0.5) * cutoff / n;
-    double f = t <= beam ? 1.0 : (cutoff - t) / (cutoff - beam);
-    sum += f * std::sin(t) * cutoff / n;
-  }
-  return 2.0 * M_PI * sum;
-}
-}
-
 int TestPointGISphereFurnace(int argc, char* argv[])
 {
   int vpls = 256, interleave = 4;
@@ -104,7 +87,7 @@ int TestPointGISphereFurnace(int argc, char* argv[])
   double lp[3], lf[3], cutoff, beam, intensity;
   scene->GetDefaultLight(lp, lf, cutoff, beam, intensity);
   const double rho = 0.5, R = 1.0;
-  const double phi = intensity * SpotSolidAngle(beam * M_PI / 180, cutoff * M_PI / 180);
+  const double phi = intensity * PointGISpotSolidAngle(beam * M_PI / 180, cutoff * M_PI / 180);
   const double L1 = rho * rho * phi / (4 * M_PI * M_PI * R * R);
   const double* origin = gi->GetPointBuffer()->GetOrigin();
   double axis[3] = { lf[0] - lp[0], lf[1] - lp[1], lf[2] - lp[2] };

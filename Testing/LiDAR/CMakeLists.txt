@@ -18,6 +18,17 @@ if (POINTGI_PVPYTHON)
   endforeach ()
 endif ()
 
+# CRS extraction (WKT VLR, GeoTIFF keys, none) in the venv Python that decodes LAS.
+set(_lidar_python "${PROJECT_SOURCE_DIR}/.venv/bin/python")
+if (EXISTS "${_lidar_python}")
+  add_test(NAME PointGI.LiDAR.TestLiDARCRS
+    COMMAND "${_lidar_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestLiDARCRS.py"
+      --data "${_tile}" --script "${PROJECT_SOURCE_DIR}/Filters/pointgi_las2vtk.py"
+      --temp-dir "${_tmp}/crs")
+  set_tests_properties(PointGI.LiDAR.TestLiDARCRS PROPERTIES
+    LABELS "lidar" TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAILED:;Traceback")
+endif ()
+
 add_executable(pointgi-lidar-check-image pointgi_lidar_check_image.cxx)
 target_link_libraries(pointgi-lidar-check-image PRIVATE
   VTK::CommonCore VTK::IOImage VTK::ImagingCore OpenEXR::OpenEXR)

@@ -58,6 +58,19 @@ for name, (typ, comps, lo, hi) in expect.items():
 ground = sum(1 for i in range(d.GetNumberOfPoints()) if pd.GetArray("Classification").GetValue(i) == 2)
 check(ground == 26107, "26107 ground (class 2) points (got %d)" % ground)
 
+# the coordinate reference system (the tile's OGC WKT VLR) as field data strings
+fd = d.GetFieldData()
+crs = fd.GetAbstractArray("CRS")
+src = fd.GetAbstractArray("CRSSource")
+check(crs is not None and crs.GetClassName() == "vtkStringArray" and crs.GetNumberOfValues() == 1,
+      "field data has a string array CRS")
+wkt = crs.GetValue(0) if crs is not None else ""
+check(wkt.startswith('PROJCS["NAD_1983_HARN_Lambert_Conformal_Conic"') and 'UNIT["foot",0.3048' in wkt
+      and wkt.endswith("]]"), "CRS is the file's WKT (Oregon Lambert, US feet): %s..." % wkt[:60])
+check(src is not None and "WKT VLR" in src.GetValue(0), "CRSSource names the WKT VLR (%s)"
+      % (src.GetValue(0) if src is not None else None))
+check(fd.GetAbstractArray("CRSBytes") is None, "no leftover CRSBytes array")
+
 # corrupt and truncated files: a clear error, no crash, empty output
 with open(args.data, "rb") as f:
     blob = f.read()

@@ -4,7 +4,12 @@
 set(stress_tests
   TestPointGIStressGeoreferenced
   TestPointGIStressBadData
-  TestPointGIStressSingularities)
+  TestPointGIStressSingularities
+  TestPointGIStressExtremeSettings
+  TestPointGIStressLifetime
+  TestPointGIStressMissingCapability
+  TestPointGIStressWriteData
+  TestPointGIStressCheckPNG)
 set(stress_sources)
 foreach (t IN LISTS stress_tests)
   list(APPEND stress_sources "${t}.cxx")
@@ -17,10 +22,13 @@ target_link_libraries(PointGIStressTests PRIVATE
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::FiltersSources
+  VTK::IOImage
+  VTK::IOLegacy
   VTK::RenderingCore
   VTK::RenderingOpenGL2
   VTK::InteractionStyle
-  VTK::glew)
+  VTK::glew
+  VTK::opengl)
 vtk_module_autoinit(
   TARGETS PointGIStressTests
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
@@ -34,3 +42,51 @@ pointgi_stress_test(GeoreferencedTranslation TestPointGIStressGeoreferenced --mo
 pointgi_stress_test(Scale TestPointGIStressGeoreferenced --mode scale)
 pointgi_stress_test(BadData TestPointGIStressBadData)
 pointgi_stress_test(Singularities TestPointGIStressSingularities)
+pointgi_stress_test(ExtremeSettings TestPointGIStressExtremeSettings)
+pointgi_stress_test(Lifetime TestPointGIStressLifetime)
+pointgi_stress_test(MissingCapability TestPointGIStressMissingCapability)
+
+# Command-line cases: bad flags are refused, broken files render (or fail)
+# with one clear message, a 1 x 1 image works.
+set(cli $<TARGET_FILE:pointgi-render>)
+set(sdata "${POINTGI_TEST_TEMP_DIR}/stress")
+add_test(NAME PointGI.Stress.CLI.WriteData
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${sdata}")
+add_test(NAME PointGI.Stress.CLI.WriteDataFiles COMMAND PointGIStressTests TestPointGIStressWriteData "${sdata}")
+set_tests_properties(PointGI.Stress.CLI.WriteData PROPERTIES LABELS "stress" FIXTURES_SETUP stress_dir)
+set_tests_properties(PointGI.Stress.CLI.WriteDataFiles PROPERTIES LABELS "stress"
+  FIXTURES_REQUIRED stress_dir FIXTURES_SETUP stress_data)
+function (pointgi_stress_cli name rc regex count_regex count_max)
+  add_test(NAME PointGI.Stress.CLI.${name}
+    COMMAND ${CMAKE_COMMAND}
+      "-DCOMMAND=${ARGN}" "-DEXPECT_RC=${rc}" "-DEXPECT_REGEX=${regex}"
+      "-DCOUNT_REGEX=${count_regex}" "-DCOUNT_MAX=${count_max}"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/check_stress_cli.cmake")
+  set_tests_properties(PointGI.Stress.CLI.${name} PROPERTIES LABELS "stress"
+    FIXTURES_REQUIRED stress_data TIMEOUT 120)
+endfunction ()
+set(small --width 64 --height 48 --vpls 32 --ism-resolution 16 --shadow-map-resolution 256)
+pointgi_stress_cli(NegativeIntensity 2 "--light-intensity must be in" "must be in" 1
+  ${cli} --light-intensity -1)
+pointgi_stress_cli(NaNIntensity 2 "--light-intensity needs a number" "needs a number" 1
+  ${cli} --light-intensity nan)
+pointgi_stress_cli(InfIntensity 2 "--light-intensity needs a number" "needs a number" 1
+  ${cli} --light-intensity inf)
+pointgi_stress_cli(NaNLightPosition 2 "--light-position needs three numbers" "needs three" 1
+  ${cli} --light-position nan,1,0)
+pointgi_stress_cli(Image1x1 0 "1x1" "WARN|ERR" 0
+  ${cli} --points 2000 --width 1 --height 1 --hdr "${sdata}/1x1.exr")
+pointgi_stress_cli(NaNPoints 0 "dropped [0-9]+ point\\(s\\) with NaN or Inf" "dropped [0-9]+ point" 1
+  ${cli} "${sdata}/nan.vtk" ${small} --hdr "${sdata}/nan.exr" --out "${sdata}/nan.png")
+# The camera and light placed from the finite points: not a black image (before
+# the fix: NaN/Inf bounds, 0 lit pixels). The same cloud without them lights ~660.
+add_test(NAME PointGI.Stress.CLI.NaNPointsNotBlack
+  COMMAND PointGIStressTests TestPointGIStressCheckPNG "${sdata}/nan.png" 100)
+set_tests_properties(PointGI.Stress.CLI.NaNPointsNotBlack PROPERTIES LABELS "stress"
+  DEPENDS PointGI.Stress.CLI.NaNPoints FIXTURES_REQUIRED stress_data)
+pointgi_stress_cli(NoNormals 0 "Estimate normals" "no usable normal" 1
+  ${cli} "${sdata}/nonormals.vtk" ${small} --hdr "${sdata}/nonormals.exr")
+pointgi_stress_cli(Triangles 0 "median frame" "WARN|ERR" 0
+  ${cli} "${sdata}/triangles.vtk" ${small} --hdr "${sdata}/triangles.exr")
+pointgi_stress_cli(NoCells 0 "median frame" "WARN|ERR" 0
+  ${cli} "${sdata}/nocells.vtk" ${small} --hdr "${sdata}/nocells.exr")

@@ -85,9 +85,11 @@ int TestPointGIStressSingularities(int, char*[])
   PointGIStressCatch caught;
   vtkSmartPointer<vtkPolyData> pd = PointGIStressScene(vtkPointGISceneSource::CORNELL, 40000, 1);
 
-  // Spot at the corner (-1, 0, -1.5) of the room, aiming into it.
-  const double cornerPos[3] = { -0.93, 0.07, -1.43 };
-  const double cornerAim[3] = { -1.0, 0.0, -1.5 };
+  // Spot at the back right bottom corner (1, 0, -1.5) of the room (in view),
+  // aiming into it: its VPLs sit on three walls within a few spacings of the
+  // receivers the camera sees there.
+  const double cornerPos[3] = { 0.93, 0.07, -1.43 };
+  const double cornerAim[3] = { 1.0, 0.0, -1.5 };
   {
     Result r = Run(pd, cornerPos, cornerAim, 60, 50, 1.0, 3.0, 0.0, 1.0, false, 4);
     const double B = FireflyBound(r, 3.0, 0.0, 1.0, 4, 256);
@@ -98,7 +100,8 @@ int TestPointGIStressSingularities(int, char*[])
     Result r0 = Run(pd, cornerPos, cornerAim, 60, 50, 1.0, 0.0, 0.0, 1.0, false, 4);
     std::cout << "corner (clamp 0): indirect max " << r0.Stats.Max << " ("
               << r0.Stats.Max / std::max(r.Stats.Max, 1e-30) << " x the clamped max), mean "
-              << r0.Stats.Mean << "\n";
+              << r0.Stats.Mean << ", relRMSE to the clamped image "
+              << PointGIStressRelRMSE(r0.HDR, r.HDR) << "\n";
     POINTGI_STRESS_CHECK(r0.Ran && r0.Stats.NonFinite == 0, "corner without clamp: non-finite output");
   }
 

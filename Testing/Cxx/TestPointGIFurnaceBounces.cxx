@@ -1,0 +1,139 @@
+// The sphere furnace, bounce by bounce: inside a closed sphere of radius R with
+// uniform albedo rho and a spot of flux Phi, the k-th indirect bounce adds the
+// same radiance everywhere on the wall,
+//     L_k = rho^(k+1) Phi / (4 pi^2 R^2),
+// (each reflection inside a sphere multiplies the radiance by rho: the form
+// factor from any wall point to the whole sphere is 1). Direct light off; the
+// mean radiance over the pixels away from the lit cap (as in
+// TestPointGISphereFurnace) is measured with Bounces = 1 .. 4 (no early stop),
+// for both VPL transports; the k-th bounce's mean is the increase from
+// Bounces = k - 1 to k. Previous-VPL-only (the default): each bounce within 3%
+// of L_k. Full transport (direct + previous): there the k-th bounce is the
+// difference of two independent estimates (the last set's flux, which holds
+// bounces 2..k, minus the previous frame's), so its noise is that of both;
+// it is held to 12% per bounce. Both: the sum within 3% of the geometric series.
+#include "PointGITestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkNew.h"
+#include "vtkPointGIPass.h"
+#include "vtkPointGIPointBuffer.h"
+#include "vtkPointGISceneSource.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace
+{
+// Mean red radiance of the wall pixels more than `margin` degrees outside the spot's cone.
+double WallMean(vtkPointGIPass* gi, vtkRenderer* ren, vtkPointGISceneSource* scene, int& count,
+  int& nonfinite)
+{
+  std::vector<float> hdr, pos;
+  int w, h, pw, ph;
+  count = 0;
+  nonfinite = 0;
+  if (!gi->ReadHDRImage(ren, hdr, w, h) || !gi->ReadResource(ren, "camera-position", pos, pw, ph))
+  {
+    return 0.0;
+  }
+  double lp[3], lf[3], cutoff, beam, intensity;
+  scene->GetDefaultLight(lp, lf, cutoff, beam, intensity);
+  const double* origin = gi->GetPointBuffer()->GetOrigin();
+  double axis[3] = { lf[0] - lp[0], lf[1] - lp[1], lf[2] - lp[2] };
+  double an = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  double sum = 0.0;
+  for (int i = 0; i < w * h; ++i)
+  {
+    const float* p = &pos[4 * i];
+    if (p[3] <= 0.0f)
+    {
+      continue;
+    }
+    double d[3] = { p[0] + origin[0] - lp[0], p[1] + origin[1] - lp[1], p[2] + origin[2] - lp[2] };
+    double dn = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    double c = (d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2]) / (dn * an);
+    double theta = std::acos(std::max(-1.0, std::min(1.0, c))) * 180 / M_PI;
+    if (theta < cutoff + 10.0)
+    {
+      continue;
+    }
+    if (!std::isfinite(hdr[3 * i]))
+    {
+      ++nonfinite;
+      continue;
+    }
+    sum += hdr[3 * i];
+    ++count;
+  }
+  return count ? sum / count : 0.0;
+}
+}
+
+int TestPointGIFurnaceBounces(int, char*[])
+{
+  vtkNew<vtkPointGISceneSource> scene;
+  scene->SetScene(vtkPointGISceneSource::SPHERE);
+  scene->SetNumberOfPoints(100000);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(scene->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  vtkPointGIPass::MarkGIProp(actor);
+
+  vtkNew<vtkPointGIPass> gi;
+  PointGIUseSceneLight(scene, gi);
+  gi->SetNumberOfVPLs(256);
+  gi->SetDirectLighting(false);
+  gi->SetBounceThreshold(0.0);
+  vtkNew<vtkRenderer> ren;
+  ren->AddActor(actor);
+  ren->SetPass(gi);
+  PointGIUseSceneCamera(scene, ren->GetActiveCamera());
+  vtkNew<vtkRenderWindow> win;
+  win->SetMultiSamples(0);
+  win->SetSize(160, 160);
+  win->AddRenderer(ren);
+
+  double lp[3], lf[3], cutoff, beam, intensity;
+  scene->GetDefaultLight(lp, lf, cutoff, beam, intensity);
+  const double rho = 0.5, R = 1.0;
+  const double phi = intensity * PointGISpotSolidAngle(beam * M_PI / 180, cutoff * M_PI / 180);
+  const double L1 = rho * rho * phi / (4 * M_PI * M_PI * R * R);
+
+  bool ok = true;
+  for (int chain = 0; chain <= 1; ++chain)
+  {
+    gi->SetPreviousVPLOnly(chain == 1);
+    double previous = 0.0, sum = 0.0, series = 0.0;
+    for (int k = 1; k <= 4; ++k)
+    {
+      gi->SetBounces(k);
+      win->Render();
+      int count = 0, nonfinite = 0;
+      const double mean = WallMean(gi, ren, scene, count, nonfinite);
+      const double added = mean - previous;
+      const double Lk = L1 * std::pow(rho, k - 1);
+      previous = mean;
+      sum += added;
+      series += Lk;
+      const bool good = count > 2000 && nonfinite == 0 && gi->GetLastBouncesRun() == k &&
+        std::fabs(added / Lk - 1.0) <= (chain ? 0.03 : 0.12);
+      std::printf("%s bounce %d: added %.6g, analytic %.6g (%+.2f%%), %d pixels, %d non-finite%s\n",
+        chain ? "previous-VPL-only" : "full", k, added, Lk, 100.0 * (added / Lk - 1.0), count,
+        nonfinite, good ? "" : "  <- FAIL");
+      ok = ok && good;
+    }
+    const bool good = std::fabs(sum / series - 1.0) <= 0.03;
+    std::printf("%s: bounces 1-4 sum %.6g, geometric series %.6g (%+.2f%%)%s\n",
+      chain ? "previous-VPL-only" : "full", sum, series, 100.0 * (sum / series - 1.0),
+      good ? "" : "  <- FAIL");
+    ok = ok && good;
+  }
+  gi->ReleaseGraphicsResources(win);
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}

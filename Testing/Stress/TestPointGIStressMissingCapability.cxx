@@ -1,0 +1,71 @@
+// An OpenGL context lacking what PointGI needs, simulated with
+// vtkPointGIPass::SetSimulateMissingCapability(true): one clear error (not one
+// per frame), the GI props drawn by plain rendering (their own mappers): the
+// view is not black, it shows as many points as VTK's own rendering does.
+// Switching the setting off brings GI back.
+#include "PointGIStressUtilities.h"
+
+#include "vtkUnsignedCharArray.h"
+
+namespace
+{
+// Pixels of the window that are not the (black) background.
+int CoveredPixels(vtkRenderWindow* win)
+{
+  int* size = win->GetSize();
+  vtkNew<vtkUnsignedCharArray> px;
+  win->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, px);
+  int covered = 0;
+  for (vtkIdType i = 0; i < px->GetNumberOfTuples(); ++i)
+  {
+    covered += (px->GetValue(3 * i) + px->GetValue(3 * i + 1) + px->GetValue(3 * i + 2)) > 0 ? 1 : 0;
+  }
+  return covered;
+}
+}
+
+int TestPointGIStressMissingCapability(int, char*[])
+{
+  int failures = 0;
+  PointGIStressCatch caught;
+  vtkSmartPointer<vtkPolyData> pd = PointGIStressScene(vtkPointGISceneSource::CORNELL, 20000, 1);
+  const double t[3] = { 0, 0, 0 };
+
+  // VTK's own rendering of the same cloud, for comparison.
+  int plain = 0;
+  {
+    PointGIStressRig rig(96, 72);
+    rig.SetData(pd);
+    PointGIStressPlaceSceneView(vtkPointGISceneSource::CORNELL, rig, 1.0, t);
+    rig.Renderer->SetPass(nullptr);
+    rig.Window->Render();
+    plain = CoveredPixels(rig.Window);
+  }
+
+  PointGIStressRig rig(96, 72);
+  rig.SetData(pd);
+  PointGIStressPlaceSceneView(vtkPointGISceneSource::CORNELL, rig, 1.0, t);
+  rig.GI->SetSimulateMissingCapability(true);
+  caught.Messages->Reset();
+  for (int f = 0; f < 5; ++f)
+  {
+    rig.Window->Render();
+  }
+  const int covered = CoveredPixels(rig.Window);
+  std::cout << "simulated missing capability: GI frame " << rig.GI->GetLastFrameRanGI()
+            << ", covered pixels " << covered << " (plain VTK rendering: " << plain << ")\n";
+  caught.Dump("missing capability");
+  POINTGI_STRESS_CHECK(!rig.GI->GetLastFrameRanGI(), "GI ran although the capability is missing");
+  POINTGI_STRESS_CHECK(caught.Messages->Errors == 1 && caught.Messages->Contains("OpenGL 4.3") &&
+      caught.Messages->Contains("plain"),
+    "expected one error naming OpenGL 4.3 and the fallback");
+  POINTGI_STRESS_CHECK(covered >= plain * 9 / 10 && covered > 0, "the fallback view is (partly) black");
+
+  caught.Messages->Reset();
+  rig.GI->SetSimulateMissingCapability(false);
+  std::vector<float> hdr;
+  POINTGI_STRESS_CHECK(rig.Render(hdr), "GI did not come back");
+  POINTGI_STRESS_CHECK(PointGIStressImageStats(hdr).Lit > 0, "GI came back black");
+  POINTGI_STRESS_CHECK(caught.Messages->Errors == 0, "errors after the capability came back");
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
