@@ -53,7 +53,8 @@ void main()
   {
     discard;
   }
-  vec3 L = max(texelFetch(uRadiance, pix, 0).rgb, vec3(0.0)) * uExposure;
+  // bounded before tone mapping: ACES and Reinhard would turn radiance above ~1e19 into inf/inf = NaN
+  vec3 L = min(max(texelFetch(uRadiance, pix, 0).rgb, vec3(0.0)) * uExposure, vec3(1e6));
   vec3 c = (uToneMapping == 4) ? L : pgiLinearToSRGB(pgiToneMap(L, uToneMapping));
   outColor = vec4(c, 1.0);
   gl_FragDepth = depth;
