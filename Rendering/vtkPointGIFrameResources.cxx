@@ -203,6 +203,29 @@ void vtkPointGIFrameResources::ReleaseTarget(Target& t, vtkWindow* win)
 }
 
 //------------------------------------------------------------------------------
+void vtkPointGIFrameResources::CopyTarget(Target& src, Target& dst, unsigned int internalFormat)
+{
+  const int count = static_cast<int>(src.Textures.size());
+  this->EnsureTarget(dst, src.Size[0], src.Size[1], count, internalFormat, false);
+  for (int i = 0; i < count; ++i)
+  {
+    glCopyImageSubData(src.Textures[i]->GetHandle(), GL_TEXTURE_2D, 0, 0, 0, 0,
+      dst.Textures[i]->GetHandle(), GL_TEXTURE_2D, 0, 0, 0, 0, src.Size[0], src.Size[1], 1);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFrameResources::CopyTexture(
+  vtkTextureObject* src, Target& dst, unsigned int internalFormat)
+{
+  const int w = static_cast<int>(src->GetWidth());
+  const int h = static_cast<int>(src->GetHeight());
+  this->EnsureTarget(dst, w, h, 1, internalFormat, false);
+  glCopyImageSubData(src->GetHandle(), GL_TEXTURE_2D, 0, 0, 0, 0, dst.Textures[0]->GetHandle(),
+    GL_TEXTURE_2D, 0, 0, 0, 0, w, h, 1);
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIFrameResources::BindTarget(Target& t)
 {
   t.FBO->Bind();
@@ -396,6 +419,10 @@ void vtkPointGIFrameResources::RasterizeGBuffer(
 //------------------------------------------------------------------------------
 vtkTextureObject* vtkPointGIFrameResources::GetShadingISM()
 {
+  if (this->ShadingISMOverride)
+  {
+    return this->ShadingISMOverride;
+  }
   if (!this->ISMFilled.empty() && !this->ISMFilled[0].Textures.empty())
   {
     return this->ISMFilled[0].Textures[0];
@@ -578,6 +605,18 @@ void vtkPointGIFrameResources::ReleaseGraphicsResources(vtkWindow* win)
   }
   this->ReleaseTarget(this->VPLs, win);
   this->ReleaseTarget(this->NextVPLs, win);
+  for (Target& t : this->CachedVPLs)
+  {
+    this->ReleaseTarget(t, win);
+  }
+  for (Target& t : this->CachedISMs)
+  {
+    this->ReleaseTarget(t, win);
+  }
+  this->CachedVPLs.clear();
+  this->CachedISMs.clear();
+  this->ShadingVPLs = nullptr;
+  this->ShadingISMOverride = nullptr;
   this->ReleaseTarget(this->RedistributionWeights, win);
   this->ReleaseTarget(this->RedistributionChoice, win);
   this->ReleaseTarget(this->Indirect, win);

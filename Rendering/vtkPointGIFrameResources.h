@@ -147,6 +147,17 @@ public:
    */
   Target VPLs;
   Target NextVPLs;             ///< the set the redistribution stage writes
+  /**
+   * Light-side cache (vtkPointGIPass::RenderStages): for every VPL set that
+   * shades the camera, a copy of the set and of its shading ISM, so that a
+   * frame whose light side did not change shades from them without running
+   * the light G-buffer, seeding, ISM, pull-push and redistribution stages.
+   */
+  std::vector<Target> CachedVPLs;
+  std::vector<Target> CachedISMs;
+  /// While replaying: the set and ISM the indirect shading reads instead of VPLs / GetShadingISM().
+  Target* ShadingVPLs = nullptr;
+  vtkTextureObject* ShadingISMOverride = nullptr;
   Target RedistributionWeights;
   Target RedistributionChoice;
   static constexpr int NumberOfVPLTextures = 7;
@@ -163,6 +174,11 @@ public:
   void EnsureTarget(Target& t, int width, int height, int count, unsigned int internalFormat,
     bool depth);
   void ReleaseTarget(Target& t, vtkWindow* win);
+
+  /// Copy every texture of `src` into `dst` (created or resized to match; glCopyImageSubData).
+  void CopyTarget(Target& src, Target& dst, unsigned int internalFormat);
+  /// Copy one texture into a one-texture target `dst`.
+  void CopyTexture(vtkTextureObject* src, Target& dst, unsigned int internalFormat);
 
   /// Bind a target's FBO for drawing into all its colour attachments, viewport = its size.
   void BindTarget(Target& t);

@@ -49,14 +49,15 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
   r->BindTarget(r->Indirect);
   vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_indirect_fs);
   vtkTextureObject* ism = p ? r->SetISMUniforms(p) : nullptr;
-  if (p && ism && r->VPLs.Textures.size() == vtkPointGIFrameResources::NumberOfVPLTextures)
+  vtkPointGIFrameResources::Target& vpls = r->ShadingVPLs ? *r->ShadingVPLs : r->VPLs;
+  if (p && ism && vpls.Textures.size() == vtkPointGIFrameResources::NumberOfVPLTextures)
   {
     vtkPointGIFrameResources::GBuffer& cam = r->CameraGBuffer;
     std::vector<std::pair<const char*, vtkTextureObject*>> textures = { { "uAlbedo", cam.Albedo },
       { "uNormal", cam.Normal }, { "uPosition", cam.Position },
-      { "uVPLPosition", r->VPLs.Textures[0] }, { "uVPLNormal", r->VPLs.Textures[1] },
-      { "uVPLAlbedo", r->VPLs.Textures[2] }, { "uVPLFlux", r->VPLs.Textures[3] },
-      { "uVPLIncident", r->VPLs.Textures[4] } };
+      { "uVPLPosition", vpls.Textures[0] }, { "uVPLNormal", vpls.Textures[1] },
+      { "uVPLAlbedo", vpls.Textures[2] }, { "uVPLFlux", vpls.Textures[3] },
+      { "uVPLIncident", vpls.Textures[4] } };
     for (auto& t : textures)
     {
       t.second->Activate();

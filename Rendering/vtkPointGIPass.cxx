@@ -71,6 +71,8 @@ struct vtkPointGIPass::Internals
   vtkOpenGLRenderWindow* Context = nullptr;
   bool HaveHDR = false;
   bool WarnedUnsupported = false;
+  bool CacheValid = false;
+  std::vector<double> CacheSignature;
   bool WarnedBadLight = false;
 
   /// All stages, in frame order.
@@ -760,55 +762,122 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
 {
   Internals& im = *this->Impl;
   vtkPointGIFrameResources* r = im.Resources;
-  this->LastBouncesRun = 0;
-  this->LastBounceFlux.clear();
   im.CameraGBuffer->Render(s);
-  im.LightGBuffer->Render(s);
-  if (this->Bounces > 0)
+
+  // Everything the light side (light G-buffer, VPL sets, ISMs) depends on.
+  const vtkPointGIFrameResources::Settings& f = r->Frame;
+  std::vector<double> signature = { static_cast<double>(im.Points->GetNumberOfBuilds()),
+    static_cast<double>(f.ShadowMapResolution), f.ShadowBias, f.Shadows ? 1.0 : 0.0,
+    static_cast<double>(this->Bounces), this->BounceThreshold, this->PreviousVPLOnly ? 1.0 : 0.0,
+    static_cast<double>(f.NumberOfVPLs), static_cast<double>(f.ISMResolution),
+    static_cast<double>(f.PullPushIterations), f.ISMBias, f.GeometryClamp,
+    f.IndirectVisibility ? 1.0 : 0.0, f.MeanSpacing, r->Spot.BeamAngle, r->Spot.CutoffAngle };
+  const double* origin = im.Points->GetOrigin();
+  signature.insert(signature.end(), origin, origin + 3);
+  signature.insert(signature.end(), r->Spot.Position, r->Spot.Position + 3);
+  signature.insert(signature.end(), r->Spot.Direction, r->Spot.Direction + 3);
+  signature.insert(signature.end(), r->Spot.Intensity, r->Spot.Intensity + 3);
+  const bool replay = this->CacheLightStages && im.CacheValid && signature == im.CacheSignature;
+  this->LastFrameReusedLight = replay;
+
+  if (replay)
   {
-    // Bounce k: ISMs of set k, shading with set k (every set for the previous-
-    // VPL-only chain; the first and the last for full transport, see
-    // Shaders/pointgi_redistribute.glsl), then set k + 1 from set k.
-    const bool chain = this->PreviousVPLOnly;
-    im.VPLSeeding->Render(s);
-    this->LastBounceFlux.push_back(NewestFlux(r));
-    im.Redistribution->BeginFrame(this->LastBounceFlux.front());
-    int k = 1;
-    bool shadedLast = false;
-    for (;;)
+    // Camera-only change: shade from the cached sets.
+    for (size_t t = 0; t < r->CachedVPLs.size(); ++t)
     {
-      im.ISM->Render(s);
-      im.PullPush->Render(s);
-      shadedLast = chain || k == 1;
-      if (shadedLast)
-      {
-        im.IndirectShading->SetAccumulate(k > 1);
-        im.IndirectShading->Render(s);
-      }
-      if (k >= this->Bounces)
-      {
-        break;
-      }
-      im.Redistribution->SetBounce(k);
-      im.Redistribution->SetCarryDirect(!chain);
-      im.Redistribution->Render(s);
-      std::swap(r->VPLs, r->NextVPLs);
-      const double flux = NewestFlux(r);
-      const double first = this->LastBounceFlux.front();
-      if (!(flux > 0.0) || !(first > 0.0) || flux < this->BounceThreshold * first)
-      {
-        std::swap(r->VPLs, r->NextVPLs); // the set that would add too little is dropped
-        break;
-      }
-      this->LastBounceFlux.push_back(flux);
-      ++k;
-    }
-    if (!shadedLast)
-    {
-      im.IndirectShading->SetAccumulate(true);
+      r->ShadingVPLs = &r->CachedVPLs[t];
+      r->ShadingISMOverride = r->CachedISMs[t].Textures[0];
+      im.IndirectShading->SetAccumulate(t > 0);
       im.IndirectShading->Render(s);
     }
-    this->LastBouncesRun = k;
+    r->ShadingVPLs = nullptr;
+    r->ShadingISMOverride = nullptr;
+  }
+  else
+  {
+    this->LastBouncesRun = 0;
+    this->LastBounceFlux.clear();
+    im.CacheValid = false;
+    // The cache holds one VPL set and one ISM atlas per shading pass; past
+    // CacheBudget bytes the light side is recomputed every frame instead.
+    const int tiles = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(f.NumberOfVPLs))));
+    const double atlasBytes = 4.0 * std::pow(static_cast<double>(tiles) * f.ISMResolution, 2.0);
+    const int shadings = this->PreviousVPLOnly ? this->Bounces : std::min(this->Bounces, 2);
+    const bool cacheable = this->CacheLightStages && shadings * atlasBytes <= CacheBudget;
+    size_t slot = 0;
+    auto shade = [&](bool accumulate) {
+      im.IndirectShading->SetAccumulate(accumulate);
+      im.IndirectShading->Render(s);
+      if (cacheable)
+      {
+        if (r->CachedVPLs.size() <= slot)
+        {
+          r->CachedVPLs.resize(slot + 1);
+          r->CachedISMs.resize(slot + 1);
+        }
+        r->CopyTarget(r->VPLs, r->CachedVPLs[slot], GL_RGBA32F);
+        r->CopyTexture(r->GetShadingISM(), r->CachedISMs[slot], GL_R32F);
+        ++slot;
+      }
+    };
+    im.LightGBuffer->Render(s);
+    if (this->Bounces > 0)
+    {
+      // Bounce k: ISMs of set k, shading with set k (every set for the previous-
+      // VPL-only chain; the first and the last for full transport, see
+      // Shaders/pointgi_redistribute.glsl), then set k + 1 from set k.
+      const bool chain = this->PreviousVPLOnly;
+      im.VPLSeeding->Render(s);
+      this->LastBounceFlux.push_back(NewestFlux(r));
+      im.Redistribution->BeginFrame(this->LastBounceFlux.front());
+      int k = 1;
+      bool shadedLast = false;
+      for (;;)
+      {
+        im.ISM->Render(s);
+        im.PullPush->Render(s);
+        shadedLast = chain || k == 1;
+        if (shadedLast)
+        {
+          shade(k > 1);
+        }
+        if (k >= this->Bounces)
+        {
+          break;
+        }
+        im.Redistribution->SetBounce(k);
+        im.Redistribution->SetCarryDirect(!chain);
+        im.Redistribution->Render(s);
+        std::swap(r->VPLs, r->NextVPLs);
+        const double flux = NewestFlux(r);
+        const double first = this->LastBounceFlux.front();
+        if (!(flux > 0.0) || !(first > 0.0) || flux < this->BounceThreshold * first)
+        {
+          std::swap(r->VPLs, r->NextVPLs); // the set that would add too little is dropped
+          break;
+        }
+        this->LastBounceFlux.push_back(flux);
+        ++k;
+      }
+      if (!shadedLast)
+      {
+        shade(true);
+      }
+      this->LastBouncesRun = k;
+    }
+    // Drop cached sets beyond this frame's (fewer bounces than before).
+    for (size_t t = slot; t < r->CachedVPLs.size(); ++t)
+    {
+      r->ReleaseTarget(r->CachedVPLs[t], r->Context);
+      r->ReleaseTarget(r->CachedISMs[t], r->Context);
+    }
+    r->CachedVPLs.resize(slot);
+    r->CachedISMs.resize(slot);
+    if (cacheable)
+    {
+      im.CacheSignature = signature;
+      im.CacheValid = true;
+    }
   }
   im.DirectLighting->Render(s);
   if (this->Bounces > 0)
@@ -880,6 +949,7 @@ void vtkPointGIPass::ReleaseGraphicsResources(vtkWindow* w)
     this->DelegatePass->ReleaseGraphicsResources(w);
   }
   this->Impl->HaveHDR = false;
+  this->Impl->CacheValid = false;
   this->Impl->Context = nullptr;
 }
 

@@ -361,6 +361,27 @@ public:
   /// Whether the last frame ran the GI stages (false: delegate only).
   bool GetLastFrameRanGI() const { return this->LastFrameRanGI; }
 
+  //@{
+  /**
+   * Cache the light side across frames. Default on. The light G-buffer, VPL
+   * seeding, ISM, pull-push and redistribution stages depend only on the
+   * points and their arrays, the materials, the light and the GI settings;
+   * when none of these changed since the last frame (a camera move, a resize,
+   * an exposure change), the frame shades the camera from the cached VPL sets
+   * and ISMs and runs only the camera G-buffer, indirect shading, direct
+   * lighting, filter and compose stages (GetStageRuns() counts them). The cache
+   * holds a copy of each shading set and its ISM atlas, at most CacheBudget
+   * bytes (else everything runs every frame).
+   */
+  vtkSetMacro(CacheLightStages, bool);
+  vtkGetMacro(CacheLightStages, bool);
+  vtkBooleanMacro(CacheLightStages, bool);
+  //@}
+  static constexpr double CacheBudget = 512.0 * 1024.0 * 1024.0;
+
+  /// Whether the last frame reused the cached light side (no light-side stage ran).
+  bool GetLastFrameReusedLight() const { return this->LastFrameReusedLight; }
+
   /// Indirect bounces the last frame ran (<= Bounces; fewer when BounceThreshold stopped it).
   int GetLastBouncesRun() const { return this->LastBouncesRun; }
 
@@ -431,6 +452,8 @@ protected:
   int Bounces = 3;
   double BounceThreshold = 0.01;
   bool PreviousVPLOnly = true;
+  bool CacheLightStages = true;
+  bool LastFrameReusedLight = false;
   int LastBouncesRun = 0;
   std::vector<double> LastBounceFlux;
   int NumberOfVPLs = 256;

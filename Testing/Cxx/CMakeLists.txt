@@ -10,6 +10,7 @@ set(plain_tests
   TestPointGISphereFurnace
   TestPointGIFurnaceBounces
   TestPointGICornellBounces
+  TestPointGILightCache
   TestPointGIVPLReference
   TestPointGIISMUnits
   TestPointGIVPLSeeding
