@@ -269,6 +269,10 @@ vtkShaderProgram* vtkPointGIFrameResources::ReadyProgram(
   const char* vs, const char* fs, const char* library)
 {
   std::string header = "#version 450 core\n";
+  if (this->Frame.DiffuseOnly)
+  {
+    header += "#define PGI_DIFFUSE_ONLY\n";
+  }
   header += pointgi_formulas;
   header += "\n";
   header += pointgi_visibility;

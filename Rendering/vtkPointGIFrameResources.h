@@ -118,6 +118,8 @@ public:
     bool Direct = true;
     bool IndirectVisibility = true;
     double MeanSpacing = 0.0;
+    /// No point has specular albedo: shaders are built without the specular lobe.
+    bool DiffuseOnly = false;
   };
 
   //@{
@@ -192,7 +194,8 @@ public:
   /**
    * Compile (once, cached by the context's shader cache) and bind a program
    * made of "#version 450", Shaders/pointgi_formulas.glsl and the given stage
-   * sources. Returns nullptr (and reports the compiler log) on failure.
+   * sources (with PGI_DIFFUSE_ONLY defined when Frame.DiffuseOnly: the
+   * specular lobe compiles to 0, the skip of issue 8). Returns nullptr (and reports the compiler log) on failure.
    */
   vtkShaderProgram* ReadyProgram(
     const char* vertexSource, const char* fragmentSource, const char* library = nullptr);

@@ -679,6 +679,7 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
     r->Frame.Filter = this->Filter;
     r->Frame.Direct = this->DirectLighting;
     r->Frame.IndirectVisibility = this->IndirectVisibility;
+    r->Frame.DiffuseOnly = pts->GetMaximumSpecular() <= 0.0 && !this->ForceSpecularPath;
     r->Frame.MeanSpacing = pts->GetLastMeanSpacing() > 0.0 ? pts->GetLastMeanSpacing()
                                                            : pts->GetMaximumRadius() / 1.3;
     // Hierarchical warping needs a power-of-two light G-buffer.
@@ -771,7 +772,8 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     static_cast<double>(this->Bounces), this->BounceThreshold, this->PreviousVPLOnly ? 1.0 : 0.0,
     static_cast<double>(f.NumberOfVPLs), static_cast<double>(f.ISMResolution),
     static_cast<double>(f.PullPushIterations), f.ISMBias, f.GeometryClamp,
-    f.IndirectVisibility ? 1.0 : 0.0, f.MeanSpacing, r->Spot.BeamAngle, r->Spot.CutoffAngle };
+    f.IndirectVisibility ? 1.0 : 0.0, f.MeanSpacing, r->Spot.BeamAngle, r->Spot.CutoffAngle,
+    f.DiffuseOnly ? 1.0 : 0.0 };
   const double* origin = im.Points->GetOrigin();
   signature.insert(signature.end(), origin, origin + 3);
   signature.insert(signature.end(), r->Spot.Position, r->Spot.Position + 3);

@@ -379,6 +379,15 @@ public:
   //@}
   static constexpr double CacheBudget = 512.0 * 1024.0 * 1024.0;
 
+  //@{
+  /**
+   * Testing: build the shaders with the specular lobe even when no point has
+   * specular albedo (by default such frames use diffuse-only shaders). Default off.
+   */
+  vtkSetMacro(ForceSpecularPath, bool);
+  vtkGetMacro(ForceSpecularPath, bool);
+  //@}
+
   /// Whether the last frame reused the cached light side (no light-side stage ran).
   bool GetLastFrameReusedLight() const { return this->LastFrameReusedLight; }
 
@@ -453,6 +462,7 @@ protected:
   double BounceThreshold = 0.01;
   bool PreviousVPLOnly = true;
   bool CacheLightStages = true;
+  bool ForceSpecularPath = false;
   bool LastFrameReusedLight = false;
   int LastBouncesRun = 0;
   std::vector<double> LastBounceFlux;

@@ -291,6 +291,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
   this->NumberOfDroppedPoints = 0;
   this->NumberOfPointsWithoutNormals = 0;
   this->MaximumRadius = 0.0;
+  this->MaximumSpecular = 0.0;
 
   // Pass 1: world bounds in double precision.
   double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
@@ -446,6 +447,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
         }
       }
       this->MaximumRadius = std::max(this->MaximumRadius, r);
+      this->MaximumSpecular = std::max(this->MaximumSpecular, static_cast<double>(ks));
       const double h = r / (1.3 * in.SplatScale);
       im.Areas.push_back(static_cast<float>(radius ? h * h : areaPerPoint));
       im.Positions.push_back(static_cast<float>(w[0] - this->Origin[0]));

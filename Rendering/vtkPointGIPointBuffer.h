@@ -96,6 +96,9 @@ public:
   /// Largest splat radius in the buffer (world units).
   double GetMaximumRadius() const { return this->MaximumRadius; }
 
+  /// Largest specular albedo ks of any point (0: the cloud is purely diffuse).
+  double GetMaximumSpecular() const { return this->MaximumSpecular; }
+
   /// Mean point spacing estimated for the last input (world units, 0 if unknown).
   double GetLastMeanSpacing() const { return this->LastMeanSpacing; }
 
@@ -133,6 +136,7 @@ protected:
   double Origin[3] = { 0, 0, 0 };
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
   double MaximumRadius = 0.0;
+  double MaximumSpecular = 0.0;
   double LastMeanSpacing = 0.0;
   vtkIdType NumberOfDroppedPoints = 0;
   vtkIdType NumberOfPointsWithoutNormals = 0;

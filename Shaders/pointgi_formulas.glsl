@@ -53,6 +53,10 @@ PGI_FN float pgiSpotFalloff(float cosTheta, float beamAngle, float cutoffAngle)
 // reflects more than its specular albedo ks (0 disables it).
 PGI_FN float pgiSpecularLobe(vec3 N, vec3 L, vec3 V, float ks, float shininess)
 {
+#ifdef PGI_DIFFUSE_ONLY
+  // no point of the frame has specular albedo (vtkPointGIFrameResources::Settings::DiffuseOnly)
+  return 0.0f;
+#endif
   if (ks <= 0.0f)
   {
     return 0.0f;

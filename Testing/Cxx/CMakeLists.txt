@@ -11,6 +11,7 @@ set(plain_tests
   TestPointGIFurnaceBounces
   TestPointGICornellBounces
   TestPointGILightCache
+  TestPointGISkips
   TestPointGIVPLReference
   TestPointGIISMUnits
   TestPointGIVPLSeeding
