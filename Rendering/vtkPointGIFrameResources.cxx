@@ -474,13 +474,17 @@ vtkTextureObject* vtkPointGIFrameResources::GetNamedTexture(const std::string& n
 }
 
 //------------------------------------------------------------------------------
-void vtkPointGIFrameResources::DrawPoints()
+void vtkPointGIFrameResources::DrawPoints(vtkIdType count)
 {
   if (!this->Impl->EmptyVAO)
   {
     glGenVertexArrays(1, &this->Impl->EmptyVAO);
   }
   vtkIdType n = this->Points ? this->Points->GetNumberOfPoints() : 0;
+  if (count >= 0 && count < n)
+  {
+    n = count;
+  }
   if (n <= 0)
   {
     return;

@@ -120,6 +120,12 @@ public:
     double MeanSpacing = 0.0;
     /// No point has specular albedo: shaders are built without the specular lobe.
     bool DiffuseOnly = false;
+    /**
+     * The ISM and redistribution stages use every LightSideStride-th point (a
+     * stratified subset of the cloud, each point standing for that many times
+     * its area); 1 = all points. See vtkPointGIPass::LightSidePointBudget.
+     */
+    int LightSideStride = 1;
   };
 
   //@{
@@ -234,7 +240,7 @@ public:
   vtkTextureObject* GetNamedTexture(const std::string& name);
 
   /// Draw all points as GL_POINTS (one vertex each) with the bound program.
-  void DrawPoints();
+  void DrawPoints(vtkIdType count = -1);
 
   /**
    * Make what the previous draws rendered visible to vertex shaders that

@@ -72,6 +72,8 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
     p->SetUniformi("uVPLNormal", vnrm->GetTextureUnit());
     p->SetUniformi("uNumberOfVPLs", n);
     p->SetUniformi("uOffset", 0);
+    const int stride = std::max(1, r->Frame.LightSideStride);
+    p->SetUniformi("uStride", stride);
     p->SetUniformi("uTilesPerRow", tiles);
     p->SetUniformf("uTileResolution", static_cast<float>(res));
     p->SetUniformf("uAtlasResolution", static_cast<float>(atlas));
@@ -79,7 +81,7 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
     p->SetUniformf("uMaxPointSize", static_cast<float>(std::max(2, res / 16)));
     glEnable(GL_PROGRAM_POINT_SIZE);
     r->Points->Bind();
-    r->DrawPoints();
+    r->DrawPoints((count + stride - 1) / stride);
     glDisable(GL_PROGRAM_POINT_SIZE);
     vnrm->Deactivate();
     vpos->Deactivate();

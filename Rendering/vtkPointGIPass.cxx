@@ -680,6 +680,10 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
     r->Frame.Direct = this->DirectLighting;
     r->Frame.IndirectVisibility = this->IndirectVisibility;
     r->Frame.DiffuseOnly = pts->GetMaximumSpecular() <= 0.0 && !this->ForceSpecularPath;
+    const vtkIdType budget = this->LightSidePointBudget;
+    r->Frame.LightSideStride = (budget > 0 && pts->GetNumberOfPoints() > budget)
+      ? static_cast<int>((pts->GetNumberOfPoints() + budget - 1) / budget)
+      : 1;
     r->Frame.MeanSpacing = pts->GetLastMeanSpacing() > 0.0 ? pts->GetLastMeanSpacing()
                                                            : pts->GetMaximumRadius() / 1.3;
     // Hierarchical warping needs a power-of-two light G-buffer.
@@ -773,7 +777,7 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     static_cast<double>(f.NumberOfVPLs), static_cast<double>(f.ISMResolution),
     static_cast<double>(f.PullPushIterations), f.ISMBias, f.GeometryClamp,
     f.IndirectVisibility ? 1.0 : 0.0, f.MeanSpacing, r->Spot.BeamAngle, r->Spot.CutoffAngle,
-    f.DiffuseOnly ? 1.0 : 0.0 };
+    f.DiffuseOnly ? 1.0 : 0.0, static_cast<double>(f.LightSideStride) };
   const double* origin = im.Points->GetOrigin();
   signature.insert(signature.end(), origin, origin + 3);
   signature.insert(signature.end(), r->Spot.Position, r->Spot.Position + 3);

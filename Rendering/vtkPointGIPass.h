@@ -381,6 +381,19 @@ public:
 
   //@{
   /**
+   * Large clouds: the ISM and redistribution stages work on a stratified
+   * subset of at most this many points (every s-th point, s = ceil(points /
+   * budget), each standing for s times its area); the camera G-buffer always
+   * uses every point. [0, 1e9], 0 = no limit. Default 1,000,000: at 256 VPLs
+   * that is about 4,000 points per 64 x 64 shadow map, more than it resolves.
+   * The error it adds is measured by TestPointGIFurnaceBounces-subset.
+   */
+  vtkSetClampMacro(LightSidePointBudget, vtkIdType, 0, 1000000000);
+  vtkGetMacro(LightSidePointBudget, vtkIdType);
+  //@}
+
+  //@{
+  /**
    * Testing: build the shaders with the specular lobe even when no point has
    * specular albedo (by default such frames use diffuse-only shaders). Default off.
    */
@@ -462,6 +475,7 @@ protected:
   double BounceThreshold = 0.01;
   bool PreviousVPLOnly = true;
   bool CacheLightStages = true;
+  vtkIdType LightSidePointBudget = 1000000;
   bool ForceSpecularPath = false;
   bool LastFrameReusedLight = false;
   int LastBouncesRun = 0;

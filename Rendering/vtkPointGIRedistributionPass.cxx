@@ -15,6 +15,7 @@
 #include "pointgi_redistribute_fs.h"
 #include "pointgi_redistribute_vs.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -53,6 +54,7 @@ std::vector<vtkTextureObject*> SetCandidateUniforms(
   // A different dealing each bounce decorrelates a VPL's subset from its ISM's.
   p->SetUniformi("uOffset", (bounce * 7919) % n);
   p->SetUniformi("uBounce", bounce);
+  p->SetUniformi("uStride", std::max(1, r->Frame.LightSideStride));
   p->SetUniformi("uCarryDirect", carryDirect ? 1 : 0);
   p->SetUniformi("uVisibility", r->Frame.IndirectVisibility ? 1 : 0);
   p->SetUniformf("uMinDistance2", static_cast<float>(dmin * dmin));
@@ -64,6 +66,13 @@ std::vector<vtkTextureObject*> SetCandidateUniforms(
   p->SetUniformf("uBeamAngle", spot.BeamAngle);
   p->SetUniformf("uCutoffAngle", spot.CutoffAngle);
   return active;
+}
+
+// Points drawn: the light-side subset.
+vtkIdType Subset(vtkPointGIFrameResources* r)
+{
+  const vtkIdType stride = std::max(1, r->Frame.LightSideStride);
+  return (r->Points->GetNumberOfPoints() + stride - 1) / stride;
 }
 
 void Deactivate(std::vector<vtkTextureObject*>& textures)
@@ -119,7 +128,7 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
     ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
     p->SetUniformi("uPass", 0);
     glEnable(GL_PROGRAM_POINT_SIZE); // one texel per point (gl_PointSize = 1)
-    r->DrawPoints();
+    r->DrawPoints(Subset(r));
     if (this->AreaCalibration <= 0.0)
     {
       // The spot's flux on the surfaces as the points see it (b, summed over all VPLs).
@@ -153,7 +162,7 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
     ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     ostate->vtkglClearDepth(1.0);
     p->SetUniformi("uPass", 1);
-    r->DrawPoints();
+    r->DrawPoints(Subset(r));
     glDisable(GL_PROGRAM_POINT_SIZE);
     Deactivate(active);
   }

@@ -36,6 +36,7 @@ uniform sampler2D uVPLPosition;
 uniform sampler2D uVPLNormal;
 uniform int uNumberOfVPLs;
 uniform int uOffset;
+uniform int uStride;         // light-side subset: every uStride-th point (1: all)
 uniform float uAtlasResolution;
 uniform float uMaxDistance;
 uniform float uMaxPointSize;
@@ -59,8 +60,8 @@ void pgiCull()
 
 void main()
 {
-  int i = gl_VertexID;
-  int j = (i + uOffset) % uNumberOfVPLs;
+  int i = gl_VertexID * uStride;
+  int j = (gl_VertexID + uOffset) % uNumberOfVPLs;
   vec4 Y = texelFetch(uVPLPosition, ivec2(j, 0), 0);
   vec4 pr = pgiPosRadius[i];
   if (Y.a <= 0.0 || pr.w <= 0.0)
@@ -92,7 +93,7 @@ void main()
   vec3 nP = pgiNormalKs[i].xyz;
   float c = dot(nP, nP) > 0.25 ? max(abs(dot(nP, dir)), 0.25) : 1.0;
   float h = pr.w / 1.3;
-  float area = 3.0 * float(uNumberOfVPLs) * h * h;
+  float area = 3.0 * float(uNumberOfVPLs) * float(uStride) * h * h;
   vPointN = dot(nP, nP) > 0.25 ? nP : vec3(0.0);
   // Near the VPL a disk that large would roof over the VPL itself.
   vDiskRadius = min(sqrt(area / PGI_PI), 0.5 * dist);

@@ -77,6 +77,7 @@ uniform sampler2D uVPLDirect;
 uniform sampler2D uVPLDirectIncident;
 uniform int uNumberOfVPLs;
 uniform int uOffset;          // dealing offset of this bounce
+uniform int uStride;          // light-side subset: every uStride-th point (1: all)
 uniform int uBounce;          // seeds the hash
 uniform int uCarryDirect;     // 1: full transport, 0: previous VPL only
 uniform int uVisibility;      // 0: every VPL sees every point (reference comparisons)
@@ -120,7 +121,7 @@ float pgiChoiceProbability(pgiCandidate c, vec2 totals)
 
 int pgiOwner(int i)
 {
-  return (i + uOffset) % uNumberOfVPLs;
+  return (i / uStride + uOffset) % uNumberOfVPLs;
 }
 
 // A uniform number in (0, 1) from a point index and the bounce (PCG hash).
@@ -155,7 +156,7 @@ pgiCandidate pgiEvaluate(int i)
     return c; // a black point passes nothing on
   }
   bool hasNormal = dot(nk.xyz, nk.xyz) > 0.25;
-  float area = pgiArea[i];
+  float area = pgiArea[i] * float(uStride);
 
   vec3 dv = pr.xyz - Y.xyz;
   float d2 = dot(dv, dv);

@@ -13,7 +13,7 @@ flat out int vIndex;
 
 void main()
 {
-  int i = gl_VertexID;
+  int i = gl_VertexID * uStride;
   pgiCandidate c = pgiEvaluate(i);
   int j = pgiOwner(i);
   vWeight = vec3(c.wP, c.wD, pgiLuminance(c.D));

@@ -55,6 +55,10 @@ foreach (s IN ITEMS 1 4)
       -V "${POINTGI_BASELINE_DIR}/TestPointGICornellGI-interleave${s}.png")
   set_tests_properties(PointGI.TestPointGICornellGI-interleave${s} PROPERTIES LABELS "rendering")
 endforeach ()
+# The light-side stages on a stratified quarter of the furnace's points.
+add_test(NAME PointGI.TestPointGIFurnaceBounces-subset
+  COMMAND PointGICxxTests TestPointGIFurnaceBounces --light-side-budget 25000 -T "${POINTGI_TEST_TEMP_DIR}")
+set_tests_properties(PointGI.TestPointGIFurnaceBounces-subset PROPERTIES LABELS "rendering")
 foreach (k IN ITEMS 2 3 4)
   add_test(NAME PointGI.TestPointGICornellGI-bounces${k}
     COMMAND PointGICxxTests TestPointGICornellGI --bounces ${k}

@@ -25,6 +25,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 namespace
@@ -74,8 +75,17 @@ double WallMean(vtkPointGIPass* gi, vtkRenderer* ren, vtkPointGISceneSource* sce
 }
 }
 
-int TestPointGIFurnaceBounces(int, char*[])
+int TestPointGIFurnaceBounces(int argc, char* argv[])
 {
+  // --light-side-budget B: the ISM and redistribution stages on a subset of B points.
+  vtkIdType budget = 1000000;
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (std::string(argv[i]) == "--light-side-budget")
+    {
+      budget = std::atoi(argv[i + 1]);
+    }
+  }
   vtkNew<vtkPointGISceneSource> scene;
   scene->SetScene(vtkPointGISceneSource::SPHERE);
   scene->SetNumberOfPoints(100000);
@@ -90,6 +100,7 @@ int TestPointGIFurnaceBounces(int, char*[])
   gi->SetNumberOfVPLs(256);
   gi->SetDirectLighting(false);
   gi->SetBounceThreshold(0.0);
+  gi->SetLightSidePointBudget(budget);
   vtkNew<vtkRenderer> ren;
   ren->AddActor(actor);
   ren->SetPass(gi);
