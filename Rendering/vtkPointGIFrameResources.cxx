@@ -31,6 +31,8 @@ struct vtkPointGIFrameResources::Internals
     size_t Used = 0;
   };
   std::map<std::string, Timer> Timers;
+  /// Compute programs (ReadyComputeProgram), by source.
+  std::map<const char*, GLuint> ComputePrograms;
 };
 
 //------------------------------------------------------------------------------
@@ -290,6 +292,60 @@ vtkShaderProgram* vtkPointGIFrameResources::ReadyProgram(
     vtkErrorMacro("A PointGI shader failed to compile or link; see the messages above.");
   }
   return p;
+}
+
+//------------------------------------------------------------------------------
+unsigned int vtkPointGIFrameResources::ReadyComputeProgram(const char* cs)
+{
+  this->Context->GetShaderCache()->ReleaseCurrentShader();
+  auto it = this->Impl->ComputePrograms.find(cs);
+  if (it != this->Impl->ComputePrograms.end())
+  {
+    glUseProgram(it->second);
+    return it->second;
+  }
+  std::string src = "#version 450 core\n";
+  src += pointgi_formulas;
+  src += "\n";
+  src += pointgi_visibility;
+  src += "\n#line 1\n";
+  src += cs;
+  const char* text = src.c_str();
+  GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  GLuint program = 0;
+  if (ok)
+  {
+    program = glCreateProgram();
+    glAttachShader(program, shader);
+    glLinkProgram(program);
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  }
+  if (!ok)
+  {
+    std::vector<char> log(8192, '\0');
+    if (program)
+    {
+      glGetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
+      glDeleteProgram(program);
+      program = 0;
+    }
+    else
+    {
+      glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    }
+    vtkErrorMacro("A PointGI compute shader failed to compile or link:\n" << log.data());
+  }
+  glDeleteShader(shader); // the program keeps it while attached
+  this->Impl->ComputePrograms[cs] = program; // 0 too: do not retry every frame
+  if (program)
+  {
+    glUseProgram(program);
+  }
+  return program;
 }
 
 //------------------------------------------------------------------------------
@@ -643,6 +699,14 @@ void vtkPointGIFrameResources::ReleaseGraphicsResources(vtkWindow* win)
     glDeleteVertexArrays(1, &this->Impl->EmptyVAO);
     this->Impl->EmptyVAO = 0;
   }
+  for (auto& cp : this->Impl->ComputePrograms)
+  {
+    if (cp.second)
+    {
+      glDeleteProgram(cp.second);
+    }
+  }
+  this->Impl->ComputePrograms.clear();
   for (auto& t : this->Impl->Timers)
   {
     for (vtkOpenGLRenderTimer* q : t.second.Queries)

@@ -207,6 +207,15 @@ public:
     const char* vertexSource, const char* fragmentSource, const char* library = nullptr);
 
   /**
+   * Compile (once, cached here by source) and bind a compute program made of
+   * the same header as ReadyProgram and `computeSource`. VTK 9.2's shader
+   * cache has no compute stage, so this is a raw GL program: it releases the
+   * cache's current program first (the cache would otherwise skip re-binding
+   * it). Returns 0 (and reports the compiler log) on failure.
+   */
+  unsigned int ReadyComputeProgram(const char* computeSource);
+
+  /**
    * Bind the shadow map and set the uniforms of pgiShadowVisibility
    * (Shaders/pointgi_visibility.glsl); returns the texture to Deactivate().
    */

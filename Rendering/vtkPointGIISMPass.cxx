@@ -9,13 +9,82 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include "pointgi_ism_cs.h"
 #include "pointgi_ism_fs.h"
 #include "pointgi_ism_vs.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 
 vtkStandardNewMacro(vtkPointGIISMPass);
+
+//------------------------------------------------------------------------------
+vtkPointGIISMPass::vtkPointGIISMPass()
+{
+  const char* env = std::getenv("POINTGI_ISM_SPLATTING");
+  if (env && std::strcmp(env, "compute") == 0)
+  {
+    this->ComputeSplatting = true;
+  }
+  else if (env && std::strcmp(env, "raster") == 0)
+  {
+    this->ComputeSplatting = false;
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGIISMPass::SplatCompute(int tiles, int res, int atlas, double maxDistance)
+{
+  vtkPointGIFrameResources* r = this->Resources;
+  const GLuint prog = r->ReadyComputeProgram(pointgi_ism_cs);
+  if (!prog)
+  {
+    return false;
+  }
+  auto loc = [prog](const char* name) { return glGetUniformLocation(prog, name); };
+  const int n = r->Frame.NumberOfVPLs;
+  const vtkIdType count = r->Points->GetNumberOfPoints();
+  const int stride = std::max(1, r->Frame.LightSideStride);
+  const vtkIdType invocations = (count + stride - 1) / stride;
+  vtkTextureObject* vpos = r->VPLs.Textures[0];
+  vtkTextureObject* vnrm = r->VPLs.Textures[1];
+  vpos->Activate();
+  vnrm->Activate();
+  glUniform1i(loc("uVPLPosition"), vpos->GetTextureUnit());
+  glUniform1i(loc("uVPLNormal"), vnrm->GetTextureUnit());
+  glUniform1i(loc("uNumberOfVPLs"), n);
+  glUniform1i(loc("uOffset"), 0);
+  glUniform1i(loc("uStride"), stride);
+  glUniform1i(loc("uCount"), static_cast<GLint>(invocations));
+  glUniform1i(loc("uTilesPerRow"), tiles);
+  glUniform1f(loc("uTileResolution"), static_cast<float>(res));
+  glUniform1f(loc("uAtlasResolution"), static_cast<float>(atlas));
+  glUniform1f(loc("uMaxDistance"), static_cast<float>(maxDistance));
+  glUniform1f(loc("uMaxPointSize"), static_cast<float>(std::max(2, res / 16)));
+  // The R32F atlas as 32-bit unsigned integers (same size class: the GL allows it).
+  vtkTextureObject* atlasTex = r->ISMLevels[0].Textures[0];
+  glBindImageTexture(0, atlasTex->GetHandle(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  r->Points->Bind();
+  // 64 invocations per group, at most 65535 groups per dimension.
+  const vtkIdType groups = (invocations + 63) / 64;
+  const GLuint gx = static_cast<GLuint>(std::min<vtkIdType>(groups, 65535));
+  const GLuint gy = static_cast<GLuint>((groups + gx - 1) / gx);
+  glUniform1i(loc("uMode"), 0);
+  glDispatchCompute(gx, gy, 1);
+  glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  glUniform1i(loc("uMode"), 1); // decode in place
+  glDispatchCompute(static_cast<GLuint>((atlas + 7) / 8), static_cast<GLuint>((atlas + 7) / 8), 1);
+  // Pull-push samples the atlas; tests read it back.
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
+    GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  glUseProgram(0);
+  vnrm->Deactivate();
+  vpos->Deactivate();
+  return true;
+}
 
 //------------------------------------------------------------------------------
 void vtkPointGIISMPass::Render(const vtkRenderState*)
@@ -57,13 +126,22 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
   ostate->vtkglClearDepth(1.0);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-  vtkShaderProgram* p = r->ReadyProgram(pointgi_ism_vs, pointgi_ism_fs);
   vtkIdType count = r->Points ? r->Points->GetNumberOfPoints() : 0;
-  if (p && count > 0)
+  double diag = 0.0;
+  if (count > 0)
   {
     const double* b = r->Points->GetBounds();
-    const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+    diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
       (b[5] - b[4]) * (b[5] - b[4]));
+  }
+  if (count > 0 && this->ComputeSplatting &&
+    this->SplatCompute(tiles, res, atlas, 1.01 * diag + 1e-6))
+  {
+    count = 0; // done
+  }
+  vtkShaderProgram* p = count > 0 ? r->ReadyProgram(pointgi_ism_vs, pointgi_ism_fs) : nullptr;
+  if (p && count > 0)
+  {
     vtkTextureObject* vpos = r->VPLs.Textures[0];
     vtkTextureObject* vnrm = r->VPLs.Textures[1];
     vpos->Activate();

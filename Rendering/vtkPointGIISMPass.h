@@ -4,6 +4,16 @@
  *
  * Splats every GI point into the imperfect shadow map of one VPL (paraboloid projection into a tile of the shared atlas; see Shaders/pointgi_ism_vs.glsl for the splat size).
  *
+ * Two implementations of the same splats (the same texels and distances, up to
+ * float rounding and the point-sprite coverage rule at the square's edges):
+ * - raster: GL_POINTS with gl_PointSize, per-fragment tangent-plane distance,
+ *   depth test (Shaders/pointgi_ism_vs.glsl, pointgi_ism_fs.glsl);
+ * - compute (ComputeSplatting): one compute invocation per point loops over
+ *   its footprint and keeps the nearest distance by a 32-bit atomic max on the
+ *   atlas viewed as r32ui (Shaders/pointgi_ism_cs.glsl; Schutz et al. 2021).
+ * The environment variable POINTGI_ISM_SPLATTING=raster|compute overrides the
+ * default when the pass is created (for side-by-side timing).
+ *
  * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
  * reads and writes.
  */
@@ -22,9 +32,21 @@ public:
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "ism"; }
 
+  //@{
+  /// Splat with a compute shader instead of GL_POINTS (see above). Default: DEFAULT_COMPUTE_SPLATTING.
+  vtkSetMacro(ComputeSplatting, bool);
+  vtkGetMacro(ComputeSplatting, bool);
+  vtkBooleanMacro(ComputeSplatting, bool);
+  //@}
+
 protected:
-  vtkPointGIISMPass() = default;
+  vtkPointGIISMPass();
   ~vtkPointGIISMPass() override = default;
+
+  /// The compute path; false when its program is unavailable (then raster runs).
+  bool SplatCompute(int tiles, int res, int atlas, double maxDistance);
+
+  bool ComputeSplatting = false;
 
 private:
   vtkPointGIISMPass(const vtkPointGIISMPass&) = delete;

@@ -447,7 +447,6 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
         }
       }
       this->MaximumRadius = std::max(this->MaximumRadius, r);
-      this->MaximumSpecular = std::max(this->MaximumSpecular, static_cast<double>(ks));
       const double h = r / (1.3 * in.SplatScale);
       im.Areas.push_back(static_cast<float>(radius ? h * h : areaPerPoint));
       im.Positions.push_back(static_cast<float>(w[0] - this->Origin[0]));
@@ -484,7 +483,10 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
       im.Normals.push_back(static_cast<float>(nw[0]));
       im.Normals.push_back(static_cast<float>(nw[1]));
       im.Normals.push_back(static_cast<float>(nw[2]));
-      im.Normals.push_back(ksArray ? static_cast<float>(Clamp01(ksArray->GetComponent(i, 0))) : ks);
+      const float pointKs =
+        ksArray ? static_cast<float>(Clamp01(ksArray->GetComponent(i, 0))) : ks;
+      im.Normals.push_back(pointKs);
+      this->MaximumSpecular = std::max(this->MaximumSpecular, static_cast<double>(pointKs));
 
       double rgb[3] = { in.Color[0], in.Color[1], in.Color[2] };
       if (albedo)

@@ -12,6 +12,7 @@ set(plain_tests
   TestPointGICornellBounces
   TestPointGILightCache
   TestPointGISkips
+  TestPointGIGlossyHighlight
   TestPointGIVPLReference
   TestPointGIISMUnits
   TestPointGIVPLSeeding
