@@ -76,6 +76,15 @@ Image
   --frames F                 frames to render (default 1)
   --plain                    VTK's plain point mapper instead of PointGI (the
                              baseline for speed ratios)
+  --orbit DEG                before each frame after the first, rotate the camera
+                             about its focal point by DEG degrees (azimuth about
+                             the view-up), for timing camera-only sequences
+                             (default 0; [-360, 360])
+  --light-orbit DEG          before each frame after the first, rotate the spot's
+                             position about its focal point by DEG degrees (about
+                             the camera's view-up, or about the camera's right axis
+                             when the spot lies on that line), for timing frames
+                             after a light change (default 0; [-360, 360])
 
 Camera (defaults: the scene's camera, or outside the data looking at it)
   --camera-position x,y,z  --camera-focal-point x,y,z  --camera-view-up x,y,z
@@ -111,6 +120,11 @@ Light transport and display
   --direct-and-previous      VPLs pass on their previous VPL's light and the spot's
                              direct light (the paper's figure 3; 2 shading passes
                              for any bounce count, noisier per bounce)
+  --no-light-cache           recompute the light side (light G-buffer, VPLs, ISMs) every
+                             frame instead of only when the light, points or GI
+                             settings change
+  --light-side-budget N      ISM and redistribution stages on a stratified subset of at
+                             most N points (default 1000000; 0 = all points)
   --previous-vpl-only        VPLs pass on only their previous VPL's light (Knecht's
                              chain; every bounce shades the image; the default)
   --vpls N                   virtual point lights, 1..1024 (default 256)
@@ -140,6 +154,8 @@ struct Options
   std::string Out, Hdr, Timings;
   int Frames = 1;
   bool Plain = false;
+  double Orbit = 0.0;      // camera azimuth per frame, degrees
+  double LightOrbit = 0.0; // spot position rotation per frame, degrees
   bool HasCamPos = false, HasCamFocal = false, HasCamUp = false, HasCamAngle = false;
   double CamPos[3], CamFocal[3], CamUp[3], CamAngle = 30;
   bool HasLightPos = false, HasLightFocal = false, HasCutoff = false, HasBeam = false,
@@ -155,6 +171,8 @@ struct Options
   bool TwoSided = false;
   int Bounces = 3;
   double BounceThreshold = 0.01;
+  bool LightCache = true;
+  long long LightSideBudget = 1000000;
   bool PreviousVPLOnly = true;
   int VPLs = 256;
   int ISMRes = 64;
@@ -296,6 +314,14 @@ Options Parse(int argc, char* argv[])
     else if (a == "--plain")
     {
       o.Plain = true;
+    }
+    else if (a == "--orbit")
+    {
+      o.Orbit = num(i, a, -360.0, 360.0);
+    }
+    else if (a == "--light-orbit")
+    {
+      o.LightOrbit = num(i, a, -360.0, 360.0);
     }
     else if (a == "--camera-position")
     {
@@ -442,6 +468,14 @@ Options Parse(int argc, char* argv[])
     else if (a == "--bounce-threshold")
     {
       o.BounceThreshold = num(i, a, 0.0, 1.0);
+    }
+    else if (a == "--no-light-cache")
+    {
+      o.LightCache = false;
+    }
+    else if (a == "--light-side-budget")
+    {
+      o.LightSideBudget = integer(i, a, 0, 1000000000);
     }
     else if (a == "--direct-and-previous")
     {
@@ -845,6 +879,8 @@ int Run(const Options& o)
   gi->SetBounces(o.Bounces);
   gi->SetBounceThreshold(o.BounceThreshold);
   gi->SetPreviousVPLOnly(o.PreviousVPLOnly);
+  gi->SetCacheLightStages(o.LightCache);
+  gi->SetLightSidePointBudget(static_cast<vtkIdType>(o.LightSideBudget));
   gi->SetNumberOfVPLs(o.VPLs);
   gi->SetISMResolution(o.ISMRes);
   gi->SetInterleave(o.Interleave);
@@ -855,11 +891,58 @@ int Run(const Options& o)
   gi->SetDirectLighting(o.Direct);
   gi->SetIndirectVisibility(o.IndirectVisibility);
 
+  // --light-orbit: the spot's position turns about its focal point, about the
+  // camera's view-up (or, when the spot lies on that line through its focal
+  // point, about the camera's right axis), by f x DEG at frame f.
+  double lightAxis[3] = { 0, 1, 0 };
+  if (o.LightOrbit != 0.0)
+  {
+    double up[3], dop[3], arm[3], c[3];
+    cam->GetViewUp(up);
+    cam->GetDirectionOfProjection(dop);
+    vtkMath::Normalize(up);
+    for (int k = 0; k < 3; ++k)
+    {
+      arm[k] = lp[k] - lf[k];
+    }
+    vtkMath::Cross(arm, up, c);
+    if (vtkMath::Norm(c) > 1e-6 * vtkMath::Norm(arm))
+    {
+      std::copy(up, up + 3, lightAxis);
+    }
+    else
+    {
+      vtkMath::Cross(dop, up, lightAxis);
+      vtkMath::Normalize(lightAxis);
+    }
+  }
+
   // Frames
   std::vector<double> frameMs;
   std::map<std::string, std::vector<double>> stageMs;
   for (int f = 0; f < o.Frames; ++f)
   {
+    if (f > 0 && o.Orbit != 0.0)
+    {
+      cam->Azimuth(o.Orbit); // about the view-up through the focal point
+      cam->OrthogonalizeViewUp();
+      ren->ResetCameraClippingRange(finiteBounds);
+    }
+    if (f > 0 && o.LightOrbit != 0.0)
+    {
+      // Rodrigues' rotation of the arm focal point -> spot by f x DEG (no drift).
+      const double t = vtkMath::RadiansFromDegrees(f * o.LightOrbit);
+      const double* k = lightAxis;
+      double v[3] = { lp[0] - lf[0], lp[1] - lf[1], lp[2] - lf[2] }, kxv[3];
+      vtkMath::Cross(k, v, kxv);
+      const double kv = vtkMath::Dot(k, v);
+      double moved[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        moved[c] = lf[c] + v[c] * std::cos(t) + kxv[c] * std::sin(t) + k[c] * kv * (1.0 - std::cos(t));
+      }
+      gi->SetLightPosition(moved);
+    }
     auto t0 = std::chrono::steady_clock::now();
     win->Render();
     win->WaitForCompletion();
@@ -929,6 +1012,8 @@ int Run(const Options& o)
     js << "  \"points\": " << data->GetNumberOfPoints() << ",\n";
     js << "  \"width\": " << o.Width << ",\n  \"height\": " << o.Height << ",\n";
     js << "  \"frames\": " << o.Frames << ",\n";
+    js << "  \"orbit_deg\": " << o.Orbit << ",\n";
+    js << "  \"light_orbit_deg\": " << o.LightOrbit << ",\n";
     js << "  \"bounces_requested\": " << o.Bounces << ",\n";
     js << "  \"bounces_run\": " << (o.Plain ? 0 : gi->GetLastBouncesRun()) << ",\n";
     js << "  \"bounce_threshold\": " << o.BounceThreshold << ",\n";
