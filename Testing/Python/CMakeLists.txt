@@ -18,7 +18,8 @@ set(_pointgi_py_tests
   TestPointGISelection              # (c) point selection ids while GI is shown
   TestPointGITwoViews               # (d) two views, two passes; two reps, one pass
   TestPointGIViewPasses             # (e) view FXAA and tone mapping toggles
-  TestPointGIPreset)                # (f) GIPreset reaches the pass; Cornell Glossy arrays
+  TestPointGIPreset                 # (f) GIPreset reaches the pass; Cornell Glossy arrays
+  TestPointGIBounces)               # (g) bounce properties reach the pass
 
 if (NOT POINTGI_BASELINE_DIR)
   set(POINTGI_BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
