@@ -25,6 +25,7 @@ import itertools
 import json
 import math
 import os
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -162,6 +163,11 @@ def main(argv=None):
     ap.add_argument("--name", default="accuracy", help="output file stem")
     ap.add_argument("--cache", default=None, help="reference cache folder")
     ap.add_argument("--keep-images", action="store_true", help="keep PointGI's EXRs in out-dir/<name>_images")
+    ap.add_argument("--render-args", default="",
+                    help="extra pointgi-render flags for every run, e.g. '--light-orbit 0.001': the light "
+                         "moves by a negligible angle each frame, so the light-side cache recomputes every "
+                         "frame and the median is the full GI frame time (default: later frames may be "
+                         "camera-only frames from the cache)")
     o = ap.parse_args(argv)
 
     axes = {a: getattr(o, a) for a in AXES if getattr(o, a)}
@@ -185,7 +191,7 @@ def main(argv=None):
         for i, c in enumerate(configs):
             label = " ".join("%s=%s" % (k, v) for k, v in c.items())
             out_exr = os.path.join(img_dir, "%s_%03d.exr" % (s, i))
-            t, cmd = run_pointgi(render, s, o.width, o.height, o.frames, c, [], out_exr)
+            t, cmd = run_pointgi(render, s, o.width, o.height, o.frames, c, shlex.split(o.render_args), out_exr)
             img = exr.read(out_exr)
             d = depth_for(c)
             target = ref.image("depth_%d" % d)
@@ -236,7 +242,7 @@ def main(argv=None):
             flat.update(r["config"])
             flat.update(r.get("equal_time", {}))
             w.writerow(flat)
-    meta = {"scenes": o.scenes, "axes": axes, "width": o.width, "height": o.height, "frames": o.frames,
+    meta = {"scenes": o.scenes, "axes": axes, "render_args": o.render_args, "width": o.width, "height": o.height, "frames": o.frames,
             "reference_spp": o.spp, "metric": o.metric, "seconds": time.time() - t_start,
             "references": {s: {"dir": ref.dir, "noise": ref.meta["noise"], "variant": ref.meta["variant"],
                                "seconds_per_seed": ref.meta["seconds_per_seed"]} for s, (_, ref) in refs.items()},

@@ -95,16 +95,22 @@ def measure(render, scenes, sweep, runs, frames, width, height, spp):
             for s in scenes:
                 hdr = os.path.join(tmp, "%s_%s.exr" % (p, s))
                 tj = os.path.join(tmp, "%s_%s.json" % (p, s))
-                cmd = [render, "--scene", s, "--width", str(width), "--height", str(height), "--frames",
-                       str(frames), "--preset", p, "--hdr", hdr, "--timings", tj]
-                r = subprocess.run(cmd, capture_output=True, text=True)
-                if r.returncode != 0:
-                    raise RuntimeError("%s: %s" % (" ".join(cmd), r.stderr))
-                with open(tj) as f:
-                    t = json.load(f)
-                times[(p, s)].append(t["median_frame_ms"])
-                images[(p, s)] = (hdr, t)
-                print("run %d %-8s %-15s %8.1f ms" % (k, p, s, t["median_frame_ms"]), flush=True)
+                # full frames (the light moves by 0.001 degrees a frame: the light-side cache
+                # recomputes everything) and camera-only frames (orbit 2 degrees: cached light side)
+                for mode, extra in (("full", ["--light-orbit", "0.001", "--hdr", hdr]), ("camera", ["--orbit", "2"])):
+                    cmd = [render, "--scene", s, "--width", str(width), "--height", str(height), "--frames",
+                           str(frames + 1), "--preset", p, "--timings", tj] + extra
+                    r = subprocess.run(cmd, capture_output=True, text=True)
+                    if r.returncode != 0:
+                        raise RuntimeError("%s: %s" % (" ".join(cmd), r.stderr))
+                    with open(tj) as f:
+                        t = json.load(f)
+                    ms = sorted(t["frame_ms"][1:])   # the first frame uploads and compiles
+                    times.setdefault((p, s, mode), []).append(ms[len(ms) // 2])
+                    if mode == "full":
+                        times[(p, s)].append(ms[len(ms) // 2])
+                        images[(p, s)] = (hdr, t)
+                    print("run %d %-8s %-15s %-6s %8.1f ms" % (k, p, s, mode, ms[len(ms) // 2]), flush=True)
     for p in PRESETS:
         for s in scenes:
             hdr, t = images[(p, s)]
@@ -117,7 +123,9 @@ def measure(render, scenes, sweep, runs, frames, width, height, spp):
                             "--bounces", "0", "--hdr", d0], check=True, capture_output=True)
             m = metrics.all_metrics(img, ref.image("depth_%d" % d), ref.mask(), exr.read(d0), ref.image("bounce_0"))
             v = sorted(times[(p, s)])
-            m.update({"median_frame_ms": v[len(v) // 2], "frame_ms_runs": times[(p, s)], "reference_depth": d,
+            c = sorted(times[(p, s, "camera")])
+            m.update({"median_frame_ms": v[len(v) // 2], "frame_ms_runs": times[(p, s)],
+                      "camera_only_frame_ms": c[len(c) // 2], "camera_only_frame_ms_runs": c, "reference_depth": d,
                       "reference_noise_relmse": ref.meta["noise"]["depth_%d" % d]["relmse"],
                       "reference_noise_rel_rmse": ref.meta["noise"]["depth_%d" % d]["rel_rmse"],
                       "reference_dir": ref.dir,
@@ -199,16 +207,17 @@ def main(argv=None):
          "PointGI %s vs frame time, %dx%d, 100k points, refs %d spp; sweep + joint front + presets" % (
              o.metric, sweep["width"], sweep["height"], sweep["reference_spp"]))
     if measured:
-        lines = ["| preset | scene | bounces, VPLs, interleave, ISM, pull-push, shadow map | median frame (ms) | "
+        lines = ["| preset | scene | bounces, VPLs, interleave, ISM, pull-push, shadow map | full frame (ms) | camera-only frame (ms) | "
                  "relMSE | MRE | indirect MRE | LDR-FLIP | SSIM | reference noise: relMSE, rel. RMSE |",
-                 "|---|---|---|---|---|---|---|---|---|---|"]
+                 "|---|---|---|---|---|---|---|---|---|---|---|"]
         for p in PRESETS:
             for s in sweep["scenes"]:
                 m = measured[p][s]
                 st = m["settings"]
-                lines.append("| %s | %s | %s, %s, %s, %s, %s, %s | %.0f | %.3f | %.3f | %.3f | %.3f | %.3f | %.1e, %.4f |" % (
+                lines.append("| %s | %s | %s, %s, %s, %s, %s, %s | %.0f | %.0f | %.3f | %.3f | %.3f | %.3f | %.3f | %.1e, %.4f |" % (
                     p.capitalize(), s, st["bounces_requested"], st["vpls"], st["interleave"], st["ism_resolution"],
-                    st["pull_push"], st.get("shadow_map_resolution", "-"), m["median_frame_ms"], m["relmse"], m["mre"],
+                    st["pull_push"], st.get("shadow_map_resolution", "-"), m["median_frame_ms"],
+                    m["camera_only_frame_ms"], m["relmse"], m["mre"],
                     m["indirect_mre"] if m.get("indirect_mre") is not None else float("nan"), m["flip_ldr"],
                     m["ssim"], m["reference_noise_relmse"], m["reference_noise_rel_rmse"] or 0.0))
         md = "\n".join(lines) + "\n"

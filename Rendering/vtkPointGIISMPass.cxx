@@ -14,6 +14,8 @@
 #include "pointgi_ism_vs.h"
 
 #include <algorithm>
+#include <chrono> // TEMP
+#include <cstdio> // TEMP
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -67,15 +69,23 @@ bool vtkPointGIISMPass::SplatCompute(int tiles, int res, int atlas, double maxDi
   vtkTextureObject* atlasTex = r->ISMLevels[0].Textures[0];
   glBindImageTexture(0, atlasTex->GetHandle(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   r->Points->Bind();
-  // 64 invocations per group, at most 65535 groups per dimension.
-  const vtkIdType groups = (invocations + 63) / 64;
-  const GLuint gx = static_cast<GLuint>(std::min<vtkIdType>(groups, 65535));
-  const GLuint gy = static_cast<GLuint>((groups + gx - 1) / gx);
+  // llvmpipe defers clears and draws to its binner but runs a dispatch at once:
+  // without this barrier (which makes it finish) the atlas clear above, or the
+  // previous bounce's pull-push reads, land after the splats.
+  glMemoryBarrier(GL_ALL_BARRIER_BITS);
+  // 64 invocations per group, at most 65535 groups per dimension (the shader
+  // linearises x and y).
+  auto dispatch = [](vtkIdType invocationCount) {
+    const vtkIdType groups = std::max<vtkIdType>(1, (invocationCount + 63) / 64);
+    const GLuint gx = static_cast<GLuint>(std::min<vtkIdType>(groups, 65535));
+    const GLuint gy = static_cast<GLuint>((groups + gx - 1) / gx);
+    glDispatchCompute(gx, gy, 1);
+  };
   glUniform1i(loc("uMode"), 0);
-  glDispatchCompute(gx, gy, 1);
+  dispatch(invocations);
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   glUniform1i(loc("uMode"), 1); // decode in place
-  glDispatchCompute(static_cast<GLuint>((atlas + 7) / 8), static_cast<GLuint>((atlas + 7) / 8), 1);
+  dispatch(static_cast<vtkIdType>(atlas) * atlas);
   // Pull-push samples the atlas; tests read it back.
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
     GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
@@ -90,6 +100,9 @@ bool vtkPointGIISMPass::SplatCompute(int tiles, int res, int atlas, double maxDi
 void vtkPointGIISMPass::Render(const vtkRenderState*)
 {
   vtkPointGIFrameResources* r = this->Resources;
+  static const bool dbgWall = std::getenv("POINTGI_DEBUG_WALL") != nullptr; // TEMP
+  if (dbgWall) glFinish();
+  auto dbgT0 = std::chrono::steady_clock::now();
   r->BeginStage(this->GetStageName());
   const int n = r->Frame.NumberOfVPLs;
   const int tiles = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
@@ -166,4 +179,10 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
   }
   ostate->PopFramebufferBindings();
   r->EndStage(this->GetStageName());
+  if (dbgWall)
+  {
+    glFinish();
+    fprintf(stderr, "DBG ism wall %.1f ms\n",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - dbgT0).count());
+  }
 }

@@ -33,7 +33,7 @@ public:
   const char* GetStageName() const override { return "ism"; }
 
   //@{
-  /// Splat with a compute shader instead of GL_POINTS (see above). Default: DEFAULT_COMPUTE_SPLATTING.
+  /// Splat with a compute shader instead of GL_POINTS (see above). Default: on (measured faster on llvmpipe, README Speed).
   vtkSetMacro(ComputeSplatting, bool);
   vtkGetMacro(ComputeSplatting, bool);
   vtkBooleanMacro(ComputeSplatting, bool);
@@ -46,7 +46,7 @@ protected:
   /// The compute path; false when its program is unavailable (then raster runs).
   bool SplatCompute(int tiles, int res, int atlas, double maxDistance);
 
-  bool ComputeSplatting = false;
+  bool ComputeSplatting = true;
 
 private:
   vtkPointGIISMPass(const vtkPointGIISMPass&) = delete;

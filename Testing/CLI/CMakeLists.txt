@@ -68,3 +68,18 @@ pointgi_cli_test(SceneCornellGlossy 0 "median frame"
 set(POINTGI_CLI_EXTRA)
 pointgi_cli_test(UnknownScene 2 "unknown --scene 'nope' \\(choose cornell, sphere, plane, cornell-glossy\\)"
   ${cli} --scene nope)
+
+# --orbit / --light-orbit (issue 8): camera-only and light-change sequences for
+# timing; each frame after the first turns the camera (light) by DEG degrees.
+pointgi_cli_test(OrbitBadValue 2 "option --orbit needs a number, got 'abc'" ${cli} --orbit abc)
+pointgi_cli_test(OrbitOutOfRange 2 "option --orbit must be in \\[-360, 360\\], got 400" ${cli} --orbit 400)
+pointgi_cli_test(LightOrbitBadValue 2 "option --light-orbit needs a number, got 'nan'" ${cli} --light-orbit nan)
+set(POINTGI_CLI_EXTRA
+  "-DEXPECT_FILES=${tmp}/cli_orbit.png"
+  "-DJSON=${tmp}/cli_orbit.json"
+  "-DJSON_KEYS=frame_ms\;stage_runs\;median_frame_ms"
+  "-DJSON_VALUES=frames=3\;orbit_deg=30\;light_orbit_deg=5\;stage_runs.camera-gbuffer=3\;stage_runs.light-gbuffer=3\;stage_runs.ism=3")
+pointgi_cli_test(Orbit 0 "median frame"
+  ${cli} --scene plane --points 2000 --width 48 --height 32 --bounces 1 --frames 3
+  --orbit 30 --light-orbit 5 --out "${tmp}/cli_orbit.png" --timings "${tmp}/cli_orbit.json")
+set(POINTGI_CLI_EXTRA)

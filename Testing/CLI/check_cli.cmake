@@ -1,6 +1,7 @@
 # Runs a pointgi-render command line and checks its exit code and messages.
 #   -DCOMMAND="exe;arg;..." -DEXPECT_RC=<int> -DEXPECT_REGEX=<regex on stdout+stderr>
 #   [-DEXPECT_FILES="a;b"] [-DJSON=<file> -DJSON_KEYS="k1;k2"] [-DJSON_VALUES="k1=v1;k2=v2"]
+#   (a JSON_VALUES key "a.b" is member b of object a)
 execute_process(COMMAND ${COMMAND}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 300)
 set(all "${out}${err}")
@@ -32,7 +33,8 @@ if (DEFINED JSON)
     string(REPLACE "=" ";" kv "${kv}")
     list(GET kv 0 k)
     list(GET kv 1 want)
-    string(JSON v ERROR_VARIABLE jerr GET "${json}" ${k})
+    string(REPLACE "." ";" kpath "${k}") # stage_runs.ism: a member of an object
+    string(JSON v ERROR_VARIABLE jerr GET "${json}" ${kpath})
     if (jerr)
       message(FATAL_ERROR "timings JSON lacks '${k}': ${jerr}")
     elseif (NOT "${v}" STREQUAL "${want}")
