@@ -1,5 +1,16 @@
 #!/usr/bin/env python3
-"""PointGI benchmarks (run on demand: ./pointgi bench [direct|indirect|bounces]; never by ctest).
+"""PointGI benchmarks (run on demand: ./pointgi bench [direct|indirect|bounces|speed]; never by ctest).
+
+speed (issue 8): on the Cornell scene at 1280x720, 256 VPLs, 1 bounce,
+interleave 4, side by side in one run: (a) a GI frame after a light change
+(--light-orbit: the spot moves every frame) / a --plain frame, 1M points,
+target <= 3; (b) a camera-only GI frame (--orbit: the camera turns every frame)
+/ a --plain frame of the same orbit, target <= 1.3; (c) the ISM stage's GPU time
+at 1024 VPLs / at 64 VPLs, target <= 1.3; (d) the light-change GI frame at 100k,
+1M and 4M points, target: linear or better (log-log slope <= 1 between
+neighbouring sizes). Frame times are medians of the frames after the first (the
+first includes uploads and the light-side stages of a camera-only run). Writes
+a Markdown table to stdout and Benchmarks/results/speed.json.
 
 bounces: frame time against bounces (1-4) and VPL count (64, 128, 256) on the
 Cornell scene at 1280x720, previous-VPL-only (default) and full transport, with
@@ -32,6 +43,125 @@ def render(args, frames):
         data = json.load(f)
     os.unlink(path)
     return data
+
+
+def median(v):
+    v = sorted(v)
+    n = len(v)
+    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+
+
+def after_first(run):
+    """Median frame time of the frames after the first (ms)."""
+    f = run["frame_ms"]
+    return median(f[1:] if len(f) > 1 else f)
+
+
+def speed(opts):
+    import math
+    frames = max(opts.frames, 3)
+    base = ["--scene", "cornell", "--width", str(opts.width), "--height", str(opts.height),
+            "--vpls", "256", "--bounces", "1", "--interleave", "4"]
+    sizes = opts.points or [100000, 1000000, 4000000]
+    main_n = 1000000 if 1000000 in sizes else sizes[len(sizes) // 2]
+
+    def pts(n):
+        return ["--points", str(n)]
+
+    light = ["--light-orbit", str(opts.light_orbit)]
+    orbit = ["--orbit", str(opts.orbit)]
+
+    def runs(args, key=after_first):
+        """opts.repeats runs; returns (median of key over runs, the median run)."""
+        rs = [render(args, frames) for _ in range(opts.repeats)]
+        rs.sort(key=key)
+        return key(rs[len(rs) // 2]), rs[len(rs) // 2]
+
+    res = {"width": opts.width, "height": opts.height, "frames": frames, "repeats": opts.repeats,
+           "orbit_deg": opts.orbit, "light_orbit_deg": opts.light_orbit, "vpls": 256, "bounces": 1,
+           "interleave": 4}
+    # (a) and (b): alternate plain and GI runs so that machine noise hits both alike.
+    plain_l, gi_l, plain_o, gi_o = [], [], [], []
+    for _ in range(opts.repeats):
+        plain_l.append(render(base + pts(main_n) + ["--plain"] + light, frames))
+        gi_l.append(render(base + pts(main_n) + light, frames))
+        plain_o.append(render(base + pts(main_n) + ["--plain"] + orbit, frames))
+        gi_o.append(render(base + pts(main_n) + orbit, frames))
+
+    def mid(rs):
+        rs = sorted(rs, key=after_first)
+        return after_first(rs[len(rs) // 2]), rs[len(rs) // 2]
+
+    pl, _ = mid(plain_l)
+    gl, gl_run = mid(gi_l)
+    po, _ = mid(plain_o)
+    go, go_run = mid(gi_o)
+    # (c) ISM stage time against VPLs (light-change frames: the ISMs run every frame).
+    ism_key = lambda r: r["stages_gpu_ms"].get("ism", 0.0)
+    ism = {}
+    for v in (64, 1024):
+        args = [a for a in base + pts(main_n) + light]
+        args[args.index("--vpls") + 1] = str(v)
+        ism[v], _ = runs(args, ism_key)
+    ism[256] = ism_key(gl_run)
+    # (d) the light-change GI frame against the point count.
+    scale = []
+    for n in sizes:
+        if n == main_n:
+            t, r = gl, gl_run
+        else:
+            t, r = runs(base + pts(n) + light)
+        scale.append({"points": r["points"], "frame_ms": t, "stages_gpu_ms": r["stages_gpu_ms"]})
+    slopes = []
+    for a, b in zip(scale, scale[1:]):
+        slopes.append(math.log(b["frame_ms"] / a["frame_ms"]) / math.log(b["points"] / a["points"]))
+
+    rows = [
+        {"measure": "(a) light-change GI frame / plain frame, %s points" % "{:,}".format(gl_run["points"]),
+         "gi_ms": gl, "plain_ms": pl, "value": gl / pl, "target": "<= 3", "met": gl / pl <= 3.0},
+        {"measure": "(b) camera-only GI frame / plain frame, %s points" % "{:,}".format(go_run["points"]),
+         "gi_ms": go, "plain_ms": po, "value": go / po, "target": "<= 1.3", "met": go / po <= 1.3},
+        {"measure": "(c) ISM stage, 1024 VPLs / 64 VPLs",
+         "ism_ms": {str(k): v for k, v in sorted(ism.items())}, "value": ism[1024] / ism[64],
+         "target": "<= 1.3", "met": ism[1024] / ism[64] <= 1.3},
+        {"measure": "(d) light-change GI frame against points (log-log slope)",
+         "frames_ms": {str(s["points"]): s["frame_ms"] for s in scale},
+         "value": max(slopes) if slopes else 0.0, "slopes": slopes,
+         "target": "<= 1 (linear or better)", "met": all(x <= 1.0 for x in slopes)},
+    ]
+    res["rows"] = rows
+    res["light_change_run"] = {"stages_gpu_ms": gl_run["stages_gpu_ms"], "stage_runs": gl_run["stage_runs"],
+                               "frame_ms": gl_run["frame_ms"]}
+    res["camera_only_run"] = {"stages_gpu_ms": go_run["stages_gpu_ms"], "stage_runs": go_run["stage_runs"],
+                              "frame_ms": go_run["frame_ms"]}
+    res["scaling"] = scale
+
+    print("Speed (issue 8): Cornell, %dx%d, 256 VPLs, 1 bounce, interleave 4; median of the %d frames "
+          "after the first, median of %d runs\n" % (opts.width, opts.height, frames - 1, opts.repeats))
+    print("| measure | measured | ratio | target | met |")
+    print("|---|---|---|---|---|")
+    r = rows
+    print("| %s | %.0f ms / %.0f ms | %.2f | %s | %s |" % (r[0]["measure"], gl, pl, r[0]["value"], r[0]["target"],
+                                                      "yes" if r[0]["met"] else "no"))
+    print("| %s | %.0f ms / %.0f ms | %.2f | %s | %s |" % (r[1]["measure"], go, po, r[1]["value"], r[1]["target"],
+                                                      "yes" if r[1]["met"] else "no"))
+    print("| %s | %.0f ms / %.0f ms (256 VPLs: %.0f ms) | %.2f | %s | %s |" % (
+        r[2]["measure"], ism[1024], ism[64], ism[256], r[2]["value"], r[2]["target"], "yes" if r[2]["met"] else "no"))
+    print("| %s | %s | slopes %s | %s | %s |" % (
+        r[3]["measure"], ", ".join("%s: %.0f ms" % ("{:,}".format(s["points"]), s["frame_ms"]) for s in scale),
+        ", ".join("%.2f" % x for x in slopes), r[3]["target"], "yes" if r[3]["met"] else "no"))
+    print("\nStages (GPU ms, median per frame in which the stage ran) and how often each ran in %d frames:\n" % frames)
+    print("| frame | %s |" % " | ".join(["stages (GPU ms)", "stage runs"]))
+    print("|---|---|---|")
+    for name, run in (("light change", gl_run), ("camera only", go_run)):
+        st = ", ".join("%s %.0f" % (k, v) for k, v in sorted(run["stages_gpu_ms"].items()))
+        sr = ", ".join("%s %d" % (k, v) for k, v in sorted(run["stage_runs"].items()))
+        print("| %s | %s | %s |" % (name, st, sr))
+    os.makedirs(os.path.join(ROOT, "Benchmarks", "results"), exist_ok=True)
+    out = os.path.join(ROOT, "Benchmarks", "results", "speed.json")
+    with open(out, "w") as f:
+        json.dump(res, f, indent=2)
+    print("\n(--orbit %g / --light-orbit %g degrees per frame; JSON in %s)" % (opts.orbit, opts.light_orbit, out))
 
 
 def direct(opts):
@@ -161,8 +291,11 @@ def bounces(opts):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("suite", nargs="?", default="direct", choices=["direct", "indirect", "bounces"])
-    ap.add_argument("--points", type=int, nargs="+", default=[100000, 1000000])
+    ap.add_argument("suite", nargs="?", default="direct", choices=["direct", "indirect", "bounces", "speed"])
+    ap.add_argument("--points", type=int, nargs="+", default=None,
+                    help="point counts (default 100000 1000000; speed: 100000 1000000 4000000)")
+    ap.add_argument("--orbit", type=float, default=2.0, help="speed: camera degrees per frame (b)")
+    ap.add_argument("--light-orbit", type=float, default=1.0, help="speed: spot degrees per frame (a, c, d)")
     ap.add_argument("--width", type=int, default=1280)
     ap.add_argument("--height", type=int, default=720)
     ap.add_argument("--frames", type=int, default=5)
@@ -170,6 +303,10 @@ def main():
     opts = ap.parse_args()
     if not os.path.exists(RENDER):
         sys.exit("pointgi bench: %s is not built; run ./pointgi setup" % RENDER)
+    if opts.suite == "speed":
+        speed(opts)
+        return
+    opts.points = opts.points or [100000, 1000000]
     if opts.suite == "indirect":
         indirect(opts)
     elif opts.suite == "bounces":

@@ -7,8 +7,8 @@
 1. Reads a sweep of Benchmarks/accuracy.py (one JSON, rows of every configuration on
    one or more scenes) and forms the joint front: for each configuration, the mean
    frame time and the mean error over the scenes; its Pareto front against time. It
-   suggests Fast = the cheapest front point, Quality = the front point of lowest error,
-   Balanced = the knee (the front point farthest below the straight line from Fast to
+   suggests Fast = the cheapest front point, Quality = the cheapest front point within 1%
+   of the lowest error, Balanced = the knee (the front point farthest below the straight line from Fast to
    Quality in log time / log error). The presets themselves live in one table,
    Rendering/vtkPointGIPreset.cxx; this script only advises.
 2. --measure renders each preset (pointgi-render --preset NAME) on every scene of the
@@ -64,7 +64,9 @@ def suggest(front):
     """Fast, Balanced (knee), Quality among the front rows (sorted by time)."""
     if not front:
         return {}
-    fast, quality = front[0], min(front, key=lambda r: r["_err"])
+    lowest = min(r["_err"] for r in front)
+    fast = front[0]
+    quality = next(r for r in front if r["_err"] <= 1.01 * lowest)   # cheapest within 1% of the lowest
     x0, y0 = math.log(fast["median_frame_ms"]), math.log(fast["_err"])
     x1, y1 = math.log(quality["median_frame_ms"]), math.log(quality["_err"])
     best, knee = -1.0, fast

@@ -133,7 +133,7 @@ Light transport and display
   --pull-push P              ISM pull-push iterations, 0..8 (default 2)
   --ism-bias B               ISM depth bias, relative to the distance (default 0.03)
   --clamp C                  geometry-term clamp: VPL distance >= C x the mean
-                             point spacing (default 3; 0 = none)
+                             point spacing (default 8; 0 = none)
   --no-filter                skip the geometry-aware filter (interleave pattern stays)
   --no-direct                write indirect light only
   --no-indirect-visibility   treat every VPL as visible (for reference comparisons)
@@ -179,7 +179,7 @@ struct Options
   int Interleave = 4;
   int PullPush = 2;
   double ISMBias = 0.03;
-  double Clamp = 3.0;
+  double Clamp = 8.0;
   bool Filter = true;
   bool Direct = true;
   bool IndirectVisibility = true;

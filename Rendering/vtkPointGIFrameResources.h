@@ -113,7 +113,7 @@ public:
     int Interleave = 4;
     int PullPushIterations = 2;
     double ISMBias = 0.03;
-    double GeometryClamp = 3.0;
+    double GeometryClamp = 8.0;
     bool Filter = true;
     bool Direct = true;
     bool IndirectVisibility = true;

@@ -14,8 +14,6 @@
 #include "pointgi_ism_vs.h"
 
 #include <algorithm>
-#include <chrono> // TEMP
-#include <cstdio> // TEMP
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -28,11 +26,11 @@ vtkPointGIISMPass::vtkPointGIISMPass()
   const char* env = std::getenv("POINTGI_ISM_SPLATTING");
   if (env && std::strcmp(env, "compute") == 0)
   {
-    this->ComputeSplatting = true;
+    this->SplatMode = SPLAT_COMPUTE;
   }
   else if (env && std::strcmp(env, "raster") == 0)
   {
-    this->ComputeSplatting = false;
+    this->SplatMode = SPLAT_RASTER;
   }
 }
 
@@ -100,9 +98,6 @@ bool vtkPointGIISMPass::SplatCompute(int tiles, int res, int atlas, double maxDi
 void vtkPointGIISMPass::Render(const vtkRenderState*)
 {
   vtkPointGIFrameResources* r = this->Resources;
-  static const bool dbgWall = std::getenv("POINTGI_DEBUG_WALL") != nullptr; // TEMP
-  if (dbgWall) glFinish();
-  auto dbgT0 = std::chrono::steady_clock::now();
   r->BeginStage(this->GetStageName());
   const int n = r->Frame.NumberOfVPLs;
   const int tiles = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
@@ -147,9 +142,18 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
     diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
       (b[5] - b[4]) * (b[5] - b[4]));
   }
-  if (count > 0 && this->ComputeSplatting &&
-    this->SplatCompute(tiles, res, atlas, 1.01 * diag + 1e-6))
+  bool compute = this->SplatMode == SPLAT_COMPUTE;
+  if (this->SplatMode == SPLAT_AUTOMATIC && count > 0)
   {
+    // Points per VPL map against the tile's texels (see the class comment).
+    const double stride = std::max(1, r->Frame.LightSideStride);
+    const double perMap = std::ceil(count / stride) / std::max(1, n);
+    compute = perMap >= 0.25 * res * res;
+  }
+  this->LastUsedCompute = false;
+  if (count > 0 && compute && this->SplatCompute(tiles, res, atlas, 1.01 * diag + 1e-6))
+  {
+    this->LastUsedCompute = true;
     count = 0; // done
   }
   vtkShaderProgram* p = count > 0 ? r->ReadyProgram(pointgi_ism_vs, pointgi_ism_fs) : nullptr;
@@ -179,10 +183,4 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
   }
   ostate->PopFramebufferBindings();
   r->EndStage(this->GetStageName());
-  if (dbgWall)
-  {
-    glFinish();
-    fprintf(stderr, "DBG ism wall %.1f ms\n",
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - dbgT0).count());
-  }
 }

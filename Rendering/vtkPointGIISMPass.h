@@ -8,11 +8,18 @@
  * float rounding and the point-sprite coverage rule at the square's edges):
  * - raster: GL_POINTS with gl_PointSize, per-fragment tangent-plane distance,
  *   depth test (Shaders/pointgi_ism_vs.glsl, pointgi_ism_fs.glsl);
- * - compute (ComputeSplatting): one compute invocation per point loops over
- *   its footprint and keeps the nearest distance by a 32-bit atomic max on the
- *   atlas viewed as r32ui (Shaders/pointgi_ism_cs.glsl; Schutz et al. 2021).
- * The environment variable POINTGI_ISM_SPLATTING=raster|compute overrides the
- * default when the pass is created (for side-by-side timing).
+ * - compute: one compute invocation per point loops over its footprint and
+ *   keeps the nearest distance by a 32-bit atomic max on the atlas viewed as
+ *   r32ui (Shaders/pointgi_ism_cs.glsl; Schutz et al. 2021).
+ * On llvmpipe (README, Speed) compute is faster while the splats are small
+ * (few texels: many points per VPL map) and slower once they reach the size
+ * cap (few points per map: raster's per-fragment work is cheaper than the
+ * compute loop's per-texel work). SPLAT_AUTOMATIC (the default) therefore
+ * picks compute when the points per map are at least a quarter of the tile's
+ * texels (points / stride / VPLs >= R^2 / 4, about 6 texels per splat or fewer),
+ * else raster. The environment variable POINTGI_ISM_SPLATTING=
+ * raster|compute|auto overrides the default when the pass is created (for
+ * side-by-side timing).
  *
  * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
  * reads and writes.
@@ -32,12 +39,21 @@ public:
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "ism"; }
 
+  enum SplatModes
+  {
+    SPLAT_AUTOMATIC = 0, ///< compute when the splats are small (see above)
+    SPLAT_RASTER = 1,    ///< GL_POINTS
+    SPLAT_COMPUTE = 2    ///< compute shader
+  };
+
   //@{
-  /// Splat with a compute shader instead of GL_POINTS (see above). Default: on (measured faster on llvmpipe, README Speed).
-  vtkSetMacro(ComputeSplatting, bool);
-  vtkGetMacro(ComputeSplatting, bool);
-  vtkBooleanMacro(ComputeSplatting, bool);
+  /// How the ISM splats are drawn (see above). Default: SPLAT_AUTOMATIC.
+  vtkSetClampMacro(SplatMode, int, SPLAT_AUTOMATIC, SPLAT_COMPUTE);
+  vtkGetMacro(SplatMode, int);
   //@}
+
+  /// Whether the last Render() used the compute path.
+  vtkGetMacro(LastUsedCompute, bool);
 
 protected:
   vtkPointGIISMPass();
@@ -46,7 +62,8 @@ protected:
   /// The compute path; false when its program is unavailable (then raster runs).
   bool SplatCompute(int tiles, int res, int atlas, double maxDistance);
 
-  bool ComputeSplatting = true;
+  int SplatMode = SPLAT_AUTOMATIC;
+  bool LastUsedCompute = false;
 
 private:
   vtkPointGIISMPass(const vtkPointGIISMPass&) = delete;

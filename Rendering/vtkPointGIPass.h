@@ -267,7 +267,9 @@ public:
   /**
    * Geometry-term clamp: the VPL-receiver distance in the 1/d^2 term is taken
    * as at least GeometryClamp x the cloud's mean point spacing, [0, 1000]. 0
-   * disables it. Default 3. Bounds the singularity of VPLs next to receivers
+   * disables it. Default 8 (on the Cornell box at 3 bounces: relMSE 0.212
+   * against the path-traced reference with 8, 0.215 with 3, and no blotches of
+   * later-bounce VPLs in corners). Bounds the singularity of VPLs next to receivers
    * (fireflies) at the price of a small energy loss near corners; its bias is
    * measured on the sphere furnace (see the README).
    */
@@ -485,7 +487,7 @@ protected:
   int Interleave = 4;
   int PullPushIterations = 2;
   double ISMBias = 0.03;
-  double GeometryClamp = 3.0;
+  double GeometryClamp = 8.0;
   bool Filter = true;
   bool DirectLighting = true;
   bool IndirectVisibility = true;

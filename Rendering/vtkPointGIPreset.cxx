@@ -14,8 +14,8 @@ namespace
 // The table (keep the header's documentation in step).
 //                                        Bounces VPLs Interleave ISM PullPush ShadowMap
 const vtkPointGIPreset::Settings kFast = { 1, 64, 4, 32, 2, 512 };
-const vtkPointGIPreset::Settings kBalanced = { 2, 256, 4, 64, 2, 1024 };
-const vtkPointGIPreset::Settings kQuality = { 3, 1024, 2, 64, 2, 1024 };
+const vtkPointGIPreset::Settings kBalanced = { 2, 256, 4, 32, 2, 1024 };
+const vtkPointGIPreset::Settings kQuality = { 3, 1024, 4, 64, 2, 1024 };
 }
 
 //------------------------------------------------------------------------------

@@ -7,14 +7,19 @@
  * clamp, filter) is left alone. The values were picked from the measured
  * time-against-error front of `./pointgi bench accuracy` (Cornell and
  * cornell-glossy, 100k points, 256 x 192, Mitsuba references; README,
- * "### Presets", has the measured frame times and errors):
+ * "### Presets", has the measured frame times and errors). Fast is the
+ * cheapest point of the front; Quality the cheapest within 1% of its lowest
+ * relMSE; Balanced the front point at the knee with at least 256 VPLs
+ * (relMSE hardly sees the VPL count, the indirect part's error does). ISM
+ * resolution and pull-push changed the error by under 1% there, so they stay
+ * low:
  *
  * | setting                | FAST | BALANCED | QUALITY |
  * |------------------------|------|----------|---------|
  * | Bounces                | 1    | 2        | 3       |
  * | NumberOfVPLs           | 64   | 256      | 1024    |
- * | Interleave             | 4    | 4        | 2       |
- * | ISMResolution          | 32   | 64       | 64      |
+ * | Interleave             | 4    | 4        | 4       |
+ * | ISMResolution          | 32   | 32       | 64      |
  * | PullPushIterations     | 2    | 2        | 2       |
  * | ShadowMapResolution    | 512  | 1024     | 1024    |
  *

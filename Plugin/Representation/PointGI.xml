@@ -240,8 +240,8 @@
           Quality preset picked from the measured time-against-error front (README, Presets;
           the table lives in vtkPointGIPreset). Custom (default): the individual settings below
           apply. Fast: 1 bounce, 64 VPLs, interleave 4, ISM 32, pull-push 2, shadow map 512.
-          Balanced: 2 bounces, 256 VPLs, interleave 4, ISM 64, pull-push 2, shadow map 1024.
-          Quality: 3 bounces, 1024 VPLs, interleave 2, ISM 64, pull-push 2, shadow map 1024.
+          Balanced: 2 bounces, 256 VPLs, interleave 4, ISM 32, pull-push 2, shadow map 1024.
+          Quality: 3 bounces, 1024 VPLs, interleave 4, ISM 64, pull-push 2, shadow map 1024.
           While a preset other than Custom is chosen, its values replace Bounces, VPLs,
           Interleave, ISM Resolution, Pull-Push Iterations and Shadow Map Resolution (those
           properties are hidden and keep their own values for when Custom is chosen again);
@@ -350,10 +350,10 @@
                          label="Geometry Clamp"
                          command="SetGIGeometryClamp"
                          number_of_elements="1"
-                         default_values="3"
+                         default_values="8"
                          panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1000"/>
-        <Documentation>Geometry-term clamp: the VPL-receiver distance in 1/d^2 is at least this many mean point spacings (0 = none). Default 3. Removes fireflies from VPLs next to receivers at the price of a little energy in corners.</Documentation>
+        <Documentation>Geometry-term clamp: the VPL-receiver distance in 1/d^2 is at least this many mean point spacings (0 = none). Default 8 (measured on the Cornell box against the path-traced reference: lower error than 3, and no blotches from later-bounce VPLs in corners). Removes fireflies from VPLs next to receivers at the price of a little energy in corners.</Documentation>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="GIFilter"

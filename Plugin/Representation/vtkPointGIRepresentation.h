@@ -194,7 +194,7 @@ public:
   //@}
 
   //@{
-  /// Geometry-term clamp: the VPL-receiver distance in 1/d^2 is at least this many mean point spacings (0 = none). Default 3. Removes fireflies from VPLs next to receivers at the price of a little energy in corners.
+  /// Geometry-term clamp: the VPL-receiver distance in 1/d^2 is at least this many mean point spacings (0 = none). Default 8 (measured on the Cornell box against the path-traced reference: lower error than 3, and no blotches from later-bounce VPLs in corners). Removes fireflies from VPLs next to receivers at the price of a little energy in corners.
   void SetGIGeometryClamp(double v);
   vtkGetMacro(GIGeometryClamp, double);
   //@}
@@ -313,7 +313,7 @@ protected:
   int GIInterleave = 4;
   int GIPullPush = 2;
   double GIISMBias = 0.03;
-  double GIGeometryClamp = 3;
+  double GIGeometryClamp = 8;
   int GIFilter = 1;
   int GIDirect = 1;
   double GIExposure = 1.0;

@@ -37,8 +37,8 @@ pointgi_cli_test(PresetBogus 2 "unknown --preset 'bogus' \\(choose fast, balance
   ${cli} --preset bogus)
 set(_pgi_preset_values
   "fast:bounces_requested=1,vpls=64,interleave=4,ism_resolution=32,pull_push=2,shadow_map_resolution=512"
-  "balanced:bounces_requested=2,vpls=256,interleave=4,ism_resolution=64,pull_push=2,shadow_map_resolution=1024"
-  "quality:bounces_requested=3,vpls=1024,interleave=2,ism_resolution=64,pull_push=2,shadow_map_resolution=1024")
+  "balanced:bounces_requested=2,vpls=256,interleave=4,ism_resolution=32,pull_push=2,shadow_map_resolution=1024"
+  "quality:bounces_requested=3,vpls=1024,interleave=4,ism_resolution=64,pull_push=2,shadow_map_resolution=1024")
 foreach (entry IN LISTS _pgi_preset_values)
   string(FIND "${entry}" ":" colon)
   string(SUBSTRING "${entry}" 0 ${colon} preset)
@@ -55,7 +55,7 @@ foreach (entry IN LISTS _pgi_preset_values)
 endforeach ()
 set(POINTGI_CLI_EXTRA
   "-DJSON=${tmp}/cli_preset_override.json"
-  "-DJSON_VALUES=preset=quality\;vpls=32\;interleave=2\;bounces_requested=1")
+  "-DJSON_VALUES=preset=quality\;vpls=32\;interleave=4\;ism_resolution=64\;bounces_requested=1")
 pointgi_cli_test(PresetOverride 0 "median frame"
   ${cli} --scene plane --points 2000 --width 48 --height 32 --preset quality --vpls 32 --bounces 1
   --timings "${tmp}/cli_preset_override.json")
@@ -82,4 +82,16 @@ set(POINTGI_CLI_EXTRA
 pointgi_cli_test(Orbit 0 "median frame"
   ${cli} --scene plane --points 2000 --width 48 --height 32 --bounces 1 --frames 3
   --orbit 30 --light-orbit 5 --out "${tmp}/cli_orbit.png" --timings "${tmp}/cli_orbit.json")
+set(POINTGI_CLI_EXTRA)
+
+# The compute-shader ISM path (vtkPointGIISMPass, POINTGI_ISM_SPLATTING=compute
+# forces it; the automatic choice takes it only for large clouds) renders two
+# bounces (the ISMs run once per bounce) without errors.
+set(POINTGI_CLI_EXTRA
+  "-DJSON=${tmp}/cli_ism_compute.json"
+  "-DJSON_VALUES=bounces_run=2\;stage_runs.ism=4")
+pointgi_cli_test(ISMComputeSplatting 0 "median frame"
+  ${CMAKE_COMMAND} -E env POINTGI_ISM_SPLATTING=compute
+  ${cli} --scene sphere --points 20000 --width 64 --height 48 --bounces 2 --bounce-threshold 0
+  --frames 2 --light-orbit 3 --timings "${tmp}/cli_ism_compute.json")
 set(POINTGI_CLI_EXTRA)

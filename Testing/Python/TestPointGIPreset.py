@@ -12,8 +12,8 @@ t.load_plugin(args, globals())
 # The documented table (vtkPointGIPreset.h): Bounces, VPLs, Interleave, ISM, PullPush, ShadowMap
 PRESETS = {
     "Fast": (1, 64, 4, 32, 2, 512),
-    "Balanced": (2, 256, 4, 64, 2, 1024),
-    "Quality": (3, 1024, 2, 64, 2, 1024),
+    "Balanced": (2, 256, 4, 32, 2, 1024),
+    "Quality": (3, 1024, 4, 64, 2, 1024),
 }
 
 
