@@ -18,7 +18,8 @@ set(classes
 
 # Not wrapped (it includes GLM): C++ only.
 set(private_headers
-  vtkPointGIFormulas.h)
+  vtkPointGIFormulas.h
+  vtkPointGIStageState.h)
 
 # Every stage's GLSL lives in Shaders/; each file is embedded as a C string
 # named after the file (Shaders/pointgi_direct_fs.glsl -> pointgi_direct_fs).
@@ -37,6 +38,7 @@ set(shader_files
   pointgi_indirect_fs.glsl
   pointgi_filter_fs.glsl
   pointgi_visibility.glsl
+  pointgi_vpl_outputs.glsl
   pointgi_redistribute.glsl
   pointgi_redistribute_vs.glsl
   pointgi_redistribute_fs.glsl

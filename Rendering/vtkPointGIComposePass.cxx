@@ -4,6 +4,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointGIFrameResources.h"
+#include "vtkPointGIStageState.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -21,14 +22,7 @@ void vtkPointGIComposePass::Render(const vtkRenderState*)
   vtkPointGIFrameResources* r = this->Resources;
   r->BeginStage(this->GetStageName());
   vtkOpenGLState* ostate = r->Context->GetState();
-  vtkOpenGLState::ScopedglViewport vsaver(ostate);
-  vtkOpenGLState::ScopedglScissor ssaver(ostate);
-  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglDepthMask dmSaver(ostate);
-  vtkOpenGLState::ScopedglDepthFunc dfSaver(ostate);
-  vtkOpenGLState::ScopedglColorMask cmSaver(ostate);
+  vtkPointGIStageState guard(ostate);
   const int* o = r->ViewportOrigin;
   const int* sz = r->ViewportSize;
   ostate->vtkglViewport(o[0], o[1], sz[0], sz[1]);
@@ -37,7 +31,6 @@ void vtkPointGIComposePass::Render(const vtkRenderState*)
   ostate->vtkglEnable(GL_DEPTH_TEST);
   ostate->vtkglDepthFunc(GL_LEQUAL);
   ostate->vtkglDepthMask(GL_TRUE);
-  ostate->vtkglDisable(GL_BLEND);
   ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
   vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_compose_fs);

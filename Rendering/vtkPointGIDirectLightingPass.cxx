@@ -5,6 +5,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointGIFrameResources.h"
+#include "vtkPointGIStageState.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -26,17 +27,10 @@ void vtkPointGIDirectLightingPass::Render(const vtkRenderState*)
   r->EnsureRadiance(w, h);
 
   vtkOpenGLState* ostate = r->Context->GetState();
-  ostate->PushFramebufferBindings();
+  vtkPointGIStageState guard(ostate);
   r->RadianceFBO->Bind();
   r->RadianceFBO->ActivateDrawBuffers(1);
-  vtkOpenGLState::ScopedglViewport vsaver(ostate);
-  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
   ostate->vtkglViewport(0, 0, w, h);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-  ostate->vtkglDisable(GL_DEPTH_TEST);
-  ostate->vtkglDisable(GL_BLEND);
 
   if (!r->Frame.Direct)
   {
@@ -44,7 +38,6 @@ void vtkPointGIDirectLightingPass::Render(const vtkRenderState*)
     vtkOpenGLState::ScopedglClearColor ccSaver(ostate);
     ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
-    ostate->PopFramebufferBindings();
     r->EndStage(this->GetStageName());
     return;
   }
@@ -78,6 +71,5 @@ void vtkPointGIDirectLightingPass::Render(const vtkRenderState*)
     cam.Normal->Deactivate();
     cam.Albedo->Deactivate();
   }
-  ostate->PopFramebufferBindings();
   r->EndStage(this->GetStageName());
 }

@@ -5,6 +5,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointGIFrameResources.h"
+#include "vtkPointGIStageState.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -26,14 +27,7 @@ void vtkPointGIFilterPass::Render(const vtkRenderState*)
   const int w = r->ViewportSize[0];
   const int h = r->ViewportSize[1];
   vtkOpenGLState* ostate = r->Context->GetState();
-  ostate->PushFramebufferBindings();
-  vtkOpenGLState::ScopedglViewport vsaver(ostate);
-  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglBlendFuncSeparate bfSaver(ostate);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-  ostate->vtkglDisable(GL_DEPTH_TEST);
+  vtkPointGIStageState guard(ostate);
   ostate->vtkglEnable(GL_BLEND);
   ostate->vtkglBlendFunc(GL_ONE, GL_ONE); // added to the direct light
   r->RadianceFBO->Bind();
@@ -60,6 +54,5 @@ void vtkPointGIFilterPass::Render(const vtkRenderState*)
     r->CameraGBuffer.Normal->Deactivate();
     ind->Deactivate();
   }
-  ostate->PopFramebufferBindings();
   r->EndStage(this->GetStageName());
 }

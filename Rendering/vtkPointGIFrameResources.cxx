@@ -268,7 +268,7 @@ void vtkPointGIFrameResources::EnsureRadiance(int width, int height)
 
 //------------------------------------------------------------------------------
 vtkShaderProgram* vtkPointGIFrameResources::ReadyProgram(
-  const char* vs, const char* fs, const char* library)
+  const char* vs, const char* fs, const char* library, const char* fragmentLibrary)
 {
   std::string header = "#version 450 core\n";
   if (this->Frame.DiffuseOnly)
@@ -283,9 +283,8 @@ vtkShaderProgram* vtkPointGIFrameResources::ReadyProgram(
     header += "\n";
     header += library;
   }
-  header += "\n#line 1\n";
-  std::string v = header + vs;
-  std::string f = header + fs;
+  std::string v = header + "\n#line 1\n" + vs;
+  std::string f = header + "\n" + (fragmentLibrary ? fragmentLibrary : "") + "\n#line 1\n" + fs;
   vtkShaderProgram* p = this->Context->GetShaderCache()->ReadyShaderProgram(v.c_str(), f.c_str(), "");
   if (!p)
   {

@@ -203,8 +203,8 @@ public:
    * sources (with PGI_DIFFUSE_ONLY defined when Frame.DiffuseOnly: the
    * specular lobe compiles to 0, the skip of issue 8). Returns nullptr (and reports the compiler log) on failure.
    */
-  vtkShaderProgram* ReadyProgram(
-    const char* vertexSource, const char* fragmentSource, const char* library = nullptr);
+  vtkShaderProgram* ReadyProgram(const char* vertexSource, const char* fragmentSource,
+    const char* library = nullptr, const char* fragmentLibrary = nullptr);
 
   /**
    * Compile (once, cached here by source) and bind a compute program made of

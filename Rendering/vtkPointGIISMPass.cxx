@@ -4,6 +4,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointGIFrameResources.h"
+#include "vtkPointGIStageState.h"
 #include "vtkPointGIPointBuffer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -116,16 +117,7 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
   r->EnsureTarget(r->ISMLevels[0], atlas, atlas, 1, GL_R32F, true);
 
   vtkOpenGLState* ostate = r->Context->GetState();
-  ostate->PushFramebufferBindings();
-  vtkOpenGLState::ScopedglViewport vsaver(ostate);
-  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglDepthMask dmSaver(ostate);
-  vtkOpenGLState::ScopedglDepthFunc dfSaver(ostate);
-  vtkOpenGLState::ScopedglClearColor ccSaver(ostate);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-  ostate->vtkglDisable(GL_BLEND);
+  vtkPointGIStageState guard(ostate);
   ostate->vtkglEnable(GL_DEPTH_TEST);
   ostate->vtkglDepthFunc(GL_LESS);
   ostate->vtkglDepthMask(GL_TRUE);
@@ -181,6 +173,5 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
     vnrm->Deactivate();
     vpos->Deactivate();
   }
-  ostate->PopFramebufferBindings();
   r->EndStage(this->GetStageName());
 }

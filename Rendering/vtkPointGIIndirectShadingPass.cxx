@@ -4,6 +4,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointGIFrameResources.h"
+#include "vtkPointGIStageState.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -28,14 +29,7 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
   }
 
   vtkOpenGLState* ostate = r->Context->GetState();
-  ostate->PushFramebufferBindings();
-  vtkOpenGLState::ScopedglViewport vsaver(ostate);
-  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-  ostate->vtkglDisable(GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglBlendFuncSeparate bfSaver(ostate);
+  vtkPointGIStageState guard(ostate);
   if (this->Accumulate)
   {
     // a later bounce adds its light to what the earlier ones left
@@ -82,6 +76,5 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
   {
     ism->Deactivate();
   }
-  ostate->PopFramebufferBindings();
   r->EndStage(this->GetStageName());
 }

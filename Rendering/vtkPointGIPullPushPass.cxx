@@ -4,6 +4,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointGIFrameResources.h"
+#include "vtkPointGIStageState.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -46,14 +47,7 @@ void vtkPointGIPullPushPass::Render(const vtkRenderState*)
   }
 
   vtkOpenGLState* ostate = r->Context->GetState();
-  ostate->PushFramebufferBindings();
-  vtkOpenGLState::ScopedglViewport vsaver(ostate);
-  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-  ostate->vtkglDisable(GL_DEPTH_TEST);
-  ostate->vtkglDisable(GL_BLEND);
+  vtkPointGIStageState guard(ostate);
   vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_pullpush_fs);
   if (p)
   {
@@ -86,6 +80,5 @@ void vtkPointGIPullPushPass::Render(const vtkRenderState*)
       fine->Deactivate();
     }
   }
-  ostate->PopFramebufferBindings();
   r->EndStage(this->GetStageName());
 }

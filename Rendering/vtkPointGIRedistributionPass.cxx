@@ -4,6 +4,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointGIFrameResources.h"
+#include "vtkPointGIStageState.h"
 #include "vtkPointGIPointBuffer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -14,6 +15,7 @@
 #include "pointgi_redistribute_finalize_fs.h"
 #include "pointgi_redistribute_fs.h"
 #include "pointgi_redistribute_vs.h"
+#include "pointgi_vpl_outputs.h"
 
 #include <algorithm>
 #include <cmath>
@@ -102,16 +104,7 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
     r->NextVPLs, n, 1, vtkPointGIFrameResources::NumberOfVPLTextures, GL_RGBA32F, false);
 
   vtkOpenGLState* ostate = r->Context->GetState();
-  ostate->PushFramebufferBindings();
-  vtkOpenGLState::ScopedglViewport vsaver(ostate);
-  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglBlendFuncSeparate bfSaver(ostate);
-  vtkOpenGLState::ScopedglDepthMask dmSaver(ostate);
-  vtkOpenGLState::ScopedglDepthFunc dfSaver(ostate);
-  vtkOpenGLState::ScopedglClearColor ccSaver(ostate);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  vtkPointGIStageState guard(ostate);
   ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
 
   vtkShaderProgram* p =
@@ -167,8 +160,8 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
     Deactivate(active);
   }
 
-  vtkShaderProgram* f = r->ReadyProgram(
-    pointgi_fullscreen_vs, pointgi_redistribute_finalize_fs, pointgi_redistribute);
+  vtkShaderProgram* f = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_redistribute_finalize_fs,
+    pointgi_redistribute, pointgi_vpl_outputs);
   if (f)
   {
     std::vector<vtkTextureObject*> active =
@@ -190,6 +183,5 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
     Deactivate(active);
     r->VertexFetchBarrier(); // the next ISM and redistribution read the set in vertex shaders
   }
-  ostate->PopFramebufferBindings();
   r->EndStage(this->GetStageName());
 }

@@ -4,11 +4,13 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointGIFrameResources.h"
+#include "vtkPointGIStageState.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
 #include "pointgi_fullscreen_vs.h"
+#include "pointgi_vpl_outputs.h"
 #include "pointgi_vpl_seed_fs.h"
 
 vtkStandardNewMacro(vtkPointGIVPLSeedingPass);
@@ -24,16 +26,10 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
   vtkPointGIFrameResources::GBuffer& light = r->LightGBuffer;
 
   vtkOpenGLState* ostate = r->Context->GetState();
-  ostate->PushFramebufferBindings();
-  vtkOpenGLState::ScopedglViewport vsaver(ostate);
-  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-  ostate->vtkglDisable(GL_DEPTH_TEST);
-  ostate->vtkglDisable(GL_BLEND);
+  vtkPointGIStageState guard(ostate);
   r->BindTarget(r->VPLs);
-  vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_vpl_seed_fs);
+  vtkShaderProgram* p = r->ReadyProgram(
+    pointgi_fullscreen_vs, pointgi_vpl_seed_fs, nullptr, pointgi_vpl_outputs);
   if (p && light.Importance)
   {
     int levels = 0;
@@ -60,6 +56,5 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
     light.Albedo->Deactivate();
     light.Importance->Deactivate();
   }
-  ostate->PopFramebufferBindings();
   r->EndStage(this->GetStageName());
 }

@@ -6,24 +6,7 @@
 uniform sampler2D uWeights;   // r, g = the totals WP, WD of VPL j
 uniform sampler2D uChoice;    // r, g = chosen index, a = 1 if any
 
-layout(location = 0) out vec4 outPosition;
-layout(location = 1) out vec4 outNormal;
-layout(location = 2) out vec4 outAlbedo;
-layout(location = 3) out vec4 outFlux;
-layout(location = 4) out vec4 outIncident;
-layout(location = 5) out vec4 outDirect;
-layout(location = 6) out vec4 outDirectIncident;
-
-void pgiNoVPL()
-{
-  outPosition = vec4(0.0);
-  outNormal = vec4(0.0, 0.0, 1.0, 0.0);
-  outAlbedo = vec4(0.0);
-  outFlux = vec4(0.0);
-  outIncident = vec4(0.0, 0.0, 1.0, 0.0);
-  outDirect = vec4(0.0);
-  outDirectIncident = vec4(0.0, 0.0, 1.0, 0.0);
-}
+// Outputs and pgiNoVPL(): Shaders/pointgi_vpl_outputs.glsl (prepended by the stage).
 
 void main()
 {

@@ -17,13 +17,8 @@
 // so that sum_j Phi_j is an unbiased estimate of the flux the spot delivers to
 // the surfaces, whatever importance was used.
 //
-// Targets: 0 position (xyz, relative to the origin; a = 1 valid, 0 none)
-//          1 normal (xyz), a = ks      2 albedo (rgb), a = shininess
-//          3 flux (rgb, W), a = p_i    4 unit direction to where the light came from
-//          5 direct flux: 0 for this first set (its flux above is the spot's), a =
-//            lum(flux): the newest order of reflection it carries (order 0)
-//          6 unit direction to the spot
-// (the layout of every VPL set; Shaders/pointgi_redistribute.glsl writes the later ones)
+// Writes the VPL set layout of Shaders/pointgi_vpl_outputs.glsl; target 5 (direct
+// flux) is 0 in this first set (its flux is the spot's), its alpha lum(flux).
 
 uniform sampler2D uImportance;  // mipmapped, r = importance, g = flux weight
 uniform sampler2D uLightAlbedo;
@@ -34,24 +29,7 @@ uniform int uNumberOfVPLs;
 uniform vec3 uIntensity;        // W/sr, RGB
 uniform vec3 uLightPos;         // relative to the origin
 
-layout(location = 0) out vec4 outPosition;
-layout(location = 1) out vec4 outNormal;
-layout(location = 2) out vec4 outAlbedo;
-layout(location = 3) out vec4 outFlux;
-layout(location = 4) out vec4 outIncident;
-layout(location = 5) out vec4 outDirect;
-layout(location = 6) out vec4 outDirectIncident;
-
-void pgiNoVPL()
-{
-  outPosition = vec4(0.0);
-  outNormal = vec4(0.0, 0.0, 1.0, 0.0);
-  outAlbedo = vec4(0.0);
-  outFlux = vec4(0.0);
-  outIncident = vec4(0.0, 0.0, 1.0, 0.0);
-  outDirect = vec4(0.0);
-  outDirectIncident = vec4(0.0, 0.0, 1.0, 0.0);
-}
+// Outputs and pgiNoVPL(): Shaders/pointgi_vpl_outputs.glsl (prepended by the stage).
 
 void main()
 {

@@ -56,6 +56,12 @@ foreach (s IN ITEMS 1 4)
       -V "${POINTGI_BASELINE_DIR}/TestPointGICornellGI-interleave${s}.png")
   set_tests_properties(PointGI.TestPointGICornellGI-interleave${s} PROPERTIES LABELS "rendering")
 endforeach ()
+# The compute-shader ISM path (chosen automatically only for large clouds) on the ISM tests.
+foreach (t IN ITEMS TestPointGIISMUnits TestPointGIIndirectShadow TestPointGISphereFurnace)
+  add_test(NAME PointGI.${t}-compute COMMAND PointGICxxTests ${t} -T "${POINTGI_TEST_TEMP_DIR}")
+  set_tests_properties(PointGI.${t}-compute PROPERTIES LABELS "rendering"
+    ENVIRONMENT "POINTGI_ISM_SPLATTING=compute")
+endforeach ()
 # The light-side stages on a stratified quarter of the furnace's points.
 add_test(NAME PointGI.TestPointGIFurnaceBounces-subset
   COMMAND PointGICxxTests TestPointGIFurnaceBounces --light-side-budget 25000 -T "${POINTGI_TEST_TEMP_DIR}")

@@ -3,9 +3,17 @@
 #ifndef PointGITestUtilities_h
 #define PointGITestUtilities_h
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkPointGIPointBuffer.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include "vtkPointGIPass.h"
 #include "vtkPointGISceneSource.h"
 
@@ -45,6 +53,98 @@ inline double PointGISpotSolidAngle(double beam, double cutoff)
     sum += f * std::sin(t) * cutoff / n;
   }
   return 2.0 * 3.14159265358979323846 * sum;
+}
+
+// Statistics of the red radiance over the wall pixels of the sphere furnace
+// more than 10 degrees outside the spot's cone (its lit cap and a margin).
+struct PointGIFurnaceWall
+{
+  double Mean = 0.0;
+  double Deviation = 0.0; ///< standard deviation over the pixels
+  int Pixels = 0;
+  int NonFinite = 0;
+  bool Valid = false; ///< the HDR image and positions could be read
+};
+inline PointGIFurnaceWall PointGIMeasureFurnaceWall(
+  vtkPointGIPass* gi, vtkRenderer* ren, vtkPointGISceneSource* scene)
+{
+  PointGIFurnaceWall r;
+  std::vector<float> hdr, pos;
+  int w, h, pw, ph;
+  if (!gi->ReadHDRImage(ren, hdr, w, h) || !gi->ReadResource(ren, "camera-position", pos, pw, ph))
+  {
+    return r;
+  }
+  r.Valid = true;
+  double lp[3], lf[3], cutoff, beam, intensity;
+  scene->GetDefaultLight(lp, lf, cutoff, beam, intensity);
+  const double* origin = gi->GetPointBuffer()->GetOrigin();
+  double axis[3] = { lf[0] - lp[0], lf[1] - lp[1], lf[2] - lp[2] };
+  double an = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  double sum = 0, sum2 = 0;
+  for (int i = 0; i < w * h; ++i)
+  {
+    const float* p = &pos[4 * i];
+    if (p[3] <= 0.0f)
+    {
+      continue;
+    }
+    double d[3] = { p[0] + origin[0] - lp[0], p[1] + origin[1] - lp[1], p[2] + origin[2] - lp[2] };
+    double dn = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    double c = (d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2]) / (dn * an);
+    double theta = std::acos(std::max(-1.0, std::min(1.0, c))) * 180 / 3.14159265358979323846;
+    if (theta < cutoff + 10.0)
+    {
+      continue;
+    }
+    const double v = hdr[3 * i];
+    if (!std::isfinite(v))
+    {
+      ++r.NonFinite;
+      continue;
+    }
+    sum += v;
+    sum2 += v * v;
+    ++r.Pixels;
+  }
+  r.Mean = r.Pixels ? sum / r.Pixels : 0.0;
+  r.Deviation = r.Pixels ? std::sqrt(std::max(0.0, sum2 / r.Pixels - r.Mean * r.Mean)) : 0.0;
+  return r;
+}
+
+// The usual test set-up for a built-in scene: its points as a GI actor, a
+// vtkPointGIPass with the scene's spot light, a renderer with the scene's camera
+// and an off-screen-sized window (no multisampling). Members are smart pointers.
+struct PointGISceneView
+{
+  vtkSmartPointer<vtkPointGISceneSource> Scene;
+  vtkSmartPointer<vtkActor> Actor;
+  vtkSmartPointer<vtkPointGIPass> GI;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkRenderWindow> Window;
+};
+inline PointGISceneView PointGIMakeSceneView(int scene, int points, int width, int height)
+{
+  PointGISceneView v;
+  v.Scene = vtkSmartPointer<vtkPointGISceneSource>::New();
+  v.Scene->SetScene(scene);
+  v.Scene->SetNumberOfPoints(points);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(v.Scene->GetOutputPort());
+  v.Actor = vtkSmartPointer<vtkActor>::New();
+  v.Actor->SetMapper(mapper);
+  vtkPointGIPass::MarkGIProp(v.Actor);
+  v.GI = vtkSmartPointer<vtkPointGIPass>::New();
+  PointGIUseSceneLight(v.Scene, v.GI);
+  v.Renderer = vtkSmartPointer<vtkRenderer>::New();
+  v.Renderer->AddActor(v.Actor);
+  v.Renderer->SetPass(v.GI);
+  PointGIUseSceneCamera(v.Scene, v.Renderer->GetActiveCamera());
+  v.Window = vtkSmartPointer<vtkRenderWindow>::New();
+  v.Window->SetMultiSamples(0);
+  v.Window->SetSize(width, height);
+  v.Window->AddRenderer(v.Renderer);
+  return v;
 }
 
 #endif

@@ -53,27 +53,13 @@ long Runs(vtkPointGIPass* gi, const char* stage)
 
 int TestPointGICornellBounces(int, char*[])
 {
-  vtkNew<vtkPointGISceneSource> scene;
-  scene->SetScene(vtkPointGISceneSource::CORNELL);
-  scene->SetNumberOfPoints(60000);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(scene->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  vtkPointGIPass::MarkGIProp(actor);
-  vtkNew<vtkPointGIPass> gi;
-  PointGIUseSceneLight(scene, gi);
+  PointGISceneView view = PointGIMakeSceneView(vtkPointGISceneSource::CORNELL, 60000, 160, 120);
+  vtkPointGIPass* gi = view.GI;
+  vtkRenderer* ren = view.Renderer;
+  vtkRenderWindow* win = view.Window;
   gi->SetNumberOfVPLs(256);
   gi->SetDirectLighting(false);
   gi->SetBounceThreshold(0.0);
-  vtkNew<vtkRenderer> ren;
-  ren->AddActor(actor);
-  ren->SetPass(gi);
-  PointGIUseSceneCamera(scene, ren->GetActiveCamera());
-  vtkNew<vtkRenderWindow> win;
-  win->SetMultiSamples(0);
-  win->SetSize(160, 120);
-  win->AddRenderer(ren);
 
   bool ok = true;
   auto expect = [&ok](bool c, const char* what) {

@@ -28,53 +28,6 @@
 #include <string>
 #include <vector>
 
-namespace
-{
-// Mean red radiance of the wall pixels more than `margin` degrees outside the spot's cone.
-double WallMean(vtkPointGIPass* gi, vtkRenderer* ren, vtkPointGISceneSource* scene, int& count,
-  int& nonfinite)
-{
-  std::vector<float> hdr, pos;
-  int w, h, pw, ph;
-  count = 0;
-  nonfinite = 0;
-  if (!gi->ReadHDRImage(ren, hdr, w, h) || !gi->ReadResource(ren, "camera-position", pos, pw, ph))
-  {
-    return 0.0;
-  }
-  double lp[3], lf[3], cutoff, beam, intensity;
-  scene->GetDefaultLight(lp, lf, cutoff, beam, intensity);
-  const double* origin = gi->GetPointBuffer()->GetOrigin();
-  double axis[3] = { lf[0] - lp[0], lf[1] - lp[1], lf[2] - lp[2] };
-  double an = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-  double sum = 0.0;
-  for (int i = 0; i < w * h; ++i)
-  {
-    const float* p = &pos[4 * i];
-    if (p[3] <= 0.0f)
-    {
-      continue;
-    }
-    double d[3] = { p[0] + origin[0] - lp[0], p[1] + origin[1] - lp[1], p[2] + origin[2] - lp[2] };
-    double dn = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    double c = (d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2]) / (dn * an);
-    double theta = std::acos(std::max(-1.0, std::min(1.0, c))) * 180 / M_PI;
-    if (theta < cutoff + 10.0)
-    {
-      continue;
-    }
-    if (!std::isfinite(hdr[3 * i]))
-    {
-      ++nonfinite;
-      continue;
-    }
-    sum += hdr[3 * i];
-    ++count;
-  }
-  return count ? sum / count : 0.0;
-}
-}
-
 int TestPointGIFurnaceBounces(int argc, char* argv[])
 {
   // --light-side-budget B: the ISM and redistribution stages on a subset of B points.
@@ -86,29 +39,16 @@ int TestPointGIFurnaceBounces(int argc, char* argv[])
       budget = std::atoi(argv[i + 1]);
     }
   }
-  vtkNew<vtkPointGISceneSource> scene;
-  scene->SetScene(vtkPointGISceneSource::SPHERE);
-  scene->SetNumberOfPoints(100000);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(scene->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  vtkPointGIPass::MarkGIProp(actor);
-
-  vtkNew<vtkPointGIPass> gi;
-  PointGIUseSceneLight(scene, gi);
+  PointGISceneView view =
+    PointGIMakeSceneView(vtkPointGISceneSource::SPHERE, 100000, 160, 160);
+  vtkPointGISceneSource* scene = view.Scene;
+  vtkPointGIPass* gi = view.GI;
+  vtkRenderer* ren = view.Renderer;
+  vtkRenderWindow* win = view.Window;
   gi->SetNumberOfVPLs(256);
   gi->SetDirectLighting(false);
   gi->SetBounceThreshold(0.0);
   gi->SetLightSidePointBudget(budget);
-  vtkNew<vtkRenderer> ren;
-  ren->AddActor(actor);
-  ren->SetPass(gi);
-  PointGIUseSceneCamera(scene, ren->GetActiveCamera());
-  vtkNew<vtkRenderWindow> win;
-  win->SetMultiSamples(0);
-  win->SetSize(160, 160);
-  win->AddRenderer(ren);
 
   double lp[3], lf[3], cutoff, beam, intensity;
   scene->GetDefaultLight(lp, lf, cutoff, beam, intensity);
@@ -125,8 +65,9 @@ int TestPointGIFurnaceBounces(int argc, char* argv[])
     {
       gi->SetBounces(k);
       win->Render();
-      int count = 0, nonfinite = 0;
-      const double mean = WallMean(gi, ren, scene, count, nonfinite);
+      const PointGIFurnaceWall wall = PointGIMeasureFurnaceWall(gi, ren, scene);
+      const double mean = wall.Mean;
+      const int count = wall.Pixels, nonfinite = wall.NonFinite;
       const double added = mean - previous;
       const double Lk = L1 * std::pow(rho, k - 1);
       previous = mean;

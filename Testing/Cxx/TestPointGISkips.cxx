@@ -23,29 +23,16 @@
 
 int TestPointGISkips(int, char*[])
 {
-  vtkNew<vtkPointGISceneSource> scene;
-  scene->SetScene(vtkPointGISceneSource::CORNELL);
-  scene->SetNumberOfPoints(30000);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(scene->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  vtkPointGIPass::MarkGIProp(actor);
-  vtkNew<vtkPointGIPass> gi;
-  PointGIUseSceneLight(scene, gi);
+  PointGISceneView view = PointGIMakeSceneView(vtkPointGISceneSource::CORNELL, 30000, 96, 72);
+  vtkPointGIPass* gi = view.GI;
+  vtkRenderer* ren = view.Renderer;
+  vtkRenderWindow* win = view.Window;
+  vtkActor* actor = view.Actor;
   gi->SetNumberOfVPLs(64);
   gi->SetBounces(2);
   gi->SetCacheLightStages(false);
-  vtkNew<vtkRenderer> ren;
-  ren->AddActor(actor);
-  ren->SetPass(gi);
-  PointGIUseSceneCamera(scene, ren->GetActiveCamera());
   ren->GetActiveCamera()->Dolly(0.6); // some background in view
   ren->ResetCameraClippingRange();
-  vtkNew<vtkRenderWindow> win;
-  win->SetMultiSamples(0);
-  win->SetSize(96, 72);
-  win->AddRenderer(ren);
   bool ok = true;
   auto expect = [&ok](bool c, const char* what, double v) {
     std::printf("%s: %s (%.3g)\n", c ? "ok  " : "FAIL", what, v);

@@ -47,17 +47,12 @@ int TestPointGISphereFurnace(int argc, char* argv[])
     if (std::string(argv[i]) == "--interleave")
       interleave = std::atoi(argv[i + 1]);
   }
-  vtkNew<vtkPointGISceneSource> scene;
-  scene->SetScene(vtkPointGISceneSource::SPHERE);
-  scene->SetNumberOfPoints(100000);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(scene->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  vtkPointGIPass::MarkGIProp(actor);
-
-  vtkNew<vtkPointGIPass> gi;
-  PointGIUseSceneLight(scene, gi);
+  PointGISceneView view =
+    PointGIMakeSceneView(vtkPointGISceneSource::SPHERE, 100000, 160, 160);
+  vtkPointGISceneSource* scene = view.Scene;
+  vtkPointGIPass* gi = view.GI;
+  vtkRenderer* ren = view.Renderer;
+  vtkRenderWindow* win = view.Window;
   gi->SetBounces(1);
   gi->SetNumberOfVPLs(vpls);
   gi->SetInterleave(interleave);
@@ -67,19 +62,10 @@ int TestPointGISphereFurnace(int argc, char* argv[])
   gi->SetPullPushIterations(pullPush);
   gi->SetISMResolution(ismRes);
   gi->SetISMBias(ismBias);
-  vtkNew<vtkRenderer> ren;
-  ren->AddActor(actor);
-  ren->SetPass(gi);
-  PointGIUseSceneCamera(scene, ren->GetActiveCamera());
-  vtkNew<vtkRenderWindow> win;
-  win->SetMultiSamples(0);
-  win->SetSize(160, 160);
-  win->AddRenderer(ren);
   win->Render();
 
-  std::vector<float> hdr, pos;
-  int w, h, pw, ph;
-  if (!gi->ReadHDRImage(ren, hdr, w, h) || !gi->ReadResource(ren, "camera-position", pos, pw, ph))
+  const PointGIFurnaceWall wall = PointGIMeasureFurnaceWall(gi, ren, scene);
+  if (!wall.Valid)
   {
     std::cerr << "no HDR image\n";
     return EXIT_FAILURE;
@@ -89,38 +75,8 @@ int TestPointGISphereFurnace(int argc, char* argv[])
   const double rho = 0.5, R = 1.0;
   const double phi = intensity * PointGISpotSolidAngle(beam * M_PI / 180, cutoff * M_PI / 180);
   const double L1 = rho * rho * phi / (4 * M_PI * M_PI * R * R);
-  const double* origin = gi->GetPointBuffer()->GetOrigin();
-  double axis[3] = { lf[0] - lp[0], lf[1] - lp[1], lf[2] - lp[2] };
-  double an = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-  double sum = 0, sum2 = 0;
-  int n = 0, nonfinite = 0;
-  for (int i = 0; i < w * h; ++i)
-  {
-    const float* p = &pos[4 * i];
-    if (p[3] <= 0.0f)
-    {
-      continue;
-    }
-    double d[3] = { p[0] + origin[0] - lp[0], p[1] + origin[1] - lp[1], p[2] + origin[2] - lp[2] };
-    double dn = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    double c = (d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2]) / (dn * an);
-    double theta = std::acos(std::max(-1.0, std::min(1.0, c))) * 180 / M_PI;
-    if (theta < cutoff + 10.0)
-    {
-      continue; // the lit cap and a margin around it
-    }
-    double v = hdr[3 * i];
-    if (!std::isfinite(v))
-    {
-      ++nonfinite;
-      continue;
-    }
-    sum += v;
-    sum2 += v * v;
-    ++n;
-  }
-  const double mean = n ? sum / n : 0.0;
-  const double sd = n ? std::sqrt(std::max(0.0, sum2 / n - mean * mean)) : 0.0;
+  const double mean = wall.Mean, sd = wall.Deviation;
+  const int n = wall.Pixels, nonfinite = wall.NonFinite;
   std::printf("furnace: Phi %.6f W, L1 analytic %.6g, measured mean %.6g over %d pixels "
               "(%.2f%% off), spread sd/mean %.2f%%, %d non-finite\n",
     phi, L1, mean, n, 100 * (mean / L1 - 1), 100 * sd / mean, nonfinite);
