@@ -253,8 +253,10 @@ def indirect(opts):
 
 def bounces(opts):
     n = opts.points[0]
+    # --light-orbit: a tiny light move every frame, so that every frame recomputes the
+    # light side (the light-side cache would otherwise make frames 2.. camera-only).
     common = ["--scene", "cornell", "--points", str(n), "--width", str(opts.width),
-              "--height", str(opts.height), "--bounce-threshold", "0"]
+              "--height", str(opts.height), "--bounce-threshold", "0", "--light-orbit", "0.001"]
     plain = sorted(render(common + ["--plain"], opts.frames)["median_frame_ms"]
                    for _ in range(opts.repeats))[opts.repeats // 2]
     rows = []
@@ -285,8 +287,8 @@ def bounces(opts):
     with open(out, "w") as f:
         json.dump({"points": n, "width": opts.width, "height": opts.height, "plain_ms": plain,
                    "frames": opts.frames, "repeats": opts.repeats, "rows": rows}, f, indent=2)
-    print("(median of %d frames, median of %d runs; ratio = frame / plain frame; JSON in %s)"
-          % (opts.frames, opts.repeats, out))
+    print("(every frame recomputes the light side; median of %d frames, median of %d runs; "
+          "ratio = frame / plain frame; JSON in %s)" % (opts.frames, opts.repeats, out))
 
 
 def main():
