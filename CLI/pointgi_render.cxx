@@ -120,6 +120,8 @@ Light transport and display
   --direct-and-previous      VPLs pass on their previous VPL's light and the spot's
                              direct light (the paper's figure 3; 2 shading passes
                              for any bounce count, noisier per bounce)
+  --quad-splats              draw every G-buffer splat as a quad (6 vertices) instead of
+                             point sprites where they fit (for comparison)
   --no-light-cache           recompute the light side (light G-buffer, VPLs, ISMs) every
                              frame instead of only when the light, points or GI
                              settings change
@@ -172,6 +174,7 @@ struct Options
   int Bounces = 3;
   double BounceThreshold = 0.01;
   bool LightCache = true;
+  bool QuadSplats = false;
   long long LightSideBudget = 1000000;
   bool PreviousVPLOnly = true;
   int VPLs = 256;
@@ -468,6 +471,10 @@ Options Parse(int argc, char* argv[])
     else if (a == "--bounce-threshold")
     {
       o.BounceThreshold = num(i, a, 0.0, 1.0);
+    }
+    else if (a == "--quad-splats")
+    {
+      o.QuadSplats = true;
     }
     else if (a == "--no-light-cache")
     {
@@ -880,6 +887,7 @@ int Run(const Options& o)
   gi->SetBounceThreshold(o.BounceThreshold);
   gi->SetPreviousVPLOnly(o.PreviousVPLOnly);
   gi->SetCacheLightStages(o.LightCache);
+  gi->SetPointSpriteSplats(!o.QuadSplats);
   gi->SetLightSidePointBudget(static_cast<vtkIdType>(o.LightSideBudget));
   gi->SetNumberOfVPLs(o.VPLs);
   gi->SetISMResolution(o.ISMRes);

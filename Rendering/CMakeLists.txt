@@ -38,6 +38,7 @@ set(shader_files
   pointgi_indirect_fs.glsl
   pointgi_filter_fs.glsl
   pointgi_visibility.glsl
+  pointgi_splat_size.glsl
   pointgi_vpl_outputs.glsl
   pointgi_redistribute.glsl
   pointgi_redistribute_vs.glsl

@@ -1,5 +1,7 @@
 #include "vtkPointGIFrameResources.h"
 
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderTimer.h"
@@ -13,10 +15,14 @@
 
 #include "pointgi_formulas.h"
 #include "pointgi_gbuffer_fs.h"
+#include "pointgi_splat_size.h"
 #include "pointgi_splat_vs.h"
 #include "pointgi_visibility.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkPointGIFrameResources);
@@ -24,6 +30,10 @@ vtkStandardNewMacro(vtkPointGIFrameResources);
 struct vtkPointGIFrameResources::Internals
 {
   GLuint EmptyVAO = 0;
+  /// Large splats the sprite pass leaves to quads: indirect draw command + index list.
+  GLuint LargeSplatCommand = 0;
+  GLuint LargeSplatList = 0;
+  vtkIdType LargeSplatListSize = 0;
   /// One query per run of the stage in a frame (stages of bounces run several times).
   struct Timer
   {
@@ -418,9 +428,20 @@ void vtkPointGIFrameResources::DrawSplats()
   glBindVertexArray(0);
 }
 
+namespace
+{
+// Largest splat footprint drawn as a point sprite, in pixels (env POINTGI_SPRITE_LIMIT for
+// measurements): above it a quad's tighter coverage costs less than a sprite's square.
+double SpriteLimit()
+{
+  const char* e = std::getenv("POINTGI_SPRITE_LIMIT");
+  return e ? std::max(1.0, std::atof(e)) : 16.0;
+}
+}
+
 //------------------------------------------------------------------------------
-void vtkPointGIFrameResources::RasterizeGBuffer(
-  GBuffer& g, const View& view, int depthMode, bool twoSided, const Light* importanceOf)
+void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, int depthMode,
+  bool twoSided, const Light* importanceOf, bool spritesWanted)
 {
   vtkOpenGLState* ostate = this->Context->GetState();
   ostate->PushFramebufferBindings();
@@ -447,12 +468,38 @@ void vtkPointGIFrameResources::RasterizeGBuffer(
   ostate->vtkglClearDepth(1.0);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-  vtkShaderProgram* program = this->ReadyProgram(pointgi_splat_vs, pointgi_gbuffer_fs);
-  if (program)
+  // The uniforms of both splat paths.
+  float clipToWorld[16];
   {
+    vtkNew<vtkMatrix4x4> m;
+    for (int r = 0; r < 4; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        m->SetElement(r, c, view.WorldToClip[c * 4 + r]);
+      }
+    }
+    m->Invert();
+    for (int r = 0; r < 4; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        clipToWorld[c * 4 + r] = static_cast<float>(m->GetElement(r, c));
+      }
+    }
+  }
+  GLfloat sizeRange[2] = { 1.0f, 1.0f };
+  glGetFloatv(GL_POINT_SIZE_RANGE, sizeRange);
+  const float maxPointSize = std::min(sizeRange[1], static_cast<float>(SpriteLimit()));
+  auto setUniforms = [&](vtkShaderProgram* program, float minQuadSize) {
     SetViewUniforms(program, view);
     program->SetUniformf("uRadiusScale", 1.0f);
     program->SetUniformf("uTargetHeight", static_cast<float>(g.Size[1]));
+    float viewport[2] = { static_cast<float>(g.Size[0]), static_cast<float>(g.Size[1]) };
+    program->SetUniform2f("uViewportSize", viewport);
+    program->SetUniformMatrix4x4("uClipToWorld", clipToWorld);
+    program->SetUniformf("uMaxPointSize", maxPointSize);
+    program->SetUniformf("uMinQuadSize", minQuadSize);
     program->SetUniformi("uDepthMode", depthMode);
     program->SetUniformi("uTwoSided", twoSided ? 1 : 0);
     program->SetUniformi("uImportance", (importanceOf && g.Importance) ? 1 : 0);
@@ -465,6 +512,66 @@ void vtkPointGIFrameResources::RasterizeGBuffer(
       program->SetUniformf("uBeamAngle", importanceOf->BeamAngle);
       program->SetUniformf("uCutoffAngle", importanceOf->CutoffAngle);
     }
+  };
+  const vtkIdType n = this->Points ? this->Points->GetNumberOfPoints() : 0;
+  if (spritesWanted && this->Frame.PointSprites && maxPointSize >= 2.0f && n > 0)
+  {
+    // Pass 1: point sprites; the points too large for them go to a list.
+    Internals& im = *this->Impl;
+    if (!im.LargeSplatCommand)
+    {
+      glGenBuffers(1, &im.LargeSplatCommand);
+      glGenBuffers(1, &im.LargeSplatList);
+    }
+    const GLuint command[4] = { 0, 1, 0, 0 }; // vertex count, instances, first, base instance
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.LargeSplatCommand);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof(command), command, GL_DYNAMIC_DRAW);
+    if (im.LargeSplatListSize != n)
+    {
+      glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.LargeSplatList);
+      glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(n * sizeof(GLuint)), nullptr,
+        GL_DYNAMIC_DRAW);
+      im.LargeSplatListSize = n;
+    }
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, im.LargeSplatCommand);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, im.LargeSplatList);
+    const std::string sprites = std::string("#define PGI_POINT_SPRITES\n") + pointgi_splat_size;
+    if (vtkShaderProgram* program =
+          this->ReadyProgram(pointgi_splat_vs, pointgi_gbuffer_fs, sprites.c_str()))
+    {
+      setUniforms(program, -1.0f);
+      glEnable(GL_PROGRAM_POINT_SIZE);
+      this->DrawPoints();
+      glDisable(GL_PROGRAM_POINT_SIZE);
+    }
+    // Pass 2: the listed points as quads, through an indirect draw whose vertex
+    // count the first pass wrote.
+    glMemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    const std::string large = std::string("#define PGI_LARGE_SPLATS\n") + pointgi_splat_size;
+    if (vtkShaderProgram* program =
+          this->ReadyProgram(pointgi_splat_vs, pointgi_gbuffer_fs, large.c_str()))
+    {
+      setUniforms(program, -1.0f);
+      this->Points->Bind();
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, im.LargeSplatCommand);
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, im.LargeSplatList);
+      if (!im.EmptyVAO)
+      {
+        glGenVertexArrays(1, &im.EmptyVAO);
+      }
+      glBindVertexArray(im.EmptyVAO);
+      glBindBuffer(GL_DRAW_INDIRECT_BUFFER, im.LargeSplatCommand);
+      glDrawArraysIndirect(GL_TRIANGLES, nullptr);
+      glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+      glBindVertexArray(0);
+    }
+    ++this->SpritePasses;
+  }
+  else if (vtkShaderProgram* program =
+             this->ReadyProgram(pointgi_splat_vs, pointgi_gbuffer_fs, pointgi_splat_size))
+  {
+    setUniforms(program, -1.0f); // quads for every point
     this->DrawSplats();
   }
   ostate->PopFramebufferBindings();
@@ -697,6 +804,13 @@ void vtkPointGIFrameResources::ReleaseGraphicsResources(vtkWindow* win)
   {
     glDeleteVertexArrays(1, &this->Impl->EmptyVAO);
     this->Impl->EmptyVAO = 0;
+  }
+  if (this->Impl->LargeSplatCommand)
+  {
+    glDeleteBuffers(1, &this->Impl->LargeSplatCommand);
+    glDeleteBuffers(1, &this->Impl->LargeSplatList);
+    this->Impl->LargeSplatCommand = this->Impl->LargeSplatList = 0;
+    this->Impl->LargeSplatListSize = 0;
   }
   for (auto& cp : this->Impl->ComputePrograms)
   {

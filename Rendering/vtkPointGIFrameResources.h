@@ -126,6 +126,12 @@ public:
      * its area); 1 = all points. See vtkPointGIPass::LightSidePointBudget.
      */
     int LightSideStride = 1;
+    /**
+     * Splats as point sprites (one vertex each; the fragment shader intersects
+     * the pixel's ray with the disk) where their footprint fits the context's
+     * point size, as quads (6 vertices) elsewhere. See RasterizeGBuffer.
+     */
+    bool PointSprites = true;
   };
 
   //@{
@@ -233,14 +239,28 @@ public:
   /// Draw all points as splats (6 vertices each) with the bound program.
   void DrawSplats();
 
+  /// Number of G-buffer rasterizations that used point sprites (for tests).
+  int SpritePasses = 0;
+
   /**
    * Clear a G-buffer and rasterize all points into it as splats seen from
    * `view` (depthMode 0: view-axis depth, 1: distance to the eye; twoSided: flip
    * back-facing splats instead of culling them). Shared by the
    * camera and light G-buffer stages.
+   *
+   * With `sprites` (and Frame.PointSprites), the splats whose footprint is at
+   * most 16 pixels (pgiSplatPixelSize) are drawn as point sprites: one vertex
+   * each, the fragment shader intersecting the pixel's ray with the disk for
+   * the position, normal and depth written to the targets; the depth test uses
+   * the splat centre's depth (no gl_FragDepth, which would disable early depth
+   * testing), so where two surfaces cross within a splat radius the nearer
+   * centre wins. The larger splats go to a list that a second pass draws as
+   * quads (indirect draw). Measured on llvmpipe, 1M points at 1280 x 720: the
+   * camera G-buffer 405 ms instead of 636; the light G-buffer (large splats
+   * near the light, and exact depths matter for shadows) stays on quads.
    */
   void RasterizeGBuffer(GBuffer& g, const View& view, int depthMode, bool twoSided,
-    const Light* importanceOf = nullptr);
+    const Light* importanceOf = nullptr, bool sprites = false);
 
   /// The ISM atlas the indirect stage reads (filled level 0, or the raw one).
   vtkTextureObject* GetShadingISM();

@@ -680,6 +680,7 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
     r->Frame.Direct = this->DirectLighting;
     r->Frame.IndirectVisibility = this->IndirectVisibility;
     r->Frame.DiffuseOnly = pts->GetMaximumSpecular() <= 0.0 && !this->ForceSpecularPath;
+    r->Frame.PointSprites = this->PointSpriteSplats;
     const vtkIdType budget = this->LightSidePointBudget;
     r->Frame.LightSideStride = (budget > 0 && pts->GetNumberOfPoints() > budget)
       ? static_cast<int>((pts->GetNumberOfPoints() + budget - 1) / budget)

@@ -396,6 +396,20 @@ public:
 
   //@{
   /**
+   * Draw the camera G-buffer's small splats (footprint up to 16 pixels) as
+   * point sprites: one vertex per point instead of a 6-vertex quad, the
+   * fragment shader intersecting each pixel's ray with the disk (see
+   * vtkPointGIFrameResources::RasterizeGBuffer). Default on: on llvmpipe, 1M
+   * points at 1280 x 720, the camera G-buffer takes 405 ms instead of 636. Off
+   * draws every splat as a quad.
+   */
+  vtkSetMacro(PointSpriteSplats, bool);
+  vtkGetMacro(PointSpriteSplats, bool);
+  vtkBooleanMacro(PointSpriteSplats, bool);
+  //@}
+
+  //@{
+  /**
    * Testing: build the shaders with the specular lobe even when no point has
    * specular albedo (by default such frames use diffuse-only shaders). Default off.
    */
@@ -479,6 +493,7 @@ protected:
   bool CacheLightStages = true;
   vtkIdType LightSidePointBudget = 1000000;
   bool ForceSpecularPath = false;
+  bool PointSpriteSplats = true;
   bool LastFrameReusedLight = false;
   int LastBouncesRun = 0;
   std::vector<double> LastBounceFlux;

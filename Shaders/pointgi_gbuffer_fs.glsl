@@ -21,8 +21,20 @@
 // VPL seeding samples texels in proportion to it; the VPLs carry
 // I * g / (N p), which keeps the estimator unbiased for any importance.
 
+#ifdef PGI_POINT_SPRITES
+// Point-sprite path: the pixel's ray meets the splat's plane at vWorld; outside
+// the disk the fragment is discarded. The depth test keeps the sprite's (its
+// centre's) depth: writing gl_FragDepth would turn off early depth testing,
+// which costs more than the sprites save (vtkPointGIFrameResources::RasterizeGBuffer).
+flat in vec3 vCenter;
+flat in float vRadius;
+uniform mat4 uClipToWorld;
+uniform vec2 uViewportSize;
+uniform int uOrtho;
+#else
 in vec2 vLocal;
 in vec3 vWorld;
+#endif
 flat in vec3 vNormal;
 flat in vec4 vAlbedoShininess;
 flat in float vKs;
@@ -44,10 +56,28 @@ layout(location = 3) out vec4 outImportance;
 
 void main()
 {
+#ifdef PGI_POINT_SPRITES
+  vec2 ndc = gl_FragCoord.xy / uViewportSize * 2.0 - 1.0;
+  vec4 a = uClipToWorld * vec4(ndc, 0.9, 1.0); // far from the eye: a well-conditioned direction
+  vec3 ro = (uOrtho == 1) ? a.xyz / a.w : uEye;
+  vec3 rd = (uOrtho == 1) ? uViewDir : normalize(a.xyz / a.w - uEye);
+  float denom = dot(rd, vNormal);
+  if (abs(denom) < 1e-7)
+  {
+    discard;
+  }
+  vec3 vWorld = ro + (dot(vCenter - ro, vNormal) / denom) * rd;
+  vec3 dl = vWorld - vCenter;
+  if (dot(dl, dl) > vRadius * vRadius)
+  {
+    discard;
+  }
+#else
   if (dot(vLocal, vLocal) > 1.0)
   {
     discard;
   }
+#endif
   float depth = (uDepthMode == 1) ? length(vWorld - uEye) : dot(vWorld - uEye, uViewDir);
   outAlbedo = vec4(vAlbedoShininess.rgb, vKs);
   outNormal = vec4(vNormal, vAlbedoShininess.a);

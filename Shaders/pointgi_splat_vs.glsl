@@ -27,9 +27,30 @@ uniform int uOrtho;          // 1 for a parallel projection
 uniform float uRadiusScale;  // user splat size scale
 uniform float uTargetHeight; // target height in pixels (0: no minimum splat size)
 uniform int uTwoSided;       // 1: flip back-facing splats, 0: cull them
+uniform vec2 uViewportSize;  // target size in pixels
+// Point sprites (PGI_POINT_SPRITES defined): one vertex per point, drawn as a
+// GL_POINT of pgiSplatPixelSize pixels; the fragment shader intersects each
+// pixel's ray with the splat's disk. Points whose footprint exceeds
+// uMaxPointSize are culled here and drawn by the quad path, which in turn
+// culls the points at most uMinQuadSize pixels wide (-1: draws all).
+// The sprite pass appends the points it leaves to the quad path to a list
+// whose length (x 6 vertices) is the count of the quad pass's indirect draw;
+// the quad pass (PGI_LARGE_SPLATS) draws only those. Without either define the
+// quad path draws every point (uMinQuadSize -1) or those the sprites left.
+uniform float uMaxPointSize;
+uniform float uMinQuadSize;
+#if defined(PGI_POINT_SPRITES) || defined(PGI_LARGE_SPLATS)
+layout(std430, binding = 4) buffer PointGILargeSplatDraw { uint pgiLargeVertexCount; uint pgiLargeInstances; uint pgiLargeFirst; uint pgiLargeBase; };
+layout(std430, binding = 5) buffer PointGILargeSplats { uint pgiLargeList[]; };
+#endif
 
+#ifdef PGI_POINT_SPRITES
+flat out vec3 vCenter;       // splat centre, relative to the origin
+flat out float vRadius;
+#else
 out vec2 vLocal;             // position in the splat, unit disk
 out vec3 vWorld;             // world position relative to the origin
+#endif
 flat out vec3 vNormal;
 flat out vec4 vAlbedoShininess;
 flat out float vKs;
@@ -38,10 +59,39 @@ flat out float vFlipped;     // 1 when the normal was flipped to face the eye
 const vec2 pgiCorners[6] = vec2[](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(1.0, 1.0),
   vec2(-1.0, -1.0), vec2(1.0, 1.0), vec2(-1.0, 1.0));
 
+void pgiCullSplat(vec3 n)
+{
+  gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume: culled
+  gl_PointSize = 1.0;
+#ifdef PGI_POINT_SPRITES
+  vCenter = vec3(0.0);
+  vRadius = 0.0;
+#else
+  vLocal = vec2(2.0);
+  vWorld = vec3(0.0);
+#endif
+  vNormal = n;
+  vAlbedoShininess = vec4(0.0);
+  vKs = 0.0;
+}
+
 void main()
 {
+#ifdef PGI_POINT_SPRITES
+  int id = gl_VertexID;
+  vec2 corner = vec2(0.0);
+#elif defined(PGI_LARGE_SPLATS)
+  if (gl_VertexID / 6 >= pgiLargeList.length())
+  {
+    pgiCullSplat(vec3(0.0, 0.0, 1.0));
+    return;
+  }
+  int id = int(pgiLargeList[gl_VertexID / 6]);
+  vec2 corner = pgiCorners[gl_VertexID - 6 * (gl_VertexID / 6)];
+#else
   int id = gl_VertexID / 6;
   vec2 corner = pgiCorners[gl_VertexID - 6 * id];
+#endif
   vec4 pr = pgiPosRadius[id];
   vec4 nk = pgiNormalKs[id];
 
@@ -56,12 +106,7 @@ void main()
   {
     if (uTwoSided == 0)
     {
-      gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume: culled
-      vLocal = vec2(2.0);
-      vWorld = pr.xyz;
-      vNormal = n;
-      vAlbedoShininess = vec4(0.0);
-      vKs = 0.0;
+      pgiCullSplat(n);
       return;
     }
     n = -n;
@@ -86,11 +131,34 @@ void main()
       uWorldToClip[3][3];
     r = max(r, 1.5 * max(cw, 0.0) / (uTargetHeight * max(p11, 1e-30)));
   }
+  float size = pgiSplatPixelSize(uWorldToClip, uViewportSize, uEye, uViewDir, uOrtho, pr.xyz, r);
+#ifdef PGI_POINT_SPRITES
+  if (size < 0.0 || size > uMaxPointSize)
+  {
+    uint slot = atomicAdd(pgiLargeVertexCount, 6u) / 6u;
+    if (slot < uint(pgiLargeList.length()))
+    {
+      pgiLargeList[slot] = uint(id);
+    }
+    pgiCullSplat(n); // the quad pass draws it
+    return;
+  }
+  vCenter = pr.xyz;
+  vRadius = r;
+  gl_PointSize = size;
+  gl_Position = uWorldToClip * vec4(pr.xyz, 1.0);
+#else
+  if (size >= 0.0 && size <= uMinQuadSize)
+  {
+    pgiCullSplat(n); // the point-sprite path drew it
+    return;
+  }
   vec3 w = pr.xyz + r * (corner.x * t1 + corner.y * t2);
   vLocal = corner;
   vWorld = w;
+  gl_Position = uWorldToClip * vec4(w, 1.0);
+#endif
   vNormal = n;
   vAlbedoShininess = pgiAlbedoShininess[id];
   vKs = nk.w;
-  gl_Position = uWorldToClip * vec4(w, 1.0);
 }
