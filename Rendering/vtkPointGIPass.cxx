@@ -274,6 +274,12 @@ vtkIdType vtkPointGIPass::GetNumberOfGIPoints() const
 }
 
 //------------------------------------------------------------------------------
+int vtkPointGIPass::GetNumberOfSpritePasses() const
+{
+  return this->Impl->Resources->SpritePasses;
+}
+
+//------------------------------------------------------------------------------
 vtkPointGIPointBuffer* vtkPointGIPass::GetPointBuffer() const
 {
   return this->Impl->Points;

@@ -417,6 +417,9 @@ public:
   vtkGetMacro(ForceSpecularPath, bool);
   //@}
 
+  /// Number of G-buffer rasterizations so far that used point sprites (PointSpriteSplats).
+  int GetNumberOfSpritePasses() const;
+
   /// Whether the last frame reused the cached light side (no light-side stage ran).
   bool GetLastFrameReusedLight() const { return this->LastFrameReusedLight; }
 

@@ -13,6 +13,7 @@ set(plain_tests
   TestPointGILightCache
   TestPointGISkips
   TestPointGIGlossyHighlight
+  TestPointGISplatSprites
   TestPointGIVPLReference
   TestPointGIISMUnits
   TestPointGIVPLSeeding
