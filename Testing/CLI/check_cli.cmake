@@ -2,6 +2,8 @@
 #   -DCOMMAND="exe;arg;..." -DEXPECT_RC=<int> -DEXPECT_REGEX=<regex on stdout+stderr>
 #   [-DEXPECT_FILES="a;b"] [-DJSON=<file> -DJSON_KEYS="k1;k2"] [-DJSON_VALUES="k1=v1;k2=v2"]
 #   (a JSON_VALUES key "a.b" is member b of object a)
+#   [-DCOUNT_REGEX=<regex> -DCOUNT_MAX=<n>]  at most n matches of COUNT_REGEX (no message flood)
+# Also used by the stress tests (Testing/Stress).
 execute_process(COMMAND ${COMMAND}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 300)
 set(all "${out}${err}")
@@ -12,8 +14,16 @@ endif ()
 if (DEFINED EXPECT_REGEX AND NOT all MATCHES "${EXPECT_REGEX}")
   message(FATAL_ERROR "output does not match '${EXPECT_REGEX}'")
 endif ()
-if (all MATCHES "Segmentation|Aborted|core dumped|terminate called")
-  message(FATAL_ERROR "the command crashed")
+if (all MATCHES "Segmentation|Aborted|core dumped|terminate called|non-finite value")
+  message(FATAL_ERROR "the command crashed or wrote a non-finite HDR value")
+endif ()
+if (DEFINED COUNT_REGEX)
+  string(REGEX MATCHALL "${COUNT_REGEX}" hits "${all}")
+  list(LENGTH hits n)
+  message("'${COUNT_REGEX}' occurs ${n} time(s)")
+  if (n GREATER COUNT_MAX)
+    message(FATAL_ERROR "'${COUNT_REGEX}' occurs ${n} times (at most ${COUNT_MAX}): a flood")
+  endif ()
 endif ()
 foreach (f IN LISTS EXPECT_FILES)
   if (NOT EXISTS "${f}")

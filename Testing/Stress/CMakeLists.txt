@@ -61,7 +61,7 @@ function (pointgi_stress_cli name rc regex count_regex count_max)
     COMMAND ${CMAKE_COMMAND}
       "-DCOMMAND=${ARGN}" "-DEXPECT_RC=${rc}" "-DEXPECT_REGEX=${regex}"
       "-DCOUNT_REGEX=${count_regex}" "-DCOUNT_MAX=${count_max}"
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/check_stress_cli.cmake")
+      -P "${PROJECT_SOURCE_DIR}/Testing/CLI/check_cli.cmake")
   set_tests_properties(PointGI.Stress.CLI.${name} PROPERTIES LABELS "stress"
     FIXTURES_REQUIRED stress_data TIMEOUT 120)
 endfunction ()
