@@ -33,6 +33,7 @@ set(shader_files
   pointgi_vpl_seed_fs.glsl
   pointgi_ism_vs.glsl
   pointgi_ism_fs.glsl
+  pointgi_ism_splat.glsl
   pointgi_ism_cs.glsl
   pointgi_pullpush_fs.glsl
   pointgi_indirect_fs.glsl

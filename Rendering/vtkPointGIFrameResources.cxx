@@ -42,7 +42,7 @@ struct vtkPointGIFrameResources::Internals
   };
   std::map<std::string, Timer> Timers;
   /// Compute programs (ReadyComputeProgram), by source.
-  std::map<const char*, GLuint> ComputePrograms;
+  std::map<std::pair<const char*, const char*>, GLuint> ComputePrograms;
 };
 
 //------------------------------------------------------------------------------
@@ -304,10 +304,10 @@ vtkShaderProgram* vtkPointGIFrameResources::ReadyProgram(
 }
 
 //------------------------------------------------------------------------------
-unsigned int vtkPointGIFrameResources::ReadyComputeProgram(const char* cs)
+unsigned int vtkPointGIFrameResources::ReadyComputeProgram(const char* cs, const char* library)
 {
   this->Context->GetShaderCache()->ReleaseCurrentShader();
-  auto it = this->Impl->ComputePrograms.find(cs);
+  auto it = this->Impl->ComputePrograms.find(std::make_pair(cs, library));
   if (it != this->Impl->ComputePrograms.end())
   {
     glUseProgram(it->second);
@@ -317,6 +317,11 @@ unsigned int vtkPointGIFrameResources::ReadyComputeProgram(const char* cs)
   src += pointgi_formulas;
   src += "\n";
   src += pointgi_visibility;
+  if (library)
+  {
+    src += "\n";
+    src += library;
+  }
   src += "\n#line 1\n";
   src += cs;
   const char* text = src.c_str();
@@ -349,7 +354,7 @@ unsigned int vtkPointGIFrameResources::ReadyComputeProgram(const char* cs)
     vtkErrorMacro("A PointGI compute shader failed to compile or link:\n" << log.data());
   }
   glDeleteShader(shader); // the program keeps it while attached
-  this->Impl->ComputePrograms[cs] = program; // 0 too: do not retry every frame
+  this->Impl->ComputePrograms[std::make_pair(cs, library)] = program; // 0 too: do not retry every frame
   if (program)
   {
     glUseProgram(program);

@@ -219,7 +219,7 @@ public:
    * cache's current program first (the cache would otherwise skip re-binding
    * it). Returns 0 (and reports the compiler log) on failure.
    */
-  unsigned int ReadyComputeProgram(const char* computeSource);
+  unsigned int ReadyComputeProgram(const char* computeSource, const char* library = nullptr);
 
   /**
    * Bind the shadow map and set the uniforms of pgiShadowVisibility

@@ -12,6 +12,7 @@
 
 #include "pointgi_ism_cs.h"
 #include "pointgi_ism_fs.h"
+#include "pointgi_ism_splat.h"
 #include "pointgi_ism_vs.h"
 
 #include <algorithm>
@@ -39,7 +40,7 @@ vtkPointGIISMPass::vtkPointGIISMPass()
 bool vtkPointGIISMPass::SplatCompute(int tiles, int res, int atlas, double maxDistance)
 {
   vtkPointGIFrameResources* r = this->Resources;
-  const GLuint prog = r->ReadyComputeProgram(pointgi_ism_cs);
+  const GLuint prog = r->ReadyComputeProgram(pointgi_ism_cs, pointgi_ism_splat);
   if (!prog)
   {
     return false;
@@ -148,7 +149,7 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
     this->LastUsedCompute = true;
     count = 0; // done
   }
-  vtkShaderProgram* p = count > 0 ? r->ReadyProgram(pointgi_ism_vs, pointgi_ism_fs) : nullptr;
+  vtkShaderProgram* p = count > 0 ? r->ReadyProgram(pointgi_ism_vs, pointgi_ism_fs, pointgi_ism_splat) : nullptr;
   if (p && count > 0)
   {
     vtkTextureObject* vpos = r->VPLs.Textures[0];

@@ -1,51 +1,29 @@
-// PointGI imperfect shadow maps: a splat writes, per texel, the distance from
+// PointGI imperfect shadow maps, raster path: a splat writes, per texel, the
+// distance pgiISMTexelDistance gives (Shaders/pointgi_ism_splat.glsl): from
 // the VPL to the point's tangent plane along the texel's direction, only inside
 // the point's disk and inside its own tile (point sprites would otherwise bleed
-// into neighbouring tiles). See Shaders/pointgi_ism_vs.glsl.
+// into neighbouring tiles).
 flat in vec4 vTile;
 flat in vec3 vPoint;
 flat in vec3 vPointN;
 flat in vec3 vVPLN;
-flat in float vDiskRadius;
-uniform float uMaxDistance;
+flat in vec2 vDiskSize;
 layout(location = 0) out vec4 outDistance;
 void main()
 {
-  vec2 p = gl_FragCoord.xy;
-  if (p.x < vTile.x || p.y < vTile.y || p.x >= vTile.z || p.y >= vTile.w)
+  pgiISMSplat sp;
+  sp.tile = vTile.xy;
+  sp.pixel = vTile.zw;
+  sp.d = vPoint;
+  sp.nP = vPointN;
+  sp.nY = vVPLN;
+  sp.diskRadius = vDiskSize.x;
+  sp.size = vDiskSize.y;
+  sp.dist = length(vPoint);
+  float dist = pgiISMTexelDistance(sp, gl_FragCoord.xy, 2.0 * gl_PointCoord - 1.0);
+  if (dist < 0.0)
   {
     discard;
-  }
-  float dist = length(vPoint);
-  if (dot(vPointN, vPointN) > 0.25)
-  {
-    vec2 m = (p - vTile.xy) / uTileResolution * 2.0 - 1.0;
-    if (dot(m, m) > 1.0)
-    {
-      discard;
-    }
-    vec3 dir = pgiParaboloidUnproject(m, vVPLN);
-    float den = dot(dir, vPointN);
-    if (abs(den) > 1e-4)
-    {
-      float t = dot(vPoint, vPointN) / den;
-      if (t > 0.0)
-      {
-        if (length(dir * t - vPoint) > vDiskRadius)
-        {
-          discard;
-        }
-        dist = t;
-      }
-    }
-  }
-  else
-  {
-    vec2 q = 2.0 * gl_PointCoord - 1.0;
-    if (dot(q, q) > 1.0)
-    {
-      discard; // round splats for points without a normal
-    }
   }
   outDistance = vec4(dist, 0.0, 0.0, 1.0);
   gl_FragDepth = clamp(dist / uMaxDistance, 0.0, 1.0);
