@@ -13,30 +13,11 @@
 
 int TestPointGICornellDirect(int argc, char* argv[])
 {
-  vtkNew<vtkPointGISceneSource> scene;
-  scene->SetScene(vtkPointGISceneSource::CORNELL);
-  scene->SetNumberOfPoints(60000);
-
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(scene->GetOutputPort());
-  mapper->ScalarVisibilityOff();
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  vtkPointGIPass::MarkGIProp(actor);
-
-  vtkNew<vtkRenderer> ren;
-  ren->AddActor(actor);
-  vtkNew<vtkPointGIPass> gi;
-  PointGIUseSceneLight(scene, gi);
+  PointGISceneView view = PointGIMakeSceneView(vtkPointGISceneSource::CORNELL, 60000, 320, 240);
+  vtkPointGIPass* gi = view.GI;
+  vtkRenderWindow* win = view.Window;
+  view.Actor->GetMapper()->ScalarVisibilityOff();
   gi->SetBounces(0); // direct light only
-  ren->SetPass(gi);
-
-  PointGIUseSceneCamera(scene, ren->GetActiveCamera());
-
-  vtkNew<vtkRenderWindow> win;
-  win->SetMultiSamples(0);
-  win->SetSize(320, 240);
-  win->AddRenderer(ren);
   win->Render();
   if (!gi->GetLastFrameRanGI())
   {

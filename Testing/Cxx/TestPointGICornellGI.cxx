@@ -33,29 +33,14 @@ int TestPointGICornellGI(int argc, char* argv[])
       bounces = std::atoi(argv[i + 1]);
     }
   }
-  vtkNew<vtkPointGISceneSource> scene;
-  scene->SetScene(vtkPointGISceneSource::CORNELL);
-  scene->SetNumberOfPoints(60000);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(scene->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  vtkPointGIPass::MarkGIProp(actor);
-
-  vtkNew<vtkRenderer> ren;
-  ren->AddActor(actor);
-  vtkNew<vtkPointGIPass> gi;
-  PointGIUseSceneLight(scene, gi);
+  PointGISceneView view = PointGIMakeSceneView(vtkPointGISceneSource::CORNELL, 60000, 320, 240);
+  vtkPointGIPass* gi = view.GI;
+  vtkRenderer* ren = view.Renderer;
+  vtkRenderWindow* win = view.Window;
   gi->SetBounces(bounces);
   gi->SetBounceThreshold(0.0);
   gi->SetNumberOfVPLs(256);
   gi->SetInterleave(interleave);
-  ren->SetPass(gi);
-  PointGIUseSceneCamera(scene, ren->GetActiveCamera());
-  vtkNew<vtkRenderWindow> win;
-  win->SetMultiSamples(0);
-  win->SetSize(320, 240);
-  win->AddRenderer(ren);
   win->Render();
 
   std::vector<float> hdr;

@@ -102,30 +102,16 @@ int TestPointGIISMUnits(int, char*[])
   }
 
   // (b) pull-push
-  vtkNew<vtkPointGISceneSource> scene;
-  scene->SetScene(vtkPointGISceneSource::SPHERE);
-  scene->SetNumberOfPoints(30000);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(scene->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  vtkPointGIPass::MarkGIProp(actor);
-  vtkNew<vtkPointGIPass> gi;
-  PointGIUseSceneLight(scene, gi);
+  PointGISceneView view = PointGIMakeSceneView(vtkPointGISceneSource::SPHERE, 30000, 64, 64);
+  vtkPointGIPass* gi = view.GI;
+  vtkRenderer* ren = view.Renderer;
+  vtkRenderWindow* win = view.Window;
   const int NV = 64, R = 64;
   gi->SetBounces(1);
   gi->SetNumberOfVPLs(NV);
   gi->SetISMResolution(R);
   gi->SetPullPushIterations(2);
   gi->SetDirectLighting(false);
-  vtkNew<vtkRenderer> ren;
-  ren->AddActor(actor);
-  ren->SetPass(gi);
-  PointGIUseSceneCamera(scene, ren->GetActiveCamera());
-  vtkNew<vtkRenderWindow> win;
-  win->SetMultiSamples(0);
-  win->SetSize(64, 64);
-  win->AddRenderer(ren);
   win->Render();
   std::vector<float> raw, ism;
   int rw = 0, rh = 0, fw = 0, fh = 0;

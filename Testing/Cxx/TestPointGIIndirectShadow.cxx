@@ -36,16 +36,11 @@ const double ShadowBound = 0.25; // measured 0.073 (60k points, 256 VPLs)
 
 int TestPointGIIndirectShadow(int, char*[])
 {
-  vtkNew<vtkPointGISceneSource> scene;
-  scene->SetScene(vtkPointGISceneSource::CORNELL);
-  scene->SetNumberOfPoints(60000);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(scene->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  vtkPointGIPass::MarkGIProp(actor);
-
-  vtkNew<vtkPointGIPass> gi;
+  PointGISceneView view = PointGIMakeSceneView(vtkPointGISceneSource::CORNELL, 60000, 128, 128);
+  vtkPointGISceneSource* scene = view.Scene;
+  vtkPointGIPass* gi = view.GI;
+  vtkRenderer* ren = view.Renderer;
+  vtkRenderWindow* win = view.Window;
   const double zc = -0.2;
   gi->SetLightMode(vtkPointGIPass::LIGHT_EXPLICIT);
   gi->SetLightPosition(0.2, 1.4, zc);
@@ -58,18 +53,11 @@ int TestPointGIIndirectShadow(int, char*[])
   gi->SetInterleave(1);
   gi->SetFilter(false);
   gi->SetDirectLighting(false);
-  vtkNew<vtkRenderer> ren;
-  ren->AddActor(actor);
-  ren->SetPass(gi);
   vtkCamera* cam = ren->GetActiveCamera();
   cam->SetPosition(-0.85, 1.9, -0.2);
   cam->SetFocalPoint(-0.85, 0.0, -0.2);
   cam->SetViewUp(1, 0, 0);
   cam->SetViewAngle(70.0);
-  vtkNew<vtkRenderWindow> win;
-  win->SetMultiSamples(0);
-  win->SetSize(128, 128);
-  win->AddRenderer(ren);
 
   const std::vector<PointGITestRect> rects = PointGITestSceneRects(scene);
   const glm::dvec3 disk(1.0, 1.4, zc);

@@ -66,31 +66,17 @@ glm::vec3 V3(const std::vector<float>& a, int i)
 int TestPointGIVPLReference(int, char*[])
 {
   const int W = 128, H = 128, NV = 64;
-  vtkNew<vtkPointGISceneSource> scene;
-  scene->SetScene(vtkPointGISceneSource::CORNELL);
-  scene->SetNumberOfPoints(40000);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(scene->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  vtkPointGIPass::MarkGIProp(actor);
-
-  vtkNew<vtkPointGIPass> gi;
-  PointGIUseSceneLight(scene, gi);
+  PointGISceneView view = PointGIMakeSceneView(vtkPointGISceneSource::CORNELL, 40000, W, H);
+  vtkPointGISceneSource* scene = view.Scene;
+  vtkPointGIPass* gi = view.GI;
+  vtkRenderer* ren = view.Renderer;
+  vtkRenderWindow* win = view.Window;
   gi->SetBounces(1);
   gi->SetNumberOfVPLs(NV);
   gi->SetInterleave(1);
   gi->SetFilter(false);
   gi->SetDirectLighting(false);
   gi->SetIndirectVisibility(false);
-  vtkNew<vtkRenderer> ren;
-  ren->AddActor(actor);
-  ren->SetPass(gi);
-  PointGIUseSceneCamera(scene, ren->GetActiveCamera());
-  vtkNew<vtkRenderWindow> win;
-  win->SetMultiSamples(0);
-  win->SetSize(W, H);
-  win->AddRenderer(ren);
   win->Render();
 
   Frame f;
