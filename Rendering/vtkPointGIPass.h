@@ -203,13 +203,13 @@ public:
    * VPL transport across bounces (see Shaders/pointgi_redistribute.glsl for
    * both estimators). On (default): a VPL passes on only what came from its
    * previous VPL (Knecht's chain) and every set shades the camera (K shading
-   * passes): each bounce is its own estimate, within 1% of the analytic value
+   * passes): each bounce is its own estimate, within about 2% of the analytic value
    * per bounce on the sphere furnace. Off: every VPL caches both the light
    * reaching it from its previous VPL and the light reaching it directly from
    * the spot (the paper's figure 3) and passes both on; the camera is shaded
    * by the first and the last set only (2 shading passes for any bounce
    * count). Both converge to the same image; off is cheaper from 3 bounces on
-   * but noisier per bounce (measured: up to 8% per bounce, 1.4% in the sum of
+   * but noisier per bounce (measured: up to 9% per bounce, 1.7% in the sum of
    * 4, on the furnace with 256 VPLs), hence the default.
    */
   vtkSetMacro(PreviousVPLOnly, bool);

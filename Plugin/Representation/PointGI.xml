@@ -279,7 +279,7 @@
                          default_values="1"
                          panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>On (default): VPLs pass on only the light of their previous VPL (Knecht's chain; every bounce shades the image, one shading pass per bounce; within 1% per bounce on the sphere furnace). Off: they pass on that plus the spot's direct light (the paper's figure 3; two shading passes whatever the bounce count, cheaper from 3 bounces on, noisier per bounce). Both converge to the same image.</Documentation>
+        <Documentation>On (default): VPLs pass on only the light of their previous VPL (Knecht's chain; every bounce shades the image, one shading pass per bounce; within about 2% per bounce on the sphere furnace). Off: they pass on that plus the spot's direct light (the paper's figure 3; two shading passes whatever the bounce count, cheaper from 3 bounces on, noisier per bounce). Both converge to the same image.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="GIVPLs"
