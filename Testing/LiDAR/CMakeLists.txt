@@ -18,6 +18,18 @@ if (POINTGI_PVPYTHON)
   endforeach ()
 endif ()
 
+# File > Open in the GUI: the GUI process's reader factory picks our reader.
+find_program(POINTGI_PARAVIEW NAMES paraview HINTS /usr/bin)
+if (POINTGI_PARAVIEW)
+  add_test(NAME PointGI.LiDAR.TestLiDARGUIOpen
+    COMMAND ${CMAKE_COMMAND} "-DPARAVIEW=${POINTGI_PARAVIEW}"
+      "-DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/TestLiDARGUIOpen.py" "-DPLUGIN=$<TARGET_FILE:PointGI>"
+      "-DTILE=${_tile}" "-DRESULT=${_tmp}/gui_open.txt"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/check_lidar_gui.cmake")
+  set_tests_properties(PointGI.LiDAR.TestLiDARGUIOpen PROPERTIES
+    LABELS "lidar" TIMEOUT 180 FAIL_REGULAR_EXPRESSION "FAILED:")
+endif ()
+
 # CRS extraction (WKT VLR, GeoTIFF keys, none) in the venv Python that decodes LAS.
 set(_lidar_python "${PROJECT_SOURCE_DIR}/.venv/bin/python")
 if (EXISTS "${_lidar_python}")
