@@ -164,32 +164,63 @@ struct Options
        HasIntensity = false;
   double LightPos[3], LightFocal[3], Cutoff = 45, Beam = 35, Intensity = 1;
   double LightColor[3] = { 1, 1, 1 };
-  bool Shadows = true;
-  int ShadowRes = 1024;
   std::string AlbedoArray;
   bool HasAlbedoColor = false;
   double AlbedoColor[3] = { 0.7, 0.7, 0.7 };
   double SplatScale = 1.0;
-  bool TwoSided = false;
-  int Bounces = 3;
-  double BounceThreshold = 0.01;
-  bool LightCache = true;
-  bool QuadSplats = false;
-  long long LightSideBudget = 1000000;
-  bool PreviousVPLOnly = true;
-  int VPLs = 256;
-  int ISMRes = 64;
-  int Interleave = 4;
-  int PullPush = 2;
-  double ISMBias = 0.03;
-  double Clamp = 8.0;
-  bool Filter = true;
-  bool Direct = true;
-  bool IndirectVisibility = true;
-  double Exposure = 1.0;
-  std::string ToneMapping = "aces";
   std::string Preset = "custom";
+  // The GI settings; their defaults are the pass's own (DefaultOptions()).
+  bool Shadows;
+  int ShadowRes;
+  bool TwoSided;
+  int Bounces;
+  double BounceThreshold;
+  bool LightCache;
+  bool QuadSplats;
+  long long LightSideBudget;
+  bool PreviousVPLOnly;
+  int VPLs;
+  int ISMRes;
+  int Interleave;
+  int PullPush;
+  double ISMBias;
+  double Clamp;
+  bool Filter;
+  bool Direct;
+  bool IndirectVisibility;
+  double Exposure;
+  std::string ToneMapping;
 };
+
+// The options before any flag: the GI settings' defaults are read from a
+// default vtkPointGIPass, so they are documented and defined in one place
+// (Rendering/vtkPointGIPass.h).
+Options DefaultOptions()
+{
+  Options o;
+  vtkNew<vtkPointGIPass> d;
+  o.Shadows = d->GetShadows();
+  o.ShadowRes = d->GetShadowMapResolution();
+  o.TwoSided = d->GetTwoSided();
+  o.Bounces = d->GetBounces();
+  o.BounceThreshold = d->GetBounceThreshold();
+  o.LightCache = d->GetCacheLightStages();
+  o.QuadSplats = !d->GetPointSpriteSplats();
+  o.LightSideBudget = d->GetLightSidePointBudget();
+  o.PreviousVPLOnly = d->GetPreviousVPLOnly();
+  o.VPLs = d->GetNumberOfVPLs();
+  o.ISMRes = d->GetISMResolution();
+  o.Interleave = d->GetInterleave();
+  o.PullPush = d->GetPullPushIterations();
+  o.ISMBias = d->GetISMBias();
+  o.Clamp = d->GetGeometryClamp();
+  o.Filter = d->GetFilter();
+  o.Direct = d->GetDirectLighting();
+  o.IndirectVisibility = d->GetIndirectVisibility();
+  o.Exposure = d->GetExposure();
+  o.ToneMapping = vtkPointGIPass::GetToneMappingName(d->GetToneMapping());
+  return o;
+}
 
 struct UsageError
 {
@@ -212,7 +243,7 @@ bool ParseLong(const std::string& s, long& v)
 
 Options Parse(int argc, char* argv[])
 {
-  Options o;
+  Options o = DefaultOptions();
   auto need = [&](int& i, const std::string& flag) -> std::string {
     if (i + 1 >= argc)
     {
