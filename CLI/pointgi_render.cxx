@@ -1068,6 +1068,9 @@ int Run(const Options& o)
     js << "  \"vpls\": " << gi->GetNumberOfVPLs() << ",\n  \"interleave\": " << gi->GetInterleave() << ",\n";
     js << "  \"ism_resolution\": " << gi->GetISMResolution() << ",\n  \"pull_push\": " << gi->GetPullPushIterations() << ",\n";
     js << "  \"shadow_map_resolution\": " << gi->GetShadowMapResolution() << ",\n";
+    js << "  \"ism_bias\": " << gi->GetISMBias() << ",\n";
+    js << "  \"geometry_clamp\": " << gi->GetGeometryClamp() << ",\n";
+    js << "  \"light_side_point_budget\": " << gi->GetLightSidePointBudget() << ",\n";
     js << "  \"median_frame_ms\": " << Median(frameMs) << ",\n";
     js << "  \"first_frame_ms\": " << frameMs.front() << ",\n";
     js << "  \"frame_ms\": [";

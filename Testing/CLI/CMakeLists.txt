@@ -95,3 +95,13 @@ pointgi_cli_test(ISMComputeSplatting 0 "median frame"
   ${cli} --scene sphere --points 20000 --width 64 --height 48 --bounces 2 --bounce-threshold 0
   --frames 2 --light-orbit 3 --timings "${tmp}/cli_ism_compute.json")
 set(POINTGI_CLI_EXTRA)
+
+# The ParaView representation's documented defaults against the pass's.
+find_package(Python3 COMPONENTS Interpreter)
+if (Python3_Interpreter_FOUND)
+  add_test(NAME PointGI.CLI.DefaultsMatchParaView
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_defaults.py" ${cli}
+      "${PROJECT_SOURCE_DIR}/Plugin/Representation/PointGI.xml" "${tmp}/cli_defaults.json")
+  set_tests_properties(PointGI.CLI.DefaultsMatchParaView PROPERTIES LABELS "cli"
+    FAIL_REGULAR_EXPRESSION "FAILED")
+endif ()
