@@ -167,13 +167,16 @@ def speed(opts):
 def direct(opts):
     rows = []
     for n in opts.points:
+        # Direct light only (--bounces 0); --light-orbit: every frame recomputes the light
+        # G-buffer (the light-side cache would otherwise skip it after the first frame).
         common = ["--scene", "cornell", "--points", str(n), "--width", str(opts.width),
                   "--height", str(opts.height)]
+        gi_flags = ["--bounces", "0", "--light-orbit", "0.001"]
         # Alternate plain and GI runs so that machine noise hits both alike.
         plain, gi = [], []
         for _ in range(opts.repeats):
             plain.append(render(common + ["--plain"], opts.frames)["median_frame_ms"])
-            g = render(common, opts.frames)
+            g = render(common + gi_flags, opts.frames)
             gi.append(g["median_frame_ms"])
             stages = g["stages_gpu_ms"]
         p = sorted(plain)[len(plain) // 2]
