@@ -214,8 +214,9 @@ def furnace(args):
 def indirect(opts):
     """One bounce: ISM stage time against VPL count (fixed point count), frame
     time and furnace error against interleave and VPL count, clamp bias."""
+    # --light-orbit: every frame recomputes the light side (ISMs included).
     common = ["--scene", "cornell", "--points", str(opts.points[0]), "--width", str(opts.width),
-              "--height", str(opts.height), "--bounces", "1"]
+              "--height", str(opts.height), "--bounces", "1", "--light-orbit", "0.001"]
     res = {"ism": [], "sweep": [], "clamp": []}
     print("ISM stage (GPU ms) against VPL count, %d points:\n" % opts.points[0])
     print("| VPLs | ISM (ms) | pull-push (ms) | ratio to 64 VPLs |")
