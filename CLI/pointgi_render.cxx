@@ -876,10 +876,11 @@ int Run(const Options& o)
   }
   else
   {
-    double up[3];
+    double up[3], eye[3];
     cam->GetViewUp(up);
+    cam->GetPosition(eye);
     vtkPointGIPass::ComputeAutomaticLight(
-      finiteBounds, up, vtkMath::Pi(), lp, lf, cutoff, beam, intensity);
+      finiteBounds, up, vtkMath::Pi(), lp, lf, cutoff, beam, intensity, eye);
   }
   if (o.HasLightPos)
   {

@@ -425,7 +425,8 @@ void vtkPointGIPass::ComputeView(vtkRenderer* ren)
 
 //------------------------------------------------------------------------------
 void vtkPointGIPass::ComputeAutomaticLight(const double b[6], const double viewUp[3],
-  double irradiance, double pos[3], double fp[3], double& cutoff, double& beam, double& intensity)
+  double irradiance, double pos[3], double fp[3], double& cutoff, double& beam, double& intensity,
+  const double* eye)
 {
   double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
   double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
@@ -440,6 +441,30 @@ void vtkPointGIPass::ComputeAutomaticLight(const double b[6], const double viewU
     up[0] = 0.0;
     up[1] = 1.0;
     up[2] = 0.0;
+  }
+  const bool inside = eye && eye[0] > b[0] && eye[0] < b[1] && eye[1] > b[2] && eye[1] < b[3] &&
+    eye[2] > b[4] && eye[2] < b[5];
+  if (inside)
+  {
+    double hu = 0.0, hh2 = 0.0; // half extents along the view-up and across it
+    for (int i = 0; i < 3; ++i)
+    {
+      const double e = b[2 * i + 1] - b[2 * i];
+      hu += 0.5 * std::fabs(up[i]) * e;
+      hh2 += 0.25 * (1.0 - up[i] * up[i]) * e * e;
+    }
+    hu = hu > 0.0 ? hu : 0.5 * diag;
+    for (int i = 0; i < 3; ++i)
+    {
+      pos[i] = c[i] + 0.9 * hu * up[i];
+      fp[i] = c[i] - hu * up[i];
+    }
+    const double dist = 1.9 * hu;
+    cutoff = std::min(80.0, 1.15 * vtkMath::DegreesFromRadians(std::atan(std::sqrt(hh2) / dist)));
+    cutoff = std::max(cutoff, 1.0);
+    beam = 0.8 * cutoff;
+    intensity = irradiance * dist * dist;
+    return;
   }
   const double d = 1.5 * diag;
   for (int i = 0; i < 3; ++i)
@@ -491,9 +516,10 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
   }
   else if (mode == LIGHT_AUTOMATIC)
   {
-    double up[3];
+    double up[3], eye[3];
     ren->GetActiveCamera()->GetViewUp(up);
-    ComputeAutomaticLight(b, up, this->LightIntensity, pos, fp, cutoff, beam, intensity);
+    ren->GetActiveCamera()->GetPosition(eye);
+    ComputeAutomaticLight(b, up, this->LightIntensity, pos, fp, cutoff, beam, intensity, eye);
   }
   else
   {

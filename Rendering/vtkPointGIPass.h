@@ -94,7 +94,10 @@ public:
    * the centre of the GI points' bounds (along the camera's view-up) at 1.5 x
    * their diagonal, aims at the centre and its cutoff covers the bounds; the
    * intensity is then LightIntensity x d^2, so LightIntensity is the irradiance
-   * [W/m^2] at the aim point. LIGHT_EXPLICIT uses the settings below as given.
+   * [W/m^2] at the aim point. With the camera inside the bounds (a room, an
+   * indoor scan) the spot hangs under the top of the bounds instead, aimed at
+   * the bottom's centre (ComputeAutomaticLight). LIGHT_EXPLICIT uses the
+   * settings below as given.
    * LIGHT_FOLLOW takes position, focal point, cone angle (as the cutoff),
    * colour and intensity (times LightIntensity, in W/sr) from the renderer's
    * first switched-on positional light whose cone angle is below 90 degrees,
@@ -438,10 +441,17 @@ public:
    * The automatic light placement (see LightMode) for world bounds and a view-up
    * direction: position, aim point, cutoff and beam (degrees), and the
    * intensity in W/sr for an irradiance `irradiance` [W/m^2] at the aim point.
+   * Outside view (no `eye`, or an eye outside the bounds): the spot sits above
+   * the bounds' centre at 1.5 x their diagonal, aimed at the centre, its cone
+   * covering them (aerial scans, objects). Inside view (the eye inside the
+   * bounds: a room, an indoor scan, which a spot outside would leave dark): the
+   * spot hangs just under the top of the bounds (90% of the way from the centre
+   * along the view-up), aimed at the centre of the bottom, its cone covering
+   * the bounds' horizontal extent (at most 80 degrees).
    */
   static void ComputeAutomaticLight(const double bounds[6], const double viewUp[3],
     double irradiance, double position[3], double focalPoint[3], double& cutoffDeg,
-    double& beamDeg, double& intensity);
+    double& beamDeg, double& intensity, const double* eye = nullptr);
 
   /// The spot light used in the last frame, world coordinates (after LightMode).
   void GetLastLight(double position[3], double focalPoint[3], double& cutoffDeg,

@@ -54,7 +54,10 @@
           of the points' bounds (along the camera's view-up) at 1.5 times their
           diagonal, aimed at the centre, cutoff covering the bounds; Light
           Intensity is then the irradiance in W/m^2 at the aim point, so any
-          data set is lit sensibly. Explicit: Light Position, Light Focal
+          data set is lit sensibly. With the camera inside the bounds (a
+          room, an indoor scan) the spot instead hangs just under the top of
+          the bounds, aimed at the bottom's centre, so interiors are lit too.
+          Explicit: Light Position, Light Focal
           Point, Light Cutoff/Beam Angle and Light Intensity (W/sr) as given.
           Follow view's first spot light: position, focal point, cone angle
           (as cutoff), colour and intensity of the view's first switched-on

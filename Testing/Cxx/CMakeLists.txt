@@ -14,6 +14,7 @@ set(plain_tests
   TestPointGISkips
   TestPointGIGlossyHighlight
   TestPointGISplatSprites
+  TestPointGIAutomaticLight
   TestPointGIVPLReference
   TestPointGIISMUnits
   TestPointGIVPLSeeding
