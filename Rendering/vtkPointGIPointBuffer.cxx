@@ -12,6 +12,7 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
@@ -36,6 +37,35 @@ struct vtkPointGIPointBuffer::Internals
 
 namespace
 {
+
+// A point locator over the finite points of a point set (nullptr if none):
+// the neighbour searches of the spacing and area estimates.
+vtkSmartPointer<vtkStaticPointLocator> FiniteLocator(vtkPointSet* data)
+{
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  const vtkIdType n = data->GetNumberOfPoints();
+  pts->Allocate(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    data->GetPoint(i, p);
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      pts->InsertNextPoint(p);
+    }
+  }
+  if (pts->GetNumberOfPoints() == 0)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  auto locator = vtkSmartPointer<vtkStaticPointLocator>::New();
+  locator->SetDataSet(pd);
+  locator->BuildLocator();
+  return locator;
+}
 double SRGBToLinear(double c)
 {
   return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
@@ -125,30 +155,13 @@ double vtkPointGIPointBuffer::EstimateMeanSpacing(vtkPointSet* data)
   {
     return 0.0;
   }
-  // Only finite points take part.
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  vtkIdType n = data->GetNumberOfPoints();
-  pts->Allocate(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3];
-    data->GetPoint(i, p);
-    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
-    {
-      pts->InsertNextPoint(p);
-    }
-  }
-  n = pts->GetNumberOfPoints();
+  vtkSmartPointer<vtkStaticPointLocator> locator = FiniteLocator(data);
+  vtkPoints* pts = locator ? vtkPolyData::SafeDownCast(locator->GetDataSet())->GetPoints() : nullptr;
+  const vtkIdType n = pts ? pts->GetNumberOfPoints() : 0;
   if (n < 2)
   {
     return 0.0;
   }
-  vtkNew<vtkPolyData> pd;
-  pd->SetPoints(pts);
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(pd);
-  locator->BuildLocator();
 
   const int k = static_cast<int>(std::min<vtkIdType>(8, n - 1));
   // Points closer than this (relative to the bounds, about float precision) coincide.
@@ -231,29 +244,13 @@ double vtkPointGIPointBuffer::EstimateAreaPerPoint(vtkPointSet* data, double spa
   {
     return spacing * spacing;
   }
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  const vtkIdType n0 = data->GetNumberOfPoints();
-  pts->Allocate(n0);
-  for (vtkIdType i = 0; i < n0; ++i)
-  {
-    double p[3];
-    data->GetPoint(i, p);
-    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
-    {
-      pts->InsertNextPoint(p);
-    }
-  }
-  const vtkIdType n = pts->GetNumberOfPoints();
+  vtkSmartPointer<vtkStaticPointLocator> locator = FiniteLocator(data);
+  vtkPoints* pts = locator ? vtkPolyData::SafeDownCast(locator->GetDataSet())->GetPoints() : nullptr;
+  const vtkIdType n = pts ? pts->GetNumberOfPoints() : 0;
   if (n < 2)
   {
     return spacing * spacing;
   }
-  vtkNew<vtkPolyData> pd;
-  pd->SetPoints(pts);
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(pd);
-  locator->BuildLocator();
   const double R = 5.0 * spacing;
   const vtkIdType samples = std::min<vtkIdType>(2000, n);
   const double stride = static_cast<double>(n) / static_cast<double>(samples);
