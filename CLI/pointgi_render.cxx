@@ -130,7 +130,11 @@ Light transport and display
   --previous-vpl-only        VPLs pass on only their previous VPL's light (Knecht's
                              chain; every bounce shades the image; the default)
   --vpls N                   virtual point lights, 1..1024 (default 256)
-  --ism-resolution R         imperfect shadow map tile size, 8..512 (default 64)
+  --ism-resolution R         imperfect shadow map tile size, 8..512, or 0 (the
+                             default): automatic, the VPLs share an atlas of
+                             --ism-atlas^2 texels (64 at 256 VPLs, 32 at 1024)
+  --ism-atlas A              atlas side the automatic tile size fills, 64..8192
+                             (default 1024)
   --interleave S             S x S interleaved sampling, 1|2|4|8 (default 4)
   --pull-push P              ISM pull-push iterations, 0..8 (default 2)
   --ism-bias B               ISM depth bias, relative to the distance (default 0.03)
@@ -181,6 +185,7 @@ struct Options
   bool PreviousVPLOnly;
   int VPLs;
   int ISMRes;
+  int ISMAtlas;
   int Interleave;
   int PullPush;
   double ISMBias;
@@ -210,6 +215,7 @@ Options DefaultOptions()
   o.PreviousVPLOnly = d->GetPreviousVPLOnly();
   o.VPLs = d->GetNumberOfVPLs();
   o.ISMRes = d->GetISMResolution();
+  o.ISMAtlas = d->GetISMAtlasResolution();
   o.Interleave = d->GetInterleave();
   o.PullPush = d->GetPullPushIterations();
   o.ISMBias = d->GetISMBias();
@@ -448,7 +454,15 @@ Options Parse(int argc, char* argv[])
     }
     else if (a == "--ism-resolution")
     {
-      o.ISMRes = static_cast<int>(integer(i, a, 8, 512));
+      o.ISMRes = static_cast<int>(integer(i, a, 0, 512));
+      if (o.ISMRes > 0 && o.ISMRes < 8)
+      {
+        throw UsageError{ "--ism-resolution must be 0 (automatic) or in [8, 512]" };
+      }
+    }
+    else if (a == "--ism-atlas")
+    {
+      o.ISMAtlas = static_cast<int>(integer(i, a, 64, 8192));
     }
     else if (a == "--interleave")
     {
@@ -923,6 +937,7 @@ int Run(const Options& o)
   gi->SetLightSidePointBudget(static_cast<vtkIdType>(o.LightSideBudget));
   gi->SetNumberOfVPLs(o.VPLs);
   gi->SetISMResolution(o.ISMRes);
+  gi->SetISMAtlasResolution(o.ISMAtlas);
   gi->SetInterleave(o.Interleave);
   gi->SetPullPushIterations(o.PullPush);
   gi->SetISMBias(o.ISMBias);
@@ -1068,6 +1083,8 @@ int Run(const Options& o)
     js << "  \"preset\": \"" << o.Preset << "\",\n";
     js << "  \"vpls\": " << gi->GetNumberOfVPLs() << ",\n  \"interleave\": " << gi->GetInterleave() << ",\n";
     js << "  \"ism_resolution\": " << gi->GetISMResolution() << ",\n  \"pull_push\": " << gi->GetPullPushIterations() << ",\n";
+    js << "  \"ism_tile_resolution\": " << gi->GetEffectiveISMResolution() << ",\n";
+    js << "  \"ism_atlas_resolution\": " << gi->GetISMAtlasResolution() << ",\n";
     js << "  \"shadow_map_resolution\": " << gi->GetShadowMapResolution() << ",\n";
     js << "  \"ism_bias\": " << gi->GetISMBias() << ",\n";
     js << "  \"geometry_clamp\": " << gi->GetGeometryClamp() << ",\n";

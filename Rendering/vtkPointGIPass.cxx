@@ -698,12 +698,7 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
     r->Frame.TwoSided = this->TwoSided;
     r->Frame.Bounces = this->Bounces;
     r->Frame.NumberOfVPLs = this->NumberOfVPLs;
-    int ismRes = 8;
-    while (ismRes * 2 <= this->ISMResolution)
-    {
-      ismRes *= 2;
-    }
-    r->Frame.ISMResolution = ismRes;
+    r->Frame.ISMResolution = this->GetEffectiveISMResolution();
     r->Frame.Interleave = this->Interleave;
     r->Frame.PullPushIterations = this->PullPushIterations;
     r->Frame.ISMBias = this->ISMBias;
@@ -993,6 +988,34 @@ void vtkPointGIPass::ReleaseGraphicsResources(vtkWindow* w)
 }
 
 //------------------------------------------------------------------------------
+void vtkPointGIPass::SetISMResolution(int r)
+{
+  r = (r <= 0) ? 0 : std::min(512, std::max(8, r));
+  if (r != this->ISMResolution)
+  {
+    this->ISMResolution = r;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkPointGIPass::GetEffectiveISMResolution() const
+{
+  int want = this->ISMResolution;
+  if (want <= 0)
+  {
+    const int tiles = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(this->NumberOfVPLs))));
+    want = this->ISMAtlasResolution / std::max(1, tiles);
+  }
+  int res = 8;
+  while (res * 2 <= std::min(want, 512))
+  {
+    res *= 2;
+  }
+  return res;
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -1009,7 +1032,9 @@ void vtkPointGIPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShadowMapResolution: " << this->ShadowMapResolution << "\n";
   os << indent << "Bounces: " << this->Bounces << "\n";
   os << indent << "NumberOfVPLs: " << this->NumberOfVPLs << "\n";
-  os << indent << "ISMResolution: " << this->ISMResolution << "\n";
+  os << indent << "ISMResolution: " << this->ISMResolution << " (effective "
+     << this->GetEffectiveISMResolution() << ")\n";
+  os << indent << "ISMAtlasResolution: " << this->ISMAtlasResolution << "\n";
   os << indent << "Interleave: " << this->Interleave << "\n";
   os << indent << "PullPushIterations: " << this->PullPushIterations << "\n";
   os << indent << "ISMBias: " << this->ISMBias << "\n";

@@ -224,7 +224,8 @@ public:
   /**
    * Number of virtual point lights, [1, 1024]. Default 256. More VPLs: less
    * noise and fewer blotches, indirect shading cost grows linearly (divided by
-   * Interleave^2); the ISM stage cost does not depend on it.
+   * Interleave^2); with the automatic ISMResolution (the default) the ISM
+   * stage cost hardly depends on it: the VPLs share an atlas of fixed size.
    */
   vtkSetClampMacro(NumberOfVPLs, int, 1, 1024);
   vtkGetMacro(NumberOfVPLs, int);
@@ -233,12 +234,35 @@ public:
   //@{
   /**
    * Resolution of each VPL's imperfect shadow map (tile side in texels; rounded
-   * down to a power of two), [8, 512]. Default 64. The atlas is
-   * ceil(sqrt(VPLs)) tiles wide, at most 8192 texels (the tile shrinks to fit).
+   * down to a power of two), [0, 512]; 0 (the default) is automatic: the VPLs
+   * share an atlas of about ISMAtlasResolution^2 texels, so the tile is the
+   * largest power of two with ceil(sqrt(VPLs)) tiles in ISMAtlasResolution
+   * (64 at 256 VPLs, 128 at 64, 32 at 1024 with the default atlas), clamped
+   * to [8, 512]. That keeps the ISM stage's cost (clearing, splatting,
+   * pull-push: all per atlas texel) nearly independent of the VPL count, and
+   * the texels per map matched to the points per map, which fall as 1/VPLs.
+   * A value in [8, 512] fixes the tile instead (the atlas then grows with the
+   * VPL count). Either way the atlas is at most 8192 texels wide (the tile
+   * shrinks to fit). Values in (0, 8) become 8.
    */
-  vtkSetClampMacro(ISMResolution, int, 8, 512);
+  void SetISMResolution(int r);
   vtkGetMacro(ISMResolution, int);
   //@}
+
+  //@{
+  /**
+   * Side in texels of the ISM atlas the automatic ISMResolution fills,
+   * [64, 8192]. Default 1024 (4 MiB of R32F). Ignored when ISMResolution > 0.
+   */
+  vtkSetClampMacro(ISMAtlasResolution, int, 64, 8192);
+  vtkGetMacro(ISMAtlasResolution, int);
+  //@}
+
+  /**
+   * The ISM tile side the current settings give (ISMResolution, or the
+   * automatic choice for it, before the 8192-texel atlas limit).
+   */
+  int GetEffectiveISMResolution() const;
 
   //@{
   /**
@@ -511,7 +535,8 @@ protected:
   int LastBouncesRun = 0;
   std::vector<double> LastBounceFlux;
   int NumberOfVPLs = 256;
-  int ISMResolution = 64;
+  int ISMResolution = 0;
+  int ISMAtlasResolution = 1024;
   int Interleave = 4;
   int PullPushIterations = 2;
   double ISMBias = 0.03;

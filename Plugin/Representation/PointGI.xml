@@ -302,14 +302,24 @@
                          label="ISM Resolution"
                          command="SetGIISMResolution"
                          number_of_elements="1"
-                         default_values="64"
+                         default_values="0"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="8" max="512"/>
-        <Documentation>Side of each VPL's imperfect shadow map in texels (a power of two), 8-512. Default 64. Higher: sharper indirect shadows, more memory (the atlas is ceil(sqrt(VPLs)) tiles wide, at most 8192 texels).</Documentation>
+        <IntRangeDomain name="range" min="0" max="512"/>
+        <Documentation>Side of each VPL's imperfect shadow map in texels (a power of two), 0 or 8-512. Default 0, automatic: the VPLs share an atlas of ISM Atlas Resolution squared texels (64 at 256 VPLs, 128 at 64, 32 at 1024 with the default atlas), so the ISM stage costs about the same for any VPL count. A fixed value: sharper indirect shadows at higher values, the atlas ceil(sqrt(VPLs)) tiles wide (at most 8192 texels).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="GIPreset" value="0"/>
         </Hints>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GIISMAtlasResolution"
+                         label="ISM Atlas Resolution"
+                         command="SetGIISMAtlasResolution"
+                         number_of_elements="1"
+                         default_values="1024"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="64" max="8192"/>
+        <Documentation>Side in texels of the ISM atlas the automatic ISM Resolution shares among the VPLs, 64-8192. Default 1024 (4 MiB). Larger: sharper indirect shadows, ISM stage cost grows with its area. Ignored when ISM Resolution is not 0.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="GIInterleave"
@@ -513,6 +523,7 @@
             <Property name="GIPreviousVPLOnly"/>
             <Property name="GIVPLs"/>
             <Property name="GIISMResolution"/>
+            <Property name="GIISMAtlasResolution"/>
             <Property name="GIInterleave"/>
             <Property name="GIPullPush"/>
             <Property name="GIISMBias"/>

@@ -208,6 +208,7 @@ struct vtkPointGIRepresentationRegistry
     pass->SetPreviousVPLOnly(o->GIPreviousVPLOnly != 0);
     pass->SetNumberOfVPLs(o->GIVPLs);
     pass->SetISMResolution(o->GIISMResolution);
+    pass->SetISMAtlasResolution(o->GIISMAtlasResolution);
     pass->SetInterleave(o->GIInterleave);
     pass->SetPullPushIterations(o->GIPullPush);
     pass->SetISMBias(o->GIISMBias);
@@ -665,7 +666,16 @@ void vtkPointGIRepresentation::SetGIISMResolution(int v)
   {
     return;
   }
-  if (Assign(this->GIISMResolution, std::max(static_cast<int>(8), std::min(static_cast<int>(512), v))))
+  // 0: automatic; else a tile side in [8, 512]
+  if (Assign(this->GIISMResolution, v <= 0 ? 0 : std::max(static_cast<int>(8), std::min(static_cast<int>(512), v))))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIISMAtlasResolution(int v)
+{
+  if (Assign(this->GIISMAtlasResolution, std::max(static_cast<int>(64), std::min(static_cast<int>(8192), v))))
   {
     this->SettingsChanged();
   }

@@ -170,9 +170,15 @@ public:
   //@}
 
   //@{
-  /// Side of each VPL's imperfect shadow map in texels (a power of two), 8-512. Default 64. Higher: sharper indirect shadows, more memory (the atlas is ceil(sqrt(VPLs)) tiles wide, at most 8192 texels).
+  /// Side of each VPL's imperfect shadow map in texels (a power of two), 0 or 8-512. Default 0, automatic: the VPLs share an atlas of ISM Atlas Resolution squared texels (64 at 256 VPLs, 128 at 64, 32 at 1024 with the default atlas), so the ISM stage costs about the same for any VPL count. A fixed value: sharper indirect shadows at higher values, the atlas ceil(sqrt(VPLs)) tiles wide (at most 8192 texels).
   void SetGIISMResolution(int v);
   vtkGetMacro(GIISMResolution, int);
+  //@}
+
+  //@{
+  /// Side in texels of the ISM atlas the automatic ISM Resolution shares among the VPLs, 64-8192. Default 1024 (4 MiB). Larger: sharper indirect shadows, ISM stage cost grows with its area. Ignored when ISM Resolution is not 0.
+  void SetGIISMAtlasResolution(int v);
+  vtkGetMacro(GIISMAtlasResolution, int);
   //@}
 
   //@{
@@ -309,7 +315,8 @@ protected:
   double GIBounceThreshold = 0.01;
   int GIPreviousVPLOnly = 1;
   int GIVPLs = 256;
-  int GIISMResolution = 64;
+  int GIISMResolution = 0;
+  int GIISMAtlasResolution = 1024;
   int GIInterleave = 4;
   int GIPullPush = 2;
   double GIISMBias = 0.03;

@@ -26,6 +26,7 @@ pairs = {
     "GIVPLs": ("vpls", int),
     "GIInterleave": ("interleave", int),
     "GIISMResolution": ("ism_resolution", int),
+    "GIISMAtlasResolution": ("ism_atlas_resolution", int),
     "GIPullPush": ("pull_push", int),
     "GIShadowMapResolution": ("shadow_map_resolution", int),
     "GIISMBias": ("ism_bias", float),

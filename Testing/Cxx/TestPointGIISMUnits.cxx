@@ -169,6 +169,37 @@ int TestPointGIISMUnits(int, char*[])
   {
     ++failures;
   }
+
+  // (c) automatic tile size (ISMResolution 0): the VPLs share an atlas of
+  // about ISMAtlasResolution^2 texels, the tile the largest power of two with
+  // ceil(sqrt(VPLs)) tiles in it; a fixed ISMResolution makes the atlas grow.
+  struct AtlasCase
+  {
+    int VPLs, Resolution, Atlas, Tile;
+  };
+  const AtlasCase cases[] = { { 64, 0, 1024, 128 }, { 256, 0, 1024, 64 }, { 1024, 0, 1024, 32 },
+    { 100, 0, 1024, 64 }, { 300, 0, 1024, 32 }, { 1024, 0, 4096, 128 }, { 4, 0, 4096, 512 },
+    { 1024, 64, 1024, 64 }, { 64, 5, 1024, 8 } };
+  for (const AtlasCase& c : cases)
+  {
+    gi->SetNumberOfVPLs(c.VPLs);
+    gi->SetISMResolution(c.Resolution);
+    gi->SetISMAtlasResolution(c.Atlas);
+    win->Render();
+    const int t = static_cast<int>(std::ceil(std::sqrt(double(c.VPLs))));
+    int aw = 0, ah = 0;
+    if (!gi->ReadResource(ren, "ism-raw", raw, aw, ah))
+    {
+      std::cerr << "could not read the ISM atlas\n";
+      return EXIT_FAILURE;
+    }
+    const bool ok = gi->GetEffectiveISMResolution() == c.Tile && aw == t * c.Tile && ah == aw &&
+      (c.Resolution > 0 || aw <= c.Atlas);
+    std::printf("%4d VPLs, ISMResolution %3d, atlas budget %4d: tile %3d (expected %3d), atlas %dx%d %s\n",
+      c.VPLs, c.Resolution, c.Atlas, gi->GetEffectiveISMResolution(), c.Tile, aw, ah,
+      ok ? "ok" : "WRONG");
+    failures += ok ? 0 : 1;
+  }
   gi->ReleaseGraphicsResources(win);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
