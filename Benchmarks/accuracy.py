@@ -11,7 +11,7 @@ and estimates the speed-up of PointGI at equal error.
 
 Axes (each a pointgi-render flag; an axis not given is left at the renderer's default):
   --points  --shadow-map-resolution  --splat-scale  --bounces  --vpls  --interleave
-  --ism-resolution  --pull-push
+  --ism-resolution  --pull-push  --light-side-budget  --ism-atlas
 Bounces K (default 0, always passed explicitly) are compared with the reference of
 max_depth K + 2 (0: direct only).
 New renderer flags become axes by adding one line to AXES below.
@@ -46,6 +46,8 @@ AXES = {
     "interleave": ("--interleave", int),
     "ism_resolution": ("--ism-resolution", int),
     "pull_push": ("--pull-push", int),
+    "light_side_budget": ("--light-side-budget", int),
+    "ism_atlas": ("--ism-atlas", int),
 }
 METRICS = ["relmse", "rmse", "mre", "flip_hdr", "flip_ldr", "ssim", "indirect_mre"]
 

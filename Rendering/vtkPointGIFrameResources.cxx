@@ -410,13 +410,15 @@ void vtkPointGIFrameResources::SetViewUniforms(vtkShaderProgram* program, const 
 }
 
 //------------------------------------------------------------------------------
-void vtkPointGIFrameResources::DrawSplats()
+void vtkPointGIFrameResources::DrawSplats(int stride)
 {
   if (!this->Impl->EmptyVAO)
   {
     glGenVertexArrays(1, &this->Impl->EmptyVAO);
   }
+  stride = std::max(1, stride);
   vtkIdType n = this->Points ? this->Points->GetNumberOfPoints() : 0;
+  n = (n + stride - 1) / stride;
   if (n <= 0)
   {
     return;
@@ -446,8 +448,9 @@ double SpriteLimit()
 
 //------------------------------------------------------------------------------
 void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, int depthMode,
-  bool twoSided, const Light* importanceOf, bool spritesWanted)
+  bool twoSided, const Light* importanceOf, bool spritesWanted, int stride)
 {
+  stride = std::max(1, stride);
   vtkOpenGLState* ostate = this->Context->GetState();
   ostate->PushFramebufferBindings();
   g.FBO->Bind();
@@ -498,7 +501,8 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
   const float maxPointSize = std::min(sizeRange[1], static_cast<float>(SpriteLimit()));
   auto setUniforms = [&](vtkShaderProgram* program, float minQuadSize) {
     SetViewUniforms(program, view);
-    program->SetUniformf("uRadiusScale", 1.0f);
+    program->SetUniformf("uRadiusScale", static_cast<float>(std::sqrt(static_cast<double>(stride))));
+    program->SetUniformi("uStride", stride);
     program->SetUniformf("uTargetHeight", static_cast<float>(g.Size[1]));
     float viewport[2] = { static_cast<float>(g.Size[0]), static_cast<float>(g.Size[1]) };
     program->SetUniform2f("uViewportSize", viewport);
@@ -547,7 +551,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     {
       setUniforms(program, -1.0f);
       glEnable(GL_PROGRAM_POINT_SIZE);
-      this->DrawPoints();
+      this->DrawPoints((n + stride - 1) / stride);
       glDisable(GL_PROGRAM_POINT_SIZE);
     }
     // Pass 2: the listed points as quads, through an indirect draw whose vertex
@@ -577,7 +581,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
              this->ReadyProgram(pointgi_splat_vs, pointgi_gbuffer_fs, pointgi_splat_size))
   {
     setUniforms(program, -1.0f); // quads for every point
-    this->DrawSplats();
+    this->DrawSplats(stride);
   }
   ostate->PopFramebufferBindings();
   if (importanceOf && g.Importance)

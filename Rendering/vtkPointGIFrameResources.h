@@ -127,6 +127,13 @@ public:
      */
     int LightSideStride = 1;
     /**
+     * The light G-buffer draws every LightGBufferStride-th point, radius times
+     * sqrt(stride): ceil(points / (2 x ShadowMapResolution^2)), so at most two
+     * points per texel
+     * (1 when LightSidePointBudget is 0). See vtkPointGILightGBufferPass.
+     */
+    int LightGBufferStride = 1;
+    /**
      * Splats as point sprites (one vertex each; the fragment shader intersects
      * the pixel's ray with the disk) where their footprint fits the context's
      * point size, as quads (6 vertices) elsewhere. See RasterizeGBuffer.
@@ -237,7 +244,7 @@ public:
   static void SetViewUniforms(vtkShaderProgram* program, const View& view);
 
   /// Draw all points as splats (6 vertices each) with the bound program.
-  void DrawSplats();
+  void DrawSplats(int stride = 1);
 
   /// Number of G-buffer rasterizations that used point sprites (for tests).
   int SpritePasses = 0;
@@ -258,9 +265,14 @@ public:
    * quads (indirect draw). Measured on llvmpipe, 1M points at 1280 x 720: the
    * camera G-buffer 405 ms instead of 636; the light G-buffer (large splats
    * near the light, and exact depths matter for shadows) stays on quads.
+   *
+   * With `stride` s > 1 only every s-th point is drawn, its radius times
+   * sqrt(s) so that the subset covers the same area (the light G-buffer on
+   * the light-side subset, Settings::LightSideStride); the camera G-buffer
+   * always draws every point.
    */
   void RasterizeGBuffer(GBuffer& g, const View& view, int depthMode, bool twoSided,
-    const Light* importanceOf = nullptr, bool sprites = false);
+    const Light* importanceOf = nullptr, bool sprites = false, int stride = 1);
 
   /// The ISM atlas the indirect stage reads (filled level 0, or the raw one).
   vtkTextureObject* GetShadingISM();

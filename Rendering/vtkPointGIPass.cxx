@@ -712,6 +712,12 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
     r->Frame.LightSideStride = (budget > 0 && pts->GetNumberOfPoints() > budget)
       ? static_cast<int>((pts->GetNumberOfPoints() + budget - 1) / budget)
       : 1;
+    // The light G-buffer resolves at most its texels: past two points per
+    // shadow-map texel it draws a subset (vtkPointGILightGBufferPass).
+    const double texels = static_cast<double>(this->ShadowMapResolution) * this->ShadowMapResolution;
+    r->Frame.LightGBufferStride = budget > 0
+      ? std::max(1, static_cast<int>(std::ceil(static_cast<double>(pts->GetNumberOfPoints()) / (2.0 * texels))))
+      : 1;
     r->Frame.MeanSpacing = pts->GetLastMeanSpacing() > 0.0 ? pts->GetLastMeanSpacing()
                                                            : pts->GetMaximumRadius() / 1.3;
     // Hierarchical warping needs a power-of-two light G-buffer.
@@ -805,7 +811,8 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     static_cast<double>(f.NumberOfVPLs), static_cast<double>(f.ISMResolution),
     static_cast<double>(f.PullPushIterations), f.ISMBias, f.GeometryClamp,
     f.IndirectVisibility ? 1.0 : 0.0, f.MeanSpacing, r->Spot.BeamAngle, r->Spot.CutoffAngle,
-    f.DiffuseOnly ? 1.0 : 0.0, static_cast<double>(f.LightSideStride) };
+    f.DiffuseOnly ? 1.0 : 0.0, static_cast<double>(f.LightSideStride),
+    static_cast<double>(f.LightGBufferStride) };
   const double* origin = im.Points->GetOrigin();
   signature.insert(signature.end(), origin, origin + 3);
   signature.insert(signature.end(), r->Spot.Position, r->Spot.Position + 3);

@@ -416,6 +416,8 @@ public:
    * uses every point. [0, 1e9], 0 = no limit. Default 1,000,000: at 256 VPLs
    * that is about 4,000 points per 64 x 64 shadow map, more than it resolves.
    * The error it adds is measured by TestPointGIFurnaceBounces-subset.
+   * Independently, the light G-buffer draws a subset past two points per
+   * shadow-map texel (vtkPointGILightGBufferPass); 0 turns both off.
    */
   vtkSetClampMacro(LightSidePointBudget, vtkIdType, 0, 1000000000);
   vtkGetMacro(LightSidePointBudget, vtkIdType);

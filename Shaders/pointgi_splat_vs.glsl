@@ -24,7 +24,8 @@ uniform mat4 uWorldToClip;   // world (relative to the buffer origin) -> clip
 uniform vec3 uEye;           // eye / light position, relative to the origin
 uniform vec3 uViewDir;       // unit view direction (used when uOrtho == 1)
 uniform int uOrtho;          // 1 for a parallel projection
-uniform float uRadiusScale;  // user splat size scale
+uniform float uRadiusScale;  // radius scale: sqrt(uStride), so a subset covers the same area
+uniform int uStride;         // every uStride-th point (1: all; the light G-buffer's light-side subset)
 uniform float uTargetHeight; // target height in pixels (0: no minimum splat size)
 uniform int uTwoSided;       // 1: flip back-facing splats, 0: cull them
 uniform vec2 uViewportSize;  // target size in pixels
@@ -78,7 +79,7 @@ void pgiCullSplat(vec3 n)
 void main()
 {
 #ifdef PGI_POINT_SPRITES
-  int id = gl_VertexID;
+  int id = gl_VertexID * uStride;
   vec2 corner = vec2(0.0);
 #elif defined(PGI_LARGE_SPLATS)
   if (gl_VertexID / 6 >= pgiLargeList.length())
@@ -89,8 +90,8 @@ void main()
   int id = int(pgiLargeList[gl_VertexID / 6]);
   vec2 corner = pgiCorners[gl_VertexID - 6 * (gl_VertexID / 6)];
 #else
-  int id = gl_VertexID / 6;
-  vec2 corner = pgiCorners[gl_VertexID - 6 * id];
+  int id = (gl_VertexID / 6) * uStride;
+  vec2 corner = pgiCorners[gl_VertexID - 6 * (gl_VertexID / 6)];
 #endif
   vec4 pr = pgiPosRadius[id];
   vec4 nk = pgiNormalKs[id];
