@@ -98,12 +98,14 @@ def speed(opts):
     go, go_run = mid(gi_o)
     # (c) ISM stage time against VPLs (light-change frames: the ISMs run every frame).
     ism_key = lambda r: r["stages_gpu_ms"].get("ism", 0.0)
-    ism = {}
+    ism, ism_tile = {}, {}
     for v in (64, 1024):
         args = [a for a in base + pts(main_n) + light]
         args[args.index("--vpls") + 1] = str(v)
-        ism[v], _ = runs(args, ism_key)
+        ism[v], r = runs(args, ism_key)
+        ism_tile[v] = r.get("ism_tile_resolution")
     ism[256] = ism_key(gl_run)
+    ism_tile[256] = gl_run.get("ism_tile_resolution")
     # (d) the light-change GI frame against the point count.
     scale = []
     for n in sizes:
@@ -122,13 +124,20 @@ def speed(opts):
         {"measure": "(b) camera-only GI frame / plain frame, %s points" % "{:,}".format(go_run["points"]),
          "gi_ms": go, "plain_ms": po, "value": go / po, "target": "<= 1.3", "met": go / po <= 1.3},
         {"measure": "(c) ISM stage, 1024 VPLs / 64 VPLs",
-         "ism_ms": {str(k): v for k, v in sorted(ism.items())}, "value": ism[1024] / ism[64],
+         "ism_ms": {str(k): v for k, v in sorted(ism.items())},
+         "ism_tile_resolution": {str(k): v for k, v in sorted(ism_tile.items())}, "value": ism[1024] / ism[64],
          "target": "<= 1.3", "met": ism[1024] / ism[64] <= 1.3},
         {"measure": "(d) light-change GI frame against points (log-log slope)",
          "frames_ms": {str(s["points"]): s["frame_ms"] for s in scale},
          "value": max(slopes) if slopes else 0.0, "slopes": slopes,
          "target": "<= 1 (linear or better)", "met": all(x <= 1.0 for x in slopes)},
     ]
+    # What no GI frame can go below with this G-buffer: the camera G-buffer stage
+    # alone (every frame draws every point into it) against the plain frame.
+    cg = go_run["stages_gpu_ms"].get("camera-gbuffer", 0.0)
+    rows.append({"measure": "camera G-buffer stage alone (every GI frame) / plain frame",
+                 "gbuffer_ms": cg, "plain_ms": po, "value": cg / po, "target": "(floor of (a) and (b))",
+                 "met": None})
     res["rows"] = rows
     res["light_change_run"] = {"stages_gpu_ms": gl_run["stages_gpu_ms"], "stage_runs": gl_run["stage_runs"],
                                "frame_ms": gl_run["frame_ms"]}
@@ -145,8 +154,12 @@ def speed(opts):
                                                       "yes" if r[0]["met"] else "no"))
     print("| %s | %.0f ms / %.0f ms | %.2f | %s | %s |" % (r[1]["measure"], go, po, r[1]["value"], r[1]["target"],
                                                       "yes" if r[1]["met"] else "no"))
-    print("| %s | %.0f ms / %.0f ms (256 VPLs: %.0f ms) | %.2f | %s | %s |" % (
-        r[2]["measure"], ism[1024], ism[64], ism[256], r[2]["value"], r[2]["target"], "yes" if r[2]["met"] else "no"))
+    print("| %s | %.0f ms / %.0f ms (256 VPLs: %.0f ms; ISM tiles %s) | %.2f | %s | %s |" % (
+        r[2]["measure"], ism[1024], ism[64], ism[256],
+        ", ".join("%s^2" % ism_tile[k] for k in (1024, 64, 256)), r[2]["value"], r[2]["target"],
+        "yes" if r[2]["met"] else "no"))
+    print("| %s | %.0f ms / %.0f ms | %.2f | %s | - |" % (rows[4]["measure"], cg, po, rows[4]["value"],
+                                                      rows[4]["target"]))
     print("| %s | %s | slopes %s | %s | %s |" % (
         r[3]["measure"], ", ".join("%s: %.0f ms" % ("{:,}".format(s["points"]), s["frame_ms"]) for s in scale),
         ", ".join("%.2f" % x for x in slopes), r[3]["target"], "yes" if r[3]["met"] else "no"))

@@ -76,6 +76,7 @@ Image
   --frames F                 frames to render (default 1)
   --plain                    VTK's plain point mapper instead of PointGI (the
                              baseline for speed ratios)
+  --plain-point-size S       pixel size of --plain's points, [1, 64] (default 2)
   --orbit DEG                before each frame after the first, rotate the camera
                              about its focal point by DEG degrees (azimuth about
                              the view-up), for timing camera-only sequences
@@ -160,6 +161,7 @@ struct Options
   std::string Out, Hdr, Timings;
   int Frames = 1;
   bool Plain = false;
+  double PlainPointSize = 2.0;
   double Orbit = 0.0;      // camera azimuth per frame, degrees
   double LightOrbit = 0.0; // spot position rotation per frame, degrees
   bool HasCamPos = false, HasCamFocal = false, HasCamUp = false, HasCamAngle = false;
@@ -354,6 +356,10 @@ Options Parse(int argc, char* argv[])
     else if (a == "--plain")
     {
       o.Plain = true;
+    }
+    else if (a == "--plain-point-size")
+    {
+      o.PlainPointSize = num(i, a, 1.0, 64.0);
     }
     else if (a == "--orbit")
     {
@@ -816,7 +822,7 @@ int Run(const Options& o)
   mapper->SetInputData(poly);
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(o.AlbedoColor[0], o.AlbedoColor[1], o.AlbedoColor[2]);
-  actor->GetProperty()->SetPointSize(2);
+  actor->GetProperty()->SetPointSize(static_cast<float>(o.PlainPointSize));
   ren->AddActor(actor);
 
   vtkNew<vtkPointGIPass> gi;
