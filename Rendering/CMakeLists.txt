@@ -40,6 +40,8 @@ set(shader_files
   pointgi_filter_fs.glsl
   pointgi_visibility.glsl
   pointgi_splat_size.glsl
+  pointgi_visbuf_fs.glsl
+  pointgi_visbuf_resolve_fs.glsl
   pointgi_vpl_outputs.glsl
   pointgi_redistribute.glsl
   pointgi_redistribute_vs.glsl

@@ -14,9 +14,12 @@
 #include "vtk_glew.h"
 
 #include "pointgi_formulas.h"
+#include "pointgi_fullscreen_vs.h"
 #include "pointgi_gbuffer_fs.h"
 #include "pointgi_splat_size.h"
 #include "pointgi_splat_vs.h"
+#include "pointgi_visbuf_fs.h"
+#include "pointgi_visbuf_resolve_fs.h"
 #include "pointgi_visibility.h"
 
 #include <algorithm>
@@ -444,6 +447,59 @@ double SpriteLimit()
   const char* e = std::getenv("POINTGI_SPRITE_LIMIT");
   return e ? std::max(1.0, std::atof(e)) : 16.0;
 }
+
+// Camera G-buffer path (env POINTGI_GBUFFER=direct|visibility, for measurements;
+// the default is the faster one, see RasterizeGBuffer in the header).
+bool VisibilityBufferWanted()
+{
+  const char* e = std::getenv("POINTGI_GBUFFER");
+  if (e && std::string(e) == "direct")
+  {
+    return false;
+  }
+  if (e && std::string(e) == "visibility")
+  {
+    return true;
+  }
+  return true;
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFrameResources::EnsureIdTarget(GBuffer& g)
+{
+  if (g.IdFBO)
+  {
+    return; // released with the G-buffer (ReleaseGBuffer), so always its size
+  }
+  vtkOpenGLRenderWindow* ctx = this->Context;
+  g.Ids = vtkTextureObject::New();
+  g.Ids->SetContext(ctx);
+  g.Ids->SetInternalFormat(GL_R32UI);
+  g.Ids->SetFormat(GL_RED_INTEGER);
+  g.Ids->SetDataType(GL_UNSIGNED_INT);
+  g.Ids->SetMinificationFilter(vtkTextureObject::Nearest);
+  g.Ids->SetMagnificationFilter(vtkTextureObject::Nearest);
+  g.Ids->SetWrapS(vtkTextureObject::ClampToEdge);
+  g.Ids->SetWrapT(vtkTextureObject::ClampToEdge);
+  g.Ids->Allocate2D(g.Size[0], g.Size[1], 1, VTK_UNSIGNED_INT);
+  g.IdFBO = vtkOpenGLFramebufferObject::New();
+  g.IdFBO->SetContext(ctx);
+  vtkOpenGLState* ostate = ctx->GetState();
+  ostate->PushFramebufferBindings();
+  g.IdFBO->Bind();
+  g.IdFBO->AddColorAttachment(0, g.Albedo);
+  g.IdFBO->AddColorAttachment(1, g.Normal);
+  g.IdFBO->AddColorAttachment(2, g.Position);
+  g.IdFBO->AddColorAttachment(3, g.Ids);
+  g.IdFBO->AddDepthAttachment(g.Depth);
+  g.IdFBO->ActivateDrawBuffers(4);
+  if (!g.IdFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER))
+  {
+    vtkErrorMacro("PointGI visibility-buffer framebuffer is incomplete (" << g.Size[0] << "x"
+                                                                         << g.Size[1] << ").");
+  }
+  ostate->PopFramebufferBindings();
 }
 
 //------------------------------------------------------------------------------
@@ -451,10 +507,26 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
   bool twoSided, const Light* importanceOf, bool spritesWanted, int stride)
 {
   stride = std::max(1, stride);
+  GLfloat sizeRange[2] = { 1.0f, 1.0f };
+  glGetFloatv(GL_POINT_SIZE_RANGE, sizeRange);
+  const float maxPointSize = std::min(sizeRange[1], static_cast<float>(SpriteLimit()));
+  const vtkIdType n = this->Points ? this->Points->GetNumberOfPoints() : 0;
+  const bool useSprites = spritesWanted && this->Frame.PointSprites && maxPointSize >= 2.0f && n > 0;
+  // Visibility buffer: the sprite and large-splat passes write point ids, a resolve the targets.
+  const bool visibility = useSprites && !importanceOf && !g.Importance && VisibilityBufferWanted();
   vtkOpenGLState* ostate = this->Context->GetState();
   ostate->PushFramebufferBindings();
-  g.FBO->Bind();
-  g.FBO->ActivateDrawBuffers(g.Importance ? 4 : 3);
+  if (visibility)
+  {
+    this->EnsureIdTarget(g);
+    g.IdFBO->Bind();
+    g.IdFBO->ActivateDrawBuffers(4);
+  }
+  else
+  {
+    g.FBO->Bind();
+    g.FBO->ActivateDrawBuffers(g.Importance ? 4 : 3);
+  }
   vtkOpenGLState::ScopedglViewport vsaver(ostate);
   vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
@@ -474,7 +546,17 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
   ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   ostate->vtkglClearDepth(1.0);
-  ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (visibility)
+  {
+    // The quads and the resolve write every texel of targets 0-2; the ids clear to 0 (no point).
+    ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
+    const GLuint zero[4] = { 0, 0, 0, 0 };
+    glClearBufferuiv(GL_COLOR, 3, zero);
+  }
+  else
+  {
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
 
   // The uniforms of both splat paths.
   float clipToWorld[16];
@@ -496,9 +578,6 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
       }
     }
   }
-  GLfloat sizeRange[2] = { 1.0f, 1.0f };
-  glGetFloatv(GL_POINT_SIZE_RANGE, sizeRange);
-  const float maxPointSize = std::min(sizeRange[1], static_cast<float>(SpriteLimit()));
   auto setUniforms = [&](vtkShaderProgram* program, float minQuadSize) {
     SetViewUniforms(program, view);
     program->SetUniformf("uRadiusScale", static_cast<float>(std::sqrt(static_cast<double>(stride))));
@@ -522,8 +601,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
       program->SetUniformf("uCutoffAngle", importanceOf->CutoffAngle);
     }
   };
-  const vtkIdType n = this->Points ? this->Points->GetNumberOfPoints() : 0;
-  if (spritesWanted && this->Frame.PointSprites && maxPointSize >= 2.0f && n > 0)
+  if (useSprites)
   {
     // Pass 1: point sprites; the points too large for them go to a list.
     Internals& im = *this->Impl;
@@ -545,9 +623,15 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, im.LargeSplatCommand);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, im.LargeSplatList);
-    const std::string sprites = std::string("#define PGI_POINT_SPRITES\n") + pointgi_splat_size;
-    if (vtkShaderProgram* program =
-          this->ReadyProgram(pointgi_splat_vs, pointgi_gbuffer_fs, sprites.c_str()))
+    const char* fs = visibility ? pointgi_visbuf_fs : pointgi_gbuffer_fs;
+    const std::string vis = visibility ? "#define PGI_VISIBILITY\n" : "";
+    const std::string sprites = vis + "#define PGI_POINT_SPRITES\n" + pointgi_splat_size;
+    if (visibility)
+    {
+      GLenum idOnly[4] = { GL_NONE, GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT3 };
+      ostate->vtkglDrawBuffers(4, idOnly);
+    }
+    if (vtkShaderProgram* program = this->ReadyProgram(pointgi_splat_vs, fs, sprites.c_str()))
     {
       setUniforms(program, -1.0f);
       glEnable(GL_PROGRAM_POINT_SIZE);
@@ -557,7 +641,11 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     // Pass 2: the listed points as quads, through an indirect draw whose vertex
     // count the first pass wrote.
     glMemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
-    const std::string large = std::string("#define PGI_LARGE_SPLATS\n") + pointgi_splat_size;
+    if (visibility)
+    {
+      g.IdFBO->ActivateDrawBuffers(4); // the targets and the ids (bit 31: a quad wrote them)
+    }
+    const std::string large = vis + "#define PGI_LARGE_SPLATS\n" + pointgi_splat_size;
     if (vtkShaderProgram* program =
           this->ReadyProgram(pointgi_splat_vs, pointgi_gbuffer_fs, large.c_str()))
     {
@@ -574,6 +662,29 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
       glDrawArraysIndirect(GL_TRIANGLES, nullptr);
       glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
       glBindVertexArray(0);
+    }
+    if (visibility)
+    {
+      // Pass 3: the resolve writes the three targets of the pixels a sprite won from the ids.
+      g.FBO->Bind();
+      g.FBO->ActivateDrawBuffers(3);
+      ostate->vtkglDisable(GL_DEPTH_TEST);
+      ostate->vtkglDepthMask(GL_FALSE);
+      if (vtkShaderProgram* program =
+            this->ReadyProgram(pointgi_fullscreen_vs, pointgi_visbuf_resolve_fs))
+      {
+        SetViewUniforms(program, view);
+        float viewport[2] = { static_cast<float>(g.Size[0]), static_cast<float>(g.Size[1]) };
+        program->SetUniform2f("uViewportSize", viewport);
+        program->SetUniformMatrix4x4("uClipToWorld", clipToWorld);
+        program->SetUniformi("uDepthMode", depthMode);
+        program->SetUniformi("uTwoSided", twoSided ? 1 : 0);
+        g.Ids->Activate();
+        program->SetUniformi("uIds", g.Ids->GetTextureUnit());
+        this->Points->Bind();
+        this->DrawFullScreen();
+        g.Ids->Deactivate();
+      }
     }
     ++this->SpritePasses;
   }
@@ -740,7 +851,21 @@ void vtkPointGIFrameResources::GatherTimings()
 //------------------------------------------------------------------------------
 void vtkPointGIFrameResources::ReleaseGBuffer(GBuffer& g, vtkWindow* win)
 {
-  vtkTextureObject** texs[5] = { &g.Albedo, &g.Normal, &g.Position, &g.Depth, &g.Importance };
+  vtkOpenGLFramebufferObject** fbos[2] = { &g.IdFBO, &g.FBO };
+  for (vtkOpenGLFramebufferObject** f : fbos)
+  {
+    if (*f)
+    {
+      if (win)
+      {
+        (*f)->ReleaseGraphicsResources(win);
+      }
+      (*f)->Delete();
+      *f = nullptr;
+    }
+  }
+  vtkTextureObject** texs[6] = { &g.Albedo, &g.Normal, &g.Position, &g.Depth, &g.Importance,
+    &g.Ids };
   for (vtkTextureObject** t : texs)
   {
     if (*t)
@@ -752,15 +877,6 @@ void vtkPointGIFrameResources::ReleaseGBuffer(GBuffer& g, vtkWindow* win)
       (*t)->Delete();
       *t = nullptr;
     }
-  }
-  if (g.FBO)
-  {
-    if (win)
-    {
-      g.FBO->ReleaseGraphicsResources(win);
-    }
-    g.FBO->Delete();
-    g.FBO = nullptr;
   }
   g.Size[0] = g.Size[1] = 0;
 }

@@ -12,6 +12,7 @@
  * | CameraNormal        | RGBA16F  | camera G-buffer       | direct, indirect         |
  * | CameraPosition      | RGBA32F  | camera G-buffer       | direct, indirect         |
  * | CameraDepth         | DEPTH32F | camera G-buffer       | compose (gl_FragDepth)   |
+ * | CameraIds           | R32UI    | camera G-buffer id pass (visibility path) | camera G-buffer resolve |
  * | LightAlbedo/Normal  | RGBA16F  | light G-buffer        | VPL seeding              |
  * | LightPosition       | RGBA32F  | light G-buffer        | direct (shadow map)      |
  * | LightImportance     | RGBA32F, mipmapped | light G-buffer | VPL seeding (r: importance, g: flux weight) |
@@ -66,6 +67,9 @@ public:
     vtkTextureObject* Position = nullptr;
     vtkTextureObject* Depth = nullptr;
     vtkTextureObject* Importance = nullptr; ///< light G-buffer only, mipmapped
+    /// Camera G-buffer, visibility path only: point id + 1 (R32UI) and Depth, in IdFBO.
+    vtkOpenGLFramebufferObject* IdFBO = nullptr;
+    vtkTextureObject* Ids = nullptr;
     int Size[2] = { 0, 0 };
   };
 
@@ -316,6 +320,8 @@ protected:
   ~vtkPointGIFrameResources() override;
 
   void ReleaseGBuffer(GBuffer& g, vtkWindow* win);
+  /// Create the visibility-buffer id target of a G-buffer (R32UI + its Depth) if missing.
+  void EnsureIdTarget(GBuffer& g);
 
   struct Internals;
   std::unique_ptr<Internals> Impl;

@@ -52,7 +52,15 @@ uniform float uCutoffAngle;    // radians
 layout(location = 0) out vec4 outAlbedo;
 layout(location = 1) out vec4 outNormal;
 layout(location = 2) out vec4 outPosition;
+#ifdef PGI_VISIBILITY
+// Large splats of the camera G-buffer's visibility path (RasterizeGBuffer): the
+// targets as above, and at 3 the point id + 1 with bit 31 set, which tells the
+// resolve (Shaders/pointgi_visbuf_resolve_fs.glsl) to keep what this wrote.
+flat in uint vId;
+layout(location = 3) out uint outId;
+#else
 layout(location = 3) out vec4 outImportance;
+#endif
 
 void main()
 {
@@ -82,6 +90,9 @@ void main()
   outAlbedo = vec4(vAlbedoShininess.rgb, vKs);
   outNormal = vec4(vNormal, vAlbedoShininess.a);
   outPosition = vec4(vWorld, max(depth, 1e-30));
+#ifdef PGI_VISIBILITY
+  outId = (vId + 1u) | 0x80000000u;
+#else
   if (uImportance == 1 && vFlipped < 0.5)
   {
     vec3 toP = normalize(vWorld - uEye);
@@ -94,4 +105,5 @@ void main()
   {
     outImportance = vec4(0.0);
   }
+#endif
 }

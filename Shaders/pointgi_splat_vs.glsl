@@ -45,6 +45,24 @@ layout(std430, binding = 4) buffer PointGILargeSplatDraw { uint pgiLargeVertexCo
 layout(std430, binding = 5) buffer PointGILargeSplats { uint pgiLargeList[]; };
 #endif
 
+// Visibility buffer (PGI_VISIBILITY, camera G-buffer only; see
+// vtkPointGIFrameResources::RasterizeGBuffer): every splat also writes its point
+// id (vId). Sprites then write only the id (Shaders/pointgi_visbuf_fs.glsl; the
+// resolve, Shaders/pointgi_visbuf_resolve_fs.glsl, writes the targets) and
+// carry, instead of the disk, the exact conic of its projection: in pixel
+// offsets d from the projected centre vConicA.xy, the pixel's ray meets the
+// disk iff d^T [a b; b c] d + 2 (e, f).d <= 1 with vConicA.zw = (a, b),
+// vConicB = (c, e, f). Large splats keep every output below.
+#if defined(PGI_VISIBILITY) && defined(PGI_POINT_SPRITES)
+#define PGI_ID_ONLY
+#endif
+#ifdef PGI_VISIBILITY
+flat out uint vId;
+#endif
+#ifdef PGI_ID_ONLY
+flat out vec4 vConicA;
+flat out vec3 vConicB;
+#else
 #ifdef PGI_POINT_SPRITES
 flat out vec3 vCenter;       // splat centre, relative to the origin
 flat out float vRadius;
@@ -56,6 +74,7 @@ flat out vec3 vNormal;
 flat out vec4 vAlbedoShininess;
 flat out float vKs;
 flat out float vFlipped;     // 1 when the normal was flipped to face the eye
+#endif
 
 const vec2 pgiCorners[6] = vec2[](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(1.0, 1.0),
   vec2(-1.0, -1.0), vec2(1.0, 1.0), vec2(-1.0, 1.0));
@@ -64,6 +83,13 @@ void pgiCullSplat(vec3 n)
 {
   gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume: culled
   gl_PointSize = 1.0;
+#ifdef PGI_VISIBILITY
+  vId = 0u;
+#endif
+#ifdef PGI_ID_ONLY
+  vConicA = vec4(0.0);
+  vConicB = vec3(0.0);
+#else
 #ifdef PGI_POINT_SPRITES
   vCenter = vec3(0.0);
   vRadius = 0.0;
@@ -74,6 +100,7 @@ void pgiCullSplat(vec3 n)
   vNormal = n;
   vAlbedoShininess = vec4(0.0);
   vKs = 0.0;
+#endif
 }
 
 void main()
@@ -98,7 +125,9 @@ void main()
 
   vec3 toEye = (uOrtho == 1) ? -uViewDir : normalize(uEye - pr.xyz);
   vec3 n = nk.xyz;
+#ifndef PGI_ID_ONLY
   vFlipped = 0.0;
+#endif
   if (dot(n, n) < 0.25)
   {
     n = toEye;
@@ -111,7 +140,9 @@ void main()
       return;
     }
     n = -n;
+#ifndef PGI_ID_ONLY
     vFlipped = 1.0;
+#endif
   }
   // Orthonormal basis around n (Duff et al. 2017, branchless).
   float s = (n.z >= 0.0) ? 1.0 : -1.0;
@@ -144,10 +175,33 @@ void main()
     pgiCullSplat(n); // the quad pass draws it
     return;
   }
-  vCenter = pr.xyz;
-  vRadius = r;
   gl_PointSize = size;
   gl_Position = uWorldToClip * vec4(pr.xyz, 1.0);
+#ifdef PGI_ID_ONLY
+  {
+    // The plane (u, v) -> c + r (u t1 + v t2) maps to homogeneous pixel offsets
+    // from the projected centre by H = [M 0; g^T w0] (M: 2x2, g = the clip w of
+    // r t1, r t2; w0: the centre's clip w). With s = M^-1 d the ray of the
+    // pixel at offset d meets the plane at (u, v) = w0 s / (1 - g.s), inside
+    // the disk iff w0^2 |s|^2 <= (1 - g.s)^2, i.e. with k = M^-T g:
+    //   d^T (w0^2 M^-T M^-1 - k k^T) d + 2 k.d <= 1   (exact, also in parallel views: g = 0).
+    vec4 c0 = gl_Position;
+    vec2 halfSize = 0.5 * uViewportSize;
+    vec2 centre = (c0.xy / c0.w + 1.0) * halfSize;
+    vec4 c1 = uWorldToClip * vec4(r * t1, 0.0);
+    vec4 c2 = uWorldToClip * vec4(r * t2, 0.0);
+    vec2 h1 = (c1.xy + c1.w) * halfSize - centre * c1.w;
+    vec2 h2 = (c2.xy + c2.w) * halfSize - centre * c2.w;
+    mat2 Mi = inverse(mat2(h1, h2)); // columns h1, h2; edge-on: inf / NaN, no pixel passes
+    vec2 k = transpose(Mi) * vec2(c1.w, c2.w);
+    mat2 Q = (c0.w * c0.w) * (transpose(Mi) * Mi) - outerProduct(k, k);
+    vConicA = vec4(centre, Q[0][0], Q[0][1]);
+    vConicB = vec3(Q[1][1], k);
+  }
+#else
+  vCenter = pr.xyz;
+  vRadius = r;
+#endif
 #else
   if (size >= 0.0 && size <= uMinQuadSize)
   {
@@ -159,7 +213,12 @@ void main()
   vWorld = w;
   gl_Position = uWorldToClip * vec4(w, 1.0);
 #endif
+#ifdef PGI_VISIBILITY
+  vId = uint(id);
+#endif
+#ifndef PGI_ID_ONLY
   vNormal = n;
   vAlbedoShininess = pgiAlbedoShininess[id];
   vKs = nk.w;
+#endif
 }
