@@ -448,20 +448,12 @@ double SpriteLimit()
   return e ? std::max(1.0, std::atof(e)) : 16.0;
 }
 
-// Camera G-buffer path (env POINTGI_GBUFFER=direct|visibility, for measurements;
-// the default is the faster one, see RasterizeGBuffer in the header).
+// Camera G-buffer path (env POINTGI_GBUFFER=direct|visibility, for measurements):
+// the visibility buffer unless "direct", the measured faster one (RasterizeGBuffer in the header).
 bool VisibilityBufferWanted()
 {
   const char* e = std::getenv("POINTGI_GBUFFER");
-  if (e && std::string(e) == "direct")
-  {
-    return false;
-  }
-  if (e && std::string(e) == "visibility")
-  {
-    return true;
-  }
-  return true;
+  return !(e && std::string(e) == "direct");
 }
 }
 

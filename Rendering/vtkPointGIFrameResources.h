@@ -270,6 +270,33 @@ public:
    * camera G-buffer 405 ms instead of 636; the light G-buffer (large splats
    * near the light, and exact depths matter for shadows) stays on quads.
    *
+   * Camera G-buffer paths (env POINTGI_GBUFFER=direct|visibility; default
+   * visibility). "direct": the sprites' fragment shader
+   * (Shaders/pointgi_gbuffer_fs.glsl) does the ray-disk test and writes the
+   * three targets for every covered sprite fragment, overdraw included.
+   * "visibility" (a visibility buffer; the light G-buffer never uses it): the
+   * sprites write only their point id + 1 (GBuffer::Ids, R32UI, attachment 3
+   * of GBuffer::IdFBO, which shares the targets and Depth; targets 0-2 not
+   * drawn), their coverage tested in Shaders/pointgi_visbuf_fs.glsl against the
+   * exact conic of the disk's projection that the vertex shader computes (5
+   * floats + the centre, flat; no albedo fetch); the large-splat quads then
+   * write the three targets as in "direct" plus their id with bit 31 set; a
+   * full-screen resolve (Shaders/pointgi_visbuf_resolve_fs.glsl) writes, for
+   * the pixels a sprite won, the targets from the point buffer (ray-plane
+   * intersection once per pixel, the same normal rules, depth and empty = 0).
+   * Depth test and depth attachment are those of "direct". Same image up to
+   * edge pixels: HDR output at 1280 x 720, Cornell, --bounces 0: 100k points
+   * bit-identical; 1M points 48 of 921,600 pixels differ (6 by more than
+   * 1e-3: sprite-edge pixels where rounding picks the other splat; relative
+   * RMSE 8.2e-3, all from those 6). Measured on llvmpipe (2 cores), camera-only
+   * frames (--bounces 0 --frames 6 --orbit 1), 4 alternating runs each,
+   * medians, camera G-buffer GPU ms / frame ms:
+   *
+   * | points | direct    | visibility | speed-up (G-buffer) |
+   * |--------|-----------|------------|---------------------|
+   * | 100k   | 148 / 202 | 124 / 174  | 16%                 |
+   * | 1M     | 433 / 485 | 230 / 283  | 47%                 |
+   *
    * With `stride` s > 1 only every s-th point is drawn, its radius times
    * sqrt(s) so that the subset covers the same area (the light G-buffer on
    * the light-side subset, Settings::LightSideStride); the camera G-buffer

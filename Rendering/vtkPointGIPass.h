@@ -429,7 +429,8 @@ public:
    * point sprites: one vertex per point instead of a 6-vertex quad, the
    * fragment shader intersecting each pixel's ray with the disk (see
    * vtkPointGIFrameResources::RasterizeGBuffer). Default on: on llvmpipe, 1M
-   * points at 1280 x 720, the camera G-buffer takes 405 ms instead of 636. Off
+   * points at 1280 x 720, the camera G-buffer takes 405 ms instead of 636
+   * (and 230 with the visibility buffer, RasterizeGBuffer's default). Off
    * draws every splat as a quad.
    */
   vtkSetMacro(PointSpriteSplats, bool);
