@@ -12,6 +12,7 @@
  * | CameraNormal        | RGBA16F  | camera G-buffer       | direct, indirect         |
  * | CameraPosition      | RGBA32F  | camera G-buffer       | direct, indirect         |
  * | CameraDepth         | DEPTH32F | camera G-buffer       | compose (gl_FragDepth)   |
+ * | CameraIds           | R32UI    | camera G-buffer id pass (visibility path) | camera G-buffer resolve |
  * | LightAlbedo/Normal  | RGBA16F  | light G-buffer        | VPL seeding              |
  * | LightPosition       | RGBA32F  | light G-buffer        | direct (shadow map)      |
  * | LightImportance     | RGBA32F, mipmapped | light G-buffer | VPL seeding (r: importance, g: flux weight) |
@@ -66,6 +67,9 @@ public:
     vtkTextureObject* Position = nullptr;
     vtkTextureObject* Depth = nullptr;
     vtkTextureObject* Importance = nullptr; ///< light G-buffer only, mipmapped
+    /// Camera G-buffer, visibility path only: point id + 1 (R32UI) and Depth, in IdFBO.
+    vtkOpenGLFramebufferObject* IdFBO = nullptr;
+    vtkTextureObject* Ids = nullptr;
     int Size[2] = { 0, 0 };
   };
 
@@ -266,6 +270,33 @@ public:
    * camera G-buffer 405 ms instead of 636; the light G-buffer (large splats
    * near the light, and exact depths matter for shadows) stays on quads.
    *
+   * Camera G-buffer paths (env POINTGI_GBUFFER=direct|visibility; default
+   * visibility). "direct": the sprites' fragment shader
+   * (Shaders/pointgi_gbuffer_fs.glsl) does the ray-disk test and writes the
+   * three targets for every covered sprite fragment, overdraw included.
+   * "visibility" (a visibility buffer; the light G-buffer never uses it): the
+   * sprites write only their point id + 1 (GBuffer::Ids, R32UI, attachment 3
+   * of GBuffer::IdFBO, which shares the targets and Depth; targets 0-2 not
+   * drawn), their coverage tested in Shaders/pointgi_visbuf_fs.glsl against the
+   * exact conic of the disk's projection that the vertex shader computes (5
+   * floats + the centre, flat; no albedo fetch); the large-splat quads then
+   * write the three targets as in "direct" plus their id with bit 31 set; a
+   * full-screen resolve (Shaders/pointgi_visbuf_resolve_fs.glsl) writes, for
+   * the pixels a sprite won, the targets from the point buffer (ray-plane
+   * intersection once per pixel, the same normal rules, depth and empty = 0).
+   * Depth test and depth attachment are those of "direct". Same image up to
+   * edge pixels: HDR output at 1280 x 720, Cornell, --bounces 0: 100k points
+   * bit-identical; 1M points 48 of 921,600 pixels differ (6 by more than
+   * 1e-3: sprite-edge pixels where rounding picks the other splat; relative
+   * RMSE 8.2e-3, all from those 6). Measured on llvmpipe (2 cores), camera-only
+   * frames (--bounces 0 --frames 6 --orbit 1), 4 alternating runs each,
+   * medians, camera G-buffer GPU ms / frame ms:
+   *
+   * | points | direct    | visibility | speed-up (G-buffer) |
+   * |--------|-----------|------------|---------------------|
+   * | 100k   | 148 / 202 | 124 / 174  | 16%                 |
+   * | 1M     | 433 / 485 | 230 / 283  | 47%                 |
+   *
    * With `stride` s > 1 only every s-th point is drawn, its radius times
    * sqrt(s) so that the subset covers the same area (the light G-buffer on
    * the light-side subset, Settings::LightSideStride); the camera G-buffer
@@ -316,6 +347,8 @@ protected:
   ~vtkPointGIFrameResources() override;
 
   void ReleaseGBuffer(GBuffer& g, vtkWindow* win);
+  /// Create the visibility-buffer id target of a G-buffer (R32UI + its Depth) if missing.
+  void EnsureIdTarget(GBuffer& g);
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
