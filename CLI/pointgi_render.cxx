@@ -126,6 +126,8 @@ Light transport and display
   --no-light-cache           recompute the light side (light G-buffer, VPLs, ISMs) every
                              frame instead of only when the light, points or GI
                              settings change
+  --no-indirect-cache        shade every pixel's indirect light in camera-only frames
+                             instead of reusing each point's (diffuse scenes)
   --light-side-budget N      ISM and redistribution stages on a stratified subset of at
                              most N points (default 1000000; 0 = all points)
   --previous-vpl-only        VPLs pass on only their previous VPL's light (Knecht's
@@ -182,6 +184,7 @@ struct Options
   int Bounces;
   double BounceThreshold;
   bool LightCache;
+  bool IndirectCache;
   bool QuadSplats;
   long long LightSideBudget;
   bool PreviousVPLOnly;
@@ -212,6 +215,7 @@ Options DefaultOptions()
   o.Bounces = d->GetBounces();
   o.BounceThreshold = d->GetBounceThreshold();
   o.LightCache = d->GetCacheLightStages();
+  o.IndirectCache = d->GetCacheIndirectLight();
   o.QuadSplats = !d->GetPointSpriteSplats();
   o.LightSideBudget = d->GetLightSidePointBudget();
   o.PreviousVPLOnly = d->GetPreviousVPLOnly();
@@ -530,6 +534,10 @@ Options Parse(int argc, char* argv[])
     else if (a == "--no-light-cache")
     {
       o.LightCache = false;
+    }
+    else if (a == "--no-indirect-cache")
+    {
+      o.IndirectCache = false;
     }
     else if (a == "--light-side-budget")
     {
@@ -939,6 +947,7 @@ int Run(const Options& o)
   gi->SetBounceThreshold(o.BounceThreshold);
   gi->SetPreviousVPLOnly(o.PreviousVPLOnly);
   gi->SetCacheLightStages(o.LightCache);
+  gi->SetCacheIndirectLight(o.IndirectCache);
   gi->SetPointSpriteSplats(!o.QuadSplats);
   gi->SetLightSidePointBudget(static_cast<vtkIdType>(o.LightSideBudget));
   gi->SetNumberOfVPLs(o.VPLs);
@@ -1076,6 +1085,7 @@ int Run(const Options& o)
     js << "  \"orbit_deg\": " << o.Orbit << ",\n";
     js << "  \"light_orbit_deg\": " << o.LightOrbit << ",\n";
     js << "  \"bounces_requested\": " << o.Bounces << ",\n";
+    js << "  \"indirect_cache_mode\": " << (o.Plain ? 0 : gi->GetLastIndirectCacheMode()) << ",\n";
     js << "  \"bounces_run\": " << (o.Plain ? 0 : gi->GetLastBouncesRun()) << ",\n";
     js << "  \"bounce_threshold\": " << o.BounceThreshold << ",\n";
     js << "  \"previous_vpl_only\": " << (o.PreviousVPLOnly ? "true" : "false") << ",\n";

@@ -4,6 +4,7 @@ set(classes
   vtkPointGIDirectLightingPass
   vtkPointGIFilterPass
   vtkPointGIFrameResources
+  vtkPointGIIndirectCachePass
   vtkPointGIIndirectShadingPass
   vtkPointGIISMPass
   vtkPointGILightGBufferPass
@@ -38,6 +39,10 @@ set(shader_files
   pointgi_pullpush_fs.glsl
   pointgi_indirect_fs.glsl
   pointgi_filter_fs.glsl
+  pointgi_indirect_cache.glsl
+  pointgi_indirect_cache_mask_fs.glsl
+  pointgi_indirect_cache_spread_cs.glsl
+  pointgi_indirect_cache_display_fs.glsl
   pointgi_visibility.glsl
   pointgi_splat_size.glsl
   pointgi_visbuf_fs.glsl

@@ -28,14 +28,27 @@ void vtkPointGIFilterPass::Render(const vtkRenderState*)
   const int h = r->ViewportSize[1];
   vtkOpenGLState* ostate = r->Context->GetState();
   vtkPointGIStageState guard(ostate);
-  ostate->vtkglEnable(GL_BLEND);
-  ostate->vtkglBlendFunc(GL_ONE, GL_ONE); // added to the direct light
-  r->RadianceFBO->Bind();
-  r->RadianceFBO->ActivateDrawBuffers(1);
-  ostate->vtkglViewport(0, 0, w, h);
+  const int cacheMode = r->Frame.IndirectCacheMode;
+  if (cacheMode > 0)
+  {
+    // The indirect-light cache (vtkPointGIIndirectCachePass) stores these
+    // values at the points, then adds its own to the radiance.
+    ostate->vtkglDisable(GL_BLEND);
+    r->EnsureTarget(r->FilteredIndirect, w, h, 1, GL_RGBA32F, false);
+    r->BindTarget(r->FilteredIndirect);
+  }
+  else
+  {
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglBlendFunc(GL_ONE, GL_ONE); // added to the direct light
+    r->RadianceFBO->Bind();
+    r->RadianceFBO->ActivateDrawBuffers(1);
+    ostate->vtkglViewport(0, 0, w, h);
+  }
   vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_filter_fs);
   if (p)
   {
+    p->SetUniformi("uCacheMode", cacheMode);
     vtkTextureObject* ind = r->Indirect.Textures[0];
     ind->Activate();
     r->CameraGBuffer.Normal->Activate();
@@ -45,8 +58,8 @@ void vtkPointGIFilterPass::Render(const vtkRenderState*)
     p->SetUniformi("uPosition", r->CameraGBuffer.Position->GetTextureUnit());
     p->SetUniformi("uInterleave", r->Frame.Interleave);
     p->SetUniformi("uFilter", r->Frame.Filter ? 1 : 0);
-    p->SetUniformf("uDepthTolerance", 0.05f);
-    p->SetUniformf("uNormalTolerance", 0.9f);
+    p->SetUniformf("uDepthTolerance", DepthTolerance);
+    p->SetUniformf("uNormalTolerance", NormalTolerance);
     float size[2] = { static_cast<float>(w), static_cast<float>(h) };
     p->SetUniform2f("uSize", size);
     r->DrawFullScreen();

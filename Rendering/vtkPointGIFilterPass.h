@@ -22,6 +22,16 @@ public:
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "merge-filter"; }
 
+  //@{
+  /**
+   * The geometry test of the filter (and of the indirect cache's spread): a
+   * neighbour is on the pixel's surface when its view depth differs by at most
+   * DepthTolerance x the pixel's and its normal is within acos(NormalTolerance).
+   */
+  static constexpr float DepthTolerance = 0.05f;
+  static constexpr float NormalTolerance = 0.9f;
+  //@}
+
 protected:
   vtkPointGIFilterPass() = default;
   ~vtkPointGIFilterPass() override = default;

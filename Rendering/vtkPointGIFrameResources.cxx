@@ -35,6 +35,8 @@ struct vtkPointGIFrameResources::Internals
   GLuint EmptyVAO = 0;
   /// Large splats the sprite pass leaves to quads: indirect draw command + index list.
   GLuint LargeSplatCommand = 0;
+  GLuint IndirectCache = 0;
+  vtkIdType IndirectCacheSize = 0;
   GLuint LargeSplatList = 0;
   vtkIdType LargeSplatListSize = 0;
   /// One query per run of the stage in a frame (stages of bounces run several times).
@@ -506,6 +508,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
   const bool useSprites = spritesWanted && this->Frame.PointSprites && maxPointSize >= 2.0f && n > 0;
   // Visibility buffer: the sprite and large-splat passes write point ids, a resolve the targets.
   const bool visibility = useSprites && !importanceOf && !g.Importance && VisibilityBufferWanted();
+  g.IdsValid = visibility;
   vtkOpenGLState* ostate = this->Context->GetState();
   ostate->PushFramebufferBindings();
   if (visibility)
@@ -770,6 +773,46 @@ void vtkPointGIFrameResources::DrawPoints(vtkIdType count)
 }
 
 //------------------------------------------------------------------------------
+void vtkPointGIFrameResources::EnsureIndirectCache(vtkIdType points)
+{
+  Internals& im = *this->Impl;
+  if (!im.IndirectCache)
+  {
+    glGenBuffers(1, &im.IndirectCache);
+  }
+  if (im.IndirectCacheSize != points)
+  {
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.IndirectCache);
+    glBufferData(GL_SHADER_STORAGE_BUFFER,
+      static_cast<GLsizeiptr>(std::max<vtkIdType>(points, 1) * 4 * sizeof(float)), nullptr,
+      GL_DYNAMIC_COPY);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    im.IndirectCacheSize = points;
+    this->ClearIndirectCache();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFrameResources::ClearIndirectCache()
+{
+  if (!this->Impl->IndirectCache)
+  {
+    return;
+  }
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Impl->IndirectCache);
+  const float zero = 0.0f;
+  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32F, GL_RED, GL_FLOAT, &zero);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFrameResources::BindIndirectCache()
+{
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, this->Impl->IndirectCache);
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIFrameResources::VertexFetchBarrier()
 {
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
@@ -921,6 +964,14 @@ void vtkPointGIFrameResources::ReleaseGraphicsResources(vtkWindow* win)
   {
     glDeleteVertexArrays(1, &this->Impl->EmptyVAO);
     this->Impl->EmptyVAO = 0;
+  }
+  this->ReleaseTarget(this->IndirectNeed, win);
+  this->ReleaseTarget(this->FilteredIndirect, win);
+  if (this->Impl->IndirectCache)
+  {
+    glDeleteBuffers(1, &this->Impl->IndirectCache);
+    this->Impl->IndirectCache = 0;
+    this->Impl->IndirectCacheSize = 0;
   }
   if (this->Impl->LargeSplatCommand)
   {

@@ -23,6 +23,9 @@
  * | ISMLevels[k]        | R32F     | ISM (k = 0), pull (k > 0) | pull-push            |
  * | ISMFilled[k]        | R32F     | push                  | indirect (k = 0)         |
  * | Indirect            | RGBA32F  | indirect shading      | merge + filter           |
+ * | IndirectCache (SSBO 6) | vec4 per point | indirect-cache (spread; diffuse scenes) | indirect-cache |
+ * | IndirectNeed        | R32F, W/S x H/S | indirect-cache      | indirect shading         |
+ * | FilteredIndirect    | RGBA32F  | merge + filter (with the cache) | indirect-cache (spread, display) |
  * | Radiance            | RGBA32F  | direct, + filter (additive) | compose, HDR read-back |
  *
  * Float formats: positions and distances need 24 bits of mantissa (RGBA32F);
@@ -70,6 +73,8 @@ public:
     /// Camera G-buffer, visibility path only: point id + 1 (R32UI) and Depth, in IdFBO.
     vtkOpenGLFramebufferObject* IdFBO = nullptr;
     vtkTextureObject* Ids = nullptr;
+    /// Whether the last RasterizeGBuffer into it took the visibility path (Ids hold this frame's points).
+    bool IdsValid = false;
     int Size[2] = { 0, 0 };
   };
 
@@ -143,6 +148,15 @@ public:
      * point size, as quads (6 vertices) elsewhere. See RasterizeGBuffer.
      */
     bool PointSprites = true;
+    /**
+     * Per-point indirect-light cache (Shaders/pointgi_indirect_cache.glsl):
+     * 0 off; 1 the merge-filter stores every pixel's filtered indirect light
+     * at its point; 2 in addition the cache is read: the indirect-cache stage
+     * marks the blocks with uncached points, indirect shading skips pixels no
+     * uncached pixel's filter window holds, and the filter takes the cached
+     * value where there is one. Set by vtkPointGIPass::RenderStages.
+     */
+    int IndirectCacheMode = 0;
   };
 
   //@{
@@ -190,6 +204,22 @@ public:
   std::vector<Target> ISMFilled; ///< filled levels; [0] is what shading reads
   Target Indirect;
   int ISMTilesPerRow = 1;
+  /// Block mask of the indirect-light cache (R32F, ceil(W / S) x ceil(H / S)).
+  Target IndirectNeed;
+  /// With the indirect-light cache: the merge-filter's output (a = 1: complete window).
+  Target FilteredIndirect;
+  //@}
+
+  //@{
+  /**
+   * The per-point indirect-light cache: one vec4 per point (SSBO binding 6;
+   * rgb filtered indirect radiance, a = 1 when stored). EnsureIndirectCache
+   * (re)allocates it for `points` points, cleared; ClearIndirectCache zeroes
+   * it; BindIndirectCache binds it. Released with the other resources.
+   */
+  void EnsureIndirectCache(vtkIdType points);
+  void ClearIndirectCache();
+  void BindIndirectCache();
   //@}
 
   /**

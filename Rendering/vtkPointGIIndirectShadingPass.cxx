@@ -66,7 +66,27 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
     p->SetUniform3f("uEye", r->Camera.Eye);
     p->SetUniform3f("uViewDir", r->Camera.ViewDirection);
     p->SetUniformi("uOrtho", r->Camera.Orthographic);
+    // Indirect-light cache (vtkPointGIIndirectCachePass): shade only what the
+    // filter windows of uncached points' pixels read.
+    vtkTextureObject* need = (r->Frame.IndirectCacheMode == 2 && !r->IndirectNeed.Textures.empty())
+      ? r->IndirectNeed.Textures[0]
+      : nullptr;
+    p->SetUniformi("uCacheMask", need ? 1 : 0);
+    p->SetUniformi("uFilterWindow", (r->Frame.Filter && r->Frame.Interleave > 1) ? r->Frame.Interleave : 1);
+    if (need)
+    {
+      need->Activate();
+      p->SetUniformi("uNeed", need->GetTextureUnit());
+    }
+    else
+    {
+      p->SetUniformi("uNeed", r->CameraGBuffer.Albedo->GetTextureUnit()); // unused
+    }
     r->DrawFullScreen();
+    if (need)
+    {
+      need->Deactivate();
+    }
     for (auto& t : textures)
     {
       t.second->Deactivate();

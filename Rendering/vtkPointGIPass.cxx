@@ -24,6 +24,7 @@
 #include "vtkPointGIDirectLightingPass.h"
 #include "vtkPointGIFilterPass.h"
 #include "vtkPointGIISMPass.h"
+#include "vtkPointGIIndirectCachePass.h"
 #include "vtkPointGIIndirectShadingPass.h"
 #include "vtkPointGIPullPushPass.h"
 #include "vtkPointGIRedistributionPass.h"
@@ -63,6 +64,7 @@ struct vtkPointGIPass::Internals
   vtkNew<vtkPointGIISMPass> ISM;
   vtkNew<vtkPointGIPullPushPass> PullPush;
   vtkNew<vtkPointGIIndirectShadingPass> IndirectShading;
+  vtkNew<vtkPointGIIndirectCachePass> IndirectCache;
   vtkNew<vtkPointGIRedistributionPass> Redistribution;
   vtkNew<vtkPointGIFilterPass> Filter;
   vtkNew<vtkPointGIComposePass> Compose;
@@ -73,13 +75,16 @@ struct vtkPointGIPass::Internals
   bool WarnedUnsupported = false;
   bool CacheValid = false;
   std::vector<double> CacheSignature;
+  bool IndirectCacheValid = false;
+  std::vector<double> IndirectCacheSignature;
   bool WarnedBadLight = false;
 
   /// All stages, in frame order.
   std::vector<vtkPointGIStagePass*> Stages()
   {
     return { this->CameraGBuffer, this->LightGBuffer, this->VPLSeeding, this->ISM, this->PullPush,
-      this->IndirectShading, this->Redistribution, this->DirectLighting, this->Filter,
+      this->IndirectCache, this->IndirectShading, this->Redistribution, this->DirectLighting,
+      this->Filter,
       this->Compose };
   }
 };
@@ -821,6 +826,40 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   const bool replay = this->CacheLightStages && im.CacheValid && signature == im.CacheSignature;
   this->LastFrameReusedLight = replay;
 
+  // The per-point indirect cache (vtkPointGIIndirectCachePass): valid while
+  // the light side, the point set and the camera-side settings the filtered
+  // indirect light depends on stay the same.
+  std::vector<double> indirectSignature = signature;
+  indirectSignature.push_back(static_cast<double>(f.Interleave));
+  indirectSignature.push_back(f.Filter ? 1.0 : 0.0);
+  indirectSignature.push_back(static_cast<double>(im.Points->GetNumberOfPoints()));
+  // Without the light cache every frame fills it (mode 1): the image does not
+  // depend on CacheLightStages.
+  const bool indirectCache =
+    this->CacheIndirectLight && this->Bounces > 0 && f.DiffuseOnly && r->CameraGBuffer.IdsValid;
+  r->Frame.IndirectCacheMode = 0;
+  if (indirectCache)
+  {
+    r->EnsureIndirectCache(im.Points->GetNumberOfPoints());
+    if (replay && im.IndirectCacheValid && indirectSignature == im.IndirectCacheSignature)
+    {
+      r->Frame.IndirectCacheMode = 2;
+      im.IndirectCache->Render(s);
+    }
+    else
+    {
+      r->ClearIndirectCache();
+      r->Frame.IndirectCacheMode = 1;
+    }
+    im.IndirectCacheSignature = indirectSignature;
+    im.IndirectCacheValid = true;
+  }
+  else
+  {
+    im.IndirectCacheValid = false;
+  }
+  this->LastIndirectCacheMode = r->Frame.IndirectCacheMode;
+
   if (replay)
   {
     // Camera-only change: shade from the cached sets.
@@ -924,6 +963,11 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   if (this->Bounces > 0)
   {
     im.Filter->Render(s);
+    if (r->Frame.IndirectCacheMode > 0)
+    {
+      im.IndirectCache->Spread();
+      im.IndirectCache->Display();
+    }
   }
   im.Compose->Render(s);
 }
@@ -1042,6 +1086,8 @@ void vtkPointGIPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ISMResolution: " << this->ISMResolution << " (effective "
      << this->GetEffectiveISMResolution() << ")\n";
   os << indent << "ISMAtlasResolution: " << this->ISMAtlasResolution << "\n";
+  os << indent << "CacheLightStages: " << this->CacheLightStages << "\n";
+  os << indent << "CacheIndirectLight: " << this->CacheIndirectLight << "\n";
   os << indent << "Interleave: " << this->Interleave << "\n";
   os << indent << "PullPushIterations: " << this->PullPushIterations << "\n";
   os << indent << "ISMBias: " << this->ISMBias << "\n";

@@ -410,6 +410,34 @@ public:
 
   //@{
   /**
+   * Cache each point's filtered indirect light across camera-only frames.
+   * Default on. On a diffuse scene (no point has specular albedo) the light a
+   * point reflects does not depend on the view, so a frame whose light side is
+   * replayed (CacheLightStages) shades only the pixels of points not seen
+   * since the light side was computed (and the neighbours their filter reads);
+   * every other pixel takes its point's stored light
+   * (vtkPointGIIndirectCachePass). Every pixel of a splat shows its point's
+   * light (the filtered light at the splat's centre pixel, where that is on
+   * its surface), on the frame that fills the cache as on the frames that
+   * reuse it, so the same view gives the same image, with or without
+   * CacheLightStages; against per-pixel filtered light (this setting off)
+   * images differ by about 1-2% relative RMSE, with the same mean.
+   * Needs the camera G-buffer's point ids (the default visibility buffer);
+   * off for scenes with specular points. 16 bytes per point.
+   */
+  vtkSetMacro(CacheIndirectLight, bool);
+  vtkGetMacro(CacheIndirectLight, bool);
+  vtkBooleanMacro(CacheIndirectLight, bool);
+  //@}
+
+  /**
+   * The per-point indirect cache in the last frame: 0 not used, 1 filled
+   * (every pixel shaded), 2 reused (only pixels of uncached points shaded).
+   */
+  int GetLastIndirectCacheMode() const { return this->LastIndirectCacheMode; }
+
+  //@{
+  /**
    * Large clouds: the ISM and redistribution stages work on a stratified
    * subset of at most this many points (every s-th point, s = ceil(points /
    * budget), each standing for s times its area); the camera G-buffer always
@@ -531,6 +559,8 @@ protected:
   double BounceThreshold = 0.01;
   bool PreviousVPLOnly = true;
   bool CacheLightStages = true;
+  bool CacheIndirectLight = true;
+  int LastIndirectCacheMode = 0;
   vtkIdType LightSidePointBudget = 1000000;
   bool ForceSpecularPath = false;
   bool PointSpriteSplats = true;

@@ -8,6 +8,13 @@
 // accepted neighbours (the centre always is). With uFilter = 0 the pixel's own
 // value passes through (the interleave pattern stays visible). The output is
 // added to the radiance target (additive blending), on top of direct light.
+//
+// Indirect-light cache (vtkPointGIIndirectCachePass; uCacheMode > 0): the
+// result goes to the FilteredIndirect target instead (no blending), alpha 1
+// when the window was complete (every pixel accepted and shaded, so every VPL
+// subset counted once): only such estimates are stored at points. With
+// uCacheMode 2 pixels the indirect stage skipped (raw alpha 0: their light
+// comes from the cache) write 0, and skipped neighbours do not count.
 uniform sampler2D uIndirect;
 uniform sampler2D uNormal;
 uniform sampler2D uPosition;
@@ -16,20 +23,32 @@ uniform int uFilter;
 uniform float uDepthTolerance;
 uniform float uNormalTolerance;
 uniform vec2 uSize;
+uniform int uCacheMode; // 0: no cache, 1: store, 2: reuse and store
 layout(location = 0) out vec4 outRadiance;
+// The filtered light at p; complete: every pixel of the window was accepted
+// and shaded.
+vec3 pgiFiltered(ivec2 p, vec4 pos, out bool complete);
+
 void main()
 {
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec4 pos = texelFetch(uPosition, p, 0);
-  if (pos.a <= 0.0)
+  if (pos.a <= 0.0 || (uCacheMode == 2 && texelFetch(uIndirect, p, 0).a <= 0.0))
   {
     outRadiance = vec4(0.0);
     return;
   }
+  bool complete;
+  vec3 L = pgiFiltered(p, pos, complete);
+  outRadiance = vec4(L, (uCacheMode > 0 && complete) ? 1.0 : 0.0);
+}
+
+vec3 pgiFiltered(ivec2 p, vec4 pos, out bool complete)
+{
+  complete = true;
   if (uFilter == 0 || uInterleave <= 1)
   {
-    outRadiance = vec4(texelFetch(uIndirect, p, 0).rgb, 0.0);
-    return;
+    return texelFetch(uIndirect, p, 0).rgb;
   }
   vec3 n = texelFetch(uNormal, p, 0).xyz;
   int S = uInterleave;
@@ -54,9 +73,15 @@ void main()
       {
         continue;
       }
-      sum += texelFetch(uIndirect, q, 0).rgb;
+      vec4 v = texelFetch(uIndirect, q, 0);
+      if (uCacheMode == 2 && v.a <= 0.0)
+      {
+        continue; // skipped by the indirect stage (cached)
+      }
+      sum += v.rgb;
       w += 1.0;
     }
   }
-  outRadiance = vec4(w > 0.0 ? sum / w : vec3(0.0), 0.0);
+  complete = w >= float(S * S);
+  return w > 0.0 ? sum / w : vec3(0.0);
 }

@@ -11,6 +11,11 @@
 // buys nothing, the arithmetic is the same.)
 //
 // Visibility V_j: pgiISMVisibility (Shaders/pointgi_visibility.glsl).
+//
+// With uCacheMask = 1 (camera-only frames of a diffuse scene, see
+// Shaders/pointgi_indirect_cache.glsl) a pixel is shaded only when the filter
+// window of some pixel whose point is not cached yet holds it; the others
+// write 0 (their filtered light comes from the cache).
 
 in vec2 vUV;
 
@@ -29,6 +34,32 @@ uniform float uMinDistance2;     // geometry-term clamp: d^2 >= this
 uniform vec3 uEye;
 uniform vec3 uViewDir;
 uniform int uOrtho;
+uniform int uCacheMask;    // 1: skip pixels no uncached pixel's filter window holds
+uniform int uFilterWindow; // the merge-filter's window side (1: no filter)
+uniform sampler2D uNeed;   // block mask: 1 where an S x S block shows an uncached point
+
+// Whether a pixel of the block mask overlapping the pixels p whose filter
+// window [p - o, p - o + F - 1] (o = F / 2) holds q is set: those p lie in
+// [q - (F - 1 - o), q + o], at most 2 x 2 blocks of side F.
+bool pgiIndirectNeeded(ivec2 q)
+{
+  int F = max(uFilterWindow, 1);
+  int o = F / 2;
+  ivec2 lim = textureSize(uPosition, 0) - 1;
+  ivec2 b0 = clamp(q - ivec2(F - 1 - o), ivec2(0), lim) / F;
+  ivec2 b1 = clamp(q + ivec2(o), ivec2(0), lim) / F;
+  for (int by = b0.y; by <= b1.y; ++by)
+  {
+    for (int bx = b0.x; bx <= b1.x; ++bx)
+    {
+      if (texelFetch(uNeed, ivec2(bx, by), 0).r > 0.5)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
 
 layout(location = 0) out vec4 outIndirect;
 
@@ -36,7 +67,7 @@ void main()
 {
   ivec2 pix = ivec2(gl_FragCoord.xy);
   vec4 pos = texelFetch(uPosition, pix, 0);
-  if (pos.a <= 0.0)
+  if (pos.a <= 0.0 || (uCacheMask == 1 && !pgiIndirectNeeded(pix)))
   {
     outIndirect = vec4(0.0);
     return;

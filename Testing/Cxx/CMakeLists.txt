@@ -11,6 +11,7 @@ set(plain_tests
   TestPointGIFurnaceBounces
   TestPointGICornellBounces
   TestPointGILightCache
+  TestPointGIIndirectCache
   TestPointGISkips
   TestPointGIGlossyHighlight
   TestPointGISplatSprites

@@ -5,7 +5,9 @@
 // intensity, light position, VPL count, ISM bias, bounces, transport, the
 // points, the material) runs exactly the stages it should (stage counters), and
 // the image equals that of a pass without the cache rendering the same state
-// (relative RMSE <= 1e-6; both are deterministic).
+// (relative RMSE <= 1e-6; both are deterministic). The per-point indirect
+// cache (CacheIndirectLight) is off here: it makes a camera-only frame show the
+// light points got in earlier views (TestPointGIIndirectCache).
 #include "PointGITestUtilities.h"
 
 #include "vtkActor.h"
@@ -77,6 +79,7 @@ int TestPointGILightCache(int, char*[])
     gi->SetNumberOfVPLs(64);
     gi->SetBounces(2);
     gi->SetBounceThreshold(0.0);
+    gi->SetCacheIndirectLight(false);
   }
   fresh->SetCacheLightStages(false);
   vtkNew<vtkRenderer> ren;

@@ -39,15 +39,18 @@ int TestPointGISkips(int, char*[])
     ok = ok && c;
   };
 
-  // Diffuse-only shaders against the general path.
+  // Diffuse-only shaders against the general path (the per-point indirect
+  // cache off: the general path, which assumes specular points, cannot use it).
   std::vector<float> fast, general, pos;
   int w, h;
+  gi->SetCacheIndirectLight(false);
   win->Render();
   gi->ReadHDRImage(ren, fast, w, h);
   gi->SetForceSpecularPath(true);
   win->Render();
   gi->ReadHDRImage(ren, general, w, h);
   gi->SetForceSpecularPath(false);
+  gi->SetCacheIndirectLight(true);
   double num = 0, den = 0;
   for (size_t i = 0; i < fast.size(); ++i)
   {

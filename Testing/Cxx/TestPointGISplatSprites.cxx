@@ -11,6 +11,8 @@
 //  - close to a wall (splats far over the sprite limit, drawn as quads through
 //    the large-splat list): the same holds, so no splat is lost between the two
 //    passes.
+// The per-point indirect cache is off: the quad path has no point ids, so it
+// would compare per-point with per-pixel indirect light.
 #include "PointGITestUtilities.h"
 
 #include <cmath>
@@ -67,6 +69,7 @@ int TestPointGISplatSprites(int, char*[])
   PointGISceneView v = PointGIMakeSceneView(vtkPointGISceneSource::CORNELL, 60000, 200, 150);
   v.GI->SetBounces(1);
   v.GI->SetNumberOfVPLs(64);
+  v.GI->SetCacheIndirectLight(false);
   bool ok = Compare(v, "scene camera");
   vtkCamera* cam = v.Renderer->GetActiveCamera();
   cam->SetPosition(0.0, 1.0, -0.85); // 15 cm from the back wall

@@ -93,6 +93,12 @@ int TestPointGIStressLifetime(int, char*[])
   // Release and render again.
   rig.Window->SetSize(64, 64);
   std::vector<float> after;
+  // The per-point indirect cache holds light from the views of the frames
+  // above; turning it off and on refills it from this view (as the release
+  // does), so the two frames compare like with like.
+  rig.GI->SetCacheIndirectLight(false);
+  rig.Window->Render();
+  rig.GI->SetCacheIndirectLight(true);
   POINTGI_STRESS_CHECK(rig.Render(before), "no GI frame before the release");
   rig.GI->ReleaseGraphicsResources(rig.Window);
   gl4 = PointGIStressCountGLObjects(rig.Window);

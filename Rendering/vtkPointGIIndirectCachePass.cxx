@@ -1,0 +1,138 @@
+#include "vtkPointGIIndirectCachePass.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkPointGIFrameResources.h"
+#include "vtkPointGIStageState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "pointgi_fullscreen_vs.h"
+#include "pointgi_indirect_cache.h"
+#include "pointgi_indirect_cache_mask_fs.h"
+#include "pointgi_indirect_cache_spread_cs.h"
+#include "pointgi_indirect_cache_display_fs.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkPointGIFilterPass.h"
+#include "vtkPointGIPointBuffer.h"
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkPointGIIndirectCachePass);
+
+//------------------------------------------------------------------------------
+void vtkPointGIIndirectCachePass::Render(const vtkRenderState*)
+{
+  vtkPointGIFrameResources* r = this->Resources;
+  vtkPointGIFrameResources::GBuffer& cam = r->CameraGBuffer;
+  if (!cam.Ids || !cam.IdsValid)
+  {
+    return;
+  }
+  r->BeginStage(this->GetStageName());
+  const int S = std::max(1, r->Frame.Interleave);
+  const int w = r->ViewportSize[0];
+  const int h = r->ViewportSize[1];
+  r->EnsureTarget(r->IndirectNeed, (w + S - 1) / S, (h + S - 1) / S, 1, GL_R32F, false);
+  vtkOpenGLState* ostate = r->Context->GetState();
+  vtkPointGIStageState guard(ostate);
+  ostate->vtkglDisable(GL_BLEND);
+  r->BindTarget(r->IndirectNeed);
+  vtkShaderProgram* p =
+    r->ReadyProgram(pointgi_fullscreen_vs, pointgi_indirect_cache_mask_fs, nullptr, pointgi_indirect_cache);
+  if (p)
+  {
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT); // the previous frame's filter wrote the cache
+    cam.Ids->Activate();
+    p->SetUniformi("uIds", cam.Ids->GetTextureUnit());
+    p->SetUniformi("uInterleave", S);
+    const int size[2] = { w, h };
+    p->SetUniform2i("uImageSize", size);
+    r->BindIndirectCache();
+    r->DrawFullScreen();
+    cam.Ids->Deactivate();
+  }
+  r->EndStage(this->GetStageName());
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIIndirectCachePass::Spread()
+{
+  vtkPointGIFrameResources* r = this->Resources;
+  vtkPointGIFrameResources::GBuffer& cam = r->CameraGBuffer;
+  const vtkIdType count = r->Points ? r->Points->GetNumberOfPoints() : 0;
+  if (!cam.Ids || !cam.IdsValid || count <= 0 || r->FilteredIndirect.Textures.empty())
+  {
+    return;
+  }
+  r->BeginStage(this->GetStageName());
+  const GLuint prog = r->ReadyComputeProgram(pointgi_indirect_cache_spread_cs, pointgi_indirect_cache);
+  if (prog)
+  {
+    auto loc = [prog](const char* name) { return glGetUniformLocation(prog, name); };
+    vtkTextureObject* filtered = r->FilteredIndirect.Textures[0];
+    filtered->Activate();
+    cam.Position->Activate();
+    cam.Normal->Activate();
+    glUniform1i(loc("uFiltered"), filtered->GetTextureUnit());
+    glUniform1i(loc("uPosition"), cam.Position->GetTextureUnit());
+    glUniform1i(loc("uNormal"), cam.Normal->GetTextureUnit());
+    glUniformMatrix4fv(loc("uWorldToClip"), 1, GL_FALSE, r->Camera.WorldToClip);
+    glUniform3fv(loc("uEye"), 1, r->Camera.Eye);
+    glUniform3fv(loc("uViewDir"), 1, r->Camera.ViewDirection);
+    glUniform1i(loc("uOrtho"), r->Camera.Orthographic);
+    glUniform1i(loc("uTwoSided"), r->Frame.TwoSided ? 1 : 0);
+    glUniform1i(loc("uCount"), static_cast<GLint>(count));
+    glUniform1f(loc("uDepthTolerance"), vtkPointGIFilterPass::DepthTolerance);
+    glUniform1f(loc("uNormalTolerance"), vtkPointGIFilterPass::NormalTolerance);
+    r->Points->Bind();
+    r->BindIndirectCache();
+    glMemoryBarrier(GL_ALL_BARRIER_BITS); // the filter's stores and the G-buffer
+    const vtkIdType groups = std::max<vtkIdType>(1, (count + 63) / 64);
+    const GLuint gx = static_cast<GLuint>(std::min<vtkIdType>(groups, 65535));
+    const GLuint gy = static_cast<GLuint>((groups + gx - 1) / gx);
+    glDispatchCompute(gx, gy, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    glUseProgram(0);
+    cam.Normal->Deactivate();
+    cam.Position->Deactivate();
+    filtered->Deactivate();
+  }
+  r->EndStage(this->GetStageName());
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIIndirectCachePass::Display()
+{
+  vtkPointGIFrameResources* r = this->Resources;
+  vtkPointGIFrameResources::GBuffer& cam = r->CameraGBuffer;
+  if (!cam.Ids || !cam.IdsValid || r->FilteredIndirect.Textures.empty())
+  {
+    return;
+  }
+  r->BeginStage(this->GetStageName());
+  vtkOpenGLState* ostate = r->Context->GetState();
+  vtkPointGIStageState guard(ostate);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFunc(GL_ONE, GL_ONE); // added to the direct light
+  r->RadianceFBO->Bind();
+  r->RadianceFBO->ActivateDrawBuffers(1);
+  ostate->vtkglViewport(0, 0, r->ViewportSize[0], r->ViewportSize[1]);
+  vtkShaderProgram* p = r->ReadyProgram(
+    pointgi_fullscreen_vs, pointgi_indirect_cache_display_fs, nullptr, pointgi_indirect_cache);
+  if (p)
+  {
+    vtkTextureObject* filtered = r->FilteredIndirect.Textures[0];
+    filtered->Activate();
+    cam.Ids->Activate();
+    p->SetUniformi("uFiltered", filtered->GetTextureUnit());
+    p->SetUniformi("uIds", cam.Ids->GetTextureUnit());
+    r->BindIndirectCache();
+    r->DrawFullScreen();
+    cam.Ids->Deactivate();
+    filtered->Deactivate();
+  }
+  r->EndStage(this->GetStageName());
+}

@@ -1,0 +1,34 @@
+// PointGI indirect-cache block mask (stage "indirect-cache").
+//
+// Drawn at ceil(W / S) x ceil(H / S) (S = interleave, the filter window's
+// size): texel b is 1 when a pixel of the S x S block b shows a point whose
+// indirect light is not cached yet (Shaders/pointgi_indirect_cache.glsl), else
+// 0. The indirect-shading stage shades a pixel only when a block overlapping
+// the pixels whose filter windows hold it is 1 (pgiIndirectNeeded in
+// Shaders/pointgi_indirect_fs.glsl), so every filter window of an uncached
+// pixel is shaded exactly as without the cache.
+uniform int uInterleave;
+uniform ivec2 uImageSize;
+layout(location = 0) out vec4 outNeed;
+void main()
+{
+  ivec2 b = ivec2(gl_FragCoord.xy);
+  int S = max(uInterleave, 1);
+  float need = 0.0;
+  for (int j = 0; j < S; ++j)
+  {
+    for (int i = 0; i < S; ++i)
+    {
+      ivec2 p = b * S + ivec2(i, j);
+      if (p.x < uImageSize.x && p.y < uImageSize.y)
+      {
+        int id = pgiPixelPoint(p);
+        if (id >= 0 && pgiIndirectCache[id].a <= 0.0)
+        {
+          need = 1.0;
+        }
+      }
+    }
+  }
+  outNeed = vec4(need, 0.0, 0.0, 1.0);
+}
