@@ -1086,6 +1086,26 @@ int Run(const Options& o)
     js << "  \"light_orbit_deg\": " << o.LightOrbit << ",\n";
     js << "  \"bounces_requested\": " << o.Bounces << ",\n";
     js << "  \"indirect_cache_mode\": " << (o.Plain ? 0 : gi->GetLastIndirectCacheMode()) << ",\n";
+    {
+      // Fraction of the covered pixels whose indirect light the last frame
+      // shaded (the raw indirect target's alpha; below 1 when the per-point
+      // indirect cache skipped pixels).
+      std::vector<float> ind, pos;
+      int iw = 0, ih = 0;
+      double fraction = 0.0;
+      if (!o.Plain && gi->GetBounces() > 0 && gi->ReadResource(ren, "indirect", ind, iw, ih) &&
+        gi->ReadResource(ren, "camera-position", pos, iw, ih))
+      {
+        long covered = 0, shadedPixels = 0;
+        for (size_t i = 3; i < ind.size() && i < pos.size(); i += 4)
+        {
+          covered += pos[i] > 0.0f ? 1 : 0;
+          shadedPixels += (pos[i] > 0.0f && ind[i] > 0.0f) ? 1 : 0;
+        }
+        fraction = covered > 0 ? static_cast<double>(shadedPixels) / covered : 0.0;
+      }
+      js << "  \"indirect_shaded_fraction\": " << fraction << ",\n";
+    }
     js << "  \"bounces_run\": " << (o.Plain ? 0 : gi->GetLastBouncesRun()) << ",\n";
     js << "  \"bounce_threshold\": " << o.BounceThreshold << ",\n";
     js << "  \"previous_vpl_only\": " << (o.PreviousVPLOnly ? "true" : "false") << ",\n";
