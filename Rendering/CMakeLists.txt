@@ -27,6 +27,7 @@ set(shader_files
   pointgi_formulas.glsl
   pointgi_splat_vs.glsl
   pointgi_gbuffer_fs.glsl
+  pointgi_gbuffer_outputs.glsl
   pointgi_fullscreen_vs.glsl
   pointgi_direct_fs.glsl
   pointgi_compose_fs.glsl

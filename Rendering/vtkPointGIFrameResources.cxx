@@ -16,6 +16,7 @@
 #include "pointgi_formulas.h"
 #include "pointgi_fullscreen_vs.h"
 #include "pointgi_gbuffer_fs.h"
+#include "pointgi_gbuffer_outputs.h"
 #include "pointgi_splat_size.h"
 #include "pointgi_splat_vs.h"
 #include "pointgi_visbuf_fs.h"
@@ -455,6 +456,29 @@ bool VisibilityBufferWanted()
   const char* e = std::getenv("POINTGI_GBUFFER");
   return !(e && std::string(e) == "direct");
 }
+
+// Depth test of the light G-buffer's sprites (env POINTGI_LIGHT_SPRITE_DEPTH=centre|exact, for
+// measurements): the splat plane's depth at the pixel (gl_FragDepth) unless "centre".
+bool ExactLightSpriteDepth()
+{
+  const char* e = std::getenv("POINTGI_LIGHT_SPRITE_DEPTH");
+  return !(e && std::string(e) == "centre");
+}
+
+// Draw buffers of a G-buffer's IdFBO: targets 0-2, importance (3, where the G-buffer has it), ids (4).
+void IdDrawBuffers(vtkOpenGLState* ostate, bool targets, bool importance, bool ids)
+{
+  GLenum b[5] = { GL_NONE, GL_NONE, GL_NONE, GL_NONE, GL_NONE };
+  if (targets)
+  {
+    b[0] = GL_COLOR_ATTACHMENT0;
+    b[1] = GL_COLOR_ATTACHMENT1;
+    b[2] = GL_COLOR_ATTACHMENT2;
+    b[3] = importance ? GL_COLOR_ATTACHMENT3 : GL_NONE;
+  }
+  b[4] = ids ? GL_COLOR_ATTACHMENT4 : GL_NONE;
+  ostate->vtkglDrawBuffers(5, b);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -483,9 +507,13 @@ void vtkPointGIFrameResources::EnsureIdTarget(GBuffer& g)
   g.IdFBO->AddColorAttachment(0, g.Albedo);
   g.IdFBO->AddColorAttachment(1, g.Normal);
   g.IdFBO->AddColorAttachment(2, g.Position);
-  g.IdFBO->AddColorAttachment(3, g.Ids);
+  if (g.Importance)
+  {
+    g.IdFBO->AddColorAttachment(3, g.Importance); // level 0; mipmapped after the resolve
+  }
+  g.IdFBO->AddColorAttachment(4, g.Ids);
   g.IdFBO->AddDepthAttachment(g.Depth);
-  g.IdFBO->ActivateDrawBuffers(4);
+  IdDrawBuffers(ostate, true, g.Importance != nullptr, true);
   if (!g.IdFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER))
   {
     vtkErrorMacro("PointGI visibility-buffer framebuffer is incomplete (" << g.Size[0] << "x"
@@ -505,14 +533,19 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
   const vtkIdType n = this->Points ? this->Points->GetNumberOfPoints() : 0;
   const bool useSprites = spritesWanted && this->Frame.PointSprites && maxPointSize >= 2.0f && n > 0;
   // Visibility buffer: the sprite and large-splat passes write point ids, a resolve the targets.
-  const bool visibility = useSprites && !importanceOf && !g.Importance && VisibilityBufferWanted();
+  // The light G-buffer uses sprites only through it (its direct sprites were slower than quads),
+  // with the exact depth of the splat's plane in the depth test.
+  const bool light = (&g == &this->LightGBuffer);
+  const bool visibility = useSprites && (light || VisibilityBufferWanted());
+  const bool exactDepth = visibility && light && ExactLightSpriteDepth();
+  const bool importance = importanceOf && g.Importance;
   vtkOpenGLState* ostate = this->Context->GetState();
   ostate->PushFramebufferBindings();
   if (visibility)
   {
     this->EnsureIdTarget(g);
     g.IdFBO->Bind();
-    g.IdFBO->ActivateDrawBuffers(4);
+    IdDrawBuffers(ostate, true, g.Importance != nullptr, true);
   }
   else
   {
@@ -540,10 +573,10 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
   ostate->vtkglClearDepth(1.0);
   if (visibility)
   {
-    // The quads and the resolve write every texel of targets 0-2; the ids clear to 0 (no point).
+    // The quads and the resolve write every texel of targets 0-3; the ids clear to 0 (no point).
     ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
     const GLuint zero[4] = { 0, 0, 0, 0 };
-    glClearBufferuiv(GL_COLOR, 3, zero);
+    glClearBufferuiv(GL_COLOR, 4, zero); // draw buffer 4: the ids
   }
   else
   {
@@ -582,7 +615,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     program->SetUniformf("uMinQuadSize", minQuadSize);
     program->SetUniformi("uDepthMode", depthMode);
     program->SetUniformi("uTwoSided", twoSided ? 1 : 0);
-    program->SetUniformi("uImportance", (importanceOf && g.Importance) ? 1 : 0);
+    program->SetUniformi("uImportance", importance ? 1 : 0);
     if (importanceOf)
     {
       const float* I = importanceOf->Intensity;
@@ -617,13 +650,14 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, im.LargeSplatList);
     const char* fs = visibility ? pointgi_visbuf_fs : pointgi_gbuffer_fs;
     const std::string vis = visibility ? "#define PGI_VISIBILITY\n" : "";
-    const std::string sprites = vis + "#define PGI_POINT_SPRITES\n" + pointgi_splat_size;
+    const std::string sprites = vis + (exactDepth ? "#define PGI_EXACT_DEPTH\n" : "") +
+      "#define PGI_POINT_SPRITES\n" + pointgi_splat_size;
     if (visibility)
     {
-      GLenum idOnly[4] = { GL_NONE, GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT3 };
-      ostate->vtkglDrawBuffers(4, idOnly);
+      IdDrawBuffers(ostate, false, false, true); // the ids only
     }
-    if (vtkShaderProgram* program = this->ReadyProgram(pointgi_splat_vs, fs, sprites.c_str()))
+    if (vtkShaderProgram* program = this->ReadyProgram(
+          pointgi_splat_vs, fs, sprites.c_str(), visibility ? nullptr : pointgi_gbuffer_outputs))
     {
       setUniforms(program, -1.0f);
       glEnable(GL_PROGRAM_POINT_SIZE);
@@ -635,11 +669,12 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     glMemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     if (visibility)
     {
-      g.IdFBO->ActivateDrawBuffers(4); // the targets and the ids (bit 31: a quad wrote them)
+      // The targets and the ids (bit 31: a quad wrote them).
+      IdDrawBuffers(ostate, true, g.Importance != nullptr, true);
     }
     const std::string large = vis + "#define PGI_LARGE_SPLATS\n" + pointgi_splat_size;
-    if (vtkShaderProgram* program =
-          this->ReadyProgram(pointgi_splat_vs, pointgi_gbuffer_fs, large.c_str()))
+    if (vtkShaderProgram* program = this->ReadyProgram(
+          pointgi_splat_vs, pointgi_gbuffer_fs, large.c_str(), pointgi_gbuffer_outputs))
     {
       setUniforms(program, -1.0f);
       this->Points->Bind();
@@ -657,20 +692,15 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     }
     if (visibility)
     {
-      // Pass 3: the resolve writes the three targets of the pixels a sprite won from the ids.
+      // Pass 3: the resolve writes the targets (3 or 4) of the pixels a sprite won from the ids.
       g.FBO->Bind();
-      g.FBO->ActivateDrawBuffers(3);
+      g.FBO->ActivateDrawBuffers(g.Importance ? 4 : 3);
       ostate->vtkglDisable(GL_DEPTH_TEST);
       ostate->vtkglDepthMask(GL_FALSE);
-      if (vtkShaderProgram* program =
-            this->ReadyProgram(pointgi_fullscreen_vs, pointgi_visbuf_resolve_fs))
+      if (vtkShaderProgram* program = this->ReadyProgram(
+            pointgi_fullscreen_vs, pointgi_visbuf_resolve_fs, nullptr, pointgi_gbuffer_outputs))
       {
-        SetViewUniforms(program, view);
-        float viewport[2] = { static_cast<float>(g.Size[0]), static_cast<float>(g.Size[1]) };
-        program->SetUniform2f("uViewportSize", viewport);
-        program->SetUniformMatrix4x4("uClipToWorld", clipToWorld);
-        program->SetUniformi("uDepthMode", depthMode);
-        program->SetUniformi("uTwoSided", twoSided ? 1 : 0);
+        setUniforms(program, -1.0f); // the view, depth mode, two-sided rule and importance
         g.Ids->Activate();
         program->SetUniformi("uIds", g.Ids->GetTextureUnit());
         this->Points->Bind();
@@ -680,8 +710,8 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     }
     ++this->SpritePasses;
   }
-  else if (vtkShaderProgram* program =
-             this->ReadyProgram(pointgi_splat_vs, pointgi_gbuffer_fs, pointgi_splat_size))
+  else if (vtkShaderProgram* program = this->ReadyProgram(
+             pointgi_splat_vs, pointgi_gbuffer_fs, pointgi_splat_size, pointgi_gbuffer_outputs))
   {
     setUniforms(program, -1.0f); // quads for every point
     this->DrawSplats(stride);

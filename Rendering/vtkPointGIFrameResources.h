@@ -13,6 +13,7 @@
  * | CameraPosition      | RGBA32F  | camera G-buffer       | direct, indirect         |
  * | CameraDepth         | DEPTH32F | camera G-buffer       | compose (gl_FragDepth)   |
  * | CameraIds           | R32UI    | camera G-buffer id pass (visibility path) | camera G-buffer resolve |
+ * | LightIds            | R32UI    | light G-buffer id pass (visibility path)  | light G-buffer resolve  |
  * | LightAlbedo/Normal  | RGBA16F  | light G-buffer        | VPL seeding              |
  * | LightPosition       | RGBA32F  | light G-buffer        | direct (shadow map)      |
  * | LightImportance     | RGBA32F, mipmapped | light G-buffer | VPL seeding (r: importance, g: flux weight) |
@@ -67,7 +68,8 @@ public:
     vtkTextureObject* Position = nullptr;
     vtkTextureObject* Depth = nullptr;
     vtkTextureObject* Importance = nullptr; ///< light G-buffer only, mipmapped
-    /// Camera G-buffer, visibility path only: point id + 1 (R32UI) and Depth, in IdFBO.
+    /// Visibility path only: point id + 1 (R32UI, attachment 4 of IdFBO, which also has
+    /// the targets 0-2, Importance at 3 where present, and Depth).
     vtkOpenGLFramebufferObject* IdFBO = nullptr;
     vtkTextureObject* Ids = nullptr;
     int Size[2] = { 0, 0 };
@@ -267,23 +269,27 @@ public:
    * testing), so where two surfaces cross within a splat radius the nearer
    * centre wins. The larger splats go to a list that a second pass draws as
    * quads (indirect draw). Measured on llvmpipe, 1M points at 1280 x 720: the
-   * camera G-buffer 405 ms instead of 636; the light G-buffer (large splats
-   * near the light, and exact depths matter for shadows) stays on quads.
+   * camera G-buffer 405 ms instead of 636. The light G-buffer uses sprites only
+   * through the visibility path below (its direct sprites were slower than
+   * quads: 634 against 457 ms).
    *
    * Camera G-buffer paths (env POINTGI_GBUFFER=direct|visibility; default
    * visibility). "direct": the sprites' fragment shader
    * (Shaders/pointgi_gbuffer_fs.glsl) does the ray-disk test and writes the
    * three targets for every covered sprite fragment, overdraw included.
-   * "visibility" (a visibility buffer; the light G-buffer never uses it): the
-   * sprites write only their point id + 1 (GBuffer::Ids, R32UI, attachment 3
-   * of GBuffer::IdFBO, which shares the targets and Depth; targets 0-2 not
+   * "visibility" (a visibility buffer): the
+   * sprites write only their point id + 1 (GBuffer::Ids, R32UI, attachment 4
+   * of GBuffer::IdFBO, which shares the targets and Depth; targets 0-3 not
    * drawn), their coverage tested in Shaders/pointgi_visbuf_fs.glsl against the
    * exact conic of the disk's projection that the vertex shader computes (5
    * floats + the centre, flat; no albedo fetch); the large-splat quads then
-   * write the three targets as in "direct" plus their id with bit 31 set; a
+   * write the targets as in "direct" plus their id with bit 31 set; a
    * full-screen resolve (Shaders/pointgi_visbuf_resolve_fs.glsl) writes, for
    * the pixels a sprite won, the targets from the point buffer (ray-plane
    * intersection once per pixel, the same normal rules, depth and empty = 0).
+   * Every path writes the targets through one function, pgiWriteGBuffer
+   * (Shaders/pointgi_gbuffer_outputs.glsl: albedo, normal, position + depth,
+   * the light's importance with its flipped rule).
    * Depth test and depth attachment are those of "direct". Same image up to
    * edge pixels: HDR output at 1280 x 720, Cornell, --bounces 0: 100k points
    * bit-identical; 1M points 48 of 921,600 pixels differ (6 by more than
@@ -296,6 +302,27 @@ public:
    * |--------|-----------|------------|---------------------|
    * | 100k   | 148 / 202 | 124 / 174  | 16%                 |
    * | 1M     | 433 / 485 | 230 / 283  | 47%                 |
+   *
+   * Light G-buffer (vtkPointGILightGBufferPass; env
+   * POINTGI_LIGHT_GBUFFER=quads|auto|visibility, default quads; auto =
+   * visibility where the drawn points are at least 0.15 per shadow-map texel,
+   * quads below; the default stays quads while PointGI.Stress.Scale fails with
+   * the visibility path, see the class comment):
+   * the same visibility path, twoSided (the resolve flags flipped normals, which
+   * receive no importance), depthMode 1, and the importance target written by
+   * the large-splat quads (attachment 3 of IdFBO) and the resolve (4 targets),
+   * then mipmapped as on the quad path. One difference from the camera: the
+   * sprites' depth test uses the exact depth of the splat's plane at the pixel
+   * (PGI_EXACT_DEPTH: an affine function of the pixel offset from the vertex
+   * shader, written to gl_FragDepth), so each texel is won by the splat a quad
+   * would win; with the centre depth (env POINTGI_LIGHT_SPRITE_DEPTH=centre) the
+   * winners differ where splats cross, and at 100k points 6.9% of the 1-bounce
+   * HDR pixels changed by more than 1e-3 (exact depth: 0.16%). Light G-buffer
+   * against quads, 1 bounce: 100k points, 1024^2: coverage identical, shadow
+   * distances equal within 2.3e-4 relative, importance sum ratio 1.000019; 1M
+   * points: 4 texels at the frustum's edge rows (outside the cone) uncovered
+   * (sprites are clipped by their centre), distances within 8.5e-4, importance
+   * sum ratio 1.00013. Measured timings: vtkPointGILightGBufferPass.h.
    *
    * With `stride` s > 1 only every s-th point is drawn, its radius times
    * sqrt(s) so that the subset covers the same area (the light G-buffer on

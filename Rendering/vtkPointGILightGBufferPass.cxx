@@ -2,8 +2,32 @@
 
 #include "vtkObjectFactory.h"
 #include "vtkPointGIFrameResources.h"
+#include "vtkPointGIPointBuffer.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
 
 vtkStandardNewMacro(vtkPointGILightGBufferPass);
+
+namespace
+{
+// Light G-buffer path (env POINTGI_LIGHT_GBUFFER=quads|auto|visibility, for measurements).
+// "quads" (default; the visibility path fails PointGI.Stress.Scale, see the class comment);
+// "auto": the visibility buffer where at least 0.15 drawn points fall on a shadow-map texel,
+// quads below, the measured faster one on each side.
+bool LightVisibilityWanted(vtkIdType drawnPoints, int resolution)
+{
+  const char* e = std::getenv("POINTGI_LIGHT_GBUFFER");
+  const std::string mode = e ? e : "quads";
+  if (mode != "auto")
+  {
+    return mode == "visibility";
+  }
+  const double texels = static_cast<double>(resolution) * resolution;
+  return drawnPoints >= 0.15 * texels;
+}
+}
 
 //------------------------------------------------------------------------------
 void vtkPointGILightGBufferPass::Render(const vtkRenderState*)
@@ -13,7 +37,10 @@ void vtkPointGILightGBufferPass::Render(const vtkRenderState*)
   const int res = r->Frame.ShadowMapResolution;
   const bool importance = r->Frame.Bounces > 0;
   r->EnsureGBuffer(r->LightGBuffer, res, res, importance);
+  const int stride = std::max(1, r->Frame.LightGBufferStride);
+  const vtkIdType points = r->Points ? r->Points->GetNumberOfPoints() : 0;
+  const vtkIdType drawn = (points + stride - 1) / stride;
   r->RasterizeGBuffer(r->LightGBuffer, r->Spot.LightView, 1, true, importance ? &r->Spot : nullptr,
-    false, r->Frame.LightGBufferStride);
+    LightVisibilityWanted(drawn, res), stride);
   r->EndStage(this->GetStageName());
 }

@@ -17,6 +17,57 @@
  * points stride 2 (one point per texel) raised RMSE from 0.057 to 0.062,
  * hence the threshold of two points per texel.
  *
+ * Paths (env POINTGI_LIGHT_GBUFFER=quads|auto|visibility; default quads,
+ * see "Status" below).
+ * "quads": every splat a quad (6 vertices) with the full fragment shader,
+ * writing the 4 targets. "visibility": the camera G-buffer's visibility buffer
+ * (vtkPointGIFrameResources::RasterizeGBuffer): point sprites write only the
+ * point id after an exact conic coverage test, with the exact depth of the
+ * splat's plane at the texel (gl_FragDepth, so the same splat wins each texel
+ * as with quads: the shadow map keeps its depths), splats over 16 pixels are
+ * quads writing the targets and a flagged id, and a full-screen resolve writes
+ * albedo, normal, position + distance to the light and the importance of the
+ * sprite texels (one formula for all paths: Shaders/pointgi_gbuffer_outputs.glsl,
+ * flipped splats receive none), then the importance is mipmapped as before.
+ * "auto": visibility where the drawn points are at least 0.15 per texel
+ * (small splats: the sprites' cheap test pays), quads below (large splats:
+ * sprite squares, the id pass and the full-screen resolve cost more than the
+ * quads' shading, measured 7% slower at 0.1 points per texel, 33% at 0.024).
+ *
+ * Measured on llvmpipe (2 cores, noisy shared machine), Cornell, 1280 x 720,
+ * `pointgi-render --scene cornell --points N --width 1280 --height 720 --vpls
+ * 256 --bounces 1 --interleave 4 --frames 5 --light-orbit 1 --timings t.json
+ * [--shadow-map-resolution R]`, quads and visibility forced, alternating runs
+ * (4 at 1024^2, 3 otherwise), medians of the runs' stages_gpu_ms["light-gbuffer"]
+ * / of the frames after the first, ms:
+ *
+ * | points | R    | points/texel | quads light / frame | visibility light / frame | light G-buffer |
+ * |--------|------|--------------|---------------------|--------------------------|----------------|
+ * | 100k   | 1024 | 0.095        | 248 / 1201          | 265 / 1119               | +7% (auto: quads) |
+ * | 100k   | 2048 | 0.024        | 637 / 1626          | 846 / 1794               | +33% (auto: quads) |
+ * | 1M     | 512  | 2 (stride 2) | 245 / 994           | 96 / 776                 | -61%           |
+ * | 1M     | 1024 | 0.96         | 650 / 1359          | 340 / 1245               | -48%           |
+ * | 1M     | 2048 | 0.24         | 1459 / 2647         | 1222 / 2376              | -16%           |
+ *
+ * HDR output, visibility against quads (exrdiff: relative RMSE over RGB,
+ * pixels differing by more than 1e-3): 1M points, --bounces 0: 1.1e-3, 360 of
+ * 921,600 (0.04%: shadow-edge pixels); --bounces 1: 3.4e-3, 12% of the pixels,
+ * mean 0.13% lower (the importance map differs by rounding, sum ratio
+ * 1.00013, which moves some of the 256 VPLs' hierarchical samples). 100k
+ * points (visibility forced): 2.9e-4, 187 pixels (0.02%); 3.5e-4, 0.16%.
+ * The quad path is bit-identical to the one before the visibility path
+ * landed (HDR, 100k and 1M, 0 and 1 bounce).
+ *
+ * Status: "auto" would meet the speed goal (1M: -48%; 100k: quads), but with
+ * the visibility path PointGI.Stress.Scale fails: the direct image of the
+ * scene scaled by 1e-3 differs from the unscaled one by relative RMSE 2.5e-3
+ * (bound 1e-3; quads pass, and so does the visibility path with the centre
+ * depth, POINTGI_LIGHT_SPRITE_DEPTH=centre, whose 1-bounce images differ
+ * more). Computing the depth plane in double and discarding depths outside
+ * [0, 1] did not change that value, so it is not the plane's rounding;
+ * presumably the exact depth makes rounding decide between coplanar splats,
+ * which a scale changes. Until that is understood the default stays quads.
+ *
  * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
  * reads and writes.
  */

@@ -1,25 +1,10 @@
 // PointGI G-buffer fragment shader (camera and light G-buffers).
 //
-// Targets (all linear, float):
-//   0 albedo.rgb (diffuse albedo, linear), a = specular albedo ks      RGBA16F
-//   1 normal.xyz (world, unit, facing the eye), a = shininess          RGBA16F
-//   2 position.xyz (world, relative to the buffer origin), a = depth   RGBA32F
-//   3 (light G-buffer only, uImportance = 1) r = importance, g = flux weight  RGBA32F
-// where depth is the view-axis (linear) depth for the camera and the radial
-// distance to the light for the light G-buffer (uDepthMode), so the light
-// G-buffer's target 2 is the shadow map. a = 0 marks an empty texel.
-//
-// Importance (light G-buffer): the flux this texel's surface receives from the
-// spot, per unit of the spot's intensity,
-//   g = falloff(alpha) * Omega_texel,  Omega_texel = texelArea * cos^3(alpha),
-// (alpha: angle between the spot axis and the direction to the texel;
-// texelArea: the texel's area on the image plane at unit distance), times how
-// much of it the surface reflects, raised for glossy surfaces (paper, 4.1):
-//   importance = lum(I) * g * pgiReflectivity(albedo, ks, shininess).
-// A splat the light sees from behind (its normal flipped) occludes the light
-// but receives none: importance and flux weight 0, so no VPL sits on it.
-// VPL seeding samples texels in proportion to it; the VPLs carry
-// I * g / (N p), which keeps the estimator unbiased for any importance.
+// Finds the surface point of the splat seen at the pixel (or discards the
+// pixel outside the splat's disk) and writes the targets through
+// pgiWriteGBuffer (Shaders/pointgi_gbuffer_outputs.glsl, prepended as the
+// fragment library: the targets, the depth definitions and the light
+// G-buffer's importance are written there, once for every path).
 
 #ifdef PGI_POINT_SPRITES
 // Point-sprite path: the pixel's ray meets the splat's plane at vWorld; outside
@@ -40,26 +25,12 @@ flat in vec4 vAlbedoShininess;
 flat in float vKs;
 flat in float vFlipped;
 
-uniform vec3 uEye;
-uniform vec3 uViewDir;
-uniform int uDepthMode; // 0: view-axis depth, 1: distance to uEye
-uniform int uImportance;       // 1: write target 3 (light G-buffer)
-uniform float uIntensityLum;   // luminance of the spot's RGB intensity [W/sr]
-uniform float uTexelArea;      // (2 tan(cutoff) / resolution)^2
-uniform float uBeamAngle;      // radians
-uniform float uCutoffAngle;    // radians
-
-layout(location = 0) out vec4 outAlbedo;
-layout(location = 1) out vec4 outNormal;
-layout(location = 2) out vec4 outPosition;
 #ifdef PGI_VISIBILITY
-// Large splats of the camera G-buffer's visibility path (RasterizeGBuffer): the
-// targets as above, and at 3 the point id + 1 with bit 31 set, which tells the
-// resolve (Shaders/pointgi_visbuf_resolve_fs.glsl) to keep what this wrote.
+// Large splats of the visibility path (RasterizeGBuffer): the targets as above,
+// and at location 4 the point id + 1 with bit 31 set, which tells the resolve
+// (Shaders/pointgi_visbuf_resolve_fs.glsl) to keep what this wrote.
 flat in uint vId;
-layout(location = 3) out uint outId;
-#else
-layout(location = 3) out vec4 outImportance;
+layout(location = 4) out uint outId;
 #endif
 
 void main()
@@ -86,24 +57,8 @@ void main()
     discard;
   }
 #endif
-  float depth = (uDepthMode == 1) ? length(vWorld - uEye) : dot(vWorld - uEye, uViewDir);
-  outAlbedo = vec4(vAlbedoShininess.rgb, vKs);
-  outNormal = vec4(vNormal, vAlbedoShininess.a);
-  outPosition = vec4(vWorld, max(depth, 1e-30));
+  pgiWriteGBuffer(vWorld, vNormal, vAlbedoShininess, vKs, vFlipped >= 0.5);
 #ifdef PGI_VISIBILITY
   outId = (vId + 1u) | 0x80000000u;
-#else
-  if (uImportance == 1 && vFlipped < 0.5)
-  {
-    vec3 toP = normalize(vWorld - uEye);
-    float cosA = max(dot(toP, uViewDir), 0.0);
-    float g = pgiSpotFalloff(cosA, uBeamAngle, uCutoffAngle) * uTexelArea * cosA * cosA * cosA;
-    float reflectivity = pgiReflectivity(vAlbedoShininess.rgb, vKs, vAlbedoShininess.a);
-    outImportance = vec4(uIntensityLum * g * reflectivity, g, 0.0, 1.0);
-  }
-  else
-  {
-    outImportance = vec4(0.0);
-  }
 #endif
 }

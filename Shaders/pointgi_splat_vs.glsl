@@ -45,7 +45,7 @@ layout(std430, binding = 4) buffer PointGILargeSplatDraw { uint pgiLargeVertexCo
 layout(std430, binding = 5) buffer PointGILargeSplats { uint pgiLargeList[]; };
 #endif
 
-// Visibility buffer (PGI_VISIBILITY, camera G-buffer only; see
+// Visibility buffer (PGI_VISIBILITY, camera and light G-buffers; see
 // vtkPointGIFrameResources::RasterizeGBuffer): every splat also writes its point
 // id (vId). Sprites then write only the id (Shaders/pointgi_visbuf_fs.glsl; the
 // resolve, Shaders/pointgi_visbuf_resolve_fs.glsl, writes the targets) and
@@ -62,6 +62,11 @@ flat out uint vId;
 #ifdef PGI_ID_ONLY
 flat out vec4 vConicA;
 flat out vec3 vConicB;
+#ifdef PGI_EXACT_DEPTH
+// Light G-buffer: the window depth of the splat's plane at pixel offset d is
+// vDepthPlane.x + vDepthPlane.yz . d (Shaders/pointgi_visbuf_fs.glsl).
+flat out vec3 vDepthPlane;
+#endif
 #else
 #ifdef PGI_POINT_SPRITES
 flat out vec3 vCenter;       // splat centre, relative to the origin
@@ -89,6 +94,9 @@ void pgiCullSplat(vec3 n)
 #ifdef PGI_ID_ONLY
   vConicA = vec4(0.0);
   vConicB = vec3(0.0);
+#ifdef PGI_EXACT_DEPTH
+  vDepthPlane = vec3(0.0);
+#endif
 #else
 #ifdef PGI_POINT_SPRITES
   vCenter = vec3(0.0);
@@ -197,6 +205,14 @@ void main()
     mat2 Q = (c0.w * c0.w) * (transpose(Mi) * Mi) - outerProduct(k, k);
     vConicA = vec4(centre, Q[0][0], Q[0][1]);
     vConicB = vec3(Q[1][1], k);
+#ifdef PGI_EXACT_DEPTH
+    // With s = M^-1 d the plane point's clip w is w0 / (1 - g.s) and its clip z
+    // z0 + w (c1.z, c2.z).s, so its NDC depth z0 / w0 + ((c1.z, c2.z) - (z0 / w0) g).s
+    // is affine in d, as a quad's interpolated depth (window depth: 0.5 ndc + 0.5).
+    float zn0 = c0.z / c0.w;
+    vec2 dz = transpose(Mi) * (vec2(c1.z, c2.z) - zn0 * vec2(c1.w, c2.w));
+    vDepthPlane = vec3(0.5 * zn0 + 0.5, 0.5 * dz);
+#endif
   }
 #else
   vCenter = pr.xyz;
