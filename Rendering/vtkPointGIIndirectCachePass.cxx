@@ -67,7 +67,7 @@ void vtkPointGIIndirectCachePass::Spread()
   {
     return;
   }
-  r->BeginStage(this->GetStageName());
+  r->BeginStage("indirect-cache-spread");
   const GLuint prog = r->ReadyComputeProgram(pointgi_indirect_cache_spread_cs, pointgi_indirect_cache);
   if (prog)
   {
@@ -100,7 +100,7 @@ void vtkPointGIIndirectCachePass::Spread()
     cam.Position->Deactivate();
     filtered->Deactivate();
   }
-  r->EndStage(this->GetStageName());
+  r->EndStage("indirect-cache-spread");
 }
 
 //------------------------------------------------------------------------------
@@ -112,7 +112,7 @@ void vtkPointGIIndirectCachePass::Display()
   {
     return;
   }
-  r->BeginStage(this->GetStageName());
+  r->BeginStage("indirect-cache-display");
   vtkOpenGLState* ostate = r->Context->GetState();
   vtkPointGIStageState guard(ostate);
   ostate->vtkglEnable(GL_BLEND);
@@ -134,5 +134,5 @@ void vtkPointGIIndirectCachePass::Display()
     cam.Ids->Deactivate();
     filtered->Deactivate();
   }
-  r->EndStage(this->GetStageName());
+  r->EndStage("indirect-cache-display");
 }
