@@ -459,14 +459,6 @@ bool VisibilityBufferWanted()
   return !(e && std::string(e) == "direct");
 }
 
-// Depth test of the light G-buffer's sprites (env POINTGI_LIGHT_SPRITE_DEPTH=centre|exact, for
-// measurements): the splat plane's depth at the pixel (gl_FragDepth) unless "centre".
-bool ExactLightSpriteDepth()
-{
-  const char* e = std::getenv("POINTGI_LIGHT_SPRITE_DEPTH");
-  return !(e && std::string(e) == "centre");
-}
-
 // Draw buffers of a G-buffer's IdFBO: targets 0-2, importance (3, where the G-buffer has it), ids (4).
 void IdDrawBuffers(vtkOpenGLState* ostate, bool targets, bool importance, bool ids)
 {
@@ -539,7 +531,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
   // with the exact depth of the splat's plane in the depth test.
   const bool light = (&g == &this->LightGBuffer);
   const bool visibility = useSprites && (light || VisibilityBufferWanted());
-  const bool exactDepth = visibility && light && ExactLightSpriteDepth();
+  const bool exactDepth = visibility && light;
   const bool importance = importanceOf && g.Importance;
   g.IdsValid = visibility;
   vtkOpenGLState* ostate = this->Context->GetState();
@@ -569,11 +561,13 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
   ostate->vtkglDisable(GL_BLEND);
   ostate->vtkglDisable(GL_CULL_FACE);
   ostate->vtkglEnable(GL_DEPTH_TEST);
-  ostate->vtkglDepthFunc(GL_LESS);
+  // The light visibility path tests the reversed depth near / w (exact, float
+  // precision at every distance; Shaders/pointgi_visbuf_fs.glsl).
+  ostate->vtkglDepthFunc(exactDepth ? GL_GREATER : GL_LESS);
   ostate->vtkglDepthMask(GL_TRUE);
   ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-  ostate->vtkglClearDepth(1.0);
+  ostate->vtkglClearDepth(exactDepth ? 0.0 : 1.0);
   if (visibility)
   {
     // The quads and the resolve write every texel of targets 0-3; the ids clear to 0 (no point).
@@ -615,6 +609,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     program->SetUniform2f("uViewportSize", viewport);
     program->SetUniformMatrix4x4("uClipToWorld", clipToWorld);
     program->SetUniformf("uMaxPointSize", maxPointSize);
+    program->SetUniformf("uDepthNear", view.Near);
     program->SetUniformf("uMinQuadSize", minQuadSize);
     program->SetUniformi("uDepthMode", depthMode);
     program->SetUniformi("uTwoSided", twoSided ? 1 : 0);
@@ -675,7 +670,8 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
       // The targets and the ids (bit 31: a quad wrote them).
       IdDrawBuffers(ostate, true, g.Importance != nullptr, true);
     }
-    const std::string large = vis + "#define PGI_LARGE_SPLATS\n" + pointgi_splat_size;
+    const std::string large = vis + (exactDepth ? "#define PGI_REVERSED_DEPTH\n" : "") +
+      "#define PGI_LARGE_SPLATS\n" + pointgi_splat_size;
     if (vtkShaderProgram* program = this->ReadyProgram(
           pointgi_splat_vs, pointgi_gbuffer_fs, large.c_str(), pointgi_gbuffer_outputs))
     {

@@ -96,6 +96,8 @@ public:
     float Eye[3];
     float ViewDirection[3];
     int Orthographic = 0;
+    /// Near clipping distance (the light view's reversed depth near / w).
+    float Near = 0.0f;
   };
 
   /// The spot light of this frame, relative to the origin.
@@ -343,10 +345,10 @@ public:
    * the large-splat quads (attachment 3 of IdFBO) and the resolve (4 targets),
    * then mipmapped as on the quad path. One difference from the camera: the
    * sprites' depth test uses the exact depth of the splat's plane at the pixel
-   * (PGI_EXACT_DEPTH: an affine function of the pixel offset from the vertex
-   * shader, written to gl_FragDepth), so each texel is won by the splat a quad
-   * would win; with the centre depth (env POINTGI_LIGHT_SPRITE_DEPTH=centre) the
-   * winners differ where splats cross, and at 100k points 6.9% of the 1-bounce
+   * (PGI_EXACT_DEPTH: the reversed depth near / w, exact from the pixel offset
+   * and tested with GL_GREATER; the large-splat quads write the same,
+   * PGI_REVERSED_DEPTH), so each texel is won by the splat a quad would win;
+   * with the centre depth the winners differed where splats cross, and at 100k points 6.9% of the 1-bounce
    * HDR pixels changed by more than 1e-3 (exact depth: 0.16%). Light G-buffer
    * against quads, 1 bounce: 100k points, 1024^2: coverage identical, shadow
    * distances equal within 2.3e-4 relative, importance sum ratio 1.000019; 1M

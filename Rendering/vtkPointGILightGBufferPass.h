@@ -61,12 +61,17 @@
  * Status: "auto" would meet the speed goal (1M: -48%; 100k: quads), but with
  * the visibility path PointGI.Stress.Scale fails: the direct image of the
  * scene scaled by 1e-3 differs from the unscaled one by relative RMSE 2.5e-3
- * (bound 1e-3; quads pass, and so does the visibility path with the centre
- * depth, POINTGI_LIGHT_SPRITE_DEPTH=centre, whose 1-bounce images differ
- * more). Computing the depth plane in double and discarding depths outside
- * [0, 1] did not change that value, so it is not the plane's rounding;
- * presumably the exact depth makes rounding decide between coplanar splats,
- * which a scale changes. Until that is understood the default stays quads.
+ * (bound 1e-3; quads pass, and so did the visibility path with the centre
+ * depth, whose 1-bounce images differ more). Computing the depth plane in
+ * double, discarding depths outside [0, 1], and testing the reversed depth
+ * near / w (float precision at every distance: now the sprites' depth) did not
+ * change that value. What differs: 132 of 9,662 lit pixels by more than 1e-3,
+ * 14 by more than 1%, one by 11% (a shadow-map tap), mean ratio 0.99996; the
+ * scales 1e-3 and 1e3 now agree with each other, and drawing nearly all
+ * splats as quads (POINTGI_SPRITE_LIMIT=4) passes (1.5e-6), so the sprites'
+ * float coverage test (quads snap to llvmpipe's fixed-point grid) is the
+ * likely cause: the scaled points' float rounding moves texels across splat
+ * edges. Until that is fixed (snapped conic centres) the default stays quads.
  *
  * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
  * reads and writes.

@@ -595,6 +595,7 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
   lc->SetViewUp(upHint);
   lc->SetViewAngle(2.0 * cutoff);
   lc->SetClippingRange(farDist * 1e-4, farDist);
+  r->Spot.LightView.Near = static_cast<float>(farDist * 1e-4);
   ToGLMatrix(lc->GetCompositeProjectionTransformMatrix(1.0, -1, 1), origin, r->Spot.LightView.WorldToClip);
   Relative(pos, origin, r->Spot.LightView.Eye);
   Relative(pos, origin, r->Spot.Position);

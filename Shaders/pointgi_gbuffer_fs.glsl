@@ -33,6 +33,10 @@ flat in uint vId;
 layout(location = 4) out uint outId;
 #endif
 
+#ifdef PGI_REVERSED_DEPTH
+uniform float uDepthNear;
+#endif
+
 void main()
 {
 #ifdef PGI_POINT_SPRITES
@@ -60,5 +64,10 @@ void main()
   pgiWriteGBuffer(vWorld, vNormal, vAlbedoShininess, vKs, vFlipped >= 0.5);
 #ifdef PGI_VISIBILITY
   outId = (vId + 1u) | 0x80000000u;
+#endif
+#ifdef PGI_REVERSED_DEPTH
+  // The light visibility path's depth test: near / w, as its sprites write
+  // (Shaders/pointgi_visbuf_fs.glsl); gl_FragCoord.w is 1 / clip w.
+  gl_FragDepth = uDepthNear * gl_FragCoord.w;
 #endif
 }

@@ -40,6 +40,7 @@ uniform vec2 uViewportSize;  // target size in pixels
 // quad path draws every point (uMinQuadSize -1) or those the sprites left.
 uniform float uMaxPointSize;
 uniform float uMinQuadSize;
+uniform float uDepthNear;   // PGI_EXACT_DEPTH: the view's near distance (reversed depth near / w)
 #if defined(PGI_POINT_SPRITES) || defined(PGI_LARGE_SPLATS)
 layout(std430, binding = 4) buffer PointGILargeSplatDraw { uint pgiLargeVertexCount; uint pgiLargeInstances; uint pgiLargeFirst; uint pgiLargeBase; };
 layout(std430, binding = 5) buffer PointGILargeSplats { uint pgiLargeList[]; };
@@ -223,12 +224,13 @@ void main()
       }
     }
 #ifdef PGI_EXACT_DEPTH
-    // With s = M^-1 d the plane point's clip w is w0 / (1 - g.s) and its clip z
-    // z0 + w (c1.z, c2.z).s, so its NDC depth z0 / w0 + ((c1.z, c2.z) - (z0 / w0) g).s
-    // is affine in d, as a quad's interpolated depth (window depth: 0.5 ndc + 0.5).
-    float zn0 = c0.z / c0.w;
-    vec2 dz = transpose(Mi) * (vec2(c1.z, c2.z) - zn0 * vec2(c1.w, c2.w));
-    vDepthPlane = vec3(0.5 * zn0 + 0.5, 0.5 * dz);
+    // With s = M^-1 d the plane point's clip w is w0 / (1 - g.s) = w0 / (1 - k.d),
+    // so near / w, the reversed depth the light visibility path tests
+    // (Shaders/pointgi_visbuf_fs.glsl), is (near / w0) (1 - k.d): exact, and
+    // with float's relative precision at every distance (an NDC depth with near
+    // / far = 1e-4 resolves only about 3e-4 of the distance, and which of two
+    // nearly tied splats won then changed with the scene's scale).
+    vDepthPlane = vec3(uDepthNear / c0.w, k);
 #endif
   }
 #else

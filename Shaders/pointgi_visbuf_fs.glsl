@@ -18,10 +18,13 @@
 // Depth: without PGI_EXACT_DEPTH the depth test uses the sprite centre's depth
 // (camera G-buffer: early depth testing kept). With PGI_EXACT_DEPTH (light
 // G-buffer: the shadow map) the fragment's depth is that of the splat's plane
-// at the pixel, the affine function of d the vertex shader computed
-// (vDepthPlane: depth at the centre, gradient per pixel), i.e. the depth a
-// quad of the splat would rasterize, so the same splat wins every texel as on
-// the quad path.
+// at the pixel, as the reversed depth near / w (tested with GL_GREATER against
+// a depth buffer cleared to 0; the large-splat quads of this path write the
+// same, Shaders/pointgi_gbuffer_fs.glsl): 1 / w is affine in d, so
+// near / w = vDepthPlane.x (1 - vDepthPlane.yz . d) with vDepthPlane.x =
+// near / w0 and vDepthPlane.yz = k (Shaders/pointgi_splat_vs.glsl). It has
+// float's relative precision at every distance, so the same splat wins each
+// texel whatever the scene's scale (an NDC depth did not: Stress.Scale).
 
 flat in uint vId;
 flat in vec4 vConicA;
@@ -42,7 +45,7 @@ void main()
     discard;
   }
 #ifdef PGI_EXACT_DEPTH
-  gl_FragDepth = vDepthPlane.x + dot(vDepthPlane.yz, d);
+  gl_FragDepth = vDepthPlane.x * (1.0 - dot(vDepthPlane.yz, d)); // near / w, GL_GREATER
 #endif
   outId = vId + 1u;
 }
