@@ -338,8 +338,7 @@ public:
    * Light G-buffer (vtkPointGILightGBufferPass; env
    * POINTGI_LIGHT_GBUFFER=quads|auto|visibility, default quads; auto =
    * visibility where the drawn points are at least 0.15 per shadow-map texel,
-   * quads below; the default stays quads while PointGI.Stress.Scale fails with
-   * the visibility path, see the class comment):
+   * quads below, the default; see vtkPointGILightGBufferPass):
    * the same visibility path, twoSided (the resolve flags flipped normals, which
    * receive no importance), depthMode 1, and the importance target written by
    * the large-splat quads (attachment 3 of IdFBO) and the resolve (4 targets),

@@ -13,13 +13,12 @@ vtkStandardNewMacro(vtkPointGILightGBufferPass);
 namespace
 {
 // Light G-buffer path (env POINTGI_LIGHT_GBUFFER=quads|auto|visibility, for measurements).
-// "quads" (default; the visibility path fails PointGI.Stress.Scale, see the class comment);
-// "auto": the visibility buffer where at least 0.15 drawn points fall on a shadow-map texel,
+// "quads"; "auto" (default): the visibility buffer where at least 0.15 drawn points fall on a shadow-map texel,
 // quads below, the measured faster one on each side.
 bool LightVisibilityWanted(vtkIdType drawnPoints, int resolution)
 {
   const char* e = std::getenv("POINTGI_LIGHT_GBUFFER");
-  const std::string mode = e ? e : "quads";
+  const std::string mode = e ? e : "auto";
   if (mode != "auto")
   {
     return mode == "visibility";

@@ -17,7 +17,7 @@
  * points stride 2 (one point per texel) raised RMSE from 0.057 to 0.062,
  * hence the threshold of two points per texel.
  *
- * Paths (env POINTGI_LIGHT_GBUFFER=quads|auto|visibility; default quads,
+ * Paths (env POINTGI_LIGHT_GBUFFER=quads|auto|visibility; default auto,
  * see "Status" below).
  * "quads": every splat a quad (6 vertices) with the full fragment shader,
  * writing the 4 targets. "visibility": the camera G-buffer's visibility buffer
@@ -58,20 +58,21 @@
  * The quad path is bit-identical to the one before the visibility path
  * landed (HDR, 100k and 1M, 0 and 1 bounce).
  *
- * Status: "auto" would meet the speed goal (1M: -48%; 100k: quads), but with
- * the visibility path PointGI.Stress.Scale fails: the direct image of the
- * scene scaled by 1e-3 differs from the unscaled one by relative RMSE 2.5e-3
- * (bound 1e-3; quads pass, and so did the visibility path with the centre
- * depth, whose 1-bounce images differ more). Computing the depth plane in
- * double, discarding depths outside [0, 1], and testing the reversed depth
- * near / w (float precision at every distance: now the sprites' depth) did not
- * change that value. What differs: 132 of 9,662 lit pixels by more than 1e-3,
- * 14 by more than 1%, one by 11% (a shadow-map tap), mean ratio 0.99996; the
- * scales 1e-3 and 1e3 now agree with each other, and drawing nearly all
- * splats as quads (POINTGI_SPRITE_LIMIT=4) passes (1.5e-6), so the sprites'
- * float coverage test (quads snap to llvmpipe's fixed-point grid) is the
- * likely cause: the scaled points' float rounding moves texels across splat
- * edges. Until that is fixed (snapped conic centres) the default stays quads.
+ * Status: "auto" is the default. With the visibility path PointGI.Stress.Scale
+ * first failed (direct image of the scene scaled by 1e-3 against the unscaled
+ * one: relative RMSE 2.5e-3, bound 1e-3). Not the depth test (double-
+ * precision planes, the reversed depth near / w, now used: no change): the
+ * resolve found each texel's point by a ray from the inverse projection,
+ * which with the light view's near / far of 1e-4 loses about 4 digits, so
+ * stored shadow distances moved by 1e-5 relative and shadow taps flipped. The
+ * resolve now maps the pixel onto the splat's plane from the splat's centre
+ * (the conic's own mapping, Shaders/pointgi_visbuf_resolve_fs.glsl): scale
+ * 1e-3 gives 3.1e-6, 1e3 3.0e-6. After that fix, 1M points, 1280 x 720,
+ * visibility (auto) against quads, same run: light G-buffer 258-282 ms
+ * against 477-503, light-change frames 924-995 against 1152-1224 ms; HDR
+ * relative RMSE 9.7e-7 direct, 1.7e-4 with one bounce (0.06% of the pixels
+ * over 1%). At 100k points (auto: quads) visibility measured 191-196 against
+ * 164-189 ms.
  *
  * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
  * reads and writes.

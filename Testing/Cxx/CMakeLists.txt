@@ -65,6 +65,19 @@ foreach (t IN ITEMS TestPointGIISMUnits TestPointGIIndirectShadow TestPointGISph
   set_tests_properties(PointGI.${t}-compute PROPERTIES LABELS "rendering"
     ENVIRONMENT "POINTGI_ISM_SPLATTING=compute")
 endforeach ()
+# The light G-buffer's visibility path (chosen automatically only from 0.15
+# points per shadow-map texel, more than these tests draw) on the tests that
+# read the shadow map and the importance.
+foreach (t IN ITEMS TestPointGIAnalyticPlane TestPointGIVPLSeeding TestPointGIFurnaceBounces TestPointGIIndirectShadow)
+  add_test(NAME PointGI.${t}-lightvis COMMAND PointGICxxTests ${t} -T "${POINTGI_TEST_TEMP_DIR}")
+  set_tests_properties(PointGI.${t}-lightvis PROPERTIES LABELS "rendering"
+    ENVIRONMENT "POINTGI_LIGHT_GBUFFER=visibility")
+endforeach ()
+add_test(NAME PointGI.TestPointGICornellDirect-lightvis
+  COMMAND PointGICxxTests TestPointGICornellDirect -T "${POINTGI_TEST_TEMP_DIR}"
+    -V "${POINTGI_BASELINE_DIR}/TestPointGICornellDirect.png")
+set_tests_properties(PointGI.TestPointGICornellDirect-lightvis PROPERTIES LABELS "rendering"
+  ENVIRONMENT "POINTGI_LIGHT_GBUFFER=visibility")
 # The light-side stages on a stratified quarter of the furnace's points.
 add_test(NAME PointGI.TestPointGIFurnaceBounces-subset
   COMMAND PointGICxxTests TestPointGIFurnaceBounces --light-side-budget 25000 -T "${POINTGI_TEST_TEMP_DIR}")

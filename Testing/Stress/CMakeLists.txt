@@ -40,6 +40,11 @@ endfunction ()
 
 pointgi_stress_test(GeoreferencedTranslation TestPointGIStressGeoreferenced --mode translate)
 pointgi_stress_test(Scale TestPointGIStressGeoreferenced --mode scale)
+# The same with the light G-buffer's visibility path (automatic only for dense clouds).
+pointgi_stress_test(Scale-lightvis TestPointGIStressGeoreferenced --mode scale)
+set_tests_properties(PointGI.Stress.Scale-lightvis PROPERTIES ENVIRONMENT "POINTGI_LIGHT_GBUFFER=visibility")
+pointgi_stress_test(GeoreferencedTranslation-lightvis TestPointGIStressGeoreferenced --mode translate)
+set_tests_properties(PointGI.Stress.GeoreferencedTranslation-lightvis PROPERTIES ENVIRONMENT "POINTGI_LIGHT_GBUFFER=visibility")
 pointgi_stress_test(BadData TestPointGIStressBadData)
 pointgi_stress_test(Singularities TestPointGIStressSingularities)
 pointgi_stress_test(ExtremeSettings TestPointGIStressExtremeSettings)
