@@ -398,7 +398,9 @@ public:
    * when none of these changed since the last frame (a camera move, a resize,
    * an exposure change), the frame shades the camera from the cached VPL sets
    * and ISMs and runs only the camera G-buffer, indirect shading, direct
-   * lighting, filter and compose stages (GetStageRuns() counts them). The cache
+   * lighting, filter and compose stages (GetStageRuns() counts them; with
+   * CacheIndirectLight, indirect shading and the filter only where points not
+   * seen before show, plus the indirect-cache stages). The cache
    * holds a copy of each shading set and its ISM atlas, at most CacheBudget
    * bytes (else everything runs every frame).
    */
