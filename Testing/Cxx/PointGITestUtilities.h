@@ -17,6 +17,23 @@
 #include "vtkPointGIPass.h"
 #include "vtkPointGISceneSource.h"
 
+/// Relative RMSE of image a against image b (sum of squared differences over
+/// sum of squares of b); 1e30 when the sizes differ or b is empty.
+inline double PointGIRelRMSE(const std::vector<float>& a, const std::vector<float>& b)
+{
+  if (a.size() != b.size() || a.empty())
+  {
+    return 1e30;
+  }
+  double num = 0.0, den = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+  {
+    num += (a[i] - b[i]) * (a[i] - b[i]);
+    den += b[i] * b[i];
+  }
+  return std::sqrt(num / std::max(den, 1e-30));
+}
+
 inline void PointGIUseSceneLight(vtkPointGISceneSource* scene, vtkPointGIPass* gi)
 {
   double lp[3], lf[3], cutoff, beam, intensity;

@@ -30,20 +30,6 @@
 
 namespace
 {
-double RelRMSE(const std::vector<float>& a, const std::vector<float>& b)
-{
-  if (a.size() != b.size() || a.empty())
-  {
-    return 1e30;
-  }
-  double num = 0.0, den = 0.0;
-  for (size_t i = 0; i < a.size(); ++i)
-  {
-    num += (a[i] - b[i]) * (a[i] - b[i]);
-    den += b[i] * b[i];
-  }
-  return std::sqrt(num / std::max(den, 1e-30));
-}
 
 double MeanRatio(const std::vector<float>& a, const std::vector<float>& b)
 {
@@ -122,13 +108,13 @@ int TestPointGIIndirectCache(int, char*[])
   std::vector<float> a, b, c;
   render(cached, a);
   render(fresh, b);
-  double e = RelRMSE(a, b);
+  double e = PointGIRelRMSE(a, b);
   std::printf("first frame: mode %d, relRMSE against the recomputing pass %.3g, shaded %.3f\n",
     cached->GetLastIndirectCacheMode(), e, shaded(cached));
   check(cached->GetLastIndirectCacheMode() == 1 && e <= 1e-6, "the first frame fills the cache");
 
   render(cached, a);
-  e = RelRMSE(a, b);
+  e = PointGIRelRMSE(a, b);
   const double unchanged = shaded(cached);
   std::printf("unchanged: mode %d, relRMSE %.3g, shaded %.3f\n", cached->GetLastIndirectCacheMode(), e,
     unchanged);
@@ -141,9 +127,9 @@ int TestPointGIIndirectCache(int, char*[])
   const double moved = shaded(cached);
   render(fresh, b);
   render(perPixel, c);
-  e = RelRMSE(a, b);
+  e = PointGIRelRMSE(a, b);
   const double m = MeanRatio(a, b);
-  const double ep = RelRMSE(c, b);
+  const double ep = PointGIRelRMSE(c, b);
   std::printf("orbit 10 deg: mode %d, shaded %.3f of the covered pixels, relRMSE against the "
               "recomputing pass %.4f (mean ratio %.4f); per-pixel light against it %.4f\n",
     cached->GetLastIndirectCacheMode(), moved, e, m, ep);

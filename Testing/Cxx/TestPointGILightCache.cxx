@@ -45,20 +45,6 @@ long Delta(const std::map<std::string, long>& a, const std::map<std::string, lon
   return (ib == b.end() ? 0 : ib->second) - (ia == a.end() ? 0 : ia->second);
 }
 
-double RelRMSE(const std::vector<float>& a, const std::vector<float>& b)
-{
-  if (a.size() != b.size() || a.empty())
-  {
-    return 1e30;
-  }
-  double num = 0.0, den = 0.0;
-  for (size_t i = 0; i < a.size(); ++i)
-  {
-    num += (a[i] - b[i]) * (a[i] - b[i]);
-    den += b[i] * b[i];
-  }
-  return std::sqrt(num / std::max(den, 1e-30));
-}
 }
 
 int TestPointGILightCache(int, char*[])
@@ -117,7 +103,7 @@ int TestPointGILightCache(int, char*[])
       ran += std::string(" ") + st + "=" + std::to_string(d);
       good = good && d >= 1;
     }
-    const double e = RelRMSE(a, b);
+    const double e = PointGIRelRMSE(a, b);
     good = good && e <= 1e-6;
     std::printf("%s %s: light side %s; ran%s; relRMSE against no cache %.2g\n", good ? "ok  " : "FAIL",
       what, lightSide ? "recomputed" : "reused", ran.c_str(), e);
