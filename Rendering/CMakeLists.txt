@@ -26,6 +26,7 @@ set(private_headers
 # named after the file (Shaders/pointgi_direct_fs.glsl -> pointgi_direct_fs).
 set(shader_files
   pointgi_formulas.glsl
+  pointgi_point_buffer.glsl
   pointgi_splat_vs.glsl
   pointgi_gbuffer_fs.glsl
   pointgi_gbuffer_outputs.glsl

@@ -21,6 +21,7 @@
 #include "pointgi_splat_vs.h"
 #include "pointgi_visbuf_fs.h"
 #include "pointgi_visbuf_resolve_fs.h"
+#include "pointgi_point_buffer.h"
 #include "pointgi_visibility.h"
 
 #include <algorithm>
@@ -293,6 +294,8 @@ vtkShaderProgram* vtkPointGIFrameResources::ReadyProgram(
   }
   header += pointgi_formulas;
   header += "\n";
+  header += pointgi_point_buffer;
+  header += "\n";
   header += pointgi_visibility;
   if (library)
   {
@@ -321,6 +324,8 @@ unsigned int vtkPointGIFrameResources::ReadyComputeProgram(const char* cs, const
   }
   std::string src = "#version 450 core\n";
   src += pointgi_formulas;
+  src += "\n";
+  src += pointgi_point_buffer;
   src += "\n";
   src += pointgi_visibility;
   if (library)

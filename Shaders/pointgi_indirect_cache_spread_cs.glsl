@@ -13,8 +13,7 @@
 // same view gives the same cache.
 layout(local_size_x = 64) in;
 
-layout(std430, binding = 0) readonly buffer PointGIPositions { vec4 pgiPosRadius[]; };
-layout(std430, binding = 1) readonly buffer PointGINormals { vec4 pgiNormalKs[]; };
+// The points: Shaders/pointgi_point_buffer.glsl (SSBO bindings 0-2).
 
 uniform sampler2D uFiltered; // merge-filter output, a = 1: complete window
 uniform sampler2D uPosition; // camera G-buffer: position, a = view-axis depth

@@ -31,8 +31,7 @@
 // directions where the surface is nearer or farther (which would need a large
 // depth bias against false shadowing).
 
-layout(std430, binding = 0) readonly buffer PointGIPositions { vec4 pgiPosRadius[]; };
-layout(std430, binding = 1) readonly buffer PointGINormals { vec4 pgiNormalKs[]; };
+// The points: Shaders/pointgi_point_buffer.glsl (SSBO bindings 0-2).
 
 uniform sampler2D uVPLPosition;
 uniform sampler2D uVPLNormal;

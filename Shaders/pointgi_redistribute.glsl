@@ -63,9 +63,7 @@
 // Phi_P(j)'s newest order, newest_j / lum(Phi_P(j)), of what VPL j passes on
 // from its Phi_P. The pass sums it per set to stop bouncing (BounceThreshold).
 
-layout(std430, binding = 0) readonly buffer PointGIPositions { vec4 pgiPosRadius[]; };
-layout(std430, binding = 1) readonly buffer PointGINormals { vec4 pgiNormalKs[]; };
-layout(std430, binding = 2) readonly buffer PointGIMaterials { vec4 pgiAlbedoShininess[]; };
+// The points: Shaders/pointgi_point_buffer.glsl (SSBO bindings 0-2).
 layout(std430, binding = 3) readonly buffer PointGIAreas { float pgiArea[]; };
 
 uniform sampler2D uVPLPosition;

@@ -16,9 +16,7 @@
 // G-buffer always: every surface occludes the light, whatever its orientation).
 // Points without a normal (stored as 0,0,0) become disks facing the eye.
 
-layout(std430, binding = 0) readonly buffer PointGIPositions { vec4 pgiPosRadius[]; };
-layout(std430, binding = 1) readonly buffer PointGINormals { vec4 pgiNormalKs[]; };
-layout(std430, binding = 2) readonly buffer PointGIMaterials { vec4 pgiAlbedoShininess[]; };
+// The points: Shaders/pointgi_point_buffer.glsl (SSBO bindings 0-2).
 
 uniform mat4 uWorldToClip;   // world (relative to the buffer origin) -> clip
 uniform vec3 uEye;           // eye / light position, relative to the origin

@@ -16,9 +16,7 @@
 // (and then receives no importance; with 0 the id pass culled it). The depth
 // attachment is the id pass's, untouched here.
 
-layout(std430, binding = 0) readonly buffer PointGIPositions { vec4 pgiPosRadius[]; };
-layout(std430, binding = 1) readonly buffer PointGINormals { vec4 pgiNormalKs[]; };
-layout(std430, binding = 2) readonly buffer PointGIMaterials { vec4 pgiAlbedoShininess[]; };
+// The points: Shaders/pointgi_point_buffer.glsl (SSBO bindings 0-2).
 
 uniform usampler2D uIds;
 uniform mat4 uWorldToClip;

@@ -1,0 +1,13 @@
+// PointGI point buffer (vtkPointGIPointBuffer): the GI points as shader
+// storage buffers, one vec4 per point, positions float32 relative to the
+// buffer's double-precision origin. Prepended to every PointGI shader
+// (vtkPointGIFrameResources::ReadyProgram, ReadyComputeProgram), so each stage
+// that reads the points declares them once, here; blocks a stage does not use
+// are inactive. Binding 3 (the area per point) is declared where it is used
+// (Shaders/pointgi_redistribute.glsl).
+#ifndef POINTGI_POINT_BUFFER_GLSL
+#define POINTGI_POINT_BUFFER_GLSL
+layout(std430, binding = 0) readonly buffer PointGIPositions { vec4 pgiPosRadius[]; };     // xyz, splat radius
+layout(std430, binding = 1) readonly buffer PointGINormals { vec4 pgiNormalKs[]; };       // unit normal (0: none), ks
+layout(std430, binding = 2) readonly buffer PointGIMaterials { vec4 pgiAlbedoShininess[]; }; // linear albedo, shininess
+#endif
