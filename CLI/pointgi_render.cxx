@@ -1109,6 +1109,7 @@ int Run(const Options& o)
     js << "  \"bounces_run\": " << (o.Plain ? 0 : gi->GetLastBouncesRun()) << ",\n";
     js << "  \"bounce_threshold\": " << o.BounceThreshold << ",\n";
     js << "  \"previous_vpl_only\": " << (o.PreviousVPLOnly ? "true" : "false") << ",\n";
+    js << "  \"cache_indirect_light\": " << (o.IndirectCache ? "true" : "false") << ",\n";
     js << "  \"bounce_flux\": [";
     for (size_t b = 0; !o.Plain && b < gi->GetLastBounceFlux().size(); ++b)
     {

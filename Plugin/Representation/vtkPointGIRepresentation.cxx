@@ -206,6 +206,7 @@ struct vtkPointGIRepresentationRegistry
     pass->SetBounces(o->GIBounces);
     pass->SetBounceThreshold(o->GIBounceThreshold);
     pass->SetPreviousVPLOnly(o->GIPreviousVPLOnly != 0);
+    pass->SetCacheIndirectLight(o->GICacheIndirectLight != 0);
     pass->SetNumberOfVPLs(o->GIVPLs);
     pass->SetISMResolution(o->GIISMResolution);
     pass->SetISMAtlasResolution(o->GIISMAtlasResolution);
@@ -643,6 +644,14 @@ void vtkPointGIRepresentation::SetGIBounceThreshold(double v)
 void vtkPointGIRepresentation::SetGIPreviousVPLOnly(int v)
 {
   if (Assign(this->GIPreviousVPLOnly, v != 0 ? 1 : 0))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGICacheIndirectLight(int v)
+{
+  if (Assign(this->GICacheIndirectLight, v != 0 ? 1 : 0))
   {
     this->SettingsChanged();
   }

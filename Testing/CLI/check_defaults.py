@@ -23,6 +23,7 @@ pairs = {
     "GIBounces": ("bounces_requested", int),
     "GIBounceThreshold": ("bounce_threshold", float),
     "GIPreviousVPLOnly": ("previous_vpl_only", lambda v: v == "1"),
+    "GICacheIndirectLight": ("cache_indirect_light", lambda v: v == "1"),
     "GIVPLs": ("vpls", int),
     "GIInterleave": ("interleave", int),
     "GIISMResolution": ("ism_resolution", int),
