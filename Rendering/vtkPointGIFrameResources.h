@@ -23,7 +23,7 @@
  * | RedistributionChoice  | RGBA32F + DEPTH32F, N x 1 | redistribution (depth test) | redistribution |
  * | ISMLevels[k]        | R32F     | ISM (k = 0), pull (k > 0) | pull-push            |
  * | ISMFilled[k]        | R32F     | push                  | indirect (k = 0)         |
- * | Indirect            | RGBA32F  | indirect shading      | merge + filter           |
+ * | Indirect            | RGBA32F (a: view depth, 0 = not shaded) | indirect shading | merge + filter |
  * | IndirectCache (SSBO 6) | vec4 per point | indirect-cache (spread; diffuse scenes) | indirect-cache |
  * | IndirectNeed        | R32F, W/S x H/S | indirect-cache      | indirect shading         |
  * | FilteredIndirect    | RGBA32F  | merge + filter (with the cache) | indirect-cache (spread, display) |

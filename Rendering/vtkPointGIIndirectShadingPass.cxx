@@ -34,7 +34,8 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
   {
     // a later bounce adds its light to what the earlier ones left
     ostate->vtkglEnable(GL_BLEND);
-    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+    // rgb adds up; alpha (the pixel's depth, Shaders/pointgi_indirect_fs.glsl) is kept
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ZERO);
   }
   else
   {

@@ -64,19 +64,16 @@ vec3 pgiFiltered(ivec2 p, vec4 pos, out bool complete)
       {
         continue;
       }
-      vec4 qp = texelFetch(uPosition, q, 0);
-      if (qp.a <= 0.0 || abs(qp.a - pos.a) > uDepthTolerance * pos.a)
+      // The indirect target's alpha is the pixel's depth (0: background, or
+      // skipped by the indirect stage because the cache holds its light).
+      vec4 v = texelFetch(uIndirect, q, 0);
+      if (v.a <= 0.0 || abs(v.a - pos.a) > uDepthTolerance * pos.a)
       {
         continue;
       }
       if (dot(texelFetch(uNormal, q, 0).xyz, n) < uNormalTolerance)
       {
         continue;
-      }
-      vec4 v = texelFetch(uIndirect, q, 0);
-      if (uCacheMode == 2 && v.a <= 0.0)
-      {
-        continue; // skipped by the indirect stage (cached)
       }
       sum += v.rgb;
       w += 1.0;

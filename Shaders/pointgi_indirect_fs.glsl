@@ -105,5 +105,7 @@ void main()
   {
     L *= float(uNumberOfVPLs) / float(count);
   }
-  outIndirect = vec4(L, 1.0);
+  // alpha: the pixel's view depth (> 0: shaded), so the merge-filter reads a
+  // neighbour's light and depth in one fetch.
+  outIndirect = vec4(L, pos.a);
 }
