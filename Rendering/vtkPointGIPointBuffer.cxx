@@ -2,6 +2,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
@@ -12,6 +13,8 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocalObject.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
@@ -19,7 +22,10 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 vtkStandardNewMacro(vtkPointGIPointBuffer);
 
@@ -29,9 +35,12 @@ struct vtkPointGIPointBuffer::Internals
   std::vector<float> Normals;   // 4 per point
   std::vector<float> Materials; // 4 per point
   std::vector<float> Areas;     // 1 per point: surface area it stands for
+  std::vector<uint32_t> Clip;   // 4 per point: edge clip planes (6 half floats, w = count)
+  bool ClipValid = false;       // Clip holds the planes of the current points
+  bool ClipChanged = false;     // Clip is newer than its GPU copy
   std::vector<double> Signature;
   bool CPUChanged = false;
-  GLuint Buffers[4] = { 0, 0, 0, 0 };
+  GLuint Buffers[5] = { 0, 0, 0, 0, 0 }; // bindings 0-3, then the clip planes (binding 7)
   vtkOpenGLRenderWindow* Context = nullptr;
 };
 
@@ -79,6 +88,361 @@ double Clamp01(double v)
   }
   return v > 1.0 ? 1.0 : v;
 }
+
+// IEEE half float of a float (round to nearest even); the clip planes are
+// bounded (|component| <= 1 / ClipMinimumOffset), so overflow does not occur.
+uint16_t FloatToHalf(float f)
+{
+  uint32_t x;
+  std::memcpy(&x, &f, sizeof(x));
+  const uint32_t sign = (x >> 16) & 0x8000u;
+  const int32_t exponent = static_cast<int32_t>((x >> 23) & 0xffu) - 127 + 15;
+  uint32_t mantissa = x & 0x7fffffu;
+  if (((x >> 23) & 0xffu) == 0xffu)
+  {
+    return static_cast<uint16_t>(sign | 0x7c00u | (mantissa ? 0x200u : 0u));
+  }
+  if (exponent >= 31)
+  {
+    return static_cast<uint16_t>(sign | 0x7c00u);
+  }
+  if (exponent <= 0)
+  {
+    if (exponent < -10)
+    {
+      return static_cast<uint16_t>(sign);
+    }
+    mantissa |= 0x800000u;
+    const int shift = 14 - exponent;
+    uint32_t hm = mantissa >> shift;
+    const uint32_t rem = mantissa & ((1u << shift) - 1u);
+    const uint32_t half = 1u << (shift - 1);
+    if (rem > half || (rem == half && (hm & 1u)))
+    {
+      ++hm;
+    }
+    return static_cast<uint16_t>(sign | hm);
+  }
+  uint32_t h = sign | (static_cast<uint32_t>(exponent) << 10) | (mantissa >> 13);
+  const uint32_t rem = mantissa & 0x1fffu;
+  if (rem > 0x1000u || (rem == 0x1000u && (h & 1u)))
+  {
+    ++h; // a carry into the exponent is still the right rounding
+  }
+  return static_cast<uint16_t>(h);
+}
+
+float HalfToFloat(uint16_t h)
+{
+  const uint32_t sign = static_cast<uint32_t>(h & 0x8000u) << 16;
+  const uint32_t exponent = (h >> 10) & 0x1fu;
+  const uint32_t mantissa = h & 0x3ffu;
+  float f;
+  if (exponent == 0)
+  {
+    f = std::ldexp(static_cast<float>(mantissa), -24);
+    return sign ? -f : f;
+  }
+  uint32_t x;
+  if (exponent == 31)
+  {
+    x = sign | 0x7f800000u | (mantissa << 13);
+  }
+  else
+  {
+    x = sign | ((exponent - 15 + 127) << 23) | (mantissa << 13);
+  }
+  std::memcpy(&f, &x, sizeof(f));
+  return f;
+}
+
+// The edge clip planes of a range of points (vtkPointGIPointBuffer class
+// documentation): the functor of vtkSMPTools::For.
+struct ClipPlaneWorker
+{
+  const float* Positions; // 4 per point (xyz, radius)
+  const float* Normals;   // 4 per point (xyz or 0, ks)
+  vtkStaticPointLocator* Locator;
+  uint32_t* Clip;         // 4 per point
+  vtkSMPThreadLocalObject<vtkIdList> Ids;
+  vtkSMPThreadLocal<std::vector<float>> Same;   // xyz of p's surface (p first)
+  vtkSMPThreadLocal<std::vector<float>> SameNormals; // their normals
+  vtkSMPThreadLocal<std::vector<float>> Others; // xyz + normal of the other neighbours
+  vtkSMPThreadLocal<vtkIdType> Clipped;
+
+  void Initialize() { this->Clipped.Local() = 0; }
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    using B = vtkPointGIPointBuffer;
+    const double cosNormal = std::cos(vtkMath::RadiansFromDegrees(B::ClipNormalAngle));
+    const double cosGroup = std::cos(vtkMath::RadiansFromDegrees(B::ClipGroupAngle));
+    vtkIdList* ids = this->Ids.Local();
+    std::vector<float>& same = this->Same.Local();
+    std::vector<float>& others = this->Others.Local();
+    std::vector<float>& sameNormals = this->SameNormals.Local();
+    std::vector<char> assigned;
+    vtkIdType& clipped = this->Clipped.Local();
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const float* pr = this->Positions + 4 * i;
+      const float* pn = this->Normals + 4 * i;
+      const double r = pr[3];
+      const double n[3] = { pn[0], pn[1], pn[2] };
+      if (!(r > 0.0) || n[0] * n[0] + n[1] * n[1] + n[2] * n[2] < 0.25)
+      {
+        continue; // no size or no normal: no clip
+      }
+      const double p[3] = { pr[0], pr[1], pr[2] };
+      const double R = B::ClipSearchRadius * r;
+      this->Locator->FindPointsWithinRadius(R, p, ids);
+      same.assign(p, p + 3);
+      sameNormals.assign(pn, pn + 3);
+      others.clear();
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        const vtkIdType j = ids->GetId(k);
+        const float* qn = this->Normals + 4 * j;
+        const double len2 = double(qn[0]) * qn[0] + double(qn[1]) * qn[1] + double(qn[2]) * qn[2];
+        if (j == i || len2 < 0.25)
+        {
+          continue;
+        }
+        const float* q = this->Positions + 4 * j;
+        if (n[0] * qn[0] + n[1] * qn[1] + n[2] * qn[2] >= cosNormal)
+        {
+          same.insert(same.end(), q, q + 3);
+          sameNormals.insert(sameNormals.end(), qn, qn + 3);
+        }
+        else
+        {
+          others.insert(others.end(), q, q + 3);
+          others.insert(others.end(), qn, qn + 3);
+        }
+      }
+      const size_t nSame = same.size() / 3; // p included
+      const size_t nOthers = others.size() / 6;
+      if (nOthers < static_cast<size_t>(B::ClipMinimumGroup) ||
+        nSame < static_cast<size_t>(B::ClipMinimumSameSurface) + 1)
+      {
+        continue;
+      }
+      double cs[3] = { 0, 0, 0 }; // centroid of p's surface
+      for (size_t k = 0; k < nSame; ++k)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          cs[c] += same[3 * k + c];
+        }
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        cs[c] /= static_cast<double>(nSame);
+      }
+      // p's surface's normal from its points' positions (principal axes of p
+      // and its same-surface neighbours): normals may be noisy, p's own an
+      // outlier. Collinear points (no plane): their mean normal instead.
+      double ns[3] = { n[0], n[1], n[2] };
+      {
+        double cov[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
+        for (size_t k = 0; k < nSame; ++k)
+        {
+          const double d[3] = { same[3 * k] - cs[0], same[3 * k + 1] - cs[1], same[3 * k + 2] - cs[2] };
+          for (int a = 0; a < 3; ++a)
+          {
+            for (int b = 0; b < 3; ++b)
+            {
+              cov[a][b] += d[a] * d[b];
+            }
+          }
+        }
+        double w[3], vv[3][3];
+        double* rows[3] = { cov[0], cov[1], cov[2] };
+        double* v[3] = { vv[0], vv[1], vv[2] };
+        vtkMath::Jacobi(rows, w, v); // eigenvalues decreasing, eigenvectors in columns
+        if (w[2] < 0.25 * w[1])
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            ns[c] = v[c][2];
+          }
+        }
+        else
+        {
+          for (size_t k = 1; k < nSame; ++k)
+          {
+            for (int c = 0; c < 3; ++c)
+            {
+              ns[c] += sameNormals[3 * k + c];
+            }
+          }
+        }
+        vtkMath::Normalize(ns);
+        if (ns[0] * n[0] + ns[1] * n[1] + ns[2] * n[2] < 0.0)
+        {
+          ns[0] = -ns[0];
+          ns[1] = -ns[1];
+          ns[2] = -ns[2];
+        }
+      }
+      struct Candidate
+      {
+        double M[3];
+        double O;
+      };
+      Candidate cand[3];
+      int nCand = 0;
+      assigned.assign(nOthers, 0);
+      const double tol = B::ClipSeparationTolerance * r;
+      for (int group = 0; group < 3; ++group)
+      {
+        size_t first = 0;
+        while (first < nOthers && assigned[first])
+        {
+          ++first;
+        }
+        if (first == nOthers)
+        {
+          break;
+        }
+        // The group: the unassigned neighbours within ClipGroupAngle of its
+        // mean normal (seeded by the first one, refined twice).
+        double seed[3] = { others[6 * first + 3], others[6 * first + 4], others[6 * first + 5] };
+        for (int iter = 0; iter < 3; ++iter)
+        {
+          double sum[3] = { 0, 0, 0 };
+          for (size_t k = first; k < nOthers; ++k)
+          {
+            const float* qn = &others[6 * k + 3];
+            if (!assigned[k] && seed[0] * qn[0] + seed[1] * qn[1] + seed[2] * qn[2] >= cosGroup)
+            {
+              sum[0] += qn[0];
+              sum[1] += qn[1];
+              sum[2] += qn[2];
+            }
+          }
+          const double len = vtkMath::Norm(sum);
+          if (!(len > 0.0))
+          {
+            break;
+          }
+          for (int c = 0; c < 3; ++c)
+          {
+            seed[c] = sum[c] / len;
+          }
+        }
+        double q[3] = { 0, 0, 0 };
+        size_t count = 0;
+        for (size_t k = first; k < nOthers; ++k)
+        {
+          const float* qn = &others[6 * k + 3];
+          if (!assigned[k] && seed[0] * qn[0] + seed[1] * qn[1] + seed[2] * qn[2] >= cosGroup)
+          {
+            assigned[k] = 2; // this group
+            ++count;
+            for (int c = 0; c < 3; ++c)
+            {
+              q[c] += others[6 * k + c];
+            }
+          }
+        }
+        assigned[first] = assigned[first] ? assigned[first] : 1; // always progress
+        if (count < static_cast<size_t>(B::ClipMinimumGroup))
+        {
+          for (size_t k = first; k < nOthers; ++k)
+          {
+            assigned[k] = assigned[k] ? 1 : 0;
+          }
+          continue;
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          q[c] /= static_cast<double>(count);
+        }
+        // Another surface: its mean normal also differs from p's surface's, and
+        // it leaves p's surface (its centroid off the plane of p's surface's
+        // centroid and mean normal; noisy normals on one flat surface are not).
+        const bool differs = seed[0] * ns[0] + seed[1] * ns[1] + seed[2] * ns[2] < cosNormal &&
+          std::fabs(ns[0] * (q[0] - cs[0]) + ns[1] * (q[1] - cs[1]) + ns[2] * (q[2] - cs[2])) > tol;
+        // Planar: RMS distance of the members to their plane.
+        double rms = 0.0;
+        for (size_t k = first; k < nOthers; ++k)
+        {
+          if (assigned[k] == 2)
+          {
+            const float* x = &others[6 * k];
+            const double d = seed[0] * (x[0] - q[0]) + seed[1] * (x[1] - q[1]) + seed[2] * (x[2] - q[2]);
+            rms += d * d;
+            assigned[k] = 1;
+          }
+        }
+        if (!differs || std::sqrt(rms / static_cast<double>(count)) > B::ClipPlanarity * r)
+        {
+          continue;
+        }
+        // The side: where p's surface lies, by the centroid of p and its
+        // same-surface neighbours (p itself may lie on the plane, or by noise
+        // past it). A centroid within the tolerance of the plane: p's surface
+        // does not end there (a noisy set of normals on one surface).
+        const double sc = seed[0] * (cs[0] - q[0]) + seed[1] * (cs[1] - q[1]) + seed[2] * (cs[2] - q[2]);
+        const double sp = seed[0] * (p[0] - q[0]) + seed[1] * (p[1] - q[1]) + seed[2] * (p[2] - q[2]);
+        if (!(std::fabs(sc) > tol))
+        {
+          continue;
+        }
+        const double sigma = sc > 0.0 ? 1.0 : -1.0;
+        // p's surface ends at the plane: (almost) all of it on p's side.
+        size_t inside = 0;
+        for (size_t k = 0; k < nSame; ++k)
+        {
+          const float* x = &same[3 * k];
+          const double d = seed[0] * (x[0] - q[0]) + seed[1] * (x[1] - q[1]) + seed[2] * (x[2] - q[2]);
+          inside += sigma * d >= -tol ? 1 : 0;
+        }
+        if (static_cast<double>(inside) < B::ClipSeparation * static_cast<double>(nSame))
+        {
+          continue;
+        }
+        // Kept: dot(m, x - p) <= o, m pointing out of p's side; the centre stays inside.
+        const double o = std::max(sigma * sp, B::ClipMinimumOffset * r);
+        const double mn = sigma * (seed[0] * n[0] + seed[1] * n[1] + seed[2] * n[2]);
+        const double inPlane = std::sqrt(std::max(0.0, 1.0 - mn * mn));
+        if (!(o < R * inPlane))
+        {
+          continue; // the line lies beyond the search radius in the splat's plane
+        }
+        Candidate& cnd = cand[nCand++];
+        for (int c = 0; c < 3; ++c)
+        {
+          cnd.M[c] = -sigma * seed[c];
+        }
+        cnd.O = o;
+      }
+      if (nCand == 0)
+      {
+        continue;
+      }
+      std::sort(cand, cand + nCand, [](const Candidate& a, const Candidate& b) { return a.O < b.O; });
+      nCand = std::min(nCand, 2);
+      float l[6] = { 0, 0, 0, 0, 0, 0 };
+      for (int k = 0; k < nCand; ++k)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          l[3 * k + c] = static_cast<float>(cand[k].M[c] * r / cand[k].O);
+        }
+      }
+      uint32_t* out = this->Clip + 4 * i;
+      out[0] = FloatToHalf(l[0]) | (static_cast<uint32_t>(FloatToHalf(l[1])) << 16);
+      out[1] = FloatToHalf(l[2]) | (static_cast<uint32_t>(FloatToHalf(l[3])) << 16);
+      out[2] = FloatToHalf(l[4]) | (static_cast<uint32_t>(FloatToHalf(l[5])) << 16);
+      out[3] = static_cast<uint32_t>(nCand);
+      ++clipped;
+    }
+  }
+
+  void Reduce() {}
+};
 
 vtkDataArray* FindNormals(vtkPointSet* data)
 {
@@ -284,7 +648,11 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
   im.Normals.clear();
   im.Materials.clear();
   im.Areas.clear();
+  im.Clip.clear();
+  im.ClipValid = false;
+  im.ClipChanged = true;
   im.CPUChanged = true;
+  this->NumberOfClippedPoints = 0;
   this->NumberOfDroppedPoints = 0;
   this->NumberOfPointsWithoutNormals = 0;
   this->MaximumRadius = 0.0;
@@ -506,6 +874,131 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
 }
 
 //------------------------------------------------------------------------------
+bool vtkPointGIPointBuffer::HasClipPlanes() const
+{
+  return this->Impl->ClipValid && this->GetNumberOfPoints() > 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPointBuffer::UpdateClipPlanes()
+{
+  Internals& im = *this->Impl;
+  if (im.ClipValid)
+  {
+    return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const vtkIdType n = this->GetNumberOfPoints();
+  im.Clip.assign(static_cast<size_t>(4 * n), 0u);
+  im.ClipValid = true;
+  im.ClipChanged = true;
+  this->NumberOfClippedPoints = 0;
+  if (n >= 2)
+  {
+    // A locator over every point of the buffer (all inputs: an edge between two props counts).
+    vtkNew<vtkFloatArray> xyz;
+    xyz->SetNumberOfComponents(3);
+    xyz->SetNumberOfTuples(n);
+    float* dst = xyz->GetPointer(0);
+    double median = 0.0;
+    std::vector<float> radii;
+    radii.reserve(static_cast<size_t>(n));
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      dst[3 * i] = im.Positions[4 * i];
+      dst[3 * i + 1] = im.Positions[4 * i + 1];
+      dst[3 * i + 2] = im.Positions[4 * i + 2];
+      if (im.Positions[4 * i + 3] > 0.0f)
+      {
+        radii.push_back(im.Positions[4 * i + 3]);
+      }
+    }
+    if (!radii.empty())
+    {
+      std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+      median = radii[radii.size() / 2];
+    }
+    vtkNew<vtkPoints> pts;
+    pts->SetData(xyz);
+    vtkNew<vtkPolyData> pd;
+    pd->SetPoints(pts);
+    vtkNew<vtkStaticPointLocator> locator;
+    locator->SetDataSet(pd);
+    // Buckets about the typical search radius: the points lie on surfaces, so
+    // the automatic division (which assumes a volume) would make them too large.
+    const double* b = pts->GetBounds();
+    const double bin = std::max(ClipSearchRadius * median, 1e-30);
+    int div[3];
+    double cells = 1.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      div[c] = static_cast<int>(std::max(1.0, std::min(1024.0, std::ceil((b[2 * c + 1] - b[2 * c]) / bin))));
+      cells *= div[c];
+    }
+    // At most about 8 buckets per point (a cloud spread over a huge volume).
+    const double maxCells = 8.0 * static_cast<double>(n) + 64.0;
+    if (cells > maxCells)
+    {
+      const double f = std::cbrt(maxCells / cells);
+      for (int c = 0; c < 3; ++c)
+      {
+        div[c] = std::max(1, static_cast<int>(div[c] * f));
+      }
+    }
+    locator->AutomaticOff();
+    locator->SetDivisions(div);
+    locator->BuildLocator();
+
+    // The build's default SMP backend is Sequential: use threads here unless
+    // the application chose a backend (VTK_SMP_BACKEND_IN_USE, SetBackend).
+    // The worker's thread-local storage follows the backend it is made under.
+    const std::string backend = vtkSMPTools::GetBackend();
+    vtkSMPTools::LocalScope(
+      vtkSMPTools::Config(backend == "Sequential" ? "STDThread" : backend), [&]() {
+        ClipPlaneWorker worker;
+        worker.Positions = im.Positions.data();
+        worker.Normals = im.Normals.data();
+        worker.Locator = locator;
+        worker.Clip = im.Clip.data();
+        vtkSMPTools::For(0, n, 256, worker);
+        for (vtkIdType c : worker.Clipped)
+        {
+          this->NumberOfClippedPoints += c;
+        }
+      });
+  }
+  this->LastClipPlaneSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+//------------------------------------------------------------------------------
+int vtkPointGIPointBuffer::GetClipPlanes(vtkIdType i, double planes[2][4]) const
+{
+  const Internals& im = *this->Impl;
+  if (!im.ClipValid || i < 0 || i >= this->GetNumberOfPoints())
+  {
+    return 0;
+  }
+  const uint32_t* c = &im.Clip[static_cast<size_t>(4 * i)];
+  const int count = static_cast<int>(std::min<uint32_t>(c[3], 2));
+  const float l[6] = { HalfToFloat(c[0] & 0xffffu), HalfToFloat(c[0] >> 16),
+    HalfToFloat(c[1] & 0xffffu), HalfToFloat(c[1] >> 16), HalfToFloat(c[2] & 0xffffu),
+    HalfToFloat(c[2] >> 16) };
+  const double r0 = im.Positions[4 * i + 3];
+  for (int k = 0; k < count; ++k)
+  {
+    const double len = std::sqrt(double(l[3 * k]) * l[3 * k] + double(l[3 * k + 1]) * l[3 * k + 1] +
+      double(l[3 * k + 2]) * l[3 * k + 2]);
+    for (int a = 0; a < 3; ++a)
+    {
+      planes[k][a] = len > 0.0 ? l[3 * k + a] / len : 0.0;
+    }
+    planes[k][3] = len > 0.0 ? r0 / len : 0.0;
+  }
+  return count;
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
 {
   Internals& im = *this->Impl;
@@ -516,26 +1009,35 @@ void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
   im.Context = win;
   if (im.Buffers[0] == 0)
   {
-    glGenBuffers(4, im.Buffers);
+    glGenBuffers(5, im.Buffers);
     im.CPUChanged = true;
+    im.ClipChanged = true;
   }
-  if (!im.CPUChanged)
+  static const float zero[4] = { 0, 0, 0, 0 };
+  if (im.CPUChanged)
   {
-    return;
+    const std::vector<float>* arrays[4] = { &im.Positions, &im.Normals, &im.Materials, &im.Areas };
+    for (int b = 0; b < 4; ++b)
+    {
+      glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.Buffers[b]);
+      // An empty buffer still gets 16 bytes so that binding it is valid.
+      const std::vector<float>& a = *arrays[b];
+      glBufferData(GL_SHADER_STORAGE_BUFFER,
+        a.empty() ? sizeof(zero) : static_cast<GLsizeiptr>(a.size() * sizeof(float)),
+        a.empty() ? zero : a.data(), GL_STATIC_DRAW);
+    }
+    im.CPUChanged = false;
   }
-  const std::vector<float>* arrays[4] = { &im.Positions, &im.Normals, &im.Materials, &im.Areas };
-  for (int b = 0; b < 4; ++b)
+  if (im.ClipChanged)
   {
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.Buffers[b]);
-    // An empty buffer still gets 16 bytes so that binding it is valid.
-    const std::vector<float>& a = *arrays[b];
-    static const float zero[4] = { 0, 0, 0, 0 };
+    // Until UpdateClipPlanes ran: one zero entry (the shaders read it only with HasClipPlanes).
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.Buffers[4]);
     glBufferData(GL_SHADER_STORAGE_BUFFER,
-      a.empty() ? sizeof(zero) : static_cast<GLsizeiptr>(a.size() * sizeof(float)),
-      a.empty() ? zero : a.data(), GL_STATIC_DRAW);
+      im.Clip.empty() ? sizeof(zero) : static_cast<GLsizeiptr>(im.Clip.size() * sizeof(uint32_t)),
+      im.Clip.empty() ? static_cast<const void*>(zero) : im.Clip.data(), GL_STATIC_DRAW);
+    im.ClipChanged = false;
   }
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-  im.CPUChanged = false;
 }
 
 //------------------------------------------------------------------------------
@@ -545,6 +1047,7 @@ void vtkPointGIPointBuffer::Bind()
   {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b, this->Impl->Buffers[b]);
   }
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, this->Impl->Buffers[4]);
 }
 
 //------------------------------------------------------------------------------
@@ -558,10 +1061,11 @@ void vtkPointGIPointBuffer::ReleaseGraphicsResources(vtkWindow* win)
     {
       glw->MakeCurrent();
     }
-    glDeleteBuffers(4, im.Buffers);
-    im.Buffers[0] = im.Buffers[1] = im.Buffers[2] = im.Buffers[3] = 0;
+    glDeleteBuffers(5, im.Buffers);
+    std::fill(im.Buffers, im.Buffers + 5, 0u);
   }
   im.CPUChanged = true;
+  im.ClipChanged = true;
   im.Context = nullptr;
 }
 
@@ -573,4 +1077,5 @@ void vtkPointGIPointBuffer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2]
      << "\n";
   os << indent << "NumberOfDroppedPoints: " << this->NumberOfDroppedPoints << "\n";
+  os << indent << "NumberOfClippedPoints: " << this->NumberOfClippedPoints << "\n";
 }

@@ -30,6 +30,42 @@
  * "shininess", 1 component, e.g. the cornell-glossy scene's) where present,
  * else the prop's Specular and SpecularPower.
  *
+ * Edge clip planes (UpdateClipPlanes, used when vtkPointGIPass::ClipSplatsAtEdges
+ * is on; SSBO binding 7, Shaders/pointgi_splat_clip.glsl): a disk of radius r
+ * centred on a point within r of a sharp edge overhangs the edge (wavy
+ * silhouettes, and shadow-map scallops below lit edges). For every point p
+ * with normal n and radius r > 0, the neighbours within ClipSearchRadius x r
+ * (a vtkStaticPointLocator over the buffer's points, queries in parallel with
+ * vtkSMPTools) split into p's own surface (normal within ClipNormalAngle of n)
+ * and others; the others are grouped by normal (members within
+ * ClipGroupAngle of their group's mean normal), and each group of at least
+ * ClipMinimumGroup points is another surface: its plane is the members' mean
+ * position and mean normal. The plane clips p's splat (kept: the half-space on
+ * p's side) when all of these hold, so that noisy normals (LiDAR, PCA
+ * estimates) do not punch holes:
+ *  - the group is planar: RMS distance of its members to the plane at most
+ *    ClipPlanarity x r (a random set of noisy normals on p's own surface
+ *    spreads across the tilted plane it would fit);
+ *  - p's own surface ends there: at least ClipSeparation of p and its
+ *    same-surface neighbours (at least ClipMinimumSameSurface of them) lie on
+ *    p's side, within ClipSeparationTolerance x r (a surface that continues
+ *    past the plane, e.g. a wall next to a pole, has points on both sides);
+ *  - the side is decided by the centroid of p and its same-surface neighbours
+ *    (robust when p itself lies on the plane or, by noise, just past it), or
+ *    by p where that centroid lies within ClipSeparationTolerance x r of it;
+ *  - the plane lies within ClipSearchRadius x r of p (farther it cannot cut the
+ *    splat) and the centre stays inside: the kept half-space reaches at least
+ *    ClipMinimumOffset x r past p.
+ * At most two planes per point (box corners: three faces), the two nearest.
+ * Points without normals, isolated points (fewer same-surface neighbours) and
+ * points on smooth surfaces get none (they draw full disks on the fast path).
+ * Stored per point as 6 half floats (uvec4; w = number of planes): plane k as
+ * l = m r0 / o (m: unit normal pointing out of the kept side, o: distance from
+ * p to the plane, r0: the stored radius), so the splat's point x is kept iff
+ * dot(l, x - p) <= r0 (Shaders/pointgi_splat_clip.glsl). Computed once per data
+ * change (cached until the next rebuild); Cornell, 2 cores: see
+ * GetLastClipPlaneSeconds and the README.
+ *
  * The user's data is never modified.
  */
 #ifndef vtkPointGIPointBuffer_h
@@ -81,8 +117,49 @@ public:
   /// Upload to the GPU if the CPU copy is newer than the GPU copy.
   void Upload(vtkOpenGLRenderWindow* win);
 
-  /// Bind the SSBOs: 0 position + radius, 1 normal + ks, 2 albedo + shininess, 3 area per point.
+  /**
+   * Bind the SSBOs: 0 position + radius, 1 normal + ks, 2 albedo + shininess,
+   * 3 area per point, 7 edge clip planes (one zero entry until UpdateClipPlanes ran).
+   */
   void Bind();
+
+  //@{
+  /**
+   * Edge clip planes (see the class documentation). UpdateClipPlanes computes
+   * them unless they are current (computed since the last rebuild); the next
+   * Upload sends them to the GPU. HasClipPlanes: computed for the current
+   * points (the shaders read binding 7 only then).
+   */
+  void UpdateClipPlanes();
+  bool HasClipPlanes() const;
+  //@}
+
+  /// Points with at least one clip plane (0 before UpdateClipPlanes).
+  vtkIdType GetNumberOfClippedPoints() const { return this->NumberOfClippedPoints; }
+
+  /// Wall-clock seconds the last UpdateClipPlanes computation took (locator + queries).
+  double GetLastClipPlaneSeconds() const { return this->LastClipPlaneSeconds; }
+
+  /**
+   * The clip planes of point i as decoded from the stored half floats: returns
+   * their number (0-2) and fills planes[k] = (m.x, m.y, m.z, o): world unit
+   * normal pointing out of the kept side and the distance from the point to the
+   * plane (kept: dot(m, x - p) <= o). For tests.
+   */
+  int GetClipPlanes(vtkIdType i, double planes[2][4]) const;
+
+  //@{
+  /// Thresholds of the edge clip planes (class documentation); radii are the point's splat radius.
+  static constexpr double ClipSearchRadius = 2.0;       ///< neighbours within this x r
+  static constexpr double ClipNormalAngle = 40.0;       ///< degrees: another surface beyond this
+  static constexpr double ClipGroupAngle = 25.0;        ///< degrees: members of one other surface
+  static constexpr int ClipMinimumGroup = 4;            ///< points another surface needs
+  static constexpr int ClipMinimumSameSurface = 3;      ///< same-surface neighbours p needs
+  static constexpr double ClipPlanarity = 0.2;          ///< RMS distance to the plane, x r
+  static constexpr double ClipSeparation = 0.9;         ///< share of p's surface on its side
+  static constexpr double ClipSeparationTolerance = 0.25; ///< x r
+  static constexpr double ClipMinimumOffset = 0.1;      ///< x r: the centre stays this far inside
+  //@}
 
   /// Number of points in the buffer (after dropping non-finite ones).
   vtkIdType GetNumberOfPoints() const;
@@ -140,6 +217,8 @@ protected:
   double LastMeanSpacing = 0.0;
   vtkIdType NumberOfDroppedPoints = 0;
   vtkIdType NumberOfPointsWithoutNormals = 0;
+  vtkIdType NumberOfClippedPoints = 0;
+  double LastClipPlaneSeconds = 0.0;
   int NumberOfBuilds = 0;
 
   struct Internals;
