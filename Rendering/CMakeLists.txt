@@ -47,6 +47,7 @@ set(shader_files
   pointgi_indirect_cache_display_fs.glsl
   pointgi_visibility.glsl
   pointgi_splat_size.glsl
+  pointgi_splat_clip.glsl
   pointgi_visbuf_fs.glsl
   pointgi_visbuf_resolve_fs.glsl
   pointgi_vpl_outputs.glsl

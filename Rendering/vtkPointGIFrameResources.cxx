@@ -17,6 +17,7 @@
 #include "pointgi_fullscreen_vs.h"
 #include "pointgi_gbuffer_fs.h"
 #include "pointgi_gbuffer_outputs.h"
+#include "pointgi_splat_clip.h"
 #include "pointgi_splat_size.h"
 #include "pointgi_splat_vs.h"
 #include "pointgi_visbuf_fs.h"
@@ -605,6 +606,10 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
       }
     }
   }
+  // Edge clipping (Shaders/pointgi_splat_clip.glsl): the splat programs get its
+  // library after the footprint's; uClipSplats 0 keeps every splat whole.
+  const bool clipSplats = this->Frame.ClipSplats && this->Points && this->Points->HasClipPlanes();
+  const std::string splatLibrary = std::string(pointgi_splat_size) + "\n" + pointgi_splat_clip;
   auto setUniforms = [&](vtkShaderProgram* program, float minQuadSize) {
     SetViewUniforms(program, view);
     program->SetUniformf("uRadiusScale", static_cast<float>(std::sqrt(static_cast<double>(stride))));
@@ -619,6 +624,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     program->SetUniformi("uDepthMode", depthMode);
     program->SetUniformi("uTwoSided", twoSided ? 1 : 0);
     program->SetUniformi("uImportance", importance ? 1 : 0);
+    program->SetUniformi("uClipSplats", clipSplats ? 1 : 0);
     if (importanceOf)
     {
       const float* I = importanceOf->Intensity;
@@ -654,7 +660,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     const char* fs = visibility ? pointgi_visbuf_fs : pointgi_gbuffer_fs;
     const std::string vis = visibility ? "#define PGI_VISIBILITY\n" : "";
     const std::string sprites = vis + (exactDepth ? "#define PGI_EXACT_DEPTH\n" : "") +
-      "#define PGI_POINT_SPRITES\n" + pointgi_splat_size;
+      "#define PGI_POINT_SPRITES\n" + splatLibrary;
     if (visibility)
     {
       IdDrawBuffers(ostate, false, false, true); // the ids only
@@ -676,7 +682,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
       IdDrawBuffers(ostate, true, g.Importance != nullptr, true);
     }
     const std::string large = vis + (exactDepth ? "#define PGI_REVERSED_DEPTH\n" : "") +
-      "#define PGI_LARGE_SPLATS\n" + pointgi_splat_size;
+      "#define PGI_LARGE_SPLATS\n" + splatLibrary;
     if (vtkShaderProgram* program = this->ReadyProgram(
           pointgi_splat_vs, pointgi_gbuffer_fs, large.c_str(), pointgi_gbuffer_outputs))
     {
@@ -715,7 +721,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     ++this->SpritePasses;
   }
   else if (vtkShaderProgram* program = this->ReadyProgram(
-             pointgi_splat_vs, pointgi_gbuffer_fs, pointgi_splat_size, pointgi_gbuffer_outputs))
+             pointgi_splat_vs, pointgi_gbuffer_fs, splatLibrary.c_str(), pointgi_gbuffer_outputs))
   {
     setUniforms(program, -1.0f); // quads for every point
     this->DrawSplats(stride);

@@ -153,6 +153,12 @@ public:
      */
     bool PointSprites = true;
     /**
+     * Clip splats at sharp edges with their points' clip planes
+     * (vtkPointGIPass::ClipSplatsAtEdges; Shaders/pointgi_splat_clip.glsl),
+     * in every splat path of both G-buffers, where the point buffer has them.
+     */
+    bool ClipSplats = true;
+    /**
      * Per-point indirect-light cache (Shaders/pointgi_indirect_cache.glsl):
      * 0 off; 1 the merge-filter stores every pixel's filtered indirect light
      * at its point; 2 in addition the cache is read: the indirect-cache stage

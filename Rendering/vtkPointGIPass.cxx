@@ -691,6 +691,10 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
   }
   if (pts->GetNumberOfPoints() > 0 && size[0] > 0 && size[1] > 0)
   {
+    if (this->ClipSplatsAtEdges)
+    {
+      pts->UpdateClipPlanes(); // once per data change
+    }
     pts->Upload(win);
     r->ViewportOrigin[0] = origin[0];
     r->ViewportOrigin[1] = origin[1];
@@ -714,6 +718,7 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
     r->Frame.IndirectVisibility = this->IndirectVisibility;
     r->Frame.DiffuseOnly = pts->GetMaximumSpecular() <= 0.0 && !this->ForceSpecularPath;
     r->Frame.PointSprites = this->PointSpriteSplats;
+    r->Frame.ClipSplats = this->ClipSplatsAtEdges;
     const vtkIdType budget = this->LightSidePointBudget;
     r->Frame.LightSideStride = (budget > 0 && pts->GetNumberOfPoints() > budget)
       ? static_cast<int>((pts->GetNumberOfPoints() + budget - 1) / budget)
@@ -818,7 +823,7 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     static_cast<double>(f.PullPushIterations), f.ISMBias, f.GeometryClamp,
     f.IndirectVisibility ? 1.0 : 0.0, f.MeanSpacing, r->Spot.BeamAngle, r->Spot.CutoffAngle,
     f.DiffuseOnly ? 1.0 : 0.0, static_cast<double>(f.LightSideStride),
-    static_cast<double>(f.LightGBufferStride) };
+    static_cast<double>(f.LightGBufferStride), f.ClipSplats ? 1.0 : 0.0 };
   const double* origin = im.Points->GetOrigin();
   signature.insert(signature.end(), origin, origin + 3);
   signature.insert(signature.end(), r->Spot.Position, r->Spot.Position + 3);
@@ -1089,6 +1094,7 @@ void vtkPointGIPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ISMAtlasResolution: " << this->ISMAtlasResolution << "\n";
   os << indent << "CacheLightStages: " << this->CacheLightStages << "\n";
   os << indent << "CacheIndirectLight: " << this->CacheIndirectLight << "\n";
+  os << indent << "ClipSplatsAtEdges: " << this->ClipSplatsAtEdges << "\n";
   os << indent << "Interleave: " << this->Interleave << "\n";
   os << indent << "PullPushIterations: " << this->PullPushIterations << "\n";
   os << indent << "ISMBias: " << this->ISMBias << "\n";

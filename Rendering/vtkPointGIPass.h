@@ -470,6 +470,25 @@ public:
 
   //@{
   /**
+   * Clip splats at sharp edges. Default on. A splat (a disk of 1.3 x the mean
+   * spacing) of a point near a box edge overhangs the edge: silhouettes turn
+   * wavy, and in the shadow map the overhang shadows a thin band below lit
+   * edges (dark scallops). With this on, each point's splat is cut by the
+   * planes of up to two other surfaces that meet its own at an edge within
+   * its neighbourhood (vtkPointGIPointBuffer::UpdateClipPlanes: computed on
+   * the CPU once per data change, in parallel; about 0.1 s per 100k points
+   * on 2 cores, see the README), in every splat path of the camera and light
+   * G-buffers (Shaders/pointgi_splat_clip.glsl); the ISMs draw whole splats.
+   * Points without normals and smooth or noisy surfaces keep whole disks.
+   * 16 bytes per point. Off: whole disks everywhere.
+   */
+  vtkSetMacro(ClipSplatsAtEdges, bool);
+  vtkGetMacro(ClipSplatsAtEdges, bool);
+  vtkBooleanMacro(ClipSplatsAtEdges, bool);
+  //@}
+
+  //@{
+  /**
    * Testing: build the shaders with the specular lobe even when no point has
    * specular albedo (by default such frames use diffuse-only shaders). Default off.
    */
@@ -566,6 +585,7 @@ protected:
   vtkIdType LightSidePointBudget = 1000000;
   bool ForceSpecularPath = false;
   bool PointSpriteSplats = true;
+  bool ClipSplatsAtEdges = true;
   bool LastFrameReusedLight = false;
   int LastBouncesRun = 0;
   std::vector<double> LastBounceFlux;

@@ -13,12 +13,15 @@
 // which costs more than the sprites save (vtkPointGIFrameResources::RasterizeGBuffer).
 flat in vec3 vCenter;
 flat in float vRadius;
+flat in vec3 vClipLine1; // edge clip lines in world offsets from the centre (Shaders/pointgi_splat_clip.glsl)
+flat in vec3 vClipLine2;
 uniform mat4 uClipToWorld;
 uniform vec2 uViewportSize;
 uniform int uOrtho;
 #else
 in vec2 vLocal;
 in vec3 vWorld;
+flat in vec4 vClipLines; // edge clip lines in vLocal (Shaders/pointgi_splat_clip.glsl)
 #endif
 flat in vec3 vNormal;
 flat in vec4 vAlbedoShininess;
@@ -51,12 +54,12 @@ void main()
   }
   vec3 vWorld = ro + (dot(vCenter - ro, vNormal) / denom) * rd;
   vec3 dl = vWorld - vCenter;
-  if (dot(dl, dl) > vRadius * vRadius)
+  if (dot(dl, dl) > vRadius * vRadius || !pgiClipKeeps(vClipLine1, vClipLine2, dl))
   {
     discard;
   }
 #else
-  if (dot(vLocal, vLocal) > 1.0)
+  if (dot(vLocal, vLocal) > 1.0 || !pgiClipKeeps(vClipLines, vLocal))
   {
     discard;
   }

@@ -17,6 +17,12 @@
 // Points without a normal (stored as 0,0,0) become disks facing the eye.
 
 // The points: Shaders/pointgi_point_buffer.glsl (SSBO bindings 0-2).
+//
+// Edge clipping (Shaders/pointgi_splat_clip.glsl, uClipSplats): each splat
+// passes its point's clip planes (at most two) to the fragment shader as flat
+// lines in the coordinates that shader tests: pixel offsets (sprites of the
+// visibility path), unit-disk coordinates vLocal (quads) or world offsets from
+// the centre (direct sprites); points without planes pass null lines.
 
 uniform mat4 uWorldToClip;   // world (relative to the buffer origin) -> clip
 uniform vec3 uEye;           // eye / light position, relative to the origin
@@ -61,6 +67,7 @@ flat out uint vId;
 #ifdef PGI_ID_ONLY
 flat out vec4 vConicA;
 flat out vec3 vConicB;
+flat out vec4 vClipLines;    // two lines in pixel offsets d: kept iff dot(line, d) <= 1
 #ifdef PGI_EXACT_DEPTH
 // Light G-buffer: the window depth of the splat's plane at pixel offset d is
 // vDepthPlane.x + vDepthPlane.yz . d (Shaders/pointgi_visbuf_fs.glsl).
@@ -70,9 +77,12 @@ flat out vec3 vDepthPlane;
 #ifdef PGI_POINT_SPRITES
 flat out vec3 vCenter;       // splat centre, relative to the origin
 flat out float vRadius;
+flat out vec3 vClipLine1;    // two lines in world offsets from the centre
+flat out vec3 vClipLine2;
 #else
 out vec2 vLocal;             // position in the splat, unit disk
 out vec3 vWorld;             // world position relative to the origin
+flat out vec4 vClipLines;    // two lines in vLocal: kept iff dot(line, vLocal) <= 1
 #endif
 flat out vec3 vNormal;
 flat out vec4 vAlbedoShininess;
@@ -93,6 +103,7 @@ void pgiCullSplat(vec3 n)
 #ifdef PGI_ID_ONLY
   vConicA = vec4(0.0);
   vConicB = vec3(0.0);
+  vClipLines = vec4(0.0);
 #ifdef PGI_EXACT_DEPTH
   vDepthPlane = vec3(0.0);
 #endif
@@ -100,9 +111,12 @@ void pgiCullSplat(vec3 n)
 #ifdef PGI_POINT_SPRITES
   vCenter = vec3(0.0);
   vRadius = 0.0;
+  vClipLine1 = vec3(0.0);
+  vClipLine2 = vec3(0.0);
 #else
   vLocal = vec2(2.0);
   vWorld = vec3(0.0);
+  vClipLines = vec4(0.0);
 #endif
   vNormal = n;
   vAlbedoShininess = vec4(0.0);
@@ -171,6 +185,7 @@ void main()
     r = max(r, 1.5 * max(cw, 0.0) / (uTargetHeight * max(p11, 1e-30)));
   }
   float size = pgiSplatPixelSize(uWorldToClip, uViewportSize, uEye, uViewDir, uOrtho, pr.xyz, r);
+  vec3 clip1, clip2; // the clip planes as world lines (zero: none), fetched once the splat is drawn here
 #ifdef PGI_POINT_SPRITES
   if (size < 0.0 || size > uMaxPointSize)
   {
@@ -184,6 +199,7 @@ void main()
   }
   gl_PointSize = size;
   gl_Position = uWorldToClip * vec4(pr.xyz, 1.0);
+  bool clipped = pgiClipPlanesWorld(id, pr.w, clip1, clip2);
 #ifdef PGI_ID_ONLY
   {
     // The plane (u, v) -> c + r (u t1 + v t2) maps to homogeneous pixel offsets
@@ -204,6 +220,15 @@ void main()
     mat2 Q = (c0.w * c0.w) * (transpose(Mi) * Mi) - outerProduct(k, k);
     vConicA = vec4(centre, Q[0][0], Q[0][1]);
     vConicB = vec3(Q[1][1], k);
+    vClipLines = vec4(0.0);
+    if (clipped)
+    {
+      vClipLines.xy = pgiClipLinePixel(pgiClipLineLocal(clip1, t1, t2, r), Mi, k, c0.w);
+      if (clip2 != vec3(0.0))
+      {
+        vClipLines.zw = pgiClipLinePixel(pgiClipLineLocal(clip2, t1, t2, r), Mi, k, c0.w);
+      }
+    }
     // The sprite only has to hold the conic's pixels: (d - d0)^T Q (d - d0) <=
     // 1 + k.d0 with d0 = -Q^-1 k spans |d - d0| <= sqrt((1 + k.d0) diag(Q^-1))
     // per axis. That square is tighter than pgiSplatPixelSize's sphere bound
@@ -234,6 +259,8 @@ void main()
 #else
   vCenter = pr.xyz;
   vRadius = r;
+  vClipLine1 = pgiClipLineWorld(clip1);
+  vClipLine2 = pgiClipLineWorld(clip2);
 #endif
 #else
   if (size >= 0.0 && size <= uMinQuadSize)
@@ -241,9 +268,11 @@ void main()
     pgiCullSplat(n); // the point-sprite path drew it
     return;
   }
+  pgiClipPlanesWorld(id, pr.w, clip1, clip2);
   vec3 w = pr.xyz + r * (corner.x * t1 + corner.y * t2);
   vLocal = corner;
   vWorld = w;
+  vClipLines = vec4(pgiClipLineLocal(clip1, t1, t2, r), pgiClipLineLocal(clip2, t1, t2, r));
   gl_Position = uWorldToClip * vec4(w, 1.0);
 #endif
 #ifdef PGI_VISIBILITY

@@ -15,6 +15,10 @@
 //   d^T [a b; b c] d + 2 (e, f).d <= 1,  vConicA = (centre.xy, a, b), vConicB = (c, e, f),
 // the pixels whose ray meets the disk (up to rounding at its edge).
 //
+// Edge clipping: the pixel must also be on the kept side of the point's clip
+// lines in pixel offsets (vClipLines, Shaders/pointgi_splat_clip.glsl; null
+// lines keep every pixel).
+//
 // Depth: without PGI_EXACT_DEPTH the depth test uses the sprite centre's depth
 // (camera G-buffer: early depth testing kept). With PGI_EXACT_DEPTH (light
 // G-buffer: the shadow map) the fragment's depth is that of the splat's plane
@@ -29,6 +33,7 @@
 flat in uint vId;
 flat in vec4 vConicA;
 flat in vec3 vConicB;
+flat in vec4 vClipLines;
 #ifdef PGI_EXACT_DEPTH
 flat in vec3 vDepthPlane;
 #endif
@@ -40,7 +45,7 @@ void main()
   vec2 d = gl_FragCoord.xy - vConicA.xy;
   float q = d.x * (vConicA.z * d.x + 2.0 * (vConicA.w * d.y + vConicB.y)) +
     d.y * (vConicB.x * d.y + 2.0 * vConicB.z);
-  if (!(q <= 1.0)) // NaN (an edge-on disk) too
+  if (!(q <= 1.0) || !pgiClipKeeps(vClipLines, d)) // NaN (an edge-on disk) too
   {
     discard;
   }
