@@ -123,6 +123,8 @@ Light transport and display
                              for any bounce count, noisier per bounce)
   --quad-splats              draw every G-buffer splat as a quad (6 vertices) instead of
                              point sprites where they fit (for comparison)
+  --no-edge-clip             draw whole disks at sharp edges instead of clipping each
+                             splat at the planes of the surfaces meeting its own
   --no-light-cache           recompute the light side (light G-buffer, VPLs, ISMs) every
                              frame instead of only when the light, points or GI
                              settings change
@@ -186,6 +188,7 @@ struct Options
   bool LightCache;
   bool IndirectCache;
   bool QuadSplats;
+  bool EdgeClip;
   long long LightSideBudget;
   bool PreviousVPLOnly;
   int VPLs;
@@ -217,6 +220,7 @@ Options DefaultOptions()
   o.LightCache = d->GetCacheLightStages();
   o.IndirectCache = d->GetCacheIndirectLight();
   o.QuadSplats = !d->GetPointSpriteSplats();
+  o.EdgeClip = d->GetClipSplatsAtEdges();
   o.LightSideBudget = d->GetLightSidePointBudget();
   o.PreviousVPLOnly = d->GetPreviousVPLOnly();
   o.VPLs = d->GetNumberOfVPLs();
@@ -530,6 +534,10 @@ Options Parse(int argc, char* argv[])
     else if (a == "--quad-splats")
     {
       o.QuadSplats = true;
+    }
+    else if (a == "--no-edge-clip")
+    {
+      o.EdgeClip = false;
     }
     else if (a == "--no-light-cache")
     {
@@ -949,6 +957,7 @@ int Run(const Options& o)
   gi->SetCacheLightStages(o.LightCache);
   gi->SetCacheIndirectLight(o.IndirectCache);
   gi->SetPointSpriteSplats(!o.QuadSplats);
+  gi->SetClipSplatsAtEdges(o.EdgeClip);
   gi->SetLightSidePointBudget(static_cast<vtkIdType>(o.LightSideBudget));
   gi->SetNumberOfVPLs(o.VPLs);
   gi->SetISMResolution(o.ISMRes);
@@ -1110,6 +1119,13 @@ int Run(const Options& o)
     js << "  \"bounce_threshold\": " << o.BounceThreshold << ",\n";
     js << "  \"previous_vpl_only\": " << (o.PreviousVPLOnly ? "true" : "false") << ",\n";
     js << "  \"cache_indirect_light\": " << (o.IndirectCache ? "true" : "false") << ",\n";
+    js << "  \"clip_splats_at_edges\": " << (o.EdgeClip ? "true" : "false") << ",\n";
+    {
+      vtkPointGIPointBuffer* pb = gi->GetPointBuffer();
+      js << "  \"clipped_points\": " << (o.Plain ? 0 : pb->GetNumberOfClippedPoints()) << ",\n";
+      js << "  \"clip_plane_seconds\": " << (o.Plain ? 0.0 : pb->GetLastClipPlaneSeconds())
+         << ",\n";
+    }
     js << "  \"bounce_flux\": [";
     for (size_t b = 0; !o.Plain && b < gi->GetLastBounceFlux().size(); ++b)
     {
