@@ -15,6 +15,7 @@ set(plain_tests
   TestPointGISkips
   TestPointGIGlossyHighlight
   TestPointGISplatSprites
+  TestPointGIEdgeClip
   TestPointGIAutomaticLight
   TestPointGIVPLReference
   TestPointGIISMUnits
