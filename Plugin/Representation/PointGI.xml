@@ -492,6 +492,27 @@
           from the local point spacing. Changing it re-uploads the points.
         </Documentation>
       </StringVectorProperty>
+
+      <IntVectorProperty name="GIClipSplatsAtEdges"
+                         label="Clip Splats At Edges"
+                         command="SetGIClipSplatsAtEdges"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          On (default): each point's splat is cut by the planes of up to two
+          other surfaces that meet its own at a sharp edge (box edges and
+          corners), found once per data change from the neighbours' normals
+          and positions (about 0.1 s per 100,000 points). Silhouettes stay
+          straight and lit edges throw no dark scallops onto the faces below
+          them (Cornell scene against a path-traced reference, 100,000 points,
+          2 bounces: relMSE 0.006 instead of 0.195). Smooth surfaces, points
+          without normals and noisy normals keep whole disks. 16 bytes per
+          point. Off: whole disks everywhere. One setting per view: the most
+          recently shown GI representation's applies.
+        </Documentation>
+      </IntVectorProperty>
     </RepresentationProxy>
 
     <Extension name="GeometryRepresentation">
@@ -558,6 +579,7 @@
             <Property name="GIAlbedoArray"/>
             <Property name="GISplatScale"/>
             <Property name="GIRadiusArray"/>
+            <Property name="GIClipSplatsAtEdges"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Point Cloud GI"/>

@@ -170,6 +170,12 @@ public:
   //@}
 
   //@{
+  /// On (default): each point's splat is cut by the planes of up to two other surfaces that meet its own at a sharp edge (vtkPointGIPass::ClipSplatsAtEdges): straight silhouettes, no shadow scallops below lit edges. Off: whole disks. Pass-level: the most recently shown GI representation's setting applies.
+  void SetGIClipSplatsAtEdges(int v);
+  vtkGetMacro(GIClipSplatsAtEdges, int);
+  //@}
+
+  //@{
   /// Number of virtual point lights, 1-1024. Default 256. More VPLs: smoother indirect light and shadows; indirect shading cost grows linearly (divided by Interleave squared), the shadow-map stage cost does not.
   void SetGIVPLs(int v);
   vtkGetMacro(GIVPLs, int);
@@ -321,6 +327,7 @@ protected:
   double GIBounceThreshold = 0.01;
   int GIPreviousVPLOnly = 1;
   int GICacheIndirectLight = 1;
+  int GIClipSplatsAtEdges = 1;
   int GIVPLs = 256;
   int GIISMResolution = 0;
   int GIISMAtlasResolution = 1024;

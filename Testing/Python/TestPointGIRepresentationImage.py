@@ -4,6 +4,7 @@ Loads the plugin, creates the built-in Cornell scene (PointGIScene source), show
 with the Point Cloud GI representation and the scene's spot light, changes
 properties (GIExposure, GILightIntensity, GIToneMapping) and compares a 200x150
 screenshot with Testing/Data/Baseline/TestPointGIRepresentationImage.png.
+GIClipSplatsAtEdges (advanced, on by default) reaches the pass: whole disks give another image.
 """
 import pointgi_pvtest as t
 from paraview.simple import *
@@ -37,5 +38,12 @@ t.check(abs(float(img.mean()) - float(bright.mean())) > 1.0,
         "the tone-mapping operator changes the image (mean %.1f vs %.1f)" % (img.mean(), bright.mean()))
 t.compare_baseline(args, t.out_path(args, "TestPointGIRepresentationImage"),
                    "TestPointGIRepresentationImage")
+t.check(display.GetProperty("GIClipSplatsAtEdges") is not None, "property GIClipSplatsAtEdges exists")
+t.check(display.GIClipSplatsAtEdges == 1, "GIClipSplatsAtEdges defaults to on")
+display.GIClipSplatsAtEdges = 0
+whole = t.grab(view, t.out_path(args, "gi_whole_disks"))
+t.check(whole.shape == img.shape and abs(whole.astype(float) - img.astype(float)).max() > 0,
+        "GIClipSplatsAtEdges reaches the pass (whole disks give another image)")
+display.GIClipSplatsAtEdges = 1
 
 t.finish(displays=[display], views=[view], sources=[src])
