@@ -403,8 +403,10 @@ struct ClipPlaneWorker
         {
           continue;
         }
-        // Kept: dot(m, x - p) <= o, m pointing out of p's side; the centre stays inside.
-        const double o = std::max(sigma * sp, B::ClipMinimumOffset * r);
+        // Kept: dot(m, x - p) <= o, m pointing out of p's side, a margin past
+        // the plane (a pixel centre on the edge line itself stays covered from
+        // both sides); the centre stays inside.
+        const double o = std::max(sigma * sp + B::ClipMargin * r, B::ClipMinimumOffset * r);
         const double mn = sigma * (seed[0] * n[0] + seed[1] * n[1] + seed[2] * n[2]);
         const double inPlane = std::sqrt(std::max(0.0, 1.0 - mn * mn));
         if (!(o < R * inPlane))

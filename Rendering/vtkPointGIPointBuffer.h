@@ -56,6 +56,11 @@
  *  - the plane lies within ClipSearchRadius x r of p (farther it cannot cut the
  *    splat) and the centre stays inside: the kept half-space reaches at least
  *    ClipMinimumOffset x r past p.
+ * The kept half-space reaches ClipMargin x r past the plane, so a pixel centre
+ * on the edge line itself is kept from both sides (without it, 3 pixels on the
+ * ceiling's edge along the Cornell room's right wall, seen from (0, 1, 1.45),
+ * stayed empty at the image border, where only the wall's splats reach: point
+ * sprites centred outside the view are culled).
  * At most two planes per point (box corners: three faces), the two nearest.
  * Points without normals, isolated points (fewer same-surface neighbours) and
  * points on smooth surfaces get none (they draw full disks on the fast path).
@@ -159,6 +164,7 @@ public:
   static constexpr double ClipSeparation = 0.9;         ///< share of p's surface on its side
   static constexpr double ClipSeparationTolerance = 0.25; ///< x r
   static constexpr double ClipMinimumOffset = 0.1;      ///< x r: the centre stays this far inside
+  static constexpr double ClipMargin = 0.02;            ///< x r: kept past the plane
   //@}
 
   /// Number of points in the buffer (after dropping non-finite ones).

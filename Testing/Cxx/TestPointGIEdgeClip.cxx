@@ -17,7 +17,11 @@
 //     around it in the face's plane and off it) must not be shadowed (shadowed / unshadowed radiance < 0.5):
 //     about 0 with clipping, many without (the overhang of the top faces in
 //     the shadow map).
-//  4. Noisy normals: a flat square whose normals are tilted by up to 30
+//  4. Concave edges leave no hole: inside the closed Cornell room every pixel
+//     away from the image border is covered, and clipping adds no hole at the
+//     border either (a camera at (0, 1, 1.45): the ceiling's edge on the right
+//     wall runs through pixel centres at the top border; before ClipMargin 3 holes).
+//  5. Noisy normals: a flat square whose normals are tilted by up to 30
 //     degrees at random gets (almost) no clip planes and no holes.
 #include "PointGITestGeometry.h"
 #include "PointGITestUtilities.h"
@@ -188,7 +192,8 @@ bool CheckCubePlanes(vtkPolyData* cube)
       }
       const double side = p[axis] > 0.0 ? 1.0 : -1.0;
       const double expectO = 0.5 - std::fabs(p[axis]);
-      const double o = std::max(expectO, vtkPointGIPointBuffer::ClipMinimumOffset * r);
+      const double o = std::max(expectO + vtkPointGIPointBuffer::ClipMargin * r,
+        vtkPointGIPointBuffer::ClipMinimumOffset * r);
       if (std::fabs(planes[k][axis] - side) > 2e-3 ||
         std::fabs(planes[k][3] - o) > 2e-3 * std::max(o, r)) // half floats
       {
@@ -497,7 +502,55 @@ bool CheckShadows()
   return ok;
 }
 
-// 4. Noisy normals punch no holes.
+// 4. No hole along the room's concave edges. Sprites are culled by their
+// centre, so within a splat radius of the image border a pixel can stay empty
+// where only splats centred outside the view would cover it (with whole disks
+// too); clipping must add no such hole, and none away from the border.
+bool CheckRoomCorners()
+{
+  PointGISceneView v = PointGIMakeSceneView(vtkPointGISceneSource::CORNELL, 40000, 200, 150);
+  v.Scene->SetSeed(1);
+  v.GI->SetBounces(0);
+  bool ok = true;
+  const double cameras[2][3] = { { 0.0, 1.0, 1.45 }, { 0.3, 0.8, 1.3 } };
+  for (const auto& c : cameras)
+  {
+    vtkCamera* cam = v.Renderer->GetActiveCamera();
+    cam->SetPosition(c[0], c[1], c[2]);
+    cam->SetFocalPoint(0.0, 1.0, -1.5);
+    cam->SetViewUp(0.0, 1.0, 0.0);
+    cam->SetViewAngle(55.0);
+    v.Renderer->ResetCameraClippingRange();
+    int holes[2] = { 0, 0 }, inner[2] = { 0, 0 };
+    for (int clip = 0; clip <= 1; ++clip)
+    {
+      v.GI->SetClipSplatsAtEdges(clip != 0);
+      v.Window->Render();
+      std::vector<float> pos;
+      int w = 0, h = 0;
+      v.GI->ReadResource(v.Renderer, "camera-position", pos, w, h);
+      const int border = 6;
+      for (int j = 0; j < h; ++j)
+      {
+        for (int i = 0; i < w; ++i)
+        {
+          const bool hole = !(pos[4 * (static_cast<size_t>(j) * w + i) + 3] > 0.0f);
+          holes[clip] += hole ? 1 : 0;
+          inner[clip] += (hole && i >= border && j >= border && i < w - border && j < h - border) ? 1 : 0;
+        }
+      }
+    }
+    const bool pass = holes[1] <= holes[0] && inner[1] == 0;
+    std::printf("%s room from (%g, %g, %g): holes %d clipped / %d whole disks (%d / %d away from "
+                "the border)\n",
+      pass ? "ok  " : "FAIL", c[0], c[1], c[2], holes[1], holes[0], inner[1], inner[0]);
+    ok = ok && pass;
+  }
+  v.GI->ReleaseGraphicsResources(v.Window);
+  return ok;
+}
+
+// 5. Noisy normals punch no holes.
 bool CheckNoisyNormals(double tilt)
 {
   vtkSmartPointer<vtkPolyData> plane = MakeNoisyPlane(tilt);
@@ -569,6 +622,7 @@ int TestPointGIEdgeClip(int, char*[])
   ok = CheckSilhouettes(cube) && ok;
   ok = CheckSilhouettes(MakeCube(15.0, 0.1), true) && ok;
   ok = CheckShadows() && ok;
+  ok = CheckRoomCorners() && ok;
   for (double tilt : { 30.0, 45.0, 60.0 })
   {
     ok = CheckNoisyNormals(tilt) && ok;
