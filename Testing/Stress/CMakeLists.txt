@@ -84,9 +84,12 @@ pointgi_stress_cli(Image1x1 0 "1x1" "WARN|ERR" 0
 pointgi_stress_cli(NaNPoints 0 "dropped [0-9]+ point\\(s\\) with NaN or Inf" "dropped [0-9]+ point" 1
   ${cli} "${sdata}/nan.vtk" ${small} --hdr "${sdata}/nan.exr" --out "${sdata}/nan.png")
 # The camera and light placed from the finite points: not a black image (before
-# the fix: NaN/Inf bounds, 0 lit pixels). The same cloud without them lights ~660.
+# the fix: NaN/Inf bounds, 0 lit pixels). The camera and the automatic spot are
+# outside the closed room, so what is lit is the rim and light through the
+# sparse cloud's gaps: 393 lit pixels with whole disks, 40 with splats clipped
+# at edges (the default: no overhang past the walls' rims to catch the light).
 add_test(NAME PointGI.Stress.CLI.NaNPointsNotBlack
-  COMMAND PointGIStressTests TestPointGIStressCheckPNG "${sdata}/nan.png" 100)
+  COMMAND PointGIStressTests TestPointGIStressCheckPNG "${sdata}/nan.png" 20)
 set_tests_properties(PointGI.Stress.CLI.NaNPointsNotBlack PROPERTIES LABELS "stress"
   DEPENDS PointGI.Stress.CLI.NaNPoints FIXTURES_REQUIRED stress_data)
 pointgi_stress_cli(NoNormals 0 "Estimate normals" "no usable normal" 1
