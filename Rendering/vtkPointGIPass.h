@@ -476,8 +476,8 @@ public:
    * edges (dark scallops). With this on, each point's splat is cut by the
    * planes of up to two other surfaces that meet its own at an edge within
    * its neighbourhood (vtkPointGIPointBuffer::UpdateClipPlanes: computed on
-   * the CPU once per data change, in parallel; about 0.1 s per 100k points
-   * on 2 cores, see the README), in every splat path of the camera and light
+   * the CPU once per data change, in parallel; Cornell on 2 cores: 0.13 s
+   * at 100k points, 1.2 s at 1M, see the README), in every splat path of the camera and light
    * G-buffers (Shaders/pointgi_splat_clip.glsl); the ISMs draw whole splats.
    * Points without normals and smooth or noisy surfaces keep whole disks.
    * 16 bytes per point. Off: whole disks everywhere.

@@ -504,7 +504,8 @@
           On (default): each point's splat is cut by the planes of up to two
           other surfaces that meet its own at a sharp edge (box edges and
           corners), found once per data change from the neighbours' normals
-          and positions (about 0.1 s per 100,000 points). Silhouettes stay
+          and positions (2 cores: about 0.13 s for 100,000 points, 1.2 s for
+          a million). Silhouettes stay
           straight and lit edges throw no dark scallops onto the faces below
           them (Cornell scene against a path-traced reference, 100,000 points,
           2 bounces: relMSE 0.006 instead of 0.195). Smooth surfaces, points
