@@ -46,15 +46,23 @@
  *  - the group is planar: RMS distance of its members to the plane at most
  *    ClipPlanarity x r (a random set of noisy normals on p's own surface
  *    spreads across the tilted plane it would fit);
+ *  - it is another surface than p's: its mean normal differs by more than
+ *    ClipNormalAngle from the normal of p's surface's plane (the principal
+ *    axes of the positions of p and its same-surface neighbours; their mean
+ *    normal where those are collinear), so that p's own normal being an
+ *    outlier does not count, and its centroid lies more than
+ *    ClipSeparationTolerance x r off that plane (noisy normals on a flat
+ *    surface tilted up to 60 degrees at random: no plane, TestPointGIEdgeClip);
  *  - p's own surface ends there: at least ClipSeparation of p and its
  *    same-surface neighbours (at least ClipMinimumSameSurface of them) lie on
  *    p's side, within ClipSeparationTolerance x r (a surface that continues
  *    past the plane, e.g. a wall next to a pole, has points on both sides);
- *  - the side is decided by the centroid of p and its same-surface neighbours
- *    (robust when p itself lies on the plane or, by noise, just past it), or
- *    by p where that centroid lies within ClipSeparationTolerance x r of it;
- *  - the plane lies within ClipSearchRadius x r of p (farther it cannot cut the
- *    splat) and the centre stays inside: the kept half-space reaches at least
+ *  - the side is that of the centroid of p and its same-surface neighbours
+ *    (robust when p itself lies on the plane or, by noise, just past it); a
+ *    centroid within ClipSeparationTolerance x r of the plane: no clip;
+ *  - the plane's line in the splat's plane lies within ClipSearchRadius x r of
+ *    p (farther it cannot cut the splat; parallel surfaces never clip), and
+ *    the centre stays inside: the kept half-space reaches at least
  *    ClipMinimumOffset x r past p.
  * The kept half-space reaches ClipMargin x r past the plane, so a pixel centre
  * on the edge line itself is kept from both sides (without it, 3 pixels on the
@@ -68,8 +76,8 @@
  * l = m r0 / o (m: unit normal pointing out of the kept side, o: distance from
  * p to the plane, r0: the stored radius), so the splat's point x is kept iff
  * dot(l, x - p) <= r0 (Shaders/pointgi_splat_clip.glsl). Computed once per data
- * change (cached until the next rebuild); Cornell, 2 cores: see
- * GetLastClipPlaneSeconds and the README.
+ * change (cached until the next rebuild); Cornell on 2 cores: 0.12-0.14 s at
+ * 100k points (9% get a plane), 1.15-1.3 s at 1M (3%; GetLastClipPlaneSeconds).
  *
  * The user's data is never modified.
  */
