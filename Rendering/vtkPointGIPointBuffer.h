@@ -30,6 +30,55 @@
  * "shininess", 1 component, e.g. the cornell-glossy scene's) where present,
  * else the prop's Specular and SpecularPower.
  *
+ * Edge clip planes (UpdateClipPlanes, used when vtkPointGIPass::ClipSplatsAtEdges
+ * is on; SSBO binding 7, Shaders/pointgi_splat_clip.glsl): a disk of radius r
+ * centred on a point within r of a sharp edge overhangs the edge (wavy
+ * silhouettes, and shadow-map scallops below lit edges). For every point p
+ * with normal n and radius r > 0, the neighbours within ClipSearchRadius x r
+ * (a vtkStaticPointLocator over the buffer's points, queries in parallel with
+ * vtkSMPTools) split into p's own surface (normal within ClipNormalAngle of n)
+ * and others; the others are grouped by normal (members within
+ * ClipGroupAngle of their group's mean normal), and each group of at least
+ * ClipMinimumGroup points is another surface: its plane is the members' mean
+ * position and mean normal. The plane clips p's splat (kept: the half-space on
+ * p's side) when all of these hold, so that noisy normals (LiDAR, PCA
+ * estimates) do not punch holes:
+ *  - the group is planar: RMS distance of its members to the plane at most
+ *    ClipPlanarity x r (a random set of noisy normals on p's own surface
+ *    spreads across the tilted plane it would fit);
+ *  - it is another surface than p's: its mean normal differs by more than
+ *    ClipNormalAngle from the normal of p's surface's plane (the principal
+ *    axes of the positions of p and its same-surface neighbours; their mean
+ *    normal where those are collinear), so that p's own normal being an
+ *    outlier does not count, and its centroid lies more than
+ *    ClipSeparationTolerance x r off that plane (noisy normals on a flat
+ *    surface tilted up to 60 degrees at random: no plane, TestPointGIEdgeClip);
+ *  - p's own surface ends there: at least ClipSeparation of p and its
+ *    same-surface neighbours (at least ClipMinimumSameSurface of them) lie on
+ *    p's side, within ClipSeparationTolerance x r (a surface that continues
+ *    past the plane, e.g. a wall next to a pole, has points on both sides);
+ *  - the side is that of the centroid of p and its same-surface neighbours
+ *    (robust when p itself lies on the plane or, by noise, just past it); a
+ *    centroid within ClipSeparationTolerance x r of the plane: no clip;
+ *  - the plane's line in the splat's plane lies within ClipSearchRadius x r of
+ *    p (farther it cannot cut the splat; parallel surfaces never clip), and
+ *    the centre stays inside: the kept half-space reaches at least
+ *    ClipMinimumOffset x r past p.
+ * The kept half-space reaches ClipMargin x r past the plane, so a pixel centre
+ * on the edge line itself is kept from both sides (without it, 3 pixels on the
+ * ceiling's edge along the Cornell room's right wall, seen from (0, 1, 1.45),
+ * stayed empty at the image border, where only the wall's splats reach: point
+ * sprites centred outside the view are culled).
+ * At most two planes per point (box corners: three faces), the two nearest.
+ * Points without normals, isolated points (fewer same-surface neighbours) and
+ * points on smooth surfaces get none (they draw full disks on the fast path).
+ * Stored per point as 6 half floats (uvec4; w = number of planes): plane k as
+ * l = m r0 / o (m: unit normal pointing out of the kept side, o: distance from
+ * p to the plane, r0: the stored radius), so the splat's point x is kept iff
+ * dot(l, x - p) <= r0 (Shaders/pointgi_splat_clip.glsl). Computed once per data
+ * change (cached until the next rebuild); Cornell on 2 cores: 0.12-0.14 s at
+ * 100k points (9% get a plane), 1.15-1.3 s at 1M (3%; GetLastClipPlaneSeconds).
+ *
  * The user's data is never modified.
  */
 #ifndef vtkPointGIPointBuffer_h
@@ -81,8 +130,50 @@ public:
   /// Upload to the GPU if the CPU copy is newer than the GPU copy.
   void Upload(vtkOpenGLRenderWindow* win);
 
-  /// Bind the SSBOs: 0 position + radius, 1 normal + ks, 2 albedo + shininess, 3 area per point.
+  /**
+   * Bind the SSBOs: 0 position + radius, 1 normal + ks, 2 albedo + shininess,
+   * 3 area per point, 7 edge clip planes (one zero entry until UpdateClipPlanes ran).
+   */
   void Bind();
+
+  //@{
+  /**
+   * Edge clip planes (see the class documentation). UpdateClipPlanes computes
+   * them unless they are current (computed since the last rebuild); the next
+   * Upload sends them to the GPU. HasClipPlanes: computed for the current
+   * points (the shaders read binding 7 only then).
+   */
+  void UpdateClipPlanes();
+  bool HasClipPlanes() const;
+  //@}
+
+  /// Points with at least one clip plane (0 before UpdateClipPlanes).
+  vtkIdType GetNumberOfClippedPoints() const { return this->NumberOfClippedPoints; }
+
+  /// Wall-clock seconds the last UpdateClipPlanes computation took (locator + queries).
+  double GetLastClipPlaneSeconds() const { return this->LastClipPlaneSeconds; }
+
+  /**
+   * The clip planes of point i as decoded from the stored half floats: returns
+   * their number (0-2) and fills planes[k] = (m.x, m.y, m.z, o): world unit
+   * normal pointing out of the kept side and the distance from the point to the
+   * plane (kept: dot(m, x - p) <= o). For tests.
+   */
+  int GetClipPlanes(vtkIdType i, double planes[2][4]) const;
+
+  //@{
+  /// Thresholds of the edge clip planes (class documentation); radii are the point's splat radius.
+  static constexpr double ClipSearchRadius = 2.0;       ///< neighbours within this x r
+  static constexpr double ClipNormalAngle = 40.0;       ///< degrees: another surface beyond this
+  static constexpr double ClipGroupAngle = 25.0;        ///< degrees: members of one other surface
+  static constexpr int ClipMinimumGroup = 4;            ///< points another surface needs
+  static constexpr int ClipMinimumSameSurface = 3;      ///< same-surface neighbours p needs
+  static constexpr double ClipPlanarity = 0.2;          ///< RMS distance to the plane, x r
+  static constexpr double ClipSeparation = 0.9;         ///< share of p's surface on its side
+  static constexpr double ClipSeparationTolerance = 0.25; ///< x r
+  static constexpr double ClipMinimumOffset = 0.1;      ///< x r: the centre stays this far inside
+  static constexpr double ClipMargin = 0.02;            ///< x r: kept past the plane
+  //@}
 
   /// Number of points in the buffer (after dropping non-finite ones).
   vtkIdType GetNumberOfPoints() const;
@@ -140,6 +231,8 @@ protected:
   double LastMeanSpacing = 0.0;
   vtkIdType NumberOfDroppedPoints = 0;
   vtkIdType NumberOfPointsWithoutNormals = 0;
+  vtkIdType NumberOfClippedPoints = 0;
+  double LastClipPlaneSeconds = 0.0;
   int NumberOfBuilds = 0;
 
   struct Internals;
