@@ -20,12 +20,14 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
 
+#include <glm/packing.hpp> // packHalf2x16, unpackHalf2x16 (GLSL semantics)
+#include <glm/vec2.hpp>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 
 vtkStandardNewMacro(vtkPointGIPointBuffer);
 
@@ -89,71 +91,12 @@ double Clamp01(double v)
   return v > 1.0 ? 1.0 : v;
 }
 
-// IEEE half float of a float (round to nearest even); the clip planes are
-// bounded (|component| <= 1 / ClipMinimumOffset), so overflow does not occur.
-uint16_t FloatToHalf(float f)
+// The clip planes are stored as half floats (GLM's packHalf2x16, the layout
+// GLSL's unpackHalf2x16 reads); they are bounded (|component| <= 1 /
+// ClipMinimumOffset), so overflow does not occur.
+uint32_t PackHalf2(float a, float b)
 {
-  uint32_t x;
-  std::memcpy(&x, &f, sizeof(x));
-  const uint32_t sign = (x >> 16) & 0x8000u;
-  const int32_t exponent = static_cast<int32_t>((x >> 23) & 0xffu) - 127 + 15;
-  uint32_t mantissa = x & 0x7fffffu;
-  if (((x >> 23) & 0xffu) == 0xffu)
-  {
-    return static_cast<uint16_t>(sign | 0x7c00u | (mantissa ? 0x200u : 0u));
-  }
-  if (exponent >= 31)
-  {
-    return static_cast<uint16_t>(sign | 0x7c00u);
-  }
-  if (exponent <= 0)
-  {
-    if (exponent < -10)
-    {
-      return static_cast<uint16_t>(sign);
-    }
-    mantissa |= 0x800000u;
-    const int shift = 14 - exponent;
-    uint32_t hm = mantissa >> shift;
-    const uint32_t rem = mantissa & ((1u << shift) - 1u);
-    const uint32_t half = 1u << (shift - 1);
-    if (rem > half || (rem == half && (hm & 1u)))
-    {
-      ++hm;
-    }
-    return static_cast<uint16_t>(sign | hm);
-  }
-  uint32_t h = sign | (static_cast<uint32_t>(exponent) << 10) | (mantissa >> 13);
-  const uint32_t rem = mantissa & 0x1fffu;
-  if (rem > 0x1000u || (rem == 0x1000u && (h & 1u)))
-  {
-    ++h; // a carry into the exponent is still the right rounding
-  }
-  return static_cast<uint16_t>(h);
-}
-
-float HalfToFloat(uint16_t h)
-{
-  const uint32_t sign = static_cast<uint32_t>(h & 0x8000u) << 16;
-  const uint32_t exponent = (h >> 10) & 0x1fu;
-  const uint32_t mantissa = h & 0x3ffu;
-  float f;
-  if (exponent == 0)
-  {
-    f = std::ldexp(static_cast<float>(mantissa), -24);
-    return sign ? -f : f;
-  }
-  uint32_t x;
-  if (exponent == 31)
-  {
-    x = sign | 0x7f800000u | (mantissa << 13);
-  }
-  else
-  {
-    x = sign | ((exponent - 15 + 127) << 23) | (mantissa << 13);
-  }
-  std::memcpy(&f, &x, sizeof(f));
-  return f;
+  return glm::packHalf2x16(glm::vec2(a, b));
 }
 
 // The edge clip planes of a range of points (vtkPointGIPointBuffer class
@@ -435,9 +378,9 @@ struct ClipPlaneWorker
         }
       }
       uint32_t* out = this->Clip + 4 * i;
-      out[0] = FloatToHalf(l[0]) | (static_cast<uint32_t>(FloatToHalf(l[1])) << 16);
-      out[1] = FloatToHalf(l[2]) | (static_cast<uint32_t>(FloatToHalf(l[3])) << 16);
-      out[2] = FloatToHalf(l[4]) | (static_cast<uint32_t>(FloatToHalf(l[5])) << 16);
+      out[0] = PackHalf2(l[0], l[1]);
+      out[1] = PackHalf2(l[2], l[3]);
+      out[2] = PackHalf2(l[4], l[5]);
       out[3] = static_cast<uint32_t>(nCand);
       ++clipped;
     }
@@ -983,9 +926,10 @@ int vtkPointGIPointBuffer::GetClipPlanes(vtkIdType i, double planes[2][4]) const
   }
   const uint32_t* c = &im.Clip[static_cast<size_t>(4 * i)];
   const int count = static_cast<int>(std::min<uint32_t>(c[3], 2));
-  const float l[6] = { HalfToFloat(c[0] & 0xffffu), HalfToFloat(c[0] >> 16),
-    HalfToFloat(c[1] & 0xffffu), HalfToFloat(c[1] >> 16), HalfToFloat(c[2] & 0xffffu),
-    HalfToFloat(c[2] >> 16) };
+  const glm::vec2 h0 = glm::unpackHalf2x16(c[0]);
+  const glm::vec2 h1 = glm::unpackHalf2x16(c[1]);
+  const glm::vec2 h2 = glm::unpackHalf2x16(c[2]);
+  const float l[6] = { h0.x, h0.y, h1.x, h1.y, h2.x, h2.y };
   const double r0 = im.Positions[4 * i + 3];
   for (int k = 0; k < count; ++k)
   {
