@@ -589,6 +589,19 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
 {
   ++this->NumberOfBuilds;
   Internals& im = *this->Impl;
+  // The clip planes depend on the geometry only (positions, radii, normals):
+  // kept below when a rebuild (a colour, albedo or material change) leaves it
+  // as it was, so only a change of the points pays for them again.
+  std::vector<float> oldPositions, oldNormals;
+  std::vector<uint32_t> oldClip;
+  const bool hadClip = im.ClipValid;
+  const vtkIdType oldClipped = this->NumberOfClippedPoints;
+  if (hadClip)
+  {
+    oldPositions.swap(im.Positions);
+    oldNormals.swap(im.Normals);
+    oldClip.swap(im.Clip);
+  }
   im.Positions.clear();
   im.Normals.clear();
   im.Materials.clear();
@@ -814,6 +827,21 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
       im.Materials.push_back(shininessArray
           ? static_cast<float>(std::isfinite(ni) ? std::max(0.0, std::min(ni, 1.0e4)) : 0.0)
           : shininess);
+    }
+  }
+  if (hadClip && im.Positions == oldPositions && im.Normals.size() == oldNormals.size())
+  {
+    bool sameNormals = true;
+    for (size_t k = 0; k < oldNormals.size() && sameNormals; k += 4)
+    {
+      sameNormals = im.Normals[k] == oldNormals[k] && im.Normals[k + 1] == oldNormals[k + 1] &&
+        im.Normals[k + 2] == oldNormals[k + 2]; // w (ks) is a material
+    }
+    if (sameNormals)
+    {
+      im.Clip.swap(oldClip);
+      im.ClipValid = true;
+      this->NumberOfClippedPoints = oldClipped;
     }
   }
 }

@@ -75,9 +75,11 @@
  * Stored per point as 6 half floats (uvec4; w = number of planes): plane k as
  * l = m r0 / o (m: unit normal pointing out of the kept side, o: distance from
  * p to the plane, r0: the stored radius), so the splat's point x is kept iff
- * dot(l, x - p) <= r0 (Shaders/pointgi_splat_clip.glsl). Computed once per data
- * change (cached until the next rebuild); Cornell on 2 cores: 0.12-0.14 s at
- * 100k points (9% get a plane), 1.15-1.3 s at 1M (3%; GetLastClipPlaneSeconds).
+ * dot(l, x - p) <= r0 (Shaders/pointgi_splat_clip.glsl). Computed once per
+ * geometry change (a rebuild that leaves positions, radii and normals as they
+ * were, e.g. a new colour or material, keeps them); Cornell on 2 cores:
+ * 0.12-0.14 s at 100k points (9% get a plane), 1.15-1.3 s at 1M (3%;
+ * GetLastClipPlaneSeconds).
  *
  * The user's data is never modified.
  */
