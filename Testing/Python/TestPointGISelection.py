@@ -3,7 +3,8 @@
 A 10 x 10 grid of points (spacing 1, z = 0, normals +z, ids y*10 + x) seen from
 above with a parallel camera; a rectangle around the 3 x 3 block x in [2,4],
 y in [3,5] must select exactly those 9 ids, while the GI pass stays installed,
-and the GI image must still render afterwards.
+the highlight must show over the GI points, and the GI image must still render
+afterwards.
 """
 import pointgi_pvtest as t
 from paraview.simple import *
@@ -88,6 +89,18 @@ print("expected ids:", expected)
 t.check(got == expected, "the selection holds exactly the 9 points in the rectangle")
 
 t.check(t.gi_pass_count(view) == 1, "GI pass still installed after selecting")
+
+# The selection highlight (ParaView's selection representation, drawn by the
+# view's own passes) shows over the GI points: magenta pixels only inside the
+# selection rectangle, as with the plain Points representation.
+shown = t.grab(view, t.out_path(args, "selection_gi_highlight"))
+magenta = (shown[:, :, 0] > 150) & (shown[:, :, 1] < 100) & (shown[:, :, 2] > 150)
+ys, xs = magenta.nonzero()
+# (rows bottom first, as VTK's display coordinates: t.read_png keeps vtkPNGReader's order)
+inside = (xs >= rect[0] - 4) & (xs <= rect[2] + 4) & (ys >= rect[1] - 4) & (ys <= rect[3] + 4)
+print("highlight: %d magenta pixels, %d inside the rectangle" % (magenta.sum(), inside.sum()))
+t.check(magenta.sum() >= 9 and inside.all(), "the selection highlight shows over the GI points, inside the rectangle only")
+t.check(t.gi_pass_count(view) == 1, "GI pass installed while the highlight shows")
 ClearSelection(src)
 after = t.grab(view, t.out_path(args, "selection_gi_after"))
 t.check_lit(after, "GI grid image after selection", min_fraction=0.05, min_mean=2.0)
