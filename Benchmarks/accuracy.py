@@ -67,8 +67,11 @@ def render_args(config):
     return args
 
 
-def depth_for(config):
-    """Reference max_depth for a configuration: bounces K -> K + 2."""
+def depth_for(config, fixed=None):
+    """Reference max_depth for a configuration: bounces K -> K + 2, or `fixed` when given
+    (--reference-depth: every configuration against one reference)."""
+    if fixed is not None:
+        return int(fixed)
     return int(config.get("bounces", 0)) + 2
 
 
@@ -164,6 +167,10 @@ def main(argv=None):
     ap.add_argument("--out-dir", default=os.path.join(ROOT, "Benchmarks", "results"))
     ap.add_argument("--name", default="accuracy", help="output file stem")
     ap.add_argument("--cache", default=None, help="reference cache folder")
+    ap.add_argument("--reference-depth", type=int, default=None,
+                    help="compare every configuration with the reference of this Mitsuba max_depth "
+                         "(e.g. 5: direct + 3 bounces, -1: unbounded), so missing bounces count as "
+                         "error; default: each configuration's own depth, bounces + 2")
     ap.add_argument("--keep-images", action="store_true", help="keep PointGI's EXRs in out-dir/<name>_images")
     ap.add_argument("--render-args", default="",
                     help="extra pointgi-render flags for every run, e.g. '--light-orbit 0.001': the light "
@@ -185,7 +192,7 @@ def main(argv=None):
     t_start = time.time()
     for s in o.scenes:
         desc = scn.load(s, o.width, o.height)
-        depths = sorted(set([2] + [depth_for(c) for c in configs]))
+        depths = sorted(set([2] + [depth_for(c, o.reference_depth) for c in configs]))
         ref = reference.render_reference(desc, o.width, o.height, o.spp, depths, cache_dir=o.cache)
         refs[s] = (desc, ref)
         mask = ref.mask()
@@ -195,17 +202,17 @@ def main(argv=None):
             out_exr = os.path.join(img_dir, "%s_%03d.exr" % (s, i))
             t, cmd = run_pointgi(render, s, o.width, o.height, o.frames, c, shlex.split(o.render_args), out_exr)
             img = exr.read(out_exr)
-            d = depth_for(c)
-            target = ref.image("depth_%d" % d)
+            d = depth_for(c, o.reference_depth)
+            target = ref.image("depth_" + reference._depth_name(d))
             direct_img = None
-            if d > 2:  # indirect part of PointGI: the same configuration with bounces 0
+            if d > 2 or d < 0:  # indirect part of PointGI: the same configuration with bounces 0
                 c0 = dict(c, bounces=0)
                 out0 = out_exr[:-4] + "_direct.exr"
                 run_pointgi(render, s, o.width, o.height, 1, c0, [], out0)
                 direct_img = exr.read(out0)
             m = metrics.all_metrics(img, target, mask, direct_img, ref_direct if d > 2 else None)
             row = {"scene": s, "label": label, "config": c, "median_frame_ms": t["median_frame_ms"],
-                   "reference_depth": d, "reference_noise_relmse": ref.meta["noise"]["depth_%d" % d]["relmse"],
+                   "reference_depth": d, "reference_noise_relmse": ref.meta["noise"]["depth_" + reference._depth_name(d)]["relmse"],
                    "command": " ".join(cmd[1:])}
             row.update(m)
             row.update({"stages_gpu_ms": t.get("stages_gpu_ms", {})})
@@ -230,7 +237,7 @@ def main(argv=None):
             desc, ref = refs[s]
             for i in f:
                 r = rows[i]
-                r["equal_time"] = equal_time(desc, ref.image("depth_%d" % r["reference_depth"]), r,
+                r["equal_time"] = equal_time(desc, ref.image("depth_" + reference._depth_name(r["reference_depth"])), r,
                                              ref.mask(), o.metric)
 
     base = os.path.join(o.out_dir, o.name)
@@ -245,7 +252,7 @@ def main(argv=None):
             flat.update(r.get("equal_time", {}))
             w.writerow(flat)
     meta = {"scenes": o.scenes, "axes": axes, "render_args": o.render_args, "width": o.width, "height": o.height, "frames": o.frames,
-            "reference_spp": o.spp, "metric": o.metric, "seconds": time.time() - t_start,
+            "reference_spp": o.spp, "reference_depth": o.reference_depth, "metric": o.metric, "seconds": time.time() - t_start,
             "references": {s: {"dir": ref.dir, "noise": ref.meta["noise"], "variant": ref.meta["variant"],
                                "seconds_per_seed": ref.meta["seconds_per_seed"]} for s, (_, ref) in refs.items()},
             "front": {s: [rows[i]["label"] for i in f] for s, f in fronts.items()}, "rows": rows}

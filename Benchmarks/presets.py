@@ -117,19 +117,20 @@ def measure(render, scenes, sweep, runs, frames, width, height, spp):
         for s in scenes:
             hdr, t = images[(p, s)]
             ref = refs[s]
-            d = int(t["bounces_requested"]) + 2
+            d = sweep.get("reference_depth")
+            d = int(t["bounces_requested"]) + 2 if d is None else int(d)
             img = exr.read(hdr)
             # direct part of the same preset for the indirect error
             d0 = os.path.join(tmp, "%s_%s_direct.exr" % (p, s))
             subprocess.run([render, "--scene", s, "--width", str(width), "--height", str(height), "--preset", p,
                             "--bounces", "0", "--hdr", d0], check=True, capture_output=True)
-            m = metrics.all_metrics(img, ref.image("depth_%d" % d), ref.mask(), exr.read(d0), ref.image("bounce_0"))
+            m = metrics.all_metrics(img, ref.image("depth_" + reference._depth_name(d)), ref.mask(), exr.read(d0), ref.image("bounce_0"))
             v = sorted(times[(p, s)])
             c = sorted(times[(p, s, "camera")])
             m.update({"median_frame_ms": v[len(v) // 2], "frame_ms_runs": times[(p, s)],
                       "camera_only_frame_ms": c[len(c) // 2], "camera_only_frame_ms_runs": c, "reference_depth": d,
-                      "reference_noise_relmse": ref.meta["noise"]["depth_%d" % d]["relmse"],
-                      "reference_noise_rel_rmse": ref.meta["noise"]["depth_%d" % d]["rel_rmse"],
+                      "reference_noise_relmse": ref.meta["noise"]["depth_" + reference._depth_name(d)]["relmse"],
+                      "reference_noise_rel_rmse": ref.meta["noise"]["depth_" + reference._depth_name(d)]["rel_rmse"],
                       "reference_dir": ref.dir,
                       "settings": {k: t[k] for k in ("bounces_requested", "vpls", "interleave", "ism_resolution",
                                                      "pull_push", "shadow_map_resolution") if k in t}})
@@ -181,7 +182,7 @@ def main(argv=None):
     with open(o.sweep) as f:
         sweep = json.load(f)
     rows = sweep["rows"]
-    sweep["_depths"] = sorted(set([2] + [acc.depth_for(r["config"]) for r in rows]))
+    sweep["_depths"] = sorted(set([2] + [acc.depth_for(r["config"], sweep.get("reference_depth")) for r in rows]))
     joint = joint_rows(rows, o.metric)
     for r in joint:
         r["_err"] = r[o.metric]

@@ -19,6 +19,8 @@ def test_configurations_and_args():
     assert accuracy.render_args({"points": 10, "bounces": 2}) == ["--points", "10", "--bounces", "2"]
     assert accuracy.render_args({"points": 10}) == ["--bounces", "0", "--points", "10"]
     assert accuracy.depth_for({"points": 1}) == 2 and accuracy.depth_for({"bounces": 3}) == 5
+    # --reference-depth: one reference for every configuration (-1: unbounded)
+    assert accuracy.depth_for({"bounces": 3}, -1) == -1 and accuracy.depth_for({"bounces": 1}, 5) == 5
 
 
 def test_pareto_front():
