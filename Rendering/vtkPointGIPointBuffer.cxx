@@ -165,10 +165,9 @@ struct ClipPlaneWorker
       }
       const size_t nSame = same.size() / 3; // p included
       const size_t nOthers = others.size() / 6;
-      if (nOthers < static_cast<size_t>(B::ClipMinimumGroup) ||
-        nSame < static_cast<size_t>(B::ClipMinimumSameSurface) + 1)
+      if (nSame < static_cast<size_t>(B::ClipMinimumSameSurface) + 1)
       {
-        continue;
+        continue; // (fewer than ClipMinimumGroup others: no other surface, maybe a boundary)
       }
       double cs[3] = { 0, 0, 0 }; // centroid of p's surface
       for (size_t k = 0; k < nSame; ++k)
@@ -362,6 +361,57 @@ struct ClipPlaneWorker
           cnd.M[c] = -sigma * seed[c];
         }
         cnd.O = o;
+      }
+      if (nCand == 0)
+      {
+        // No other surface: maybe an open boundary (a sheet's rim, the border of a
+        // scan), where p's surface lies on one side of p only. Outward direction u:
+        // from the own surface's centroid to p, in its plane. The line is placed
+        // ClipBoundaryReach r past the surface's outermost point along u (its own
+        // points and the others lying in its plane: noisy normals do not open a
+        // gap), so it cuts p's disk only when nothing of the surface lies beyond p
+        // within about r; inside a surface the farthest neighbour along any u is
+        // 1.5-2 r away and no line is kept, whatever the centroid's noise.
+        double u[3] = { p[0] - cs[0], p[1] - cs[1], p[2] - cs[2] };
+        const double un = vtkMath::Dot(u, ns);
+        for (int c = 0; c < 3; ++c)
+        {
+          u[c] -= un * ns[c];
+        }
+        const double len = vtkMath::Norm(u);
+        if (len > B::ClipBoundaryOffset * r)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            u[c] /= len;
+          }
+          double extent = 0.0;
+          for (size_t k = 0; k < nSame; ++k)
+          {
+            const float* x = &same[3 * k];
+            extent = std::max(extent, u[0] * (x[0] - p[0]) + u[1] * (x[1] - p[1]) + u[2] * (x[2] - p[2]));
+          }
+          for (size_t k = 0; k < nOthers; ++k)
+          {
+            const float* x = &others[6 * k];
+            const double off =
+              ns[0] * (x[0] - cs[0]) + ns[1] * (x[1] - cs[1]) + ns[2] * (x[2] - cs[2]);
+            if (std::fabs(off) <= tol)
+            {
+              extent = std::max(extent, u[0] * (x[0] - p[0]) + u[1] * (x[1] - p[1]) + u[2] * (x[2] - p[2]));
+            }
+          }
+          const double o = std::max(extent + B::ClipBoundaryReach * r, B::ClipMinimumOffset * r);
+          if (o < r)
+          {
+            Candidate& cnd = cand[nCand++];
+            for (int c = 0; c < 3; ++c)
+            {
+              cnd.M[c] = u[c];
+            }
+            cnd.O = o;
+          }
+        }
       }
       if (nCand == 0)
       {

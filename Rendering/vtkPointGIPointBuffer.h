@@ -64,6 +64,16 @@
  *    p (farther it cannot cut the splat; parallel surfaces never clip), and
  *    the centre stays inside: the kept half-space reaches at least
  *    ClipMinimumOffset x r past p.
+ * Open boundaries (a sheet's rim, the border of a scan: no other surface
+ * found): where the centroid of p's surface lies at least ClipBoundaryOffset x
+ * r from p, the outward direction u (centroid to p, in the surface's plane)
+ * gets a line ClipBoundaryReach x r past the surface's outermost point along u
+ * (p's same-surface neighbours and the others lying in its plane), kept only
+ * when that is within r of p: only the outermost points of a surface are cut,
+ * about half a spacing past them, where the sampled surface ends; inside a
+ * surface the farthest neighbour along any u is 1.5-2 r away, so centroid
+ * noise adds no line (TestPointGIEdgeClip: a noisy square clips none of its
+ * inner points and its rim's overhang shrinks 1.5 to 4 times).
  * The kept half-space reaches ClipMargin x r past the plane, so a pixel centre
  * on the edge line itself is kept from both sides (without it, 3 pixels on the
  * ceiling's edge along the Cornell room's right wall, seen from (0, 1, 1.45),
@@ -175,6 +185,12 @@ public:
   static constexpr double ClipSeparationTolerance = 0.25; ///< x r
   static constexpr double ClipMinimumOffset = 0.1;      ///< x r: the centre stays this far inside
   static constexpr double ClipMargin = 0.02;            ///< x r: kept past the plane
+  /// Open boundaries (no other surface): the own surface's centroid at least this far (x r)
+  /// from p marks a possible boundary; the line is kept ClipBoundaryReach r past the
+  /// surface's outermost point along the outward direction (about half a spacing for
+  /// r = 1.3 spacings, where the sampled surface ends), and only if that is within r.
+  static constexpr double ClipBoundaryOffset = 0.15;
+  static constexpr double ClipBoundaryReach = 0.4;
   //@}
 
   /// Number of points in the buffer (after dropping non-finite ones).

@@ -21,8 +21,11 @@
 //     away from the image border is covered, and clipping adds no hole at the
 //     border either (a camera at (0, 1, 1.45): the ceiling's edge on the right
 //     wall runs through pixel centres at the top border; before ClipMargin 3 holes).
-//  5. Noisy normals: a flat square whose normals are tilted by up to 30
-//     degrees at random gets (almost) no clip planes and no holes.
+//  5. Noisy normals and an open boundary: a flat square whose normals are
+//     tilted by up to 30, 45 or 60 degrees at random gets no clip plane inside
+//     (its noise is not an edge) and no hole; its rim is an open boundary: the
+//     rim points get boundary lines, and the splats' overhang past the square
+//     (covered pixels beyond 0.6 spacings outside it) shrinks to (almost) none.
 #include "PointGITestGeometry.h"
 #include "PointGITestUtilities.h"
 #include "vtkCellArray.h"
@@ -610,7 +613,9 @@ bool CheckNoisyNormals(double tilt)
   cam->SetViewAngle(40.0);
   v.Renderer->ResetCameraClippingRange(-1, 1, -1, 1, -0.1, 0.1);
   bool ok = true;
+  int outside = 0; // covered pixels more than 0.6 spacings outside the square, last render
   auto holesIn = [&](int& interior) {
+    outside = 0;
     v.Window->Render();
     std::vector<float> pos;
     int w = 0, h = 0;
@@ -625,10 +630,15 @@ bool CheckNoisyNormals(double tilt)
         glm::dvec3 a, d;
         rays.Get(i, j, w, h, a, d);
         const glm::dvec3 P = a + (-a.z / d.z) * d;
+        const bool covered = pos[4 * (static_cast<size_t>(j) * w + i) + 3] > 0.0f;
         if (std::fabs(P.x) < 1.0 - Spacing && std::fabs(P.y) < 1.0 - Spacing)
         {
           ++interior;
-          holes += pos[4 * (static_cast<size_t>(j) * w + i) + 3] > 0.0f ? 0 : 1;
+          holes += covered ? 0 : 1;
+        }
+        else if (covered && std::max(std::fabs(P.x), std::fabs(P.y)) > 1.0 + 0.6 * Spacing)
+        {
+          ++outside;
         }
       }
     }
@@ -642,15 +652,49 @@ bool CheckNoisyNormals(double tilt)
     const int holesOff = holesIn(interior);
     v.GI->SetClipSplatsAtEdges(true);
     const int holesOn = holesIn(interior);
-    const vtkIdType clipped = v.GI->GetPointBuffer()->GetNumberOfClippedPoints();
-    const vtkIdType n = v.GI->GetPointBuffer()->GetNumberOfPoints();
+    // The rim's overhang, from farther away (the whole square in view).
+    cam->SetPosition(0.3, -0.4, 4.0);
+    v.Renderer->ResetCameraClippingRange(-1, 1, -1, 1, -0.1, 0.1);
+    int unused = 0;
+    v.GI->SetClipSplatsAtEdges(false);
+    holesIn(unused);
+    const int outsideOff = outside;
+    v.GI->SetClipSplatsAtEdges(true);
+    holesIn(unused);
+    const int outsideOn = outside;
+    cam->SetPosition(0.3, -0.4, 2.2);
+    v.Renderer->ResetCameraClippingRange(-1, 1, -1, 1, -0.1, 0.1);
+    vtkPointGIPointBuffer* buffer = v.GI->GetPointBuffer();
+    const vtkIdType n = buffer->GetNumberOfPoints();
+    // Which points got planes: inside the square (more than 1.5 spacings from its
+    // border: none should) and on its rim.
+    vtkIdType inner = 0, innerClipped = 0, rimClipped = 0;
+    for (vtkIdType k = 0; k < n && k < plane->GetNumberOfPoints(); ++k)
+    {
+      double x[3];
+      plane->GetPoint(k, x);
+      double planes[2][4];
+      const bool has = buffer->GetClipPlanes(k, planes) > 0;
+      if (std::max(std::fabs(x[0]), std::fabs(x[1])) < 1.0 - 1.5 * Spacing)
+      {
+        ++inner;
+        innerClipped += has ? 1 : 0;
+      }
+      else
+      {
+        rimClipped += has ? 1 : 0;
+      }
+    }
     // Clipping adds no hole (whole disks of normals tilted this much leave a few already).
-    const bool pass = v.GI->GetPointBuffer()->HasClipPlanes() && interior > 30000 &&
-      holesOn <= holesOff && clipped <= n / 1000;
-    std::printf("%s noisy normals (up to %g degrees), %s: %lld of %lld points clipped, holes %d "
-                "clipped / %d whole disks in %d interior pixels\n",
-      pass ? "ok  " : "FAIL", tilt, sprites ? "sprites" : "quads", static_cast<long long>(clipped),
-      static_cast<long long>(n), holesOn, holesOff, interior);
+    const bool pass = buffer->HasClipPlanes() && interior > 30000 && holesOn <= holesOff &&
+      innerClipped <= inner / 1000 && rimClipped > 0 && outsideOff > 50 &&
+      4 * outsideOn <= 3 * outsideOff;
+    std::printf("%s noisy normals (up to %g degrees), %s: %lld of %lld inner points clipped, %lld rim "
+                "points; holes %d clipped / %d whole disks in %d interior pixels; covered outside "
+                "the square %d clipped / %d whole disks\n",
+      pass ? "ok  " : "FAIL", tilt, sprites ? "sprites" : "quads", static_cast<long long>(innerClipped),
+      static_cast<long long>(inner), static_cast<long long>(rimClipped), holesOn, holesOff,
+      interior, outsideOn, outsideOff);
     ok = ok && pass;
   }
   v.GI->ReleaseGraphicsResources(v.Window);
