@@ -479,6 +479,8 @@ public:
    * the CPU once per data change, in parallel; Cornell on 2 cores: 0.13 s
    * at 100k points, 1.2 s at 1M, see the README), in every splat path of the camera and light
    * G-buffers (Shaders/pointgi_splat_clip.glsl); the ISMs draw whole splats.
+   * At open boundaries (a sheet's rim, a scan's border) the outermost splats
+   * are cut about half a spacing past their points.
    * Points without normals and smooth or noisy surfaces keep whole disks.
    * 16 bytes per point. Off: whole disks everywhere.
    */

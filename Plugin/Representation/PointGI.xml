@@ -508,7 +508,9 @@
           a million). Silhouettes stay
           straight and lit edges throw no dark scallops onto the faces below
           them (Cornell scene against a path-traced reference, 100,000 points,
-          2 bounces: relMSE 0.006 instead of 0.195). Smooth surfaces, points
+          2 bounces: relMSE 0.006 instead of 0.195). At open boundaries (a
+          sheet's rim, the border of a scan) the outermost splats are cut about
+          half a point spacing past their points. Smooth surfaces, points
           without normals and noisy normals keep whole disks. 16 bytes per
           point. Off: whole disks everywhere. One setting per view: the most
           recently shown GI representation's applies.
