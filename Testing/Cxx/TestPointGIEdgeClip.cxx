@@ -131,6 +131,45 @@ vtkSmartPointer<vtkPolyData> MakeNoisyPlane(double maxTiltDeg)
   return pd;
 }
 
+// 1b. The planes depend on the geometry only: a rebuild for a new colour keeps
+// them (no second computation), one for moved points drops them.
+// (`buffer` holds the planes of `in`, whose data is `cube`.)
+bool CheckPlanesKeptAcrossMaterialChange(
+  vtkPointGIPointBuffer* buffer, vtkPointGIPointBuffer::Input in, vtkPolyData* cube)
+{
+  const vtkIdType n = buffer->GetNumberOfPoints();
+  std::vector<double> before(static_cast<size_t>(8 * n), 0.0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    buffer->GetClipPlanes(i, reinterpret_cast<double(*)[4]>(&before[static_cast<size_t>(8 * i)]));
+  }
+  const int builds = buffer->GetNumberOfBuilds();
+  in.Color[0] = 0.2; // a material change: the buffer is rebuilt
+  const bool rebuilt = buffer->Update({ in }) && buffer->GetNumberOfBuilds() == builds + 1;
+  bool kept = buffer->HasClipPlanes(); // without UpdateClipPlanes
+  for (vtkIdType i = 0; i < n && kept; ++i)
+  {
+    double planes[2][4] = { { 0, 0, 0, 0 }, { 0, 0, 0, 0 } };
+    buffer->GetClipPlanes(i, planes);
+    kept = std::equal(&planes[0][0], &planes[0][0] + 8, &before[static_cast<size_t>(8 * i)]);
+  }
+  // Moved points: the planes must be computed again.
+  auto moved = vtkSmartPointer<vtkPolyData>::New();
+  moved->DeepCopy(cube);
+  double p[3];
+  moved->GetPoints()->GetPoint(0, p);
+  p[0] += 1e-3;
+  moved->GetPoints()->SetPoint(0, p);
+  in.Data = moved;
+  buffer->Update({ in });
+  const bool dropped = !buffer->HasClipPlanes();
+  const bool ok = rebuilt && kept && dropped;
+  std::printf("%s clip planes across rebuilds: colour change rebuilt the buffer %d, kept the planes "
+              "%d; moved points dropped them %d\n",
+    ok ? "ok  " : "FAIL", rebuilt ? 1 : 0, kept ? 1 : 0, dropped ? 1 : 0);
+  return ok;
+}
+
 // 1. The planes of the cube's points.
 bool CheckCubePlanes(vtkPolyData* cube)
 {
@@ -221,49 +260,7 @@ bool CheckCubePlanes(vtkPolyData* cube)
     ok ? "ok  " : "FAIL", static_cast<long long>(n),
     static_cast<long long>(buffer->GetNumberOfClippedPoints()), missing, spurious, wrong, corners,
     centreCut, buffer->GetLastClipPlaneSeconds());
-  return ok;
-}
-
-// 1b. The planes depend on the geometry only: a rebuild for a new colour keeps
-// them (no second computation), one for moved points drops them.
-bool CheckPlanesKeptAcrossMaterialChange(vtkPolyData* cube)
-{
-  vtkNew<vtkPointGIPointBuffer> buffer;
-  vtkPointGIPointBuffer::Input in;
-  in.Data = cube;
-  buffer->Update({ in });
-  buffer->UpdateClipPlanes();
-  const vtkIdType n = buffer->GetNumberOfPoints();
-  std::vector<double> before(static_cast<size_t>(8 * n), 0.0);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    buffer->GetClipPlanes(i, reinterpret_cast<double(*)[4]>(&before[static_cast<size_t>(8 * i)]));
-  }
-  const int builds = buffer->GetNumberOfBuilds();
-  in.Color[0] = 0.2; // a material change: the buffer is rebuilt
-  const bool rebuilt = buffer->Update({ in }) && buffer->GetNumberOfBuilds() == builds + 1;
-  bool kept = buffer->HasClipPlanes(); // without UpdateClipPlanes
-  for (vtkIdType i = 0; i < n && kept; ++i)
-  {
-    double planes[2][4] = { { 0, 0, 0, 0 }, { 0, 0, 0, 0 } };
-    buffer->GetClipPlanes(i, planes);
-    kept = std::equal(&planes[0][0], &planes[0][0] + 8, &before[static_cast<size_t>(8 * i)]);
-  }
-  // Moved points: the planes must be computed again.
-  auto moved = vtkSmartPointer<vtkPolyData>::New();
-  moved->DeepCopy(cube);
-  double p[3];
-  moved->GetPoints()->GetPoint(0, p);
-  p[0] += 1e-3;
-  moved->GetPoints()->SetPoint(0, p);
-  in.Data = moved;
-  buffer->Update({ in });
-  const bool dropped = !buffer->HasClipPlanes();
-  const bool ok = rebuilt && kept && dropped;
-  std::printf("%s clip planes across rebuilds: colour change rebuilt the buffer %d, kept the planes "
-              "%d; moved points dropped them %d\n",
-    ok ? "ok  " : "FAIL", rebuilt ? 1 : 0, kept ? 1 : 0, dropped ? 1 : 0);
-  return ok;
+  return CheckPlanesKeptAcrossMaterialChange(buffer, in, cube) && ok;
 }
 
 // Pixel-centre rays of the renderer's camera (world coordinates).
@@ -706,7 +703,6 @@ int TestPointGIEdgeClip(int, char*[])
 {
   vtkSmartPointer<vtkPolyData> cube = MakeCube();
   bool ok = CheckCubePlanes(cube);
-  ok = CheckPlanesKeptAcrossMaterialChange(cube) && ok;
   ok = CheckSilhouettes(cube) && ok;
   ok = CheckSilhouettes(MakeCube(15.0, 0.1), true) && ok;
   ok = CheckShadows() && ok;
