@@ -892,6 +892,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
       im.Clip.swap(oldClip);
       im.ClipValid = true;
       this->NumberOfClippedPoints = oldClipped;
+      this->MarkClippedNormals();
     }
   }
 }
@@ -990,8 +991,34 @@ void vtkPointGIPointBuffer::UpdateClipPlanes()
         }
       });
   }
+  this->MarkClippedNormals();
   this->LastClipPlaneSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPointBuffer::MarkClippedNormals()
+{
+  // ks + 2 in the normal buffer's w where a point has planes
+  // (Shaders/pointgi_point_buffer.glsl: pgiHasClipPlanes, pgiSpecularAlbedo), so the
+  // splat shaders fetch the clip buffer only for those points.
+  Internals& im = *this->Impl;
+  const vtkIdType n = this->GetNumberOfPoints();
+  if (!im.ClipValid || im.Clip.size() < static_cast<size_t>(4 * n) || im.Normals.size() < static_cast<size_t>(4 * n))
+  {
+    return;
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    float& w = im.Normals[static_cast<size_t>(4 * i + 3)];
+    const bool has = im.Clip[static_cast<size_t>(4 * i + 3)] > 0;
+    const bool marked = w >= ClipFlagOffset - 0.5f;
+    if (has != marked)
+    {
+      w += has ? ClipFlagOffset : -ClipFlagOffset;
+      im.CPUChanged = true;
+    }
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -8,6 +8,7 @@
  *
  *   0  vec4 position.xyz (float32, world, relative to GetOrigin()), w = splat radius
  *   1  vec4 normal.xyz (unit, or 0 when the point has none), w = specular albedo ks
+ *      (+ ClipFlagOffset where the point has edge clip planes)
  *   2  vec4 albedo.rgb (linear, [0,1]), w = shininess
  *
  * Positions are converted in double precision: world = actor matrix * point,
@@ -190,6 +191,9 @@ public:
   /// surface's outermost point along the outward direction (about half a spacing for
   /// r = 1.3 spacings, where the sampled surface ends), and only if that is within r.
   static constexpr double ClipBoundaryOffset = 0.15;
+  /// Added to ks (w of the normal buffer, binding 1) where a point has clip planes, so the
+  /// splat shaders fetch the clip buffer only for those (Shaders/pointgi_point_buffer.glsl).
+  static constexpr float ClipFlagOffset = 2.0f;
   static constexpr double ClipBoundaryReach = 0.4;
   //@}
 
@@ -241,6 +245,8 @@ protected:
   ~vtkPointGIPointBuffer() override;
 
   void Build(const std::vector<Input>& inputs);
+  /// Sets the ClipFlagOffset of the normal buffer's w from the clip planes.
+  void MarkClippedNormals();
 
   double Origin[3] = { 0, 0, 0 };
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };

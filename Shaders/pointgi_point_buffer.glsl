@@ -8,6 +8,19 @@
 #ifndef POINTGI_POINT_BUFFER_GLSL
 #define POINTGI_POINT_BUFFER_GLSL
 layout(std430, binding = 0) readonly buffer PointGIPositions { vec4 pgiPosRadius[]; };     // xyz, splat radius
-layout(std430, binding = 1) readonly buffer PointGINormals { vec4 pgiNormalKs[]; };       // unit normal (0: none), ks
+layout(std430, binding = 1) readonly buffer PointGINormals { vec4 pgiNormalKs[]; };       // unit normal (0: none), ks (+ 2: clip planes)
 layout(std430, binding = 2) readonly buffer PointGIMaterials { vec4 pgiAlbedoShininess[]; }; // linear albedo, shininess
+
+// w of the normal buffer: the specular albedo ks, plus 2 where the point has
+// edge clip planes (vtkPointGIPointBuffer::ClipFlagOffset; the splat shaders
+// fetch the clip buffer, Shaders/pointgi_splat_clip.glsl, only for those).
+// Read ks through pgiSpecularAlbedo.
+float pgiSpecularAlbedo(vec4 nk)
+{
+  return nk.w >= 1.5 ? nk.w - 2.0 : nk.w;
+}
+bool pgiHasClipPlanes(vec4 nk)
+{
+  return nk.w >= 1.5;
+}
 #endif

@@ -148,7 +148,7 @@ pgiCandidate pgiEvaluate(int i)
   }
   vec4 nk = pgiNormalKs[i];
   vec4 mat = pgiAlbedoShininess[i];
-  float reflectivity = pgiReflectivity(mat.rgb, nk.w, mat.a);
+  float reflectivity = pgiReflectivity(mat.rgb, pgiSpecularAlbedo(nk), mat.a);
   if (reflectivity <= 0.0)
   {
     return c; // a black point passes nothing on

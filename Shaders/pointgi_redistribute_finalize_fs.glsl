@@ -33,7 +33,7 @@ void main()
   vec3 toY = normalize(Y - pr.xyz);
   vec3 n = dot(nk.xyz, nk.xyz) > 0.25 ? nk.xyz : toY;
   outPosition = vec4(pr.xyz, 1.0);
-  outNormal = vec4(n, nk.w);
+  outNormal = vec4(n, pgiSpecularAlbedo(nk));
   outAlbedo = mat;
   outFlux = vec4(c.P * s, q);
   outIncident = vec4(toY, 0.0);

@@ -30,13 +30,13 @@ uniform int uClipSplats; // 1: the point buffer has clip planes and ClipSplatsAt
 
 // The clip planes of point id as world vectors l / r0 (zero vectors: no plane);
 // false when the point has none.
-bool pgiClipPlanesWorld(int id, float r0, out vec3 l1, out vec3 l2)
+bool pgiClipPlanesWorld(int id, vec4 nk, float r0, out vec3 l1, out vec3 l2)
 {
   l1 = vec3(0.0);
   l2 = vec3(0.0);
-  if (uClipSplats == 0)
+  if (uClipSplats == 0 || !pgiHasClipPlanes(nk))
   {
-    return false;
+    return false; // no fetch: most points have no planes
   }
   uvec4 c = pgiClipPlanes[id];
   if (c.w == 0u || !(r0 > 0.0))

@@ -199,7 +199,7 @@ void main()
   }
   gl_PointSize = size;
   gl_Position = uWorldToClip * vec4(pr.xyz, 1.0);
-  bool clipped = pgiClipPlanesWorld(id, pr.w, clip1, clip2);
+  bool clipped = pgiClipPlanesWorld(id, nk, pr.w, clip1, clip2);
 #ifdef PGI_ID_ONLY
   {
     // The plane (u, v) -> c + r (u t1 + v t2) maps to homogeneous pixel offsets
@@ -268,7 +268,7 @@ void main()
     pgiCullSplat(n); // the point-sprite path drew it
     return;
   }
-  pgiClipPlanesWorld(id, pr.w, clip1, clip2);
+  pgiClipPlanesWorld(id, nk, pr.w, clip1, clip2);
   vec3 w = pr.xyz + r * (corner.x * t1 + corner.y * t2);
   vLocal = corner;
   vWorld = w;
@@ -281,6 +281,6 @@ void main()
 #ifndef PGI_ID_ONLY
   vNormal = n;
   vAlbedoShininess = pgiAlbedoShininess[id];
-  vKs = nk.w;
+  vKs = pgiSpecularAlbedo(nk);
 #endif
 }

@@ -85,5 +85,5 @@ void main()
       world = pr.xyz + uv.x * t1 + uv.y * t2;
     }
   }
-  pgiWriteGBuffer(world, n, pgiAlbedoShininess[id], nk.w, flipped);
+  pgiWriteGBuffer(world, n, pgiAlbedoShininess[id], pgiSpecularAlbedo(nk), flipped);
 }
