@@ -187,7 +187,20 @@ void main()
   float size = pgiSplatPixelSize(uWorldToClip, uViewportSize, uEye, uViewDir, uOrtho, pr.xyz, r);
   vec3 clip1, clip2; // the clip planes as world lines (zero: none), fetched once the splat is drawn here
 #ifdef PGI_POINT_SPRITES
-  if (size < 0.0 || size > uMaxPointSize)
+  // A point's sprite is clipped by its centre: one centred just outside the
+  // view whose splat reaches into it would leave the border pixels it covers
+  // empty, so such points go to the quads too (the quads are clipped exactly).
+  vec4 centreClip = uWorldToClip * vec4(pr.xyz, 1.0);
+  bool outsideView = centreClip.w > 0.0 &&
+    (abs(centreClip.x) > centreClip.w || abs(centreClip.y) > centreClip.w);
+  bool reachesIn = outsideView && size >= 0.0 &&
+    all(lessThan(abs(centreClip.xy) / centreClip.w - vec2(1.0), vec2(size) / uViewportSize));
+  if (outsideView && !reachesIn)
+  {
+    pgiCullSplat(n); // wholly outside the view
+    return;
+  }
+  if (size < 0.0 || size > uMaxPointSize || reachesIn)
   {
     uint slot = atomicAdd(pgiLargeVertexCount, 6u) / 6u;
     if (slot < uint(pgiLargeList.length()))
@@ -198,7 +211,7 @@ void main()
     return;
   }
   gl_PointSize = size;
-  gl_Position = uWorldToClip * vec4(pr.xyz, 1.0);
+  gl_Position = centreClip;
   bool clipped = pgiClipPlanesWorld(id, nk, pr.w, clip1, clip2);
 #ifdef PGI_ID_ONLY
   {

@@ -18,9 +18,10 @@
 //     about 0 with clipping, many without (the overhang of the top faces in
 //     the shadow map).
 //  4. Concave edges leave no hole: inside the closed Cornell room every pixel
-//     away from the image border is covered, and clipping adds no hole at the
-//     border either (a camera at (0, 1, 1.45): the ceiling's edge on the right
-//     wall runs through pixel centres at the top border; before ClipMargin 3 holes).
+//     is covered, the image border included, with and without clipping (a
+//     camera at (0, 1, 1.45): the ceiling's edge on the right wall runs through
+//     pixel centres at the top border; before ClipMargin 3 holes, before the
+//     sprites centred outside the view went to the quads 1).
 //  5. Noisy normals and an open boundary: a flat square whose normals are
 //     tilted by up to 30, 45 or 60 degrees at random gets no clip plane inside
 //     (its noise is not an edge) and no hole; its rim is an open boundary: the
@@ -545,10 +546,10 @@ bool CheckShadows()
   return ok;
 }
 
-// 4. No hole along the room's concave edges. Sprites are culled by their
-// centre, so within a splat radius of the image border a pixel can stay empty
-// where only splats centred outside the view would cover it (with whole disks
-// too); clipping must add no such hole, and none away from the border.
+// 4. No hole along the room's concave edges, the image border included: a
+// point sprite is clipped by its centre, so points centred just outside the
+// view whose splats reach into it are drawn as quads (Shaders/pointgi_splat_vs.glsl;
+// before that, 1 and 2 border pixels stayed empty from these cameras).
 bool CheckRoomCorners()
 {
   PointGISceneView v = PointGIMakeSceneView(vtkPointGISceneSource::CORNELL, 40000, 200, 150);
@@ -583,7 +584,7 @@ bool CheckRoomCorners()
         }
       }
     }
-    const bool pass = holes[1] <= holes[0] && inner[1] == 0;
+    const bool pass = holes[1] == 0 && holes[0] == 0 && inner[1] == 0;
     std::printf("%s room from (%g, %g, %g): holes %d clipped / %d whole disks (%d / %d away from "
                 "the border)\n",
       pass ? "ok  " : "FAIL", c[0], c[1], c[2], holes[1], holes[0], inner[1], inner[0]);

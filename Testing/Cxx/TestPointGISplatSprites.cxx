@@ -4,10 +4,11 @@
 //    hole appears (every pixel the quads cover is covered), and the images
 //    differ only at surface edges, where the depth test decides between
 //    crossing splats by their centres' depth: at most 5% of the pixels differ
-//    by more than 1e-3 and the mean radiance agrees within 2% (measured: 3.6%
-//    and 0.9%, the boxes' top edges; against the path-traced reference the
-//    sprites' error is the lower one, relMSE 0.196 against 0.235 at 100k
-//    points, see the README);
+//    by more than 1e-3 and the mean radiance agrees within 2% (measured: 0.95%
+//    and a mean ratio of 1.0002 with splats clipped at edges and the sprites
+//    centred just outside the view drawn as quads; 3.6% and 0.9% before; with
+//    whole disks, against the path-traced reference, the sprites' error was
+//    the lower one, relMSE 0.196 against 0.235 at 100k points, see the README);
 //  - close to a wall (splats far over the sprite limit, drawn as quads through
 //    the large-splat list): the same holds, so no splat is lost between the two
 //    passes.
