@@ -14,7 +14,8 @@ layout(std430, binding = 2) readonly buffer PointGIMaterials { vec4 pgiAlbedoShi
 // w of the normal buffer: the specular albedo ks, plus 2 where the point has
 // edge clip planes (vtkPointGIPointBuffer::ClipFlagOffset; the splat shaders
 // fetch the clip buffer, Shaders/pointgi_splat_clip.glsl, only for those).
-// Read ks through pgiSpecularAlbedo.
+// ks is clamped to [0, 1] when the buffer is built (NaN: 0), so the flag is
+// unambiguous. Read ks through pgiSpecularAlbedo.
 float pgiSpecularAlbedo(vec4 nk)
 {
   return nk.w >= 1.5 ? nk.w - 2.0 : nk.w;
