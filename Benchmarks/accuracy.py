@@ -93,6 +93,9 @@ def run_pointgi(render, scene_name, width, height, frames, config, extra, out_ex
         tpath = f.name
     cmd = [render, "--scene", scene_name, "--width", str(width), "--height", str(height),
            "--frames", str(frames), "--timings", tpath, "--hdr", out_exr] + render_args(config) + list(extra)
+    # The camera stands still in these runs: without --no-camera-cache frames after the first
+    # would keep the camera G-buffer (or only re-compose) and their time would not be a GI frame's.
+    cmd.append("--no-camera-cache")
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         raise RuntimeError("%s failed (%d): %s" % (" ".join(cmd), p.returncode, p.stderr.strip()))

@@ -3,10 +3,11 @@
 
 speed (issue 8): on the Cornell scene at 1280x720, 256 VPLs, 1 bounce,
 interleave 4, side by side in one run: (a) a GI frame after a light change
-(--light-orbit: the spot moves every frame) / a --plain frame, 1M points,
-target <= 3; (b) a camera-only GI frame (--orbit: the camera turns every frame)
+(--light-orbit: the spot moves every frame, the camera stands: its G-buffer is
+kept) / a --plain frame, 1M points, target <= 3, and the same with the camera
+G-buffer redrawn every frame (--no-camera-cache: a full frame); (b) a camera-only GI frame (--orbit: the camera turns every frame)
 / a --plain frame of the same orbit, target <= 1.3; (c) the ISM stage's GPU time
-at 1024 VPLs / at 64 VPLs, target <= 1.3; (d) the light-change GI frame at 100k,
+at 1024 VPLs / at 64 VPLs, target <= 1.3; (d) the full GI frame at 100k,
 1M and 4M points, target: linear or better (log-log slope <= 1 between
 neighbouring sizes). Frame times are medians of the frames after the first (the
 first includes uploads and the light-side stages of a camera-only run). Writes
@@ -69,6 +70,9 @@ def speed(opts):
         return ["--points", str(n)]
 
     light = ["--light-orbit", str(opts.light_orbit)]
+    # Full frames: the light moves and the camera G-buffer is redrawn too (without
+    # --no-camera-cache a light change with a still camera keeps the camera G-buffer).
+    full = light + ["--no-camera-cache"]
     orbit = ["--orbit", str(opts.orbit)]
 
     def runs(args, key=after_first):
@@ -81,10 +85,11 @@ def speed(opts):
            "orbit_deg": opts.orbit, "light_orbit_deg": opts.light_orbit, "vpls": 256, "bounces": 1,
            "interleave": 4}
     # (a) and (b): alternate plain and GI runs so that machine noise hits both alike.
-    plain_l, gi_l, plain_o, gi_o = [], [], [], []
+    plain_l, gi_l, gi_f, plain_o, gi_o = [], [], [], [], []
     for _ in range(opts.repeats):
         plain_l.append(render(base + pts(main_n) + ["--plain"] + light, frames))
         gi_l.append(render(base + pts(main_n) + light, frames))
+        gi_f.append(render(base + pts(main_n) + full, frames))
         plain_o.append(render(base + pts(main_n) + ["--plain"] + orbit, frames))
         gi_o.append(render(base + pts(main_n) + orbit, frames))
 
@@ -94,25 +99,26 @@ def speed(opts):
 
     pl, _ = mid(plain_l)
     gl, gl_run = mid(gi_l)
+    gf, gf_run = mid(gi_f)
     po, _ = mid(plain_o)
     go, go_run = mid(gi_o)
     # (c) ISM stage time against VPLs (light-change frames: the ISMs run every frame).
     ism_key = lambda r: r["stages_gpu_ms"].get("ism", 0.0)
     ism, ism_tile = {}, {}
     for v in (64, 1024):
-        args = [a for a in base + pts(main_n) + light]
+        args = [a for a in base + pts(main_n) + full]
         args[args.index("--vpls") + 1] = str(v)
         ism[v], r = runs(args, ism_key)
         ism_tile[v] = r.get("ism_tile_resolution")
-    ism[256] = ism_key(gl_run)
-    ism_tile[256] = gl_run.get("ism_tile_resolution")
-    # (d) the light-change GI frame against the point count.
+    ism[256] = ism_key(gf_run)
+    ism_tile[256] = gf_run.get("ism_tile_resolution")
+    # (d) the full GI frame (light change, camera G-buffer redrawn) against the point count.
     scale = []
     for n in sizes:
         if n == main_n:
-            t, r = gl, gl_run
+            t, r = gf, gf_run
         else:
-            t, r = runs(base + pts(n) + light)
+            t, r = runs(base + pts(n) + full)
         scale.append({"points": r["points"], "frame_ms": t, "stages_gpu_ms": r["stages_gpu_ms"]})
     slopes = []
     for a, b in zip(scale, scale[1:]):
@@ -127,7 +133,7 @@ def speed(opts):
          "ism_ms": {str(k): v for k, v in sorted(ism.items())},
          "ism_tile_resolution": {str(k): v for k, v in sorted(ism_tile.items())}, "value": ism[1024] / ism[64],
          "target": "<= 1.3", "met": ism[1024] / ism[64] <= 1.3},
-        {"measure": "(d) light-change GI frame against points (log-log slope)",
+        {"measure": "(d) full GI frame (light change, camera G-buffer redrawn) against points (log-log slope)",
          "frames_ms": {str(s["points"]): s["frame_ms"] for s in scale},
          "value": max(slopes) if slopes else 0.0, "slopes": slopes,
          "target": "<= 1 (linear or better)", "met": all(x <= 1.0 for x in slopes)},
@@ -138,9 +144,15 @@ def speed(opts):
     rows.append({"measure": "camera G-buffer stage alone (every GI frame) / plain frame",
                  "gbuffer_ms": cg, "plain_ms": po, "value": cg / po, "target": "(floor of (a) and (b))",
                  "met": None})
+    # (a) with the camera G-buffer redrawn as well (--no-camera-cache): every stage runs.
+    rows.append({"measure": "(a) full GI frame (light change, camera G-buffer redrawn) / plain frame, %s points"
+                 % "{:,}".format(gf_run["points"]), "gi_ms": gf, "plain_ms": pl, "value": gf / pl,
+                 "target": "<= 3", "met": gf / pl <= 3.0})
     res["rows"] = rows
     res["light_change_run"] = {"stages_gpu_ms": gl_run["stages_gpu_ms"], "stage_runs": gl_run["stage_runs"],
                                "frame_ms": gl_run["frame_ms"]}
+    res["full_run"] = {"stages_gpu_ms": gf_run["stages_gpu_ms"], "stage_runs": gf_run["stage_runs"],
+                       "frame_ms": gf_run["frame_ms"]}
     res["camera_only_run"] = {"stages_gpu_ms": go_run["stages_gpu_ms"], "stage_runs": go_run["stage_runs"],
                               "frame_ms": go_run["frame_ms"]}
     res["scaling"] = scale
@@ -152,6 +164,8 @@ def speed(opts):
     r = rows
     print("| %s | %.0f ms / %.0f ms | %.2f | %s | %s |" % (r[0]["measure"], gl, pl, r[0]["value"], r[0]["target"],
                                                       "yes" if r[0]["met"] else "no"))
+    print("| %s | %.0f ms / %.0f ms | %.2f | %s | %s |" % (r[5]["measure"], gf, pl, r[5]["value"], r[5]["target"],
+                                                      "yes" if r[5]["met"] else "no"))
     print("| %s | %.0f ms / %.0f ms | %.2f | %s | %s |" % (r[1]["measure"], go, po, r[1]["value"], r[1]["target"],
                                                       "yes" if r[1]["met"] else "no"))
     print("| %s | %.0f ms / %.0f ms (256 VPLs: %.0f ms; ISM tiles %s) | %.2f | %s | %s |" % (
@@ -166,7 +180,8 @@ def speed(opts):
     print("\nStages (GPU ms, median per frame in which the stage ran) and how often each ran in %d frames:\n" % frames)
     print("| frame | %s |" % " | ".join(["stages (GPU ms)", "stage runs"]))
     print("|---|---|---|")
-    for name, run in (("light change", gl_run), ("camera only", go_run)):
+    for name, run in (("light change", gl_run), ("full (light change, camera G-buffer redrawn)", gf_run),
+                      ("camera only", go_run)):
         st = ", ".join("%s %.0f" % (k, v) for k, v in sorted(run["stages_gpu_ms"].items()))
         sr = ", ".join("%s %d" % (k, v) for k, v in sorted(run["stage_runs"].items()))
         print("| %s | %s | %s |" % (name, st, sr))
@@ -184,7 +199,8 @@ def direct(opts):
         # G-buffer (the light-side cache would otherwise skip it after the first frame).
         common = ["--scene", "cornell", "--points", str(n), "--width", str(opts.width),
                   "--height", str(opts.height)]
-        gi_flags = ["--bounces", "0", "--light-orbit", "0.001"]
+        # --no-camera-cache: the camera G-buffer too (it would be kept while the camera stands).
+        gi_flags = ["--bounces", "0", "--light-orbit", "0.001", "--no-camera-cache"]
         # Alternate plain and GI runs so that machine noise hits both alike.
         plain, gi = [], []
         for _ in range(opts.repeats):
@@ -229,7 +245,7 @@ def indirect(opts):
     time and furnace error against interleave and VPL count, clamp bias."""
     # --light-orbit: every frame recomputes the light side (ISMs included).
     common = ["--scene", "cornell", "--points", str(opts.points[0]), "--width", str(opts.width),
-              "--height", str(opts.height), "--bounces", "1", "--light-orbit", "0.001"]
+              "--height", str(opts.height), "--bounces", "1", "--light-orbit", "0.001", "--no-camera-cache"]
     res = {"ism": [], "sweep": [], "clamp": []}
     print("ISM stage (GPU ms) against VPL count, %d points:\n" % opts.points[0])
     print("| VPLs | ISM (ms) | pull-push (ms) | ratio to 64 VPLs |")
@@ -273,7 +289,8 @@ def bounces(opts):
     # --light-orbit: a tiny light move every frame, so that every frame recomputes the
     # light side (the light-side cache would otherwise make frames 2.. camera-only).
     common = ["--scene", "cornell", "--points", str(n), "--width", str(opts.width),
-              "--height", str(opts.height), "--bounce-threshold", "0", "--light-orbit", "0.001"]
+              "--height", str(opts.height), "--bounce-threshold", "0", "--light-orbit", "0.001",
+              "--no-camera-cache"]
     plain = sorted(render(common + ["--plain"], opts.frames)["median_frame_ms"]
                    for _ in range(opts.repeats))[opts.repeats // 2]
     rows = []

@@ -99,7 +99,7 @@ def measure(render, scenes, sweep, runs, frames, width, height, spp):
                 tj = os.path.join(tmp, "%s_%s.json" % (p, s))
                 # full frames (the light moves by 0.001 degrees a frame: the light-side cache
                 # recomputes everything) and camera-only frames (orbit 2 degrees: cached light side)
-                for mode, extra in (("full", ["--light-orbit", "0.001", "--hdr", hdr]), ("camera", ["--orbit", "2"])):
+                for mode, extra in (("full", ["--light-orbit", "0.001", "--no-camera-cache", "--hdr", hdr]), ("camera", ["--orbit", "2"])):
                     cmd = [render, "--scene", s, "--width", str(width), "--height", str(height), "--frames",
                            str(frames + 1), "--preset", p, "--timings", tj] + extra
                     r = subprocess.run(cmd, capture_output=True, text=True)

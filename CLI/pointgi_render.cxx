@@ -128,6 +128,9 @@ Light transport and display
   --no-light-cache           recompute the light side (light G-buffer, VPLs, ISMs) every
                              frame instead of only when the light, points or GI
                              settings change
+  --no-camera-cache          redraw the camera G-buffer every frame instead of only when
+                             the camera, viewport, points or splat settings change (and
+                             re-shade frames in which nothing the shading reads changed)
   --no-indirect-cache        shade every pixel's indirect light in camera-only frames
                              instead of reusing each point's (diffuse scenes)
   --light-side-budget N      ISM and redistribution stages on a stratified subset of at
@@ -186,6 +189,7 @@ struct Options
   int Bounces;
   double BounceThreshold;
   bool LightCache;
+  bool CameraCache;
   bool IndirectCache;
   bool QuadSplats;
   bool EdgeClip;
@@ -218,6 +222,7 @@ Options DefaultOptions()
   o.Bounces = d->GetBounces();
   o.BounceThreshold = d->GetBounceThreshold();
   o.LightCache = d->GetCacheLightStages();
+  o.CameraCache = d->GetCacheCameraGBuffer();
   o.IndirectCache = d->GetCacheIndirectLight();
   o.QuadSplats = !d->GetPointSpriteSplats();
   o.EdgeClip = d->GetClipSplatsAtEdges();
@@ -542,6 +547,10 @@ Options Parse(int argc, char* argv[])
     else if (a == "--no-light-cache")
     {
       o.LightCache = false;
+    }
+    else if (a == "--no-camera-cache")
+    {
+      o.CameraCache = false;
     }
     else if (a == "--no-indirect-cache")
     {
@@ -955,6 +964,7 @@ int Run(const Options& o)
   gi->SetBounceThreshold(o.BounceThreshold);
   gi->SetPreviousVPLOnly(o.PreviousVPLOnly);
   gi->SetCacheLightStages(o.LightCache);
+  gi->SetCacheCameraGBuffer(o.CameraCache);
   gi->SetCacheIndirectLight(o.IndirectCache);
   gi->SetPointSpriteSplats(!o.QuadSplats);
   gi->SetClipSplatsAtEdges(o.EdgeClip);
@@ -1118,6 +1128,9 @@ int Run(const Options& o)
     js << "  \"bounces_run\": " << (o.Plain ? 0 : gi->GetLastBouncesRun()) << ",\n";
     js << "  \"bounce_threshold\": " << o.BounceThreshold << ",\n";
     js << "  \"previous_vpl_only\": " << (o.PreviousVPLOnly ? "true" : "false") << ",\n";
+    js << "  \"cache_camera_gbuffer\": " << (o.CameraCache ? "true" : "false") << ",\n";
+    js << "  \"camera_gbuffer_reused\": " << (!o.Plain && gi->GetLastFrameReusedCamera() ? "true" : "false") << ",\n";
+    js << "  \"radiance_reused\": " << (!o.Plain && gi->GetLastFrameReusedRadiance() ? "true" : "false") << ",\n";
     js << "  \"cache_indirect_light\": " << (o.IndirectCache ? "true" : "false") << ",\n";
     js << "  \"clip_splats_at_edges\": " << (o.EdgeClip ? "true" : "false") << ",\n";
     {

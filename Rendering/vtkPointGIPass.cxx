@@ -77,6 +77,10 @@ struct vtkPointGIPass::Internals
   std::vector<double> CacheSignature;
   bool IndirectCacheValid = false;
   std::vector<double> IndirectCacheSignature;
+  bool CameraValid = false;
+  std::vector<double> CameraSignature;
+  bool RadianceValid = false;
+  std::vector<double> RadianceSignature;
   bool WarnedBadLight = false;
 
   /// All stages, in frame order.
@@ -812,10 +816,32 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
 {
   Internals& im = *this->Impl;
   vtkPointGIFrameResources* r = im.Resources;
-  im.CameraGBuffer->Render(s);
+  const vtkPointGIFrameResources::Settings& f = r->Frame;
+  const double* origin = im.Points->GetOrigin();
+
+  // Everything the camera G-buffer depends on (CacheCameraGBuffer): the view,
+  // the viewport, the points and the splat settings.
+  std::vector<double> cameraSignature = { static_cast<double>(im.Points->GetNumberOfBuilds()),
+    static_cast<double>(r->ViewportSize[0]), static_cast<double>(r->ViewportSize[1]),
+    f.TwoSided ? 1.0 : 0.0, f.PointSprites ? 1.0 : 0.0, f.ClipSplats ? 1.0 : 0.0,
+    im.Points->HasClipPlanes() ? 1.0 : 0.0, static_cast<double>(r->Camera.Orthographic),
+    r->Camera.Near };
+  cameraSignature.insert(cameraSignature.end(), origin, origin + 3);
+  cameraSignature.insert(cameraSignature.end(), r->Camera.WorldToClip, r->Camera.WorldToClip + 16);
+  cameraSignature.insert(cameraSignature.end(), r->Camera.Eye, r->Camera.Eye + 3);
+  cameraSignature.insert(
+    cameraSignature.end(), r->Camera.ViewDirection, r->Camera.ViewDirection + 3);
+  const bool cameraReused = this->CacheCameraGBuffer && im.CameraValid &&
+    cameraSignature == im.CameraSignature && r->CameraGBuffer.FBO;
+  this->LastFrameReusedCamera = cameraReused;
+  if (!cameraReused)
+  {
+    im.CameraGBuffer->Render(s);
+    im.CameraSignature = cameraSignature;
+    im.CameraValid = this->CacheCameraGBuffer;
+  }
 
   // Everything the light side (light G-buffer, VPL sets, ISMs) depends on.
-  const vtkPointGIFrameResources::Settings& f = r->Frame;
   std::vector<double> signature = { static_cast<double>(im.Points->GetNumberOfBuilds()),
     static_cast<double>(f.ShadowMapResolution), f.ShadowBias, f.Shadows ? 1.0 : 0.0,
     static_cast<double>(this->Bounces), this->BounceThreshold, this->PreviousVPLOnly ? 1.0 : 0.0,
@@ -824,7 +850,6 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     f.IndirectVisibility ? 1.0 : 0.0, f.MeanSpacing, r->Spot.BeamAngle, r->Spot.CutoffAngle,
     f.DiffuseOnly ? 1.0 : 0.0, static_cast<double>(f.LightSideStride),
     static_cast<double>(f.LightGBufferStride), f.ClipSplats ? 1.0 : 0.0 };
-  const double* origin = im.Points->GetOrigin();
   signature.insert(signature.end(), origin, origin + 3);
   signature.insert(signature.end(), r->Spot.Position, r->Spot.Position + 3);
   signature.insert(signature.end(), r->Spot.Direction, r->Spot.Direction + 3);
@@ -839,6 +864,16 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   indirectSignature.push_back(static_cast<double>(f.Interleave));
   indirectSignature.push_back(f.Filter ? 1.0 : 0.0);
   indirectSignature.push_back(static_cast<double>(im.Points->GetNumberOfPoints()));
+  // Everything the radiance depends on: a frame that keeps the camera G-buffer
+  // and replays the light side with the same shading settings only re-composes
+  // (exposure, tone mapping, other props, a window expose).
+  std::vector<double> radianceSignature = indirectSignature;
+  radianceSignature.insert(radianceSignature.end(), cameraSignature.begin(), cameraSignature.end());
+  radianceSignature.push_back(f.Direct ? 1.0 : 0.0);
+  radianceSignature.push_back(this->CacheIndirectLight ? 1.0 : 0.0);
+  const bool radianceReused =
+    cameraReused && replay && im.RadianceValid && radianceSignature == im.RadianceSignature;
+  this->LastFrameReusedRadiance = radianceReused;
   // Without the light cache every frame fills it (mode 1): the image does not
   // depend on CacheLightStages.
   const bool indirectCache =
@@ -850,7 +885,10 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     if (replay && im.IndirectCacheValid && indirectSignature == im.IndirectCacheSignature)
     {
       r->Frame.IndirectCacheMode = 2;
-      im.IndirectCache->Render(s);
+      if (!radianceReused)
+      {
+        im.IndirectCache->Render(s);
+      }
     }
     else
     {
@@ -866,7 +904,11 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   }
   this->LastIndirectCacheMode = r->Frame.IndirectCacheMode;
 
-  if (replay)
+  if (replay && radianceReused)
+  {
+    // Nothing the radiance depends on changed: it is composed as it was.
+  }
+  else if (replay)
   {
     // Camera-only change: shade from the cached sets.
     for (size_t t = 0; t < r->CachedVPLs.size(); ++t)
@@ -965,15 +1007,20 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
       im.CacheValid = true;
     }
   }
-  im.DirectLighting->Render(s);
-  if (this->Bounces > 0)
+  if (!radianceReused)
   {
-    im.Filter->Render(s);
-    if (r->Frame.IndirectCacheMode > 0)
+    im.DirectLighting->Render(s);
+    if (this->Bounces > 0)
     {
-      im.IndirectCache->Spread();
-      im.IndirectCache->Display();
+      im.Filter->Render(s);
+      if (r->Frame.IndirectCacheMode > 0)
+      {
+        im.IndirectCache->Spread();
+        im.IndirectCache->Display();
+      }
     }
+    im.RadianceSignature = radianceSignature;
+    im.RadianceValid = true;
   }
   im.Compose->Render(s);
 }
@@ -1041,6 +1088,8 @@ void vtkPointGIPass::ReleaseGraphicsResources(vtkWindow* w)
   }
   this->Impl->HaveHDR = false;
   this->Impl->CacheValid = false;
+  this->Impl->CameraValid = false;
+  this->Impl->RadianceValid = false;
   this->Impl->Context = nullptr;
 }
 
@@ -1093,6 +1142,7 @@ void vtkPointGIPass::PrintSelf(ostream& os, vtkIndent indent)
      << this->GetEffectiveISMResolution() << ")\n";
   os << indent << "ISMAtlasResolution: " << this->ISMAtlasResolution << "\n";
   os << indent << "CacheLightStages: " << this->CacheLightStages << "\n";
+  os << indent << "CacheCameraGBuffer: " << this->CacheCameraGBuffer << "\n";
   os << indent << "CacheIndirectLight: " << this->CacheIndirectLight << "\n";
   os << indent << "ClipSplatsAtEdges: " << this->ClipSplatsAtEdges << "\n";
   os << indent << "Interleave: " << this->Interleave << "\n";

@@ -412,6 +412,25 @@ public:
 
   //@{
   /**
+   * Keep the camera G-buffer across frames. Default on. The camera G-buffer
+   * depends only on the camera, the viewport size, the points and their
+   * arrays and materials, and the splat settings (TwoSided, PointSpriteSplats,
+   * ClipSplatsAtEdges); while none of these changed (the light moved, a GI
+   * setting changed) the frame skips that stage, its costliest one on a still
+   * camera (GetStageRuns() counts it; GetLastFrameReusedCamera()). When in
+   * addition the light side is replayed (CacheLightStages) and no setting the
+   * shading reads changed (an exposure or tone-mapping change, another prop
+   * moved, the window was exposed), the frame runs no shading stage either and
+   * only re-composes the radiance it kept (GetLastFrameReusedRadiance()).
+   * Costs no memory: the G-buffer and the radiance are kept anyway.
+   */
+  vtkSetMacro(CacheCameraGBuffer, bool);
+  vtkGetMacro(CacheCameraGBuffer, bool);
+  vtkBooleanMacro(CacheCameraGBuffer, bool);
+  //@}
+
+  //@{
+  /**
    * Cache each point's filtered indirect light across camera-only frames.
    * Default on. On a diffuse scene (no point has specular albedo) the light a
    * point reflects does not depend on the view, so a frame whose light side is
@@ -504,6 +523,12 @@ public:
   /// Whether the last frame reused the cached light side (no light-side stage ran).
   bool GetLastFrameReusedLight() const { return this->LastFrameReusedLight; }
 
+  /// Whether the last frame reused the camera G-buffer (CacheCameraGBuffer: the camera G-buffer stage did not run).
+  bool GetLastFrameReusedCamera() const { return this->LastFrameReusedCamera; }
+
+  /// Whether the last frame only re-composed the kept radiance (no shading stage ran; see CacheCameraGBuffer).
+  bool GetLastFrameReusedRadiance() const { return this->LastFrameReusedRadiance; }
+
   /// Indirect bounces the last frame ran (<= Bounces; fewer when BounceThreshold stopped it).
   int GetLastBouncesRun() const { return this->LastBouncesRun; }
 
@@ -589,6 +614,9 @@ protected:
   bool PointSpriteSplats = true;
   bool ClipSplatsAtEdges = true;
   bool LastFrameReusedLight = false;
+  bool CacheCameraGBuffer = true;
+  bool LastFrameReusedCamera = false;
+  bool LastFrameReusedRadiance = false;
   int LastBouncesRun = 0;
   std::vector<double> LastBounceFlux;
   int NumberOfVPLs = 256;

@@ -510,9 +510,14 @@ bool CheckShadows()
       int w, h;
       v.GI->SetShadows(true);
       const int spritePasses = v.GI->GetNumberOfSpritePasses();
+      const long cameraRuns = v.GI->GetStageRuns().count("camera-gbuffer")
+        ? v.GI->GetStageRuns().at("camera-gbuffer")
+        : 0;
       v.Window->Render();
-      // The camera G-buffer's sprites, and the light G-buffer's on its visibility path.
-      lightSprites += v.GI->GetNumberOfSpritePasses() - spritePasses - 1;
+      // The camera G-buffer's sprites (when it was redrawn: CacheCameraGBuffer), and the
+      // light G-buffer's on its visibility path.
+      lightSprites += v.GI->GetNumberOfSpritePasses() - spritePasses -
+        static_cast<int>(v.GI->GetStageRuns().at("camera-gbuffer") - cameraRuns);
       v.GI->ReadHDRImage(v.Renderer, lit, w, h);
       v.GI->ReadResource(v.Renderer, "camera-position", pos, w, h);
       v.GI->SetShadows(false);

@@ -1,10 +1,15 @@
-// The light-side cache (vtkPointGIPass::CacheLightStages): a frame whose
-// light side did not change runs none of the light-side stages (light
-// G-buffer, VPL seeding, ISM, pull-push, redistribution), and invalidation is
-// exact: each dependency changed in turn (camera only, exposure, light
-// intensity, light position, VPL count, ISM bias, bounces, transport, the
-// points, the material) runs exactly the stages it should (stage counters), and
-// the image equals that of a pass without the cache rendering the same state
+// The light-side cache (vtkPointGIPass::CacheLightStages) and the camera
+// G-buffer cache (CacheCameraGBuffer): a frame whose light side did not change
+// runs none of the light-side stages (light G-buffer, VPL seeding, ISM,
+// pull-push, redistribution); one whose camera, viewport, points and splat
+// settings did not change does not redraw the camera G-buffer; one where
+// neither changed nor any shading setting runs no shading stage (indirect
+// shading, direct lighting, filter) and only re-composes. Invalidation is
+// exact: each dependency changed in turn (camera only, exposure, resize,
+// light intensity, light position, VPL count, ISM bias, bounces, transport,
+// two-sided splats, interleave, direct light, edge clipping, the points, the
+// material) runs exactly the stages it should (stage counters), and the image
+// equals that of a pass without either cache rendering the same state
 // (relative RMSE <= 1e-6; both are deterministic). The per-point indirect
 // cache (CacheIndirectLight) is off here: it makes a camera-only frame show the
 // light points got in earlier views (TestPointGIIndirectCache).
@@ -29,8 +34,7 @@
 namespace
 {
 const char* LightStages[] = { "light-gbuffer", "vpl-seeding", "ism", "pull-push", "redistribution" };
-const char* ViewStages[] = { "camera-gbuffer", "indirect-shading", "direct-lighting", "merge-filter",
-  "compose" };
+const char* ShadingStages[] = { "indirect-shading", "direct-lighting", "merge-filter" };
 
 std::map<std::string, long> Runs(vtkPointGIPass* gi)
 {
@@ -68,6 +72,7 @@ int TestPointGILightCache(int, char*[])
     gi->SetCacheIndirectLight(false);
   }
   fresh->SetCacheLightStages(false);
+  fresh->SetCacheCameraGBuffer(false);
   vtkNew<vtkRenderer> ren;
   ren->AddActor(actor);
   PointGIUseSceneCamera(scene, ren->GetActiveCamera());
@@ -78,7 +83,9 @@ int TestPointGILightCache(int, char*[])
 
   bool ok = true;
   // Render with the cached pass, check which stages ran, compare with the uncached pass.
-  auto step = [&](const char* what, bool lightSide) {
+  // light / camera / shading: whether the light-side stages, the camera G-buffer
+  // and the shading stages must run (the compose stage always does).
+  auto step = [&](const char* what, bool light, bool camera, bool shading) {
     ren->SetPass(cached);
     auto before = Runs(cached);
     win->Render();
@@ -89,63 +96,77 @@ int TestPointGILightCache(int, char*[])
     ren->SetPass(fresh);
     win->Render();
     fresh->ReadHDRImage(ren, b, w, h);
-    bool good = cached->GetLastFrameReusedLight() == !lightSide;
+    bool good = cached->GetLastFrameReusedLight() == !light &&
+      cached->GetLastFrameReusedCamera() == !camera &&
+      cached->GetLastFrameReusedRadiance() == !shading;
     std::string ran;
+    auto expect = [&](const char* st, bool must) {
+      long d = Delta(before, after, st);
+      ran += std::string(" ") + st + "=" + std::to_string(d);
+      good = good && (must ? d >= 1 : d == 0);
+    };
     for (const char* st : LightStages)
     {
-      long d = Delta(before, after, st);
-      ran += std::string(" ") + st + "=" + std::to_string(d);
-      good = good && (lightSide ? d >= 1 : d == 0);
+      expect(st, light);
     }
-    for (const char* st : ViewStages)
+    expect("camera-gbuffer", camera);
+    for (const char* st : ShadingStages)
     {
-      long d = Delta(before, after, st);
-      ran += std::string(" ") + st + "=" + std::to_string(d);
-      good = good && d >= 1;
+      expect(st, shading);
     }
+    expect("compose", true);
     const double e = PointGIRelRMSE(a, b);
     good = good && e <= 1e-6;
-    std::printf("%s %s: light side %s; ran%s; relRMSE against no cache %.2g\n", good ? "ok  " : "FAIL",
-      what, lightSide ? "recomputed" : "reused", ran.c_str(), e);
+    std::printf("%s %s: light side %s, camera G-buffer %s, shading %s; ran%s; relRMSE against no "
+                "cache %.2g\n",
+      good ? "ok  " : "FAIL", what, light ? "recomputed" : "reused", camera ? "redrawn" : "kept",
+      shading ? "run" : "kept", ran.c_str(), e);
     ok = ok && good;
   };
+  auto both = [&](const std::function<void(vtkPointGIPass*)>& f) {
+    f(cached);
+    f(fresh);
+  };
 
-  step("first frame", true);
-  step("nothing changed", false);
+  step("first frame", true, true, true);
+  step("nothing changed", false, false, false);
   ren->GetActiveCamera()->Azimuth(10.0);
   ren->ResetCameraClippingRange();
-  step("camera moved", false);
-  cached->SetExposure(2.0);
-  fresh->SetExposure(2.0);
-  step("exposure", false);
+  step("camera moved", false, true, true);
+  both([](vtkPointGIPass* gi) { gi->SetExposure(2.0); });
+  step("exposure", false, false, false);
   win->SetSize(80, 60);
-  step("resize", false);
-  for (vtkPointGIPass* gi : { cached.Get(), fresh.Get() })
-    gi->SetLightIntensity(gi->GetLightIntensity() * 1.5);
-  step("light intensity", true);
+  step("resize", false, true, true);
+  both([](vtkPointGIPass* gi) { gi->SetLightIntensity(gi->GetLightIntensity() * 1.5); });
+  step("light intensity", true, false, true);
   double p[3];
   cached->GetLightPosition(p);
   p[0] += 0.1;
-  cached->SetLightPosition(p);
-  fresh->SetLightPosition(p);
-  step("light position", true);
-  cached->SetNumberOfVPLs(128);
-  fresh->SetNumberOfVPLs(128);
-  step("VPL count", true);
-  cached->SetISMBias(0.05);
-  fresh->SetISMBias(0.05);
-  step("ISM bias", true);
-  cached->SetBounces(3);
-  fresh->SetBounces(3);
-  step("bounces", true);
-  cached->SetPreviousVPLOnly(false);
-  fresh->SetPreviousVPLOnly(false);
-  step("transport", true);
+  both([&](vtkPointGIPass* gi) { gi->SetLightPosition(p); });
+  step("light position", true, false, true);
+  both([](vtkPointGIPass* gi) { gi->SetNumberOfVPLs(128); });
+  step("VPL count", true, false, true);
+  both([](vtkPointGIPass* gi) { gi->SetISMBias(0.05); });
+  step("ISM bias", true, false, true);
+  both([](vtkPointGIPass* gi) { gi->SetBounces(3); });
+  step("bounces", true, false, true);
+  both([](vtkPointGIPass* gi) { gi->SetPreviousVPLOnly(false); });
+  step("transport", true, false, true);
+  both([](vtkPointGIPass* gi) { gi->SetTwoSided(true); });
+  step("two-sided splats", false, true, true);
+  both([](vtkPointGIPass* gi) { gi->SetInterleave(2); });
+  step("interleave", false, false, true);
+  both([](vtkPointGIPass* gi) { gi->SetDirectLighting(false); });
+  step("direct light off", false, false, true);
+  both([](vtkPointGIPass* gi) { gi->SetDirectLighting(true); });
+  step("direct light on", false, false, true);
+  both([](vtkPointGIPass* gi) { gi->SetClipSplatsAtEdges(false); });
+  step("edge clipping off", true, true, true);
   scene->SetSeed(7);
-  step("points", true);
+  step("points", true, true, true);
   actor->GetProperty()->SetDiffuseColor(0.9, 0.5, 0.5);
-  step("material", true);
-  step("nothing changed again", false);
+  step("material", true, true, true);
+  step("nothing changed again", false, false, false);
 
   cached->ReleaseGraphicsResources(win);
   fresh->ReleaseGraphicsResources(win);
