@@ -4,8 +4,10 @@
  *
  * Rasterizes the GI points as oriented splats seen from the camera into the camera G-buffer (albedo + ks, normal + shininess, position + linear depth, depth).
  *
- * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
- * reads and writes.
+ * Run by vtkPointGIPass, only on frames whose camera, viewport, points or
+ * splat settings changed (vtkPointGIPass::CacheCameraGBuffer; the G-buffer is
+ * kept otherwise); see vtkPointGIFrameResources for the resources it reads
+ * and writes.
  */
 #ifndef vtkPointGICameraGBufferPass_h
 #define vtkPointGICameraGBufferPass_h

@@ -84,6 +84,29 @@ pointgi_cli_test(Orbit 0 "median frame"
   --orbit 30 --light-orbit 5 --out "${tmp}/cli_orbit.png" --timings "${tmp}/cli_orbit.json")
 set(POINTGI_CLI_EXTRA)
 
+# The camera G-buffer cache (CacheCameraGBuffer): a light change with a still
+# camera keeps the camera G-buffer; frames in which nothing changed only
+# re-compose; --no-camera-cache redraws it every frame.
+set(POINTGI_CLI_EXTRA
+  "-DJSON=${tmp}/cli_light_only.json"
+  "-DJSON_VALUES=stage_runs.camera-gbuffer=1\;stage_runs.light-gbuffer=3\;stage_runs.direct-lighting=3\;camera_gbuffer_reused=ON\;radiance_reused=OFF")
+pointgi_cli_test(CameraCacheLightOnly 0 "median frame"
+  ${cli} --scene plane --points 2000 --width 48 --height 32 --bounces 1 --frames 3
+  --light-orbit 5 --timings "${tmp}/cli_light_only.json")
+set(POINTGI_CLI_EXTRA
+  "-DJSON=${tmp}/cli_unchanged.json"
+  "-DJSON_VALUES=stage_runs.camera-gbuffer=1\;stage_runs.light-gbuffer=1\;stage_runs.direct-lighting=1\;stage_runs.compose=3\;radiance_reused=ON")
+pointgi_cli_test(CameraCacheUnchanged 0 "median frame"
+  ${cli} --scene plane --points 2000 --width 48 --height 32 --bounces 1 --frames 3
+  --timings "${tmp}/cli_unchanged.json")
+set(POINTGI_CLI_EXTRA
+  "-DJSON=${tmp}/cli_no_camera_cache.json"
+  "-DJSON_VALUES=stage_runs.camera-gbuffer=3\;stage_runs.direct-lighting=3\;camera_gbuffer_reused=OFF\;cache_camera_gbuffer=OFF")
+pointgi_cli_test(NoCameraCache 0 "median frame"
+  ${cli} --scene plane --points 2000 --width 48 --height 32 --bounces 1 --frames 3
+  --light-orbit 5 --no-camera-cache --timings "${tmp}/cli_no_camera_cache.json")
+set(POINTGI_CLI_EXTRA)
+
 # The compute-shader ISM path (vtkPointGIISMPass, POINTGI_ISM_SPLATTING=compute
 # forces it; the automatic choice takes it only for large clouds) renders two
 # bounces (the ISMs run once per bounce) without errors.
