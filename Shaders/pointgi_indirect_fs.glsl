@@ -40,14 +40,17 @@ uniform sampler2D uNeed;   // block mask: 1 where an S x S block shows an uncach
 
 // Whether a pixel of the block mask overlapping the pixels p whose filter
 // window [p - o, p - o + F - 1] (o = F / 2) holds q is set: those p lie in
-// [q - (F - 1 - o), q + o], at most 2 x 2 blocks of side F.
+// [q - (F - 1 - o), q + o], at most 2 x 2 mask blocks (of side S = uInterleave,
+// Shaders/pointgi_indirect_cache_mask_fs.glsl; F = S with the filter, 1
+// without: then only q's own block).
 bool pgiIndirectNeeded(ivec2 q)
 {
   int F = max(uFilterWindow, 1);
+  int B = max(uInterleave, 1);
   int o = F / 2;
   ivec2 lim = textureSize(uPosition, 0) - 1;
-  ivec2 b0 = clamp(q - ivec2(F - 1 - o), ivec2(0), lim) / F;
-  ivec2 b1 = clamp(q + ivec2(o), ivec2(0), lim) / F;
+  ivec2 b0 = clamp(q - ivec2(F - 1 - o), ivec2(0), lim) / B;
+  ivec2 b1 = clamp(q + ivec2(o), ivec2(0), lim) / B;
   for (int by = b0.y; by <= b1.y; ++by)
   {
     for (int bx = b0.x; bx <= b1.x; ++bx)

@@ -13,8 +13,10 @@
 //    most 4% relative RMSE with the mean within 1% (points keep the light of the
 //    view they were first seen in); per-pixel light differs from per-point
 //    light by a similar amount (at most 4%);
-//  - changing the interleave or the light refills it (mode 1); a scene with
-//    specular points does not use it (mode 0).
+//  - changing the interleave or the light refills it (mode 1);
+//  - without the filter an orbit frame's mean agrees with the recomputing
+//    pass's within 2% (the block mask indexed by its own block size);
+//  - a scene with specular points does not use it (mode 0).
 #include "PointGITestUtilities.h"
 
 #include "vtkActor.h"
@@ -148,6 +150,29 @@ int TestPointGIIndirectCache(int, char*[])
   cached->SetLightIntensity(cached->GetLightIntensity() * 1.5);
   render(cached, a);
   check(cached->GetLastIndirectCacheMode() == 1, "changing the light refills the cache");
+
+  // Without the filter (window 1, mask blocks still S x S): an orbit frame
+  // shades exactly the pixels whose own block shows an uncached point. The
+  // mask was once indexed by the filter window instead of the block, which
+  // skipped pixels that needed shading (their indirect light black: the image
+  // mean 4.7% too dark here, 7% at 100k points and 320 x 240).
+  fresh->SetLightIntensity(cached->GetLightIntensity());
+  for (vtkPointGIPass* gi : { cached.Get(), fresh.Get() })
+  {
+    gi->SetFilter(false);
+    gi->SetInterleave(4);
+  }
+  render(cached, a);
+  ren->GetActiveCamera()->Azimuth(10.0);
+  ren->ResetCameraClippingRange();
+  render(cached, a);
+  const int noFilterMode = cached->GetLastIndirectCacheMode();
+  render(fresh, b);
+  const double mf = MeanRatio(a, b);
+  std::printf("no filter, orbit 10 deg: mode %d, mean ratio against the recomputing pass %.4f\n",
+    noFilterMode, mf);
+  check(noFilterMode == 2 && std::fabs(mf - 1.0) <= 0.02,
+    "without the filter an orbit frame shades every pixel it needs (mean within 2%)");
 
   scene->SetScene(vtkPointGISceneSource::CORNELL_GLOSSY);
   render(cached, a);
