@@ -19,7 +19,8 @@ set(_pointgi_py_tests
   TestPointGITwoViews               # (d) two views, two passes; two reps, one pass
   TestPointGIViewPasses             # (e) view FXAA and tone mapping toggles
   TestPointGIPreset                 # (f) GIPreset reaches the pass; Cornell Glossy arrays
-  TestPointGIBounces)               # (g) bounce properties reach the pass
+  TestPointGIBounces                # (g) bounce properties reach the pass
+  TestPointGICaching)               # (h) what a frame skips: light-side and camera G-buffer caches
 
 if (NOT POINTGI_BASELINE_DIR)
   set(POINTGI_BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
