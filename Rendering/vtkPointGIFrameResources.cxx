@@ -534,10 +534,10 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
   const bool useSprites = spritesWanted && this->Frame.PointSprites && maxPointSize >= 2.0f && n > 0;
   // Visibility buffer: the sprite and large-splat passes write point ids, a resolve the targets.
   // The light G-buffer uses sprites only through it (its direct sprites were slower than quads),
-  // with the exact depth of the splat's plane in the depth test.
+  // with the reversed depth near / w in the depth test.
   const bool light = (&g == &this->LightGBuffer);
   const bool visibility = useSprites && (light || VisibilityBufferWanted());
-  const bool exactDepth = visibility && light;
+  const bool reversedDepth = visibility && light;
   const bool importance = importanceOf && g.Importance;
   g.IdsValid = visibility;
   vtkOpenGLState* ostate = this->Context->GetState();
@@ -567,13 +567,13 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
   ostate->vtkglDisable(GL_BLEND);
   ostate->vtkglDisable(GL_CULL_FACE);
   ostate->vtkglEnable(GL_DEPTH_TEST);
-  // The light visibility path tests the reversed depth near / w (exact, float
-  // precision at every distance; Shaders/pointgi_visbuf_fs.glsl).
-  ostate->vtkglDepthFunc(exactDepth ? GL_GREATER : GL_LESS);
+  // The light visibility path tests the reversed depth near / w (float
+  // precision at every distance; Shaders/pointgi_splat_vs.glsl).
+  ostate->vtkglDepthFunc(reversedDepth ? GL_GREATER : GL_LESS);
   ostate->vtkglDepthMask(GL_TRUE);
   ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-  ostate->vtkglClearDepth(exactDepth ? 0.0 : 1.0);
+  ostate->vtkglClearDepth(reversedDepth ? 0.0 : 1.0);
   if (visibility)
   {
     // The quads and the resolve write every texel of targets 0-3; the ids clear to 0 (no point).
@@ -659,7 +659,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, im.LargeSplatList);
     const char* fs = visibility ? pointgi_visbuf_fs : pointgi_gbuffer_fs;
     const std::string vis = visibility ? "#define PGI_VISIBILITY\n" : "";
-    const std::string sprites = vis + (exactDepth ? "#define PGI_EXACT_DEPTH\n" : "") +
+    const std::string sprites = vis + (reversedDepth ? "#define PGI_REVERSED_DEPTH\n" : "") +
       "#define PGI_POINT_SPRITES\n" + splatLibrary;
     if (visibility)
     {
@@ -681,7 +681,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
       // The targets and the ids (bit 31: a quad wrote them).
       IdDrawBuffers(ostate, true, g.Importance != nullptr, true);
     }
-    const std::string large = vis + (exactDepth ? "#define PGI_REVERSED_DEPTH\n" : "") +
+    const std::string large = vis + (reversedDepth ? "#define PGI_REVERSED_DEPTH\n" : "") +
       "#define PGI_LARGE_SPLATS\n" + splatLibrary;
     if (vtkShaderProgram* program = this->ReadyProgram(
           pointgi_splat_vs, pointgi_gbuffer_fs, large.c_str(), pointgi_gbuffer_outputs))

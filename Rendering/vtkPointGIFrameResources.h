@@ -349,12 +349,14 @@ public:
    * receive no importance), depthMode 1, and the importance target written by
    * the large-splat quads (attachment 3 of IdFBO) and the resolve (4 targets),
    * then mipmapped as on the quad path. One difference from the camera: the
-   * sprites' depth test uses the exact depth of the splat's plane at the pixel
-   * (PGI_EXACT_DEPTH: the reversed depth near / w, exact from the pixel offset
-   * and tested with GL_GREATER; the large-splat quads write the same,
-   * PGI_REVERSED_DEPTH), so each texel is won by the splat a quad would win;
-   * with the centre depth the winners differed where splats cross, and at 100k points 6.9% of the 1-bounce
-   * HDR pixels changed by more than 1e-3 (exact depth: 0.16%). Light G-buffer
+   * sprites' depth is the centre's reversed depth near / w0 (PGI_REVERSED_DEPTH,
+   * tested with GL_GREATER; the large-splat quads write the reversed depth of
+   * their plane at each texel), for float precision at every scale. Until
+   * session 5 the sprites wrote the exact depth of their plane at each texel
+   * (gl_FragDepth), so each texel was won by the splat a quad would win; the
+   * centre depth keeps early depth testing, 13-23% faster at 1M points (see
+   * vtkPointGILightGBufferPass.h), at the same error against the reference.
+   * Before it (exact depth), light G-buffer
    * against quads, 1 bounce: 100k points, 1024^2: coverage identical, shadow
    * distances equal within 2.3e-4 relative, importance sum ratio 1.000019; 1M
    * points: 4 texels at the frustum's edge rows (outside the cone) uncovered

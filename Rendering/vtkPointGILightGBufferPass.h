@@ -22,9 +22,9 @@
  * "quads": every splat a quad (6 vertices) with the full fragment shader,
  * writing the 4 targets. "visibility": the camera G-buffer's visibility buffer
  * (vtkPointGIFrameResources::RasterizeGBuffer): point sprites write only the
- * point id after an exact conic coverage test, with the exact depth of the
- * splat's plane at the texel (gl_FragDepth, so the same splat wins each texel
- * as with quads: the shadow map keeps its depths), splats over 16 pixels are
+ * point id after an exact conic coverage test, with the sprite centre's
+ * reversed depth near / w0 in the depth test (early depth testing kept; see
+ * "Centre depth" below), splats over 16 pixels are
  * quads writing the targets and a flagged id, and a full-screen resolve writes
  * albedo, normal, position + distance to the light and the importance of the
  * sprite texels (one formula for all paths: Shaders/pointgi_gbuffer_outputs.glsl,
@@ -73,6 +73,23 @@
  * relative RMSE 9.7e-7 direct, 1.7e-4 with one bounce (0.06% of the pixels
  * over 1%). At 100k points (auto: quads) visibility measured 191-196 against
  * 164-189 ms.
+ *
+ * Centre depth (session 5): the sprites used to write the exact reversed
+ * depth of their plane at each texel (gl_FragDepth, so each texel was won by
+ * the splat a quad would win), which turns llvmpipe's early depth test off.
+ * With the centre's depth for the whole sprite (the camera G-buffer's rule;
+ * the resolve still places each texel on the winner's plane): 1M points,
+ * 1280 x 720, 1 bounce, --light-orbit 1, 2 alternating runs, light G-buffer
+ * 279-281 ms against 320-364, frames 820-860 against 923-953 ms. Direct light
+ * (--bounces 0) against the exact depth: HDR relative RMSE 9.1e-6, 2 of
+ * 921,600 pixels differ by more than 1e-3; with one bounce 0.32% (the
+ * importance map's rounding moves some VPLs). Error against the path-traced
+ * reference unchanged to 4 digits (256 x 192, Benchmarks/results/acc_cd_on
+ * and acc_cd_off: relMSE 0.00373 / 0.005769 at 100k points, direct / 2
+ * bounces, which draw quads; 0.003304 / 0.01197 at 1M). Depth can only differ
+ * where overlapping splats cross, and there the winner's plane is at most
+ * the nearer plane's depth plus the splat's own slope over its radius, which
+ * the slope-scaled shadow bias already covers.
  *
  * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
  * reads and writes.

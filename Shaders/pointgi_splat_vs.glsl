@@ -44,7 +44,7 @@ uniform vec2 uViewportSize;  // target size in pixels
 // quad path draws every point (uMinQuadSize -1) or those the sprites left.
 uniform float uMaxPointSize;
 uniform float uMinQuadSize;
-uniform float uDepthNear;   // PGI_EXACT_DEPTH: the view's near distance (reversed depth near / w)
+uniform float uDepthNear;   // PGI_REVERSED_DEPTH: the view's near distance (reversed depth near / w)
 #if defined(PGI_POINT_SPRITES) || defined(PGI_LARGE_SPLATS)
 layout(std430, binding = 4) buffer PointGILargeSplatDraw { uint pgiLargeVertexCount; uint pgiLargeInstances; uint pgiLargeFirst; uint pgiLargeBase; };
 layout(std430, binding = 5) buffer PointGILargeSplats { uint pgiLargeList[]; };
@@ -68,11 +68,6 @@ flat out uint vId;
 flat out vec4 vConicA;
 flat out vec3 vConicB;
 flat out vec4 vClipLines;    // two lines in pixel offsets d: kept iff dot(line, d) <= 1
-#ifdef PGI_EXACT_DEPTH
-// Light G-buffer: the window depth of the splat's plane at pixel offset d is
-// vDepthPlane.x + vDepthPlane.yz . d (Shaders/pointgi_visbuf_fs.glsl).
-flat out vec3 vDepthPlane;
-#endif
 #else
 #ifdef PGI_POINT_SPRITES
 flat out vec3 vCenter;       // splat centre, relative to the origin
@@ -104,9 +99,6 @@ void pgiCullSplat(vec3 n)
   vConicA = vec4(0.0);
   vConicB = vec3(0.0);
   vClipLines = vec4(0.0);
-#ifdef PGI_EXACT_DEPTH
-  vDepthPlane = vec3(0.0);
-#endif
 #else
 #ifdef PGI_POINT_SPRITES
   vCenter = vec3(0.0);
@@ -259,14 +251,15 @@ void main()
         gl_PointSize = max(tight, 1.0);
       }
     }
-#ifdef PGI_EXACT_DEPTH
-    // With s = M^-1 d the plane point's clip w is w0 / (1 - g.s) = w0 / (1 - k.d),
-    // so near / w, the reversed depth the light visibility path tests
-    // (Shaders/pointgi_visbuf_fs.glsl), is (near / w0) (1 - k.d): exact, and
-    // with float's relative precision at every distance (an NDC depth with near
-    // / far = 1e-4 resolves only about 3e-4 of the distance, and which of two
-    // nearly tied splats won then changed with the scene's scale).
-    vDepthPlane = vec3(uDepthNear / c0.w, k);
+#ifdef PGI_REVERSED_DEPTH
+    // Light G-buffer: the sprite's depth is its centre's reversed depth near /
+    // w0 (clip z = 2 near - w0 gives window depth near / w0; tested with
+    // GL_GREATER against 0): float's relative precision at every distance (an
+    // NDC depth with near / far = 1e-4 resolves only about 3e-4 of the
+    // distance, and which of two nearly tied splats won then changed with the
+    // scene's scale), and a constant depth per sprite keeps early depth
+    // testing (see vtkPointGILightGBufferPass.h).
+    gl_Position.z = 2.0 * uDepthNear - c0.w;
 #endif
   }
 #else

@@ -19,24 +19,15 @@
 // lines in pixel offsets (vClipLines, Shaders/pointgi_splat_clip.glsl; null
 // lines keep every pixel).
 //
-// Depth: without PGI_EXACT_DEPTH the depth test uses the sprite centre's depth
-// (camera G-buffer: early depth testing kept). With PGI_EXACT_DEPTH (light
-// G-buffer: the shadow map) the fragment's depth is that of the splat's plane
-// at the pixel, as the reversed depth near / w (tested with GL_GREATER against
-// a depth buffer cleared to 0; the large-splat quads of this path write the
-// same, Shaders/pointgi_gbuffer_fs.glsl): 1 / w is affine in d, so
-// near / w = vDepthPlane.x (1 - vDepthPlane.yz . d) with vDepthPlane.x =
-// near / w0 and vDepthPlane.yz = k (Shaders/pointgi_splat_vs.glsl). It has
-// float's relative precision at every distance, so the same splat wins each
-// texel whatever the scene's scale (an NDC depth did not: Stress.Scale).
+// Depth: the sprite centre's depth for the whole sprite (early depth testing
+// kept): the camera G-buffer's NDC depth, the light G-buffer's reversed depth
+// near / w0 (Shaders/pointgi_splat_vs.glsl, PGI_REVERSED_DEPTH). The resolve
+// then places each pixel on the winning splat's plane.
 
 flat in uint vId;
 flat in vec4 vConicA;
 flat in vec3 vConicB;
 flat in vec4 vClipLines;
-#ifdef PGI_EXACT_DEPTH
-flat in vec3 vDepthPlane;
-#endif
 
 layout(location = 4) out uint outId;
 
@@ -49,8 +40,5 @@ void main()
   {
     discard;
   }
-#ifdef PGI_EXACT_DEPTH
-  gl_FragDepth = vDepthPlane.x * (1.0 - dot(vDepthPlane.yz, d)); // near / w, GL_GREATER
-#endif
   outId = vId + 1u;
 }
