@@ -295,6 +295,16 @@
         <Documentation>On (default): on a diffuse scene each point keeps its filtered indirect light while only the camera moves, so orbiting shades only the pixels of points not seen before (Cornell, 1M points: indirect shading 56 instead of 173 ms per camera-only frame); every pixel of a splat shows its point's light, the same view gives the same image, and the error against a path-traced reference is unchanged. Off: every pixel's indirect light is filtered per pixel every frame. Scenes with specular points never use it.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="GICacheCameraGBuffer"
+                         label="Cache Camera G-Buffer"
+                         command="SetGICacheCameraGBuffer"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>On (default): the camera G-buffer is kept across frames and redrawn only when the camera, the view size, the points or their arrays, or the splat settings change, so moving or dimming the light with the camera standing skips it (Cornell, 1M points: 370-400 ms less per light-change frame); a render in which nothing the shading reads changed (exposure, tone mapping, other representations, a screenshot of the same view) only re-composes the kept image. The image is the same either way. Off: every frame redraws and re-shades.</Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="GIVPLs"
                          label="VPLs"
                          command="SetGIVPLs"
@@ -556,6 +566,7 @@
             <Property name="GIBounceThreshold"/>
             <Property name="GIPreviousVPLOnly"/>
             <Property name="GICacheIndirectLight"/>
+            <Property name="GICacheCameraGBuffer"/>
             <Property name="GIVPLs"/>
             <Property name="GIISMResolution"/>
             <Property name="GIISMAtlasResolution"/>

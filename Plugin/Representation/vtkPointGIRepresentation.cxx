@@ -207,6 +207,7 @@ struct vtkPointGIRepresentationRegistry
     pass->SetBounceThreshold(o->GIBounceThreshold);
     pass->SetPreviousVPLOnly(o->GIPreviousVPLOnly != 0);
     pass->SetCacheIndirectLight(o->GICacheIndirectLight != 0);
+    pass->SetCacheCameraGBuffer(o->GICacheCameraGBuffer != 0);
     pass->SetClipSplatsAtEdges(o->GIClipSplatsAtEdges != 0);
     pass->SetNumberOfVPLs(o->GIVPLs);
     pass->SetISMResolution(o->GIISMResolution);
@@ -653,6 +654,14 @@ void vtkPointGIRepresentation::SetGIPreviousVPLOnly(int v)
 void vtkPointGIRepresentation::SetGICacheIndirectLight(int v)
 {
   if (Assign(this->GICacheIndirectLight, v != 0 ? 1 : 0))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGICacheCameraGBuffer(int v)
+{
+  if (Assign(this->GICacheCameraGBuffer, v != 0 ? 1 : 0))
   {
     this->SettingsChanged();
   }

@@ -170,6 +170,12 @@ public:
   //@}
 
   //@{
+  /// On (default): the camera G-buffer is kept across frames and redrawn only when the camera, the view size, the points or their arrays, or the splat settings change, so moving or dimming the light with the camera standing skips it (Cornell, 1M points: 370-400 ms less per light-change frame); a render in which nothing the shading reads changed (exposure, tone mapping, other representations, a screenshot of the same view) only re-composes the kept image. The image is the same either way. Off: every frame redraws and re-shades.
+  void SetGICacheCameraGBuffer(int v);
+  vtkGetMacro(GICacheCameraGBuffer, int);
+  //@}
+
+  //@{
   /// On (default): each point's splat is cut by the planes of up to two other surfaces that meet its own at a sharp edge (vtkPointGIPass::ClipSplatsAtEdges): straight silhouettes, no shadow scallops below lit edges. Off: whole disks. Pass-level: the most recently shown GI representation's setting applies.
   void SetGIClipSplatsAtEdges(int v);
   vtkGetMacro(GIClipSplatsAtEdges, int);
@@ -327,6 +333,7 @@ protected:
   double GIBounceThreshold = 0.01;
   int GIPreviousVPLOnly = 1;
   int GICacheIndirectLight = 1;
+  int GICacheCameraGBuffer = 1;
   int GIClipSplatsAtEdges = 1;
   int GIVPLs = 256;
   int GIISMResolution = 0;

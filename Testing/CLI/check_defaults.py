@@ -24,6 +24,7 @@ pairs = {
     "GIBounceThreshold": ("bounce_threshold", float),
     "GIPreviousVPLOnly": ("previous_vpl_only", lambda v: v == "1"),
     "GICacheIndirectLight": ("cache_indirect_light", lambda v: v == "1"),
+    "GICacheCameraGBuffer": ("cache_camera_gbuffer", lambda v: v == "1"),
     "GIClipSplatsAtEdges": ("clip_splats_at_edges", lambda v: v == "1"),
     "GIVPLs": ("vpls", int),
     "GIInterleave": ("interleave", int),
