@@ -85,4 +85,9 @@ def exposure():
 darker = step("exposure", exposure)
 t.check(darker.mean() < moved.mean(), "half the exposure gives a darker image (%.1f vs %.1f)"
         % (darker.mean(), moved.mean()))
+t.check(display.GetProperty("GICacheCameraGBuffer") is not None and display.GICacheCameraGBuffer == 1,
+        "GICacheCameraGBuffer exists and defaults to on")
+display.GICacheCameraGBuffer = 0
+uncached = t.grab(view, t.out_path(args, "caching_camera_cache_off")).astype(float)
+t.check(abs(uncached - darker).max() == 0, "GICacheCameraGBuffer off gives the same image")
 t.finish(displays=[display], views=[view], sources=[src])
