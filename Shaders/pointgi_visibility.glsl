@@ -49,24 +49,28 @@ float pgiShadowVisibility(vec3 P, vec3 N, vec3 lightPos)
   vec2 texel = uv * uShadowMapSize - 0.5;
   vec2 base = floor(texel);
   vec2 f = texel - base;
+  // Tent weights over the 4 x 4 texels base + (-1..2) = 3x3 PCF with bilinear
+  // interpolation; texels outside the map do not count (weight 0).
+  vec4 wx = vec4(1.0 - f.x, 1.0, 1.0, f.x);
+  vec4 wy = vec4(1.0 - f.y, 1.0, 1.0, f.y);
+  vec4 ix = base.x + vec4(-1.0, 0.0, 1.0, 2.0);
+  vec4 iy = base.y + vec4(-1.0, 0.0, 1.0, 2.0);
+  wx *= step(0.0, ix) * step(ix, vec4(uShadowMapSize.x - 1.0));
+  wy *= step(0.0, iy) * step(iy, vec4(uShadowMapSize.y - 1.0));
+  float wsum = dot(wx, vec4(1.0)) * dot(wy, vec4(1.0));
   float lit = 0.0;
-  float wsum = 0.0;
-  for (int j = -1; j <= 2; ++j)
+  // Four gathers of 2 x 2 texels (alpha: the stored distance), each at the
+  // corner its texels share; a gather returns (i0, j1), (i1, j1), (i1, j0), (i0, j0).
+  for (int by = 0; by < 2; ++by)
   {
-    for (int i = -1; i <= 2; ++i)
+    for (int bx = 0; bx < 2; ++bx)
     {
-      // tent weights over a 4x4 footprint = 3x3 PCF with bilinear interpolation
-      float wx = (i == -1) ? (1.0 - f.x) : ((i == 2) ? f.x : 1.0);
-      float wy = (j == -1) ? (1.0 - f.y) : ((j == 2) ? f.y : 1.0);
-      ivec2 t = ivec2(base) + ivec2(i, j);
-      if (t.x < 0 || t.y < 0 || t.x >= int(uShadowMapSize.x) || t.y >= int(uShadowMapSize.y))
-      {
-        continue;
-      }
-      float stored = texelFetch(uShadowMap, t, 0).a;
-      float v = (stored <= 0.0 || dist <= stored + bias) ? 1.0 : 0.0;
-      lit += wx * wy * v;
-      wsum += wx * wy;
+      vec4 stored = textureGather(uShadowMap, (base + vec2(2 * bx, 2 * by)) / uShadowMapSize, 3);
+      vec4 v = max(vec4(lessThanEqual(stored, vec4(0.0))),
+        vec4(lessThanEqual(vec4(dist), stored + bias)));
+      float a0 = wx[2 * bx], a1 = wx[2 * bx + 1];
+      float b0 = wy[2 * by], b1 = wy[2 * by + 1];
+      lit += dot(v, vec4(a0 * b1, a1 * b1, a1 * b0, a0 * b0));
     }
   }
   return wsum > 0.0 ? lit / wsum : 0.0;
