@@ -40,6 +40,7 @@ set(shader_files
   pointgi_ism_cs.glsl
   pointgi_pullpush_fs.glsl
   pointgi_indirect_fs.glsl
+  pointgi_vpl_pack_fs.glsl
   pointgi_filter_fs.glsl
   pointgi_indirect_cache.glsl
   pointgi_indirect_cache_mask_fs.glsl

@@ -1004,6 +1004,7 @@ void vtkPointGIFrameResources::ReleaseGraphicsResources(vtkWindow* win)
   }
   this->ReleaseTarget(this->IndirectNeed, win);
   this->ReleaseTarget(this->FilteredIndirect, win);
+  this->ReleaseTarget(this->PackedVPLs, win);
   if (this->Impl->IndirectCache)
   {
     glDeleteBuffers(1, &this->Impl->IndirectCache);

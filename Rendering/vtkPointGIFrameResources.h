@@ -196,6 +196,8 @@ public:
    */
   Target VPLs;
   Target NextVPLs;             ///< the set the redistribution stage writes
+  /// Diffuse frames: the shading set packed into N x 2 texels (Shaders/pointgi_vpl_pack_fs.glsl).
+  Target PackedVPLs;
   /**
    * Light-side cache (vtkPointGIPass::RenderStages): for every VPL set that
    * shades the camera, a copy of the set and of its shading ISM, so that a

@@ -11,10 +11,48 @@
 
 #include "pointgi_fullscreen_vs.h"
 #include "pointgi_indirect_fs.h"
+#include "pointgi_vpl_pack_fs.h"
 
 #include <vector>
 
 vtkStandardNewMacro(vtkPointGIIndirectShadingPass);
+
+//------------------------------------------------------------------------------
+namespace
+{
+// Diffuse frames: pack the shading set into r->PackedVPLs, two texels per VPL
+// (Shaders/pointgi_vpl_pack_fs.glsl). False when it cannot (the caller then
+// reads the set itself).
+bool PackVPLs(vtkPointGIFrameResources* r, vtkPointGIFrameResources::Target& vpls)
+{
+  if (vpls.Textures.size() != vtkPointGIFrameResources::NumberOfVPLTextures || vpls.Size[0] <= 0)
+  {
+    return false;
+  }
+  r->EnsureTarget(r->PackedVPLs, vpls.Size[0], 2, 1, GL_RGBA32F, false);
+  vtkOpenGLState* ostate = r->Context->GetState();
+  vtkPointGIStageState guard(ostate);
+  ostate->vtkglDisable(GL_BLEND);
+  r->BindTarget(r->PackedVPLs);
+  vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_vpl_pack_fs);
+  if (!p)
+  {
+    return false;
+  }
+  const char* names[4] = { "uVPLPosition", "uVPLNormal", "uVPLAlbedo", "uVPLFlux" };
+  for (int i = 0; i < 4; ++i)
+  {
+    vpls.Textures[i]->Activate();
+    p->SetUniformi(names[i], vpls.Textures[i]->GetTextureUnit());
+  }
+  r->DrawFullScreen();
+  for (int i = 0; i < 4; ++i)
+  {
+    vpls.Textures[i]->Deactivate();
+  }
+  return true;
+}
+}
 
 //------------------------------------------------------------------------------
 void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
@@ -41,10 +79,13 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
   {
     ostate->vtkglDisable(GL_BLEND);
   }
-  r->BindTarget(r->Indirect);
-  vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_indirect_fs);
-  vtkTextureObject* ism = p ? r->SetISMUniforms(p) : nullptr;
   vtkPointGIFrameResources::Target& vpls = r->ShadingVPLs ? *r->ShadingVPLs : r->VPLs;
+  // Diffuse frames read each VPL packed into two texels (five otherwise).
+  const bool packed = r->Frame.DiffuseOnly && PackVPLs(r, vpls);
+  r->BindTarget(r->Indirect);
+  vtkShaderProgram* p = r->ReadyProgram(
+    pointgi_fullscreen_vs, pointgi_indirect_fs, packed ? "#define PGI_PACKED_VPLS\n" : nullptr);
+  vtkTextureObject* ism = p ? r->SetISMUniforms(p) : nullptr;
   if (p && ism && vpls.Textures.size() == vtkPointGIFrameResources::NumberOfVPLTextures)
   {
     vtkPointGIFrameResources::GBuffer& cam = r->CameraGBuffer;
@@ -53,6 +94,10 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
       { "uVPLPosition", vpls.Textures[0] }, { "uVPLNormal", vpls.Textures[1] },
       { "uVPLAlbedo", vpls.Textures[2] }, { "uVPLFlux", vpls.Textures[3] },
       { "uVPLIncident", vpls.Textures[4] } };
+    if (packed)
+    {
+      textures.emplace_back("uVPLPacked", r->PackedVPLs.Textures[0]);
+    }
     for (auto& t : textures)
     {
       t.second->Activate();

@@ -197,25 +197,79 @@ PGI_FN float pgiParaboloidJacobian(vec2 m)
 // seeding stage), w_in the unit direction from the VPL towards where its light
 // came from, w the unit direction from the receiver to the VPL. dMin2 bounds
 // the geometry term (the named clamp; 0 = none).
-PGI_FN vec3 pgiVPLRadiance(vec3 X, vec3 NX, vec3 V, vec3 albedoX, float ksX, float shinX,
-  vec3 Y, vec3 NY, vec3 albedoY, float ksY, float shinY, vec3 inY, vec3 flux, float dMin2)
+//
+// pgiVPLDirection gives w (0 where X = Y); pgiVPLGeometry the geometry term
+// cos_X cos_Y / max(d^2, dMin2), 0 where either side faces away.
+PGI_FN vec3 pgiVPLDirection(vec3 X, vec3 Y)
 {
   vec3 dv = Y - X;
   float d2 = dot(dv, dv);
-  if (d2 <= 0.0f)
-  {
-    return vec3(0.0f);
-  }
-  vec3 w = dv / sqrt(d2);
+  return d2 > 0.0f ? dv / sqrt(d2) : vec3(0.0f);
+}
+PGI_FN float pgiVPLGeometry(vec3 X, vec3 NX, vec3 Y, vec3 NY, vec3 w, float dMin2)
+{
+  vec3 dv = Y - X;
+  float d2 = dot(dv, dv);
   float cosX = dot(NX, w);
   float cosY = -dot(NY, w);
-  if (cosX <= 0.0f || cosY <= 0.0f)
+  if (d2 <= 0.0f || cosX <= 0.0f || cosY <= 0.0f)
+  {
+    return 0.0f;
+  }
+  return cosX * cosY / max(d2, dMin2);
+}
+PGI_FN vec3 pgiVPLRadiance(vec3 X, vec3 NX, vec3 V, vec3 albedoX, float ksX, float shinX,
+  vec3 Y, vec3 NY, vec3 albedoY, float ksY, float shinY, vec3 inY, vec3 flux, float dMin2)
+{
+  vec3 w = pgiVPLDirection(X, Y);
+  float G = pgiVPLGeometry(X, NX, Y, NY, w, dMin2);
+  if (G <= 0.0f)
   {
     return vec3(0.0f);
   }
   vec3 fY = pgiBRDF(albedoY, ksY, shinY, NY, inY, -w);
   vec3 fX = pgiBRDF(albedoX, ksX, shinX, NX, w, V);
-  return flux * fY * fX * (cosX * cosY / max(d2, dMin2));
+  return flux * fY * fX * G;
+}
+// The same for a diffuse VPL (PGI_DIFFUSE_ONLY frames): f_Y = albedo_Y / pi
+// does not depend on the directions, so fluxBRDF = Phi * f_Y is computed once
+// per VPL (Shaders/pointgi_vpl_pack_fs.glsl) and
+//   L = fluxBRDF * f_X(w, v) * cos_X * cos_Y / max(d^2, dMin2).
+PGI_FN vec3 pgiDiffuseVPLRadiance(vec3 X, vec3 NX, vec3 V, vec3 albedoX, float ksX, float shinX,
+  vec3 Y, vec3 NY, vec3 fluxBRDF, float dMin2)
+{
+  vec3 w = pgiVPLDirection(X, Y);
+  float G = pgiVPLGeometry(X, NX, Y, NY, w, dMin2);
+  if (G <= 0.0f)
+  {
+    return vec3(0.0f);
+  }
+  return fluxBRDF * pgiBRDF(albedoX, ksX, shinX, NX, w, V) * G;
+}
+
+// Octahedral encoding of a unit vector (Cigolle et al. 2014): two floats in
+// [-1, 1]^2, decoded to within about 1e-7 in float (the packed diffuse VPLs).
+PGI_FN vec2 pgiOctEncode(vec3 n)
+{
+  vec3 a = n / (abs(n.x) + abs(n.y) + abs(n.z));
+  vec2 p = vec2(a.x, a.y);
+  if (a.z < 0.0f)
+  {
+    vec2 s = vec2(p.x >= 0.0f ? 1.0f : -1.0f, p.y >= 0.0f ? 1.0f : -1.0f);
+    p = (vec2(1.0f) - vec2(abs(p.y), abs(p.x))) * s;
+  }
+  return p;
+}
+PGI_FN vec3 pgiOctDecode(vec2 e)
+{
+  vec3 n = vec3(e.x, e.y, 1.0f - abs(e.x) - abs(e.y));
+  if (n.z < 0.0f)
+  {
+    vec2 s = vec2(n.x >= 0.0f ? 1.0f : -1.0f, n.y >= 0.0f ? 1.0f : -1.0f);
+    vec2 p = (vec2(1.0f) - vec2(abs(n.y), abs(n.x))) * s;
+    n = vec3(p.x, p.y, n.z);
+  }
+  return normalize(n);
 }
 
 #endif

@@ -27,6 +27,10 @@ uniform sampler2D uVPLNormal;
 uniform sampler2D uVPLAlbedo;
 uniform sampler2D uVPLFlux;
 uniform sampler2D uVPLIncident;
+#ifdef PGI_PACKED_VPLS
+// Diffuse frames: each VPL packed into two texels (Shaders/pointgi_vpl_pack_fs.glsl).
+uniform sampler2D uVPLPacked;
+#endif
 uniform int uNumberOfVPLs;
 uniform int uInterleave;
 uniform int uVisibility;         // 0: V = 1 (reference comparisons)
@@ -87,20 +91,35 @@ void main()
   for (int j = k; j < uNumberOfVPLs; j += K)
   {
     ++count;
-    vec4 Y = texelFetch(uVPLPosition, ivec2(j, 0), 0);
-    if (Y.a <= 0.0)
+#ifdef PGI_PACKED_VPLS
+    vec4 A = texelFetch(uVPLPacked, ivec2(j, 0), 0);
+    vec4 B = texelFetch(uVPLPacked, ivec2(j, 1), 0);
+    if (B.y + B.z + B.w <= 0.0)
+    {
+      continue; // invalid, or it reflects nothing
+    }
+    vec3 Y = A.xyz;
+    vec3 nY = pgiOctDecode(vec2(A.w, B.x));
+    vec3 c = pgiDiffuseVPLRadiance(pos.xyz, N, V, alb.rgb, alb.a, nrm.a, Y, nY, B.yzw,
+      uMinDistance2);
+#else
+    vec4 Y4 = texelFetch(uVPLPosition, ivec2(j, 0), 0);
+    if (Y4.a <= 0.0)
     {
       continue;
     }
-    vec4 nY = texelFetch(uVPLNormal, ivec2(j, 0), 0);
+    vec3 Y = Y4.xyz;
+    vec4 nY4 = texelFetch(uVPLNormal, ivec2(j, 0), 0);
+    vec3 nY = nY4.xyz;
     vec4 aY = texelFetch(uVPLAlbedo, ivec2(j, 0), 0);
     vec3 flux = texelFetch(uVPLFlux, ivec2(j, 0), 0).rgb;
     vec3 inY = texelFetch(uVPLIncident, ivec2(j, 0), 0).xyz;
-    vec3 c = pgiVPLRadiance(pos.xyz, N, V, alb.rgb, alb.a, nrm.a, Y.xyz, nY.xyz, aY.rgb, nY.a,
+    vec3 c = pgiVPLRadiance(pos.xyz, N, V, alb.rgb, alb.a, nrm.a, Y, nY, aY.rgb, nY4.a,
       aY.a, inY, flux, uMinDistance2);
+#endif
     if (uVisibility == 1 && (c.r + c.g + c.b) > 0.0)
     {
-      c *= pgiISMVisibility(j, pos.xyz, Y.xyz, nY.xyz);
+      c *= pgiISMVisibility(j, pos.xyz, Y, nY);
     }
     L += c;
   }

@@ -1,9 +1,12 @@
 // Checks of the shared formula header (Shaders/pointgi_formulas.glsl) on the CPU:
 // the spot profile is 1 inside the beam, linear in angle to 0 at the cutoff, 0
 // beyond it; the Lambertian part integrates to the albedo; the normalized lobe
-// reflects no more than its specular albedo.
+// reflects no more than its specular albedo; the octahedral normal encoding of
+// the packed diffuse VPLs round-trips unit vectors to within 1e-6; the diffuse
+// VPL formula with Phi f_Y precomputed equals the general one without a lobe.
 #include "vtkPointGIFormulas.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -72,6 +75,34 @@ int TestPointGIFormulas(int, char*[])
       check(spec <= 0.95 * 1.002, what, spec, 0.95);
       std::printf("view %g deg, shininess %g: reflected fraction %.4f (ks 0.95)\n", viewDeg, n, spec);
     }
+  }
+  // Octahedral encoding: every octant, the poles and the seams.
+  double worst = 0.0;
+  for (int i = 0; i < 2000; ++i)
+  {
+    const float a = 6.2831853f * static_cast<float>(i) / 2000.0f;
+    const float z = -1.0f + 2.0f * static_cast<float>((i * 7919) % 2000) / 1999.0f;
+    const float rxy = std::sqrt(std::max(0.0f, 1.0f - z * z));
+    for (vec3 n : { vec3(rxy * std::cos(a), rxy * std::sin(a), z), vec3(0.0f, 0.0f, 1.0f),
+           vec3(0.0f, 0.0f, -1.0f), vec3(1.0f, 0.0f, 0.0f), vec3(0.0f, -1.0f, 0.0f),
+           normalize(vec3(1.0f, -1.0f, 0.0f)) })
+    {
+      const vec3 back = pgiOctDecode(pgiOctEncode(n));
+      worst = std::max(worst, static_cast<double>(length(back - n)));
+    }
+  }
+  check(worst < 1e-6, "octahedral round trip", worst, 0.0);
+  // Diffuse VPL: Phi * albedo_Y / pi precomputed, against the general formula (ks_Y = 0).
+  {
+    const vec3 X(0.1f, 0.2f, 0.0f), NX(0.0f, 0.0f, 1.0f), V = normalize(vec3(0.2f, 0.1f, 1.0f));
+    const vec3 Y(0.4f, -0.3f, 0.9f), NY = normalize(vec3(-0.2f, 0.3f, -1.0f));
+    const vec3 albX(0.6f, 0.5f, 0.4f), albY(0.3f, 0.7f, 0.2f), flux(2.0f, 1.5f, 1.0f);
+    const vec3 general = pgiVPLRadiance(X, NX, V, albX, 0.0f, 1.0f, Y, NY, albY, 0.0f, 1.0f,
+      normalize(vec3(0.0f, 1.0f, 1.0f)), flux, 0.01f);
+    const vec3 diffuse = pgiDiffuseVPLRadiance(X, NX, V, albX, 0.0f, 1.0f, Y, NY,
+      flux * pgiBRDF(albY, 0.0f, 1.0f, NY, NY, NY), 0.01f);
+    const double rel = length(general - diffuse) / std::max(1e-30f, length(general));
+    check(length(general) > 0.0f && rel < 1e-6, "diffuse VPL formula", rel, 0.0);
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
