@@ -20,21 +20,10 @@ void main()
   ivec2 p = ivec2(gl_FragCoord.xy);
   if (uMode == 0)
   {
-    float sum = 0.0;
-    float n = 0.0;
-    for (int j = 0; j < 2; ++j)
-    {
-      for (int i = 0; i < 2; ++i)
-      {
-        float v = texelFetch(uFine, 2 * p + ivec2(i, j), 0).r;
-        if (v > 0.0)
-        {
-          sum = max(sum, v);
-          n = 1.0;
-        }
-      }
-    }
-    outDistance = vec4(n > 0.0 ? sum / n : 0.0, 0.0, 0.0, 1.0);
+    // The 2 x 2 children in one gather at the corner they share; distances are
+    // > 0 where a splat is and 0 elsewhere (never negative before the push).
+    vec4 v = textureGather(uFine, vec2(2 * p + 1) / vec2(textureSize(uFine, 0)), 0);
+    outDistance = vec4(max(max(max(v.x, v.y), max(v.z, v.w)), 0.0), 0.0, 0.0, 1.0);
   }
   else
   {
