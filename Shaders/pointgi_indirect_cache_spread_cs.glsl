@@ -47,14 +47,16 @@ void main()
   {
     return;
   }
-  vec4 f = texelFetch(uFiltered, p, 0);
+  // The pixel's depth first: most points that fail are hidden behind another
+  // surface, and need no other fetch.
   vec4 q = texelFetch(uPosition, p, 0);
-  if (f.a < 0.5 || q.a <= 0.0)
+  float depth = dot(c - uEye, uViewDir);
+  if (q.a <= 0.0 || abs(depth - q.a) > uDepthTolerance * q.a)
   {
     return;
   }
-  float depth = dot(c - uEye, uViewDir);
-  if (abs(depth - q.a) > uDepthTolerance * q.a)
+  vec4 f = texelFetch(uFiltered, p, 0);
+  if (f.a < 0.5)
   {
     return;
   }
