@@ -5,6 +5,7 @@ set(POINTGI_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data")
 set(POINTGI_TEST_TEMP_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${POINTGI_TEST_TEMP_DIR}")
 
+add_subdirectory(Image)
 add_subdirectory(Cxx)
 add_subdirectory(CLI)
 add_subdirectory(Stress)

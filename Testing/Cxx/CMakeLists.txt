@@ -1,6 +1,8 @@
 # VTK-style C++ tests: int TestXxx(int argc, char* argv[]) in TestXxx.cxx, one
-# driver executable, vtkRegressionTestImage against Data/Baseline/TestXxx.png.
-# A missing or failing image is written to build/Testing/Temporary/.
+# driver executable; image tests compare the window with Data/Baseline/TestXxx.png
+# through PointGIRegressionTestImage (Testing/Image: means, tile means and
+# relative RMSE, strict enough to see a 10% change). The test image is written
+# to build/Testing/Temporary/.
 set(image_tests
   TestPointGICornellDirect
   TestPointGIComposite)
@@ -33,6 +35,7 @@ create_test_sourcelist(driver_sources PointGICxxTests.cxx ${test_sources})
 add_executable(PointGICxxTests ${driver_sources})
 target_link_libraries(PointGICxxTests PRIVATE
   PointGI::Rendering
+  PointGITestImage
   VTK::CommonCore
   VTK::FiltersSources
   VTK::RenderingCore

@@ -12,7 +12,7 @@
 #include "vtkPointGISceneSource.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
+#include "PointGIRegressionTest.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTextActor.h"
@@ -86,7 +86,7 @@ int TestPointGIComposite(int argc, char* argv[])
     std::cerr << "the GI stages did not run\n";
     return EXIT_FAILURE;
   }
-  int ret = vtkRegressionTestImage(win);
+  const int ret = PointGIRegressionTestImage(win, argc, argv);
   gi->ReleaseGraphicsResources(win);
-  return ret == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return ret;
 }

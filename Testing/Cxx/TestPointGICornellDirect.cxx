@@ -7,7 +7,7 @@
 #include "vtkPointGIPass.h"
 #include "vtkPointGISceneSource.h"
 #include "vtkPolyDataMapper.h"
-#include "vtkRegressionTestImage.h"
+#include "PointGIRegressionTest.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
@@ -24,7 +24,7 @@ int TestPointGICornellDirect(int argc, char* argv[])
     std::cerr << "the GI stages did not run\n";
     return EXIT_FAILURE;
   }
-  int ret = vtkRegressionTestImage(win);
+  const int ret = PointGIRegressionTestImage(win, argc, argv);
   gi->ReleaseGraphicsResources(win);
-  return ret == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return ret;
 }

@@ -12,7 +12,7 @@
 #include "vtkPointGIPass.h"
 #include "vtkPointGISceneSource.h"
 #include "vtkPolyDataMapper.h"
-#include "vtkRegressionTestImage.h"
+#include "PointGIRegressionTest.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
@@ -75,7 +75,7 @@ int TestPointGICornellGI(int argc, char* argv[])
     std::cerr << "the ceiling receives no indirect light\n";
     return EXIT_FAILURE;
   }
-  int ret = vtkRegressionTestImage(win);
+  const int ret = PointGIRegressionTestImage(win, argc, argv);
   gi->ReleaseGraphicsResources(win);
-  return ret == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return ret;
 }

@@ -43,7 +43,7 @@ endif ()
 
 add_executable(pointgi-lidar-check-image pointgi_lidar_check_image.cxx)
 target_link_libraries(pointgi-lidar-check-image PRIVATE
-  VTK::CommonCore VTK::IOImage VTK::ImagingCore OpenEXR::OpenEXR)
+  PointGITestImage VTK::CommonCore VTK::IOImage VTK::ImagingCore OpenEXR::OpenEXR)
 
 # The render goes through the user's command, ./pointgi render, with this build.
 add_test(NAME PointGI.LiDAR.Render

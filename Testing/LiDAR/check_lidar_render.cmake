@@ -11,7 +11,7 @@ execute_process(
 if (NOT rc EQUAL 0)
   message(FATAL_ERROR "FAILED: ./pointgi render exited with ${rc}")
 endif ()
-execute_process(COMMAND "${CHECK}" "${OUT}.exr" "${OUT}.png" "${BASELINE}" 10 RESULT_VARIABLE rc)
+execute_process(COMMAND "${CHECK}" "${OUT}.exr" "${OUT}.png" "${BASELINE}" RESULT_VARIABLE rc)
 if (NOT rc EQUAL 0)
   message(FATAL_ERROR "FAILED: image check (${rc})")
 endif ()

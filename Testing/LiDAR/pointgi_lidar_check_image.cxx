@@ -1,11 +1,9 @@
 // Checks a LiDAR GI render: the EXR is finite and not black, and the PNG matches
-// the baseline (vtkImageDifference). A missing baseline FAILS (the candidate is
-// left next to the render for review and copying into Testing/Data/Baseline/).
-//   pointgi-lidar-check-image RENDER.exr RENDER.png BASELINE.png [THRESHOLD]
-#include "vtkImageData.h"
-#include "vtkImageDifference.h"
-#include "vtkNew.h"
-#include "vtkPNGReader.h"
+// the baseline (PointGICompareImages, Testing/Image, with its default tolerances).
+// A missing baseline FAILS (the candidate is left next to the render for review
+// and copying into Testing/Data/Baseline/).
+//   pointgi-lidar-check-image RENDER.exr RENDER.png BASELINE.png
+#include "PointGIImageCompare.h"
 
 #include <ImfArray.h>
 #include <ImfRgbaFile.h>
@@ -19,10 +17,9 @@ int main(int argc, char* argv[])
 {
   if (argc < 4)
   {
-    std::fprintf(stderr, "usage: %s RENDER.exr RENDER.png BASELINE.png [THRESHOLD]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s RENDER.exr RENDER.png BASELINE.png\n", argv[0]);
     return 2;
   }
-  const double threshold = argc > 4 ? std::atof(argv[4]) : 10.0;
   long nonFinite = 0, lit = 0, total = 0;
   double sum = 0;
   try
@@ -77,19 +74,18 @@ int main(int argc, char* argv[])
       argv[2]);
     return 1;
   }
-  vtkNew<vtkPNGReader> test, base;
-  test->SetFileName(argv[2]);
-  base->SetFileName(argv[3]);
-  vtkNew<vtkImageDifference> diff;
-  diff->SetInputConnection(test->GetOutputPort());
-  diff->SetImageConnection(base->GetOutputPort());
-  diff->Update();
-  const double error = diff->GetThresholdedError();
-  std::printf("baseline: thresholded error %.3f (limit %.3f)\n", error, threshold);
-  if (!(error <= threshold))
+  PointGITestImage test, base;
+  std::string error;
+  if (!PointGIReadImage(argv[2], test, error) || !PointGIReadImage(argv[3], base, error))
   {
-    std::fprintf(stderr, "FAILED: '%s' differs from the baseline '%s' (error %.3f > %.3f)\n",
-      argv[2], argv[3], error, threshold);
+    std::fprintf(stderr, "FAILED: %s\n", error.c_str());
+    return 1;
+  }
+  const PointGIImageComparison cmp = PointGICompareImages(test, base, PointGIImageTolerance());
+  std::printf("against the baseline %s:\n%s", argv[3], cmp.Report.c_str());
+  if (!cmp.Pass)
+  {
+    std::fprintf(stderr, "FAILED: '%s' differs from the baseline '%s'\n", argv[2], argv[3]);
     return 1;
   }
   return 0;

@@ -11,13 +11,13 @@ the rendered image is written as the new baseline and the comparison passes;
 look at it before committing it. A missing baseline is a failure (the image is
 left in the temp dir).
 
-Image comparison: vtkImageDifference (VTK's regression metric: per-pixel colour
-difference, searched over 1-pixel shifts, with per-pixel differences below
-Threshold 16 (of 255) ignored); the test passes when GetThresholdedError() <=
-IMAGE_THRESHOLD = 10, the classic default of vtkRegressionTestImage. Measured
-here: 0.0 for a re-run on the same machine (llvmpipe is deterministic), about
-68 for the same view at exposure 1 instead of 1.5 and 10 W/sr instead of 14
-(i.e. a 2x dimmer image fails clearly).
+Image comparison: the project's own (Testing/Image/PointGIImageCompare.h, through
+the pointgi-image-compare tool next to pointgi-render): per-channel means within
+1.5%, the means of 4 x 4 tiles within 4%, relative RMSE under 0.02. VTK 9.2's
+vtkImageDifference ignores per-channel differences under its threshold, so it
+passed an image 15% too dark; this comparison fails for an image 10% darker or
+brighter, mirrored, or with a bounce fewer (the mutation tests check it). On
+llvmpipe a re-run gives the identical image.
 """
 import argparse
 import os
@@ -27,11 +27,9 @@ import numpy as np
 
 from paraview import servermanager
 import paraview.simple as pvs
-from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
-from vtkmodules.vtkImagingCore import vtkImageDifference
+from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
-IMAGE_THRESHOLD = 10.0
 SIZE = [200, 150]
 
 # The Cornell scene of vtkPointGISceneSource (Rendering/vtkPointGISceneSource.h).
@@ -170,42 +168,39 @@ def check_lit(img, what, min_fraction=0.15, min_mean=8.0):
           % (what, frac, min_fraction, mean, min_mean))
 
 
+def image_compare_tool(args):
+    """The pointgi-image-compare executable: $POINTGI_IMAGE_COMPARE, else the build's bin/."""
+    exe = os.environ.get("POINTGI_IMAGE_COMPARE", "")
+    if exe:
+        return exe
+    d = os.path.dirname(os.path.abspath(args.plugin))
+    while d and d != os.path.dirname(d):
+        cand = os.path.join(d, "bin", "pointgi-image-compare")
+        if os.path.exists(cand):
+            return cand
+        d = os.path.dirname(d)
+    fail("pointgi-image-compare not found (set POINTGI_IMAGE_COMPARE)")
+
+
 def compare_baseline(args, image_path, name):
-    """Compare image_path with <baseline-dir>/<name>.png (see module doc)."""
+    """Compare image_path with <baseline-dir>/<name>.png (see module doc); True when it matches."""
+    import shutil
+    import subprocess
     baseline = os.path.join(args.baseline_dir, name + ".png")
-    if not args.update_baselines and not os.path.exists(baseline):
-        check(False, "baseline %s exists (rendered image: %s; rerun with "
-              "POINTGI_UPDATE_BASELINES=1 to create it)" % (baseline, image_path))
-        return float("inf")
     if args.update_baselines:
         os.makedirs(args.baseline_dir, exist_ok=True)
-        r = vtkPNGReader()
-        r.SetFileName(image_path)
-        r.Update()
-        w = vtkPNGWriter()
-        w.SetFileName(baseline)
-        w.SetInputConnection(r.GetOutputPort())
-        w.Write()
+        shutil.copyfile(image_path, baseline)
         print("WARNING: wrote baseline %s (look at it before committing)" % baseline)
-        return 0.0
-    ra = vtkPNGReader()
-    ra.SetFileName(image_path)
-    rb = vtkPNGReader()
-    rb.SetFileName(baseline)
-    diff = vtkImageDifference()
-    diff.SetInputConnection(ra.GetOutputPort())
-    diff.SetImageConnection(rb.GetOutputPort())
-    diff.SetThreshold(16)
-    diff.Update()
-    err = diff.GetThresholdedError()
-    print("%s: thresholded error %.4f against %s (max %.2f)" % (name, err, baseline, IMAGE_THRESHOLD))
-    if err > IMAGE_THRESHOLD and args.temp_dir:
-        w = vtkPNGWriter()
-        w.SetFileName(os.path.join(args.temp_dir, name + ".diff.png"))
-        w.SetInputConnection(diff.GetOutputPort())
-        w.Write()
-    check(err <= IMAGE_THRESHOLD, "%s matches its baseline" % name)
-    return err
+        return True
+    if not os.path.exists(baseline):
+        check(False, "baseline %s exists (rendered image: %s; rerun with "
+              "POINTGI_UPDATE_BASELINES=1 to create it)" % (baseline, image_path))
+        return False
+    r = subprocess.run([image_compare_tool(args), image_path, baseline],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    print(r.stdout.rstrip())
+    check(r.returncode == 0, "%s matches its baseline %s" % (name, baseline))
+    return r.returncode == 0
 
 
 def out_path(args, name):
