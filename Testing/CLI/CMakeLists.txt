@@ -128,3 +128,68 @@ if (Python3_Interpreter_FOUND)
   set_tests_properties(PointGI.CLI.DefaultsMatchParaView PROPERTIES LABELS "cli"
     FAIL_REGULAR_EXPRESSION "FAILED")
 endif ()
+
+# pointgi-prepare on its own (issue 15). PointGIPrepareTest deletes the output,
+# runs pointgi-prepare and checks what it wrote (TestPointGIPrepare.cxx): a
+# Normals array of unit vectors, a radius array of positive finite values about
+# a point spacing, an albedo array when --albedo-from is given. The LAZ case
+# needs the venv Python with laspy + lazrs: without it the test is SKIPPED
+# (exit code 77) and says which dependency is missing.
+add_executable(PointGIPrepareTest TestPointGIPrepare.cxx)
+target_link_libraries(PointGIPrepareTest PRIVATE
+  PointGI::Rendering VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy)
+set(prepare $<TARGET_FILE:pointgi-prepare>)
+set(_prep_tile "${POINTGI_TEST_DATA_DIR}/LiDAR/autzen_trim.laz")
+set(_prep_sdata "${POINTGI_TEST_TEMP_DIR}/stress") # written by PointGI.Stress.CLI.WriteDataFiles
+function (pointgi_prepare_test name python output points)
+  add_test(NAME PointGI.CLI.Prepare.${name}
+    COMMAND PointGIPrepareTest ${prepare} "${python}" "${output}" ${points} ${ARGN})
+  set_tests_properties(PointGI.CLI.Prepare.${name} PROPERTIES LABELS "cli" TIMEOUT 180
+    SKIP_RETURN_CODE 77)
+endfunction ()
+# The LiDAR tile (110000 points, RGB): normals towards +Z (measured smallest
+# n_z 5e-5), albedo from RGB (measured range [0.021, 0.839]), median radius /
+# nearest-neighbour distance 1.95 (band [1, 3]).
+pointgi_prepare_test(LAZ "${POINTGI_LIDAR_PYTHON}" "${tmp}/prepare_autzen.vtk" 110000
+  --albedo --up --radius-band 1 3 -- "${_prep_tile}" --estimate-normals --albedo-from rgb)
+# A Cornell box without normals (vtkPointGISceneSource asked for 5000 points, seed
+# 1, gives 4964): the estimated normals against the generator's, measured 0.867
+# of the points within |cos| >= 0.9 (the rest at the room's edges and the
+# boxes' corners; bound 0.8).
+pointgi_prepare_test(NoNormals - "${tmp}/prepare_nonormals.vtk" 4964
+  --cornell 5000 1 --minfrac 0.8 --radius-band 1 3 -- "${_prep_sdata}/nonormals.vtk" --estimate-normals --orientation none)
+# --radius-scale took effect: twice the default 1.3 doubles the radius over the
+# nearest-neighbour distance (measured median 2.05 at 1.3: band [1, 3] for the
+# default cases, [3, 6] here).
+pointgi_prepare_test(RadiusScale - "${tmp}/prepare_radius_scale.vtk" 4964
+  --radius-band 3 6 -- "${_prep_sdata}/nonormals.vtk" --estimate-normals --radius-scale 2.6)
+set_tests_properties(PointGI.CLI.Prepare.NoNormals PointGI.CLI.Prepare.RadiusScale PROPERTIES
+  FIXTURES_REQUIRED stress_data)
+# Bad input: one clear message, a non-zero exit code, no output written.
+function (pointgi_prepare_bad name rc regex)
+  add_test(NAME PointGI.CLI.Prepare.${name}
+    COMMAND ${CMAKE_COMMAND}
+      "-DCOMMAND=${ARGN}" "-DEXPECT_RC=${rc}" "-DEXPECT_REGEX=${regex}"
+      "-DEXPECT_NO_FILES=${tmp}/prepare_bad.vtk"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake")
+  set_tests_properties(PointGI.CLI.Prepare.${name} PROPERTIES LABELS "cli")
+endfunction ()
+pointgi_prepare_bad(Help 0 "usage: pointgi-prepare INPUT --output.*--albedo-from" ${prepare} --help)
+pointgi_prepare_bad(MissingFile 1 "pointgi-prepare: cannot read '.*no-such-file.laz': no such file"
+  ${prepare} "${tmp}/no-such-file.laz" --output "${tmp}/prepare_bad.vtk")
+pointgi_prepare_bad(BadFlag 2 "pointgi-prepare: unknown option '--bogus' \\(see --help\\)"
+  ${prepare} "${_prep_tile}" --bogus --output "${tmp}/prepare_bad.vtk")
+pointgi_prepare_bad(NoOutput 2 "pointgi-prepare: no --output given" ${prepare} "${_prep_tile}")
+pointgi_prepare_bad(BadAlbedoFrom 2 "unknown --albedo-from 'paint' \\(rgb, intensity, classification\\)"
+  ${prepare} "${_prep_tile}" --albedo-from paint --output "${tmp}/prepare_bad.vtk")
+pointgi_prepare_bad(BadRadiusScale 2 "--radius-scale needs a positive number"
+  ${prepare} "${_prep_tile}" --radius-scale -1 --output "${tmp}/prepare_bad.vtk")
+pointgi_prepare_bad(UnsupportedType 1 "unsupported file type '.xyz'"
+  ${prepare} "${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake.xyz" --output "${tmp}/prepare_bad.vtk")
+pointgi_prepare_bad(AlbedoWithoutRGB 1 "--albedo-from rgb: '.*nonormals.vtk' has no point array 'RGB'"
+  ${prepare} "${_prep_sdata}/nonormals.vtk" --albedo-from rgb --output "${tmp}/prepare_bad.vtk")
+set_tests_properties(PointGI.CLI.Prepare.AlbedoWithoutRGB PROPERTIES FIXTURES_REQUIRED stress_data)
+# The LAS decoder's Python missing: one clear message naming it (needs no venv).
+pointgi_prepare_bad(NoPython 1 "LAS/LAZ input needs the project's Python with laspy, '/nonexistent/python' is missing"
+  ${CMAKE_COMMAND} -E env POINTGI_PYTHON=/nonexistent/python
+  ${prepare} "${_prep_tile}" --output "${tmp}/prepare_bad.vtk")

@@ -90,8 +90,13 @@ pointgi_stress_cli(NaNPoints 0 "dropped [0-9]+ point\\(s\\) with NaN or Inf" "dr
 # at edges (the default: no overhang past the walls' rims to catch the light).
 add_test(NAME PointGI.Stress.CLI.NaNPointsNotBlack
   COMMAND PointGIStressTests TestPointGIStressCheckPNG "${sdata}/nan.png" 20)
+# nan.png comes from PointGI.Stress.CLI.NaNPoints, which deletes it (and nan.exr)
+# before it runs (check_cli.cmake deletes every --out/--hdr/--timings output
+# first): a png left by an earlier run cannot pass. Through the fixture, this
+# check is not run (and counts as failed) when NaNPoints fails.
+set_tests_properties(PointGI.Stress.CLI.NaNPoints PROPERTIES FIXTURES_SETUP stress_nan_png)
 set_tests_properties(PointGI.Stress.CLI.NaNPointsNotBlack PROPERTIES LABELS "stress"
-  DEPENDS PointGI.Stress.CLI.NaNPoints FIXTURES_REQUIRED stress_data)
+  FIXTURES_REQUIRED "stress_data;stress_nan_png")
 pointgi_stress_cli(NoNormals 0 "Estimate normals" "no usable normal" 1
   ${cli} "${sdata}/nonormals.vtk" ${small} --hdr "${sdata}/nonormals.exr")
 pointgi_stress_cli(Triangles 0 "median frame" "WARN|ERR" 0

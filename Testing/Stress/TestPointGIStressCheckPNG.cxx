@@ -5,6 +5,9 @@
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 
@@ -13,6 +16,11 @@ int TestPointGIStressCheckPNG(int argc, char* argv[])
   if (argc < 3)
   {
     std::cerr << "usage: TestPointGIStressCheckPNG FILE.png MIN_LIT\n";
+    return EXIT_FAILURE;
+  }
+  if (!vtksys::SystemTools::FileExists(argv[1], true))
+  {
+    std::cerr << "FAILED: " << argv[1] << " does not exist\n";
     return EXIT_FAILURE;
   }
   vtkNew<vtkPNGReader> r;
