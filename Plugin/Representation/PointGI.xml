@@ -228,6 +228,31 @@
           shadow-map resolution as the view's GI pass holds them (after GIPreset).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="GIPassState"
+                         command="GetGIPassState"
+                         information_only="1"
+                         number_of_elements="8"
+                         default_values="0 0 0 0 0 0 0 0"
+                         panel_visibility="never">
+        <SimpleIntInformationHelper/>
+        <Documentation>
+          Diagnostics (tests): the view's GI pass after its last frame: inserted in the view,
+          last frame ran GI, CacheCameraGBuffer, last frame reused the camera G-buffer,
+          camera-gbuffer stage runs, light-gbuffer stage runs, GI points drawn, TwoSided.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GILastLight"
+                            command="GetGILastLight"
+                            information_only="1"
+                            number_of_elements="9"
+                            default_values="0 0 0 0 0 0 0 0 0"
+                            panel_visibility="never">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>
+          Diagnostics (tests): the spot light of the GI pass's last frame after the light mode:
+          position, focal point, cutoff and beam angles (degrees), intensity (W/sr).
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="GIPreset"
                          label="Preset"
                          command="SetGIPreset"
@@ -562,6 +587,8 @@
           <PropertyGroup label="Point Cloud GI Indirect">
             <Property name="GIPreset"/>
             <Property name="GIAppliedSettings"/>
+            <Property name="GIPassState"/>
+            <Property name="GILastLight"/>
             <Property name="GIBounces"/>
             <Property name="GIBounceThreshold"/>
             <Property name="GIPreviousVPLOnly"/>

@@ -474,6 +474,38 @@ int* vtkPointGIRepresentation::GetGIAppliedSettings()
 }
 
 //----------------------------------------------------------------------------
+int* vtkPointGIRepresentation::GetGIPassState()
+{
+  vtkPointGIPass* p = this->GetGIPass();
+  auto runs = [p](const char* stage) -> int {
+    if (!p)
+    {
+      return 0;
+    }
+    auto it = p->GetStageRuns().find(stage);
+    return it == p->GetStageRuns().end() ? 0 : static_cast<int>(it->second);
+  };
+  const int v[8] = { this->GetGIPassInstalled() ? 1 : 0, p && p->GetLastFrameRanGI() ? 1 : 0,
+    p && p->GetCacheCameraGBuffer() ? 1 : 0, p && p->GetLastFrameReusedCamera() ? 1 : 0,
+    runs("camera-gbuffer"), runs("light-gbuffer"),
+    p ? static_cast<int>(p->GetNumberOfGIPoints()) : 0, p && p->GetTwoSided() ? 1 : 0 };
+  std::copy(v, v + 8, this->GIPassState);
+  return this->GIPassState;
+}
+
+//----------------------------------------------------------------------------
+double* vtkPointGIRepresentation::GetGILastLight()
+{
+  std::fill(this->GILastLight, this->GILastLight + 9, 0.0);
+  if (vtkPointGIPass* p = this->GetGIPass())
+  {
+    p->GetLastLight(this->GILastLight, this->GILastLight + 3, this->GILastLight[6],
+      this->GILastLight[7], this->GILastLight[8]);
+  }
+  return this->GILastLight;
+}
+
+//----------------------------------------------------------------------------
 void vtkPointGIRepresentation::UpdatePropKeys()
 {
   vtkInformation* keys = this->Actor->GetPropertyKeys();

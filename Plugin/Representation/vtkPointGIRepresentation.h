@@ -306,6 +306,24 @@ public:
    */
   int* GetGIAppliedSettings() VTK_SIZEHINT(6);
 
+  /**
+   * The view's GI pass after its last frame, for tests and diagnostics
+   * (information-only property GIPassState): pass inserted in the view (0/1),
+   * last frame ran the GI stages (0/1), the pass's CacheCameraGBuffer (0/1),
+   * last frame reused the camera G-buffer (0/1), runs so far of the
+   * "camera-gbuffer" and "light-gbuffer" stages, GI points drawn in the last
+   * frame, the pass's TwoSided (0/1). All 0 without a pass.
+   */
+  int* GetGIPassState() VTK_SIZEHINT(8);
+
+  /**
+   * The spot light the view's GI pass used in its last frame, after the light
+   * mode (information-only property GILastLight): position (3), focal point
+   * (3), cutoff and beam angles (degrees), intensity (W/sr). All 0 without a
+   * pass.
+   */
+  double* GetGILastLight() VTK_SIZEHINT(9);
+
 protected:
   vtkPointGIRepresentation();
   ~vtkPointGIRepresentation() override;
@@ -352,6 +370,8 @@ protected:
 
   vtkRenderer* AttachedRenderer = nullptr;
   int GIAppliedSettings[6] = { 0, 0, 0, 0, 0, 0 };
+  int GIPassState[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
+  double GILastLight[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
 
   friend struct vtkPointGIRepresentationRegistry;
 

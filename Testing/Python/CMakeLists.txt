@@ -20,7 +20,9 @@ set(_pointgi_py_tests
   TestPointGIViewPasses             # (e) view FXAA and tone mapping toggles
   TestPointGIPreset                 # (f) GIPreset reaches the pass; Cornell Glossy arrays
   TestPointGIBounces                # (g) bounce properties reach the pass
-  TestPointGICaching)               # (h) what a frame skips: light-side and camera G-buffer caches
+  TestPointGICaching                # (h) what a frame skips: light-side and camera G-buffer caches
+  TestPointGILight                  # (i) light colour, shadows, shadow bias, Follow light mode
+  TestPointGISplats)                # (j) radius array, splat scale, geometry-aware filter
 
 if (NOT POINTGI_BASELINE_DIR)
   set(POINTGI_BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")

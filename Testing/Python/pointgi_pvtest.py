@@ -47,8 +47,28 @@ def parse_args():
     if os.environ.get("POINTGI_UPDATE_BASELINES", "") not in ("", "0"):
         args.update_baselines = True
     if args.temp_dir:
-        os.makedirs(args.temp_dir, exist_ok=True)
+        clean_temp_dir(args.temp_dir)
     return args
+
+
+def clean_temp_dir(path):
+    """Create path and remove what an earlier run left in it, so that no check can pass on a
+    stale output. Only a directory with a "Temporary" component (ctest's
+    <build>/Testing/.../Temporary/<test>) is emptied; any other is only created."""
+    path = os.path.abspath(path)
+    os.makedirs(path, exist_ok=True)
+    if "Temporary" not in path.split(os.sep):
+        print("note: %s is not under a Temporary directory; old outputs are kept" % path)
+        return
+    import shutil
+    for name in os.listdir(path):
+        full = os.path.join(path, name)
+        if os.path.isdir(full) and not os.path.islink(full):
+            shutil.rmtree(full)
+        else:
+            os.remove(full)
+    if os.listdir(path):
+        fail("could not empty the temp dir %s" % path)
 
 
 def load_plugin(args, ns):
@@ -206,6 +226,79 @@ def compare_baseline(args, image_path, name):
 def out_path(args, name):
     d = args.temp_dir or os.getcwd()
     return os.path.join(d, name + ".png")
+
+
+def world_to_pixel(view, xyz):
+    """(column, row) of a world point in images from grab (rows bottom first, as VTK's display
+    coordinates)."""
+    ren = view.GetClientSideObject().GetRenderer()
+    ren.SetWorldPoint(xyz[0], xyz[1], xyz[2], 1.0)
+    ren.WorldToDisplay()
+    p = ren.GetDisplayPoint()
+    return int(round(p[0])), int(round(p[1]))
+
+
+def window(img, view, xyz, r=3):
+    """The (2r+1)^2 pixels around the image of world point xyz, as float (n, 3)."""
+    c, rr = world_to_pixel(view, xyz)
+    h, w = img.shape[:2]
+    if not (r <= c < w - r and r <= rr < h - r):
+        fail("world point %s maps to pixel (%d, %d), outside the %dx%d image" % (xyz, c, rr, w, h))
+    return img[rr - r:rr + r + 1, c - r:c + r + 1].reshape(-1, img.shape[2]).astype(float)
+
+
+def srgb_to_linear(a):
+    """8-bit sRGB values to linear [0, 1] (the inverse of the GI pass's sRGB encoding)."""
+    v = np.asarray(a, dtype=float) / 255.0
+    return np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4)
+
+
+def covered_fraction(img, background):
+    """Fraction of pixels whose colour differs from the (uint8 RGB) background colour."""
+    bg = np.array(background, dtype=float).reshape(1, 1, 3)
+    return float((np.abs(img.astype(float) - bg).max(axis=2) > 2).mean())
+
+
+def local_variation(img):
+    """Mean absolute difference between horizontally and vertically adjacent pixels."""
+    a = img.astype(float)
+    return float(0.5 * (np.abs(np.diff(a, axis=0)).mean() + np.abs(np.diff(a, axis=1)).mean()))
+
+
+def pass_state(display):
+    """GIPassState of the view's GI pass after its last frame, as a dict (see PointGI.xml)."""
+    display.UpdatePropertyInformation()
+    v = [int(x) for x in display.GetPropertyValue("GIPassState")]
+    keys = ["installed", "ran_gi", "cache_camera", "reused_camera", "camera_gbuffer_runs",
+            "light_gbuffer_runs", "gi_points", "two_sided"]
+    return dict(zip(keys, v))
+
+
+def last_light(display):
+    """GILastLight: position, focal point, cutoff, beam, intensity of the pass's last frame."""
+    display.UpdatePropertyInformation()
+    return [float(x) for x in display.GetPropertyValue("GILastLight")]
+
+
+class CaptureOutput(object):
+    """Collect what VTK warnings and errors print (vtkOutputWindow) inside a with-block.
+
+    pvpython routes print() through vtkOutputWindow too: print nothing inside the block
+    (it would land in .text); read .text after it."""
+
+    def __enter__(self):
+        from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
+        self._cls = vtkOutputWindow
+        self._orig = vtkOutputWindow.GetInstance()
+        self._win = vtkStringOutputWindow()
+        vtkOutputWindow.SetInstance(self._win)
+        self.text = ""
+        return self
+
+    def __exit__(self, *exc):
+        self.text = self._win.GetOutput()
+        self._cls.SetInstance(self._orig)
+        return False
 
 
 def finish(displays=(), views=(), sources=()):
