@@ -10,6 +10,9 @@ in turn: nothing (the frame only re-composes), the light's intensity
 (light side kept), the exposure (GIExposure: only re-composed). After each, the
 view's image must equal that of a new view showing the same state (a new GI
 pass with nothing cached), and the change must show (brighter, moved, darker).
+GICacheCameraGBuffer gives the same image on or off; that it reaches the pass is read from
+the pass's stage counters (information property GIPassState): after a light-only change
+the camera G-buffer stage ran again with it off, and did not with it on.
 The per-point indirect cache (GICacheIndirectLight) is off in both: by design a
 moved camera shows the light points got in the views they were first seen in,
 within a few percent of a fresh frame (TestPointGIIndirectCache).
@@ -90,4 +93,31 @@ t.check(display.GetProperty("GICacheCameraGBuffer") is not None and display.GICa
 display.GICacheCameraGBuffer = 0
 uncached = t.grab(view, t.out_path(args, "caching_camera_cache_off")).astype(float)
 t.check(abs(uncached - darker).max() == 0, "GICacheCameraGBuffer off gives the same image")
+
+# The same image either way, so the setting is checked where it acts: the pass's stage
+# counters (GIPassState). A light-only change re-renders the light G-buffer; the camera
+# G-buffer stage runs again only with the cache off.
+st0 = t.pass_state(display)
+print("cache off, before the light change:", st0)
+t.check(st0["installed"] == 1 and st0["cache_camera"] == 0, "GICacheCameraGBuffer 0 reaches the pass")
+display.GILightIntensity = 1.5 * I0
+t.grab(view, t.out_path(args, "caching_camera_cache_off_light"))
+st1 = t.pass_state(display)
+print("cache off, after the light change:", st1)
+t.check(st1["light_gbuffer_runs"] > st0["light_gbuffer_runs"], "the light change re-ran the light G-buffer")
+t.check(st1["camera_gbuffer_runs"] > st0["camera_gbuffer_runs"] and st1["reused_camera"] == 0,
+        "cache off: a light-only change re-runs the camera G-buffer (%d -> %d runs)"
+        % (st0["camera_gbuffer_runs"], st1["camera_gbuffer_runs"]))
+display.GICacheCameraGBuffer = 1
+t.grab(view, t.out_path(args, "caching_camera_cache_on"))
+st2 = t.pass_state(display)
+t.check(st2["cache_camera"] == 1, "GICacheCameraGBuffer 1 reaches the pass")
+display.GILightIntensity = 0.75 * I0
+t.grab(view, t.out_path(args, "caching_camera_cache_on_light"))
+st3 = t.pass_state(display)
+print("cache on, before / after a light change:", st2, st3)
+t.check(st3["light_gbuffer_runs"] > st2["light_gbuffer_runs"], "the light change re-ran the light G-buffer")
+t.check(st3["camera_gbuffer_runs"] == st2["camera_gbuffer_runs"] and st3["reused_camera"] == 1,
+        "cache on: a light-only change keeps the camera G-buffer (%d -> %d runs)"
+        % (st2["camera_gbuffer_runs"], st3["camera_gbuffer_runs"]))
 t.finish(displays=[display], views=[view], sources=[src])
