@@ -23,6 +23,11 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 
 set(POINTGI_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Shaders")
 
+# Planted faults for the mutation tests (Rendering/vtkPointGIFaults.h): with this
+# option the environment variable POINTGI_FAULT=name plants a named fault; without
+# the variable nothing changes. The `mutation` tests (Testing/Mutation) need it.
+option(POINTGI_FAULT_INJECTION "Let POINTGI_FAULT plant faults for the mutation tests" ON)
+
 paraview_plugin_scan(
   PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/paraview.plugin"
   PROVIDES_PLUGINS  plugins

@@ -19,6 +19,7 @@ set(classes
 
 # Not wrapped (it includes GLM): C++ only.
 set(private_headers
+  vtkPointGIFaults.h
   vtkPointGIFormulas.h
   vtkPointGIStageState.h)
 
@@ -78,3 +79,7 @@ vtk_module_include(PointGI::Rendering PUBLIC
 vtk_module_link(PointGI::Rendering PUBLIC glm::glm)
 vtk_module_definitions(PointGI::Rendering PRIVATE
   GLM_FORCE_CXX17)
+if (POINTGI_FAULT_INJECTION)
+  # PUBLIC: the tests' CPU view of the formulas (vtkPointGIFormulas.h) sees the faults too.
+  vtk_module_definitions(PointGI::Rendering PUBLIC POINTGI_FAULT_INJECTION)
+endif ()

@@ -6,6 +6,7 @@
 #include "vtkPointGIFrameResources.h"
 #include "vtkPointGIStageState.h"
 #include "vtkShaderProgram.h"
+#include "vtkPointGIFaults.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -40,7 +41,9 @@ void vtkPointGIComposePass::Render(const vtkRenderState*)
     r->CameraGBuffer.Depth->Activate();
     p->SetUniformi("uRadiance", r->Radiance->GetTextureUnit());
     p->SetUniformi("uDepth", r->CameraGBuffer.Depth->GetTextureUnit());
-    p->SetUniformf("uExposure", static_cast<float>(r->Frame.Exposure));
+    // PGI_FAULT_EXPOSURE: a planted fault (vtkPointGIFaults.h).
+    const double exposure = r->Frame.Exposure * (vtkPointGIFaultActive("exposure") ? r->Frame.Exposure : 1.0);
+    p->SetUniformf("uExposure", static_cast<float>(exposure));
     p->SetUniformi("uToneMapping", r->Frame.ToneMapping);
     float origin[2] = { static_cast<float>(o[0]), static_cast<float>(o[1]) };
     p->SetUniform2f("uViewportOrigin", origin);

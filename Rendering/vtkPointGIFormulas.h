@@ -11,6 +11,8 @@
 
 #include <glm/glm.hpp> // vec3, dot, normalize, ... with GLSL semantics
 
+#include "vtkPointGIFaults.h" // PGI_FAULT_* of the formula header
+
 #define PGI_FN inline
 namespace pointgi
 {

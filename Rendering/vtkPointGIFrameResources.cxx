@@ -14,6 +14,7 @@
 #include "vtk_glew.h"
 
 #include "pointgi_formulas.h"
+#include "vtkPointGIFaults.h"
 #include "pointgi_fullscreen_vs.h"
 #include "pointgi_gbuffer_fs.h"
 #include "pointgi_gbuffer_outputs.h"
@@ -293,6 +294,7 @@ vtkShaderProgram* vtkPointGIFrameResources::ReadyProgram(
   {
     header += "#define PGI_DIFFUSE_ONLY\n";
   }
+  header += vtkPointGIFaultShaderDefines();
   header += pointgi_formulas;
   header += "\n";
   header += pointgi_point_buffer;
@@ -324,6 +326,7 @@ unsigned int vtkPointGIFrameResources::ReadyComputeProgram(const char* cs, const
     return it->second;
   }
   std::string src = "#version 450 core\n";
+  src += vtkPointGIFaultShaderDefines();
   src += pointgi_formulas;
   src += "\n";
   src += pointgi_point_buffer;

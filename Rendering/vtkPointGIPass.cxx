@@ -1,3 +1,4 @@
+#include "vtkPointGIFaults.h"
 #include "vtkPointGIPass.h"
 
 #include "vtkActor.h"
@@ -717,7 +718,7 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
     r->Frame.PullPushIterations = this->PullPushIterations;
     r->Frame.ISMBias = this->ISMBias;
     r->Frame.GeometryClamp = this->GeometryClamp;
-    r->Frame.Filter = this->Filter;
+    r->Frame.Filter = this->Filter && !vtkPointGIFaultActive("filter"); // planted fault: off
     r->Frame.Direct = this->DirectLighting;
     r->Frame.IndirectVisibility = this->IndirectVisibility;
     r->Frame.DiffuseOnly = pts->GetMaximumSpecular() <= 0.0 && !this->ForceSpecularPath;
@@ -853,7 +854,10 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   signature.insert(signature.end(), origin, origin + 3);
   signature.insert(signature.end(), r->Spot.Position, r->Spot.Position + 3);
   signature.insert(signature.end(), r->Spot.Direction, r->Spot.Direction + 3);
-  signature.insert(signature.end(), r->Spot.Intensity, r->Spot.Intensity + 3);
+  if (!vtkPointGIFaultActive("cache-key")) // a planted fault (vtkPointGIFaults.h)
+  {
+    signature.insert(signature.end(), r->Spot.Intensity, r->Spot.Intensity + 3);
+  }
   const bool replay = this->CacheLightStages && im.CacheValid && signature == im.CacheSignature;
   this->LastFrameReusedLight = replay;
 
@@ -969,7 +973,8 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
         {
           shade(k > 1);
         }
-        if (k >= this->Bounces)
+        // PGI_FAULT_BOUNCE: a planted fault (vtkPointGIFaults.h) drops the last bounce.
+        if (k >= this->Bounces - (this->Bounces > 1 && vtkPointGIFaultActive("bounce") ? 1 : 0))
         {
           break;
         }

@@ -1,3 +1,4 @@
+#include "vtkPointGIFaults.h"
 #include "vtkPointGIPointBuffer.h"
 
 #include "vtkDataArray.h"
@@ -746,7 +747,9 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     vtkPointData* pd = data->GetPointData();
     vtkIdType n = data->GetNumberOfPoints();
     vtkDataArray* normals = FindNormals(data);
-    vtkDataArray* albedo = in.AlbedoArray.empty() ? nullptr : pd->GetArray(in.AlbedoArray.c_str());
+    vtkDataArray* albedo = in.AlbedoArray.empty() || vtkPointGIFaultActive("albedo") // planted fault
+      ? nullptr
+      : pd->GetArray(in.AlbedoArray.c_str());
     if (albedo && albedo->GetNumberOfComponents() < 3)
     {
       albedo = nullptr;

@@ -67,7 +67,8 @@ PGI_FN float pgiSpecularLobe(vec3 N, vec3 L, vec3 V, float ks, float shininess)
   {
     return 0.0f; // also keeps pow(0, 0) (undefined in GLSL, NaN on some GPUs) out
   }
-  return ks * (shininess + 2.0f) / (2.0f * PGI_PI) * pow(cosR, shininess);
+  // PGI_FAULT_LOBE: a planted fault (Rendering/vtkPointGIFaults.h).
+  return ks * (shininess + (PGI_FAULT_LOBE != 0 ? 1.0f : 2.0f)) / (2.0f * PGI_PI) * pow(cosR, shininess);
 }
 
 // BRDF of a PointGI surface: Lambertian diffuse albedo/pi plus the lobe above.
@@ -94,6 +95,10 @@ PGI_FN vec3 pgiSpotIrradiance(vec3 P, vec3 N, vec3 lightPos, vec3 spotDir, vec3 
   if (cosSurface <= 0.0f)
   {
     return vec3(0.0f);
+  }
+  if (PGI_FAULT_COSINE != 0) // a planted fault (Rendering/vtkPointGIFaults.h)
+  {
+    cosSurface = sqrt(cosSurface);
   }
   float falloff = pgiSpotFalloff(dot(-l, spotDir), beamAngle, cutoffAngle);
   return intensity * (falloff * cosSurface / d2);

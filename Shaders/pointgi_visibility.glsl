@@ -34,6 +34,10 @@ uniform float uISMSlack;           // world units
 
 float pgiShadowVisibility(vec3 P, vec3 N, vec3 lightPos)
 {
+  if (PGI_FAULT_SHADOW_LIT != 0) // a planted fault (Rendering/vtkPointGIFaults.h)
+  {
+    return 1.0;
+  }
   vec4 clip = uLightWorldToClip * vec4(P, 1.0);
   if (clip.w <= 0.0)
   {
@@ -78,6 +82,10 @@ float pgiShadowVisibility(vec3 P, vec3 N, vec3 lightPos)
 
 float pgiISMVisibility(int j, vec3 X, vec3 Y, vec3 nY)
 {
+  if (PGI_FAULT_ISM_LIT != 0) // a planted fault (Rendering/vtkPointGIFaults.h)
+  {
+    return 1.0;
+  }
   vec3 d = X - Y;
   float dist = length(d);
   vec2 m = pgiParaboloidProject(d / dist, nY);

@@ -1,0 +1,65 @@
+/**
+ * @file   vtkPointGIFaults.h
+ * @brief  Planted faults for PointGI's mutation tests (Testing/Mutation).
+ *
+ * A test suite is only as good as the faults it catches. When PointGI is built
+ * with the CMake option POINTGI_FAULT_INJECTION (ON by default, since the
+ * mutation tests of `./pointgi test` need it), the environment variable
+ * POINTGI_FAULT=name[,name...] plants the named faults below in the renderer,
+ * and the `mutation` tests check that the suite fails for each one. Without
+ * the variable (or with the option OFF) nothing changes: every fault flag is 0
+ * and the branches on it fold away.
+ *
+ * C++ reads a fault with vtkPointGIFaultActive("name"); GLSL and the shared
+ * formula header (Shaders/pointgi_formulas.glsl) read PGI_FAULT_<NAME>, 0 or 1,
+ * defined in every shader by vtkPointGIFrameResources and in C++ below.
+ */
+#ifndef vtkPointGIFaults_h
+#define vtkPointGIFaults_h
+
+#include <cstdlib>
+#include <string>
+
+// X(NAME, "name", what it breaks)
+#define PGI_FAULT_LIST(X)                                                                          \
+  X(COSINE, "cosine", "the spot irradiance uses sqrt(cos) of the surface angle instead of cos")   \
+  X(SHADOW_LIT, "shadow-lit", "the shadow-map test always returns lit")                          \
+  X(ISM_LIT, "ism-lit", "the imperfect-shadow-map test always returns visible")                  \
+  X(ALBEDO, "albedo", "the albedo array is ignored (the solid colour is used)")                  \
+  X(EXPOSURE, "exposure", "the exposure is applied twice")                                       \
+  X(BOUNCE, "bounce", "the last of two or more bounces is dropped")                              \
+  X(CACHE_KEY, "cache-key", "the light intensity is left out of the light-side cache key")       \
+  X(FILTER, "filter", "the geometry-aware filter is off whatever the setting")             \
+  X(LOBE, "lobe", "the Phong lobe's normalisation uses n + 1 instead of n + 2")
+
+/// True when POINTGI_FAULT names this fault (read once per process).
+inline bool vtkPointGIFaultActive(const char* name)
+{
+#ifdef POINTGI_FAULT_INJECTION
+  static const std::string list = [] {
+    const char* e = std::getenv("POINTGI_FAULT");
+    return e && *e ? "," + std::string(e) + "," : std::string();
+  }();
+  return !list.empty() && list.find("," + std::string(name) + ",") != std::string::npos;
+#else
+  (void)name;
+  return false;
+#endif
+}
+
+/// "#define PGI_FAULT_<NAME> 0|1" for every fault, for the shaders.
+inline std::string vtkPointGIFaultShaderDefines()
+{
+  std::string s;
+#define PGI_FAULT_DEFINE(NAME, name, what)                                                         \
+  s += std::string("#define PGI_FAULT_" #NAME " ") + (vtkPointGIFaultActive(name) ? "1\n" : "0\n");
+  PGI_FAULT_LIST(PGI_FAULT_DEFINE)
+#undef PGI_FAULT_DEFINE
+  return s;
+}
+
+// The C++ view of the flags, for the shared formula header.
+#define PGI_FAULT_COSINE (vtkPointGIFaultActive("cosine") ? 1 : 0)
+#define PGI_FAULT_LOBE (vtkPointGIFaultActive("lobe") ? 1 : 0)
+
+#endif

@@ -1,0 +1,121 @@
+# Tests of the tests (label `mutation`; `./pointgi test-mutations` runs them and
+# counts): each plants one fault, a wrong baseline or a bug in the renderer
+# (POINTGI_FAULT, Rendering/vtkPointGIFaults.h), runs one test of the suite and
+# passes only when that test fails on the expected assertion.
+set(_mut_tmp "${POINTGI_TEST_TEMP_DIR}/mutation")
+set(_cxx $<TARGET_FILE:PointGICxxTests>)
+set(_tool $<TARGET_FILE:pointgi-image-compare>)
+set(_base "${POINTGI_BASELINE_DIR}")
+set(_image_fail "FAILED: the image differs from its baseline")
+
+# pointgi_mutation(NAME <name> [FAULT f] [TRANSFORM how BASELINE file] REGEX r COMMAND ...)
+function (pointgi_mutation)
+  cmake_parse_arguments(M "" "NAME;FAULT;TRANSFORM;BASELINE;REGEX;SKIP" "COMMAND" ${ARGN})
+  set(name PointGI.Mutation.${M_NAME})
+  if (M_SKIP)
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: ${M_SKIP}")
+    set_tests_properties(${name} PROPERTIES LABELS "mutation" DISABLED TRUE)
+    message(STATUS "PointGI: ${name} disabled: ${M_SKIP}")
+    return ()
+  endif ()
+  set(extra)
+  if (M_TRANSFORM)
+    get_filename_component(bname "${M_BASELINE}" NAME)
+    set(mutated "${_mut_tmp}/${M_NAME}/${bname}")
+    list(TRANSFORM M_COMMAND REPLACE "MUTATED_DIR" "${_mut_tmp}/${M_NAME}")
+    list(TRANSFORM M_COMMAND REPLACE "MUTATED" "${mutated}")
+    set(extra "-DTRANSFORM=${M_TRANSFORM}" "-DBASELINE=${M_BASELINE}" "-DMUTATED=${mutated}"
+      "-DTOOL=${_tool}")
+  endif ()
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${M_COMMAND}" "-DFAULT=${M_FAULT}" "-DEXPECT_REGEX=${M_REGEX}"
+      ${extra} -P "${CMAKE_CURRENT_SOURCE_DIR}/check_mutation.cmake")
+  set_tests_properties(${name} PROPERTIES LABELS "mutation" TIMEOUT 300)
+endfunction ()
+
+# Baselines planted wrong: 10% darker, 10% brighter, mirrored; and an image with
+# a bounce fewer than its baseline.
+foreach (case IN ITEMS
+    "CornellDirect|TestPointGICornellDirect|TestPointGICornellDirect"
+    "CornellGI-bounces4|TestPointGICornellGI,--bounces,4|TestPointGICornellGI-bounces4"
+    "CornellGI-interleave1|TestPointGICornellGI,--interleave,1|TestPointGICornellGI-interleave1"
+    "Composite|TestPointGIComposite|TestPointGIComposite")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 short)
+  list(GET parts 1 args)
+  list(GET parts 2 bname)
+  string(REPLACE "," ";" args "${args}")
+  foreach (t IN ITEMS "darker10:scale:0.9" "brighter10:scale:1.1" "mirrored:mirror")
+    string(FIND "${t}" ":" colon)
+    string(SUBSTRING "${t}" 0 ${colon} tname)
+    math(EXPR colon "${colon} + 1")
+    string(SUBSTRING "${t}" ${colon} -1 how)
+    pointgi_mutation(NAME baseline-${tname}.${short} TRANSFORM ${how}
+      BASELINE "${_base}/${bname}.png" REGEX "${_image_fail}"
+      COMMAND ${_cxx} ${args} -T "${_mut_tmp}/out" -V MUTATED)
+  endforeach ()
+endforeach ()
+foreach (k IN ITEMS 3 4)
+  math(EXPR fewer "${k} - 1")
+  pointgi_mutation(NAME bounce-fewer-image.CornellGI-bounces${k} REGEX "${_image_fail}"
+    COMMAND ${_cxx} TestPointGICornellGI --bounces ${fewer} -T "${_mut_tmp}/out"
+      -V "${_base}/TestPointGICornellGI-bounces${k}.png")
+endforeach ()
+
+# Faults planted in the renderer (Rendering/vtkPointGIFaults.h), each against a
+# test that must catch it.
+set(_cornell4 TestPointGICornellGI --bounces 4 -T "${_mut_tmp}/out"
+  -V "${_base}/TestPointGICornellGI-bounces4.png")
+set(_direct TestPointGICornellDirect -T "${_mut_tmp}/out" -V "${_base}/TestPointGICornellDirect.png")
+set(_no_faults "POINTGI_FAULT_INJECTION is OFF: the renderer has no planted faults")
+if (POINTGI_FAULT_INJECTION)
+  set(_no_faults "")
+endif ()
+pointgi_mutation(NAME fault-bounce.CornellGI-bounces4 FAULT bounce SKIP "${_no_faults}"
+  REGEX "${_image_fail}" COMMAND ${_cxx} ${_cornell4})
+pointgi_mutation(NAME fault-shadow-lit.CornellDirect FAULT shadow-lit SKIP "${_no_faults}"
+  REGEX "${_image_fail}" COMMAND ${_cxx} ${_direct})
+pointgi_mutation(NAME fault-shadow-lit.AnalyticPlane FAULT shadow-lit SKIP "${_no_faults}"
+  REGEX "umbra" COMMAND ${_cxx} TestPointGIAnalyticPlane)
+pointgi_mutation(NAME fault-cosine.AnalyticPlane FAULT cosine SKIP "${_no_faults}"
+  REGEX "FAIL" COMMAND ${_cxx} TestPointGIAnalyticPlane)
+pointgi_mutation(NAME fault-albedo.CornellDirect FAULT albedo SKIP "${_no_faults}"
+  REGEX "${_image_fail}" COMMAND ${_cxx} ${_direct})
+pointgi_mutation(NAME fault-ism-lit.IndirectShadow FAULT ism-lit SKIP "${_no_faults}"
+  REGEX "ISM visibility: shadowed" COMMAND ${_cxx} TestPointGIIndirectShadow)
+pointgi_mutation(NAME fault-filter.CornellGI-interleave4 FAULT filter SKIP "${_no_faults}"
+  REGEX "${_image_fail}" COMMAND ${_cxx} TestPointGICornellGI --interleave 4 -T "${_mut_tmp}/out"
+    -V "${_base}/TestPointGICornellGI-interleave4.png")
+pointgi_mutation(NAME fault-cache-key.LightCache FAULT cache-key SKIP "${_no_faults}"
+  REGEX "FAIL" COMMAND ${_cxx} TestPointGILightCache)
+pointgi_mutation(NAME fault-lobe.AnalyticPlane FAULT lobe SKIP "${_no_faults}"
+  REGEX "FAIL" COMMAND ${_cxx} TestPointGIAnalyticPlane)
+
+# The ParaView test's baseline and the exposure applied twice (it sets GIExposure 1.5).
+set(_pv_skip "")
+if (NOT POINTGI_PVPYTHON)
+  set(_pv_skip "pvpython not found")
+endif ()
+set(_pv_test "${PROJECT_SOURCE_DIR}/Testing/Python/TestPointGIRepresentationImage.py")
+set(_pv_env ${CMAKE_COMMAND} -E env "PYTHONPATH=${PROJECT_SOURCE_DIR}/Testing/Python"
+  "POINTGI_IMAGE_COMPARE=${_tool}")
+pointgi_mutation(NAME baseline-darker10.RepresentationImage TRANSFORM scale:0.9
+  BASELINE "${_base}/TestPointGIRepresentationImage.png" SKIP "${_pv_skip}"
+  REGEX "FAILED: TestPointGIRepresentationImage matches its baseline"
+  COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_pv_test}" --plugin "$<TARGET_FILE:PointGI>"
+    --baseline-dir MUTATED_DIR --temp-dir "${_mut_tmp}/pv-darker")
+if (NOT _pv_skip)
+  set(_pv_skip "${_no_faults}")
+endif ()
+pointgi_mutation(NAME fault-exposure.RepresentationImage FAULT exposure SKIP "${_pv_skip}"
+  REGEX "FAILED: TestPointGIRepresentationImage matches its baseline"
+  COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_pv_test}" --plugin "$<TARGET_FILE:PointGI>"
+    --baseline-dir "${_base}" --temp-dir "${_mut_tmp}/pv-exposure")
+
+# The LiDAR render check's baseline.
+pointgi_mutation(NAME baseline-darker10.LiDARRender TRANSFORM scale:0.9
+  BASELINE "${_base}/lidar_autzen_rgb.png" REGEX "differs from the baseline"
+  COMMAND ${CMAKE_COMMAND} "-DPOINTGI=${PROJECT_SOURCE_DIR}/pointgi" "-DBUILD=${CMAKE_BINARY_DIR}"
+    "-DTILE=${POINTGI_TEST_DATA_DIR}/LiDAR/autzen_trim.laz" "-DOUT=${_mut_tmp}/lidar_render"
+    "-DCHECK=$<TARGET_FILE:pointgi-lidar-check-image>" -DBASELINE=MUTATED
+    -P "${PROJECT_SOURCE_DIR}/Testing/LiDAR/check_lidar_render.cmake")
