@@ -48,6 +48,8 @@ set_tests_properties(PointGI.Stress.GeoreferencedTranslation-lightvis PROPERTIES
 pointgi_stress_test(BadData TestPointGIStressBadData)
 pointgi_stress_test(Singularities TestPointGIStressSingularities)
 pointgi_stress_test(ExtremeSettings TestPointGIStressExtremeSettings)
+# Two 4096 x 4096 frames and an 8192 x 8192 ISM atlas: about 35 s on an idle llvmpipe.
+set_tests_properties(PointGI.Stress.ExtremeSettings PROPERTIES TIMEOUT 300)
 pointgi_stress_test(Lifetime TestPointGIStressLifetime)
 pointgi_stress_test(MissingCapability TestPointGIStressMissingCapability)
 

@@ -71,6 +71,30 @@ int TestPointGIStressGeoreferenced(int argc, char* argv[])
             << "; another sampling (seed 2) relRMSE " << noise << " (the noise bound)\n";
   POINTGI_STRESS_CHECK(repeat <= 1e-6, "the same frame twice differs");
   const double giBound = std::min(noise, 1e-2);
+  // Lower bounds, so that two black images (relative RMSE 0) fail: every image
+  // has a lit fraction and a mean of at least about half the measured ones
+  // (llvmpipe, 160 x 120: direct lit 0.509, mean 0.245; one bounce lit 0.998,
+  // mean 0.309, the same in every case to 1e-5).
+  const double minLitDirect = 0.25, minMeanDirect = 0.12, minLitGI = 0.5, minMeanGI = 0.15;
+  auto lower = [&](const std::vector<float>& img, bool gi, const std::string& what) {
+    const PointGIStressStats st = PointGIStressImageStats(img);
+    const double lit = img.empty() ? 0.0 : static_cast<double>(st.Lit) / (img.size() / 3);
+    const double minLit = gi ? minLitGI : minLitDirect, minMean = gi ? minMeanGI : minMeanDirect;
+    std::cout << "  " << what << ": lit fraction " << lit << " (at least " << minLit << "), mean "
+              << st.Mean << " (at least " << minMean << ")\n";
+    POINTGI_STRESS_CHECK(lit >= minLit, what << ": too few lit pixels");
+    POINTGI_STRESS_CHECK(st.Mean >= minMean, what << ": too dark");
+  };
+  lower(refDirect, false, "origin direct");
+  lower(refGI, true, "origin GI");
+  // The bounce adds light: the GI image is brighter than the direct one
+  // (measured 1.26 x; at least 1.1 x).
+  {
+    const double ratio = PointGIStressImageStats(refGI).Mean /
+      std::max(PointGIStressImageStats(refDirect).Mean, 1e-300);
+    std::cout << "  origin: GI mean / direct mean " << ratio << " (at least 1.1)\n";
+    POINTGI_STRESS_CHECK(ratio >= 1.1, "the bounce adds no light: GI / direct mean " << ratio);
+  }
 
   std::vector<Case> cases;
   if (mode == "translate")
@@ -98,6 +122,8 @@ int TestPointGIStressGeoreferenced(int argc, char* argv[])
               << " (bound " << giBound << "); lit pixels " << sD.Lit << " / "
               << PointGIStressImageStats(refDirect).Lit << "\n";
     POINTGI_STRESS_CHECK(sD.NonFinite == 0 && sG.NonFinite == 0, c.Name << ": non-finite HDR");
+    lower(direct, false, std::string(c.Name) + " direct");
+    lower(gi, true, std::string(c.Name) + " GI");
     POINTGI_STRESS_CHECK(eD <= 1e-3, c.Name << ": direct image differs, relRMSE " << eD);
     POINTGI_STRESS_CHECK(eG <= giBound, c.Name << ": GI image differs, relRMSE " << eG);
   }
