@@ -147,6 +147,8 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
   if (count > 0 && compute && this->SplatCompute(tiles, res, atlas, 1.01 * diag + 1e-6))
   {
     this->LastUsedCompute = true;
+    // Which path ran, for tests (GetStageRuns(): "ism-compute" against "ism").
+    r->StageRuns["ism-compute"]++;
     count = 0; // done
   }
   vtkShaderProgram* p = count > 0 ? r->ReadyProgram(pointgi_ism_vs, pointgi_ism_fs, pointgi_ism_splat) : nullptr;

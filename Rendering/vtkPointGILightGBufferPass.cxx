@@ -41,5 +41,10 @@ void vtkPointGILightGBufferPass::Render(const vtkRenderState*)
   const vtkIdType drawn = (points + stride - 1) / stride;
   r->RasterizeGBuffer(r->LightGBuffer, r->Spot.LightView, 1, true, importance ? &r->Spot : nullptr,
     LightVisibilityWanted(drawn, res), stride);
+  if (r->LightGBuffer.IdsValid)
+  {
+    // Which path ran, for tests (GetStageRuns(): "light-gbuffer-visibility" against "light-gbuffer").
+    r->StageRuns["light-gbuffer-visibility"]++;
+  }
   r->EndStage(this->GetStageName());
 }

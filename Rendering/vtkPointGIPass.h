@@ -378,7 +378,11 @@ public:
   /// Stage name -> GPU milliseconds of the last frame (CollectTimings on).
   const std::map<std::string, double>& GetLastStageTimes() const;
 
-  /// Stage name -> number of times the stage ran.
+  /// Stage name -> number of times the stage ran. Besides the stages, two
+  /// counters say which path a stage took: "ism-compute" (the ISM stage ran the
+  /// compute-shader splatting, not the raster fallback) and
+  /// "light-gbuffer-visibility" (the light G-buffer ran the visibility-buffer
+  /// path, not quads); tests compare them with "ism" and "light-gbuffer".
   const std::map<std::string, long>& GetStageRuns() const;
 
   /// Number of GI points drawn in the last frame.

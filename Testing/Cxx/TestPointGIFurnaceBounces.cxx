@@ -13,6 +13,7 @@
 // bounces 2..k, minus the previous frame's), so its noise is that of both;
 // it is held to 12% per bounce. Both: the sum within 3% of the geometric series.
 #include "PointGITestUtilities.h"
+#include "PointGIPathCheck.h"
 
 #include "vtkActor.h"
 #include "vtkNew.h"
@@ -86,6 +87,7 @@ int TestPointGIFurnaceBounces(int argc, char* argv[])
       good ? "" : "  <- FAIL");
     ok = ok && good;
   }
+  ok = PointGICheckForcedPaths(gi, "furnace bounces") && ok;
   gi->ReleaseGraphicsResources(win);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

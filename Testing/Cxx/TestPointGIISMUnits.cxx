@@ -11,6 +11,7 @@
 //     left alone); inside each tile's unit disk the fraction of empty (0)
 //     texels is smaller after pull-push than before (holes filled).
 #include "PointGITestUtilities.h"
+#include "PointGIPathCheck.h"
 
 #include "vtkActor.h"
 #include "vtkNew.h"
@@ -200,6 +201,7 @@ int TestPointGIISMUnits(int, char*[])
       ok ? "ok" : "WRONG");
     failures += ok ? 0 : 1;
   }
+  failures += PointGICheckForcedPaths(gi, "ISM units") ? 0 : 1;
   gi->ReleaseGraphicsResources(win);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -14,6 +14,7 @@
 // the ISM visibility, > 0.9 with visibility forced to 1 (by symmetry ~1).
 #include "PointGITestGeometry.h"
 #include "PointGITestUtilities.h"
+#include "PointGIPathCheck.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -128,8 +129,10 @@ int TestPointGIIndirectShadow(int, char*[])
               "px), ratio %.4f (bound > 0.9)\n",
     setupBad, means[0][0], counts[0][0], means[0][1], counts[0][1], ratio[0], ShadowBound,
     means[1][0], counts[1][0], means[1][1], counts[1][1], ratio[1]);
+  const bool paths = PointGICheckForcedPaths(gi, "indirect shadow");
   gi->ReleaseGraphicsResources(win);
   const bool enough = counts[0][0] > 50 && counts[0][1] > 50;
-  return (setupBad == 0 && enough && ratio[0] < ShadowBound && ratio[1] > 0.9) ? EXIT_SUCCESS
-                                                                                : EXIT_FAILURE;
+  return (paths && setupBad == 0 && enough && ratio[0] < ShadowBound && ratio[1] > 0.9)
+    ? EXIT_SUCCESS
+    : EXIT_FAILURE;
 }

@@ -7,6 +7,7 @@
 // margin) are checked: the mean within 2% of L1 and the pixel-to-pixel spread
 // (standard deviation / mean) under 5%.
 #include "PointGITestUtilities.h"
+#include "PointGIPathCheck.h"
 
 #include "vtkActor.h"
 #include "vtkNew.h"
@@ -95,7 +96,8 @@ int TestPointGISphereFurnace(int argc, char* argv[])
         g, phi / intensity, f);
     }
   }
+  const bool paths = PointGICheckForcedPaths(gi, "furnace");
   gi->ReleaseGraphicsResources(win);
-  bool ok = n > 2000 && nonfinite == 0 && std::fabs(mean / L1 - 1) <= 0.02 && sd / mean <= 0.05;
+  bool ok = paths && n > 2000 && nonfinite == 0 && std::fabs(mean / L1 - 1) <= 0.02 && sd / mean <= 0.05;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -15,6 +15,7 @@
 //     (4 rings of equal angular width over [0, cutoff]).
 #include "PointGITestGeometry.h"
 #include "PointGITestUtilities.h"
+#include "PointGIPathCheck.h"
 
 #include "vtkActor.h"
 #include "vtkNew.h"
@@ -154,6 +155,7 @@ int TestPointGIVPLSeeding(int, char*[])
     {
       ++failures;
     }
+    failures += PointGICheckForcedPaths(s.gi, "seeding (CORNELL)") ? 0 : 1;
   }
   {
     const int NV = 1024;
@@ -219,6 +221,7 @@ int TestPointGIVPLSeeding(int, char*[])
         ++failures;
       }
     }
+    failures += PointGICheckForcedPaths(s.gi, "density (PLANE)") ? 0 : 1;
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
