@@ -1,13 +1,27 @@
 // Bounces on the Cornell scene (indirect light only, 256 VPLs):
 //  - per-bounce energy falls monotonically: the image mean each bounce adds
-//    (Bounces = k against k - 1, previous-VPL-only transport) and the flux each
-//    new VPL set carries (GetLastBounceFlux, both transports);
+//    (Bounces = k against k - 1, previous-VPL-only transport, k = 1..8) and the
+//    flux each new VPL set carries (GetLastBounceFlux, both transports);
 //  - the two transports agree: full (direct + previous) against previous-VPL-only
 //    at 3 bounces, within 5% of the mean (their measured difference: about 1%);
 //  - the previous-VPL-only chain shades once per bounce, the full transport twice
 //    in all (stage counters);
-//  - the bounce threshold stops early: with BounceThreshold = 0.5 the frame runs
-//    exactly the bounces whose new set carries at least half the first set's flux.
+//  - the adaptive bounce stop (BounceThreshold), checked without the pass's own
+//    flux readback: the documented rule (vtkPointGIPass.h) stops once the next
+//    set would carry under t x the first set's flux. The expected count comes
+//    from the image alone: a_k, the mean radiance bounce k adds to the
+//    threshold-0 renders above, stands for set k's flux, so a threshold t runs
+//    K bounces where K is the last k with a_j >= t a_1 for every j <= k. The
+//    thresholds are t_1 = 1 and, for K = 2, 3, the geometric midpoints
+//    t_K = sqrt(r_K r_(K+1)) of the measured ratios r_k = a_k / a_1, so that the
+//    answer is K unless the flux ratio of a set and its image ratio differ by
+//    more than the margin (t_1 / r_2, sqrt(r_K / r_(K+1)); required >= 1.25).
+//    Measured: r_2 0.769, r_3 0.339, r_4 0.207, margins 1.30, 1.51, 1.28; the
+//    flux ratios of sets 2-4 (0.633, 0.386, 0.210) differ from the image
+//    ratios by up to 20%, inside those margins. For each:
+//    GetLastBouncesRun() == K, and the HDR image of Bounces = 8 with threshold
+//    t_K equals the threshold-0 image of Bounces = K (relative RMSE < 1e-4;
+//    measured 0) and not those of K - 1 or K + 1 (relative RMSE > 100 x that).
 #include "PointGITestUtilities.h"
 
 #include "vtkActor.h"
@@ -24,9 +38,10 @@
 
 namespace
 {
-double MeanRadiance(vtkPointGIPass* gi, vtkRenderer* ren)
+double MeanRadiance(vtkPointGIPass* gi, vtkRenderer* ren, std::vector<float>* image = nullptr)
 {
-  std::vector<float> hdr;
+  std::vector<float> local;
+  std::vector<float>& hdr = image ? *image : local;
   int w, h;
   if (!gi->ReadHDRImage(ren, hdr, w, h) || hdr.empty())
   {
@@ -67,17 +82,21 @@ int TestPointGICornellBounces(int, char*[])
     ok = ok && c;
   };
 
-  // Per-bounce image energy, previous-VPL-only.
+  // Per-bounce image energy, previous-VPL-only; images[k] = threshold-0 image of k bounces.
   gi->SetPreviousVPLOnly(true);
+  const int MaxBounces = 8;
+  std::vector<std::vector<float>> images(MaxBounces + 1);
+  std::vector<double> increment(MaxBounces + 1, 0.0);
   double previous = 0.0, lastAdded = 1e30, chain3 = 0.0;
   bool falling = true;
-  for (int k = 1; k <= 4; ++k)
+  for (int k = 1; k <= MaxBounces; ++k)
   {
     gi->SetBounces(k);
     const long before = Runs(gi, "indirect-shading");
     win->Render();
-    const double mean = MeanRadiance(gi, ren);
+    const double mean = MeanRadiance(gi, ren, &images[k]);
     const double added = mean - previous;
+    increment[k] = added;
     std::printf("bounce %d adds %.6g (mean %.6g), shading passes %ld\n", k, added, mean,
       Runs(gi, "indirect-shading") - before);
     falling = falling && mean >= 0.0 && added > 0.0 && added < lastAdded;
@@ -121,21 +140,45 @@ int TestPointGICornellBounces(int, char*[])
   expect(std::fabs(full3 / chain3 - 1.0) <= 0.05, "the two transports agree within 5%");
   expect(Runs(gi, "indirect-shading") - before == 2, "full transport: 2 shading passes");
 
-  // The threshold.
+  // The threshold, against the image increments (not the pass's flux readback).
   gi->SetPreviousVPLOnly(true);
-  gi->SetBounces(8);
-  gi->SetBounceThreshold(0.5);
-  win->Render();
-  const std::vector<double>& flux = gi->GetLastBounceFlux();
-  int expected = 1;
-  while (expected < static_cast<int>(flux.size()) && flux[expected] >= 0.5 * flux[0])
+  gi->SetBounces(MaxBounces);
+  for (int K = 1; K <= 3; ++K)
   {
-    ++expected;
+    const double rK = increment[K] / increment[1], rNext = increment[K + 1] / increment[1];
+    // K = 1: t = 1 (no later set carries as much as the first: the first bounce always
+    // runs); margin t / r_2. K > 1: the geometric midpoint, margin sqrt(r_K / r_(K+1)).
+    const double t = K == 1 ? 1.0 : std::sqrt(rK * rNext);
+    const double margin = K == 1 ? t / rNext : std::sqrt(rK / rNext);
+    // Expected count from the rule applied to the image ratios.
+    int expected = 1;
+    while (expected < MaxBounces && increment[expected + 1] >= t * increment[1])
+    {
+      ++expected;
+    }
+    gi->SetBounceThreshold(t);
+    win->Render();
+    std::vector<float> img;
+    MeanRadiance(gi, ren, &img);
+    const int ran = gi->GetLastBouncesRun();
+    const std::vector<double>& flux = gi->GetLastBounceFlux();
+    std::printf("threshold %.4f (image ratios r_%d %.4f, r_%d %.4f; margin x%.3f, need >= 1.25; "
+                "flux ratio of set %d to set 1 %.4f, for information): expected %d bounce(s), "
+                "ran %d\n",
+      t, K, rK, K + 1, rNext, margin, K, flux.size() >= static_cast<size_t>(K) ? flux[K - 1] / flux[0] : -1.0,
+      expected, ran);
+    expect(margin >= 1.25 && expected == K, "the threshold lies well between two image ratios");
+    expect(ran == expected, "GetLastBouncesRun() is the count the image increments give");
+    const double same = PointGIRelRMSE(img, images[expected]);
+    const double fewer = expected > 1 ? PointGIRelRMSE(img, images[expected - 1]) : 1e30;
+    const double more = expected < MaxBounces ? PointGIRelRMSE(img, images[expected + 1]) : 1e30;
+    std::printf("  image against threshold 0: %d bounces rel RMSE %.3g (bound < 1e-4), %d: %.3g, "
+                "%d: %.3g (bound > 1e-2)\n",
+      expected, same, expected - 1, fewer, expected + 1, more);
+    expect(same < 1e-4, "the threshold image equals the image of the expected bounce count");
+    expect(fewer > 1e-2 && more > 1e-2, "and differs from one bounce fewer or more");
   }
-  std::printf("threshold 0.5: %d bounce(s) ran of 8\n", gi->GetLastBouncesRun());
-  expect(gi->GetLastBouncesRun() < 8 && gi->GetLastBouncesRun() == expected &&
-      static_cast<int>(flux.size()) == expected,
-    "the bounce threshold stops where the next set carries under half the first's flux");
+  gi->SetBounceThreshold(0.0);
   gi->ReleaseGraphicsResources(win);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
