@@ -173,7 +173,7 @@ struct vtkPointGIRepresentationRegistry
     {
       why = std::string("the view's camera pass delegates to ") +
         (cam->GetDelegatePass() ? cam->GetDelegatePass()->GetClassName() : "nothing") +
-        " (for example ambient occlusion, a value pass or ray tracing is on)";
+        " (for example a value pass is on)";
     }
     e.Installed = ok;
     if (!ok && !e.Warned)

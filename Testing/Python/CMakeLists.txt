@@ -22,7 +22,8 @@ set(_pointgi_py_tests
   TestPointGIBounces                # (g) bounce properties reach the pass
   TestPointGICaching                # (h) what a frame skips: light-side and camera G-buffer caches
   TestPointGILight                  # (i) light colour, shadows, shadow bias, Follow light mode
-  TestPointGISplats)                # (j) radius array, splat scale, geometry-aware filter
+  TestPointGISplats                 # (j) radius array, splat scale, geometry-aware filter
+  TestPointGIViewModes)             # (k) GI steps aside with a warning (value pass), AO and ray tracing
 
 if (NOT POINTGI_BASELINE_DIR)
   set(POINTGI_BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
