@@ -836,11 +836,14 @@ void vtkPointGIRepresentation::SetGIShadowBias(double bias)
 
 void vtkPointGIRepresentation::SetGIExposure(double e)
 {
-  if (!std::isfinite(e))
+  // A negative exposure used to clamp to 0: a silently black image.
+  if (!std::isfinite(e) || e < 0.0)
   {
+    vtkErrorMacro("GIExposure must be a finite value >= 0; got " << e << ". Keeping "
+                                                                << this->GIExposure);
     return;
   }
-  if (Assign(this->GIExposure, std::max(0.0, std::min(1.0e6, e))))
+  if (Assign(this->GIExposure, std::min(1.0e6, e)))
   {
     this->SettingsChanged();
   }
@@ -876,6 +879,8 @@ void vtkPointGIRepresentation::SetGISplatScale(double s)
 {
   if (!std::isfinite(s) || s <= 0.0)
   {
+    vtkErrorMacro("GISplatScale must be a finite value > 0; got " << s << ". Keeping "
+                                                                 << this->GISplatScale);
     return;
   }
   if (Assign(this->GISplatScale, std::min(100.0, s)))

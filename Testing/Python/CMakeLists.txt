@@ -23,7 +23,8 @@ set(_pointgi_py_tests
   TestPointGICaching                # (h) what a frame skips: light-side and camera G-buffer caches
   TestPointGILight                  # (i) light colour, shadows, shadow bias, Follow light mode
   TestPointGISplats                 # (j) radius array, splat scale, geometry-aware filter
-  TestPointGIViewModes)             # (k) GI steps aside with a warning (value pass), AO and ray tracing
+  TestPointGIViewModes              # (k) GI steps aside with a warning (value pass), AO and ray tracing
+  TestPointGIBadInput)              # (l) empty, NaN/Inf, no normals, polygons, 1e7 offset, bad property values
 
 if (NOT POINTGI_BASELINE_DIR)
   set(POINTGI_BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
