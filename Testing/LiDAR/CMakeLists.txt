@@ -6,21 +6,40 @@ set(_tile "${POINTGI_TEST_DATA_DIR}/LiDAR/autzen_trim.laz")
 set(_tmp "${POINTGI_TEST_TEMP_DIR}/LiDAR")
 file(MAKE_DIRECTORY "${_tmp}")
 
+# A test whose program is missing is still registered: it prints "SKIPPED: <reason>" and
+# ctest reports it as Skipped (SKIP_REGULAR_EXPRESSION); configure warns once per reason.
+function (pointgi_lidar_skipped_test name reason)
+  add_test(NAME ${name} COMMAND "${CMAKE_COMMAND}" -E echo "SKIPPED: ${reason}")
+  set_tests_properties(${name} PROPERTIES LABELS "lidar" SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endfunction ()
+
 find_program(POINTGI_PVPYTHON NAMES pvpython HINTS /usr/bin)
-if (POINTGI_PVPYTHON)
-  foreach (_test IN ITEMS TestLiDARReader TestLiDARGroundNormals)
-    add_test(NAME PointGI.LiDAR.${_test}
-      COMMAND "${POINTGI_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/${_test}.py"
-        --plugin "$<TARGET_FILE:PointGI>" --data "${_tile}" --temp-dir "${_tmp}")
-    set_tests_properties(PointGI.LiDAR.${_test} PROPERTIES
-      LABELS "lidar" TIMEOUT 120
-      FAIL_REGULAR_EXPRESSION "FAILED:;Traceback")
-  endforeach ()
+set(_skip "")
+if (NOT POINTGI_PVPYTHON OR NOT EXISTS "${POINTGI_PVPYTHON}")
+  set(_skip "pvpython not found (POINTGI_PVPYTHON=${POINTGI_PVPYTHON}); install python3-paraview or set POINTGI_PVPYTHON")
+  message(WARNING "PointGI: LiDAR reader tests registered as skipped: ${_skip}")
 endif ()
+foreach (_test IN ITEMS TestLiDARReader TestLiDARGroundNormals)
+  if (_skip)
+    pointgi_lidar_skipped_test(PointGI.LiDAR.${_test} "${_skip}")
+    continue ()
+  endif ()
+  # Each test its own temp dir: the tests empty theirs at start (no stale outputs).
+  add_test(NAME PointGI.LiDAR.${_test}
+    COMMAND "${POINTGI_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/${_test}.py"
+      --plugin "$<TARGET_FILE:PointGI>" --data "${_tile}" --temp-dir "${_tmp}/${_test}")
+  set_tests_properties(PointGI.LiDAR.${_test} PROPERTIES
+    LABELS "lidar" TIMEOUT 120
+    FAIL_REGULAR_EXPRESSION "FAILED:;Traceback")
+endforeach ()
 
 # File > Open in the GUI: the GUI process's reader factory picks our reader.
 find_program(POINTGI_PARAVIEW NAMES paraview HINTS /usr/bin)
-if (POINTGI_PARAVIEW)
+if (NOT POINTGI_PARAVIEW OR NOT EXISTS "${POINTGI_PARAVIEW}")
+  set(_skip "the ParaView GUI executable was not found (POINTGI_PARAVIEW=${POINTGI_PARAVIEW}); install paraview or set POINTGI_PARAVIEW")
+  message(WARNING "PointGI: PointGI.LiDAR.TestLiDARGUIOpen registered as skipped: ${_skip}")
+  pointgi_lidar_skipped_test(PointGI.LiDAR.TestLiDARGUIOpen "${_skip}")
+else ()
   add_test(NAME PointGI.LiDAR.TestLiDARGUIOpen
     COMMAND ${CMAKE_COMMAND} "-DPARAVIEW=${POINTGI_PARAVIEW}"
       "-DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/TestLiDARGUIOpen.py" "-DPLUGIN=$<TARGET_FILE:PointGI>"
@@ -32,7 +51,11 @@ endif ()
 
 # CRS extraction (WKT VLR, GeoTIFF keys, none) in the venv Python that decodes LAS.
 set(_lidar_python "${PROJECT_SOURCE_DIR}/.venv/bin/python")
-if (EXISTS "${_lidar_python}")
+if (NOT EXISTS "${_lidar_python}")
+  set(_skip "the project's venv Python (${_lidar_python}, with laspy) is missing; run ./pointgi setup")
+  message(WARNING "PointGI: PointGI.LiDAR.TestLiDARCRS registered as skipped: ${_skip}")
+  pointgi_lidar_skipped_test(PointGI.LiDAR.TestLiDARCRS "${_skip}")
+else ()
   add_test(NAME PointGI.LiDAR.TestLiDARCRS
     COMMAND "${_lidar_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestLiDARCRS.py"
       --data "${_tile}" --script "${PROJECT_SOURCE_DIR}/Filters/pointgi_las2vtk.py"

@@ -14,7 +14,26 @@ ap.add_argument("--data", required=True)
 ap.add_argument("--script", required=True)
 ap.add_argument("--temp-dir", required=True)
 args = ap.parse_args()
-os.makedirs(args.temp_dir, exist_ok=True)
+
+
+def clean_temp_dir(path):
+    """Create path and empty it (only under a "Temporary" directory: ctest's), so that no
+    check reads a stale output of an earlier run."""
+    import shutil
+    path = os.path.abspath(path)
+    os.makedirs(path, exist_ok=True)
+    if "Temporary" not in path.split(os.sep):
+        print("note: %s is not under a Temporary directory; old outputs are kept" % path)
+        return
+    for name in os.listdir(path):
+        full = os.path.join(path, name)
+        if os.path.isdir(full) and not os.path.islink(full):
+            shutil.rmtree(full)
+        else:
+            os.remove(full)
+
+
+clean_temp_dir(args.temp_dir)
 spec = importlib.util.spec_from_file_location("las2vtk", args.script)
 las2vtk = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(las2vtk)

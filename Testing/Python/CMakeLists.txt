@@ -5,11 +5,15 @@
 # Baselines live in Testing/Data/Baseline/ (absolute paths: pitfall 4). A
 # missing baseline is written by the test on its first run; set
 # POINTGI_UPDATE_BASELINES=1 in the environment to rewrite them.
+# A test that cannot run says so: without pvpython every test below is still registered,
+# as a command that prints "SKIPPED: <reason>" (ctest reports it as Skipped, with the
+# reason in its output), and configure prints the reason once.
 find_program(POINTGI_PVPYTHON NAMES pvpython HINTS /usr/bin
   DOC "pvpython used by PointGI's ParaView tests")
-if (NOT POINTGI_PVPYTHON)
-  message(STATUS "PointGI: pvpython not found; ParaView plugin tests disabled")
-  return ()
+set(_pointgi_py_skip "")
+if (NOT POINTGI_PVPYTHON OR NOT EXISTS "${POINTGI_PVPYTHON}")
+  set(_pointgi_py_skip "pvpython not found (POINTGI_PVPYTHON=${POINTGI_PVPYTHON}); install ParaView's pvpython (Debian: python3-paraview) or set POINTGI_PVPYTHON")
+  message(WARNING "PointGI: the ParaView plugin tests are registered as skipped: ${_pointgi_py_skip}")
 endif ()
 
 set(_pointgi_py_tests
@@ -31,6 +35,13 @@ if (NOT POINTGI_BASELINE_DIR)
 endif ()
 
 foreach (_test IN LISTS _pointgi_py_tests)
+  if (_pointgi_py_skip)
+    add_test(NAME "PointGI.Python.${_test}"
+      COMMAND "${CMAKE_COMMAND}" -E echo "SKIPPED: ${_pointgi_py_skip}")
+    set_tests_properties("PointGI.Python.${_test}" PROPERTIES
+      LABELS "paraview" SKIP_REGULAR_EXPRESSION "SKIPPED:")
+    continue ()
+  endif ()
   add_test(
     NAME    "PointGI.Python.${_test}"
     COMMAND "${POINTGI_PVPYTHON}"
