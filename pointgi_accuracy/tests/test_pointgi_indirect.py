@@ -66,7 +66,10 @@ def test_cornell_indirect_vs_mitsuba(tmp_path, reference, bounces):
           % (bounces, bounces + 2, relmse, MARGIN * m_relmse, mre, MARGIN * m_mre, ratio,
              m_ratio - RATIO_BAND, m_ratio + RATIO_BAND,
              reference.meta["noise"]["depth_%d" % (bounces + 2)]["relmse"]))
-    assert np.isfinite(img).all()
-    assert relmse < MARGIN * m_relmse
-    assert mre < MARGIN * m_mre
-    assert m_ratio - RATIO_BAND <= ratio <= m_ratio + RATIO_BAND
+    checks = {"finite": bool(np.isfinite(img).all()),
+              "relMSE": relmse < MARGIN * m_relmse,
+              "MRE": mre < MARGIN * m_mre,
+              "mean ratio lower bound": ratio >= m_ratio - RATIO_BAND,
+              "mean ratio upper bound": ratio <= m_ratio + RATIO_BAND}
+    failed = [name for name, ok in checks.items() if not ok]
+    assert not failed, "failed: " + ", ".join(failed)
