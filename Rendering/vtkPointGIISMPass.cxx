@@ -103,12 +103,9 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
   r->BeginStage(this->GetStageName());
   const int n = r->Frame.NumberOfVPLs;
   const int tiles = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-  int res = r->Frame.ISMResolution;
-  while (tiles * res > 8192 && res > 8)
-  {
-    res /= 2; // keep the atlas within 8192^2
-  }
-  r->Frame.ISMResolution = res;
+  // The tile as vtkPointGIPass::GetEffectiveISMResolution gives it (already
+  // within the 8192-texel atlas limit); this stage only reads it.
+  const int res = r->Frame.ISMResolution;
   r->ISMTilesPerRow = tiles;
   const int atlas = tiles * res;
   if (r->ISMLevels.empty())

@@ -1123,6 +1123,13 @@ int vtkPointGIPass::GetEffectiveISMResolution() const
   {
     res *= 2;
   }
+  // The atlas stays within 8192^2 texels: the tile shrinks to fit. Every
+  // stage, and a frame replaying the cached light side, reads this one value.
+  const int tiles = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(this->NumberOfVPLs))));
+  while (tiles * res > 8192 && res > 8)
+  {
+    res /= 2;
+  }
   return res;
 }
 

@@ -259,8 +259,10 @@ public:
   //@}
 
   /**
-   * The ISM tile side the current settings give (ISMResolution, or the
-   * automatic choice for it, before the 8192-texel atlas limit).
+   * The ISM tile side the current settings give: ISMResolution, or the
+   * automatic choice for it, halved until the atlas of ceil(sqrt(VPLs)) tiles
+   * per row fits 8192 texels. The ISM stage and a replay of the cached light
+   * side both use this value.
    */
   int GetEffectiveISMResolution() const;
 

@@ -13,6 +13,7 @@ set(plain_tests
   TestPointGIFurnaceBounces
   TestPointGICornellBounces
   TestPointGILightCache
+  TestPointGICacheSweep
   TestPointGIIndirectCache
   TestPointGISkips
   TestPointGIGlossyHighlight
