@@ -14,6 +14,7 @@ target_link_libraries(pointgi-render PRIVATE
   VTK::RenderingFreeType
   VTK::RenderingOpenGL2
   VTK::RenderingUI
+  VTK::nlohmannjson
   OpenEXR::OpenEXR)
 vtk_module_autoinit(
   TARGETS pointgi-render

@@ -39,6 +39,16 @@
 #include <ImfHeader.h>
 #include <ImfOutputFile.h>
 
+#include "vtk_nlohmannjson.h"
+#include VTK_NLOHMANN_JSON(json.hpp)
+
+#include <cerrno>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -60,13 +70,20 @@ stages as they land) or, with --plain, with VTK's ordinary point mapper.
 Without INPUT, renders a built-in scene (--scene, default cornell).
 
 Input
-  INPUT                      .vtp/.vtu (VTK XML), .vtk (legacy) or .ply; points
-                             are used whatever cells they have. Normals: the
-                             active normals or an array named Normals.
+  INPUT                      .vtp/.vtu (VTK XML), .vtk (legacy), .ply, or .las/.laz
+                             (prepared by pointgi-prepare first); points are used
+                             whatever cells they have. Normals: the active normals
+                             or an array named Normals.
   --scene NAME               built-in scene: cornell | sphere | plane |
                              cornell-glossy (the tall box glossy: Phong lobe)
   --points N                 points of the built-in scene (default 100000)
   --seed S                   sampling seed of the built-in scene (default 1)
+
+Preparation (INPUT goes through pointgi-prepare first when it is .las/.laz or
+one of these is given; see pointgi-prepare --help)
+  --estimate-normals [K]     estimate normals from K nearest neighbours (default 16)
+  --search-radius R  --normals-backend pcl|vtk  --orientation up|none|x,y,z
+  --albedo-from rgb|intensity|classification  --radius-scale S  --no-radius
 
 Image
   --width W  --height H      image size in pixels (default 800 x 600)
@@ -160,6 +177,8 @@ Light transport and display
 struct Options
 {
   std::string Input;
+  std::vector<std::string> Prepare; // pointgi-prepare's flags
+  std::string Self;                 // argv[0], to find pointgi-prepare beside it
   std::string Scene;
   long Points = 100000;
   long Seed = 1;
@@ -265,6 +284,7 @@ bool ParseLong(const std::string& s, long& v)
 Options Parse(int argc, char* argv[])
 {
   Options o = DefaultOptions();
+  o.Self = argc > 0 ? argv[0] : "";
   auto need = [&](int& i, const std::string& flag) -> std::string {
     if (i + 1 >= argc)
     {
@@ -329,6 +349,25 @@ Options Parse(int argc, char* argv[])
     {
       std::cout << kUsage;
       std::exit(0);
+    }
+    else if (a == "--estimate-normals")
+    {
+      o.Prepare.push_back(a);
+      // An optional K: the next argument when it is a whole number.
+      if (i + 1 < argc && *argv[i + 1] && std::string(argv[i + 1]).find_first_not_of("0123456789") == std::string::npos)
+      {
+        o.Prepare.push_back(argv[++i]);
+      }
+    }
+    else if (a == "--search-radius" || a == "--normals-backend" || a == "--orientation" ||
+      a == "--albedo-from" || a == "--radius-scale")
+    {
+      o.Prepare.push_back(a);
+      o.Prepare.push_back(need(i, a));
+    }
+    else if (a == "--no-radius")
+    {
+      o.Prepare.push_back(a);
     }
     else if (a == "--scene")
     {
@@ -603,6 +642,10 @@ Options Parse(int argc, char* argv[])
   {
     throw UsageError{ "give either INPUT or --scene, not both" };
   }
+  if (!o.Prepare.empty() && o.Input.empty())
+  {
+    throw UsageError{ o.Prepare.front() + " needs an INPUT file" };
+  }
   return o;
 }
 
@@ -769,18 +812,69 @@ double Median(std::vector<double> v)
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// The inside of a JSON string for s (quotes, backslashes and control
+// characters escaped; bytes that are not UTF-8 replaced by U+FFFD), through
+// VTK's vendored nlohmann json.
 std::string JsonEscape(const std::string& s)
 {
-  std::string o;
-  for (char c : s)
+  const std::string quoted =
+    nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return quoted.substr(1, quoted.size() - 2);
+}
+
+// Runs pointgi-prepare (beside this executable) on o.Input with o.Prepare into
+// a temporary .vtk; returns its path (removed at exit) or throws.
+std::string Prepare(const Options& o)
+{
+  std::string dir = ".";
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
+  if (n > 0)
   {
-    if (c == '"' || c == '\\')
-    {
-      o += '\\';
-    }
-    o += c;
+    self[n] = '\0';
+    dir = self;
   }
-  return o;
+  else
+  {
+    dir = o.Self;
+  }
+  dir = dir.substr(0, dir.find_last_of('/') == std::string::npos ? 0 : dir.find_last_of('/'));
+  const std::string exe = (dir.empty() ? std::string(".") : dir) + "/pointgi-prepare";
+  const char* tmp = std::getenv("TMPDIR");
+  std::string templ = std::string(tmp && *tmp ? tmp : "/tmp") + "/pointgi-prepared-XXXXXX.vtk";
+  std::vector<char> name(templ.begin(), templ.end());
+  name.push_back('\0');
+  const int fd = mkstemps(name.data(), 4);
+  if (fd < 0)
+  {
+    throw std::runtime_error("cannot create a temporary file in " + templ.substr(0, templ.rfind('/')));
+  }
+  close(fd);
+  static std::string prepared;
+  prepared = name.data();
+  std::atexit([] { std::remove(prepared.c_str()); });
+  std::vector<std::string> args = { exe, o.Input, "--output", prepared };
+  args.insert(args.end(), o.Prepare.begin(), o.Prepare.end());
+  std::vector<char*> argv;
+  for (std::string& a : args)
+  {
+    argv.push_back(&a[0]);
+  }
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
+  {
+    throw std::runtime_error("cannot run " + exe);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  {
+    throw std::runtime_error("pointgi-prepare failed on '" + o.Input + "' (see its message above)");
+  }
+  return prepared;
 }
 
 int Run(const Options& o)
@@ -804,7 +898,10 @@ int Run(const Options& o)
   }
   else
   {
-    data = ReadInput(o.Input);
+    const std::string in = Lower(o.Input);
+    const bool las = in.size() > 4 &&
+      (in.compare(in.size() - 4, 4, ".las") == 0 || in.compare(in.size() - 4, 4, ".laz") == 0);
+    data = ReadInput(las || !o.Prepare.empty() ? Prepare(o) : o.Input);
   }
   std::string albedoArray = o.AlbedoArray.empty() ? "albedo" : o.AlbedoArray;
   if (!o.AlbedoArray.empty())

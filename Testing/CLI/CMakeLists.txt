@@ -193,3 +193,12 @@ set_tests_properties(PointGI.CLI.Prepare.AlbedoWithoutRGB PROPERTIES FIXTURES_RE
 pointgi_prepare_bad(NoPython 1 "LAS/LAZ input needs the project's Python with laspy, '/nonexistent/python' is missing"
   ${CMAKE_COMMAND} -E env POINTGI_PYTHON=/nonexistent/python
   ${prepare} "${_prep_tile}" --output "${tmp}/prepare_bad.vtk")
+
+# Flags in any order (through the user's command, ./pointgi render), and valid
+# timings JSON for any output path.
+add_test(NAME PointGI.CLI.FlagOrder
+  COMMAND ${CMAKE_COMMAND} "-DPOINTGI=${PROJECT_SOURCE_DIR}/pointgi" "-DBUILD=${CMAKE_BINARY_DIR}"
+    "-DOUT=${tmp}/flag_order" "-DTOOL=$<TARGET_FILE:pointgi-image-compare>"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/check_cli_permutations.cmake")
+set_tests_properties(PointGI.CLI.FlagOrder PROPERTIES LABELS "cli" TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "FAILED:")
