@@ -297,12 +297,13 @@ int TestPointGIAnalyticPlane(int, char*[])
     const Result r = RenderAndCheck(true, 0.0, 0.0, "diffuse");
     std::printf("diffuse: checked %d in beam, %d in falloff band, %d beyond cutoff, %d in umbra; "
                 "worst relative error %.4f%% (in the beam %.4f%%; bounds +-1%%, in the beam "
-                "+-0.1%%); %d failures\n",
-      r.Beam, r.Band, r.Out, r.Umbra, 100 * r.WorstRel, 100 * r.WorstBeam, r.Bad);
+                "+-0.1%%); %d failures%s\n",
+      r.Beam, r.Band, r.Out, r.Umbra, 100 * r.WorstRel, 100 * r.WorstBeam, r.Bad,
+      r.Bad ? "  <- FAIL" : "");
     const bool enough = r.Beam > 1000 && r.Band > 1000 && r.Out > 1000 && r.Umbra > 50;
     if (!enough)
     {
-      std::cerr << "diffuse: too few pixels of some class were checked\n";
+      std::cerr << "diffuse: too few pixels of some class were checked  <- FAIL\n";
     }
     ok = ok && r.Valid && r.Paths && r.Bad == 0 && enough;
   }
@@ -313,13 +314,13 @@ int TestPointGIAnalyticPlane(int, char*[])
     std::printf("glossy (ks %g, n %g): checked %d in beam, %d in falloff band, %d beyond cutoff; "
                 "lobe >= 20%% of the diffuse part on %d pixels (need > 2000), at most %.0f%%; worst "
                 "relative error %.4f%% (in the beam %.4f%%; bounds +-1%%, in the beam +-0.1%%); %d "
-                "failures\n",
+                "failures%s\n",
       ks, n, r.Beam, r.Band, r.Out, r.LobeHeavy, 100 * r.MaxLobeShare, 100 * r.WorstRel,
-      100 * r.WorstBeam, r.Bad);
+      100 * r.WorstBeam, r.Bad, r.Bad ? "  <- FAIL" : "");
     const bool enough = r.Beam > 1000 && r.Band > 1000 && r.Out > 1000 && r.LobeHeavy > 2000;
     if (!enough)
     {
-      std::cerr << "glossy: too few pixels of some class were checked\n";
+      std::cerr << "glossy: too few pixels of some class were checked  <- FAIL\n";
     }
     ok = ok && r.Valid && r.Paths && r.Bad == 0 && enough;
   }
