@@ -8,8 +8,8 @@ grey: R = G = B) and lit where the data is valid.
 
 - empty polydata: renders the background, no GI points, no crash; then the grid again;
 - NaN and Inf coordinates (200 of 10,200 points): the 10,000 valid points render lit as the
-  clean grid does (mean within 5%), and the pass reports the dropped points;
-- no normals: lit (disks facing the viewer);
+  clean grid does (mean within 5%), and the pass warns that it dropped them;
+- no normals: lit (disks facing the viewer), with a warning that says so;
 - triangles (a plane source's quads and triangles, no vertex cells): the points render lit;
 - huge coordinates (the grid moved by 1e7 m in x and y, camera and light with it): the
   image matches the grid at the origin (mean |diff| < 2, a few splat edges differ);
@@ -140,6 +140,7 @@ with t.CaptureOutput() as out:
     dnn = show(nonormal_src)
     nonormal = t.grab(view, t.out_path(args, "bad_no_normals"))
 print("no normals: output: %s" % out.text.strip().replace("\n", " | "))
+t.check("have no usable normal" in out.text, "no normals: a warning says the points have no usable normal")
 t.check_lit(nonormal, "grid without normals", min_fraction=0.3, min_mean=20.0)
 t.check(grey(nonormal), "grid without normals: grey image")
 Hide(nonormal_src, view)
