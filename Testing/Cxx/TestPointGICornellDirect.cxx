@@ -3,6 +3,7 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkNew.h"
+#include "PointGIPathCheck.h"
 #include "PointGITestUtilities.h"
 #include "vtkPointGIPass.h"
 #include "vtkPointGISceneSource.h"
@@ -24,7 +25,9 @@ int TestPointGICornellDirect(int argc, char* argv[])
     std::cerr << "the GI stages did not run\n";
     return EXIT_FAILURE;
   }
+  // The -lightvis variant (POINTGI_LIGHT_GBUFFER=visibility) must have taken that path.
+  const bool path = PointGICheckForcedPaths(gi, "Cornell direct");
   const int ret = PointGIRegressionTestImage(win, argc, argv);
   gi->ReleaseGraphicsResources(win);
-  return ret;
+  return path ? ret : EXIT_FAILURE;
 }
