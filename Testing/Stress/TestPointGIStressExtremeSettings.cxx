@@ -203,13 +203,13 @@ int TestPointGIStressExtremeSettings(int, char*[])
         r.GI->SetInterleave(8);
         r.GI->SetNumberOfVPLs(1);
       },
-      // lit 0.667, mean 0.244; indirect pixels lit 0.0052
+      // lit 0.667, mean 0.244; indirect pixels lit 0.0052 (at interleave 4: 0.023)
       0.33, 0.12,
       [](PointGIStressRig& r, const Frame&, const Frame&, std::ostream& os) {
         const double sh = IndirectShadedFraction(r);
         os << "Interleave " << r.GI->GetInterleave() << ", indirect pixels lit " << sh
-           << " (at most 0.05: 1 of 64 sub-images)";
-        return r.GI->GetInterleave() == 8 && sh <= 0.05;
+           << " (at most 0.012: 1 of 64 sub-images; 0.023 at interleave 4)";
+        return r.GI->GetInterleave() == 8 && sh <= 0.012;
       } },
     // lit 0.998, mean 0.3075; ISM texels filled 27009 of 65536 (none filled by pull-push)
     { "pull-push-0", [](PointGIStressRig& r) { r.GI->SetPullPushIterations(0); }, 0.5, 0.15,
@@ -220,14 +220,17 @@ int TestPointGIStressExtremeSettings(int, char*[])
            << NonZeroTexels(ism) << ", raw " << NonZeroTexels(raw);
         return r.GI->GetPullPushIterations() == 0 && NonZeroTexels(ism) == NonZeroTexels(raw);
       } },
-    // lit 0.998, mean 0.3075; ISM texels filled 65536 of 65536 (raw 27009)
+    // lit 0.998, mean 0.3075; ISM texels filled 65536 of 65536 (raw 27009; 48048 after
+    // the default 2 iterations)
     { "pull-push-8", [](PointGIStressRig& r) { r.GI->SetPullPushIterations(8); }, 0.5, 0.15,
       [](PointGIStressRig& r, const Frame&, const Frame&, std::ostream& os) {
         int w, h, w0, h0;
         std::vector<float> ism = Resource(r, "ism", w, h), raw = Resource(r, "ism-raw", w0, h0);
         os << "PullPushIterations " << r.GI->GetPullPushIterations() << ", filled texels "
            << NonZeroTexels(ism) << ", raw " << NonZeroTexels(raw);
-        return r.GI->GetPullPushIterations() == 8 && NonZeroTexels(ism) > NonZeroTexels(raw);
+        os << " of " << w * h << " (at least 99% filled)";
+        return r.GI->GetPullPushIterations() == 8 && NonZeroTexels(ism) > NonZeroTexels(raw) &&
+          NonZeroTexels(ism) >= 0.99 * w * h;
       } },
     // lit 0.998, mean 0.309; relRMSE to the 512 shadow map 0.043
     { "shadow-map-64", [](PointGIStressRig& r) { r.GI->SetShadowMapResolution(64); }, 0.5, 0.15,
