@@ -20,6 +20,7 @@ set(classes
 # Not wrapped (it includes GLM): C++ only.
 set(private_headers
   vtkPointGIFaults.h
+  vtkPointGISettings.h
   vtkPointGIFormulas.h
   vtkPointGIStageState.h)
 
@@ -72,7 +73,7 @@ endforeach ()
 
 vtk_module_add_module(PointGI::Rendering
   CLASSES ${classes}
-  SOURCES ${sources}
+  SOURCES ${sources} vtkPointGISettings.cxx
   PRIVATE_HEADERS ${private_headers})
 vtk_module_include(PointGI::Rendering PUBLIC
   "$<BUILD_INTERFACE:${POINTGI_SHADER_DIR}>")

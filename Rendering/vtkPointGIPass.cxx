@@ -1,4 +1,5 @@
 #include "vtkPointGIFaults.h"
+#include "vtkPointGISettings.h"
 #include "vtkPointGIPass.h"
 
 #include "vtkActor.h"
@@ -45,6 +46,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 vtkStandardNewMacro(vtkPointGIPass);
 vtkCxxSetObjectMacro(vtkPointGIPass, DelegatePass, vtkRenderPass);
@@ -127,6 +129,12 @@ void Relative(const double p[3], const double origin[3], float out[3])
 vtkPointGIPass::vtkPointGIPass()
   : Impl(new Internals)
 {
+  // Every table setting starts at its default (vtkPointGISettings.h).
+#define PGI_SETTING_DEFAULT(Name, TYPE, ...)                                                         \
+  this->Name = static_cast<PGI_SETTING_CTYPE_##TYPE>(                                                \
+    pointgi::GetSettingInfo(pointgi::SettingId::Name).Default);
+  PGI_SETTINGS(PGI_SETTING_DEFAULT)
+#undef PGI_SETTING_DEFAULT
   this->Impl->Resources->Points = this->Impl->Points;
   for (vtkPointGIStagePass* st : this->Impl->Stages())
   {
@@ -189,17 +197,6 @@ void vtkPointGIPass::SetLightIntensity(double intensity)
 }
 
 //------------------------------------------------------------------------------
-void vtkPointGIPass::SetInterleave(int s)
-{
-  int v = s >= 8 ? 8 : (s >= 4 ? 4 : (s >= 2 ? 2 : 1));
-  if (v != this->Interleave)
-  {
-    this->Interleave = v;
-    this->Modified();
-  }
-}
-
-//------------------------------------------------------------------------------
 // Clamped double settings. Unlike vtkSetClampMacro (which passes NaN through:
 // a NaN shadow bias shadowed every pixel, a NaN cutoff made the image NaN), NaN
 // is rejected with an error and the previous value kept; +-Inf clamps.
@@ -221,12 +218,111 @@ void vtkPointGIPass::SetInterleave(int s)
   }
 POINTGI_SET_CLAMPED(LightCutoffAngle, 0.1, 89.0)
 POINTGI_SET_CLAMPED(LightBeamAngle, 0.0, 89.0)
-POINTGI_SET_CLAMPED(ShadowBias, 0.0, 100.0)
-POINTGI_SET_CLAMPED(BounceThreshold, 0.0, 1.0)
-POINTGI_SET_CLAMPED(ISMBias, 0.0, 1.0)
-POINTGI_SET_CLAMPED(GeometryClamp, 0.0, 1000.0)
-POINTGI_SET_CLAMPED(Exposure, 0.0, 1.0e6)
 #undef POINTGI_SET_CLAMPED
+
+//------------------------------------------------------------------------------
+// The typed setters of the table's numeric settings (booleans use vtkSetMacro):
+// all go through SetSettingValue, which clamps to the table's range and refuses
+// NaN with an error (unlike vtkSetClampMacro, which passes NaN through: a NaN
+// shadow bias shadowed every pixel).
+#define PGI_SETTER_BOOL(Name)
+#define PGI_SETTER_NUMBER(Name, CType)                                                             \
+  void vtkPointGIPass::Set##Name(CType value)                                                      \
+  {                                                                                                \
+    this->SetSettingValue(static_cast<int>(pointgi::SettingId::Name), static_cast<double>(value)); \
+  }
+#define PGI_SETTER_INT(Name) PGI_SETTER_NUMBER(Name, int)
+#define PGI_SETTER_ENUM(Name) PGI_SETTER_NUMBER(Name, int)
+#define PGI_SETTER_BIGINT(Name) PGI_SETTER_NUMBER(Name, vtkIdType)
+#define PGI_SETTER_DOUBLE(Name) PGI_SETTER_NUMBER(Name, double)
+#define PGI_SETTER(Name, TYPE, ...) PGI_SETTER_##TYPE(Name)
+PGI_SETTINGS(PGI_SETTER)
+#undef PGI_SETTER
+#undef PGI_SETTER_NUMBER
+
+//------------------------------------------------------------------------------
+bool vtkPointGIPass::SetSettingValue(int id, double value)
+{
+  const pointgi::SettingId sid = static_cast<pointgi::SettingId>(id);
+  const pointgi::SettingInfo& info = pointgi::GetSettingInfo(sid);
+  if (!pointgi::ValidateSetting(sid, value))
+  {
+    vtkErrorMacro(<< info.Name << " must be a number in [" << info.Min << ", " << info.Max
+                  << "]; got NaN. Keeping " << this->GetSettingValue(id) << ".");
+    return false;
+  }
+  if (sid == pointgi::SettingId::ISMResolution && value > 0.0 && value < 8.0)
+  {
+    value = 8.0; // 0 is automatic; fixed tiles are at least 8 texels
+  }
+  switch (sid)
+  {
+#define PGI_SETTING_ASSIGN(Name, TYPE, ...)                                                          \
+  case pointgi::SettingId::Name:                                                                   \
+    if (this->Name != static_cast<PGI_SETTING_CTYPE_##TYPE>(value))                                \
+    {                                                                                              \
+      this->Name = static_cast<PGI_SETTING_CTYPE_##TYPE>(value);                                   \
+      this->Modified();                                                                            \
+    }                                                                                              \
+    break;
+    PGI_SETTINGS(PGI_SETTING_ASSIGN)
+#undef PGI_SETTING_ASSIGN
+    case pointgi::SettingId::Count:
+      return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+double vtkPointGIPass::GetSettingValue(int id) const
+{
+  switch (static_cast<pointgi::SettingId>(id))
+  {
+#define PGI_SETTING_READ(Name, ...)                                                                  \
+  case pointgi::SettingId::Name:                                                                   \
+    return static_cast<double>(this->Name);
+    PGI_SETTINGS(PGI_SETTING_READ)
+#undef PGI_SETTING_READ
+    case pointgi::SettingId::Count:
+      break;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGIPass::SetSetting(const char* name, double value)
+{
+  pointgi::SettingId id;
+  if (!name || !pointgi::FindSettingInfo(name, &id))
+  {
+    vtkErrorMacro("no setting named '" << (name ? name : "(null)") << "' (see vtkPointGISettings.h)");
+    return false;
+  }
+  return this->SetSettingValue(static_cast<int>(id), value);
+}
+
+//------------------------------------------------------------------------------
+double vtkPointGIPass::GetSetting(const char* name)
+{
+  pointgi::SettingId id;
+  if (!name || !pointgi::FindSettingInfo(name, &id))
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return this->GetSettingValue(static_cast<int>(id));
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::AppendSettings(std::vector<double>& key, unsigned groups) const
+{
+  for (int i = 0; i < pointgi::NumberOfSettings; ++i)
+  {
+    if (pointgi::GetSettingInfo(static_cast<pointgi::SettingId>(i)).Groups & groups)
+    {
+      key.push_back(this->GetSettingValue(i));
+    }
+  }
+}
 
 //------------------------------------------------------------------------------
 const char* vtkPointGIPass::GetToneMappingName(int op)
@@ -824,9 +920,9 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   // the viewport, the points and the splat settings.
   std::vector<double> cameraSignature = { static_cast<double>(im.Points->GetNumberOfBuilds()),
     static_cast<double>(r->ViewportSize[0]), static_cast<double>(r->ViewportSize[1]),
-    f.TwoSided ? 1.0 : 0.0, f.PointSprites ? 1.0 : 0.0, f.ClipSplats ? 1.0 : 0.0,
     im.Points->HasClipPlanes() ? 1.0 : 0.0, static_cast<double>(r->Camera.Orthographic),
     r->Camera.Near };
+  this->AppendSettings(cameraSignature, PGI_CAMERA); // the settings table's camera group
   cameraSignature.insert(cameraSignature.end(), origin, origin + 3);
   cameraSignature.insert(cameraSignature.end(), r->Camera.WorldToClip, r->Camera.WorldToClip + 16);
   cameraSignature.insert(cameraSignature.end(), r->Camera.Eye, r->Camera.Eye + 3);
@@ -843,14 +939,13 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   }
 
   // Everything the light side (light G-buffer, VPL sets, ISMs) depends on.
-  std::vector<double> signature = { static_cast<double>(im.Points->GetNumberOfBuilds()),
-    static_cast<double>(f.ShadowMapResolution), f.ShadowBias, f.Shadows ? 1.0 : 0.0,
-    static_cast<double>(this->Bounces), this->BounceThreshold, this->PreviousVPLOnly ? 1.0 : 0.0,
-    static_cast<double>(f.NumberOfVPLs), static_cast<double>(f.ISMResolution),
-    static_cast<double>(f.PullPushIterations), f.ISMBias, f.GeometryClamp,
-    f.IndirectVisibility ? 1.0 : 0.0, f.MeanSpacing, r->Spot.BeamAngle, r->Spot.CutoffAngle,
-    f.DiffuseOnly ? 1.0 : 0.0, static_cast<double>(f.LightSideStride),
-    static_cast<double>(f.LightGBufferStride), f.ClipSplats ? 1.0 : 0.0 };
+  // Settings: the table's light-side group; then what the frame derived.
+  std::vector<double> signature = { static_cast<double>(im.Points->GetNumberOfBuilds()) };
+  this->AppendSettings(signature, PGI_LIGHT_SIDE);
+  signature.insert(signature.end(),
+    { static_cast<double>(f.ShadowMapResolution), static_cast<double>(f.ISMResolution), f.MeanSpacing,
+      r->Spot.BeamAngle, r->Spot.CutoffAngle, f.DiffuseOnly ? 1.0 : 0.0,
+      static_cast<double>(f.LightSideStride), static_cast<double>(f.LightGBufferStride) });
   signature.insert(signature.end(), origin, origin + 3);
   signature.insert(signature.end(), r->Spot.Position, r->Spot.Position + 3);
   signature.insert(signature.end(), r->Spot.Direction, r->Spot.Direction + 3);
@@ -865,16 +960,14 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   // the light side, the point set and the camera-side settings the filtered
   // indirect light depends on stay the same.
   std::vector<double> indirectSignature = signature;
-  indirectSignature.push_back(static_cast<double>(f.Interleave));
-  indirectSignature.push_back(f.Filter ? 1.0 : 0.0);
+  this->AppendSettings(indirectSignature, PGI_INDIRECT);
   indirectSignature.push_back(static_cast<double>(im.Points->GetNumberOfPoints()));
   // Everything the radiance depends on: a frame that keeps the camera G-buffer
   // and replays the light side with the same shading settings only re-composes
   // (exposure, tone mapping, other props, a window expose).
   std::vector<double> radianceSignature = indirectSignature;
   radianceSignature.insert(radianceSignature.end(), cameraSignature.begin(), cameraSignature.end());
-  radianceSignature.push_back(f.Direct ? 1.0 : 0.0);
-  radianceSignature.push_back(this->CacheIndirectLight ? 1.0 : 0.0);
+  this->AppendSettings(radianceSignature, PGI_SHADING);
   const bool radianceReused =
     cameraReused && replay && im.RadianceValid && radianceSignature == im.RadianceSignature;
   this->LastFrameReusedRadiance = radianceReused;
@@ -1099,17 +1192,6 @@ void vtkPointGIPass::ReleaseGraphicsResources(vtkWindow* w)
 }
 
 //------------------------------------------------------------------------------
-void vtkPointGIPass::SetISMResolution(int r)
-{
-  r = (r <= 0) ? 0 : std::min(512, std::max(8, r));
-  if (r != this->ISMResolution)
-  {
-    this->ISMResolution = r;
-    this->Modified();
-  }
-}
-
-//------------------------------------------------------------------------------
 int vtkPointGIPass::GetEffectiveISMResolution() const
 {
   int want = this->ISMResolution;
@@ -1145,21 +1227,20 @@ void vtkPointGIPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LightCutoffAngle: " << this->LightCutoffAngle << "\n";
   os << indent << "LightBeamAngle: " << this->LightBeamAngle << "\n";
   os << indent << "LightIntensity: " << this->LightIntensity << "\n";
-  os << indent << "Exposure: " << this->Exposure << "\n";
-  os << indent << "ToneMapping: " << GetToneMappingName(this->ToneMapping) << "\n";
-  os << indent << "ShadowMapResolution: " << this->ShadowMapResolution << "\n";
-  os << indent << "Bounces: " << this->Bounces << "\n";
-  os << indent << "NumberOfVPLs: " << this->NumberOfVPLs << "\n";
-  os << indent << "ISMResolution: " << this->ISMResolution << " (effective "
-     << this->GetEffectiveISMResolution() << ")\n";
-  os << indent << "ISMAtlasResolution: " << this->ISMAtlasResolution << "\n";
-  os << indent << "CacheLightStages: " << this->CacheLightStages << "\n";
-  os << indent << "CacheCameraGBuffer: " << this->CacheCameraGBuffer << "\n";
-  os << indent << "CacheIndirectLight: " << this->CacheIndirectLight << "\n";
-  os << indent << "ClipSplatsAtEdges: " << this->ClipSplatsAtEdges << "\n";
-  os << indent << "Interleave: " << this->Interleave << "\n";
-  os << indent << "PullPushIterations: " << this->PullPushIterations << "\n";
-  os << indent << "ISMBias: " << this->ISMBias << "\n";
-  os << indent << "GeometryClamp: " << this->GeometryClamp << "\n";
+  for (int i = 0; i < pointgi::NumberOfSettings; ++i)
+  {
+    const pointgi::SettingId id = static_cast<pointgi::SettingId>(i);
+    const pointgi::SettingInfo& info = pointgi::GetSettingInfo(id);
+    os << indent << info.Name << ": ";
+    if (info.Type == pointgi::SettingType::ENUM)
+    {
+      os << pointgi::GetSettingChoice(id, static_cast<int>(this->GetSettingValue(i))) << "\n";
+    }
+    else
+    {
+      os << this->GetSettingValue(i) << "\n";
+    }
+  }
+  os << indent << "EffectiveISMResolution: " << this->GetEffectiveISMResolution() << "\n";
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";
 }

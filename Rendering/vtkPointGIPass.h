@@ -166,7 +166,7 @@ public:
 
   //@{
   /// Shadow-map (light G-buffer) resolution in texels, [64, 8192]. Default 1024.
-  vtkSetClampMacro(ShadowMapResolution, int, 64, 8192);
+  virtual void SetShadowMapResolution(int value); ///< clamped to its range (vtkPointGISettings.h)
   vtkGetMacro(ShadowMapResolution, int);
   //@}
 
@@ -187,7 +187,7 @@ public:
    * Every bounce costs one ISM + pull-push + redistribution + indirect
    * shading (with PreviousVPLOnly off, the shading runs twice in all).
    */
-  vtkSetClampMacro(Bounces, int, 0, 8);
+  virtual void SetBounces(int value); ///< clamped to its range (vtkPointGISettings.h)
   vtkGetMacro(Bounces, int);
   //@}
 
@@ -227,7 +227,7 @@ public:
    * Interleave^2); with the automatic ISMResolution (the default) the ISM
    * stage cost hardly depends on it: the VPLs share an atlas of fixed size.
    */
-  vtkSetClampMacro(NumberOfVPLs, int, 1, 1024);
+  virtual void SetNumberOfVPLs(int value); ///< clamped to its range (vtkPointGISettings.h)
   vtkGetMacro(NumberOfVPLs, int);
   //@}
 
@@ -254,7 +254,7 @@ public:
    * Side in texels of the ISM atlas the automatic ISMResolution fills,
    * [64, 8192]. Default 1024 (4 MiB of R32F). Ignored when ISMResolution > 0.
    */
-  vtkSetClampMacro(ISMAtlasResolution, int, 64, 8192);
+  virtual void SetISMAtlasResolution(int value); ///< clamped to its range (vtkPointGISettings.h)
   vtkGetMacro(ISMAtlasResolution, int);
   //@}
 
@@ -279,7 +279,7 @@ public:
 
   //@{
   /// Pull-push iterations filling ISM holes, [0, 8]. Default 2 (the paper: 2-3 suffice).
-  vtkSetClampMacro(PullPushIterations, int, 0, 8);
+  virtual void SetPullPushIterations(int value); ///< clamped to its range (vtkPointGISettings.h)
   vtkGetMacro(PullPushIterations, int);
   //@}
 
@@ -350,7 +350,7 @@ public:
    * Tone-mapping operator for the displayed image (the HDR target is never
    * tone-mapped). Default TONEMAP_ACES. All but NONE end with sRGB encoding.
    */
-  vtkSetClampMacro(ToneMapping, int, TONEMAP_CLAMP, TONEMAP_NONE);
+  virtual void SetToneMapping(int value); ///< clamped to [TONEMAP_CLAMP, TONEMAP_NONE]
   vtkGetMacro(ToneMapping, int);
   static const char* GetToneMappingName(int op);
   /// Operator by name ("clamp", "reinhard", "exponential", "aces", "none"); -1 if unknown.
@@ -386,6 +386,19 @@ public:
   /// "light-gbuffer-visibility" (the light G-buffer ran the visibility-buffer
   /// path, not quads); tests compare them with "ism" and "light-gbuffer".
   const std::map<std::string, long>& GetStageRuns() const;
+
+  //@{
+  /**
+   * Any setting of the settings table (vtkPointGISettings.h: every setting
+   * above but the light's, with its default, range and documentation) by its
+   * name, e.g. SetSetting("Bounces", 2): the same as the typed setter (values
+   * clamped to the range; booleans 0/1; enumerations by index). SetSetting
+   * returns false, with an error, for an unknown name or NaN; GetSetting
+   * returns NaN for an unknown name.
+   */
+  bool SetSetting(const char* name, double value);
+  double GetSetting(const char* name);
+  //@}
 
   /// Number of GI points drawn in the last frame.
   vtkIdType GetNumberOfGIPoints() const;
@@ -474,7 +487,7 @@ public:
    * Independently, the light G-buffer draws a subset past two points per
    * shadow-map texel (vtkPointGILightGBufferPass); 0 turns both off.
    */
-  vtkSetClampMacro(LightSidePointBudget, vtkIdType, 0, 1000000000);
+  virtual void SetLightSidePointBudget(vtkIdType value); ///< clamped to its range (vtkPointGISettings.h)
   vtkGetMacro(LightSidePointBudget, vtkIdType);
   //@}
 
@@ -600,6 +613,14 @@ protected:
 
   vtkRenderPass* DelegatePass = nullptr;
 
+  /// The generic setter behind every typed setter of a table setting.
+  bool SetSettingValue(int id, double value);
+  double GetSettingValue(int id) const;
+  /// The values of the settings in the cache-key groups `groups` (PGI_LIGHT_SIDE, ...).
+  void AppendSettings(std::vector<double>& key, unsigned groups) const;
+
+  // The settings of the table (vtkPointGISettings.h), set to their defaults by
+  // the constructor from the table, are the members without an initializer below.
   int LightMode = LIGHT_AUTOMATIC;
   double LightPosition[3] = { 0.0, 0.0, 1.0 };
   double LightFocalPoint[3] = { 0.0, 0.0, 0.0 };
@@ -607,38 +628,38 @@ protected:
   double LightBeamAngle = 35.0;
   double LightIntensity = 3.14159265358979;
   double LightColor[3] = { 1.0, 1.0, 1.0 };
-  bool Shadows = true;
-  bool TwoSided = false;
-  int Bounces = 3;
-  double BounceThreshold = 0.01;
-  bool PreviousVPLOnly = true;
-  bool CacheLightStages = true;
-  bool CacheIndirectLight = true;
+  bool Shadows;
+  bool TwoSided;
+  int Bounces;
+  double BounceThreshold;
+  bool PreviousVPLOnly;
+  bool CacheLightStages;
+  bool CacheIndirectLight;
   int LastIndirectCacheMode = 0;
-  vtkIdType LightSidePointBudget = 1000000;
+  vtkIdType LightSidePointBudget;
   bool ForceSpecularPath = false;
-  bool PointSpriteSplats = true;
-  bool ClipSplatsAtEdges = true;
+  bool PointSpriteSplats;
+  bool ClipSplatsAtEdges;
   bool LastFrameReusedLight = false;
-  bool CacheCameraGBuffer = true;
+  bool CacheCameraGBuffer;
   bool LastFrameReusedCamera = false;
   bool LastFrameReusedRadiance = false;
   int LastBouncesRun = 0;
   std::vector<double> LastBounceFlux;
-  int NumberOfVPLs = 256;
-  int ISMResolution = 0;
-  int ISMAtlasResolution = 1024;
-  int Interleave = 4;
-  int PullPushIterations = 2;
-  double ISMBias = 0.03;
-  double GeometryClamp = 8.0;
-  bool Filter = true;
-  bool DirectLighting = true;
-  bool IndirectVisibility = true;
-  int ShadowMapResolution = 1024;
-  double ShadowBias = 1.5;
-  double Exposure = 1.0;
-  int ToneMapping = TONEMAP_ACES;
+  int NumberOfVPLs;
+  int ISMResolution;
+  int ISMAtlasResolution;
+  int Interleave;
+  int PullPushIterations;
+  double ISMBias;
+  double GeometryClamp;
+  bool Filter;
+  bool DirectLighting;
+  bool IndirectVisibility;
+  int ShadowMapResolution;
+  double ShadowBias;
+  double Exposure;
+  int ToneMapping;
   bool CollectTimings = false;
   bool SimulateMissingCapability = false;
   bool LastFrameRanGI = false;

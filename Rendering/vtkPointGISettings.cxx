@@ -1,0 +1,170 @@
+#include "vtkPointGISettings.h"
+
+#include "vtk_nlohmannjson.h"
+#include VTK_NLOHMANN_JSON(json.hpp)
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+namespace pointgi
+{
+namespace
+{
+const SettingInfo Table[] = {
+#define PGI_SETTING_ROW(Name, Type, Default, Min, Max, Choices, Flag, OffFlag, Property, JSONKey,    \
+  Groups, Doc)                                                                                      \
+  { #Name, SettingType::Type, Default, Min, Max, Choices, Flag, OffFlag, Property, JSONKey, Groups, Doc },
+  PGI_SETTINGS(PGI_SETTING_ROW)
+#undef PGI_SETTING_ROW
+};
+static_assert(sizeof(Table) / sizeof(Table[0]) == NumberOfSettings, "one row per setting");
+
+std::vector<std::string> Split(const char* list)
+{
+  std::vector<std::string> out;
+  std::stringstream ss(list ? list : "");
+  std::string item;
+  while (std::getline(ss, item, ','))
+  {
+    out.push_back(item);
+  }
+  return out;
+}
+
+const char* TypeName(SettingType t)
+{
+  switch (t)
+  {
+    case SettingType::BOOL:
+      return "bool";
+    case SettingType::INT:
+      return "int";
+    case SettingType::BIGINT:
+      return "bigint";
+    case SettingType::DOUBLE:
+      return "double";
+    case SettingType::ENUM:
+      return "enum";
+  }
+  return "?";
+}
+}
+
+const SettingInfo& GetSettingInfo(SettingId id)
+{
+  return Table[static_cast<int>(id)];
+}
+
+const SettingInfo* FindSettingInfo(const std::string& name, SettingId* id)
+{
+  for (int i = 0; i < NumberOfSettings; ++i)
+  {
+    if (name == Table[i].Name)
+    {
+      if (id)
+      {
+        *id = static_cast<SettingId>(i);
+      }
+      return &Table[i];
+    }
+  }
+  return nullptr;
+}
+
+bool ValidateSetting(SettingId id, double& value)
+{
+  const SettingInfo& s = GetSettingInfo(id);
+  if (std::isnan(value))
+  {
+    return false;
+  }
+  double v = std::min(s.Max, std::max(s.Min, value));
+  switch (s.Type)
+  {
+    case SettingType::BOOL:
+      v = value != 0.0 ? 1.0 : 0.0;
+      break;
+    case SettingType::DOUBLE:
+      break;
+    default:
+      v = std::floor(v + 1e-9);
+      break;
+  }
+  if (s.Type == SettingType::INT && *s.Choices)
+  {
+    // Allowed values only: round down to the largest not above v (or the smallest).
+    double best = -1.0, smallest = 1e300;
+    for (const std::string& c : Split(s.Choices))
+    {
+      const double a = std::atof(c.c_str());
+      smallest = std::min(smallest, a);
+      if (a <= v && a > best)
+      {
+        best = a;
+      }
+    }
+    v = best >= 0.0 ? best : smallest;
+  }
+  value = v;
+  return true;
+}
+
+std::string GetSettingChoice(SettingId id, int index)
+{
+  const std::vector<std::string> c = Split(GetSettingInfo(id).Choices);
+  return index >= 0 && index < static_cast<int>(c.size()) ? c[index] : std::string();
+}
+
+int GetSettingChoiceIndex(SettingId id, const std::string& name)
+{
+  const std::vector<std::string> c = Split(GetSettingInfo(id).Choices);
+  for (size_t i = 0; i < c.size(); ++i)
+  {
+    if (c[i] == name)
+    {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+int GetSettingUserChoices(SettingId id)
+{
+  if (id == SettingId::ToneMapping)
+  {
+    return PGI_SETTING_USER_CHOICES_ToneMapping;
+  }
+  return static_cast<int>(Split(GetSettingInfo(id).Choices).size());
+}
+
+std::string GetSettingsTableJSON()
+{
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < NumberOfSettings; ++i)
+  {
+    const SettingInfo& s = Table[i];
+    nlohmann::json r;
+    r["name"] = s.Name;
+    r["type"] = TypeName(s.Type);
+    r["default"] = s.Default;
+    r["min"] = s.Min;
+    r["max"] = s.Max;
+    std::vector<std::string> choices = Split(s.Choices);
+    if (s.Type == SettingType::ENUM)
+    {
+      choices.resize(GetSettingUserChoices(static_cast<SettingId>(i)));
+    }
+    r["choices"] = choices;
+    r["flag"] = s.Flag;
+    r["off_flag"] = s.OffFlag;
+    r["property"] = s.Property;
+    r["json_key"] = s.JSONKey;
+    r["groups"] = s.Groups;
+    r["doc"] = s.Doc;
+    rows.push_back(r);
+  }
+  return rows.dump(1);
+}
+}

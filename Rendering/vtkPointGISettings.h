@@ -1,0 +1,176 @@
+/**
+ * @file   vtkPointGISettings.h
+ * @brief  The one table of vtkPointGIPass's rendering settings.
+ *
+ * Every rendering setting of vtkPointGIPass is one row of PGI_SETTINGS below:
+ * its name (vtkPointGIPass::Set<Name>/Get<Name>), type, default, range, the
+ * command-line flag(s) of pointgi-render, the ParaView property of the "Point
+ * Cloud GI" representation (Plugin/Representation/PointGI.xml), the key in
+ * pointgi-render's timings JSON, what a change invalidates, and its
+ * documentation. From this table come: the pass's defaults (its constructor),
+ * its clamping setters and PrintSelf, its generic GetSetting/SetSetting, the
+ * settings part of its light-side and shading cache keys, pointgi-render's
+ * flags, their --help text, their JSON keys, and `pointgi-render
+ * --settings-json`, against which PointGI.CLI.SettingsTable checks the
+ * ServerManager XML (each property's default and range) and the CLI.
+ *
+ * Lights (mode, position, aim, angles, intensity, colour) are not in the
+ * table yet: they become typed light records.
+ *
+ * Columns of X(Name, TYPE, Default, Min, Max, Choices, Flag, OffFlag, Property, JSONKey, Groups, Doc):
+ * - TYPE: BOOL, INT, BIGINT (vtkIdType), DOUBLE, ENUM (an int indexing Choices).
+ * - Min, Max: the range values are clamped to (a NaN is refused with an error);
+ *   for ENUM the indices 0 .. Max.
+ * - Choices: ENUM names, comma-separated (the first UserChoices are offered to
+ *   users; see PGI_SETTING_USER_CHOICES), or a list of allowed INT values
+ *   ("1,2,4,8": others round down to one of them); "" otherwise.
+ * - Flag: pointgi-render's flag (BOOL: the flag that turns it on); OffFlag: the
+ *   flag that turns a BOOL off; "" when there is none.
+ * - Property: the representation's property, "" when ParaView does not show it.
+ * - Groups: the cache keys a setting is part of, i.e. what a change of it
+ *   recomputes. PGI_LIGHT_SIDE: the light G-buffer, VPL sets and ISMs, and so
+ *   everything downstream; PGI_CAMERA: the camera G-buffer, and the radiance;
+ *   PGI_INDIRECT: each point's cached indirect light (vtkPointGIIndirectCachePass),
+ *   and the radiance; PGI_SHADING: the radiance (direct and indirect shading);
+ *   PGI_DISPLAY: only the displayed image (compose); 0: nothing.
+ */
+#ifndef vtkPointGISettings_h
+#define vtkPointGISettings_h
+
+#include "PointGIRenderingModule.h" // for export macro
+#include "vtkType.h"                // for vtkIdType
+
+#include <string>
+
+#define PGI_LIGHT_SIDE 1u
+#define PGI_CAMERA 2u
+#define PGI_INDIRECT 4u
+#define PGI_SHADING 8u
+#define PGI_DISPLAY 16u
+
+// clang-format off
+#define PGI_SETTINGS(X)                                                                                       \
+  X(Shadows, BOOL, 1, 0, 1, "", "", "--no-shadows", "GIShadows", "shadows", PGI_LIGHT_SIDE,      \
+    "shadows from the shadow map (the light G-buffer)")                                                       \
+  X(ShadowMapResolution, INT, 1024, 64, 8192, "", "--shadow-map-resolution", "", "GIShadowMapResolution",      \
+    "shadow_map_resolution", PGI_LIGHT_SIDE,                                                    \
+    "shadow-map (light G-buffer) side in texels; cost grows with its square")                                \
+  X(ShadowBias, DOUBLE, 1.5, 0, 100, "", "--shadow-bias", "", "GIShadowBias", "shadow_bias", PGI_LIGHT_SIDE,                                                                             \
+    "slope-scaled shadow bias in shadow-map texels: raise against acne, lower against light leaking")        \
+  X(TwoSided, BOOL, 0, 0, 1, "", "--two-sided", "", "", "two_sided", PGI_CAMERA,             \
+    "draw back-facing splats flipped instead of culling them (clouds without consistently oriented normals)") \
+  X(Bounces, INT, 3, 0, 8, "", "--bounces", "", "GIBounces", "bounces_requested", PGI_LIGHT_SIDE,              \
+    "indirect bounces: 0 is direct light only, K the light reflected up to K times")                        \
+  X(BounceThreshold, DOUBLE, 0.01, 0, 1, "", "--bounce-threshold", "", "GIBounceThreshold", "bounce_threshold", PGI_LIGHT_SIDE, "stop bouncing once the next bounce would carry under this fraction of the first's flux") \
+  X(PreviousVPLOnly, BOOL, 1, 0, 1, "", "--previous-vpl-only", "--direct-and-previous", "GIPreviousVPLOnly",   \
+    "previous_vpl_only", PGI_LIGHT_SIDE,                                                                      \
+    "VPLs pass on only their previous VPL's light and every bounce shades the image (off: the paper's "      \
+    "figure 3, 2 shading passes)")                                                                            \
+  X(NumberOfVPLs, INT, 256, 1, 1024, "", "--vpls", "", "GIVPLs", "vpls", PGI_LIGHT_SIDE,                       \
+    "virtual point lights per bounce: smoother indirect light, shading cost grows linearly")                 \
+  X(ISMResolution, INT, 0, 0, 512, "", "--ism-resolution", "", "GIISMResolution", "ism_resolution", PGI_LIGHT_SIDE,                                                                             \
+    "imperfect-shadow-map tile side, 8..512, or 0: automatic, the VPLs share the ISM atlas")                 \
+  X(ISMAtlasResolution, INT, 1024, 64, 8192, "", "--ism-atlas", "", "GIISMAtlasResolution",                   \
+    "ism_atlas_resolution", PGI_LIGHT_SIDE, "ISM atlas side the automatic tile size fills")    \
+  X(Interleave, INT, 4, 1, 8, "1,2,4,8", "--interleave", "", "GIInterleave", "interleave", PGI_INDIRECT,       \
+    "S x S interleaved sub-images, each shaded by 1/S^2 of the VPLs")                                         \
+  X(PullPushIterations, INT, 2, 0, 8, "", "--pull-push", "", "GIPullPush", "pull_push", PGI_LIGHT_SIDE, \
+    "pull-push iterations filling the ISMs' holes")                                                           \
+  X(ISMBias, DOUBLE, 0.03, 0, 1, "", "--ism-bias", "", "GIISMBias", "ism_bias", PGI_LIGHT_SIDE,  \
+    "ISM depth bias relative to the distance: higher, less false self-shadowing and thinner indirect shadows") \
+  X(GeometryClamp, DOUBLE, 8, 0, 1000, "", "--clamp", "", "GIGeometryClamp", "geometry_clamp", PGI_LIGHT_SIDE,                                                                             \
+    "the 1/d^2 term uses at least this many mean point spacings (0: none): no fireflies next to VPLs")      \
+  X(Filter, BOOL, 1, 0, 1, "", "", "--no-filter", "GIFilter", "filter", PGI_INDIRECT,                           \
+    "the geometry-aware filter merging the interleaved sub-images")                                           \
+  X(DirectLighting, BOOL, 1, 0, 1, "", "", "--no-direct", "GIDirect", "direct", PGI_SHADING,                   \
+    "direct light in the output (off: indirect light only)")                                                  \
+  X(IndirectVisibility, BOOL, 1, 0, 1, "", "", "--no-indirect-visibility", "", "indirect_visibility", PGI_LIGHT_SIDE, "ISM visibility for indirect light (off: every VPL visible, for references)") \
+  X(Exposure, DOUBLE, 1, 0, 1e6, "", "--exposure", "", "GIExposure", "exposure", PGI_DISPLAY,                  \
+    "linear multiplier before tone mapping; the HDR values are never changed")                               \
+  X(ToneMapping, ENUM, 3, 0, 4, "clamp,reinhard,exponential,aces,none", "--tone-mapping", "", "GIToneMapping", \
+    "tone_mapping", PGI_DISPLAY,                                                                              \
+    "tone-mapping operator, then sRGB encoding (none: linear values for the view's own tone mapping)")       \
+  X(CacheLightStages, BOOL, 1, 0, 1, "", "", "--no-light-cache", "", "cache_light_stages", 0u,                 \
+    "keep the light side (light G-buffer, VPLs, ISMs) while the light, points and GI settings stand")        \
+  X(CacheCameraGBuffer, BOOL, 1, 0, 1, "", "", "--no-camera-cache", "GICacheCameraGBuffer",                    \
+    "cache_camera_gbuffer", 0u, "keep the camera G-buffer while the camera, viewport, points and splats stand") \
+  X(CacheIndirectLight, BOOL, 1, 0, 1, "", "", "--no-indirect-cache", "GICacheIndirectLight",                  \
+    "cache_indirect_light", PGI_SHADING, "diffuse scenes: each point keeps its filtered indirect light while only the camera moves") \
+  X(LightSidePointBudget, BIGINT, 1000000, 0, 1e9, "", "--light-side-budget", "", "",                          \
+    "light_side_point_budget", PGI_LIGHT_SIDE,                                                                \
+    "ISM and redistribution stages on a stratified subset of at most this many points (0: all)")             \
+  X(PointSpriteSplats, BOOL, 1, 0, 1, "", "", "--quad-splats", "", "point_sprite_splats", PGI_CAMERA,           \
+    "draw small camera G-buffer splats as point sprites (off: every splat a quad)")                          \
+  X(ClipSplatsAtEdges, BOOL, 1, 0, 1, "", "", "--no-edge-clip", "GIClipSplatsAtEdges", "clip_splats_at_edges", PGI_LIGHT_SIDE | PGI_CAMERA, "cut each splat by the planes of the surfaces meeting its own at a sharp edge")
+// clang-format on
+
+/// The C++ type of each TYPE (vtkPointGIPass's members).
+#define PGI_SETTING_CTYPE_BOOL bool
+#define PGI_SETTING_CTYPE_INT int
+#define PGI_SETTING_CTYPE_BIGINT vtkIdType
+#define PGI_SETTING_CTYPE_DOUBLE double
+#define PGI_SETTING_CTYPE_ENUM int
+
+/// How many of ToneMapping's choices users pick from (the last, none, is set by the representation).
+#define PGI_SETTING_USER_CHOICES_ToneMapping 4
+
+namespace pointgi
+{
+enum class SettingType
+{
+  BOOL,
+  INT,
+  BIGINT,
+  DOUBLE,
+  ENUM
+};
+
+enum class SettingId
+{
+#define PGI_SETTING_ID(Name, ...) Name,
+  PGI_SETTINGS(PGI_SETTING_ID)
+#undef PGI_SETTING_ID
+    Count
+};
+constexpr int NumberOfSettings = static_cast<int>(SettingId::Count);
+
+struct SettingInfo
+{
+  const char* Name;
+  SettingType Type;
+  double Default;
+  double Min;
+  double Max;
+  const char* Choices;
+  const char* Flag;
+  const char* OffFlag;
+  const char* Property;
+  const char* JSONKey;
+  unsigned Groups;
+  const char* Doc;
+};
+
+/// The row of a setting.
+POINTGIRENDERING_EXPORT const SettingInfo& GetSettingInfo(SettingId id);
+/// The row named `name` (vtkPointGIPass's name, e.g. "Bounces"), or nullptr.
+POINTGIRENDERING_EXPORT const SettingInfo* FindSettingInfo(const std::string& name, SettingId* id = nullptr);
+
+/**
+ * A value made valid for the setting: clamped to [Min, Max], rounded for the
+ * integer types (INT with Choices: down to the largest allowed value not above
+ * it), 0/1 for BOOL. False (value untouched) for NaN.
+ */
+POINTGIRENDERING_EXPORT bool ValidateSetting(SettingId id, double& value);
+
+/// The name of ENUM choice `index` (INT: the allowed value); empty when out of range.
+POINTGIRENDERING_EXPORT std::string GetSettingChoice(SettingId id, int index);
+/// Index of `name` in the ENUM choices; -1 when it is not one.
+POINTGIRENDERING_EXPORT int GetSettingChoiceIndex(SettingId id, const std::string& name);
+/// Choices offered to users (ToneMapping: not "none").
+POINTGIRENDERING_EXPORT int GetSettingUserChoices(SettingId id);
+
+/// The table as JSON (name, type, default, min, max, choices, flags, property, JSON key, groups, doc).
+POINTGIRENDERING_EXPORT std::string GetSettingsTableJSON();
+}
+
+#endif
