@@ -127,6 +127,12 @@ if (Python3_Interpreter_FOUND)
       "${PROJECT_SOURCE_DIR}/Plugin/Representation/PointGI.xml" "${tmp}/cli_defaults.json")
   set_tests_properties(PointGI.CLI.DefaultsMatchParaView PROPERTIES LABELS "cli"
     FAIL_REGULAR_EXPRESSION "FAILED")
+else ()
+  # Registered all the same: ctest reports it skipped, naming what is missing.
+  add_test(NAME PointGI.CLI.DefaultsMatchParaView
+    COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: missing dependency: a Python 3 interpreter (find_package(Python3))")
+  set_tests_properties(PointGI.CLI.DefaultsMatchParaView PROPERTIES LABELS "cli"
+    SKIP_REGULAR_EXPRESSION "SKIPPED: missing dependency")
 endif ()
 
 # pointgi-prepare on its own (issue 15). PointGIPrepareTest deletes the output,
