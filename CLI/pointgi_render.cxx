@@ -22,6 +22,7 @@
 #include "vtkPointGIPointBuffer.h"
 #include "vtkPointGIPreset.h"
 #include "vtkPointGISceneSource.h"
+#include "vtkPointGISettings.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -115,62 +116,21 @@ Spot light (defaults: the scene's spot, or above the data's centre covering it)
   --light-intensity W_PER_SR radiant intensity (default for files: pi d^2, so a
                              white surface at the aim point has radiance 1)
   --light-color r,g,b        linear colour multiplying the intensity (default 1,1,1)
-  --no-shadows               disable the shadow map
-  --shadow-map-resolution R  light G-buffer size (default 1024)
 
 Material and splats
   --albedo-array NAME        float RGB array (linear [0,1]) or unsigned char RGB
                              (sRGB); default "albedo" when present, else solid
   --albedo-color r,g,b       solid albedo when there is no albedo array (default 0.7)
   --splat-scale S            multiplies the splat radius (default 1)
-  --two-sided                draw back-facing splats (flipped) instead of culling
-                             them; for clouds without consistently oriented normals
 
-Light transport and display
+Presets
   --preset NAME              fast | balanced | quality | custom: sets --bounces,
                              --vpls, --interleave, --ism-resolution, --pull-push and
                              --shadow-map-resolution from the measured presets
                              (README, Presets); flags after it override, custom
                              changes nothing
-  --bounces K                indirect bounces, 0 (direct only) to 8 (default 3)
-  --bounce-threshold T       stop bouncing when the next bounce carries less than T x
-                             the first bounce's flux, [0, 1] (default 0.01; 0: never)
-  --direct-and-previous      VPLs pass on their previous VPL's light and the spot's
-                             direct light (the paper's figure 3; 2 shading passes
-                             for any bounce count, noisier per bounce)
-  --quad-splats              draw every G-buffer splat as a quad (6 vertices) instead of
-                             point sprites where they fit (for comparison)
-  --no-edge-clip             draw whole disks at sharp edges instead of clipping each
-                             splat at the planes of the surfaces meeting its own
-  --no-light-cache           recompute the light side (light G-buffer, VPLs, ISMs) every
-                             frame instead of only when the light, points or GI
-                             settings change
-  --no-camera-cache          redraw the camera G-buffer every frame instead of only when
-                             the camera, viewport, points or splat settings change (and
-                             re-shade frames in which nothing the shading reads changed)
-  --no-indirect-cache        shade every pixel's indirect light in camera-only frames
-                             instead of reusing each point's (diffuse scenes)
-  --light-side-budget N      ISM and redistribution stages on a stratified subset of at
-                             most N points (default 1000000; 0 = all points)
-  --previous-vpl-only        VPLs pass on only their previous VPL's light (Knecht's
-                             chain; every bounce shades the image; the default)
-  --vpls N                   virtual point lights, 1..1024 (default 256)
-  --ism-resolution R         imperfect shadow map tile size, 8..512, or 0 (the
-                             default): automatic, the VPLs share an atlas of
-                             --ism-atlas^2 texels (64 at 256 VPLs, 32 at 1024)
-  --ism-atlas A              atlas side the automatic tile size fills, 64..8192
-                             (default 1024)
-  --interleave S             S x S interleaved sampling, 1|2|4|8 (default 4)
-  --pull-push P              ISM pull-push iterations, 0..8 (default 2)
-  --ism-bias B               ISM depth bias, relative to the distance (default 0.03)
-  --clamp C                  geometry-term clamp: VPL distance >= C x the mean
-                             point spacing (default 8; 0 = none)
-  --no-filter                skip the geometry-aware filter (interleave pattern stays)
-  --no-direct                write indirect light only
-  --no-indirect-visibility   treat every VPL as visible (for reference comparisons)
-  --exposure E               linear multiplier before tone mapping (default 1)
-  --tone-mapping NAME        aces | reinhard | exponential | clamp (default aces)
 
+  --settings-json            print the settings table (below) as JSON
   -h, --help                 this text
 )";
 
@@ -201,66 +161,11 @@ struct Options
   double AlbedoColor[3] = { 0.7, 0.7, 0.7 };
   double SplatScale = 1.0;
   std::string Preset = "custom";
-  // The GI settings; their defaults are the pass's own (DefaultOptions()).
-  bool Shadows;
-  int ShadowRes;
-  bool TwoSided;
-  int Bounces;
-  double BounceThreshold;
-  bool LightCache;
-  bool CameraCache;
-  bool IndirectCache;
-  bool QuadSplats;
-  bool EdgeClip;
-  long long LightSideBudget;
-  bool PreviousVPLOnly;
-  int VPLs;
-  int ISMRes;
-  int ISMAtlas;
-  int Interleave;
-  int PullPush;
-  double ISMBias;
-  double Clamp;
-  bool Filter;
-  bool Direct;
-  bool IndirectVisibility;
-  double Exposure;
-  std::string ToneMapping;
+  // The rendering settings of the table (Rendering/vtkPointGISettings.h) given
+  // by a flag or a preset: setting index -> value; the others keep the pass's
+  // defaults, which come from the same table.
+  std::map<int, double> Settings;
 };
-
-// The options before any flag: the GI settings' defaults are read from a
-// default vtkPointGIPass, so they are documented and defined in one place
-// (Rendering/vtkPointGIPass.h).
-Options DefaultOptions()
-{
-  Options o;
-  vtkNew<vtkPointGIPass> d;
-  o.Shadows = d->GetShadows();
-  o.ShadowRes = d->GetShadowMapResolution();
-  o.TwoSided = d->GetTwoSided();
-  o.Bounces = d->GetBounces();
-  o.BounceThreshold = d->GetBounceThreshold();
-  o.LightCache = d->GetCacheLightStages();
-  o.CameraCache = d->GetCacheCameraGBuffer();
-  o.IndirectCache = d->GetCacheIndirectLight();
-  o.QuadSplats = !d->GetPointSpriteSplats();
-  o.EdgeClip = d->GetClipSplatsAtEdges();
-  o.LightSideBudget = d->GetLightSidePointBudget();
-  o.PreviousVPLOnly = d->GetPreviousVPLOnly();
-  o.VPLs = d->GetNumberOfVPLs();
-  o.ISMRes = d->GetISMResolution();
-  o.ISMAtlas = d->GetISMAtlasResolution();
-  o.Interleave = d->GetInterleave();
-  o.PullPush = d->GetPullPushIterations();
-  o.ISMBias = d->GetISMBias();
-  o.Clamp = d->GetGeometryClamp();
-  o.Filter = d->GetFilter();
-  o.Direct = d->GetDirectLighting();
-  o.IndirectVisibility = d->GetIndirectVisibility();
-  o.Exposure = d->GetExposure();
-  o.ToneMapping = vtkPointGIPass::GetToneMappingName(d->GetToneMapping());
-  return o;
-}
 
 struct UsageError
 {
@@ -281,9 +186,179 @@ bool ParseLong(const std::string& s, long& v)
   return !s.empty() && end && *end == '\0';
 }
 
+// A flag of the settings table (Rendering/vtkPointGISettings.h) at argv[i]:
+// parsed into o.Settings by the setting's type and range; false when `a` is
+// not a table flag.
+bool ParseSettingFlag(Options& o, const std::string& a, int& i, int argc, char* argv[])
+{
+  for (int k = 0; k < pointgi::NumberOfSettings; ++k)
+  {
+    const pointgi::SettingId id = static_cast<pointgi::SettingId>(k);
+    const pointgi::SettingInfo& info = pointgi::GetSettingInfo(id);
+    if (info.Type == pointgi::SettingType::BOOL)
+    {
+      if ((*info.Flag && a == info.Flag) || (*info.OffFlag && a == info.OffFlag))
+      {
+        o.Settings[k] = (*info.Flag && a == info.Flag) ? 1.0 : 0.0;
+        return true;
+      }
+      continue;
+    }
+    if (!*info.Flag || a != info.Flag)
+    {
+      continue;
+    }
+    if (i + 1 >= argc)
+    {
+      throw UsageError{ "option " + a + " needs a value" };
+    }
+    const std::string v = argv[++i];
+    std::ostringstream range;
+    if (info.Type == pointgi::SettingType::DOUBLE)
+    {
+      range << "[" << info.Min << ", " << info.Max << "]";
+    }
+    else
+    {
+      range << "[" << static_cast<long long>(info.Min) << ", " << static_cast<long long>(info.Max) << "]";
+    }
+    if (info.Type == pointgi::SettingType::ENUM)
+    {
+      const int index = pointgi::GetSettingChoiceIndex(id, v);
+      if (index < 0 || index >= pointgi::GetSettingUserChoices(id))
+      {
+        std::string names;
+        for (int c = 0; c < pointgi::GetSettingUserChoices(id); ++c)
+        {
+          names += (c ? ", " : "") + pointgi::GetSettingChoice(id, c);
+        }
+        throw UsageError{ "unknown " + a + " '" + v + "' (choose " + names + ")" };
+      }
+      o.Settings[k] = index;
+      return true;
+    }
+    char* end = nullptr;
+    const double d = std::strtod(v.c_str(), &end);
+    const bool integer = info.Type != pointgi::SettingType::DOUBLE;
+    if (v.empty() || !end || *end != '\0' || !std::isfinite(d) || (integer && d != std::floor(d)))
+    {
+      throw UsageError{ "option " + a + (integer ? " needs an integer" : " needs a number") +
+        ", got '" + v + "'" };
+    }
+    if (d < info.Min || d > info.Max)
+    {
+      throw UsageError{ "option " + a + " must be in " + range.str() + ", got " + v };
+    }
+    if (integer && *info.Choices && pointgi::GetSettingChoiceIndex(id, v) < 0)
+    {
+      throw UsageError{ "option " + a + " must be one of " + std::string(info.Choices) + ", got " + v };
+    }
+    if (id == pointgi::SettingId::ISMResolution && d > 0 && d < 8)
+    {
+      throw UsageError{ "--ism-resolution must be 0 (automatic) or in [8, 512]" };
+    }
+    o.Settings[k] = d;
+    return true;
+  }
+  return false;
+}
+
+// The settings table's flags for --help: one entry per setting, with its
+// documentation, default and range, wrapped at 92 columns.
+std::string SettingsUsage()
+{
+  std::ostringstream out;
+  out << "\nRendering settings (one table: Rendering/vtkPointGISettings.h; defaults and ranges)\n";
+  for (int k = 0; k < pointgi::NumberOfSettings; ++k)
+  {
+    const pointgi::SettingId id = static_cast<pointgi::SettingId>(k);
+    const pointgi::SettingInfo& info = pointgi::GetSettingInfo(id);
+    std::string flags;
+    std::ostringstream what;
+    // Integers without an exponent (1000000, not 1e+06).
+    auto number = [&info](double v) {
+      std::ostringstream n;
+      if (info.Type != pointgi::SettingType::DOUBLE)
+      {
+        n << static_cast<long long>(v);
+      }
+      else
+      {
+        n << v;
+      }
+      return n.str();
+    };
+    if (info.Type == pointgi::SettingType::BOOL)
+    {
+      flags = std::string(info.Flag) + (*info.Flag && *info.OffFlag ? " | " : "") + info.OffFlag;
+      if (flags.empty())
+      {
+        continue;
+      }
+      what << (*info.Flag && *info.OffFlag ? "on | off: " : (*info.Flag ? "on: " : "off: "))
+           << info.Doc << " (" << (info.Default != 0.0 ? "on" : "off") << " by default)";
+    }
+    else
+    {
+      if (!*info.Flag)
+      {
+        continue;
+      }
+      if (info.Type == pointgi::SettingType::ENUM)
+      {
+        std::string names;
+        for (int c = 0; c < pointgi::GetSettingUserChoices(id); ++c)
+        {
+          names += (c ? "|" : "") + pointgi::GetSettingChoice(id, c);
+        }
+        flags = std::string(info.Flag) + " " + names;
+        what << info.Doc << " (default " << pointgi::GetSettingChoice(id, static_cast<int>(info.Default)) << ")";
+      }
+      else
+      {
+        flags = std::string(info.Flag) + (info.Type == pointgi::SettingType::DOUBLE ? " X" : " N");
+        what << info.Doc << " (default " << number(info.Default) << "; ";
+        if (*info.Choices)
+        {
+          what << "one of " << info.Choices << ")";
+        }
+        else
+        {
+          what << "[" << number(info.Min) << ", " << number(info.Max) << "])";
+        }
+      }
+    }
+    // Wrap the text after a 29-column flag field.
+    std::string line = "  " + flags;
+    line += line.size() < 29 ? std::string(29 - line.size(), ' ') : std::string("\n") + std::string(29, ' ');
+    std::istringstream words(what.str());
+    std::string word;
+    size_t col = line.size() - line.rfind('\n') - 1;
+    if (line.find('\n') == std::string::npos)
+    {
+      col = line.size();
+    }
+    bool first = true;
+    while (words >> word)
+    {
+      if (!first && col + 1 + word.size() > 92)
+      {
+        line += "\n" + std::string(29, ' ');
+        col = 29;
+        first = true;
+      }
+      line += (first ? "" : " ") + word;
+      col += (first ? 0 : 1) + word.size();
+      first = false;
+    }
+    out << line << "\n";
+  }
+  return out.str();
+}
+
 Options Parse(int argc, char* argv[])
 {
-  Options o = DefaultOptions();
+  Options o;
   o.Self = argc > 0 ? argv[0] : "";
   auto need = [&](int& i, const std::string& flag) -> std::string {
     if (i + 1 >= argc)
@@ -347,8 +422,17 @@ Options Parse(int argc, char* argv[])
     std::string a = argv[i];
     if (a == "-h" || a == "--help")
     {
-      std::cout << kUsage;
+      std::cout << kUsage << SettingsUsage();
       std::exit(0);
+    }
+    else if (a == "--settings-json")
+    {
+      // The settings table, for checks of the ServerManager XML and the CLI.
+      std::cout << pointgi::GetSettingsTableJSON() << "\n";
+      std::exit(0);
+    }
+    else if (ParseSettingFlag(o, a, i, argc, argv))
+    {
     }
     else if (a == "--estimate-normals")
     {
@@ -477,14 +561,6 @@ Options Parse(int argc, char* argv[])
         }
       }
     }
-    else if (a == "--no-shadows")
-    {
-      o.Shadows = false;
-    }
-    else if (a == "--shadow-map-resolution")
-    {
-      o.ShadowRes = static_cast<int>(integer(i, a, 64, 8192));
-    }
     else if (a == "--albedo-array")
     {
       o.AlbedoArray = need(i, a);
@@ -494,61 +570,9 @@ Options Parse(int argc, char* argv[])
       vec3(i, a, o.AlbedoColor);
       o.HasAlbedoColor = true;
     }
-    else if (a == "--two-sided")
-    {
-      o.TwoSided = true;
-    }
     else if (a == "--splat-scale")
     {
       o.SplatScale = num(i, a, 1e-3, 100.0);
-    }
-    else if (a == "--bounces")
-    {
-      o.Bounces = static_cast<int>(integer(i, a, 0, 8));
-    }
-    else if (a == "--vpls")
-    {
-      o.VPLs = static_cast<int>(integer(i, a, 1, 1024));
-    }
-    else if (a == "--ism-resolution")
-    {
-      o.ISMRes = static_cast<int>(integer(i, a, 0, 512));
-      if (o.ISMRes > 0 && o.ISMRes < 8)
-      {
-        throw UsageError{ "--ism-resolution must be 0 (automatic) or in [8, 512]" };
-      }
-    }
-    else if (a == "--ism-atlas")
-    {
-      o.ISMAtlas = static_cast<int>(integer(i, a, 64, 8192));
-    }
-    else if (a == "--interleave")
-    {
-      o.Interleave = static_cast<int>(integer(i, a, 1, 8));
-      if (o.Interleave != 1 && o.Interleave != 2 && o.Interleave != 4 && o.Interleave != 8)
-      {
-        throw UsageError{ "option --interleave must be 1, 2, 4 or 8" };
-      }
-    }
-    else if (a == "--pull-push")
-    {
-      o.PullPush = static_cast<int>(integer(i, a, 0, 8));
-    }
-    else if (a == "--ism-bias")
-    {
-      o.ISMBias = num(i, a, 0.0, 1.0);
-    }
-    else if (a == "--clamp")
-    {
-      o.Clamp = num(i, a, 0.0, 1000.0);
-    }
-    else if (a == "--no-filter")
-    {
-      o.Filter = false;
-    }
-    else if (a == "--no-direct")
-    {
-      o.Direct = false;
     }
     else if (a == "--preset")
     {
@@ -563,66 +587,13 @@ Options Parse(int argc, char* argv[])
       vtkPointGIPreset::Settings ps;
       if (vtkPointGIPreset::GetSettings(preset, ps))
       {
-        o.Bounces = ps.Bounces;
-        o.VPLs = ps.NumberOfVPLs;
-        o.Interleave = ps.Interleave;
-        o.ISMRes = ps.ISMResolution;
-        o.PullPush = ps.PullPushIterations;
-        o.ShadowRes = ps.ShadowMapResolution;
-      }
-    }
-    else if (a == "--bounce-threshold")
-    {
-      o.BounceThreshold = num(i, a, 0.0, 1.0);
-    }
-    else if (a == "--quad-splats")
-    {
-      o.QuadSplats = true;
-    }
-    else if (a == "--no-edge-clip")
-    {
-      o.EdgeClip = false;
-    }
-    else if (a == "--no-light-cache")
-    {
-      o.LightCache = false;
-    }
-    else if (a == "--no-camera-cache")
-    {
-      o.CameraCache = false;
-    }
-    else if (a == "--no-indirect-cache")
-    {
-      o.IndirectCache = false;
-    }
-    else if (a == "--light-side-budget")
-    {
-      o.LightSideBudget = integer(i, a, 0, 1000000000);
-    }
-    else if (a == "--direct-and-previous")
-    {
-      o.PreviousVPLOnly = false;
-    }
-    else if (a == "--previous-vpl-only")
-    {
-      o.PreviousVPLOnly = true;
-    }
-    else if (a == "--no-indirect-visibility")
-    {
-      o.IndirectVisibility = false;
-    }
-    else if (a == "--exposure")
-    {
-      o.Exposure = num(i, a, 0.0, 1e6);
-    }
-    else if (a == "--tone-mapping")
-    {
-      o.ToneMapping = need(i, a);
-      if (vtkPointGIPass::GetToneMappingFromName(o.ToneMapping.c_str()) < 0 ||
-        o.ToneMapping == "none")
-      {
-        throw UsageError{ "unknown --tone-mapping '" + o.ToneMapping +
-          "' (choose aces, reinhard, exponential or clamp)" };
+        using pointgi::SettingId;
+        o.Settings[static_cast<int>(SettingId::Bounces)] = ps.Bounces;
+        o.Settings[static_cast<int>(SettingId::NumberOfVPLs)] = ps.NumberOfVPLs;
+        o.Settings[static_cast<int>(SettingId::Interleave)] = ps.Interleave;
+        o.Settings[static_cast<int>(SettingId::ISMResolution)] = ps.ISMResolution;
+        o.Settings[static_cast<int>(SettingId::PullPushIterations)] = ps.PullPushIterations;
+        o.Settings[static_cast<int>(SettingId::ShadowMapResolution)] = ps.ShadowMapResolution;
       }
     }
     else if (!a.empty() && a[0] == '-')
@@ -1051,31 +1022,11 @@ int Run(const Options& o)
   gi->SetLightBeamAngle(std::min(beam, cutoff));
   gi->SetLightIntensity(intensity);
   gi->SetLightColor(o.LightColor[0], o.LightColor[1], o.LightColor[2]);
-  gi->SetShadows(o.Shadows);
-  gi->SetTwoSided(o.TwoSided);
-  gi->SetShadowMapResolution(o.ShadowRes);
-  gi->SetExposure(o.Exposure);
-  gi->SetToneMapping(vtkPointGIPass::GetToneMappingFromName(o.ToneMapping.c_str()));
   gi->SetCollectTimings(!o.Timings.empty());
-  gi->SetBounces(o.Bounces);
-  gi->SetBounceThreshold(o.BounceThreshold);
-  gi->SetPreviousVPLOnly(o.PreviousVPLOnly);
-  gi->SetCacheLightStages(o.LightCache);
-  gi->SetCacheCameraGBuffer(o.CameraCache);
-  gi->SetCacheIndirectLight(o.IndirectCache);
-  gi->SetPointSpriteSplats(!o.QuadSplats);
-  gi->SetClipSplatsAtEdges(o.EdgeClip);
-  gi->SetLightSidePointBudget(static_cast<vtkIdType>(o.LightSideBudget));
-  gi->SetNumberOfVPLs(o.VPLs);
-  gi->SetISMResolution(o.ISMRes);
-  gi->SetISMAtlasResolution(o.ISMAtlas);
-  gi->SetInterleave(o.Interleave);
-  gi->SetPullPushIterations(o.PullPush);
-  gi->SetISMBias(o.ISMBias);
-  gi->SetGeometryClamp(o.Clamp);
-  gi->SetFilter(o.Filter);
-  gi->SetDirectLighting(o.Direct);
-  gi->SetIndirectVisibility(o.IndirectVisibility);
+  for (const auto& kv : o.Settings)
+  {
+    gi->SetSetting(pointgi::GetSettingInfo(static_cast<pointgi::SettingId>(kv.first)).Name, kv.second);
+  }
 
   // --light-orbit: the spot's position turns about its focal point, about the
   // camera's view-up (or, when the spot lies on that line through its focal
@@ -1200,7 +1151,6 @@ int Run(const Options& o)
     js << "  \"frames\": " << o.Frames << ",\n";
     js << "  \"orbit_deg\": " << o.Orbit << ",\n";
     js << "  \"light_orbit_deg\": " << o.LightOrbit << ",\n";
-    js << "  \"bounces_requested\": " << o.Bounces << ",\n";
     js << "  \"indirect_cache_mode\": " << (o.Plain ? 0 : gi->GetLastIndirectCacheMode()) << ",\n";
     {
       // Fraction of the covered pixels whose indirect light the last frame
@@ -1223,13 +1173,8 @@ int Run(const Options& o)
       js << "  \"indirect_shaded_fraction\": " << fraction << ",\n";
     }
     js << "  \"bounces_run\": " << (o.Plain ? 0 : gi->GetLastBouncesRun()) << ",\n";
-    js << "  \"bounce_threshold\": " << o.BounceThreshold << ",\n";
-    js << "  \"previous_vpl_only\": " << (o.PreviousVPLOnly ? "true" : "false") << ",\n";
-    js << "  \"cache_camera_gbuffer\": " << (o.CameraCache ? "true" : "false") << ",\n";
     js << "  \"camera_gbuffer_reused\": " << (!o.Plain && gi->GetLastFrameReusedCamera() ? "true" : "false") << ",\n";
     js << "  \"radiance_reused\": " << (!o.Plain && gi->GetLastFrameReusedRadiance() ? "true" : "false") << ",\n";
-    js << "  \"cache_indirect_light\": " << (o.IndirectCache ? "true" : "false") << ",\n";
-    js << "  \"clip_splats_at_edges\": " << (o.EdgeClip ? "true" : "false") << ",\n";
     {
       vtkPointGIPointBuffer* pb = gi->GetPointBuffer();
       js << "  \"clipped_points\": " << (o.Plain ? 0 : pb->GetNumberOfClippedPoints()) << ",\n";
@@ -1244,14 +1189,31 @@ int Run(const Options& o)
     js << "],\n";
     // the values the pass holds (after --preset and the flags)
     js << "  \"preset\": \"" << o.Preset << "\",\n";
-    js << "  \"vpls\": " << gi->GetNumberOfVPLs() << ",\n  \"interleave\": " << gi->GetInterleave() << ",\n";
-    js << "  \"ism_resolution\": " << gi->GetISMResolution() << ",\n  \"pull_push\": " << gi->GetPullPushIterations() << ",\n";
+    // Every setting of the table under its JSON key, as the pass has it.
+    for (int k = 0; k < pointgi::NumberOfSettings; ++k)
+    {
+      const pointgi::SettingId id = static_cast<pointgi::SettingId>(k);
+      const pointgi::SettingInfo& info = pointgi::GetSettingInfo(id);
+      const double v = gi->GetSetting(info.Name);
+      js << "  \"" << info.JSONKey << "\": ";
+      switch (info.Type)
+      {
+        case pointgi::SettingType::BOOL:
+          js << (v != 0.0 ? "true" : "false");
+          break;
+        case pointgi::SettingType::ENUM:
+          js << "\"" << pointgi::GetSettingChoice(id, static_cast<int>(v)) << "\"";
+          break;
+        case pointgi::SettingType::DOUBLE:
+          js << v;
+          break;
+        default:
+          js << static_cast<long long>(v);
+          break;
+      }
+      js << ",\n";
+    }
     js << "  \"ism_tile_resolution\": " << gi->GetEffectiveISMResolution() << ",\n";
-    js << "  \"ism_atlas_resolution\": " << gi->GetISMAtlasResolution() << ",\n";
-    js << "  \"shadow_map_resolution\": " << gi->GetShadowMapResolution() << ",\n";
-    js << "  \"ism_bias\": " << gi->GetISMBias() << ",\n";
-    js << "  \"geometry_clamp\": " << gi->GetGeometryClamp() << ",\n";
-    js << "  \"light_side_point_budget\": " << gi->GetLightSidePointBudget() << ",\n";
     js << "  \"median_frame_ms\": " << Median(frameMs) << ",\n";
     js << "  \"first_frame_ms\": " << frameMs.front() << ",\n";
     js << "  \"frame_ms\": [";

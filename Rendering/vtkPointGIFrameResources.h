@@ -344,26 +344,17 @@ public:
    * | 1M     | 433 / 485 | 230 / 283  | 47%                 |
    *
    * Light G-buffer (vtkPointGILightGBufferPass; env
-   * POINTGI_LIGHT_GBUFFER=quads|auto|visibility, default quads; auto =
-   * visibility where the drawn points are at least 0.15 per shadow-map texel,
-   * quads below, the default; see vtkPointGILightGBufferPass):
-   * the same visibility path, twoSided (the resolve flags flipped normals, which
-   * receive no importance), depthMode 1, and the importance target written by
-   * the large-splat quads (attachment 3 of IdFBO) and the resolve (4 targets),
-   * then mipmapped as on the quad path. One difference from the camera: the
-   * sprites' depth is the centre's reversed depth near / w0 (PGI_REVERSED_DEPTH,
-   * tested with GL_GREATER; the large-splat quads write the reversed depth of
-   * their plane at each texel), for float precision at every scale. Until
-   * session 5 the sprites wrote the exact depth of their plane at each texel
-   * (gl_FragDepth), so each texel was won by the splat a quad would win; the
-   * centre depth keeps early depth testing, 13-23% faster at 1M points (see
-   * vtkPointGILightGBufferPass.h), at the same error against the reference.
-   * Before it (exact depth), light G-buffer
-   * against quads, 1 bounce: 100k points, 1024^2: coverage identical, shadow
-   * distances equal within 2.3e-4 relative, importance sum ratio 1.000019; 1M
-   * points: 4 texels at the frustum's edge rows (outside the cone) uncovered
-   * (sprites are clipped by their centre), distances within 8.5e-4, importance
-   * sum ratio 1.00013. Measured timings: vtkPointGILightGBufferPass.h.
+   * POINTGI_LIGHT_GBUFFER=quads|auto|visibility, default auto: the
+   * visibility path where the drawn points are at least 0.15 per shadow-map
+   * texel, quads below): the same visibility path, twoSided (the resolve flags
+   * flipped normals, which receive no importance), depthMode 1, and the
+   * importance target written by the large-splat quads (attachment 3 of IdFBO)
+   * and the resolve (4 targets), then mipmapped as on the quad path. One
+   * difference from the camera: the sprites' depth is the centre's reversed
+   * depth near / w0 (PGI_REVERSED_DEPTH, tested with GL_GREATER; the
+   * large-splat quads write the reversed depth of their plane at each texel),
+   * for float precision at every scale, which keeps early depth testing (the
+   * measurements are in vtkPointGILightGBufferPass.h).
    *
    * With `stride` s > 1 only every s-th point is drawn, its radius times
    * sqrt(s) so that the subset covers the same area (the light G-buffer on

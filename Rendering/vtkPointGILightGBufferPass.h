@@ -74,9 +74,9 @@
  * over 1%). At 100k points (auto: quads) visibility measured 191-196 against
  * 164-189 ms.
  *
- * Centre depth (session 5): the sprites used to write the exact reversed
- * depth of their plane at each texel (gl_FragDepth, so each texel was won by
- * the splat a quad would win), which turns llvmpipe's early depth test off.
+ * Centre depth: an exact-depth variant, writing the reversed
+ * depth of each sprite's plane at each texel (gl_FragDepth, so each texel is won by
+ * the splat a quad would win), turns llvmpipe's early depth test off.
  * With the centre's depth for the whole sprite (the camera G-buffer's rule;
  * the resolve still places each texel on the winner's plane): 1M points,
  * 1280 x 720, 1 bounce, --light-orbit 1, 2 alternating runs, light G-buffer

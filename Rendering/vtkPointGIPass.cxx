@@ -251,6 +251,12 @@ bool vtkPointGIPass::SetSettingValue(int id, double value)
                   << "]; got NaN. Keeping " << this->GetSettingValue(id) << ".");
     return false;
   }
+  if (sid == pointgi::SettingId::Exposure && value < 0.0)
+  {
+    // Clamping to 0 would give a silently black image.
+    vtkErrorMacro("Exposure must be >= 0; got " << value << ". Keeping " << this->Exposure << ".");
+    return false;
+  }
   if (sid == pointgi::SettingId::ISMResolution && value > 0.0 && value < 8.0)
   {
     value = 8.0; // 0 is automatic; fixed tiles are at least 8 texels

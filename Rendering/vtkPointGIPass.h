@@ -26,6 +26,12 @@
  * intensity in W/sr, linear radiance [W/(m^2 sr)] in the HDR target
  * (ReadHDRImage()); exposure and tone mapping apply only to the displayed image.
  *
+ * Rendering settings: every setting below but the light's is one row of the
+ * settings table, Rendering/vtkPointGISettings.h, which defines its default,
+ * range and short documentation once (the CLI, the ParaView representation and
+ * the cache keys read it too); the comments here say what a setting does and
+ * costs. SetSetting/GetSetting reach any of them by name.
+ *
  * Per-prop settings are information keys on the prop (GetPropertyKeys()):
  * ALBEDO_ARRAY (default "albedo"), RADIUS_ARRAY (default "radius"),
  * SPLAT_SCALE (default 1). The solid albedo of a prop without an albedo array
@@ -145,7 +151,7 @@ public:
   //@}
 
   //@{
-  /// Shadows from the shadow map (the light G-buffer). Default on.
+  /// Shadows from the shadow map (the light G-buffer).
   vtkSetMacro(Shadows, bool);
   vtkGetMacro(Shadows, bool);
   vtkBooleanMacro(Shadows, bool);
@@ -165,23 +171,23 @@ public:
   //@}
 
   //@{
-  /// Shadow-map (light G-buffer) resolution in texels, [64, 8192]. Default 1024.
+  /// Shadow-map (light G-buffer) resolution in texels.
   virtual void SetShadowMapResolution(int value); ///< clamped to its range (vtkPointGISettings.h)
   vtkGetMacro(ShadowMapResolution, int);
   //@}
 
   //@{
-  /// Shadow bias in shadow-map texels (slope-scaled), [0, 100]. Default 1.5.
-  virtual void SetShadowBias(double value); ///< clamped to [0.0, 100.0]; NaN is rejected (error, value kept)
+  /// Shadow bias in shadow-map texels (slope-scaled).
+  virtual void SetShadowBias(double value); ///< clamped to its range; NaN is rejected (error, value kept)
   vtkGetMacro(ShadowBias, double);
   //@}
 
   //@{
   /**
-   * Indirect bounces, [0, 8]: 0 is direct light only; K >= 1 renders light that
+   * Indirect bounces: 0 is direct light only; K >= 1 renders light that
    * reached the visible surface after up to K reflections, through K sets of
    * virtual point lights (each new set drawn from the previous one by the
-   * redistribution stage). Default 3, chosen by measurement on the Cornell
+   * redistribution stage). The default was chosen by measurement on the Cornell
    * box (README, "Bounces"): bounce 2 adds 43% to the indirect light, bounce
    * 3 another 19%, bounce 4 only 10% (3% of the image) for 30% more time.
    * Every bounce costs one ISM + pull-push + redistribution + indirect
@@ -195,9 +201,9 @@ public:
   /**
    * Adaptive bounce count: bouncing stops early when the flux the next VPL set
    * would carry into the scene falls below BounceThreshold x the flux of the
-   * first set, [0, 1]. Default 0.01 (1%). 0 always runs Bounces bounces.
+   * first set. 0 always runs Bounces bounces.
    */
-  virtual void SetBounceThreshold(double value); ///< clamped to [0.0, 1.0]; NaN is rejected (error, value kept)
+  virtual void SetBounceThreshold(double value); ///< clamped to its range; NaN is rejected (error, value kept)
   vtkGetMacro(BounceThreshold, double);
   //@}
 
@@ -222,7 +228,7 @@ public:
 
   //@{
   /**
-   * Number of virtual point lights, [1, 1024]. Default 256. More VPLs: less
+   * Number of virtual point lights per bounce. More VPLs: less
    * noise and fewer blotches, indirect shading cost grows linearly (divided by
    * Interleave^2); with the automatic ISMResolution (the default) the ISM
    * stage cost hardly depends on it: the VPLs share an atlas of fixed size.
@@ -234,7 +240,7 @@ public:
   //@{
   /**
    * Resolution of each VPL's imperfect shadow map (tile side in texels; rounded
-   * down to a power of two), [0, 512]; 0 (the default) is automatic: the VPLs
+   * down to a power of two); 0 (the default) is automatic: the VPLs
    * share an atlas of about ISMAtlasResolution^2 texels, so the tile is the
    * largest power of two with ceil(sqrt(VPLs)) tiles in ISMAtlasResolution
    * (64 at 256 VPLs, 128 at 64, 32 at 1024 with the default atlas), clamped
@@ -252,7 +258,7 @@ public:
   //@{
   /**
    * Side in texels of the ISM atlas the automatic ISMResolution fills,
-   * [64, 8192]. Default 1024 (4 MiB of R32F). Ignored when ISMResolution > 0.
+   * (the default, 1024, is 4 MiB of R32F). Ignored when ISMResolution > 0.
    */
   virtual void SetISMAtlasResolution(int value); ///< clamped to its range (vtkPointGISettings.h)
   vtkGetMacro(ISMAtlasResolution, int);
@@ -269,7 +275,7 @@ public:
   //@{
   /**
    * Interleaved sampling: S x S sub-images, each shaded by 1/S^2 of the VPLs.
-   * One of 1, 2, 4, 8 (other values are rounded down to one of these). Default
+   * One of 1, 2, 4, 8 (other values are rounded down to one of these). The default,
    * 4: indirect shading costs 1/16 of S = 1, at the price of detail the
    * geometry-aware filter must smooth.
    */
@@ -278,43 +284,43 @@ public:
   //@}
 
   //@{
-  /// Pull-push iterations filling ISM holes, [0, 8]. Default 2 (the paper: 2-3 suffice).
+  /// Pull-push iterations filling ISM holes (the paper: 2-3 suffice).
   virtual void SetPullPushIterations(int value); ///< clamped to its range (vtkPointGISettings.h)
   vtkGetMacro(PullPushIterations, int);
   //@}
 
   //@{
   /**
-   * ISM depth bias, relative to the distance to the VPL, [0, 1]. Default 0.03.
+   * ISM depth bias, relative to the distance to the VPL.
    * Higher: less false self-shadowing, thinner indirect shadows.
    */
-  virtual void SetISMBias(double value); ///< clamped to [0.0, 1.0]; NaN is rejected (error, value kept)
+  virtual void SetISMBias(double value); ///< clamped to its range; NaN is rejected (error, value kept)
   vtkGetMacro(ISMBias, double);
   //@}
 
   //@{
   /**
    * Geometry-term clamp: the VPL-receiver distance in the 1/d^2 term is taken
-   * as at least GeometryClamp x the cloud's mean point spacing, [0, 1000]. 0
-   * disables it. Default 8 (on the Cornell box at 3 bounces: relMSE 0.212
+   * as at least GeometryClamp x the cloud's mean point spacing. 0
+   * disables it. The default (on the Cornell box at 3 bounces: relMSE 0.212
    * against the path-traced reference with 8, 0.215 with 3, and no blotches of
    * later-bounce VPLs in corners). Bounds the singularity of VPLs next to receivers
    * (fireflies) at the price of a small energy loss near corners; its bias is
    * measured on the sphere furnace (see the README).
    */
-  virtual void SetGeometryClamp(double value); ///< clamped to [0.0, 1000.0]; NaN is rejected (error, value kept)
+  virtual void SetGeometryClamp(double value); ///< clamped to its range; NaN is rejected (error, value kept)
   vtkGetMacro(GeometryClamp, double);
   //@}
 
   //@{
-  /// Geometry-aware filter merging the interleaved sub-images. Default on.
+  /// Geometry-aware filter merging the interleaved sub-images.
   vtkSetMacro(Filter, bool);
   vtkGetMacro(Filter, bool);
   vtkBooleanMacro(Filter, bool);
   //@}
 
   //@{
-  /// Direct light in the output; off = indirect light only. Default on.
+  /// Direct light in the output; off = indirect light only.
   vtkSetMacro(DirectLighting, bool);
   vtkGetMacro(DirectLighting, bool);
   vtkBooleanMacro(DirectLighting, bool);
@@ -322,7 +328,7 @@ public:
 
   //@{
   /**
-   * ISM visibility for indirect light. Default on; off treats every VPL as
+   * ISM visibility for indirect light; off treats every VPL as
    * visible (for comparisons with references that ignore visibility).
    */
   vtkSetMacro(IndirectVisibility, bool);
@@ -331,8 +337,8 @@ public:
   //@}
 
   //@{
-  /// Exposure: linear multiplier applied to radiance before tone mapping, [0, 1e6]. Default 1.
-  virtual void SetExposure(double value); ///< clamped to [0.0, 1.0e6]; NaN is rejected (error, value kept)
+  /// Exposure: linear multiplier applied to radiance before tone mapping.
+  virtual void SetExposure(double value); ///< clamped to its range; NaN and negative values are rejected (error, value kept)
   vtkGetMacro(Exposure, double);
   //@}
 
@@ -348,7 +354,7 @@ public:
   //@{
   /**
    * Tone-mapping operator for the displayed image (the HDR target is never
-   * tone-mapped). Default TONEMAP_ACES. All but NONE end with sRGB encoding.
+   * tone-mapped). All but NONE end with sRGB encoding.
    */
   virtual void SetToneMapping(int value); ///< clamped to [TONEMAP_CLAMP, TONEMAP_NONE]
   vtkGetMacro(ToneMapping, int);
@@ -411,7 +417,7 @@ public:
 
   //@{
   /**
-   * Cache the light side across frames. Default on. The light G-buffer, VPL
+   * Cache the light side across frames. The light G-buffer, VPL
    * seeding, ISM, pull-push and redistribution stages depend only on the
    * points and their arrays, the materials, the light and the GI settings;
    * when none of these changed since the last frame (a camera move, a resize,
@@ -431,7 +437,7 @@ public:
 
   //@{
   /**
-   * Keep the camera G-buffer across frames. Default on. The camera G-buffer
+   * Keep the camera G-buffer across frames. The camera G-buffer
    * depends only on the camera, the viewport size, the points and their
    * arrays and materials, and the splat settings (TwoSided, PointSpriteSplats,
    * ClipSplatsAtEdges); while none of these changed (the light moved, a GI
@@ -451,7 +457,7 @@ public:
   //@{
   /**
    * Cache each point's filtered indirect light across camera-only frames.
-   * Default on. On a diffuse scene (no point has specular albedo) the light a
+   * On a diffuse scene (no point has specular albedo) the light a
    * point reflects does not depend on the view, so a frame whose light side is
    * replayed (CacheLightStages) shades only the pixels of points not seen
    * since the light side was computed (and the neighbours their filter reads);
@@ -481,7 +487,7 @@ public:
    * Large clouds: the ISM and redistribution stages work on a stratified
    * subset of at most this many points (every s-th point, s = ceil(points /
    * budget), each standing for s times its area); the camera G-buffer always
-   * uses every point. [0, 1e9], 0 = no limit. Default 1,000,000: at 256 VPLs
+   * uses every point; 0 = no limit. The default, 1,000,000: at 256 VPLs
    * that is about 4,000 points per 64 x 64 shadow map, more than it resolves.
    * The error it adds is measured by TestPointGIFurnaceBounces-subset.
    * Independently, the light G-buffer draws a subset past two points per
@@ -496,7 +502,7 @@ public:
    * Draw the camera G-buffer's small splats (footprint up to 16 pixels) as
    * point sprites: one vertex per point instead of a 6-vertex quad, the
    * fragment shader intersecting each pixel's ray with the disk (see
-   * vtkPointGIFrameResources::RasterizeGBuffer). Default on: on llvmpipe, 1M
+   * vtkPointGIFrameResources::RasterizeGBuffer). On llvmpipe, 1M
    * points at 1280 x 720, the camera G-buffer takes 405 ms instead of 636
    * (and 230 with the visibility buffer, RasterizeGBuffer's default). Off
    * draws every splat as a quad.
@@ -508,7 +514,7 @@ public:
 
   //@{
   /**
-   * Clip splats at sharp edges. Default on. A splat (a disk of 1.3 x the mean
+   * Clip splats at sharp edges. A splat (a disk of 1.3 x the mean
    * spacing) of a point near a box edge overhangs the edge: silhouettes turn
    * wavy, and in the shadow map the overhang shadows a thin band below lit
    * edges (dark scallops). With this on, each point's splat is cut by the

@@ -86,7 +86,7 @@
     "direct light in the output (off: indirect light only)")                                                  \
   X(IndirectVisibility, BOOL, 1, 0, 1, "", "", "--no-indirect-visibility", "", "indirect_visibility", PGI_LIGHT_SIDE, "ISM visibility for indirect light (off: every VPL visible, for references)") \
   X(Exposure, DOUBLE, 1, 0, 1e6, "", "--exposure", "", "GIExposure", "exposure", PGI_DISPLAY,                  \
-    "linear multiplier before tone mapping; the HDR values are never changed")                               \
+    "linear multiplier before tone mapping (negative values refused); the HDR values are never changed")                               \
   X(ToneMapping, ENUM, 3, 0, 4, "clamp,reinhard,exponential,aces,none", "--tone-mapping", "", "GIToneMapping", \
     "tone_mapping", PGI_DISPLAY,                                                                              \
     "tone-mapping operator, then sRGB encoding (none: linear values for the view's own tone mapping)")       \

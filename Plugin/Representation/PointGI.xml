@@ -439,7 +439,7 @@
                             command="SetGIExposure"
                             number_of_elements="1"
                             default_values="1">
-        <DoubleRangeDomain name="range" min="0" max="16"/>
+        <DoubleRangeDomain name="range" min="0" max="1e6"/>
         <Documentation>
           Linear factor applied to the radiance before tone mapping
           (dimensionless; 2 = one photographic stop brighter), [0, 1e6].

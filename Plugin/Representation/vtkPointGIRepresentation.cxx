@@ -1,4 +1,5 @@
 #include "vtkPointGIRepresentation.h"
+#include "vtkPointGISettings.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCameraPass.h"
@@ -320,6 +321,27 @@ vtkPointGIRepresentation::vtkPointGIRepresentation()
   this->Actor->Delete();
   this->Actor = vtkPointGIActor::New();
   this->SetupDefaults();
+  // The GI settings of the table start at its defaults (vtkPointGISettings.h).
+  this->GIShadows = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::Shadows).Default);
+  this->GIShadowMapResolution = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::ShadowMapResolution).Default);
+  this->GIShadowBias = static_cast<double>(pointgi::GetSettingInfo(pointgi::SettingId::ShadowBias).Default);
+  this->GIBounces = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::Bounces).Default);
+  this->GIBounceThreshold = static_cast<double>(pointgi::GetSettingInfo(pointgi::SettingId::BounceThreshold).Default);
+  this->GIPreviousVPLOnly = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::PreviousVPLOnly).Default);
+  this->GICacheIndirectLight = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::CacheIndirectLight).Default);
+  this->GICacheCameraGBuffer = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::CacheCameraGBuffer).Default);
+  this->GIClipSplatsAtEdges = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::ClipSplatsAtEdges).Default);
+  this->GIVPLs = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::NumberOfVPLs).Default);
+  this->GIISMResolution = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::ISMResolution).Default);
+  this->GIISMAtlasResolution = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::ISMAtlasResolution).Default);
+  this->GIInterleave = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::Interleave).Default);
+  this->GIPullPush = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::PullPushIterations).Default);
+  this->GIISMBias = static_cast<double>(pointgi::GetSettingInfo(pointgi::SettingId::ISMBias).Default);
+  this->GIGeometryClamp = static_cast<double>(pointgi::GetSettingInfo(pointgi::SettingId::GeometryClamp).Default);
+  this->GIFilter = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::Filter).Default);
+  this->GIDirect = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::DirectLighting).Default);
+  this->GIExposure = static_cast<double>(pointgi::GetSettingInfo(pointgi::SettingId::Exposure).Default);
+  this->GIToneMapping = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::ToneMapping).Default);
 
   this->Representation = POINTS;
   this->SuppressLOD = true;
@@ -550,6 +572,22 @@ bool Assign(T& dst, T v)
   return true;
 }
 
+// A property of the settings table (vtkPointGISettings.h): validated as the
+// pass validates it (range, allowed values, NaN refused).
+template <typename T>
+bool AssignSetting(T& dst, pointgi::SettingId id, double v)
+{
+  if (!pointgi::ValidateSetting(id, v))
+  {
+    return false;
+  }
+  if (id == pointgi::SettingId::ISMResolution && v > 0.0 && v < 8.0)
+  {
+    v = 8.0;
+  }
+  return Assign(dst, static_cast<T>(v));
+}
+
 bool Assign3(double dst[3], double x, double y, double z)
 {
   if (dst[0] == x && dst[1] == y && dst[2] == z)
@@ -637,7 +675,7 @@ void vtkPointGIRepresentation::SetGILightColor(double r, double g, double b)
 
 void vtkPointGIRepresentation::SetGIShadows(int on)
 {
-  if (Assign(this->GIShadows, on ? 1 : 0))
+  if (AssignSetting(this->GIShadows, pointgi::SettingId::Shadows, on))
   {
     this->SettingsChanged();
   }
@@ -645,7 +683,7 @@ void vtkPointGIRepresentation::SetGIShadows(int on)
 
 void vtkPointGIRepresentation::SetGIShadowMapResolution(int res)
 {
-  if (Assign(this->GIShadowMapResolution, std::max(64, std::min(8192, res))))
+  if (AssignSetting(this->GIShadowMapResolution, pointgi::SettingId::ShadowMapResolution, res))
   {
     this->SettingsChanged();
   }
@@ -653,11 +691,7 @@ void vtkPointGIRepresentation::SetGIShadowMapResolution(int res)
 
 void vtkPointGIRepresentation::SetGIBounces(int v)
 {
-  if (!std::isfinite(static_cast<double>(v)))
-  {
-    return;
-  }
-  if (Assign(this->GIBounces, std::max(static_cast<int>(0), std::min(static_cast<int>(8), v))))
+  if (AssignSetting(this->GIBounces, pointgi::SettingId::Bounces, v))
   {
     this->SettingsChanged();
   }
@@ -665,11 +699,7 @@ void vtkPointGIRepresentation::SetGIBounces(int v)
 
 void vtkPointGIRepresentation::SetGIBounceThreshold(double v)
 {
-  if (!std::isfinite(v))
-  {
-    return;
-  }
-  if (Assign(this->GIBounceThreshold, std::max(0.0, std::min(1.0, v))))
+  if (AssignSetting(this->GIBounceThreshold, pointgi::SettingId::BounceThreshold, v))
   {
     this->SettingsChanged();
   }
@@ -677,7 +707,7 @@ void vtkPointGIRepresentation::SetGIBounceThreshold(double v)
 
 void vtkPointGIRepresentation::SetGIPreviousVPLOnly(int v)
 {
-  if (Assign(this->GIPreviousVPLOnly, v != 0 ? 1 : 0))
+  if (AssignSetting(this->GIPreviousVPLOnly, pointgi::SettingId::PreviousVPLOnly, v))
   {
     this->SettingsChanged();
   }
@@ -685,7 +715,7 @@ void vtkPointGIRepresentation::SetGIPreviousVPLOnly(int v)
 
 void vtkPointGIRepresentation::SetGICacheIndirectLight(int v)
 {
-  if (Assign(this->GICacheIndirectLight, v != 0 ? 1 : 0))
+  if (AssignSetting(this->GICacheIndirectLight, pointgi::SettingId::CacheIndirectLight, v))
   {
     this->SettingsChanged();
   }
@@ -693,7 +723,7 @@ void vtkPointGIRepresentation::SetGICacheIndirectLight(int v)
 
 void vtkPointGIRepresentation::SetGICacheCameraGBuffer(int v)
 {
-  if (Assign(this->GICacheCameraGBuffer, v != 0 ? 1 : 0))
+  if (AssignSetting(this->GICacheCameraGBuffer, pointgi::SettingId::CacheCameraGBuffer, v))
   {
     this->SettingsChanged();
   }
@@ -701,7 +731,7 @@ void vtkPointGIRepresentation::SetGICacheCameraGBuffer(int v)
 
 void vtkPointGIRepresentation::SetGIClipSplatsAtEdges(int v)
 {
-  if (Assign(this->GIClipSplatsAtEdges, v != 0 ? 1 : 0))
+  if (AssignSetting(this->GIClipSplatsAtEdges, pointgi::SettingId::ClipSplatsAtEdges, v))
   {
     this->SettingsChanged();
   }
@@ -709,11 +739,7 @@ void vtkPointGIRepresentation::SetGIClipSplatsAtEdges(int v)
 
 void vtkPointGIRepresentation::SetGIVPLs(int v)
 {
-  if (!std::isfinite(static_cast<double>(v)))
-  {
-    return;
-  }
-  if (Assign(this->GIVPLs, std::max(static_cast<int>(1), std::min(static_cast<int>(1024), v))))
+  if (AssignSetting(this->GIVPLs, pointgi::SettingId::NumberOfVPLs, v))
   {
     this->SettingsChanged();
   }
@@ -721,12 +747,7 @@ void vtkPointGIRepresentation::SetGIVPLs(int v)
 
 void vtkPointGIRepresentation::SetGIISMResolution(int v)
 {
-  if (!std::isfinite(static_cast<double>(v)))
-  {
-    return;
-  }
-  // 0: automatic; else a tile side in [8, 512]
-  if (Assign(this->GIISMResolution, v <= 0 ? 0 : std::max(static_cast<int>(8), std::min(static_cast<int>(512), v))))
+  if (AssignSetting(this->GIISMResolution, pointgi::SettingId::ISMResolution, v))
   {
     this->SettingsChanged();
   }
@@ -734,7 +755,7 @@ void vtkPointGIRepresentation::SetGIISMResolution(int v)
 
 void vtkPointGIRepresentation::SetGIISMAtlasResolution(int v)
 {
-  if (Assign(this->GIISMAtlasResolution, std::max(static_cast<int>(64), std::min(static_cast<int>(8192), v))))
+  if (AssignSetting(this->GIISMAtlasResolution, pointgi::SettingId::ISMAtlasResolution, v))
   {
     this->SettingsChanged();
   }
@@ -742,11 +763,7 @@ void vtkPointGIRepresentation::SetGIISMAtlasResolution(int v)
 
 void vtkPointGIRepresentation::SetGIInterleave(int v)
 {
-  if (!std::isfinite(static_cast<double>(v)))
-  {
-    return;
-  }
-  if (Assign(this->GIInterleave, std::max(static_cast<int>(1), std::min(static_cast<int>(8), v))))
+  if (AssignSetting(this->GIInterleave, pointgi::SettingId::Interleave, v))
   {
     this->SettingsChanged();
   }
@@ -754,11 +771,7 @@ void vtkPointGIRepresentation::SetGIInterleave(int v)
 
 void vtkPointGIRepresentation::SetGIPullPush(int v)
 {
-  if (!std::isfinite(static_cast<double>(v)))
-  {
-    return;
-  }
-  if (Assign(this->GIPullPush, std::max(static_cast<int>(0), std::min(static_cast<int>(8), v))))
+  if (AssignSetting(this->GIPullPush, pointgi::SettingId::PullPushIterations, v))
   {
     this->SettingsChanged();
   }
@@ -766,11 +779,7 @@ void vtkPointGIRepresentation::SetGIPullPush(int v)
 
 void vtkPointGIRepresentation::SetGIISMBias(double v)
 {
-  if (!std::isfinite(static_cast<double>(v)))
-  {
-    return;
-  }
-  if (Assign(this->GIISMBias, std::max(static_cast<double>(0), std::min(static_cast<double>(1), v))))
+  if (AssignSetting(this->GIISMBias, pointgi::SettingId::ISMBias, v))
   {
     this->SettingsChanged();
   }
@@ -778,11 +787,7 @@ void vtkPointGIRepresentation::SetGIISMBias(double v)
 
 void vtkPointGIRepresentation::SetGIGeometryClamp(double v)
 {
-  if (!std::isfinite(static_cast<double>(v)))
-  {
-    return;
-  }
-  if (Assign(this->GIGeometryClamp, std::max(static_cast<double>(0), std::min(static_cast<double>(1000), v))))
+  if (AssignSetting(this->GIGeometryClamp, pointgi::SettingId::GeometryClamp, v))
   {
     this->SettingsChanged();
   }
@@ -800,11 +805,7 @@ void vtkPointGIRepresentation::SetGIPreset(int preset)
 
 void vtkPointGIRepresentation::SetGIFilter(int v)
 {
-  if (!std::isfinite(static_cast<double>(v)))
-  {
-    return;
-  }
-  if (Assign(this->GIFilter, std::max(static_cast<int>(0), std::min(static_cast<int>(1), v))))
+  if (AssignSetting(this->GIFilter, pointgi::SettingId::Filter, v))
   {
     this->SettingsChanged();
   }
@@ -812,11 +813,7 @@ void vtkPointGIRepresentation::SetGIFilter(int v)
 
 void vtkPointGIRepresentation::SetGIDirect(int v)
 {
-  if (!std::isfinite(static_cast<double>(v)))
-  {
-    return;
-  }
-  if (Assign(this->GIDirect, std::max(static_cast<int>(0), std::min(static_cast<int>(1), v))))
+  if (AssignSetting(this->GIDirect, pointgi::SettingId::DirectLighting, v))
   {
     this->SettingsChanged();
   }
@@ -824,11 +821,7 @@ void vtkPointGIRepresentation::SetGIDirect(int v)
 
 void vtkPointGIRepresentation::SetGIShadowBias(double bias)
 {
-  if (!std::isfinite(bias))
-  {
-    return;
-  }
-  if (Assign(this->GIShadowBias, std::max(0.0, std::min(100.0, bias))))
+  if (AssignSetting(this->GIShadowBias, pointgi::SettingId::ShadowBias, bias))
   {
     this->SettingsChanged();
   }
@@ -843,7 +836,7 @@ void vtkPointGIRepresentation::SetGIExposure(double e)
                                                                 << this->GIExposure);
     return;
   }
-  if (Assign(this->GIExposure, std::min(1.0e6, e)))
+  if (AssignSetting(this->GIExposure, pointgi::SettingId::Exposure, e))
   {
     this->SettingsChanged();
   }
@@ -851,7 +844,10 @@ void vtkPointGIRepresentation::SetGIExposure(double e)
 
 void vtkPointGIRepresentation::SetGIToneMapping(int op)
 {
-  if (Assign(this->GIToneMapping, std::max(0, std::min(3, op))))
+  // The operators users pick (vtkPointGISettings.h); "none" is set on the
+  // pass when the view does its own tone mapping (SetupPasses).
+  const int last = pointgi::GetSettingUserChoices(pointgi::SettingId::ToneMapping) - 1;
+  if (AssignSetting(this->GIToneMapping, pointgi::SettingId::ToneMapping, std::min(op, last)))
   {
     this->SettingsChanged();
   }

@@ -343,27 +343,27 @@ protected:
   double GILightBeamAngle = 35.0;
   double GILightIntensity = 3.14159265358979;
   double GILightColor[3] = { 1.0, 1.0, 1.0 };
-  int GIShadows = 1;
+  int GIShadows; // default: the settings table
   int GIPreset = 0; // vtkPointGIPreset::CUSTOM
-  int GIShadowMapResolution = 1024;
-  double GIShadowBias = 1.5;
-  int GIBounces = 3;
-  double GIBounceThreshold = 0.01;
-  int GIPreviousVPLOnly = 1;
-  int GICacheIndirectLight = 1;
-  int GICacheCameraGBuffer = 1;
-  int GIClipSplatsAtEdges = 1;
-  int GIVPLs = 256;
-  int GIISMResolution = 0;
-  int GIISMAtlasResolution = 1024;
-  int GIInterleave = 4;
-  int GIPullPush = 2;
-  double GIISMBias = 0.03;
-  double GIGeometryClamp = 8;
-  int GIFilter = 1;
-  int GIDirect = 1;
-  double GIExposure = 1.0;
-  int GIToneMapping = 3;
+  int GIShadowMapResolution; // default: the settings table
+  double GIShadowBias; // default: the settings table
+  int GIBounces; // default: the settings table
+  double GIBounceThreshold; // default: the settings table
+  int GIPreviousVPLOnly; // default: the settings table
+  int GICacheIndirectLight; // default: the settings table
+  int GICacheCameraGBuffer; // default: the settings table
+  int GIClipSplatsAtEdges; // default: the settings table
+  int GIVPLs; // default: the settings table
+  int GIISMResolution; // default: the settings table
+  int GIISMAtlasResolution; // default: the settings table
+  int GIInterleave; // default: the settings table
+  int GIPullPush; // default: the settings table
+  double GIISMBias; // default: the settings table
+  double GIGeometryClamp; // default: the settings table
+  int GIFilter; // default: the settings table
+  int GIDirect; // default: the settings table
+  double GIExposure; // default: the settings table
+  int GIToneMapping; // default: the settings table
   std::string GIAlbedoArray = "Solid Color";
   std::string GIRadiusArray = "None";
   double GISplatScale = 1.0;

@@ -119,19 +119,21 @@ pointgi_cli_test(ISMComputeSplatting 0 "median frame"
   --frames 2 --light-orbit 3 --timings "${tmp}/cli_ism_compute.json")
 set(POINTGI_CLI_EXTRA)
 
-# The ParaView representation's documented defaults against the pass's.
+# The settings table (Rendering/vtkPointGISettings.h) against the ServerManager
+# XML (defaults, ranges, choices; every GI property accounted for) and the CLI
+# (--help, defaults reported, every flag reaching the pass): check_settings.py.
 find_package(Python3 COMPONENTS Interpreter)
 if (Python3_Interpreter_FOUND)
-  add_test(NAME PointGI.CLI.DefaultsMatchParaView
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_defaults.py" ${cli}
-      "${PROJECT_SOURCE_DIR}/Plugin/Representation/PointGI.xml" "${tmp}/cli_defaults.json")
-  set_tests_properties(PointGI.CLI.DefaultsMatchParaView PROPERTIES LABELS "cli"
+  add_test(NAME PointGI.CLI.SettingsTable
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_settings.py" ${cli}
+      "${PROJECT_SOURCE_DIR}/Plugin/Representation/PointGI.xml" "${tmp}/settings_table")
+  set_tests_properties(PointGI.CLI.SettingsTable PROPERTIES LABELS "cli"
     FAIL_REGULAR_EXPRESSION "FAILED")
 else ()
   # Registered all the same: ctest reports it skipped, naming what is missing.
-  add_test(NAME PointGI.CLI.DefaultsMatchParaView
+  add_test(NAME PointGI.CLI.SettingsTable
     COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: missing dependency: a Python 3 interpreter (find_package(Python3))")
-  set_tests_properties(PointGI.CLI.DefaultsMatchParaView PROPERTIES LABELS "cli"
+  set_tests_properties(PointGI.CLI.SettingsTable PROPERTIES LABELS "cli"
     SKIP_REGULAR_EXPRESSION "SKIPPED: missing dependency")
 endif ()
 
