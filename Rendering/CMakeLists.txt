@@ -20,7 +20,9 @@ set(classes
 # Not wrapped (it includes GLM): C++ only.
 set(private_headers
   vtkPointGIFaults.h
+  vtkPointGILightRecord.h
   vtkPointGISettings.h
+  vtkPointGIView.h
   vtkPointGIFormulas.h
   vtkPointGIStageState.h)
 
@@ -49,6 +51,7 @@ set(shader_files
   pointgi_indirect_cache_spread_cs.glsl
   pointgi_indirect_cache_display_fs.glsl
   pointgi_visibility.glsl
+  pointgi_light.glsl
   pointgi_splat_size.glsl
   pointgi_splat_clip.glsl
   pointgi_visbuf_fs.glsl
@@ -73,7 +76,7 @@ endforeach ()
 
 vtk_module_add_module(PointGI::Rendering
   CLASSES ${classes}
-  SOURCES ${sources} vtkPointGISettings.cxx
+  SOURCES ${sources} vtkPointGILightRecord.cxx vtkPointGISettings.cxx vtkPointGIView.cxx
   PRIVATE_HEADERS ${private_headers})
 vtk_module_include(PointGI::Rendering PUBLIC
   "$<BUILD_INTERFACE:${POINTGI_SHADER_DIR}>")

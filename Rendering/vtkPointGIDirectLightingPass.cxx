@@ -55,12 +55,7 @@ void vtkPointGIDirectLightingPass::Render(const vtkRenderState*)
     p->SetUniform3f("uEye", r->Camera.Eye);
     p->SetUniform3f("uViewDir", r->Camera.ViewDirection);
     p->SetUniformi("uOrtho", r->Camera.Orthographic);
-    const vtkPointGIFrameResources::Light& spot = r->Spot;
-    p->SetUniform3f("uLightPos", spot.Position);
-    p->SetUniform3f("uSpotDir", spot.Direction);
-    p->SetUniform3f("uIntensity", spot.Intensity);
-    p->SetUniformf("uBeamAngle", spot.BeamAngle);
-    p->SetUniformf("uCutoffAngle", spot.CutoffAngle);
+    r->Spot.SetUniforms(p);
     p->SetUniformi("uShadows", (r->Frame.Shadows && shadowMap) ? 1 : 0);
     r->DrawFullScreen();
     if (shadowMap)

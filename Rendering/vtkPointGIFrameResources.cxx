@@ -14,6 +14,7 @@
 #include "vtk_glew.h"
 
 #include "pointgi_formulas.h"
+#include "pointgi_light.h"
 #include "vtkPointGIFaults.h"
 #include "pointgi_fullscreen_vs.h"
 #include "pointgi_gbuffer_fs.h"
@@ -300,6 +301,8 @@ vtkShaderProgram* vtkPointGIFrameResources::ReadyProgram(
   header += pointgi_point_buffer;
   header += "\n";
   header += pointgi_visibility;
+  header += "\n";
+  header += pointgi_light;
   if (library)
   {
     header += "\n";
@@ -332,6 +335,8 @@ unsigned int vtkPointGIFrameResources::ReadyComputeProgram(const char* cs, const
   src += pointgi_point_buffer;
   src += "\n";
   src += pointgi_visibility;
+  src += "\n";
+  src += pointgi_light;
   if (library)
   {
     src += "\n";
@@ -634,8 +639,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
       program->SetUniformf("uIntensityLum", 0.2126f * I[0] + 0.7152f * I[1] + 0.0722f * I[2]);
       const double w = 2.0 * std::tan(importanceOf->CutoffAngle) / g.Size[0];
       program->SetUniformf("uTexelArea", static_cast<float>(w * w));
-      program->SetUniformf("uBeamAngle", importanceOf->BeamAngle);
-      program->SetUniformf("uCutoffAngle", importanceOf->CutoffAngle);
+      importanceOf->SetUniforms(program);
     }
   };
   if (useSprites)

@@ -41,6 +41,8 @@
 
 #include "vtkObject.h"
 #include "PointGIRenderingModule.h" // for export macro
+#include "vtkPointGILightRecord.h" // for the frame's light
+#include "vtkPointGIView.h"        // for the views
 
 #include <map>    // for std::map
 #include <memory> // for std::unique_ptr
@@ -89,27 +91,13 @@ public:
     int Size[2] = { 0, 0 };
   };
 
-  /// Per-frame view data; matrices are column-major, world relative to the origin.
-  struct View
-  {
-    float WorldToClip[16];
-    float Eye[3];
-    float ViewDirection[3];
-    int Orthographic = 0;
-    /// Near clipping distance (the light view's reversed depth near / w).
-    float Near = 0.0f;
-  };
+  /// Per-frame view data (vtkPointGIView.h).
+  using View = vtkPointGIView;
 
-  /// The spot light of this frame, relative to the origin.
-  struct Light
-  {
-    View LightView;
-    float Position[3];
-    float Direction[3];
-    float Intensity[3]; ///< W/sr, intensity x colour
-    float BeamAngle = 0.0f;   ///< radians, half-angle
-    float CutoffAngle = 0.0f; ///< radians, half-angle
-  };
+
+  /// The light of this frame: one typed record (vtkPointGILightRecord.h).
+  using Light = vtkPointGILightRecord;
+
 
   /// Settings of the frame (copied from vtkPointGIPass each frame).
   struct Settings

@@ -71,7 +71,6 @@ struct vtkPointGIPass::Internals
   vtkNew<vtkPointGIRedistributionPass> Redistribution;
   vtkNew<vtkPointGIFilterPass> Filter;
   vtkNew<vtkPointGIComposePass> Compose;
-  vtkNew<vtkCamera> LightCamera;
   std::vector<vtkPointGIPointBuffer::Input> Inputs;
   vtkOpenGLRenderWindow* Context = nullptr;
   bool HaveHDR = false;
@@ -95,35 +94,6 @@ struct vtkPointGIPass::Internals
       this->Compose };
   }
 };
-
-namespace
-{
-// world (relative to origin) -> clip, column-major floats
-void ToGLMatrix(vtkMatrix4x4* worldToClip, const double origin[3], float out[16])
-{
-  vtkNew<vtkMatrix4x4> t;
-  t->SetElement(0, 3, origin[0]);
-  t->SetElement(1, 3, origin[1]);
-  t->SetElement(2, 3, origin[2]);
-  vtkNew<vtkMatrix4x4> m;
-  vtkMatrix4x4::Multiply4x4(worldToClip, t, m);
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      out[c * 4 + r] = static_cast<float>(m->GetElement(r, c));
-    }
-  }
-}
-
-void Relative(const double p[3], const double origin[3], float out[3])
-{
-  for (int i = 0; i < 3; ++i)
-  {
-    out[i] = static_cast<float>(p[i] - origin[i]);
-  }
-}
-}
 
 //------------------------------------------------------------------------------
 vtkPointGIPass::vtkPointGIPass()
@@ -522,17 +492,7 @@ void vtkPointGIPass::ComputeView(vtkRenderer* ren)
 {
   vtkPointGIFrameResources* r = this->Impl->Resources;
   const double* origin = this->Impl->Points->GetOrigin();
-  vtkCamera* cam = ren->GetActiveCamera();
-  double aspect = ren->GetTiledAspectRatio();
-  ToGLMatrix(cam->GetCompositeProjectionTransformMatrix(aspect, -1, 1), origin, r->Camera.WorldToClip);
-  Relative(cam->GetPosition(), origin, r->Camera.Eye);
-  double dop[3];
-  cam->GetDirectionOfProjection(dop);
-  for (int i = 0; i < 3; ++i)
-  {
-    r->Camera.ViewDirection[i] = static_cast<float>(dop[i]);
-  }
-  r->Camera.Orthographic = cam->GetParallelProjection() ? 1 : 0;
+  r->Camera.SetFromCamera(ren->GetActiveCamera(), ren->GetTiledAspectRatio(), origin);
 }
 
 //------------------------------------------------------------------------------
@@ -672,49 +632,8 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
   this->LastLight[7] = beam;
   this->LastLight[8] = intensity;
 
-  double dir[3] = { fp[0] - pos[0], fp[1] - pos[1], fp[2] - pos[2] };
-  if (vtkMath::Normalize(dir) <= 0.0)
-  {
-    dir[0] = 0.0;
-    dir[1] = 0.0;
-    dir[2] = -1.0;
-    fp[0] = pos[0];
-    fp[1] = pos[1];
-    fp[2] = pos[2] - 1.0;
-  }
-  // Light camera: square frustum with field of view 2 x cutoff, near/far from the bounds.
-  double farDist = 0.0;
-  for (int i = 0; i < 8; ++i)
-  {
-    double corner[3] = { b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)] };
-    farDist = std::max(farDist, std::sqrt(vtkMath::Distance2BetweenPoints(corner, pos)));
-  }
-  farDist = farDist * 1.01 + 1e-6;
-  vtkCamera* lc = this->Impl->LightCamera;
-  lc->SetPosition(pos);
-  lc->SetFocalPoint(fp);
-  double upHint[3] = { 0, 0, 1 };
-  if (std::fabs(dir[2]) > 0.9)
-  {
-    upHint[1] = 1;
-    upHint[2] = 0;
-  }
-  lc->SetViewUp(upHint);
-  lc->SetViewAngle(2.0 * cutoff);
-  lc->SetClippingRange(farDist * 1e-4, farDist);
-  r->Spot.LightView.Near = static_cast<float>(farDist * 1e-4);
-  ToGLMatrix(lc->GetCompositeProjectionTransformMatrix(1.0, -1, 1), origin, r->Spot.LightView.WorldToClip);
-  Relative(pos, origin, r->Spot.LightView.Eye);
-  Relative(pos, origin, r->Spot.Position);
-  for (int i = 0; i < 3; ++i)
-  {
-    r->Spot.LightView.ViewDirection[i] = static_cast<float>(dir[i]);
-    r->Spot.Direction[i] = static_cast<float>(dir[i]);
-    r->Spot.Intensity[i] = static_cast<float>(intensity * std::max(0.0, color[i]));
-  }
-  r->Spot.LightView.Orthographic = 0;
-  r->Spot.CutoffAngle = static_cast<float>(vtkMath::RadiansFromDegrees(cutoff));
-  r->Spot.BeamAngle = static_cast<float>(vtkMath::RadiansFromDegrees(beam));
+  // The spot's record: its uniforms and its light-G-buffer view (vtkPointGILightRecord).
+  r->Spot = vtkPointGILightRecord::MakeSpot(pos, fp, cutoff, beam, intensity, color, b, origin);
 }
 
 //------------------------------------------------------------------------------
@@ -800,7 +719,10 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
   {
     if (this->ClipSplatsAtEdges)
     {
-      pts->UpdateClipPlanes(); // once per data change
+      // Two-sided clouds may have normals of mixed orientation: edges are then
+      // found with the normals compared up to their sign.
+      pts->SetClipIgnoresNormalSign(this->TwoSided);
+      pts->UpdateClipPlanes(); // once per data change (and per TwoSided change)
     }
     pts->Upload(win);
     r->ViewportOrigin[0] = origin[0];

@@ -40,6 +40,7 @@ struct vtkPointGIPointBuffer::Internals
   std::vector<float> Areas;     // 1 per point: surface area it stands for
   std::vector<uint32_t> Clip;   // 4 per point: edge clip planes (6 half floats, w = count)
   bool ClipValid = false;       // Clip holds the planes of the current points
+  bool ClipIgnoresSign = false; // SetClipIgnoresNormalSign
   bool ClipChanged = false;     // Clip is newer than its GPU copy
   std::vector<double> Signature;
   bool CPUChanged = false;
@@ -113,6 +114,7 @@ struct ClipPlaneWorker
   vtkSMPThreadLocal<std::vector<float>> SameNormals; // their normals
   vtkSMPThreadLocal<std::vector<float>> Others; // xyz + normal of the other neighbours
   vtkSMPThreadLocal<vtkIdType> Clipped;
+  bool IgnoreSign = false; // neighbours' normals compared up to their sign
 
   void Initialize() { this->Clipped.Local() = 0; }
 
@@ -146,12 +148,16 @@ struct ClipPlaneWorker
       for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
       {
         const vtkIdType j = ids->GetId(k);
-        const float* qn = this->Normals + 4 * j;
-        const double len2 = double(qn[0]) * qn[0] + double(qn[1]) * qn[1] + double(qn[2]) * qn[2];
+        const float* qn0 = this->Normals + 4 * j;
+        const double len2 = double(qn0[0]) * qn0[0] + double(qn0[1]) * qn0[1] + double(qn0[2]) * qn0[2];
         if (j == i || len2 < 0.25)
         {
           continue;
         }
+        // Up to its sign (IgnoreSign): the neighbour's normal turned to p's side.
+        const float sign =
+          (this->IgnoreSign && n[0] * qn0[0] + n[1] * qn0[1] + n[2] * qn0[2] < 0.0) ? -1.0f : 1.0f;
+        const float qn[3] = { sign * qn0[0], sign * qn0[1], sign * qn0[2] };
         const float* q = this->Positions + 4 * j;
         if (n[0] * qn[0] + n[1] * qn[1] + n[2] * qn[2] >= cosNormal)
         {
@@ -901,6 +907,23 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
 }
 
 //------------------------------------------------------------------------------
+void vtkPointGIPointBuffer::SetClipIgnoresNormalSign(bool ignore)
+{
+  Internals& im = *this->Impl;
+  if (im.ClipIgnoresSign != ignore)
+  {
+    im.ClipIgnoresSign = ignore;
+    im.ClipValid = false; // recomputed by the next UpdateClipPlanes
+    im.ClipChanged = true;
+  }
+}
+
+bool vtkPointGIPointBuffer::GetClipIgnoresNormalSign() const
+{
+  return this->Impl->ClipIgnoresSign;
+}
+
+//------------------------------------------------------------------------------
 bool vtkPointGIPointBuffer::HasClipPlanes() const
 {
   return this->Impl->ClipValid && this->GetNumberOfPoints() > 0;
@@ -987,6 +1010,7 @@ void vtkPointGIPointBuffer::UpdateClipPlanes()
         worker.Normals = im.Normals.data();
         worker.Locator = locator;
         worker.Clip = im.Clip.data();
+        worker.IgnoreSign = im.ClipIgnoresSign;
         vtkSMPTools::For(0, n, 256, worker);
         for (vtkIdType c : worker.Clipped)
         {

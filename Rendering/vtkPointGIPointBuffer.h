@@ -160,6 +160,17 @@ public:
   bool HasClipPlanes() const;
   //@}
 
+  /**
+   * Compare neighbours' normals up to their sign when finding edges (for
+   * clouds whose normals are not consistently oriented, drawn two-sided:
+   * vtkPointGIPass::TwoSided). Off (default), a neighbour whose normal points
+   * the other way belongs to another surface; on, neighbours on one flat
+   * surface with mixed orientations are one surface and their splats are not
+   * cut. Changing it recomputes the clip planes on the next UpdateClipPlanes.
+   */
+  void SetClipIgnoresNormalSign(bool ignore);
+  bool GetClipIgnoresNormalSign() const;
+
   /// Points with at least one clip plane (0 before UpdateClipPlanes).
   vtkIdType GetNumberOfClippedPoints() const { return this->NumberOfClippedPoints; }
 

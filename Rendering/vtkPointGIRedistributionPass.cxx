@@ -61,12 +61,7 @@ std::vector<vtkTextureObject*> SetCandidateUniforms(
   p->SetUniformi("uVisibility", r->Frame.IndirectVisibility ? 1 : 0);
   p->SetUniformf("uMinDistance2", static_cast<float>(dmin * dmin));
   p->SetUniformi("uShadows", r->Frame.Shadows ? 1 : 0);
-  const vtkPointGIFrameResources::Light& spot = r->Spot;
-  p->SetUniform3f("uLightPos", spot.Position);
-  p->SetUniform3f("uSpotDir", spot.Direction);
-  p->SetUniform3f("uIntensity", spot.Intensity);
-  p->SetUniformf("uBeamAngle", spot.BeamAngle);
-  p->SetUniformf("uCutoffAngle", spot.CutoffAngle);
+  r->Spot.SetUniforms(p);
   return active;
 }
 

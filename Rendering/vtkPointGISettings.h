@@ -57,7 +57,7 @@
     "shadow-map (light G-buffer) side in texels; cost grows with its square")                                \
   X(ShadowBias, DOUBLE, 1.5, 0, 100, "", "--shadow-bias", "", "GIShadowBias", "shadow_bias", PGI_LIGHT_SIDE,                                                                             \
     "slope-scaled shadow bias in shadow-map texels: raise against acne, lower against light leaking")        \
-  X(TwoSided, BOOL, 0, 0, 1, "", "--two-sided", "", "", "two_sided", PGI_CAMERA,             \
+  X(TwoSided, BOOL, 0, 0, 1, "", "--two-sided", "", "", "two_sided", PGI_CAMERA | PGI_LIGHT_SIDE,             \
     "draw back-facing splats flipped instead of culling them (clouds without consistently oriented normals)") \
   X(Bounces, INT, 3, 0, 8, "", "--bounces", "", "GIBounces", "bounces_requested", PGI_LIGHT_SIDE,              \
     "indirect bounces: 0 is direct light only, K the light reflected up to K times")                        \

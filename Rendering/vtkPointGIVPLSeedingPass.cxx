@@ -47,8 +47,7 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
     p->SetUniformi("uLightPosition", light.Position->GetTextureUnit());
     p->SetUniformi("uLevels", levels);
     p->SetUniformi("uNumberOfVPLs", n);
-    p->SetUniform3f("uIntensity", r->Spot.Intensity);
-    p->SetUniform3f("uLightPos", r->Spot.Position);
+    r->Spot.SetUniforms(p);
     r->DrawFullScreen();
     r->VertexFetchBarrier(); // the ISM stage reads the VPLs in its vertex shader
     light.Position->Deactivate();

@@ -1,6 +1,6 @@
 // PointGI direct lighting: the spot light with shadows, per camera G-buffer texel.
 //
-// L_direct = f(l, v) * I * falloff(theta) * cos / d^2 * V   (pgiSpotRadiance)
+// L_direct = f(l, v) * E * V   (pgiLightRadiance, Shaders/pointgi_light.glsl)
 //
 // Visibility V: pgiShadowVisibility (Shaders/pointgi_visibility.glsl).
 
@@ -13,11 +13,6 @@ uniform sampler2D uPosition;
 uniform vec3 uEye;                 // camera position, relative to the origin
 uniform vec3 uViewDir;
 uniform int uOrtho;
-uniform vec3 uLightPos;            // relative to the origin
-uniform vec3 uSpotDir;             // unit
-uniform vec3 uIntensity;           // W/sr, RGB (intensity x colour)
-uniform float uBeamAngle;          // radians, half-angle
-uniform float uCutoffAngle;        // radians, half-angle
 uniform int uShadows;              // 0 disables the shadow test
 
 layout(location = 0) out vec4 outRadiance;
@@ -35,8 +30,7 @@ void main()
   vec4 nrm = texelFetch(uNormal, pix, 0);
   vec3 N = normalize(nrm.xyz);
   vec3 V = (uOrtho == 1) ? -uViewDir : normalize(uEye - pos.xyz);
-  vec3 L = pgiSpotRadiance(pos.xyz, N, V, alb.rgb, alb.a, nrm.a, uLightPos, uSpotDir,
-    uIntensity, uBeamAngle, uCutoffAngle);
+  vec3 L = pgiLightRadiance(pos.xyz, N, V, alb.rgb, alb.a, nrm.a);
   if (uShadows == 1 && (L.r + L.g + L.b) > 0.0)
   {
     L *= pgiShadowVisibility(pos.xyz, N, uLightPos);

@@ -33,8 +33,6 @@ uniform int uDepthMode;        // 0: view-axis depth, 1: distance to uEye
 uniform int uImportance;       // 1: write target 3 (light G-buffer)
 uniform float uIntensityLum;   // luminance of the spot's RGB intensity [W/sr]
 uniform float uTexelArea;      // (2 tan(cutoff) / resolution)^2
-uniform float uBeamAngle;      // radians
-uniform float uCutoffAngle;    // radians
 
 layout(location = 0) out vec4 outAlbedo;
 layout(location = 1) out vec4 outNormal;

@@ -81,11 +81,6 @@ uniform int uCarryDirect;     // 1: full transport, 0: previous VPL only
 uniform int uVisibility;      // 0: every VPL sees every point (reference comparisons)
 uniform float uMinDistance2;  // geometry-term clamp, as in indirect shading
 uniform int uShadows;
-uniform vec3 uLightPos;
-uniform vec3 uSpotDir;
-uniform vec3 uIntensity;
-uniform float uBeamAngle;
-uniform float uCutoffAngle;
 uniform float uAreaCalibration; // finalize: scales the areas (see above)
 
 struct pgiCandidate
@@ -189,8 +184,7 @@ pgiCandidate pgiEvaluate(int i)
   }
   if (hasNormal) // computed for the calibration even when not passed on
   {
-    vec3 E = pgiSpotIrradiance(pr.xyz, nk.xyz, uLightPos, uSpotDir, uIntensity, uBeamAngle,
-      uCutoffAngle);
+    vec3 E = pgiLightIrradiance(pr.xyz, nk.xyz);
     if (uShadows == 1 && (E.r + E.g + E.b) > 0.0)
     {
       E *= pgiShadowVisibility(pr.xyz, nk.xyz, uLightPos);

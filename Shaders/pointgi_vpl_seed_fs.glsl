@@ -26,8 +26,6 @@ uniform sampler2D uLightNormal;
 uniform sampler2D uLightPosition;
 uniform int uLevels;            // log2(resolution)
 uniform int uNumberOfVPLs;
-uniform vec3 uIntensity;        // W/sr, RGB
-uniform vec3 uLightPos;         // relative to the origin
 
 // Outputs and pgiNoVPL(): Shaders/pointgi_vpl_outputs.glsl (prepended by the stage).
 

@@ -14,6 +14,7 @@ set(plain_tests
   TestPointGICornellBounces
   TestPointGILightCache
   TestPointGICacheSweep
+  TestPointGITwoSided
   TestPointGIIndirectCache
   TestPointGISkips
   TestPointGIGlossyHighlight

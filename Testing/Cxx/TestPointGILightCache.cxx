@@ -153,7 +153,9 @@ int TestPointGILightCache(int, char*[])
   both([](vtkPointGIPass* gi) { gi->SetPreviousVPLOnly(false); });
   step("transport", true, false, true);
   both([](vtkPointGIPass* gi) { gi->SetTwoSided(true); });
-  step("two-sided splats", false, true, true);
+  // Two-sided: edges are found with normals compared up to their sign, so the
+  // clip planes change and the light side (whose splats are clipped too) reruns.
+  step("two-sided splats", true, true, true);
   both([](vtkPointGIPass* gi) { gi->SetInterleave(2); });
   step("interleave", false, false, true);
   both([](vtkPointGIPass* gi) { gi->SetDirectLighting(false); });
