@@ -15,21 +15,8 @@ ap.add_argument("--temp-dir", required=True)
 args = ap.parse_args()
 
 
-def clean_temp_dir(path):
-    """Create path and empty it (only under a "Temporary" directory: ctest's), so that no
-    check reads a stale output of an earlier run."""
-    import shutil
-    path = os.path.abspath(path)
-    os.makedirs(path, exist_ok=True)
-    if "Temporary" not in path.split(os.sep):
-        print("note: %s is not under a Temporary directory; old outputs are kept" % path)
-        return
-    for name in os.listdir(path):
-        full = os.path.join(path, name)
-        if os.path.isdir(full) and not os.path.islink(full):
-            shutil.rmtree(full)
-        else:
-            os.remove(full)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+from pointgi_tempdir import clean_temp_dir  # noqa: E402
 
 
 clean_temp_dir(args.temp_dir)

@@ -52,22 +52,9 @@ def parse_args():
 
 
 def clean_temp_dir(path):
-    """Create path and remove what an earlier run left in it, so that no check can pass on a
-    stale output. Only a directory with a "Temporary" component (ctest's
-    <build>/Testing/.../Temporary/<test>) is emptied; any other is only created."""
-    path = os.path.abspath(path)
-    os.makedirs(path, exist_ok=True)
-    if "Temporary" not in path.split(os.sep):
-        print("note: %s is not under a Temporary directory; old outputs are kept" % path)
-        return
-    import shutil
-    for name in os.listdir(path):
-        full = os.path.join(path, name)
-        if os.path.isdir(full) and not os.path.islink(full):
-            shutil.rmtree(full)
-        else:
-            os.remove(full)
-    if os.listdir(path):
+    """Empty the test's temp dir (pointgi_tempdir.clean_temp_dir); fail when it cannot."""
+    import pointgi_tempdir
+    if not pointgi_tempdir.clean_temp_dir(path):
         fail("could not empty the temp dir %s" % path)
 
 
