@@ -91,7 +91,8 @@ pointgi_mutation(NAME fault-cache-key.LightCache FAULT cache-key SKIP "${_no_fau
 pointgi_mutation(NAME fault-lobe.AnalyticPlane FAULT lobe SKIP "${_no_faults}"
   REGEX "FAIL" COMMAND ${_cxx} TestPointGIAnalyticPlane)
 
-# The ParaView test's baseline and the exposure applied twice (it sets GIExposure 1.5).
+# The ParaView test's and the LiDAR render's baselines planted wrong, and the exposure
+# applied twice (the ParaView test sets GIExposure 1.5).
 set(_pv_skip "")
 if (NOT POINTGI_PVPYTHON)
   set(_pv_skip "pvpython not found")
@@ -99,11 +100,23 @@ endif ()
 set(_pv_test "${PROJECT_SOURCE_DIR}/Testing/Python/TestPointGIRepresentationImage.py")
 set(_pv_env ${CMAKE_COMMAND} -E env "PYTHONPATH=${PROJECT_SOURCE_DIR}/Testing/Python"
   "POINTGI_IMAGE_COMPARE=${_tool}")
-pointgi_mutation(NAME baseline-darker10.RepresentationImage TRANSFORM scale:0.9
-  BASELINE "${_base}/TestPointGIRepresentationImage.png" SKIP "${_pv_skip}"
-  REGEX "FAILED: TestPointGIRepresentationImage matches its baseline"
-  COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_pv_test}" --plugin "$<TARGET_FILE:PointGI>"
-    --baseline-dir MUTATED_DIR --temp-dir "${_mut_tmp}/pv-darker")
+foreach (t IN ITEMS "darker10:scale:0.9" "brighter10:scale:1.1" "mirrored:mirror")
+  string(FIND "${t}" ":" colon)
+  string(SUBSTRING "${t}" 0 ${colon} tname)
+  math(EXPR colon "${colon} + 1")
+  string(SUBSTRING "${t}" ${colon} -1 how)
+  pointgi_mutation(NAME baseline-${tname}.RepresentationImage TRANSFORM ${how}
+    BASELINE "${_base}/TestPointGIRepresentationImage.png" SKIP "${_pv_skip}"
+    REGEX "FAILED: TestPointGIRepresentationImage matches its baseline"
+    COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_pv_test}" --plugin "$<TARGET_FILE:PointGI>"
+      --baseline-dir MUTATED_DIR --temp-dir "${_mut_tmp}/pv-${tname}/Temporary")
+  pointgi_mutation(NAME baseline-${tname}.LiDARRender TRANSFORM ${how}
+    BASELINE "${_base}/lidar_autzen_rgb.png" REGEX "differs from the baseline"
+    COMMAND ${CMAKE_COMMAND} "-DPOINTGI=${PROJECT_SOURCE_DIR}/pointgi" "-DBUILD=${CMAKE_BINARY_DIR}"
+      "-DTILE=${POINTGI_TEST_DATA_DIR}/LiDAR/autzen_trim.laz" "-DOUT=${_mut_tmp}/lidar_${tname}"
+      "-DCHECK=$<TARGET_FILE:pointgi-lidar-check-image>" -DBASELINE=MUTATED
+      -P "${PROJECT_SOURCE_DIR}/Testing/LiDAR/check_lidar_render.cmake")
+endforeach ()
 if (NOT _pv_skip)
   set(_pv_skip "${_no_faults}")
 endif ()
@@ -111,11 +124,3 @@ pointgi_mutation(NAME fault-exposure.RepresentationImage FAULT exposure SKIP "${
   REGEX "FAILED: TestPointGIRepresentationImage matches its baseline"
   COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_pv_test}" --plugin "$<TARGET_FILE:PointGI>"
     --baseline-dir "${_base}" --temp-dir "${_mut_tmp}/pv-exposure")
-
-# The LiDAR render check's baseline.
-pointgi_mutation(NAME baseline-darker10.LiDARRender TRANSFORM scale:0.9
-  BASELINE "${_base}/lidar_autzen_rgb.png" REGEX "differs from the baseline"
-  COMMAND ${CMAKE_COMMAND} "-DPOINTGI=${PROJECT_SOURCE_DIR}/pointgi" "-DBUILD=${CMAKE_BINARY_DIR}"
-    "-DTILE=${POINTGI_TEST_DATA_DIR}/LiDAR/autzen_trim.laz" "-DOUT=${_mut_tmp}/lidar_render"
-    "-DCHECK=$<TARGET_FILE:pointgi-lidar-check-image>" -DBASELINE=MUTATED
-    -P "${PROJECT_SOURCE_DIR}/Testing/LiDAR/check_lidar_render.cmake")
