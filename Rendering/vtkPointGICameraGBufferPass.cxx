@@ -11,6 +11,6 @@ void vtkPointGICameraGBufferPass::Render(const vtkRenderState*)
   vtkPointGIFrameResources* r = this->Resources;
   r->BeginStage(this->GetStageName());
   r->EnsureGBuffer(r->CameraGBuffer, r->ViewportSize[0], r->ViewportSize[1]);
-  r->RasterizeGBuffer(r->CameraGBuffer, r->Camera, 0, r->Frame.TwoSided, nullptr, true);
+  r->RasterizeGBuffer(r->CameraGBuffer, r->Camera, 0, r->GetFrame().TwoSided, nullptr, true);
   r->EndStage(this->GetStageName());
 }

@@ -42,9 +42,9 @@ void vtkPointGIComposePass::Render(const vtkRenderState*)
     p->SetUniformi("uRadiance", r->Radiance->GetTextureUnit());
     p->SetUniformi("uDepth", r->CameraGBuffer.Depth->GetTextureUnit());
     // PGI_FAULT_EXPOSURE: a planted fault (vtkPointGIFaults.h).
-    const double exposure = r->Frame.Exposure * (vtkPointGIFaultActive("exposure") ? r->Frame.Exposure : 1.0);
+    const double exposure = r->GetFrame().Exposure * (vtkPointGIFaultActive("exposure") ? r->GetFrame().Exposure : 1.0);
     p->SetUniformf("uExposure", static_cast<float>(exposure));
-    p->SetUniformi("uToneMapping", r->Frame.ToneMapping);
+    p->SetUniformi("uToneMapping", r->GetFrame().ToneMapping);
     float origin[2] = { static_cast<float>(o[0]), static_cast<float>(o[1]) };
     p->SetUniform2f("uViewportOrigin", origin);
     r->DrawFullScreen();

@@ -32,7 +32,7 @@ void vtkPointGIDirectLightingPass::Render(const vtkRenderState*)
   r->RadianceFBO->ActivateDrawBuffers(1);
   ostate->vtkglViewport(0, 0, w, h);
 
-  if (!r->Frame.Direct)
+  if (!r->GetFrame().Direct)
   {
     // Indirect light only: the radiance starts at zero.
     vtkOpenGLState::ScopedglClearColor ccSaver(ostate);
@@ -56,7 +56,7 @@ void vtkPointGIDirectLightingPass::Render(const vtkRenderState*)
     p->SetUniform3f("uViewDir", r->Camera.ViewDirection);
     p->SetUniformi("uOrtho", r->Camera.Orthographic);
     r->Spot.SetUniforms(p);
-    p->SetUniformi("uShadows", (r->Frame.Shadows && shadowMap) ? 1 : 0);
+    p->SetUniformi("uShadows", (r->GetFrame().Shadows && shadowMap) ? 1 : 0);
     r->DrawFullScreen();
     if (shadowMap)
     {

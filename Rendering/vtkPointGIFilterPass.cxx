@@ -28,7 +28,7 @@ void vtkPointGIFilterPass::Render(const vtkRenderState*)
   const int h = r->ViewportSize[1];
   vtkOpenGLState* ostate = r->Context->GetState();
   vtkPointGIStageState guard(ostate);
-  const int cacheMode = r->Frame.IndirectCacheMode;
+  const int cacheMode = r->GetFrame().IndirectCacheMode;
   if (cacheMode > 0)
   {
     // The indirect-light cache (vtkPointGIIndirectCachePass) stores these
@@ -56,8 +56,8 @@ void vtkPointGIFilterPass::Render(const vtkRenderState*)
     p->SetUniformi("uIndirect", ind->GetTextureUnit());
     p->SetUniformi("uNormal", r->CameraGBuffer.Normal->GetTextureUnit());
     p->SetUniformi("uPosition", r->CameraGBuffer.Position->GetTextureUnit());
-    p->SetUniformi("uInterleave", r->Frame.Interleave);
-    p->SetUniformi("uFilter", r->Frame.Filter ? 1 : 0);
+    p->SetUniformi("uInterleave", r->GetFrame().Interleave);
+    p->SetUniformi("uFilter", r->GetFrame().Filter ? 1 : 0);
     p->SetUniformf("uDepthTolerance", DepthTolerance);
     p->SetUniformf("uNormalTolerance", NormalTolerance);
     float size[2] = { static_cast<float>(w), static_cast<float>(h) };

@@ -163,7 +163,8 @@ public:
   vtkPointGIPointBuffer* Points = nullptr;
   View Camera;
   Light Spot;
-  Settings Frame;
+  /// The frame's settings, read-only for the stages (the root pass fills them).
+  const Settings& GetFrame() const { return this->Frame; }
   int ViewportOrigin[2] = { 0, 0 };
   int ViewportSize[2] = { 0, 0 };
   //@}
@@ -399,6 +400,10 @@ protected:
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
+
+  /// Written only by vtkPointGIPass, once per frame before the stages run.
+  Settings Frame;
+  friend class vtkPointGIPass;
 
 private:
   vtkPointGIFrameResources(const vtkPointGIFrameResources&) = delete;

@@ -46,9 +46,9 @@ bool vtkPointGIISMPass::SplatCompute(int tiles, int res, int atlas, double maxDi
     return false;
   }
   auto loc = [prog](const char* name) { return glGetUniformLocation(prog, name); };
-  const int n = r->Frame.NumberOfVPLs;
+  const int n = r->GetFrame().NumberOfVPLs;
   const vtkIdType count = r->Points->GetNumberOfPoints();
-  const int stride = std::max(1, r->Frame.LightSideStride);
+  const int stride = std::max(1, r->GetFrame().LightSideStride);
   const vtkIdType invocations = (count + stride - 1) / stride;
   vtkTextureObject* vpos = r->VPLs.Textures[0];
   vtkTextureObject* vnrm = r->VPLs.Textures[1];
@@ -101,11 +101,11 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
 {
   vtkPointGIFrameResources* r = this->Resources;
   r->BeginStage(this->GetStageName());
-  const int n = r->Frame.NumberOfVPLs;
+  const int n = r->GetFrame().NumberOfVPLs;
   const int tiles = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   // The tile as vtkPointGIPass::GetEffectiveISMResolution gives it (already
   // within the 8192-texel atlas limit); this stage only reads it.
-  const int res = r->Frame.ISMResolution;
+  const int res = r->GetFrame().ISMResolution;
   r->ISMTilesPerRow = tiles;
   const int atlas = tiles * res;
   if (r->ISMLevels.empty())
@@ -136,7 +136,7 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
   if (this->SplatMode == SPLAT_AUTOMATIC && count > 0)
   {
     // Points per VPL map against the tile's texels (see the class comment).
-    const double stride = std::max(1, r->Frame.LightSideStride);
+    const double stride = std::max(1, r->GetFrame().LightSideStride);
     const double perMap = std::ceil(count / stride) / std::max(1, n);
     compute = perMap >= 0.25 * res * res;
   }
@@ -159,7 +159,7 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
     p->SetUniformi("uVPLNormal", vnrm->GetTextureUnit());
     p->SetUniformi("uNumberOfVPLs", n);
     p->SetUniformi("uOffset", 0);
-    const int stride = std::max(1, r->Frame.LightSideStride);
+    const int stride = std::max(1, r->GetFrame().LightSideStride);
     p->SetUniformi("uStride", stride);
     p->SetUniformi("uTilesPerRow", tiles);
     p->SetUniformf("uTileResolution", static_cast<float>(res));

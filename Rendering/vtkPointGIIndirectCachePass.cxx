@@ -32,7 +32,7 @@ void vtkPointGIIndirectCachePass::Render(const vtkRenderState*)
     return;
   }
   r->BeginStage(this->GetStageName());
-  const int S = std::max(1, r->Frame.Interleave);
+  const int S = std::max(1, r->GetFrame().Interleave);
   const int w = r->ViewportSize[0];
   const int h = r->ViewportSize[1];
   r->EnsureTarget(r->IndirectNeed, (w + S - 1) / S, (h + S - 1) / S, 1, GL_R32F, false);
@@ -83,7 +83,7 @@ void vtkPointGIIndirectCachePass::Spread()
     glUniform3fv(loc("uEye"), 1, r->Camera.Eye);
     glUniform3fv(loc("uViewDir"), 1, r->Camera.ViewDirection);
     glUniform1i(loc("uOrtho"), r->Camera.Orthographic);
-    glUniform1i(loc("uTwoSided"), r->Frame.TwoSided ? 1 : 0);
+    glUniform1i(loc("uTwoSided"), r->GetFrame().TwoSided ? 1 : 0);
     glUniform1i(loc("uCount"), static_cast<GLint>(count));
     glUniform1f(loc("uDepthTolerance"), vtkPointGIFilterPass::DepthTolerance);
     glUniform1f(loc("uNormalTolerance"), vtkPointGIFilterPass::NormalTolerance);

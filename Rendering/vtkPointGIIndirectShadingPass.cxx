@@ -81,7 +81,7 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
   }
   vtkPointGIFrameResources::Target& vpls = r->ShadingVPLs ? *r->ShadingVPLs : r->VPLs;
   // Diffuse frames read each VPL packed into two texels (five otherwise).
-  const bool packed = r->Frame.DiffuseOnly && PackVPLs(r, vpls);
+  const bool packed = r->GetFrame().DiffuseOnly && PackVPLs(r, vpls);
   r->BindTarget(r->Indirect);
   vtkShaderProgram* p = r->ReadyProgram(
     pointgi_fullscreen_vs, pointgi_indirect_fs, packed ? "#define PGI_PACKED_VPLS\n" : nullptr);
@@ -103,22 +103,22 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
       t.second->Activate();
       p->SetUniformi(t.first, t.second->GetTextureUnit());
     }
-    const double spacing = r->Frame.MeanSpacing;
-    const double dmin = r->Frame.GeometryClamp * spacing;
-    p->SetUniformi("uNumberOfVPLs", r->Frame.NumberOfVPLs);
-    p->SetUniformi("uInterleave", r->Frame.Interleave);
-    p->SetUniformi("uVisibility", r->Frame.IndirectVisibility ? 1 : 0);
+    const double spacing = r->GetFrame().MeanSpacing;
+    const double dmin = r->GetFrame().GeometryClamp * spacing;
+    p->SetUniformi("uNumberOfVPLs", r->GetFrame().NumberOfVPLs);
+    p->SetUniformi("uInterleave", r->GetFrame().Interleave);
+    p->SetUniformi("uVisibility", r->GetFrame().IndirectVisibility ? 1 : 0);
     p->SetUniformf("uMinDistance2", static_cast<float>(dmin * dmin));
     p->SetUniform3f("uEye", r->Camera.Eye);
     p->SetUniform3f("uViewDir", r->Camera.ViewDirection);
     p->SetUniformi("uOrtho", r->Camera.Orthographic);
     // Indirect-light cache (vtkPointGIIndirectCachePass): shade only what the
     // filter windows of uncached points' pixels read.
-    vtkTextureObject* need = (r->Frame.IndirectCacheMode == 2 && !r->IndirectNeed.Textures.empty())
+    vtkTextureObject* need = (r->GetFrame().IndirectCacheMode == 2 && !r->IndirectNeed.Textures.empty())
       ? r->IndirectNeed.Textures[0]
       : nullptr;
     p->SetUniformi("uCacheMask", need ? 1 : 0);
-    p->SetUniformi("uFilterWindow", (r->Frame.Filter && r->Frame.Interleave > 1) ? r->Frame.Interleave : 1);
+    p->SetUniformi("uFilterWindow", (r->GetFrame().Filter && r->GetFrame().Interleave > 1) ? r->GetFrame().Interleave : 1);
     if (need)
     {
       need->Activate();

@@ -33,10 +33,10 @@ void vtkPointGILightGBufferPass::Render(const vtkRenderState*)
 {
   vtkPointGIFrameResources* r = this->Resources;
   r->BeginStage(this->GetStageName());
-  const int res = r->Frame.ShadowMapResolution;
-  const bool importance = r->Frame.Bounces > 0;
+  const int res = r->GetFrame().ShadowMapResolution;
+  const bool importance = r->GetFrame().Bounces > 0;
   r->EnsureGBuffer(r->LightGBuffer, res, res, importance);
-  const int stride = std::max(1, r->Frame.LightGBufferStride);
+  const int stride = std::max(1, r->GetFrame().LightGBufferStride);
   const vtkIdType points = r->Points ? r->Points->GetNumberOfPoints() : 0;
   const vtkIdType drawn = (points + stride - 1) / stride;
   r->RasterizeGBuffer(r->LightGBuffer, r->Spot.LightView, 1, true, importance ? &r->Spot : nullptr,

@@ -19,8 +19,8 @@ void vtkPointGIPullPushPass::Render(const vtkRenderState*)
 {
   vtkPointGIFrameResources* r = this->Resources;
   // Levels below one texel per tile would mix the maps of neighbouring VPLs.
-  int iterations = r->Frame.PullPushIterations;
-  while (iterations > 0 && (r->Frame.ISMResolution >> iterations) < 1)
+  int iterations = r->GetFrame().PullPushIterations;
+  while (iterations > 0 && (r->GetFrame().ISMResolution >> iterations) < 1)
   {
     --iterations;
   }

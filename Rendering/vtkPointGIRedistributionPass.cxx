@@ -50,17 +50,17 @@ std::vector<vtkTextureObject*> SetCandidateUniforms(
   {
     active.push_back(sm);
   }
-  const int n = r->Frame.NumberOfVPLs;
-  const double dmin = r->Frame.GeometryClamp * r->Frame.MeanSpacing;
+  const int n = r->GetFrame().NumberOfVPLs;
+  const double dmin = r->GetFrame().GeometryClamp * r->GetFrame().MeanSpacing;
   p->SetUniformi("uNumberOfVPLs", n);
   // A different dealing each bounce decorrelates a VPL's subset from its ISM's.
   p->SetUniformi("uOffset", (bounce * 7919) % n);
   p->SetUniformi("uBounce", bounce);
-  p->SetUniformi("uStride", std::max(1, r->Frame.LightSideStride));
+  p->SetUniformi("uStride", std::max(1, r->GetFrame().LightSideStride));
   p->SetUniformi("uCarryDirect", carryDirect ? 1 : 0);
-  p->SetUniformi("uVisibility", r->Frame.IndirectVisibility ? 1 : 0);
+  p->SetUniformi("uVisibility", r->GetFrame().IndirectVisibility ? 1 : 0);
   p->SetUniformf("uMinDistance2", static_cast<float>(dmin * dmin));
-  p->SetUniformi("uShadows", r->Frame.Shadows ? 1 : 0);
+  p->SetUniformi("uShadows", r->GetFrame().Shadows ? 1 : 0);
   r->Spot.SetUniforms(p);
   return active;
 }
@@ -68,7 +68,7 @@ std::vector<vtkTextureObject*> SetCandidateUniforms(
 // Points drawn: the light-side subset.
 vtkIdType Subset(vtkPointGIFrameResources* r)
 {
-  const vtkIdType stride = std::max(1, r->Frame.LightSideStride);
+  const vtkIdType stride = std::max(1, r->GetFrame().LightSideStride);
   return (r->Points->GetNumberOfPoints() + stride - 1) / stride;
 }
 
@@ -86,7 +86,7 @@ void Deactivate(std::vector<vtkTextureObject*>& textures)
 void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
 {
   vtkPointGIFrameResources* r = this->Resources;
-  const int n = r->Frame.NumberOfVPLs;
+  const int n = r->GetFrame().NumberOfVPLs;
   if (!r->Points || r->Points->GetNumberOfPoints() <= 0 ||
     static_cast<int>(r->VPLs.Textures.size()) != vtkPointGIFrameResources::NumberOfVPLTextures)
   {

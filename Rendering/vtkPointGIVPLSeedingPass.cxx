@@ -20,7 +20,7 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
 {
   vtkPointGIFrameResources* r = this->Resources;
   r->BeginStage(this->GetStageName());
-  const int n = r->Frame.NumberOfVPLs;
+  const int n = r->GetFrame().NumberOfVPLs;
   r->EnsureTarget(
     r->VPLs, n, 1, vtkPointGIFrameResources::NumberOfVPLTextures, GL_RGBA32F, false);
   vtkPointGIFrameResources::GBuffer& light = r->LightGBuffer;
