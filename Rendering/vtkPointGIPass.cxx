@@ -218,13 +218,7 @@ bool vtkPointGIPass::SetSettingValue(int id, double value)
   if (!pointgi::ValidateSetting(sid, value))
   {
     vtkErrorMacro(<< info.Name << " must be a number in [" << info.Min << ", " << info.Max
-                  << "]; got NaN. Keeping " << this->GetSettingValue(id) << ".");
-    return false;
-  }
-  if (sid == pointgi::SettingId::Exposure && value < 0.0)
-  {
-    // Clamping to 0 would give a silently black image.
-    vtkErrorMacro("Exposure must be >= 0; got " << value << ". Keeping " << this->Exposure << ".");
+                  << "]; got " << value << ". Keeping " << this->GetSettingValue(id) << ".");
     return false;
   }
   if (sid == pointgi::SettingId::ISMResolution && value > 0.0 && value < 8.0)

@@ -12,14 +12,25 @@ namespace pointgi
 {
 namespace
 {
-const SettingInfo Table[] = {
-#define PGI_SETTING_ROW(Name, Type, Default, Min, Max, Choices, Flag, OffFlag, Property, JSONKey,    \
-  Groups, Doc)                                                                                      \
-  { #Name, SettingType::Type, Default, Min, Max, Choices, Flag, OffFlag, Property, JSONKey, Groups, Doc },
-  PGI_SETTINGS(PGI_SETTING_ROW)
+// The rows of PGI_SETTINGS, with each ParaView property of PGI_SETTING_PROPERTIES.
+std::vector<SettingInfo> MakeTable()
+{
+  std::vector<SettingInfo> rows = {
+#define PGI_SETTING_ROW(Name, Type, Default, Min, Max, Choices, Flag, OffFlag, JSONKey, Groups, Doc) \
+  { #Name, SettingType::Type, Default, Min, Max, Choices, Flag, OffFlag, "", JSONKey, Groups, Doc },
+    PGI_SETTINGS(PGI_SETTING_ROW)
 #undef PGI_SETTING_ROW
-};
-static_assert(sizeof(Table) / sizeof(Table[0]) == NumberOfSettings, "one row per setting");
+  };
+#define PGI_SETTING_PROPERTY(Name, Prop, CType) rows[static_cast<int>(SettingId::Name)].Property = #Prop;
+  PGI_SETTING_PROPERTIES(PGI_SETTING_PROPERTY)
+#undef PGI_SETTING_PROPERTY
+  return rows;
+}
+const std::vector<SettingInfo>& Rows()
+{
+  static const std::vector<SettingInfo> rows = MakeTable();
+  return rows;
+}
 
 std::vector<std::string> Split(const char* list)
 {
@@ -54,20 +65,20 @@ const char* TypeName(SettingType t)
 
 const SettingInfo& GetSettingInfo(SettingId id)
 {
-  return Table[static_cast<int>(id)];
+  return Rows()[static_cast<int>(id)];
 }
 
 const SettingInfo* FindSettingInfo(const std::string& name, SettingId* id)
 {
   for (int i = 0; i < NumberOfSettings; ++i)
   {
-    if (name == Table[i].Name)
+    if (name == Rows()[i].Name)
     {
       if (id)
       {
         *id = static_cast<SettingId>(i);
       }
-      return &Table[i];
+      return &Rows()[i];
     }
   }
   return nullptr;
@@ -76,7 +87,7 @@ const SettingInfo* FindSettingInfo(const std::string& name, SettingId* id)
 bool ValidateSetting(SettingId id, double& value)
 {
   const SettingInfo& s = GetSettingInfo(id);
-  if (std::isnan(value))
+  if (std::isnan(value) || (id == SettingId::Exposure && value < s.Min))
   {
     return false;
   }
@@ -144,7 +155,7 @@ std::string GetSettingsTableJSON()
   nlohmann::json rows = nlohmann::json::array();
   for (int i = 0; i < NumberOfSettings; ++i)
   {
-    const SettingInfo& s = Table[i];
+    const SettingInfo& s = Rows()[i];
     nlohmann::json r;
     r["name"] = s.Name;
     r["type"] = TypeName(s.Type);

@@ -17,7 +17,7 @@
  * Lights (mode, position, aim, angles, intensity, colour) are not in the
  * table yet: they become typed light records.
  *
- * Columns of X(Name, TYPE, Default, Min, Max, Choices, Flag, OffFlag, Property, JSONKey, Groups, Doc):
+ * Columns of X(Name, TYPE, Default, Min, Max, Choices, Flag, OffFlag, JSONKey, Groups, Doc):
  * - TYPE: BOOL, INT, BIGINT (vtkIdType), DOUBLE, ENUM (an int indexing Choices).
  * - Min, Max: the range values are clamped to (a NaN is refused with an error);
  *   for ENUM the indices 0 .. Max.
@@ -26,7 +26,6 @@
  *   ("1,2,4,8": others round down to one of them); "" otherwise.
  * - Flag: pointgi-render's flag (BOOL: the flag that turns it on); OffFlag: the
  *   flag that turns a BOOL off; "" when there is none.
- * - Property: the representation's property, "" when ParaView does not show it.
  * - Groups: the cache keys a setting is part of, i.e. what a change of it
  *   recomputes. PGI_LIGHT_SIDE: the light G-buffer, VPL sets and ISMs, and so
  *   everything downstream; PGI_CAMERA: the camera G-buffer, and the radiance;
@@ -50,59 +49,87 @@
 
 // clang-format off
 #define PGI_SETTINGS(X)                                                                                       \
-  X(Shadows, BOOL, 1, 0, 1, "", "", "--no-shadows", "GIShadows", "shadows", PGI_LIGHT_SIDE,      \
+  X(Shadows, BOOL, 1, 0, 1, "", "", "--no-shadows", "shadows", PGI_LIGHT_SIDE,      \
     "shadows from the shadow map (the light G-buffer)")                                                       \
-  X(ShadowMapResolution, INT, 1024, 64, 8192, "", "--shadow-map-resolution", "", "GIShadowMapResolution",      \
+  X(ShadowMapResolution, INT, 1024, 64, 8192, "", "--shadow-map-resolution", "",      \
     "shadow_map_resolution", PGI_LIGHT_SIDE,                                                    \
     "shadow-map (light G-buffer) side in texels; cost grows with its square")                                \
-  X(ShadowBias, DOUBLE, 1.5, 0, 100, "", "--shadow-bias", "", "GIShadowBias", "shadow_bias", PGI_LIGHT_SIDE,                                                                             \
+  X(ShadowBias, DOUBLE, 1.5, 0, 100, "", "--shadow-bias", "", "shadow_bias", PGI_LIGHT_SIDE,                                                                             \
     "slope-scaled shadow bias in shadow-map texels: raise against acne, lower against light leaking")        \
-  X(TwoSided, BOOL, 0, 0, 1, "", "--two-sided", "", "", "two_sided", PGI_CAMERA | PGI_LIGHT_SIDE,             \
+  X(TwoSided, BOOL, 0, 0, 1, "", "--two-sided", "", "two_sided", PGI_CAMERA | PGI_LIGHT_SIDE,             \
     "draw back-facing splats flipped instead of culling them (clouds without consistently oriented normals)") \
-  X(Bounces, INT, 3, 0, 8, "", "--bounces", "", "GIBounces", "bounces_requested", PGI_LIGHT_SIDE,              \
+  X(Bounces, INT, 3, 0, 8, "", "--bounces", "", "bounces_requested", PGI_LIGHT_SIDE,              \
     "indirect bounces: 0 is direct light only, K the light reflected up to K times")                        \
-  X(BounceThreshold, DOUBLE, 0.01, 0, 1, "", "--bounce-threshold", "", "GIBounceThreshold", "bounce_threshold", PGI_LIGHT_SIDE, "stop bouncing once the next bounce would carry under this fraction of the first's flux") \
-  X(PreviousVPLOnly, BOOL, 1, 0, 1, "", "--previous-vpl-only", "--direct-and-previous", "GIPreviousVPLOnly",   \
+  X(BounceThreshold, DOUBLE, 0.01, 0, 1, "", "--bounce-threshold", "", "bounce_threshold", PGI_LIGHT_SIDE, "stop bouncing once the next bounce would carry under this fraction of the first's flux") \
+  X(PreviousVPLOnly, BOOL, 1, 0, 1, "", "--previous-vpl-only", "--direct-and-previous",   \
     "previous_vpl_only", PGI_LIGHT_SIDE,                                                                      \
     "VPLs pass on only their previous VPL's light and every bounce shades the image (off: the paper's "      \
     "figure 3, 2 shading passes)")                                                                            \
-  X(NumberOfVPLs, INT, 256, 1, 1024, "", "--vpls", "", "GIVPLs", "vpls", PGI_LIGHT_SIDE,                       \
+  X(NumberOfVPLs, INT, 256, 1, 1024, "", "--vpls", "", "vpls", PGI_LIGHT_SIDE,                       \
     "virtual point lights per bounce: smoother indirect light, shading cost grows linearly")                 \
-  X(ISMResolution, INT, 0, 0, 512, "", "--ism-resolution", "", "GIISMResolution", "ism_resolution", PGI_LIGHT_SIDE,                                                                             \
+  X(ISMResolution, INT, 0, 0, 512, "", "--ism-resolution", "", "ism_resolution", PGI_LIGHT_SIDE,                                                                             \
     "imperfect-shadow-map tile side, 8..512, or 0: automatic, the VPLs share the ISM atlas")                 \
-  X(ISMAtlasResolution, INT, 1024, 64, 8192, "", "--ism-atlas", "", "GIISMAtlasResolution",                   \
+  X(ISMAtlasResolution, INT, 1024, 64, 8192, "", "--ism-atlas", "",                   \
     "ism_atlas_resolution", PGI_LIGHT_SIDE, "ISM atlas side the automatic tile size fills")    \
-  X(Interleave, INT, 4, 1, 8, "1,2,4,8", "--interleave", "", "GIInterleave", "interleave", PGI_INDIRECT,       \
+  X(Interleave, INT, 4, 1, 8, "1,2,4,8", "--interleave", "", "interleave", PGI_INDIRECT,       \
     "S x S interleaved sub-images, each shaded by 1/S^2 of the VPLs")                                         \
-  X(PullPushIterations, INT, 2, 0, 8, "", "--pull-push", "", "GIPullPush", "pull_push", PGI_LIGHT_SIDE, \
+  X(PullPushIterations, INT, 2, 0, 8, "", "--pull-push", "", "pull_push", PGI_LIGHT_SIDE, \
     "pull-push iterations filling the ISMs' holes")                                                           \
-  X(ISMBias, DOUBLE, 0.03, 0, 1, "", "--ism-bias", "", "GIISMBias", "ism_bias", PGI_LIGHT_SIDE,  \
+  X(ISMBias, DOUBLE, 0.03, 0, 1, "", "--ism-bias", "", "ism_bias", PGI_LIGHT_SIDE,  \
     "ISM depth bias relative to the distance: higher, less false self-shadowing and thinner indirect shadows") \
-  X(GeometryClamp, DOUBLE, 8, 0, 1000, "", "--clamp", "", "GIGeometryClamp", "geometry_clamp", PGI_LIGHT_SIDE,                                                                             \
+  X(GeometryClamp, DOUBLE, 8, 0, 1000, "", "--clamp", "", "geometry_clamp", PGI_LIGHT_SIDE,                                                                             \
     "the 1/d^2 term uses at least this many mean point spacings (0: none): no fireflies next to VPLs")      \
-  X(Filter, BOOL, 1, 0, 1, "", "", "--no-filter", "GIFilter", "filter", PGI_INDIRECT,                           \
+  X(Filter, BOOL, 1, 0, 1, "", "", "--no-filter", "filter", PGI_INDIRECT,                           \
     "the geometry-aware filter merging the interleaved sub-images")                                           \
-  X(DirectLighting, BOOL, 1, 0, 1, "", "", "--no-direct", "GIDirect", "direct", PGI_SHADING,                   \
+  X(DirectLighting, BOOL, 1, 0, 1, "", "", "--no-direct", "direct", PGI_SHADING,                   \
     "direct light in the output (off: indirect light only)")                                                  \
-  X(IndirectVisibility, BOOL, 1, 0, 1, "", "", "--no-indirect-visibility", "", "indirect_visibility", PGI_LIGHT_SIDE, "ISM visibility for indirect light (off: every VPL visible, for references)") \
-  X(Exposure, DOUBLE, 1, 0, 1e6, "", "--exposure", "", "GIExposure", "exposure", PGI_DISPLAY,                  \
+  X(IndirectVisibility, BOOL, 1, 0, 1, "", "", "--no-indirect-visibility", "indirect_visibility", PGI_LIGHT_SIDE, "ISM visibility for indirect light (off: every VPL visible, for references)") \
+  X(Exposure, DOUBLE, 1, 0, 1e6, "", "--exposure", "", "exposure", PGI_DISPLAY,                  \
     "linear multiplier before tone mapping (negative values refused); the HDR values are never changed")                               \
-  X(ToneMapping, ENUM, 3, 0, 4, "clamp,reinhard,exponential,aces,none", "--tone-mapping", "", "GIToneMapping", \
+  X(ToneMapping, ENUM, 3, 0, 4, "clamp,reinhard,exponential,aces,none", "--tone-mapping", "", \
     "tone_mapping", PGI_DISPLAY,                                                                              \
     "tone-mapping operator, then sRGB encoding (none: linear values for the view's own tone mapping)")       \
-  X(CacheLightStages, BOOL, 1, 0, 1, "", "", "--no-light-cache", "", "cache_light_stages", 0u,                 \
+  X(CacheLightStages, BOOL, 1, 0, 1, "", "", "--no-light-cache", "cache_light_stages", 0u,                 \
     "keep the light side (light G-buffer, VPLs, ISMs) while the light, points and GI settings stand")        \
-  X(CacheCameraGBuffer, BOOL, 1, 0, 1, "", "", "--no-camera-cache", "GICacheCameraGBuffer",                    \
+  X(CacheCameraGBuffer, BOOL, 1, 0, 1, "", "", "--no-camera-cache",                    \
     "cache_camera_gbuffer", 0u, "keep the camera G-buffer while the camera, viewport, points and splats stand") \
-  X(CacheIndirectLight, BOOL, 1, 0, 1, "", "", "--no-indirect-cache", "GICacheIndirectLight",                  \
+  X(CacheIndirectLight, BOOL, 1, 0, 1, "", "", "--no-indirect-cache",                  \
     "cache_indirect_light", PGI_SHADING, "diffuse scenes: each point keeps its filtered indirect light while only the camera moves") \
-  X(LightSidePointBudget, BIGINT, 1000000, 0, 1e9, "", "--light-side-budget", "", "",                          \
+  X(LightSidePointBudget, BIGINT, 1000000, 0, 1e9, "", "--light-side-budget", "",                          \
     "light_side_point_budget", PGI_LIGHT_SIDE,                                                                \
     "ISM and redistribution stages on a stratified subset of at most this many points (0: all)")             \
-  X(PointSpriteSplats, BOOL, 1, 0, 1, "", "", "--quad-splats", "", "point_sprite_splats", PGI_CAMERA,           \
+  X(PointSpriteSplats, BOOL, 1, 0, 1, "", "", "--quad-splats", "point_sprite_splats", PGI_CAMERA,           \
     "draw small camera G-buffer splats as point sprites (off: every splat a quad)")                          \
-  X(ClipSplatsAtEdges, BOOL, 1, 0, 1, "", "", "--no-edge-clip", "GIClipSplatsAtEdges", "clip_splats_at_edges", PGI_LIGHT_SIDE | PGI_CAMERA, "cut each splat by the planes of the surfaces meeting its own at a sharp edge")
+  X(ClipSplatsAtEdges, BOOL, 1, 0, 1, "", "", "--no-edge-clip", "clip_splats_at_edges", PGI_LIGHT_SIDE | PGI_CAMERA, "cut each splat by the planes of the surfaces meeting its own at a sharp edge")
 // clang-format on
+
+/**
+ * The settings ParaView shows: X(Name, Property, CType). The "Point Cloud GI"
+ * representation has the property Property (Plugin/Representation/PointGI.xml),
+ * its member Property and setter SetProperty(CType) (vtkPointGIRepresentation),
+ * which validate as the pass does and forward to vtkPointGIPass::Set<Name>.
+ */
+#define PGI_SETTING_PROPERTIES(X)                                                                  \
+  X(Shadows, GIShadows, int)                                                                       \
+  X(ShadowMapResolution, GIShadowMapResolution, int)                                               \
+  X(ShadowBias, GIShadowBias, double)                                                              \
+  X(Bounces, GIBounces, int)                                                                       \
+  X(BounceThreshold, GIBounceThreshold, double)                                                    \
+  X(PreviousVPLOnly, GIPreviousVPLOnly, int)                                                       \
+  X(NumberOfVPLs, GIVPLs, int)                                                                     \
+  X(ISMResolution, GIISMResolution, int)                                                           \
+  X(ISMAtlasResolution, GIISMAtlasResolution, int)                                                 \
+  X(Interleave, GIInterleave, int)                                                                 \
+  X(PullPushIterations, GIPullPush, int)                                                           \
+  X(ISMBias, GIISMBias, double)                                                                    \
+  X(GeometryClamp, GIGeometryClamp, double)                                                        \
+  X(Filter, GIFilter, int)                                                                         \
+  X(DirectLighting, GIDirect, int)                                                                 \
+  X(Exposure, GIExposure, double)                                                                  \
+  X(ToneMapping, GIToneMapping, int)                                                               \
+  X(CacheCameraGBuffer, GICacheCameraGBuffer, int)                                                 \
+  X(CacheIndirectLight, GICacheIndirectLight, int)                                                 \
+  X(ClipSplatsAtEdges, GIClipSplatsAtEdges, int)
 
 /// The C++ type of each TYPE (vtkPointGIPass's members).
 #define PGI_SETTING_CTYPE_BOOL bool
@@ -144,7 +171,7 @@ struct SettingInfo
   const char* Choices;
   const char* Flag;
   const char* OffFlag;
-  const char* Property;
+  const char* Property; ///< from PGI_SETTING_PROPERTIES; "" when ParaView does not show it
   const char* JSONKey;
   unsigned Groups;
   const char* Doc;
@@ -158,7 +185,9 @@ POINTGIRENDERING_EXPORT const SettingInfo* FindSettingInfo(const std::string& na
 /**
  * A value made valid for the setting: clamped to [Min, Max], rounded for the
  * integer types (INT with Choices: down to the largest allowed value not above
- * it), 0/1 for BOOL. False (value untouched) for NaN.
+ * it), 0/1 for BOOL. False (value untouched) for NaN, and for a value below Min
+ * of a setting that refuses it rather than clamping it (Exposure: 0 would give
+ * a silently black image).
  */
 POINTGIRENDERING_EXPORT bool ValidateSetting(SettingId id, double& value);
 

@@ -201,26 +201,14 @@ struct vtkPointGIRepresentationRegistry
       pass->SetLightIntensity(o->GILightIntensity);
     }
     pass->SetLightColor(o->GILightColor);
-    pass->SetShadows(o->GIShadows != 0);
-    pass->SetShadowMapResolution(o->GIShadowMapResolution);
-    pass->SetShadowBias(o->GIShadowBias);
-    pass->SetBounces(o->GIBounces);
-    pass->SetBounceThreshold(o->GIBounceThreshold);
-    pass->SetPreviousVPLOnly(o->GIPreviousVPLOnly != 0);
-    pass->SetCacheIndirectLight(o->GICacheIndirectLight != 0);
-    pass->SetCacheCameraGBuffer(o->GICacheCameraGBuffer != 0);
-    pass->SetClipSplatsAtEdges(o->GIClipSplatsAtEdges != 0);
-    pass->SetNumberOfVPLs(o->GIVPLs);
-    pass->SetISMResolution(o->GIISMResolution);
-    pass->SetISMAtlasResolution(o->GIISMAtlasResolution);
-    pass->SetInterleave(o->GIInterleave);
-    pass->SetPullPushIterations(o->GIPullPush);
-    pass->SetISMBias(o->GIISMBias);
-    pass->SetGeometryClamp(o->GIGeometryClamp);
-    pass->SetFilter(o->GIFilter != 0);
-    pass->SetDirectLighting(o->GIDirect != 0);
-    pass->SetExposure(o->GIExposure);
-    pass->SetToneMapping(toneAbove ? vtkPointGIPass::TONEMAP_NONE : o->GIToneMapping);
+    // Every setting ParaView shows, to the pass (PGI_SETTING_PROPERTIES).
+#define PGI_REP_APPLY(Name, Property, CType) pass->SetSetting(#Name, static_cast<double>(o->Property));
+    PGI_SETTING_PROPERTIES(PGI_REP_APPLY)
+#undef PGI_REP_APPLY
+    if (toneAbove)
+    {
+      pass->SetToneMapping(vtkPointGIPass::TONEMAP_NONE); // the view tone-maps the linear values
+    }
     // A preset other than Custom replaces the individual settings it covers.
     vtkPointGIPreset::Apply(pass, o->GIPreset);
 
@@ -322,26 +310,10 @@ vtkPointGIRepresentation::vtkPointGIRepresentation()
   this->Actor = vtkPointGIActor::New();
   this->SetupDefaults();
   // The GI settings of the table start at its defaults (vtkPointGISettings.h).
-  this->GIShadows = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::Shadows).Default);
-  this->GIShadowMapResolution = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::ShadowMapResolution).Default);
-  this->GIShadowBias = static_cast<double>(pointgi::GetSettingInfo(pointgi::SettingId::ShadowBias).Default);
-  this->GIBounces = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::Bounces).Default);
-  this->GIBounceThreshold = static_cast<double>(pointgi::GetSettingInfo(pointgi::SettingId::BounceThreshold).Default);
-  this->GIPreviousVPLOnly = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::PreviousVPLOnly).Default);
-  this->GICacheIndirectLight = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::CacheIndirectLight).Default);
-  this->GICacheCameraGBuffer = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::CacheCameraGBuffer).Default);
-  this->GIClipSplatsAtEdges = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::ClipSplatsAtEdges).Default);
-  this->GIVPLs = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::NumberOfVPLs).Default);
-  this->GIISMResolution = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::ISMResolution).Default);
-  this->GIISMAtlasResolution = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::ISMAtlasResolution).Default);
-  this->GIInterleave = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::Interleave).Default);
-  this->GIPullPush = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::PullPushIterations).Default);
-  this->GIISMBias = static_cast<double>(pointgi::GetSettingInfo(pointgi::SettingId::ISMBias).Default);
-  this->GIGeometryClamp = static_cast<double>(pointgi::GetSettingInfo(pointgi::SettingId::GeometryClamp).Default);
-  this->GIFilter = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::Filter).Default);
-  this->GIDirect = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::DirectLighting).Default);
-  this->GIExposure = static_cast<double>(pointgi::GetSettingInfo(pointgi::SettingId::Exposure).Default);
-  this->GIToneMapping = static_cast<int>(pointgi::GetSettingInfo(pointgi::SettingId::ToneMapping).Default);
+#define PGI_REP_DEFAULT(Name, Property, CType)                                                     \
+  this->Property = static_cast<CType>(pointgi::GetSettingInfo(pointgi::SettingId::Name).Default);
+  PGI_SETTING_PROPERTIES(PGI_REP_DEFAULT)
+#undef PGI_REP_DEFAULT
 
   this->Representation = POINTS;
   this->SuppressLOD = true;
@@ -572,22 +544,6 @@ bool Assign(T& dst, T v)
   return true;
 }
 
-// A property of the settings table (vtkPointGISettings.h): validated as the
-// pass validates it (range, allowed values, NaN refused).
-template <typename T>
-bool AssignSetting(T& dst, pointgi::SettingId id, double v)
-{
-  if (!pointgi::ValidateSetting(id, v))
-  {
-    return false;
-  }
-  if (id == pointgi::SettingId::ISMResolution && v > 0.0 && v < 8.0)
-  {
-    v = 8.0;
-  }
-  return Assign(dst, static_cast<T>(v));
-}
-
 bool Assign3(double dst[3], double x, double y, double z)
 {
   if (dst[0] == x && dst[1] == y && dst[2] == z)
@@ -673,126 +629,6 @@ void vtkPointGIRepresentation::SetGILightColor(double r, double g, double b)
   }
 }
 
-void vtkPointGIRepresentation::SetGIShadows(int on)
-{
-  if (AssignSetting(this->GIShadows, pointgi::SettingId::Shadows, on))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIShadowMapResolution(int res)
-{
-  if (AssignSetting(this->GIShadowMapResolution, pointgi::SettingId::ShadowMapResolution, res))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIBounces(int v)
-{
-  if (AssignSetting(this->GIBounces, pointgi::SettingId::Bounces, v))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIBounceThreshold(double v)
-{
-  if (AssignSetting(this->GIBounceThreshold, pointgi::SettingId::BounceThreshold, v))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIPreviousVPLOnly(int v)
-{
-  if (AssignSetting(this->GIPreviousVPLOnly, pointgi::SettingId::PreviousVPLOnly, v))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGICacheIndirectLight(int v)
-{
-  if (AssignSetting(this->GICacheIndirectLight, pointgi::SettingId::CacheIndirectLight, v))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGICacheCameraGBuffer(int v)
-{
-  if (AssignSetting(this->GICacheCameraGBuffer, pointgi::SettingId::CacheCameraGBuffer, v))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIClipSplatsAtEdges(int v)
-{
-  if (AssignSetting(this->GIClipSplatsAtEdges, pointgi::SettingId::ClipSplatsAtEdges, v))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIVPLs(int v)
-{
-  if (AssignSetting(this->GIVPLs, pointgi::SettingId::NumberOfVPLs, v))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIISMResolution(int v)
-{
-  if (AssignSetting(this->GIISMResolution, pointgi::SettingId::ISMResolution, v))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIISMAtlasResolution(int v)
-{
-  if (AssignSetting(this->GIISMAtlasResolution, pointgi::SettingId::ISMAtlasResolution, v))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIInterleave(int v)
-{
-  if (AssignSetting(this->GIInterleave, pointgi::SettingId::Interleave, v))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIPullPush(int v)
-{
-  if (AssignSetting(this->GIPullPush, pointgi::SettingId::PullPushIterations, v))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIISMBias(double v)
-{
-  if (AssignSetting(this->GIISMBias, pointgi::SettingId::ISMBias, v))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIGeometryClamp(double v)
-{
-  if (AssignSetting(this->GIGeometryClamp, pointgi::SettingId::GeometryClamp, v))
-  {
-    this->SettingsChanged();
-  }
-}
-
 void vtkPointGIRepresentation::SetGIPreset(int preset)
 {
   preset = std::max(static_cast<int>(vtkPointGIPreset::CUSTOM),
@@ -803,55 +639,34 @@ void vtkPointGIRepresentation::SetGIPreset(int preset)
   }
 }
 
-void vtkPointGIRepresentation::SetGIFilter(int v)
-{
-  if (AssignSetting(this->GIFilter, pointgi::SettingId::Filter, v))
-  {
-    this->SettingsChanged();
+// The setters of the settings ParaView shows (PGI_SETTING_PROPERTIES of
+// vtkPointGISettings.h): validated as the pass validates them; a refused value
+// (NaN, a negative exposure) is reported and the previous value kept.
+#define PGI_REP_SETTER(Name, Property, CType)                                                      \
+  void vtkPointGIRepresentation::Set##Property(CType v)                                            \
+  {                                                                                                \
+    double d = static_cast<double>(v);                                                             \
+    if (pointgi::SettingId::Name == pointgi::SettingId::ToneMapping)                               \
+    {                                                                                              \
+      /* the operators users pick; "none" is set on the pass when the view tone-maps */           \
+      d = std::min(d, pointgi::GetSettingUserChoices(pointgi::SettingId::ToneMapping) - 1.0);      \
+    }                                                                                              \
+    if (!pointgi::ValidateSetting(pointgi::SettingId::Name, d))                                    \
+    {                                                                                              \
+      vtkErrorMacro(#Property " cannot be " << v << "; keeping " << this->Property << ".");        \
+      return;                                                                                      \
+    }                                                                                              \
+    if (pointgi::SettingId::Name == pointgi::SettingId::ISMResolution && d > 0.0 && d < 8.0)       \
+    {                                                                                              \
+      d = 8.0;                                                                                     \
+    }                                                                                              \
+    if (Assign(this->Property, static_cast<CType>(d)))                                             \
+    {                                                                                              \
+      this->SettingsChanged();                                                                     \
+    }                                                                                              \
   }
-}
-
-void vtkPointGIRepresentation::SetGIDirect(int v)
-{
-  if (AssignSetting(this->GIDirect, pointgi::SettingId::DirectLighting, v))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIShadowBias(double bias)
-{
-  if (AssignSetting(this->GIShadowBias, pointgi::SettingId::ShadowBias, bias))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIExposure(double e)
-{
-  // A negative exposure used to clamp to 0: a silently black image.
-  if (!std::isfinite(e) || e < 0.0)
-  {
-    vtkErrorMacro("GIExposure must be a finite value >= 0; got " << e << ". Keeping "
-                                                                << this->GIExposure);
-    return;
-  }
-  if (AssignSetting(this->GIExposure, pointgi::SettingId::Exposure, e))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGIToneMapping(int op)
-{
-  // The operators users pick (vtkPointGISettings.h); "none" is set on the
-  // pass when the view does its own tone mapping (SetupPasses).
-  const int last = pointgi::GetSettingUserChoices(pointgi::SettingId::ToneMapping) - 1;
-  if (AssignSetting(this->GIToneMapping, pointgi::SettingId::ToneMapping, std::min(op, last)))
-  {
-    this->SettingsChanged();
-  }
-}
+PGI_SETTING_PROPERTIES(PGI_REP_SETTER)
+#undef PGI_REP_SETTER
 
 void vtkPointGIRepresentation::SetGIAlbedoArray(const char* name)
 {
