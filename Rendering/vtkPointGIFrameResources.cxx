@@ -410,12 +410,15 @@ vtkTextureObject* vtkPointGIFrameResources::SetISMUniforms(vtkShaderProgram* p)
   {
     return nullptr;
   }
+  // The atlas's own layout: the cached copy's while replaying.
+  const ISMAtlasLayout& layout =
+    this->ShadingISMOverride ? this->ShadingISMOverride->Layout : this->ISMLayout;
   ism->Activate();
   p->SetUniformi("uISM", ism->GetTextureUnit());
-  p->SetUniformi("uTilesPerRow", this->ISMTilesPerRow);
-  p->SetUniformf("uTileResolution", static_cast<float>(this->Frame.ISMResolution));
+  p->SetUniformi("uTilesPerRow", layout.TilesPerRow);
+  p->SetUniformf("uTileResolution", static_cast<float>(layout.TileResolution));
   p->SetUniformf("uISMBias", static_cast<float>(this->Frame.ISMBias));
-  p->SetUniformf("uFilledScale", static_cast<float>(1 << this->ISMFilled.size()));
+  p->SetUniformf("uFilledScale", static_cast<float>(1 << layout.FilledLevels));
   p->SetUniformf("uISMSlack", static_cast<float>(this->Frame.MeanSpacing));
   return ism;
 }
@@ -746,7 +749,8 @@ vtkTextureObject* vtkPointGIFrameResources::GetShadingISM()
 {
   if (this->ShadingISMOverride)
   {
-    return this->ShadingISMOverride;
+    return this->ShadingISMOverride->Atlas.Textures.empty() ? nullptr
+                                                            : this->ShadingISMOverride->Atlas.Textures[0];
   }
   if (!this->ISMFilled.empty() && !this->ISMFilled[0].Textures.empty())
   {
@@ -983,9 +987,9 @@ void vtkPointGIFrameResources::ReleaseGraphicsResources(vtkWindow* win)
   {
     this->ReleaseTarget(t, win);
   }
-  for (Target& t : this->CachedISMs)
+  for (ISMAtlas& t : this->CachedISMs)
   {
-    this->ReleaseTarget(t, win);
+    this->ReleaseTarget(t.Atlas, win);
   }
   this->CachedVPLs.clear();
   this->CachedISMs.clear();

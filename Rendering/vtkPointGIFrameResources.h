@@ -194,17 +194,36 @@ public:
    * the light G-buffer, seeding, ISM, pull-push and redistribution stages.
    */
   std::vector<Target> CachedVPLs;
-  std::vector<Target> CachedISMs;
+  /**
+   * How an ISM atlas holds its maps: one tile per VPL, TilesPerRow per row,
+   * TileResolution texels a side, and the pull-push levels that filled it.
+   * The atlas's own descriptor, kept with it and with every cached copy, so a
+   * shading pass reads any atlas with its layout (never with the settings).
+   */
+  struct ISMAtlasLayout
+  {
+    int TilesPerRow = 1;
+    int TileResolution = 8;
+    int FilledLevels = 0;
+  };
+  /// An ISM atlas with its layout (the light-side cache keeps these).
+  struct ISMAtlas
+  {
+    Target Atlas;
+    ISMAtlasLayout Layout;
+  };
+  std::vector<ISMAtlas> CachedISMs;
   /// While replaying: the set and ISM the indirect shading reads instead of VPLs / GetShadingISM().
   Target* ShadingVPLs = nullptr;
-  vtkTextureObject* ShadingISMOverride = nullptr;
+  const ISMAtlas* ShadingISMOverride = nullptr;
   Target RedistributionWeights;
   Target RedistributionChoice;
   static constexpr int NumberOfVPLTextures = 7;
   std::vector<Target> ISMLevels; ///< level 0 has the depth attachment
   std::vector<Target> ISMFilled; ///< filled levels; [0] is what shading reads
   Target Indirect;
-  int ISMTilesPerRow = 1;
+  /// The layout of ISMLevels[0] / ISMFilled (the ISM stage writes the tiles, pull-push the levels).
+  ISMAtlasLayout ISMLayout;
   /// Block mask of the indirect-light cache (R32F, ceil(W / S) x ceil(H / S)).
   Target IndirectNeed;
   /// With the indirect-light cache: the merge-filter's output (a = 1: complete window).

@@ -106,7 +106,8 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
   // The tile as vtkPointGIPass::GetEffectiveISMResolution gives it (already
   // within the 8192-texel atlas limit); this stage only reads it.
   const int res = r->GetFrame().ISMResolution;
-  r->ISMTilesPerRow = tiles;
+  r->ISMLayout.TilesPerRow = tiles;
+  r->ISMLayout.TileResolution = res;
   const int atlas = tiles * res;
   if (r->ISMLevels.empty())
   {

@@ -933,7 +933,7 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     for (size_t t = 0; t < r->CachedVPLs.size(); ++t)
     {
       r->ShadingVPLs = &r->CachedVPLs[t];
-      r->ShadingISMOverride = r->CachedISMs[t].Textures[0];
+      r->ShadingISMOverride = &r->CachedISMs[t];
       im.IndirectShading->SetAccumulate(t > 0);
       im.IndirectShading->Render(s);
     }
@@ -963,7 +963,8 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
           r->CachedISMs.resize(slot + 1);
         }
         r->CopyTarget(r->VPLs, r->CachedVPLs[slot], GL_RGBA32F);
-        r->CopyTexture(r->GetShadingISM(), r->CachedISMs[slot], GL_R32F);
+        r->CopyTexture(r->GetShadingISM(), r->CachedISMs[slot].Atlas, GL_R32F);
+        r->CachedISMs[slot].Layout = r->ISMLayout;
         ++slot;
       }
     };
@@ -1017,7 +1018,7 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     for (size_t t = slot; t < r->CachedVPLs.size(); ++t)
     {
       r->ReleaseTarget(r->CachedVPLs[t], r->Context);
-      r->ReleaseTarget(r->CachedISMs[t], r->Context);
+      r->ReleaseTarget(r->CachedISMs[t].Atlas, r->Context);
     }
     r->CachedVPLs.resize(slot);
     r->CachedISMs.resize(slot);

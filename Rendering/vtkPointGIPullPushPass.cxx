@@ -20,10 +20,11 @@ void vtkPointGIPullPushPass::Render(const vtkRenderState*)
   vtkPointGIFrameResources* r = this->Resources;
   // Levels below one texel per tile would mix the maps of neighbouring VPLs.
   int iterations = r->GetFrame().PullPushIterations;
-  while (iterations > 0 && (r->GetFrame().ISMResolution >> iterations) < 1)
+  while (iterations > 0 && (r->ISMLayout.TileResolution >> iterations) < 1)
   {
     --iterations;
   }
+  r->ISMLayout.FilledLevels = r->ISMLevels.empty() ? 0 : iterations;
   if (iterations == 0 || r->ISMLevels.empty())
   {
     for (auto& t : r->ISMFilled)
