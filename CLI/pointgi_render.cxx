@@ -111,11 +111,11 @@ Camera (defaults: the scene's camera, or outside the data looking at it)
 
 Spot light (defaults: the scene's spot, or above the data's centre covering it)
   --light-position x,y,z  --light-focal-point x,y,z
-  --light-cutoff-angle DEG   half-angle beyond which there is no light
-  --light-beam-angle DEG     half-angle of full intensity (linear falloff between)
-  --light-intensity W_PER_SR radiant intensity (default for files: pi d^2, so a
-                             white surface at the aim point has radiance 1)
   --light-color r,g,b        linear colour multiplying the intensity (default 1,1,1)
+  --light-cutoff-angle, --light-beam-angle, --light-intensity: see Rendering settings
+                             below; here their defaults are the scene's spot, or for
+                             files the automatic spot with intensity pi d^2 (a white
+                             surface at the aim point has radiance 1)
 
 Material and splats
   --albedo-array NAME        float RGB array (linear [0,1]) or unsigned char RGB
@@ -152,9 +152,8 @@ struct Options
   double LightOrbit = 0.0; // spot position rotation per frame, degrees
   bool HasCamPos = false, HasCamFocal = false, HasCamUp = false, HasCamAngle = false;
   double CamPos[3], CamFocal[3], CamUp[3], CamAngle = 30;
-  bool HasLightPos = false, HasLightFocal = false, HasCutoff = false, HasBeam = false,
-       HasIntensity = false;
-  double LightPos[3], LightFocal[3], Cutoff = 45, Beam = 35, Intensity = 1;
+  bool HasLightPos = false, HasLightFocal = false;
+  double LightPos[3], LightFocal[3];
   double LightColor[3] = { 1, 1, 1 };
   std::string AlbedoArray;
   bool HasAlbedoColor = false;
@@ -534,21 +533,6 @@ Options Parse(int argc, char* argv[])
     {
       vec3(i, a, o.LightFocal);
       o.HasLightFocal = true;
-    }
-    else if (a == "--light-cutoff-angle")
-    {
-      o.Cutoff = num(i, a, 0.1, 89.0);
-      o.HasCutoff = true;
-    }
-    else if (a == "--light-beam-angle")
-    {
-      o.Beam = num(i, a, 0.0, 89.0);
-      o.HasBeam = true;
-    }
-    else if (a == "--light-intensity")
-    {
-      o.Intensity = num(i, a, 0.0, 1e30);
-      o.HasIntensity = true;
     }
     else if (a == "--light-color")
     {
@@ -1003,18 +987,17 @@ int Run(const Options& o)
   {
     std::copy(o.LightFocal, o.LightFocal + 3, lf);
   }
-  if (o.HasCutoff)
-  {
-    cutoff = o.Cutoff;
-  }
-  if (o.HasBeam)
-  {
-    beam = o.Beam;
-  }
-  if (o.HasIntensity)
-  {
-    intensity = o.Intensity;
-  }
+  // The spot's table settings given as flags replace the scene's or the automatic values.
+  auto given = [&o](pointgi::SettingId id, double& v) {
+    auto it = o.Settings.find(static_cast<int>(id));
+    if (it != o.Settings.end())
+    {
+      v = it->second;
+    }
+  };
+  given(pointgi::SettingId::LightCutoffAngle, cutoff);
+  given(pointgi::SettingId::LightBeamAngle, beam);
+  given(pointgi::SettingId::LightIntensity, intensity);
   gi->SetLightMode(vtkPointGIPass::LIGHT_EXPLICIT);
   gi->SetLightPosition(lp);
   gi->SetLightFocalPoint(lf);
@@ -1025,6 +1008,12 @@ int Run(const Options& o)
   gi->SetCollectTimings(!o.Timings.empty());
   for (const auto& kv : o.Settings)
   {
+    const pointgi::SettingId id = static_cast<pointgi::SettingId>(kv.first);
+    if (id == pointgi::SettingId::LightCutoffAngle || id == pointgi::SettingId::LightBeamAngle ||
+      id == pointgi::SettingId::LightIntensity)
+    {
+      continue; // applied above, with the beam kept within the cutoff
+    }
     gi->SetSetting(pointgi::GetSettingInfo(static_cast<pointgi::SettingId>(kv.first)).Name, kv.second);
   }
 
@@ -1205,8 +1194,12 @@ int Run(const Options& o)
           js << "\"" << pointgi::GetSettingChoice(id, static_cast<int>(v)) << "\"";
           break;
         case pointgi::SettingType::DOUBLE:
+        {
+          const std::streamsize precision = js.precision(15); // the value as the pass has it
           js << v;
+          js.precision(precision);
           break;
+        }
         default:
           js << static_cast<long long>(v);
           break;

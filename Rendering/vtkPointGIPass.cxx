@@ -150,45 +150,6 @@ bool vtkPointGIPass::IsGIProp(vtkProp* prop)
   return keys && keys->Has(GI_PROP()) && keys->Get(GI_PROP()) != 0;
 }
 
-//------------------------------------------------------------------------------
-void vtkPointGIPass::SetLightIntensity(double intensity)
-{
-  if (!std::isfinite(intensity) || intensity < 0.0)
-  {
-    vtkErrorMacro("LightIntensity must be a finite value >= 0 (W/sr); got "
-      << intensity << ". Keeping " << this->LightIntensity << ".");
-    return;
-  }
-  if (this->LightIntensity != intensity)
-  {
-    this->LightIntensity = intensity;
-    this->Modified();
-  }
-}
-
-//------------------------------------------------------------------------------
-// Clamped double settings. Unlike vtkSetClampMacro (which passes NaN through:
-// a NaN shadow bias shadowed every pixel, a NaN cutoff made the image NaN), NaN
-// is rejected with an error and the previous value kept; +-Inf clamps.
-#define POINTGI_SET_CLAMPED(name, lo, hi)                                                          \
-  void vtkPointGIPass::Set##name(double value)                                                     \
-  {                                                                                                \
-    if (std::isnan(value))                                                                         \
-    {                                                                                              \
-      vtkErrorMacro(#name " must be a number in [" << (lo) << ", " << (hi) << "]; got NaN. Keeping " \
-                          << this->name << ".");                                                   \
-      return;                                                                                      \
-    }                                                                                              \
-    value = std::min(std::max(value, static_cast<double>(lo)), static_cast<double>(hi));           \
-    if (this->name != value)                                                                       \
-    {                                                                                              \
-      this->name = value;                                                                          \
-      this->Modified();                                                                            \
-    }                                                                                              \
-  }
-POINTGI_SET_CLAMPED(LightCutoffAngle, 0.1, 89.0)
-POINTGI_SET_CLAMPED(LightBeamAngle, 0.0, 89.0)
-#undef POINTGI_SET_CLAMPED
 
 //------------------------------------------------------------------------------
 // The typed setters of the table's numeric settings (booleans use vtkSetMacro):
@@ -287,7 +248,12 @@ void vtkPointGIPass::AppendSettings(std::vector<double>& key, unsigned groups) c
 {
   for (int i = 0; i < pointgi::NumberOfSettings; ++i)
   {
-    if (pointgi::GetSettingInfo(static_cast<pointgi::SettingId>(i)).Groups & groups)
+    const pointgi::SettingId id = static_cast<pointgi::SettingId>(i);
+    if (id == pointgi::SettingId::LightIntensity && vtkPointGIFaultActive("cache-key"))
+    {
+      continue; // a planted fault (vtkPointGIFaults.h): the intensity left out of the keys
+    }
+    if (pointgi::GetSettingInfo(id).Groups & groups)
     {
       key.push_back(this->GetSettingValue(i));
     }

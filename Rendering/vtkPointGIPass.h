@@ -96,7 +96,7 @@ public:
 
   //@{
   /**
-   * How the spot light is placed. Default LIGHT_AUTOMATIC: the spot sits above
+   * How the spot light is placed. LIGHT_AUTOMATIC (the default): the spot sits above
    * the centre of the GI points' bounds (along the camera's view-up) at 1.5 x
    * their diagonal, aims at the centre and its cutoff covers the bounds; the
    * intensity is then LightIntensity x d^2, so LightIntensity is the irradiance
@@ -109,7 +109,7 @@ public:
    * first switched-on positional light whose cone angle is below 90 degrees,
    * falling back to LIGHT_AUTOMATIC when there is none.
    */
-  vtkSetClampMacro(LightMode, int, LIGHT_EXPLICIT, LIGHT_FOLLOW);
+  virtual void SetLightMode(int value); ///< clamped to [LIGHT_EXPLICIT, LIGHT_FOLLOW]
   vtkGetMacro(LightMode, int);
   //@}
 
@@ -126,11 +126,11 @@ public:
    * Cutoff half-angle in degrees (no light beyond it) and beam half-angle (full
    * intensity inside it); linear in angle between them, as Mitsuba's spot.
    * Cutoff is clamped to [0.1, 89] (the shadow map is one perspective view),
-   * the beam to [0, cutoff]. Defaults 45 and 35.
+   * the beam to [0, cutoff] where it is used.
    */
-  virtual void SetLightCutoffAngle(double value); ///< clamped to [0.1, 89.0]; NaN is rejected (error, value kept)
+  virtual void SetLightCutoffAngle(double value); ///< clamped to its range; NaN is rejected (error, value kept)
   vtkGetMacro(LightCutoffAngle, double);
-  virtual void SetLightBeamAngle(double value); ///< clamped to [0.0, 89.0]; NaN is rejected (error, value kept)
+  virtual void SetLightBeamAngle(double value); ///< clamped to its range; NaN is rejected (error, value kept)
   vtkGetMacro(LightBeamAngle, double);
   //@}
 
@@ -138,9 +138,9 @@ public:
   /**
    * Radiant intensity in W/sr (see LightMode for its meaning in automatic
    * mode). Negative or non-finite values are rejected with an error and the
-   * previous value is kept. Default pi.
+   * previous value is kept.
    */
-  virtual void SetLightIntensity(double intensity);
+  virtual void SetLightIntensity(double intensity); ///< non-finite and negative values are rejected (error, value kept)
   vtkGetMacro(LightIntensity, double);
   //@}
 
@@ -627,12 +627,12 @@ protected:
 
   // The settings of the table (vtkPointGISettings.h), set to their defaults by
   // the constructor from the table, are the members without an initializer below.
-  int LightMode = LIGHT_AUTOMATIC;
+  int LightMode;
   double LightPosition[3] = { 0.0, 0.0, 1.0 };
   double LightFocalPoint[3] = { 0.0, 0.0, 0.0 };
-  double LightCutoffAngle = 45.0;
-  double LightBeamAngle = 35.0;
-  double LightIntensity = 3.14159265358979;
+  double LightCutoffAngle;
+  double LightBeamAngle;
+  double LightIntensity;
   double LightColor[3] = { 1.0, 1.0, 1.0 };
   bool Shadows;
   bool TwoSided;

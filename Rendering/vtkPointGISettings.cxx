@@ -87,7 +87,8 @@ const SettingInfo* FindSettingInfo(const std::string& name, SettingId* id)
 bool ValidateSetting(SettingId id, double& value)
 {
   const SettingInfo& s = GetSettingInfo(id);
-  if (std::isnan(value) || (id == SettingId::Exposure && value < s.Min))
+  if (std::isnan(value) || (PGI_SETTING_REFUSES_BELOW_MIN(id) && value < s.Min) ||
+    (PGI_SETTING_REFUSES_INFINITE(id) && !std::isfinite(value)))
   {
     return false;
   }

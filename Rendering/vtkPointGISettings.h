@@ -14,8 +14,8 @@
  * --settings-json`, against which PointGI.CLI.SettingsTable checks the
  * ServerManager XML (each property's default and range) and the CLI.
  *
- * Lights (mode, position, aim, angles, intensity, colour) are not in the
- * table yet: they become typed light records.
+ * The spot's position, aim and colour (vectors) are not in the table yet: the
+ * lights become typed light records.
  *
  * Columns of X(Name, TYPE, Default, Min, Max, Choices, Flag, OffFlag, JSONKey, Groups, Doc):
  * - TYPE: BOOL, INT, BIGINT (vtkIdType), DOUBLE, ENUM (an int indexing Choices).
@@ -49,6 +49,14 @@
 
 // clang-format off
 #define PGI_SETTINGS(X)                                                                                       \
+  X(LightMode, ENUM, 1, 0, 2, "explicit,automatic,follow view's first spot light", "", "", "light_mode",       \
+    PGI_LIGHT_SIDE, "how the spot is placed: as set, automatically over the data, or from the view's first spot") \
+  X(LightCutoffAngle, DOUBLE, 45, 0.1, 89, "", "--light-cutoff-angle", "", "light_cutoff_angle", PGI_LIGHT_SIDE, \
+    "spot half-angle in degrees beyond which there is no light")                                            \
+  X(LightBeamAngle, DOUBLE, 35, 0, 89, "", "--light-beam-angle", "", "light_beam_angle", PGI_LIGHT_SIDE,      \
+    "spot half-angle in degrees of full intensity, linear in angle to 0 at the cutoff")                      \
+  X(LightIntensity, DOUBLE, 3.14159265358979, 0, 1e30, "", "--light-intensity", "", "light_intensity",        \
+    PGI_LIGHT_SIDE, "spot radiant intensity in W/sr (negative values refused; automatic mode: irradiance in W/m^2 at the aim point)") \
   X(Shadows, BOOL, 1, 0, 1, "", "", "--no-shadows", "shadows", PGI_LIGHT_SIDE,      \
     "shadows from the shadow map (the light G-buffer)")                                                       \
   X(ShadowMapResolution, INT, 1024, 64, 8192, "", "--shadow-map-resolution", "",      \
@@ -110,6 +118,10 @@
  * which validate as the pass does and forward to vtkPointGIPass::Set<Name>.
  */
 #define PGI_SETTING_PROPERTIES(X)                                                                  \
+  X(LightMode, GILightMode, int)                                                                   \
+  X(LightCutoffAngle, GILightCutoffAngle, double)                                                  \
+  X(LightBeamAngle, GILightBeamAngle, double)                                                      \
+  X(LightIntensity, GILightIntensity, double)                                                      \
   X(Shadows, GIShadows, int)                                                                       \
   X(ShadowMapResolution, GIShadowMapResolution, int)                                               \
   X(ShadowBias, GIShadowBias, double)                                                              \
@@ -137,6 +149,12 @@
 #define PGI_SETTING_CTYPE_BIGINT vtkIdType
 #define PGI_SETTING_CTYPE_DOUBLE double
 #define PGI_SETTING_CTYPE_ENUM int
+
+/// Settings whose values below Min are refused (an error), not clamped: a
+/// negative exposure or intensity would give a silently black image.
+#define PGI_SETTING_REFUSES_BELOW_MIN(id) (id == SettingId::Exposure || id == SettingId::LightIntensity)
+/// Settings whose infinite values are refused, not clamped (an infinite intensity).
+#define PGI_SETTING_REFUSES_INFINITE(id) (id == SettingId::LightIntensity)
 
 /// How many of ToneMapping's choices users pick from (the last, none, is set by the representation).
 #define PGI_SETTING_USER_CHOICES_ToneMapping 4
@@ -186,8 +204,9 @@ POINTGIRENDERING_EXPORT const SettingInfo* FindSettingInfo(const std::string& na
  * A value made valid for the setting: clamped to [Min, Max], rounded for the
  * integer types (INT with Choices: down to the largest allowed value not above
  * it), 0/1 for BOOL. False (value untouched) for NaN, and for a value below Min
- * of a setting that refuses it rather than clamping it (Exposure: 0 would give
- * a silently black image).
+ * of a setting that refuses it rather than clamping it
+ * (PGI_SETTING_REFUSES_BELOW_MIN: Exposure, LightIntensity), and for an
+ * infinite one of a setting that refuses that (PGI_SETTING_REFUSES_INFINITE).
  */
 POINTGIRENDERING_EXPORT bool ValidateSetting(SettingId id, double& value);
 

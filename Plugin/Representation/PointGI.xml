@@ -139,7 +139,7 @@
                             command="SetGILightIntensity"
                             number_of_elements="1"
                             default_values="3.14159265358979">
-        <DoubleRangeDomain name="range" min="0"/>
+        <DoubleRangeDomain name="range" min="0" max="1e30"/>
         <Documentation>
           Light strength, finite and &gt;= 0. Explicit mode: radiant intensity
           in W/sr. Automatic mode: irradiance in W/m^2 at the aim point (the

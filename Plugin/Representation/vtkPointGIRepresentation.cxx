@@ -191,15 +191,8 @@ struct vtkPointGIRepresentationRegistry
     // Pass-level settings: the most recently shown GI representation wins.
     vtkPointGIRepresentation* o = e.Users.back();
     vtkPointGIPass* pass = e.Pass;
-    pass->SetLightMode(o->GILightMode);
     pass->SetLightPosition(o->GILightPosition);
     pass->SetLightFocalPoint(o->GILightFocalPoint);
-    pass->SetLightCutoffAngle(o->GILightCutoffAngle);
-    pass->SetLightBeamAngle(std::min(o->GILightBeamAngle, o->GILightCutoffAngle));
-    if (pass->GetLightIntensity() != o->GILightIntensity)
-    {
-      pass->SetLightIntensity(o->GILightIntensity);
-    }
     pass->SetLightColor(o->GILightColor);
     // Every setting ParaView shows, to the pass (PGI_SETTING_PROPERTIES).
 #define PGI_REP_APPLY(Name, Property, CType) pass->SetSetting(#Name, static_cast<double>(o->Property));
@@ -557,15 +550,6 @@ bool Assign3(double dst[3], double x, double y, double z)
 }
 }
 
-void vtkPointGIRepresentation::SetGILightMode(int mode)
-{
-  mode = std::max(0, std::min(2, mode));
-  if (Assign(this->GILightMode, mode))
-  {
-    this->SettingsChanged();
-  }
-}
-
 void vtkPointGIRepresentation::SetGILightPosition(double x, double y, double z)
 {
   if (Assign3(this->GILightPosition, x, y, z))
@@ -577,44 +561,6 @@ void vtkPointGIRepresentation::SetGILightPosition(double x, double y, double z)
 void vtkPointGIRepresentation::SetGILightFocalPoint(double x, double y, double z)
 {
   if (Assign3(this->GILightFocalPoint, x, y, z))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGILightCutoffAngle(double deg)
-{
-  if (!std::isfinite(deg))
-  {
-    return;
-  }
-  if (Assign(this->GILightCutoffAngle, std::max(0.1, std::min(89.0, deg))))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGILightBeamAngle(double deg)
-{
-  if (!std::isfinite(deg))
-  {
-    return;
-  }
-  if (Assign(this->GILightBeamAngle, std::max(0.0, std::min(89.0, deg))))
-  {
-    this->SettingsChanged();
-  }
-}
-
-void vtkPointGIRepresentation::SetGILightIntensity(double v)
-{
-  if (!std::isfinite(v) || v < 0.0)
-  {
-    vtkErrorMacro("GILightIntensity must be a finite value >= 0; got " << v << ". Keeping "
-                                                                      << this->GILightIntensity);
-    return;
-  }
-  if (Assign(this->GILightIntensity, v))
   {
     this->SettingsChanged();
   }

@@ -336,12 +336,12 @@ protected:
   void UpdatePropKeys();
   void SettingsChanged();
 
-  int GILightMode = 1;
+  int GILightMode; // default: the settings table
   double GILightPosition[3] = { 0.0, 0.0, 1.0 };
   double GILightFocalPoint[3] = { 0.0, 0.0, 0.0 };
-  double GILightCutoffAngle = 45.0;
-  double GILightBeamAngle = 35.0;
-  double GILightIntensity = 3.14159265358979;
+  double GILightCutoffAngle; // default: the settings table
+  double GILightBeamAngle; // default: the settings table
+  double GILightIntensity; // default: the settings table
   double GILightColor[3] = { 1.0, 1.0, 1.0 };
   int GIShadows; // default: the settings table
   int GIPreset = 0; // vtkPointGIPreset::CUSTOM

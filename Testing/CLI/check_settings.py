@@ -36,10 +36,9 @@ usage = subprocess.run([render, "--help"], check=True, stdout=subprocess.PIPE,
 check(len(table) >= 20, "the table lists %d settings" % len(table))
 
 # GI properties of the representation that are not rendering settings of the
-# table: the light (typed light records next), per-representation material and
+# table: the spot's vectors (typed light records next), per-representation material and
 # splat settings, the preset, and read-only diagnostics.
-NOT_TABLE = {"GILightMode", "GILightPosition", "GILightFocalPoint", "GILightCutoffAngle",
-             "GILightBeamAngle", "GILightIntensity", "GILightColor", "GIAlbedoArray",
+NOT_TABLE = {"GILightPosition", "GILightFocalPoint", "GILightColor", "GIAlbedoArray",
              "GIRadiusArray", "GISplatScale", "GIPreset", "GIAppliedSettings", "GIPassState",
              "GILastLight"}
 
@@ -125,10 +124,15 @@ def run(args, out):
     return json.load(open(out))
 
 
-# Defaults.
+# Defaults. The CLI places the spot explicitly from the scene (the plane's spot,
+# pointgi-scene --scene plane), so its light settings report the scene's values.
+scene = json.loads(subprocess.run([os.path.join(os.path.dirname(render), "pointgi-scene"), "--scene", "plane"],
+                                  check=True, stdout=subprocess.PIPE, universal_newlines=True).stdout)
+from_scene = {"LightMode": 0, "LightCutoffAngle": scene["light"]["cutoff_angle"],
+              "LightBeamAngle": scene["light"]["beam_angle"], "LightIntensity": scene["light"]["intensity"]}
 js = run([], os.path.join(tmp, "settings_defaults.json"))
 for row in table:
-    want = json_value(row, row["default"])
+    want = json_value(row, from_scene.get(row["name"], row["default"]))
     check(compare(row, want, js.get(row["json_key"])),
           "%s: default render reports %s = %r (table %r)" % (row["name"], row["json_key"], js.get(row["json_key"]), want))
 
