@@ -16,6 +16,7 @@
 #include "pointgi_formulas.h"
 #include "pointgi_light.h"
 #include "vtkPointGIFaults.h"
+#include "vtkPointGISettings.h"
 #include "pointgi_fullscreen_vs.h"
 #include "pointgi_gbuffer_fs.h"
 #include "pointgi_gbuffer_outputs.h"
@@ -284,6 +285,28 @@ void vtkPointGIFrameResources::EnsureRadiance(int width, int height)
   this->RadianceFBO->AddColorAttachment(0, this->Radiance);
   this->RadianceFBO->ActivateDrawBuffers(1);
   ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+vtkPointGIFrameResources::Settings::Settings()
+{
+  this->Exposure = PGI_SETTING_DEFAULT_VALUE(Exposure);
+  this->ToneMapping = static_cast<int>(PGI_SETTING_DEFAULT_VALUE(ToneMapping));
+  this->ShadowMapResolution = static_cast<int>(PGI_SETTING_DEFAULT_VALUE(ShadowMapResolution));
+  this->ShadowBias = PGI_SETTING_DEFAULT_VALUE(ShadowBias);
+  this->Shadows = PGI_SETTING_DEFAULT_VALUE(Shadows) != 0.0;
+  this->TwoSided = PGI_SETTING_DEFAULT_VALUE(TwoSided) != 0.0;
+  this->Bounces = static_cast<int>(PGI_SETTING_DEFAULT_VALUE(Bounces));
+  this->NumberOfVPLs = static_cast<int>(PGI_SETTING_DEFAULT_VALUE(NumberOfVPLs));
+  this->Interleave = static_cast<int>(PGI_SETTING_DEFAULT_VALUE(Interleave));
+  this->PullPushIterations = static_cast<int>(PGI_SETTING_DEFAULT_VALUE(PullPushIterations));
+  this->ISMBias = PGI_SETTING_DEFAULT_VALUE(ISMBias);
+  this->GeometryClamp = PGI_SETTING_DEFAULT_VALUE(GeometryClamp);
+  this->Filter = PGI_SETTING_DEFAULT_VALUE(Filter) != 0.0;
+  this->Direct = PGI_SETTING_DEFAULT_VALUE(DirectLighting) != 0.0;
+  this->IndirectVisibility = PGI_SETTING_DEFAULT_VALUE(IndirectVisibility) != 0.0;
+  this->PointSprites = PGI_SETTING_DEFAULT_VALUE(PointSpriteSplats) != 0.0;
+  this->ClipSplats = PGI_SETTING_DEFAULT_VALUE(ClipSplatsAtEdges) != 0.0;
 }
 
 //------------------------------------------------------------------------------

@@ -99,25 +99,31 @@ public:
   using Light = vtkPointGILightRecord;
 
 
-  /// Settings of the frame (copied from vtkPointGIPass each frame).
+  /**
+   * The frame's settings, filled by vtkPointGIPass each frame from its own
+   * (the settings table, vtkPointGISettings.h, whose defaults these start
+   * at), plus what the frame derives (spacing, strides, the effective ISM
+   * tile, the cache mode).
+   */
   struct Settings
   {
-    double Exposure = 1.0;
-    int ToneMapping = 3;
-    int ShadowMapResolution = 1024;
-    double ShadowBias = 1.0;
-    bool Shadows = true;
-    bool TwoSided = false;
-    int Bounces = 0;
-    int NumberOfVPLs = 256;
-    int ISMResolution = 64;
-    int Interleave = 4;
-    int PullPushIterations = 2;
-    double ISMBias = 0.03;
-    double GeometryClamp = 8.0;
-    bool Filter = true;
-    bool Direct = true;
-    bool IndirectVisibility = true;
+    Settings(); ///< the table's defaults (vtkPointGISettings.h)
+    double Exposure;
+    int ToneMapping;
+    int ShadowMapResolution; ///< a power of two with bounces
+    double ShadowBias;
+    bool Shadows;
+    bool TwoSided;
+    int Bounces;
+    int NumberOfVPLs;
+    int ISMResolution = 64; ///< the effective tile (vtkPointGIPass::GetEffectiveISMResolution)
+    int Interleave;
+    int PullPushIterations;
+    double ISMBias;
+    double GeometryClamp;
+    bool Filter;
+    bool Direct;
+    bool IndirectVisibility;
     double MeanSpacing = 0.0;
     /// No point has specular albedo: shaders are built without the specular lobe.
     bool DiffuseOnly = false;
@@ -139,13 +145,13 @@ public:
      * the pixel's ray with the disk) where their footprint fits the context's
      * point size, as quads (6 vertices) elsewhere. See RasterizeGBuffer.
      */
-    bool PointSprites = true;
+    bool PointSprites;
     /**
      * Clip splats at sharp edges with their points' clip planes
      * (vtkPointGIPass::ClipSplatsAtEdges; Shaders/pointgi_splat_clip.glsl),
      * in every splat path of both G-buffers, where the point buffer has them.
      */
-    bool ClipSplats = true;
+    bool ClipSplats;
     /**
      * Per-point indirect-light cache (Shaders/pointgi_indirect_cache.glsl):
      * 0 off; 1 the merge-filter stores every pixel's filtered indirect light

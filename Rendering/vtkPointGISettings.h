@@ -143,6 +143,9 @@
   X(CacheIndirectLight, GICacheIndirectLight, int)                                                 \
   X(ClipSplatsAtEdges, GIClipSplatsAtEdges, int)
 
+/// A setting's default from the table, e.g. PGI_SETTING_DEFAULT_VALUE(Bounces).
+#define PGI_SETTING_DEFAULT_VALUE(Name) (pointgi::GetSettingInfo(pointgi::SettingId::Name).Default)
+
 /// The C++ type of each TYPE (vtkPointGIPass's members).
 #define PGI_SETTING_CTYPE_BOOL bool
 #define PGI_SETTING_CTYPE_INT int
