@@ -47,15 +47,18 @@ inline bool vtkPointGIFaultActive(const char* name)
 #endif
 }
 
-/// "#define PGI_FAULT_<NAME> 0|1" for every fault, for the shaders.
-inline std::string vtkPointGIFaultShaderDefines()
+/// "#define PGI_FAULT_<NAME> 0|1" for every fault, for the shaders (built once per process).
+inline const std::string& vtkPointGIFaultShaderDefines()
 {
-  std::string s;
+  static const std::string defines = [] {
+    std::string s;
 #define PGI_FAULT_DEFINE(NAME, name, what)                                                         \
   s += std::string("#define PGI_FAULT_" #NAME " ") + (vtkPointGIFaultActive(name) ? "1\n" : "0\n");
-  PGI_FAULT_LIST(PGI_FAULT_DEFINE)
+    PGI_FAULT_LIST(PGI_FAULT_DEFINE)
 #undef PGI_FAULT_DEFINE
-  return s;
+    return s;
+  }();
+  return defines;
 }
 
 // The C++ view of the flags, for the shared formula header.

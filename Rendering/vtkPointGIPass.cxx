@@ -182,10 +182,6 @@ bool vtkPointGIPass::SetSettingValue(int id, double value)
                   << "]; got " << value << ". Keeping " << this->GetSettingValue(id) << ".");
     return false;
   }
-  if (sid == pointgi::SettingId::ISMResolution && value > 0.0 && value < 8.0)
-  {
-    value = 8.0; // 0 is automatic; fixed tiles are at least 8 texels
-  }
   switch (sid)
   {
 #define PGI_SETTING_ASSIGN(Name, TYPE, ...)                                                          \

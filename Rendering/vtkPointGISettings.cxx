@@ -119,6 +119,10 @@ bool ValidateSetting(SettingId id, double& value)
     }
     v = best >= 0.0 ? best : smallest;
   }
+  if (id == SettingId::ISMResolution && v > 0.0 && v < 8.0)
+  {
+    v = 8.0; // 0 is automatic; a fixed tile is at least 8 texels
+  }
   value = v;
   return true;
 }

@@ -206,7 +206,7 @@ POINTGIRENDERING_EXPORT const SettingInfo* FindSettingInfo(const std::string& na
 /**
  * A value made valid for the setting: clamped to [Min, Max], rounded for the
  * integer types (INT with Choices: down to the largest allowed value not above
- * it), 0/1 for BOOL. False (value untouched) for NaN, and for a value below Min
+ * it; ISMResolution: 1..7 become 8), 0/1 for BOOL. False (value untouched) for NaN, and for a value below Min
  * of a setting that refuses it rather than clamping it
  * (PGI_SETTING_REFUSES_BELOW_MIN: Exposure, LightIntensity), and for an
  * infinite one of a setting that refuses that (PGI_SETTING_REFUSES_INFINITE).

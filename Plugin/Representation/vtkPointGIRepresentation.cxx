@@ -602,10 +602,6 @@ void vtkPointGIRepresentation::SetGIPreset(int preset)
       vtkErrorMacro(#Property " cannot be " << v << "; keeping " << this->Property << ".");        \
       return;                                                                                      \
     }                                                                                              \
-    if (pointgi::SettingId::Name == pointgi::SettingId::ISMResolution && d > 0.0 && d < 8.0)       \
-    {                                                                                              \
-      d = 8.0;                                                                                     \
-    }                                                                                              \
     if (Assign(this->Property, static_cast<CType>(d)))                                             \
     {                                                                                              \
       this->SettingsChanged();                                                                     \

@@ -35,14 +35,7 @@ view.CameraFocalPoint = [0.5, 0.0, 0.0]
 view.CameraViewUp = [-1.0, 1.0, 0.0]
 view.CameraViewAngle = 45.0
 display = Show(src, view)
-display.SetRepresentationType("Point Cloud GI")
-display.GIAlbedoArray = "albedo"
-display.GILightMode = "Explicit"
-display.GILightPosition = [0.0, 2.0, 0.0]
-display.GILightFocalPoint = [0.0, 0.0, 0.0]
-display.GILightCutoffAngle = 40.0
-display.GILightBeamAngle = 25.0
-display.GILightIntensity = 5.0
+t.explicit_spot_gi(display, [0.0, 2.0, 0.0], [0.0, 0.0, 0.0], 40.0, 25.0, 5.0)
 display.GIToneMapping = "Clamp"
 
 SHADOW = [0.8, 0.0, 0.0]   # centre of the occluder's shadow on the floor

@@ -38,14 +38,7 @@ view.CameraFocalPoint = [0.0, 0.0, 0.0]
 view.CameraViewUp = [0.0, 0.0, -1.0]
 view.CameraViewAngle = 45.0
 display = Show(calc2, view)
-display.SetRepresentationType("Point Cloud GI")
-display.GIAlbedoArray = "albedo"
-display.GILightMode = "Explicit"
-display.GILightPosition = [0.0, 2.0, 0.0]
-display.GILightFocalPoint = [0.0, 0.0, 0.0]
-display.GILightCutoffAngle = 60.0
-display.GILightBeamAngle = 55.0
-display.GILightIntensity = 5.0
+t.explicit_spot_gi(display, [0.0, 2.0, 0.0], [0.0, 0.0, 0.0], 60.0, 55.0, 5.0)
 
 base = t.grab(view, t.out_path(args, "splats_default"))
 c0 = t.covered_fraction(base, BLUE)

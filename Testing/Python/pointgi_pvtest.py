@@ -106,16 +106,22 @@ def cornell_camera(view):
     view.CameraParallelProjection = 0
 
 
-def cornell_gi(display):
-    """Point Cloud GI with the scene's own spot light (explicit mode)."""
+def explicit_spot_gi(display, position, focal, cutoff, beam, intensity):
+    """Point Cloud GI with the scene's albedo array and an explicit spot light."""
     display.SetRepresentationType("Point Cloud GI")
     display.GIAlbedoArray = "albedo"
     display.GILightMode = "Explicit"
-    display.GILightPosition = CORNELL_LIGHT["position"]
-    display.GILightFocalPoint = CORNELL_LIGHT["focal"]
-    display.GILightCutoffAngle = CORNELL_LIGHT["cutoff"]
-    display.GILightBeamAngle = CORNELL_LIGHT["beam"]
-    display.GILightIntensity = CORNELL_LIGHT["intensity"]
+    display.GILightPosition = position
+    display.GILightFocalPoint = focal
+    display.GILightCutoffAngle = cutoff
+    display.GILightBeamAngle = beam
+    display.GILightIntensity = intensity
+
+
+def cornell_gi(display):
+    """Point Cloud GI with the scene's own spot light (explicit mode)."""
+    explicit_spot_gi(display, CORNELL_LIGHT["position"], CORNELL_LIGHT["focal"],
+                     CORNELL_LIGHT["cutoff"], CORNELL_LIGHT["beam"], CORNELL_LIGHT["intensity"])
 
 
 def cornell_scene():
