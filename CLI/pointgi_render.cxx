@@ -23,6 +23,7 @@
 #include "vtkPointGIPreset.h"
 #include "vtkPointGISceneSource.h"
 #include "vtkPointGISettings.h"
+#include "vtkPointGISolarPosition.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -57,6 +58,7 @@ extern char** environ;
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <array>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -109,9 +111,18 @@ Camera (defaults: the scene's camera, or outside the data looking at it)
   --camera-position x,y,z  --camera-focal-point x,y,z  --camera-view-up x,y,z
   --camera-view-angle DEG    VTK's vertical view angle
 
+Lights
+  --lights LIST              the light: spot (default) or sun; a --sun-* flag
+                             without --lights means sun. Sky and point lights,
+                             and several lights at once, are not available yet
+  --sun-date YYYY-MM-DDTHH:MM[:SS]+HH:MM
+                             the sun's position at this local time (UTC offset, or
+                             Z), at --latitude and --longitude (libnova; north +y)
+  Sun: --sun-azimuth, --sun-elevation (or --sun-direction), --sun-irradiance
+  (DNI, W/m^2), --sun-color, --latitude, --longitude, --up: see Rendering settings
+
 Spot light (defaults: the scene's spot, or above the data's centre covering it)
-  --light-position x,y,z  --light-focal-point x,y,z
-  --light-color r,g,b        linear colour multiplying the intensity (default 1,1,1)
+  --light-position x,y,z  --light-focal-point x,y,z  --light-color r,g,b
   --light-cutoff-angle, --light-beam-angle, --light-intensity: see Rendering settings
                              below; here their defaults are the scene's spot, or for
                              files the automatic spot with intensity pi d^2 (a white
@@ -152,9 +163,6 @@ struct Options
   double LightOrbit = 0.0; // spot position rotation per frame, degrees
   bool HasCamPos = false, HasCamFocal = false, HasCamUp = false, HasCamAngle = false;
   double CamPos[3], CamFocal[3], CamUp[3], CamAngle = 30;
-  bool HasLightPos = false, HasLightFocal = false;
-  double LightPos[3], LightFocal[3];
-  double LightColor[3] = { 1, 1, 1 };
   std::string AlbedoArray;
   bool HasAlbedoColor = false;
   double AlbedoColor[3] = { 0.7, 0.7, 0.7 };
@@ -164,6 +172,12 @@ struct Options
   // by a flag or a preset: setting index -> value; the others keep the pass's
   // defaults, which come from the same table.
   std::map<int, double> Settings;
+  // The three-component settings given by a flag (PGI_VECTOR_SETTINGS): index -> x, y, z.
+  std::map<int, std::array<double, 3>> Vectors;
+  // --lights: the light types asked for (spot, sun); empty: the light mode's default (the spot).
+  std::vector<std::string> Lights;
+  bool SunFlags = false; // a --sun-* flag was given
+  std::string SunDate;    // --sun-date (validated while parsing)
 };
 
 struct UsageError
@@ -262,6 +276,81 @@ bool ParseSettingFlag(Options& o, const std::string& a, int& i, int argc, char* 
   return false;
 }
 
+// A flag of the three-component settings (PGI_VECTOR_SETTINGS) at argv[i],
+// "x,y,z": parsed into o.Vectors (finite numbers; colours non-negative); false
+// when `a` is not one of their flags.
+bool ParseVectorFlag(Options& o, const std::string& a, int& i, int argc, char* argv[])
+{
+  for (int k = 0; k < pointgi::NumberOfVectorSettings; ++k)
+  {
+    const pointgi::VectorSettingId id = static_cast<pointgi::VectorSettingId>(k);
+    const pointgi::VectorSettingInfo& info = pointgi::GetVectorSettingInfo(id);
+    if (!*info.Flag || a != info.Flag)
+    {
+      continue;
+    }
+    if (i + 1 >= argc)
+    {
+      throw UsageError{ "option " + a + " needs a value" };
+    }
+    const std::string v = argv[++i];
+    std::stringstream ss(v);
+    std::string part;
+    std::array<double, 3> out{};
+    int n = 0;
+    while (std::getline(ss, part, ','))
+    {
+      double d;
+      if (n >= 3 || !ParseDouble(part, d) || !std::isfinite(d))
+      {
+        n = -1;
+        break;
+      }
+      out[n++] = d;
+    }
+    if (n != 3)
+    {
+      throw UsageError{ "option " + a + " needs three numbers x,y,z, got '" + v + "'" };
+    }
+    std::string why;
+    if (!pointgi::ValidateVectorSetting(id, out.data(), &why))
+    {
+      throw UsageError{ "option " + a + ": " + why };
+    }
+    o.Vectors[k] = out;
+    return true;
+  }
+  return false;
+}
+
+// One --help entry: the flags in a 29-column field, the text wrapped at 92 columns.
+std::string WrapUsage(const std::string& flags, const std::string& text)
+{
+  std::string line = "  " + flags;
+  line += line.size() < 29 ? std::string(29 - line.size(), ' ') : std::string("\n") + std::string(29, ' ');
+  std::istringstream words(text);
+  std::string word;
+  size_t col = line.size() - line.rfind('\n') - 1;
+  if (line.find('\n') == std::string::npos)
+  {
+    col = line.size();
+  }
+  bool first = true;
+  while (words >> word)
+  {
+    if (!first && col + 1 + word.size() > 92)
+    {
+      line += "\n" + std::string(29, ' ');
+      col = 29;
+      first = true;
+    }
+    line += (first ? "" : " ") + word;
+    col += (first ? 0 : 1) + word.size();
+    first = false;
+  }
+  return line + "\n";
+}
+
 // The settings table's flags for --help: one entry per setting, with its
 // documentation, default and range, wrapped at 92 columns.
 std::string SettingsUsage()
@@ -327,30 +416,22 @@ std::string SettingsUsage()
         }
       }
     }
-    // Wrap the text after a 29-column flag field.
-    std::string line = "  " + flags;
-    line += line.size() < 29 ? std::string(29 - line.size(), ' ') : std::string("\n") + std::string(29, ' ');
-    std::istringstream words(what.str());
-    std::string word;
-    size_t col = line.size() - line.rfind('\n') - 1;
-    if (line.find('\n') == std::string::npos)
+    out << WrapUsage(flags, what.str());
+  }
+  // The three-component settings (PGI_VECTOR_SETTINGS).
+  for (int k = 0; k < pointgi::NumberOfVectorSettings; ++k)
+  {
+    const pointgi::VectorSettingInfo& info =
+      pointgi::GetVectorSettingInfo(static_cast<pointgi::VectorSettingId>(k));
+    if (!*info.Flag)
     {
-      col = line.size();
+      continue;
     }
-    bool first = true;
-    while (words >> word)
-    {
-      if (!first && col + 1 + word.size() > 92)
-      {
-        line += "\n" + std::string(29, ' ');
-        col = 29;
-        first = true;
-      }
-      line += (first ? "" : " ") + word;
-      col += (first ? 0 : 1) + word.size();
-      first = false;
-    }
-    out << line << "\n";
+    std::ostringstream what;
+    what << info.Doc << " (default " << info.Default[0] << "," << info.Default[1] << ","
+         << info.Default[2] << ")";
+    out << WrapUsage(std::string(info.Flag) + (info.Kind == pointgi::VectorKind::COLOR ? " r,g,b" : " x,y,z"),
+      what.str());
   }
   return out.str();
 }
@@ -432,6 +513,10 @@ Options Parse(int argc, char* argv[])
     }
     else if (ParseSettingFlag(o, a, i, argc, argv))
     {
+      if (a.rfind("--sun-", 0) == 0)
+      {
+        o.SunFlags = true;
+      }
     }
     else if (a == "--estimate-normals")
     {
@@ -524,25 +609,48 @@ Options Parse(int argc, char* argv[])
       o.CamAngle = num(i, a, 0.01, 179.0);
       o.HasCamAngle = true;
     }
-    else if (a == "--light-position")
+    else if (a == "--lights")
     {
-      vec3(i, a, o.LightPos);
-      o.HasLightPos = true;
-    }
-    else if (a == "--light-focal-point")
-    {
-      vec3(i, a, o.LightFocal);
-      o.HasLightFocal = true;
-    }
-    else if (a == "--light-color")
-    {
-      vec3(i, a, o.LightColor);
-      for (double c : o.LightColor)
+      o.Lights.clear();
+      std::stringstream list(need(i, a));
+      std::string t;
+      while (std::getline(list, t, ','))
       {
-        if (c < 0.0)
+        if (t == "sky" || t == "point")
         {
-          throw UsageError{ "option --light-color needs non-negative components" };
+          throw UsageError{ "--lights: " + t +
+            " lights are not available yet; PointGI renders one spot or the sun (--lights spot | sun)" };
         }
+        if (t != "spot" && t != "sun")
+        {
+          throw UsageError{ "--lights: unknown light '" + t + "' (choose spot, sun)" };
+        }
+        if (std::find(o.Lights.begin(), o.Lights.end(), t) == o.Lights.end())
+        {
+          o.Lights.push_back(t);
+        }
+      }
+      if (o.Lights.size() != 1)
+      {
+        throw UsageError{ "--lights needs one light, spot or sun (several lights at once are not available yet)" };
+      }
+    }
+    else if (a == "--sun-date")
+    {
+      o.SunDate = need(i, a);
+      double jd;
+      std::string why;
+      if (!vtkPointGISolarPosition::ParseDateTime(o.SunDate, jd, &why))
+      {
+        throw UsageError{ "--sun-date " + why };
+      }
+      o.SunFlags = true;
+    }
+    else if (ParseVectorFlag(o, a, i, argc, argv))
+    {
+      if (a.rfind("--sun-", 0) == 0)
+      {
+        o.SunFlags = true;
       }
     }
     else if (a == "--albedo-array")
@@ -979,13 +1087,34 @@ int Run(const Options& o)
     vtkPointGIPass::ComputeAutomaticLight(
       finiteBounds, up, vtkMath::Pi(), lp, lf, cutoff, beam, intensity, eye);
   }
-  if (o.HasLightPos)
+  // The vector flags (--light-position, --sun-direction, --up, ...) go to the pass as given.
+  for (const auto& kv : o.Vectors)
   {
-    std::copy(o.LightPos, o.LightPos + 3, lp);
-  }
-  if (o.HasLightFocal)
-  {
-    std::copy(o.LightFocal, o.LightFocal + 3, lf);
+    const auto id = static_cast<pointgi::VectorSettingId>(kv.first);
+    const double* v = kv.second.data();
+    switch (id)
+    {
+      case pointgi::VectorSettingId::LightPosition:
+        std::copy(v, v + 3, lp);
+        break;
+      case pointgi::VectorSettingId::LightFocalPoint:
+        std::copy(v, v + 3, lf);
+        break;
+      case pointgi::VectorSettingId::LightColor:
+        gi->SetLightColor(v[0], v[1], v[2]);
+        break;
+      case pointgi::VectorSettingId::SunDirection:
+        gi->SetSunDirection(v[0], v[1], v[2]);
+        break;
+      case pointgi::VectorSettingId::SunColor:
+        gi->SetSunColor(v[0], v[1], v[2]);
+        break;
+      case pointgi::VectorSettingId::UpDirection:
+        gi->SetUpDirection(v[0], v[1], v[2]);
+        break;
+      case pointgi::VectorSettingId::Count:
+        break;
+    }
   }
   // The spot's table settings given as flags replace the scene's or the automatic values.
   auto given = [&o](pointgi::SettingId id, double& v) {
@@ -998,13 +1127,15 @@ int Run(const Options& o)
   given(pointgi::SettingId::LightCutoffAngle, cutoff);
   given(pointgi::SettingId::LightBeamAngle, beam);
   given(pointgi::SettingId::LightIntensity, intensity);
-  gi->SetLightMode(vtkPointGIPass::LIGHT_EXPLICIT);
+  // --lights sun (or a --sun-* flag without --lights): the sun; otherwise the spot, placed as above.
+  const bool sun = o.Lights.empty() ? o.SunFlags : o.Lights.front() == "sun";
+  gi->SetSunDate(o.SunDate.c_str());
+  gi->SetLightMode(sun ? vtkPointGIPass::LIGHT_SUN : vtkPointGIPass::LIGHT_EXPLICIT);
   gi->SetLightPosition(lp);
   gi->SetLightFocalPoint(lf);
   gi->SetLightCutoffAngle(cutoff);
   gi->SetLightBeamAngle(std::min(beam, cutoff));
   gi->SetLightIntensity(intensity);
-  gi->SetLightColor(o.LightColor[0], o.LightColor[1], o.LightColor[2]);
   gi->SetCollectTimings(!o.Timings.empty());
   for (const auto& kv : o.Settings)
   {
@@ -1205,6 +1336,39 @@ int Run(const Options& o)
           break;
       }
       js << ",\n";
+    }
+    // The three-component settings, as the pass has them.
+    for (int k = 0; k < pointgi::NumberOfVectorSettings; ++k)
+    {
+      const auto id = static_cast<pointgi::VectorSettingId>(k);
+      const pointgi::VectorSettingInfo& info = pointgi::GetVectorSettingInfo(id);
+      double v[3] = { 0, 0, 0 };
+      switch (id)
+      {
+#define PGI_CLI_VECTOR(Name, ...)                                                                  \
+  case pointgi::VectorSettingId::Name:                                                             \
+    gi->Get##Name(v);                                                                              \
+    break;
+        PGI_VECTOR_SETTINGS(PGI_CLI_VECTOR)
+#undef PGI_CLI_VECTOR
+        case pointgi::VectorSettingId::Count:
+          break;
+      }
+      const std::streamsize precision = js.precision(15);
+      js << "  \"" << info.JSONKey << "\": [" << v[0] << ", " << v[1] << ", " << v[2] << "],\n";
+      js.precision(precision);
+    }
+    if (!o.Plain && gi->GetLightMode() == vtkPointGIPass::LIGHT_SUN)
+    {
+      double d[3];
+      gi->GetLastSunDirection(d);
+      js << "  \"sun_direction_used\": [" << d[0] << ", " << d[1] << ", " << d[2] << "],\n";
+      double az, el;
+      gi->GetLastSunAngles(az, el);
+      const std::streamsize precision = js.precision(10);
+      js << "  \"sun_date\": \"" << JsonEscape(gi->GetSunDate()) << "\",\n";
+      js << "  \"sun_azimuth_used\": " << az << ",\n  \"sun_elevation_used\": " << el << ",\n";
+      js.precision(precision);
     }
     js << "  \"ism_tile_resolution\": " << gi->GetEffectiveISMResolution() << ",\n";
     js << "  \"median_frame_ms\": " << Median(frameMs) << ",\n";

@@ -22,6 +22,7 @@ set(private_headers
   vtkPointGIFaults.h
   vtkPointGILightRecord.h
   vtkPointGISettings.h
+  vtkPointGISolarPosition.h
   vtkPointGIView.h
   vtkPointGIFormulas.h
   vtkPointGIStageState.h)
@@ -76,11 +77,17 @@ endforeach ()
 
 vtk_module_add_module(PointGI::Rendering
   CLASSES ${classes}
-  SOURCES ${sources} vtkPointGILightRecord.cxx vtkPointGISettings.cxx vtkPointGIView.cxx
+  SOURCES ${sources} vtkPointGILightRecord.cxx vtkPointGISettings.cxx vtkPointGISolarPosition.cxx
+    vtkPointGIView.cxx
   PRIVATE_HEADERS ${private_headers})
 vtk_module_include(PointGI::Rendering PUBLIC
   "$<BUILD_INTERFACE:${POINTGI_SHADER_DIR}>")
 vtk_module_link(PointGI::Rendering PUBLIC glm::glm)
+# The sun's position for a date and place (vtkPointGISolarPosition): libnova (Debian libnova-dev).
+find_path(POINTGI_LIBNOVA_INCLUDE_DIR libnova/libnova.h REQUIRED)
+find_library(POINTGI_LIBNOVA_LIBRARY nova REQUIRED)
+vtk_module_include(PointGI::Rendering PRIVATE "${POINTGI_LIBNOVA_INCLUDE_DIR}")
+vtk_module_link(PointGI::Rendering PRIVATE "${POINTGI_LIBNOVA_LIBRARY}")
 vtk_module_definitions(PointGI::Rendering PRIVATE
   GLM_FORCE_CXX17)
 if (POINTGI_FAULT_INJECTION)

@@ -55,7 +55,7 @@ void vtkPointGIDirectLightingPass::Render(const vtkRenderState*)
     p->SetUniform3f("uEye", r->Camera.Eye);
     p->SetUniform3f("uViewDir", r->Camera.ViewDirection);
     p->SetUniformi("uOrtho", r->Camera.Orthographic);
-    r->Spot.SetUniforms(p);
+    r->LightSource.SetUniforms(p);
     p->SetUniformi("uShadows", (r->GetFrame().Shadows && shadowMap) ? 1 : 0);
     r->DrawFullScreen();
     if (shadowMap)

@@ -22,7 +22,7 @@
 
 // X(NAME, "name", what it breaks)
 #define PGI_FAULT_LIST(X)                                                                          \
-  X(COSINE, "cosine", "the spot irradiance uses sqrt(cos) of the surface angle instead of cos")   \
+  X(COSINE, "cosine", "the spot and sun irradiance use sqrt(cos) of the surface angle instead of cos")   \
   X(SHADOW_LIT, "shadow-lit", "the shadow-map test always returns lit")                          \
   X(ISM_LIT, "ism-lit", "the imperfect-shadow-map test always returns visible")                  \
   X(ALBEDO, "albedo", "the albedo array is ignored (the solid colour is used)")                  \
@@ -30,7 +30,9 @@
   X(BOUNCE, "bounce", "the last of two or more bounces is dropped")                              \
   X(CACHE_KEY, "cache-key", "the light intensity is left out of the light-side cache key")       \
   X(FILTER, "filter", "the geometry-aware filter is off whatever the setting")             \
-  X(LOBE, "lobe", "the Phong lobe's normalisation uses n + 1 instead of n + 2")
+  X(LOBE, "lobe", "the Phong lobe's normalisation uses n + 1 instead of n + 2")                  \
+  X(AZIMUTH, "azimuth", "the sun's azimuth counts anticlockwise from north instead of clockwise") \
+  X(SUN_UNITS, "sun-units", "the sun's VPLs carry their texel's flux without the sun's irradiance")
 
 /// True when POINTGI_FAULT names this fault (read once per process).
 inline bool vtkPointGIFaultActive(const char* name)

@@ -323,9 +323,9 @@ vtkShaderProgram* vtkPointGIFrameResources::ReadyProgram(
   header += "\n";
   header += pointgi_point_buffer;
   header += "\n";
-  header += pointgi_visibility;
+  header += pointgi_light; // before the visibility tests, which ask it for the light's depth
   header += "\n";
-  header += pointgi_light;
+  header += pointgi_visibility;
   if (library)
   {
     header += "\n";
@@ -357,9 +357,9 @@ unsigned int vtkPointGIFrameResources::ReadyComputeProgram(const char* cs, const
   src += "\n";
   src += pointgi_point_buffer;
   src += "\n";
-  src += pointgi_visibility;
+  src += pointgi_light; // before the visibility tests, which ask it for the light's depth
   src += "\n";
-  src += pointgi_light;
+  src += pointgi_visibility;
   if (library)
   {
     src += "\n";
@@ -415,10 +415,10 @@ vtkTextureObject* vtkPointGIFrameResources::SetShadowUniforms(vtkShaderProgram* 
   }
   light.Position->Activate();
   p->SetUniformi("uShadowMap", light.Position->GetTextureUnit());
-  p->SetUniformMatrix4x4("uLightWorldToClip", this->Spot.LightView.WorldToClip);
+  p->SetUniformMatrix4x4("uLightWorldToClip", this->LightSource.LightView.WorldToClip);
   const int res = light.Size[0] > 0 ? light.Size[0] : 1;
   p->SetUniformf(
-    "uShadowTexelAngle", static_cast<float>(2.0 * std::tan(this->Spot.CutoffAngle) / res));
+    "uShadowTexelSize", static_cast<float>(this->LightSource.GetShadowTexelSize(res)));
   p->SetUniformf("uShadowBias", static_cast<float>(this->Frame.ShadowBias));
   float sms[2] = { static_cast<float>(light.Size[0]), static_cast<float>(light.Size[1]) };
   p->SetUniform2f("uShadowMapSize", sms);
@@ -571,7 +571,8 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
   // with the reversed depth near / w in the depth test.
   const bool light = (&g == &this->LightGBuffer);
   const bool visibility = useSprites && (light || VisibilityBufferWanted());
-  const bool reversedDepth = visibility && light;
+  // (A parallel light view has w = 1 everywhere: its depth is linear and needs no reversal.)
+  const bool reversedDepth = visibility && light && !view.Orthographic;
   const bool importance = importanceOf && g.Importance;
   g.IdsValid = visibility;
   vtkOpenGLState* ostate = this->Context->GetState();
@@ -663,8 +664,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     {
       const float* I = importanceOf->Intensity;
       program->SetUniformf("uIntensityLum", 0.2126f * I[0] + 0.7152f * I[1] + 0.0722f * I[2]);
-      const double w = 2.0 * std::tan(importanceOf->CutoffAngle) / g.Size[0];
-      program->SetUniformf("uTexelArea", static_cast<float>(w * w));
+      program->SetUniformf("uTexelArea", static_cast<float>(importanceOf->GetTexelArea(g.Size[0])));
       importanceOf->SetUniforms(program);
     }
   };

@@ -168,7 +168,7 @@ public:
   vtkOpenGLRenderWindow* Context = nullptr;
   vtkPointGIPointBuffer* Points = nullptr;
   View Camera;
-  Light Spot;
+  Light LightSource; ///< the frame's light (vtkPointGILightRecord: a spot or the sun)
   /// The frame's settings, read-only for the stages (the root pass fills them).
   const Settings& GetFrame() const { return this->Frame; }
   int ViewportOrigin[2] = { 0, 0 };

@@ -39,7 +39,7 @@ void vtkPointGILightGBufferPass::Render(const vtkRenderState*)
   const int stride = std::max(1, r->GetFrame().LightGBufferStride);
   const vtkIdType points = r->Points ? r->Points->GetNumberOfPoints() : 0;
   const vtkIdType drawn = (points + stride - 1) / stride;
-  r->RasterizeGBuffer(r->LightGBuffer, r->Spot.LightView, 1, true, importance ? &r->Spot : nullptr,
+  r->RasterizeGBuffer(r->LightGBuffer, r->LightSource.LightView, r->LightSource.GetDepthMode(), true, importance ? &r->LightSource : nullptr,
     LightVisibilityWanted(drawn, res), stride);
   if (r->LightGBuffer.IdsValid)
   {

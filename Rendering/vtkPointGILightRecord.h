@@ -12,8 +12,15 @@
  *   from one builder per type (MakeSpot).
  * Positions are relative to the point buffer's origin.
  *
- * Types today: SPOT (Mitsuba's spot: full intensity inside the beam half-angle,
- * linear in angle to 0 at the cutoff). Sun, sky and point lights are next.
+ * Types:
+ * - SPOT: Mitsuba's spot (full intensity inside the beam half-angle, linear in
+ *   angle to 0 at the cutoff); a perspective light view; Intensity in W/sr.
+ * - SUN: a directional light (Mitsuba's `directional`); an orthographic light
+ *   view fitted to the points' bounds; Intensity is the direct normal
+ *   irradiance (DNI) in W/m^2 on a surface facing the sun, times the colour.
+ * For both, Position is the light view's eye and Direction its axis (the
+ * direction the light travels), so the shadow-map depth is the distance from
+ * the eye (SPOT) or along the axis from the eye's plane (SUN).
  */
 #ifndef vtkPointGILightRecord_h
 #define vtkPointGILightRecord_h
@@ -21,24 +28,49 @@
 #include "PointGIRenderingModule.h" // for export macro
 #include "vtkPointGIView.h"
 
+#include <vector> // for AppendKey
+
 class vtkShaderProgram;
 
 struct POINTGIRENDERING_EXPORT vtkPointGILightRecord
 {
   enum Types
   {
-    SPOT = 0
+    SPOT = 0,
+    SUN = 1
   };
   int Type = SPOT;
   vtkPointGIView LightView;  ///< the light G-buffer's (and shadow map's) view
-  float Position[3] = { 0.0f, 0.0f, 0.0f };
-  float Direction[3] = { 0.0f, 0.0f, -1.0f }; ///< unit axis
-  float Intensity[3] = { 0.0f, 0.0f, 0.0f };  ///< W/sr, intensity x colour
-  float BeamAngle = 0.0f;   ///< radians, half-angle
-  float CutoffAngle = 0.0f; ///< radians, half-angle
+  float Position[3] = { 0.0f, 0.0f, 0.0f };  ///< the light view's eye
+  float Direction[3] = { 0.0f, 0.0f, -1.0f }; ///< unit axis: the direction the light travels
+  float Intensity[3] = { 0.0f, 0.0f, 0.0f };  ///< SPOT: W/sr; SUN: W/m^2 (DNI); times the colour
+  float BeamAngle = 0.0f;   ///< SPOT: radians, half-angle
+  float CutoffAngle = 0.0f; ///< SPOT: radians, half-angle
+  float ViewExtent[2] = { 0.0f, 0.0f }; ///< SUN: the orthographic view's width and height (world)
 
-  /// uLightType, uLightPos, uSpotDir, uIntensity, uBeamAngle, uCutoffAngle (Shaders/pointgi_light.glsl).
+  /// uLightType, uLightPos, uLightAxis, uIntensity, uBeamAngle, uCutoffAngle (Shaders/pointgi_light.glsl).
   void SetUniforms(vtkShaderProgram* program) const;
+
+  /// The light G-buffer's depth mode (Shaders/pointgi_gbuffer_outputs.glsl): 1, the distance to the eye (SPOT); 0, along the axis (SUN).
+  int GetDepthMode() const { return this->Type == SUN ? 0 : 1; }
+
+  /**
+   * The area of one texel of a res x res light G-buffer that the importance
+   * weighs (Shaders/pointgi_gbuffer_outputs.glsl, uTexelArea): SPOT, on the
+   * image plane at unit distance, (2 tan(cutoff) / res)^2; SUN, in the world,
+   * (width / res) (height / res).
+   */
+  double GetTexelArea(int res) const;
+
+  /**
+   * The shadow map's texel size (Shaders/pointgi_visibility.glsl,
+   * uShadowTexelSize): SPOT, its angle 2 tan(cutoff) / res (times the distance
+   * there); SUN, its world size max(width, height) / res.
+   */
+  double GetShadowTexelSize(int res) const;
+
+  /// What the light side depends on (type, view, intensity, angles), for the light-side cache key.
+  void AppendKey(std::vector<double>& key) const;
 
   /**
    * A spot at `position` aimed at `focalPoint` (world coordinates), cutoff and
@@ -50,6 +82,16 @@ struct POINTGIRENDERING_EXPORT vtkPointGILightRecord
   static vtkPointGILightRecord MakeSpot(const double position[3], const double focalPoint[3],
     double cutoffDeg, double beamDeg, double intensity, const double color[3],
     const double bounds[6], const double origin[3]);
+
+  /**
+   * A sun shining from `towardSun` (world, need not be unit; a zero vector
+   * shines straight down -z), with
+   * direct normal irradiance `irradiance` [W/m^2] times a linear RGB colour.
+   * Its view: orthographic along -towardSun, fitted to the rectangle that the
+   * corners of `bounds` project to (a 1% margin), the eye in front of them all.
+   */
+  static vtkPointGILightRecord MakeSun(const double towardSun[3], double irradiance,
+    const double color[3], const double bounds[6], const double origin[3]);
 };
 
 #endif

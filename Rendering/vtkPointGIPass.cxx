@@ -1,5 +1,6 @@
 #include "vtkPointGIFaults.h"
 #include "vtkPointGISettings.h"
+#include "vtkPointGISolarPosition.h"
 #include "vtkPointGIPass.h"
 
 #include "vtkActor.h"
@@ -105,6 +106,10 @@ vtkPointGIPass::vtkPointGIPass()
     pointgi::GetSettingInfo(pointgi::SettingId::Name).Default);
   PGI_SETTINGS(PGI_SETTING_DEFAULT)
 #undef PGI_SETTING_DEFAULT
+#define PGI_VECTOR_DEFAULT(Name, ...)                                                              \
+  std::copy_n(pointgi::GetVectorSettingInfo(pointgi::VectorSettingId::Name).Default, 3, this->Name);
+  PGI_VECTOR_SETTINGS(PGI_VECTOR_DEFAULT)
+#undef PGI_VECTOR_DEFAULT
   this->Impl->Resources->Points = this->Impl->Points;
   for (vtkPointGIStagePass* st : this->Impl->Stages())
   {
@@ -254,6 +259,13 @@ void vtkPointGIPass::AppendSettings(std::vector<double>& key, unsigned groups) c
       key.push_back(this->GetSettingValue(i));
     }
   }
+#define PGI_VECTOR_KEY(Name, ...)                                                                  \
+  if (pointgi::GetVectorSettingInfo(pointgi::VectorSettingId::Name).Groups & groups)               \
+  {                                                                                                \
+    key.insert(key.end(), this->Name, this->Name + 3);                                             \
+  }
+  PGI_VECTOR_SETTINGS(PGI_VECTOR_KEY)
+#undef PGI_VECTOR_KEY
 }
 
 //------------------------------------------------------------------------------
@@ -506,12 +518,151 @@ void vtkPointGIPass::ComputeAutomaticLight(const double b[6], const double viewU
 }
 
 //------------------------------------------------------------------------------
+void vtkPointGIPass::ComputeSunDirection(
+  const double upIn[3], double azimuthDeg, double elevationDeg, double towardSun[3])
+{
+  double up[3] = { upIn[0], upIn[1], upIn[2] };
+  if (!(vtkMath::Normalize(up) > 0.0))
+  {
+    up[0] = 0.0;
+    up[1] = 0.0;
+    up[2] = 1.0;
+  }
+  // North: +y projected on the ground plane; -z where up is (nearly) along y.
+  double north[3] = { 0.0, 1.0, 0.0 };
+  if (std::fabs(up[1]) > 0.999)
+  {
+    north[1] = 0.0;
+    north[2] = -1.0;
+  }
+  const double along = vtkMath::Dot(north, up);
+  for (int i = 0; i < 3; ++i)
+  {
+    north[i] -= along * up[i];
+  }
+  vtkMath::Normalize(north);
+  double east[3];
+  vtkMath::Cross(north, up, east);
+  // A planted fault (vtkPointGIFaults.h) turns the azimuth the wrong way.
+  const double az = vtkMath::RadiansFromDegrees(vtkPointGIFaultActive("azimuth") ? -azimuthDeg : azimuthDeg);
+  const double el = vtkMath::RadiansFromDegrees(elevationDeg);
+  for (int i = 0; i < 3; ++i)
+  {
+    towardSun[i] =
+      std::cos(el) * (std::sin(az) * east[i] + std::cos(az) * north[i]) + std::sin(el) * up[i];
+  }
+  vtkMath::Normalize(towardSun);
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::SetSunDate(const char* isoDateTime)
+{
+  const std::string d = isoDateTime ? isoDateTime : "";
+  if (d != this->SunDate)
+  {
+    this->SunDate = d;
+    this->WarnedSunDate = false;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::GetLastSunAngles(double& azimuthDeg, double& elevationDeg) const
+{
+  azimuthDeg = this->LastSunAngles[0];
+  elevationDeg = this->LastSunAngles[1];
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::GetLastSunDirection(double towardSun[3]) const
+{
+  std::copy_n(this->LastSunDirection, 3, towardSun);
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
 {
   vtkPointGIFrameResources* r = this->Impl->Resources;
   vtkPointGIPointBuffer* pts = this->Impl->Points;
   const double* origin = pts->GetOrigin();
   const double* b = pts->GetBounds();
+  if (this->LightMode == LIGHT_SUN)
+  {
+    // The sun: from SunDirection, or from the azimuth and elevation in the up direction's frame.
+    double toward[3] = { this->SunDirection[0], this->SunDirection[1], this->SunDirection[2] };
+    double color[3] = { this->SunColor[0], this->SunColor[1], this->SunColor[2] };
+    bool finite = std::isfinite(toward[0]) && std::isfinite(toward[1]) && std::isfinite(toward[2]) &&
+      std::isfinite(color[0]) && std::isfinite(color[1]) && std::isfinite(color[2]);
+    double up[3] = { this->UpDirection[0], this->UpDirection[1], this->UpDirection[2] };
+    finite = finite && std::isfinite(up[0]) && std::isfinite(up[1]) && std::isfinite(up[2]);
+    if (!finite)
+    {
+      if (!this->Impl->WarnedBadLight)
+      {
+        vtkErrorMacro("PointGI: the sun has a NaN or Inf direction, up direction or colour; "
+                      "using the default sun (white, from the azimuth and elevation) until it is fixed.");
+        this->Impl->WarnedBadLight = true;
+      }
+      toward[0] = toward[1] = toward[2] = 0.0;
+      up[0] = up[1] = up[2] = 0.0;
+      color[0] = color[1] = color[2] = 1.0;
+    }
+    else
+    {
+      this->Impl->WarnedBadLight = false;
+    }
+    if (!(vtkMath::Norm(up) > 0.0))
+    {
+      ren->GetActiveCamera()->GetViewUp(up); // automatic: the camera's view-up
+    }
+    double irradiance = this->SunIrradiance;
+    double azimuth = this->SunAzimuth, elevation = this->SunElevation;
+    if (!this->SunDate.empty())
+    {
+      // The sun's position at the date and place (vtkPointGISolarPosition).
+      std::string why;
+      double az = 0.0, el = 0.0;
+      if (vtkPointGISolarPosition::Compute(this->SunDate, this->Latitude, this->Longitude, az, el, &why))
+      {
+        azimuth = az;
+        elevation = el;
+        if (el < 0.0)
+        {
+          if (!this->WarnedSunDate)
+          {
+            vtkWarningMacro("PointGI: at " << this->SunDate << " (latitude " << this->Latitude
+                                           << ", longitude " << this->Longitude
+                                           << ") the sun is below the horizon (elevation " << el
+                                           << " degrees): no sunlight.");
+            this->WarnedSunDate = true;
+          }
+          irradiance = 0.0;
+          this->LastSunAngles[1] = el; // reported as computed
+          elevation = 0.0;
+        }
+        else
+        {
+          this->WarnedSunDate = false;
+        }
+      }
+      else if (!this->WarnedSunDate)
+      {
+        vtkErrorMacro("PointGI: SunDate " << why << "; using SunAzimuth and SunElevation.");
+        this->WarnedSunDate = true;
+      }
+    }
+    this->LastSunAngles[0] = azimuth;
+    this->LastSunAngles[1] = irradiance > 0.0 || this->SunDate.empty() ? elevation : this->LastSunAngles[1];
+    if (!(vtkMath::Norm(toward) > 0.0))
+    {
+      ComputeSunDirection(up, azimuth, elevation, toward);
+    }
+    vtkMath::Normalize(toward);
+    std::copy_n(toward, 3, this->LastSunDirection);
+    r->LightSource = vtkPointGILightRecord::MakeSun(toward, irradiance, color, b, origin);
+    return;
+  }
+  this->LastSunDirection[0] = this->LastSunDirection[1] = this->LastSunDirection[2] = 0.0;
   double pos[3], fp[3], cutoff, beam, intensity;
   double color[3] = { this->LightColor[0], this->LightColor[1], this->LightColor[2] };
   int mode = this->LightMode;
@@ -589,7 +740,7 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
   this->LastLight[8] = intensity;
 
   // The spot's record: its uniforms and its light-G-buffer view (vtkPointGILightRecord).
-  r->Spot = vtkPointGILightRecord::MakeSpot(pos, fp, cutoff, beam, intensity, color, b, origin);
+  r->LightSource = vtkPointGILightRecord::MakeSpot(pos, fp, cutoff, beam, intensity, color, b, origin);
 }
 
 //------------------------------------------------------------------------------
@@ -828,15 +979,10 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   this->AppendSettings(signature, PGI_LIGHT_SIDE);
   signature.insert(signature.end(),
     { static_cast<double>(f.ShadowMapResolution), static_cast<double>(f.ISMResolution), f.MeanSpacing,
-      r->Spot.BeamAngle, r->Spot.CutoffAngle, f.DiffuseOnly ? 1.0 : 0.0,
-      static_cast<double>(f.LightSideStride), static_cast<double>(f.LightGBufferStride) });
+      f.DiffuseOnly ? 1.0 : 0.0, static_cast<double>(f.LightSideStride),
+      static_cast<double>(f.LightGBufferStride) });
   signature.insert(signature.end(), origin, origin + 3);
-  signature.insert(signature.end(), r->Spot.Position, r->Spot.Position + 3);
-  signature.insert(signature.end(), r->Spot.Direction, r->Spot.Direction + 3);
-  if (!vtkPointGIFaultActive("cache-key")) // a planted fault (vtkPointGIFaults.h)
-  {
-    signature.insert(signature.end(), r->Spot.Intensity, r->Spot.Intensity + 3);
-  }
+  r->LightSource.AppendKey(signature); // the light's type, view and intensity
   const bool replay = this->CacheLightStages && im.CacheValid && signature == im.CacheSignature;
   this->LastFrameReusedLight = replay;
 
@@ -1104,14 +1250,11 @@ int vtkPointGIPass::GetEffectiveISMResolution() const
 void vtkPointGIPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "LightMode: " << this->LightMode << "\n";
-  os << indent << "LightPosition: " << this->LightPosition[0] << " " << this->LightPosition[1]
-     << " " << this->LightPosition[2] << "\n";
-  os << indent << "LightFocalPoint: " << this->LightFocalPoint[0] << " "
-     << this->LightFocalPoint[1] << " " << this->LightFocalPoint[2] << "\n";
-  os << indent << "LightCutoffAngle: " << this->LightCutoffAngle << "\n";
-  os << indent << "LightBeamAngle: " << this->LightBeamAngle << "\n";
-  os << indent << "LightIntensity: " << this->LightIntensity << "\n";
+  os << indent << "SunDate: " << (this->SunDate.empty() ? "(none)" : this->SunDate) << "\n";
+#define PGI_VECTOR_PRINT(Name, ...)                                                                \
+  os << indent << #Name ": " << this->Name[0] << " " << this->Name[1] << " " << this->Name[2] << "\n";
+  PGI_VECTOR_SETTINGS(PGI_VECTOR_PRINT)
+#undef PGI_VECTOR_PRINT
   for (int i = 0; i < pointgi::NumberOfSettings; ++i)
   {
     const pointgi::SettingId id = static_cast<pointgi::SettingId>(i);

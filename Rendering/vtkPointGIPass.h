@@ -91,7 +91,8 @@ public:
   {
     LIGHT_EXPLICIT = 0,  ///< LightPosition, LightFocalPoint, angles and intensity as set
     LIGHT_AUTOMATIC = 1, ///< above the GI points' centre along the view-up, covering them
-    LIGHT_FOLLOW = 2     ///< the renderer's first switched-on positional (spot) vtkLight
+    LIGHT_FOLLOW = 2,    ///< the renderer's first switched-on positional (spot) vtkLight
+    LIGHT_SUN = 3        ///< the sun: a directional light (SunAzimuth, SunElevation or SunDirection)
   };
 
   //@{
@@ -108,13 +109,16 @@ public:
    * colour and intensity (times LightIntensity, in W/sr) from the renderer's
    * first switched-on positional light whose cone angle is below 90 degrees,
    * falling back to LIGHT_AUTOMATIC when there is none.
+   * LIGHT_SUN lights the scene with the sun, a directional light (see
+   * SetSunAzimuth), whose shadow map is an orthographic view fitted to the GI
+   * points' bounds.
    */
-  virtual void SetLightMode(int value); ///< clamped to [LIGHT_EXPLICIT, LIGHT_FOLLOW]
+  virtual void SetLightMode(int value); ///< clamped to [LIGHT_EXPLICIT, LIGHT_SUN]
   vtkGetMacro(LightMode, int);
   //@}
 
   //@{
-  /// Spot light position and aim point in world coordinates. Default (0,0,1) and (0,0,0).
+  /// Spot light position and aim point in world coordinates (explicit mode). Default (0,0,1) and (0,0,0).
   vtkSetVector3Macro(LightPosition, double);
   vtkGetVector3Macro(LightPosition, double);
   vtkSetVector3Macro(LightFocalPoint, double);
@@ -149,6 +153,76 @@ public:
   vtkSetVector3Macro(LightColor, double);
   vtkGetVector3Macro(LightColor, double);
   //@}
+
+  //@{
+  /**
+   * The sun (LightMode LIGHT_SUN), in the data's frame: up is UpDirection
+   * (automatic, (0,0,0): the camera's view-up), north is +y projected on the
+   * ground plane normal to up (-z when up is along y), east is north x up.
+   * SunAzimuth: degrees clockwise from north seen from above (90 east), default
+   * 135; SunElevation: degrees above the ground plane, [0, 90], default 45 (as
+   * surveying and pvlib count them). SunDirection, the direction towards the
+   * sun in world coordinates, replaces both unless it is (0,0,0) (the default).
+   * SunIrradiance: the direct normal irradiance (DNI) in W/m^2 on a surface
+   * facing the sun, default pi (a white Lambertian surface facing the sun then
+   * has radiance 1); negative and non-finite values are refused (error, value
+   * kept). SunColor: linear RGB multiplying it, default (1,1,1).
+   */
+  virtual void SetSunAzimuth(double value);   ///< clamped to [0, 360]; NaN refused
+  vtkGetMacro(SunAzimuth, double);
+  virtual void SetSunElevation(double value); ///< clamped to [0, 90]; NaN refused
+  vtkGetMacro(SunElevation, double);
+  virtual void SetSunIrradiance(double value); ///< W/m^2; negative and non-finite refused
+  vtkGetMacro(SunIrradiance, double);
+  vtkSetVector3Macro(SunDirection, double);
+  vtkGetVector3Macro(SunDirection, double);
+  vtkSetVector3Macro(SunColor, double);
+  vtkGetVector3Macro(SunColor, double);
+  //@}
+
+  //@{
+  /**
+   * The sun's position from a date and time, and the data's place: SunDate is
+   * an ISO 8601 local time with its UTC offset, "YYYY-MM-DDTHH:MM[:SS]+HH:MM"
+   * (or Z for UTC); Latitude and Longitude in degrees, north and east positive
+   * (default 0, 0). When SunDate is set (not empty, the default) it replaces
+   * SunAzimuth and SunElevation (vtkPointGISolarPosition: libnova, geometric
+   * elevation), with north along +y of the data (grid north for projected
+   * coordinates). A sun below the horizon gives no sunlight, with a warning; a
+   * date that does not parse is reported once and the azimuth and elevation
+   * are used.
+   */
+  virtual void SetSunDate(const char* isoDateTime);
+  const char* GetSunDate() const { return this->SunDate.c_str(); }
+  virtual void SetLatitude(double value);  ///< clamped to [-90, 90]; NaN refused
+  vtkGetMacro(Latitude, double);
+  virtual void SetLongitude(double value); ///< clamped to [-180, 180]; NaN refused
+  vtkGetMacro(Longitude, double);
+  //@}
+
+  /// The sun's azimuth and elevation (degrees) of the last frame: from SunDate when set (then negative at night).
+  void GetLastSunAngles(double& azimuthDeg, double& elevationDeg) const;
+
+  //@{
+  /**
+   * The data's up direction in world coordinates; (0,0,0), the default, is
+   * automatic: the camera's view-up. The sun's azimuth and elevation are
+   * measured in its frame.
+   */
+  vtkSetVector3Macro(UpDirection, double);
+  vtkGetVector3Macro(UpDirection, double);
+  //@}
+
+  /**
+   * The unit direction towards the sun for an up direction (unit), an azimuth
+   * and an elevation in degrees (see SetSunAzimuth): north is +y projected on
+   * the plane normal to up (-z when up is along y), east north x up.
+   */
+  static void ComputeSunDirection(
+    const double up[3], double azimuthDeg, double elevationDeg, double towardSun[3]);
+
+  /// The direction towards the sun used in the last frame (unit, world), or (0,0,0) without a sun.
+  void GetLastSunDirection(double towardSun[3]) const;
 
   //@{
   /// Shadows from the shadow map (the light G-buffer).
@@ -627,13 +701,26 @@ protected:
 
   // The settings of the table (vtkPointGISettings.h), set to their defaults by
   // the constructor from the table, are the members without an initializer below.
+  // So are the three-component settings (PGI_VECTOR_SETTINGS).
   int LightMode;
-  double LightPosition[3] = { 0.0, 0.0, 1.0 };
-  double LightFocalPoint[3] = { 0.0, 0.0, 0.0 };
+  double LightPosition[3];
+  double LightFocalPoint[3];
   double LightCutoffAngle;
   double LightBeamAngle;
   double LightIntensity;
-  double LightColor[3] = { 1.0, 1.0, 1.0 };
+  double LightColor[3];
+  double SunAzimuth;
+  double SunElevation;
+  double SunIrradiance;
+  double Latitude;
+  double Longitude;
+  std::string SunDate;
+  double LastSunAngles[2] = { 0.0, 0.0 };
+  bool WarnedSunDate = false;
+  double SunDirection[3];
+  double SunColor[3];
+  double UpDirection[3];
+  double LastSunDirection[3] = { 0.0, 0.0, 0.0 };
   bool Shadows;
   bool TwoSided;
   int Bounces;

@@ -61,7 +61,7 @@ std::vector<vtkTextureObject*> SetCandidateUniforms(
   p->SetUniformi("uVisibility", r->GetFrame().IndirectVisibility ? 1 : 0);
   p->SetUniformf("uMinDistance2", static_cast<float>(dmin * dmin));
   p->SetUniformi("uShadows", r->GetFrame().Shadows ? 1 : 0);
-  r->Spot.SetUniforms(p);
+  r->LightSource.SetUniforms(p);
   return active;
 }
 

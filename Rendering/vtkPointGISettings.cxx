@@ -63,6 +63,80 @@ const char* TypeName(SettingType t)
 }
 }
 
+namespace
+{
+const std::vector<VectorSettingInfo>& VectorRows()
+{
+  static const std::vector<VectorSettingInfo> rows = {
+#define PGI_VECTOR_ROW(Name, X0, Y0, Z0, Kind, Flag, Prop, JSONKey, Groups, Doc)                  \
+  { #Name, { X0, Y0, Z0 }, VectorKind::Kind, Flag, #Prop, JSONKey, Groups, Doc },
+    PGI_VECTOR_SETTINGS(PGI_VECTOR_ROW)
+#undef PGI_VECTOR_ROW
+  };
+  return rows;
+}
+
+const char* KindName(VectorKind k)
+{
+  switch (k)
+  {
+    case VectorKind::POINT:
+      return "point";
+    case VectorKind::DIRECTION:
+      return "direction";
+    case VectorKind::COLOR:
+      return "color";
+  }
+  return "?";
+}
+}
+
+const VectorSettingInfo& GetVectorSettingInfo(VectorSettingId id)
+{
+  return VectorRows()[static_cast<int>(id)];
+}
+
+const VectorSettingInfo* FindVectorSettingInfo(const std::string& name, VectorSettingId* id)
+{
+  for (int i = 0; i < NumberOfVectorSettings; ++i)
+  {
+    if (name == VectorRows()[i].Name)
+    {
+      if (id)
+      {
+        *id = static_cast<VectorSettingId>(i);
+      }
+      return &VectorRows()[i];
+    }
+  }
+  return nullptr;
+}
+
+bool ValidateVectorSetting(VectorSettingId id, const double value[3], std::string* why)
+{
+  const VectorSettingInfo& s = GetVectorSettingInfo(id);
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!std::isfinite(value[i]))
+    {
+      if (why)
+      {
+        *why = std::string(s.Name) + " needs three finite numbers";
+      }
+      return false;
+    }
+    if (s.Kind == VectorKind::COLOR && value[i] < 0.0)
+    {
+      if (why)
+      {
+        *why = std::string(s.Name) + " needs non-negative components (a linear RGB colour)";
+      }
+      return false;
+    }
+  }
+  return true;
+}
+
 const SettingInfo& GetSettingInfo(SettingId id)
 {
   return Rows()[static_cast<int>(id)];
@@ -175,6 +249,24 @@ std::string GetSettingsTableJSON()
     r["choices"] = choices;
     r["flag"] = s.Flag;
     r["off_flag"] = s.OffFlag;
+    r["property"] = s.Property;
+    r["json_key"] = s.JSONKey;
+    r["groups"] = s.Groups;
+    r["doc"] = s.Doc;
+    rows.push_back(r);
+  }
+  for (const VectorSettingInfo& s : VectorRows())
+  {
+    nlohmann::json r;
+    r["name"] = s.Name;
+    r["type"] = "vec3";
+    r["kind"] = KindName(s.Kind);
+    r["default"] = { s.Default[0], s.Default[1], s.Default[2] };
+    r["min"] = nullptr;
+    r["max"] = nullptr;
+    r["choices"] = nlohmann::json::array();
+    r["flag"] = s.Flag;
+    r["off_flag"] = "";
     r["property"] = s.Property;
     r["json_key"] = s.JSONKey;
     r["groups"] = s.Groups;

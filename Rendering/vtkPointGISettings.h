@@ -14,8 +14,8 @@
  * --settings-json`, against which PointGI.CLI.SettingsTable checks the
  * ServerManager XML (each property's default and range) and the CLI.
  *
- * The spot's position, aim and colour (vectors) are not in the table yet: the
- * lights become typed light records.
+ * Three-component settings (positions, directions, colours) are the rows of
+ * PGI_VECTOR_SETTINGS, with the same columns where they apply.
  *
  * Columns of X(Name, TYPE, Default, Min, Max, Choices, Flag, OffFlag, JSONKey, Groups, Doc):
  * - TYPE: BOOL, INT, BIGINT (vtkIdType), DOUBLE, ENUM (an int indexing Choices).
@@ -49,8 +49,18 @@
 
 // clang-format off
 #define PGI_SETTINGS(X)                                                                                       \
-  X(LightMode, ENUM, 1, 0, 2, "explicit,automatic,follow view's first spot light", "", "", "light_mode",       \
-    PGI_LIGHT_SIDE, "how the spot is placed: as set, automatically over the data, or from the view's first spot") \
+  X(LightMode, ENUM, 1, 0, 3, "explicit,automatic,follow view's first spot light,sun", "", "", "light_mode", \
+    PGI_LIGHT_SIDE, "the light: a spot as set, a spot placed automatically over the data, the view's first spot, or the sun") \
+  X(SunAzimuth, DOUBLE, 135, 0, 360, "", "--sun-azimuth", "", "sun_azimuth", PGI_LIGHT_SIDE,                 \
+    "sun azimuth in degrees, clockwise from north (+y projected on the ground) seen from above")             \
+  X(SunElevation, DOUBLE, 45, 0, 90, "", "--sun-elevation", "", "sun_elevation", PGI_LIGHT_SIDE,            \
+    "sun elevation in degrees above the ground plane (normal to the up direction)")                          \
+  X(SunIrradiance, DOUBLE, 3.14159265358979, 0, 1e30, "", "--sun-irradiance", "", "sun_irradiance",           \
+    PGI_LIGHT_SIDE, "sun's direct normal irradiance (DNI) in W/m^2 on a surface facing it (negative values refused)") \
+  X(Latitude, DOUBLE, 0, -90, 90, "", "--latitude", "", "latitude", PGI_LIGHT_SIDE,                           \
+    "the data's latitude in degrees (north positive), for the sun's position at --sun-date")                \
+  X(Longitude, DOUBLE, 0, -180, 180, "", "--longitude", "", "longitude", PGI_LIGHT_SIDE,                       \
+    "the data's longitude in degrees (east positive), for the sun's position at --sun-date")                \
   X(LightCutoffAngle, DOUBLE, 45, 0.1, 89, "", "--light-cutoff-angle", "", "light_cutoff_angle", PGI_LIGHT_SIDE, \
     "spot half-angle in degrees beyond which there is no light")                                            \
   X(LightBeamAngle, DOUBLE, 35, 0, 89, "", "--light-beam-angle", "", "light_beam_angle", PGI_LIGHT_SIDE,      \
@@ -122,6 +132,11 @@
   X(LightCutoffAngle, GILightCutoffAngle, double)                                                  \
   X(LightBeamAngle, GILightBeamAngle, double)                                                      \
   X(LightIntensity, GILightIntensity, double)                                                      \
+  X(SunAzimuth, GISunAzimuth, double)                                                              \
+  X(SunElevation, GISunElevation, double)                                                          \
+  X(SunIrradiance, GISunIrradiance, double)                                                        \
+  X(Latitude, GILatitude, double)                                                                  \
+  X(Longitude, GILongitude, double)                                                                \
   X(Shadows, GIShadows, int)                                                                       \
   X(ShadowMapResolution, GIShadowMapResolution, int)                                               \
   X(ShadowBias, GIShadowBias, double)                                                              \
@@ -143,6 +158,28 @@
   X(CacheIndirectLight, GICacheIndirectLight, int)                                                 \
   X(ClipSplatsAtEdges, GIClipSplatsAtEdges, int)
 
+/**
+ * The three-component settings: X(Name, X0, Y0, Z0, KIND, Flag, Property,
+ * JSONKey, Groups, Doc). KIND: POINT (world coordinates), DIRECTION (world, any
+ * length; (0, 0, 0) means automatic where the Doc says so), COLOR (linear RGB,
+ * no negative component). Flag takes "x,y,z"; Property is the "Point Cloud GI"
+ * representation's 3-element property ("" when ParaView does not show it). The
+ * pass has Set<Name>(x, y, z), Set<Name>(const double[3]) and Get<Name>.
+ */
+#define PGI_VECTOR_SETTINGS(X)                                                                     \
+  X(LightPosition, 0, 0, 1, POINT, "--light-position", GILightPosition, "light_position",           \
+    PGI_LIGHT_SIDE, "spot position (explicit light mode), world coordinates")                        \
+  X(LightFocalPoint, 0, 0, 0, POINT, "--light-focal-point", GILightFocalPoint, "light_focal_point", \
+    PGI_LIGHT_SIDE, "the point the spot aims at (explicit light mode), world coordinates")           \
+  X(LightColor, 1, 1, 1, COLOR, "--light-color", GILightColor, "light_color", PGI_LIGHT_SIDE,       \
+    "spot colour, linear RGB multiplying its intensity")                                              \
+  X(SunDirection, 0, 0, 0, DIRECTION, "--sun-direction", GISunDirection, "sun_direction",           \
+    PGI_LIGHT_SIDE, "direction towards the sun, world (0,0,0: from the sun's azimuth and elevation)") \
+  X(SunColor, 1, 1, 1, COLOR, "--sun-color", GISunColor, "sun_color", PGI_LIGHT_SIDE,               \
+    "sun colour, linear RGB multiplying its irradiance")                                              \
+  X(UpDirection, 0, 0, 0, DIRECTION, "--up", GIUpDirection, "up_direction", PGI_LIGHT_SIDE,         \
+    "the data's up direction, world (0,0,0: automatic, the camera's view-up)")
+
 /// A setting's default from the table, e.g. PGI_SETTING_DEFAULT_VALUE(Bounces).
 #define PGI_SETTING_DEFAULT_VALUE(Name) (pointgi::GetSettingInfo(pointgi::SettingId::Name).Default)
 
@@ -155,9 +192,11 @@
 
 /// Settings whose values below Min are refused (an error), not clamped: a
 /// negative exposure or intensity would give a silently black image.
-#define PGI_SETTING_REFUSES_BELOW_MIN(id) (id == SettingId::Exposure || id == SettingId::LightIntensity)
+#define PGI_SETTING_REFUSES_BELOW_MIN(id)                                                          \
+  (id == SettingId::Exposure || id == SettingId::LightIntensity || id == SettingId::SunIrradiance)
 /// Settings whose infinite values are refused, not clamped (an infinite intensity).
-#define PGI_SETTING_REFUSES_INFINITE(id) (id == SettingId::LightIntensity)
+#define PGI_SETTING_REFUSES_INFINITE(id)                                                           \
+  (id == SettingId::LightIntensity || id == SettingId::SunIrradiance)
 
 /// How many of ToneMapping's choices users pick from (the last, none, is set by the representation).
 #define PGI_SETTING_USER_CHOICES_ToneMapping 4
@@ -220,7 +259,49 @@ POINTGIRENDERING_EXPORT int GetSettingChoiceIndex(SettingId id, const std::strin
 /// Choices offered to users (ToneMapping: not "none").
 POINTGIRENDERING_EXPORT int GetSettingUserChoices(SettingId id);
 
-/// The table as JSON (name, type, default, min, max, choices, flags, property, JSON key, groups, doc).
+enum class VectorKind
+{
+  POINT,
+  DIRECTION,
+  COLOR
+};
+
+enum class VectorSettingId
+{
+#define PGI_VECTOR_SETTING_ID(Name, ...) Name,
+  PGI_VECTOR_SETTINGS(PGI_VECTOR_SETTING_ID)
+#undef PGI_VECTOR_SETTING_ID
+    Count
+};
+constexpr int NumberOfVectorSettings = static_cast<int>(VectorSettingId::Count);
+
+struct VectorSettingInfo
+{
+  const char* Name;
+  double Default[3];
+  VectorKind Kind;
+  const char* Flag;
+  const char* Property;
+  const char* JSONKey;
+  unsigned Groups;
+  const char* Doc;
+};
+
+/// The row of a three-component setting.
+POINTGIRENDERING_EXPORT const VectorSettingInfo& GetVectorSettingInfo(VectorSettingId id);
+/// The row named `name` (e.g. "SunDirection"), or nullptr.
+POINTGIRENDERING_EXPORT const VectorSettingInfo* FindVectorSettingInfo(
+  const std::string& name, VectorSettingId* id = nullptr);
+/**
+ * False (value untouched) when a component is NaN or infinite, or, for a
+ * COLOR, negative: such a light would put NaN or negative light into the
+ * image. An error message for users in `why`.
+ */
+POINTGIRENDERING_EXPORT bool ValidateVectorSetting(
+  VectorSettingId id, const double value[3], std::string* why = nullptr);
+
+/// The table as JSON (name, type, default, min, max, choices, flags, property, JSON key, groups,
+/// doc); the three-component settings follow with type "vec3", a 3-element default and kind.
 POINTGIRENDERING_EXPORT std::string GetSettingsTableJSON();
 }
 

@@ -47,7 +47,7 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
     p->SetUniformi("uLightPosition", light.Position->GetTextureUnit());
     p->SetUniformi("uLevels", levels);
     p->SetUniformi("uNumberOfVPLs", n);
-    r->Spot.SetUniforms(p);
+    r->LightSource.SetUniforms(p);
     r->DrawFullScreen();
     r->VertexFetchBarrier(); // the ISM stage reads the VPLs in its vertex shader
     light.Position->Deactivate();

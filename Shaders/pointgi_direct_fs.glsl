@@ -33,7 +33,7 @@ void main()
   vec3 L = pgiLightRadiance(pos.xyz, N, V, alb.rgb, alb.a, nrm.a);
   if (uShadows == 1 && (L.r + L.g + L.b) > 0.0)
   {
-    L *= pgiShadowVisibility(pos.xyz, N, uLightPos);
+    L *= pgiShadowVisibility(pos.xyz, N);
   }
   outRadiance = vec4(L, 1.0);
 }

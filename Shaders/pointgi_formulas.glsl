@@ -104,6 +104,25 @@ PGI_FN vec3 pgiSpotIrradiance(vec3 P, vec3 N, vec3 lightPos, vec3 spotDir, vec3 
   return intensity * (falloff * cosSurface / d2);
 }
 
+// Irradiance [W/m^2, RGB] at a surface with normal N from a directional light
+// (the sun) shining from the unit direction towardSun with direct normal
+// irradiance E [W/m^2, RGB] (on a surface facing it):
+//   E_surface = E * max(cos_surface, 0)
+// Visibility (the shadow map) is applied by the caller.
+PGI_FN vec3 pgiSunIrradiance(vec3 N, vec3 towardSun, vec3 E)
+{
+  float cosSurface = dot(N, towardSun);
+  if (cosSurface <= 0.0f)
+  {
+    return vec3(0.0f);
+  }
+  if (PGI_FAULT_COSINE != 0) // a planted fault (Rendering/vtkPointGIFaults.h)
+  {
+    cosSurface = sqrt(cosSurface);
+  }
+  return E * cosSurface;
+}
+
 // Radiance reflected towards V at a surface point P lit by the spot above:
 //   L = f(l, v) * E
 PGI_FN vec3 pgiSpotRadiance(vec3 P, vec3 N, vec3 V, vec3 albedo, float ks, float shininess,

@@ -16,11 +16,10 @@
 // targets 0: pgiWriteEmptyGBuffer).
 //
 // Importance (light G-buffer): the flux this texel's surface receives from the
-// spot, per unit of the spot's intensity,
-//   g = falloff(alpha) * Omega_texel,  Omega_texel = texelArea * cos^3(alpha),
-// (alpha: angle between the spot axis and the direction to the texel;
-// texelArea: the texel's area on the image plane at unit distance), times how
-// much of it the surface reflects, raised for glossy surfaces (paper, 4.1):
+// light, per unit of the light's intensity, g (pgiLightTexelWeight of
+// Shaders/pointgi_light.glsl: the spot's texel solid angle times its falloff,
+// the sun's texel area), times how much of it the surface reflects, raised for
+// glossy surfaces (paper, 4.1):
 //   importance = lum(I) * g * pgiReflectivity(albedo, ks, shininess).
 // A splat the light sees from behind (its normal flipped) occludes the light
 // but receives none: importance and flux weight 0, so no VPL sits on it.
@@ -31,8 +30,8 @@ uniform vec3 uEye;
 uniform vec3 uViewDir;
 uniform int uDepthMode;        // 0: view-axis depth, 1: distance to uEye
 uniform int uImportance;       // 1: write target 3 (light G-buffer)
-uniform float uIntensityLum;   // luminance of the spot's RGB intensity [W/sr]
-uniform float uTexelArea;      // (2 tan(cutoff) / resolution)^2
+uniform float uIntensityLum;   // luminance of the light's RGB intensity (spot W/sr, sun W/m^2)
+uniform float uTexelArea;      // vtkPointGILightRecord::GetTexelArea
 
 layout(location = 0) out vec4 outAlbedo;
 layout(location = 1) out vec4 outNormal;
@@ -49,9 +48,7 @@ void pgiWriteGBuffer(vec3 world, vec3 n, vec4 albedoShininess, float ks, bool fl
   outPosition = vec4(world, max(depth, 1e-30));
   if (uImportance == 1 && !flipped)
   {
-    vec3 toP = normalize(world - uEye);
-    float cosA = max(dot(toP, uViewDir), 0.0);
-    float g = pgiSpotFalloff(cosA, uBeamAngle, uCutoffAngle) * uTexelArea * cosA * cosA * cosA;
+    float g = pgiLightTexelWeight(world, uTexelArea);
     float reflectivity = pgiReflectivity(albedoShininess.rgb, ks, albedoShininess.a);
     outImportance = vec4(uIntensityLum * g * reflectivity, g, 0.0, 1.0);
   }

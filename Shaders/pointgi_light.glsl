@@ -1,25 +1,74 @@
 // The frame's light, as one record (Rendering/vtkPointGILightRecord.h, whose
 // SetUniforms sets these uniforms). The only GLSL that knows the light's type:
-// every stage asks it for the light a point receives.
-//   uLightType 0: spot (pgiSpotIrradiance of Shaders/pointgi_formulas.glsl).
+// every stage asks it for the light a point receives, the direction to the
+// light, the shadow map's depth and texel size, and a light-G-buffer texel's
+// flux weight.
+//   uLightType 0: spot (pgiSpotIrradiance of Shaders/pointgi_formulas.glsl);
+//   uLightType 1: sun, a directional light (pgiSunIrradiance).
+
+#define PGI_LIGHT_SPOT 0
+#define PGI_LIGHT_SUN 1
 
 uniform int uLightType;
-uniform vec3 uLightPos;     // relative to the origin
-uniform vec3 uSpotDir;      // unit axis
-uniform vec3 uIntensity;    // W/sr, RGB (intensity x colour)
-uniform float uBeamAngle;   // radians, half-angle
-uniform float uCutoffAngle; // radians, half-angle
+uniform vec3 uLightPos;     // the light view's eye, relative to the origin
+uniform vec3 uLightAxis;    // unit: the spot's aim; the direction the sun's light travels
+uniform vec3 uIntensity;    // spot: W/sr; sun: W/m^2 (DNI); RGB (x colour)
+uniform float uBeamAngle;   // spot: radians, half-angle
+uniform float uCutoffAngle; // spot: radians, half-angle
 
 // Irradiance [W/m^2, RGB] the light gives a surface point P with unit normal N,
 // before visibility (the shadow map).
 vec3 pgiLightIrradiance(vec3 P, vec3 N)
 {
-  return pgiSpotIrradiance(P, N, uLightPos, uSpotDir, uIntensity, uBeamAngle, uCutoffAngle);
+  if (uLightType == PGI_LIGHT_SUN)
+  {
+    return pgiSunIrradiance(N, -uLightAxis, uIntensity);
+  }
+  return pgiSpotIrradiance(P, N, uLightPos, uLightAxis, uIntensity, uBeamAngle, uCutoffAngle);
+}
+
+// Unit direction from P towards the light.
+vec3 pgiLightDirection(vec3 P)
+{
+  return (uLightType == PGI_LIGHT_SUN) ? -uLightAxis : normalize(uLightPos - P);
 }
 
 // Radiance reflected towards V by a point lit by the light, before visibility.
 vec3 pgiLightRadiance(vec3 P, vec3 N, vec3 V, vec3 albedo, float ks, float shininess)
 {
-  return pgiSpotRadiance(P, N, V, albedo, ks, shininess, uLightPos, uSpotDir, uIntensity,
-    uBeamAngle, uCutoffAngle);
+  return pgiBRDF(albedo, ks, shininess, N, pgiLightDirection(P), V) * pgiLightIrradiance(P, N);
+}
+
+// The shadow map's depth of P (Shaders/pointgi_gbuffer_outputs.glsl, uDepthMode
+// = vtkPointGILightRecord::GetDepthMode): the distance to the spot, or the
+// distance along the sun's axis from the light view's eye plane.
+float pgiLightShadowDepth(vec3 P)
+{
+  return (uLightType == PGI_LIGHT_SUN) ? dot(P - uLightPos, uLightAxis) : length(uLightPos - P);
+}
+
+// The world size of one shadow-map texel at P, from uShadowTexelSize
+// (vtkPointGILightRecord::GetShadowTexelSize): the spot's texel angle times the
+// distance; the sun's texels are the same size everywhere.
+float pgiLightShadowTexel(float texelSize, float depth)
+{
+  return (uLightType == PGI_LIGHT_SUN) ? texelSize : texelSize * depth;
+}
+
+// A light-G-buffer texel's flux weight g at the surface point `world`: the
+// flux it receives per unit of uIntensity, before the surface's cosine (the
+// texel's footprint on the surface grows as the cosine falls). uTexelArea:
+// vtkPointGILightRecord::GetTexelArea.
+//   spot: g = falloff(alpha) * Omega_texel,  Omega_texel = texelArea * cos^3(alpha)
+//         (alpha: the angle between the axis and the direction to the texel);
+//   sun:  g = texelArea (the texel's world area normal to the axis).
+float pgiLightTexelWeight(vec3 world, float texelArea)
+{
+  if (uLightType == PGI_LIGHT_SUN)
+  {
+    return texelArea;
+  }
+  vec3 toP = normalize(world - uLightPos);
+  float cosA = max(dot(toP, uLightAxis), 0.0);
+  return pgiSpotFalloff(cosA, uBeamAngle, uCutoffAngle) * texelArea * cosA * cosA * cosA;
 }

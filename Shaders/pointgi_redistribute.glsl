@@ -187,7 +187,7 @@ pgiCandidate pgiEvaluate(int i)
     vec3 E = pgiLightIrradiance(pr.xyz, nk.xyz);
     if (uShadows == 1 && (E.r + E.g + E.b) > 0.0)
     {
-      E *= pgiShadowVisibility(pr.xyz, nk.xyz, uLightPos);
+      E *= pgiShadowVisibility(pr.xyz, nk.xyz);
     }
     c.D = E * area;
   }

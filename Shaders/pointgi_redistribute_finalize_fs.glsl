@@ -38,5 +38,5 @@ void main()
   outFlux = vec4(c.P * s, q);
   outIncident = vec4(toY, 0.0);
   outDirect = (uCarryDirect == 1) ? vec4(c.D * s, c.newest * s) : vec4(0.0, 0.0, 0.0, c.newest * s);
-  outDirectIncident = vec4(normalize(uLightPos - pr.xyz), 0.0);
+  outDirectIncident = vec4(pgiLightDirection(pr.xyz), 0.0);
 }

@@ -1,9 +1,11 @@
 // PointGI visibility tests shared by the shading and redistribution stages.
 //
-// Shadow map (the spot): the light G-buffer stores the radial distance to the
-// light. A receiver is lit when its own distance exceeds the stored one by no
-// more than a bias; the bias grows with the world size of a shadow-map texel at
-// the receiver and with the slope (1 / cos), scaled by the user's ShadowBias.
+// Shadow map: the light G-buffer stores the light's depth (pgiLightShadowDepth
+// of Shaders/pointgi_light.glsl: the distance to a spot, the distance along the
+// sun's axis). A receiver is lit when its own depth exceeds the stored one by
+// no more than a bias; the bias grows with the world size of a shadow-map texel
+// at the receiver (pgiLightShadowTexel) and with the slope (1 / cos), scaled by
+// the user's ShadowBias.
 // 3x3 percentage-closer filtering with bilinear weights smooths the shadow edge.
 // Uniforms set by vtkPointGIFrameResources::SetShadowUniforms.
 //
@@ -21,7 +23,7 @@
 
 uniform sampler2D uShadowMap;      // light G-buffer target 2 (a = distance)
 uniform mat4 uLightWorldToClip;
-uniform float uShadowTexelAngle;   // 2 tan(cutoff) / resolution
+uniform float uShadowTexelSize;    // vtkPointGILightRecord::GetShadowTexelSize
 uniform float uShadowBias;         // in shadow-map texels
 uniform vec2 uShadowMapSize;
 
@@ -32,7 +34,7 @@ uniform float uFilledScale;        // 2^(pull-push levels)
 uniform float uISMBias;
 uniform float uISMSlack;           // world units
 
-float pgiShadowVisibility(vec3 P, vec3 N, vec3 lightPos)
+float pgiShadowVisibility(vec3 P, vec3 N)
 {
   if (PGI_FAULT_SHADOW_LIT != 0) // a planted fault (Rendering/vtkPointGIFaults.h)
   {
@@ -45,10 +47,10 @@ float pgiShadowVisibility(vec3 P, vec3 N, vec3 lightPos)
   }
   vec3 ndc = clip.xyz / clip.w;
   vec2 uv = 0.5 * ndc.xy + 0.5;
-  vec3 toLight = lightPos - P;
-  float dist = length(toLight);
-  float cosL = max(dot(N, toLight / dist), 0.05);
-  float bias = uShadowBias * uShadowTexelAngle * dist * (1.0 + 1.0 / cosL) + 1e-5 * dist;
+  float dist = pgiLightShadowDepth(P);
+  float cosL = max(dot(N, pgiLightDirection(P)), 0.05);
+  float bias = uShadowBias * pgiLightShadowTexel(uShadowTexelSize, dist) * (1.0 + 1.0 / cosL) +
+    1e-5 * abs(dist);
 
   vec2 texel = uv * uShadowMapSize - 0.5;
   vec2 base = floor(texel);

@@ -91,7 +91,11 @@ void main()
   outNormal = vec4(normalize(n.xyz), texelFetch(uLightAlbedo, t, 0).a);
   outAlbedo = vec4(texelFetch(uLightAlbedo, t, 0).rgb, n.a);
   outFlux = vec4(uIntensity * (imp.g / (float(uNumberOfVPLs) * p)), p);
-  outIncident = vec4(normalize(uLightPos - pos.xyz), 0.0);
+  if (PGI_FAULT_SUN_UNITS != 0 && uLightType == PGI_LIGHT_SUN) // a planted fault (Rendering/vtkPointGIFaults.h)
+  {
+    outFlux.rgb = vec3(imp.g / (float(uNumberOfVPLs) * p));
+  }
+  outIncident = vec4(pgiLightDirection(pos.xyz), 0.0);
   outDirect = vec4(0.0, 0.0, 0.0, pgiLuminance(outFlux.rgb));
   outDirectIncident = outIncident;
 }

@@ -48,6 +48,7 @@
           <Entry value="0" text="Explicit"/>
           <Entry value="1" text="Automatic"/>
           <Entry value="2" text="Follow view's first spot light"/>
+          <Entry value="3" text="Sun"/>
         </EnumerationDomain>
         <Documentation>
           How the GI spot light is placed. Default Automatic: above the centre
@@ -63,7 +64,11 @@
           (as cutoff), colour and intensity of the view's first switched-on
           positional light with a cone angle below 90 degrees (add one with
           the Light Inspector, Type Positional); falls back to Automatic
-          when there is none. Changing the light re-renders the light's
+          when there is none. Sun: a directional light from Sun Azimuth and
+          Sun Elevation (or Sun Direction), with Sun Irradiance (DNI, W/m^2);
+          its shadow map is an orthographic view fitted to the points, so an
+          open scene (terrain, a city, a building from outside) is lit
+          everywhere. Changing the light re-renders the light's
           shadow map (cost: one extra pass over the points).
         </Documentation>
       </IntVectorProperty>
@@ -165,6 +170,155 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="GILightMode" value="2" inverse="1"/>
         </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GISunAzimuth"
+                            label="Sun Azimuth"
+                            command="SetGISunAzimuth"
+                            number_of_elements="1"
+                            default_values="135">
+        <DoubleRangeDomain name="range" min="0" max="360"/>
+        <Documentation>
+          Sun mode: the sun's azimuth in degrees, clockwise from north seen
+          from above (90 is east), as surveying and pvlib count it. North is +y
+          projected on the ground plane (normal to Up Direction); -z when up is
+          along y. Default 135 (south-east). Ignored when Sun Direction is set.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GISunElevation"
+                            label="Sun Elevation"
+                            command="SetGISunElevation"
+                            number_of_elements="1"
+                            default_values="45">
+        <DoubleRangeDomain name="range" min="0" max="90"/>
+        <Documentation>
+          Sun mode: the sun's elevation in degrees above the ground plane
+          (normal to Up Direction). Default 45. Low suns give long shadows and
+          grazing light. Ignored when Sun Direction is set.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GISunDirection"
+                            label="Sun Direction"
+                            command="SetGISunDirection"
+                            number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>
+          Sun mode: the direction towards the sun in world coordinates (any
+          length). Default (0, 0, 0): from Sun Azimuth and Sun Elevation.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GISunIrradiance"
+                            label="Sun Irradiance"
+                            command="SetGISunIrradiance"
+                            number_of_elements="1"
+                            default_values="3.14159265358979">
+        <DoubleRangeDomain name="range" min="0" max="1e+30"/>
+        <Documentation>
+          Sun mode: the direct normal irradiance (DNI) in W/m^2 on a surface
+          facing the sun; a white Lambertian surface facing it has radiance
+          DNI / pi. Default pi (radiance 1 there). A clear day's DNI is about
+          800-1000 W/m^2; lower the exposure to match. Negative values are
+          refused. No cost.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GISunColor"
+                            label="Sun Color"
+                            command="SetGISunColor"
+                            number_of_elements="3"
+                            default_values="1 1 1">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
+        <Documentation>
+          Sun mode: linear RGB colour multiplying the sun's irradiance, each
+          in [0, 1]. Default white (1, 1, 1).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <StringVectorProperty name="GISunDate"
+                            label="Sun Date"
+                            command="SetGISunDate"
+                            number_of_elements="1"
+                            default_values="">
+        <Documentation>
+          Sun mode: the sun's position at this local date and time with its
+          UTC offset, YYYY-MM-DDTHH:MM[:SS]+HH:MM (for example
+          2024-06-21T15:30+02:00, or Z for UTC), at Latitude and Longitude.
+          Empty (the default): Sun Azimuth and Sun Elevation are used. The
+          position comes from libnova (geometric elevation, no refraction);
+          north is +y of the data. A sun below the horizon gives no sunlight,
+          with a warning.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </StringVectorProperty>
+
+      <DoubleVectorProperty name="GILatitude"
+                            label="Latitude"
+                            command="SetGILatitude"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="-90" max="90"/>
+        <Documentation>
+          Sun mode with a Sun Date: the data's latitude in degrees, north
+          positive. Default 0.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GILongitude"
+                            label="Longitude"
+                            command="SetGILongitude"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="-180" max="180"/>
+        <Documentation>
+          Sun mode with a Sun Date: the data's longitude in degrees, east
+          positive. Default 0.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GIUpDirection"
+                            label="Up Direction"
+                            command="SetGIUpDirection"
+                            number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>
+          The data's up direction in world coordinates, in which the sun's
+          azimuth and elevation are measured. Default (0, 0, 0): automatic,
+          the camera's view-up.
+        </Documentation>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="GIShadows"
@@ -576,6 +730,15 @@
             <Property name="GILightBeamAngle"/>
             <Property name="GILightIntensity"/>
             <Property name="GILightColor"/>
+            <Property name="GISunAzimuth"/>
+            <Property name="GISunElevation"/>
+            <Property name="GISunDirection"/>
+            <Property name="GISunIrradiance"/>
+            <Property name="GISunColor"/>
+            <Property name="GISunDate"/>
+            <Property name="GILatitude"/>
+            <Property name="GILongitude"/>
+            <Property name="GIUpDirection"/>
             <Property name="GIShadows"/>
             <Property name="GIShadowMapResolution"/>
             <Property name="GIShadowBias"/>

@@ -191,9 +191,11 @@ struct vtkPointGIRepresentationRegistry
     // Pass-level settings: the most recently shown GI representation wins.
     vtkPointGIRepresentation* o = e.Users.back();
     vtkPointGIPass* pass = e.Pass;
-    pass->SetLightPosition(o->GILightPosition);
-    pass->SetLightFocalPoint(o->GILightFocalPoint);
-    pass->SetLightColor(o->GILightColor);
+    // The three-component settings (PGI_VECTOR_SETTINGS).
+#define PGI_REP_APPLY_VECTOR(Name, X0, Y0, Z0, Kind, Flag, Property, ...) pass->Set##Name(o->Property);
+    PGI_VECTOR_SETTINGS(PGI_REP_APPLY_VECTOR)
+#undef PGI_REP_APPLY_VECTOR
+    pass->SetSunDate(o->GISunDate.c_str());
     // Every setting ParaView shows, to the pass (PGI_SETTING_PROPERTIES).
 #define PGI_REP_APPLY(Name, Property, CType) pass->SetSetting(#Name, static_cast<double>(o->Property));
     PGI_SETTING_PROPERTIES(PGI_REP_APPLY)
@@ -307,6 +309,10 @@ vtkPointGIRepresentation::vtkPointGIRepresentation()
   this->Property = static_cast<CType>(pointgi::GetSettingInfo(pointgi::SettingId::Name).Default);
   PGI_SETTING_PROPERTIES(PGI_REP_DEFAULT)
 #undef PGI_REP_DEFAULT
+#define PGI_REP_DEFAULT_VECTOR(Name, X0, Y0, Z0, Kind, Flag, Property, ...)                        \
+  std::copy_n(pointgi::GetVectorSettingInfo(pointgi::VectorSettingId::Name).Default, 3, this->Property);
+  PGI_VECTOR_SETTINGS(PGI_REP_DEFAULT_VECTOR)
+#undef PGI_REP_DEFAULT_VECTOR
 
   this->Representation = POINTS;
   this->SuppressLOD = true;
@@ -570,6 +576,56 @@ void vtkPointGIRepresentation::SetGILightColor(double r, double g, double b)
 {
   auto c = [](double v) { return std::isfinite(v) ? std::max(0.0, std::min(1.0, v)) : 1.0; };
   if (Assign3(this->GILightColor, c(r), c(g), c(b)))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGISunColor(double r, double g, double b)
+{
+  auto c = [](double v) { return std::isfinite(v) ? std::max(0.0, std::min(1.0, v)) : 1.0; };
+  if (Assign3(this->GISunColor, c(r), c(g), c(b)))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGISunDate(const char* isoDateTime)
+{
+  // A text that does not parse reaches the pass, which reports it once (with the
+  // reason) and keeps the azimuth and elevation.
+  if (Assign(this->GISunDate, std::string(isoDateTime ? isoDateTime : "")))
+  {
+    this->SettingsChanged();
+  }
+}
+
+// Directions: a NaN or Inf component is refused (error, previous value kept).
+void vtkPointGIRepresentation::SetGISunDirection(double x, double y, double z)
+{
+  const double v[3] = { x, y, z };
+  std::string why;
+  if (!pointgi::ValidateVectorSetting(pointgi::VectorSettingId::SunDirection, v, &why))
+  {
+    vtkErrorMacro("GISunDirection: " << why << "; keeping the previous value.");
+    return;
+  }
+  if (Assign3(this->GISunDirection, x, y, z))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIUpDirection(double x, double y, double z)
+{
+  const double v[3] = { x, y, z };
+  std::string why;
+  if (!pointgi::ValidateVectorSetting(pointgi::VectorSettingId::UpDirection, v, &why))
+  {
+    vtkErrorMacro("GIUpDirection: " << why << "; keeping the previous value.");
+    return;
+  }
+  if (Assign3(this->GIUpDirection, x, y, z))
   {
     this->SettingsChanged();
   }

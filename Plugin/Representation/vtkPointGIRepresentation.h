@@ -93,7 +93,9 @@ public:
    * automatic (default: above the points' bounds along the view-up, aimed at
    * their centre; GILightIntensity is then the irradiance in W/m^2 at the aim
    * point), 2 follow the view's first switched-on positional light with a cone
-   * angle below 90 degrees (GILightIntensity multiplies its intensity).
+   * angle below 90 degrees (GILightIntensity multiplies its intensity), 3 the
+   * sun (GISunAzimuth, GISunElevation or GISunDirection, GISunIrradiance,
+   * GISunColor).
    */
   void SetGILightMode(int mode);
   vtkGetMacro(GILightMode, int);
@@ -125,6 +127,48 @@ public:
   /// Linear RGB light colour. Default (1,1,1).
   void SetGILightColor(double r, double g, double b);
   vtkGetVector3Macro(GILightColor, double);
+  //@}
+
+  //@{
+  /**
+   * The sun (light mode 3): azimuth (degrees clockwise from north, +y on the
+   * ground) and elevation (degrees above the ground plane normal to
+   * GIUpDirection), defaults 135 and 45; or GISunDirection, the direction
+   * towards the sun in world coordinates, unless (0,0,0) (the default). Its
+   * direct normal irradiance in W/m^2 (default pi) and linear RGB colour
+   * (default (1,1,1)). See vtkPointGIPass::SetSunAzimuth.
+   */
+  void SetGISunAzimuth(double deg);
+  vtkGetMacro(GISunAzimuth, double);
+  void SetGISunElevation(double deg);
+  vtkGetMacro(GISunElevation, double);
+  void SetGISunIrradiance(double v);
+  vtkGetMacro(GISunIrradiance, double);
+  void SetGISunDirection(double x, double y, double z);
+  vtkGetVector3Macro(GISunDirection, double);
+  void SetGISunColor(double r, double g, double b);
+  vtkGetVector3Macro(GISunColor, double);
+  //@}
+
+  //@{
+  /**
+   * The sun's position from a local date and time with its UTC offset,
+   * "YYYY-MM-DDTHH:MM[:SS]+HH:MM", at GILatitude and GILongitude (degrees,
+   * north and east positive; defaults 0); replaces GISunAzimuth and
+   * GISunElevation when not empty (the default). See vtkPointGIPass::SetSunDate.
+   */
+  void SetGISunDate(const char* isoDateTime);
+  const char* GetGISunDate() { return this->GISunDate.c_str(); }
+  void SetGILatitude(double deg);
+  vtkGetMacro(GILatitude, double);
+  void SetGILongitude(double deg);
+  vtkGetMacro(GILongitude, double);
+  //@}
+
+  //@{
+  /// The data's up direction, world coordinates; (0,0,0), the default, is automatic (the camera's view-up).
+  void SetGIUpDirection(double x, double y, double z);
+  vtkGetVector3Macro(GIUpDirection, double);
   //@}
 
   //@{
@@ -337,12 +381,21 @@ protected:
   void SettingsChanged();
 
   int GILightMode; // default: the settings table
-  double GILightPosition[3] = { 0.0, 0.0, 1.0 };
-  double GILightFocalPoint[3] = { 0.0, 0.0, 0.0 };
+  double GILightPosition[3]; // default: the settings table (PGI_VECTOR_SETTINGS)
+  double GILightFocalPoint[3]; // default: the settings table
   double GILightCutoffAngle; // default: the settings table
   double GILightBeamAngle; // default: the settings table
   double GILightIntensity; // default: the settings table
-  double GILightColor[3] = { 1.0, 1.0, 1.0 };
+  double GILightColor[3]; // default: the settings table
+  double GISunAzimuth; // default: the settings table
+  double GISunElevation; // default: the settings table
+  double GISunIrradiance; // default: the settings table
+  double GISunDirection[3]; // default: the settings table
+  double GISunColor[3]; // default: the settings table
+  double GIUpDirection[3]; // default: the settings table
+  double GILatitude; // default: the settings table
+  double GILongitude; // default: the settings table
+  std::string GISunDate;
   int GIShadows; // default: the settings table
   int GIPreset = 0; // vtkPointGIPreset::CUSTOM
   int GIShadowMapResolution; // default: the settings table

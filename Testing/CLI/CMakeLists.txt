@@ -119,6 +119,22 @@ pointgi_cli_test(ISMComputeSplatting 0 "median frame"
   --frames 2 --light-orbit 3 --timings "${tmp}/cli_ism_compute.json")
 set(POINTGI_CLI_EXTRA)
 
+# The sun's position for a date and place (libnova) against pvlib's NREL SPA, in
+# the venv's Python (Tools/setup.d/70-solar.sh installs pvlib); skipped, naming
+# what is missing, without it.
+set(_solar_python "${PROJECT_SOURCE_DIR}/.venv/bin/python")
+if (EXISTS "${_solar_python}")
+  add_test(NAME PointGI.CLI.SolarPosition
+    COMMAND "${_solar_python}" "${PROJECT_SOURCE_DIR}/Testing/Python/check_solar_position.py" ${cli}
+      "${tmp}/solar_position")
+  set_tests_properties(PointGI.CLI.SolarPosition PROPERTIES LABELS "cli"
+    FAIL_REGULAR_EXPRESSION "FAILED" SKIP_RETURN_CODE 77)
+else ()
+  add_test(NAME PointGI.CLI.SolarPosition
+    COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: missing dependency: the project's venv Python with pvlib (./pointgi setup)")
+  set_tests_properties(PointGI.CLI.SolarPosition PROPERTIES LABELS "cli" DISABLED TRUE)
+endif ()
+
 # The settings table (Rendering/vtkPointGISettings.h) against the ServerManager
 # XML (defaults, ranges, choices; every GI property accounted for) and the CLI
 # (--help, defaults reported, every flag reaching the pass): check_settings.py.

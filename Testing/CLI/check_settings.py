@@ -36,11 +36,10 @@ usage = subprocess.run([render, "--help"], check=True, stdout=subprocess.PIPE,
 check(len(table) >= 20, "the table lists %d settings" % len(table))
 
 # GI properties of the representation that are not rendering settings of the
-# table: the spot's vectors (typed light records next), per-representation material and
-# splat settings, the preset, and read-only diagnostics.
-NOT_TABLE = {"GILightPosition", "GILightFocalPoint", "GILightColor", "GIAlbedoArray",
-             "GIRadiusArray", "GISplatScale", "GIPreset", "GIAppliedSettings", "GIPassState",
-             "GILastLight"}
+# table: the sun's date (a string), per-representation material and splat settings, the preset, and read-only
+# diagnostics. The three-component settings (type "vec3") are table rows too.
+NOT_TABLE = {"GISunDate", "GIAlbedoArray", "GIRadiusArray", "GISplatScale", "GIPreset", "GIAppliedSettings",
+             "GIPassState", "GILastLight"}
 
 props = {}
 for p in ET.parse(xml_path).getroot().iter():
@@ -64,6 +63,12 @@ for row in table:
     if p is None:
         continue
     d = p.get("default_values")
+    if row["type"] == "vec3":
+        got = [num(x) for x in (d or "").split()]
+        check(p.get("number_of_elements") == "3" and len(got) == 3 and
+              all(math.isclose(a, b, abs_tol=1e-12) for a, b in zip(got, row["default"])),
+              "%s: %s has 3 elements, default %s equals the table's %r" % (name, prop, d, row["default"]))
+        continue
     check(d is not None and math.isclose(num(d), row["default"], rel_tol=1e-12, abs_tol=1e-12),
           "%s: %s default %s equals the table's %r" % (name, prop, d, row["default"]))
     # A default the documentation string states must be the table's too.
@@ -115,6 +120,9 @@ def json_value(row, v):
 def compare(row, want, got):
     if row["type"] in ("bool", "enum"):
         return want == got
+    if row["type"] == "vec3":
+        return isinstance(got, list) and len(got) == 3 and all(
+            math.isclose(float(g), float(w), rel_tol=1e-9, abs_tol=1e-12) for g, w in zip(got, want))
     return got is not None and math.isclose(float(got), float(want), rel_tol=1e-9, abs_tol=1e-12)
 
 
@@ -129,7 +137,9 @@ def run(args, out):
 scene = json.loads(subprocess.run([os.path.join(os.path.dirname(render), "pointgi-scene"), "--scene", "plane"],
                                   check=True, stdout=subprocess.PIPE, universal_newlines=True).stdout)
 from_scene = {"LightMode": 0, "LightCutoffAngle": scene["light"]["cutoff_angle"],
-              "LightBeamAngle": scene["light"]["beam_angle"], "LightIntensity": scene["light"]["intensity"]}
+              "LightBeamAngle": scene["light"]["beam_angle"], "LightIntensity": scene["light"]["intensity"],
+              "LightPosition": scene["light"]["position"], "LightFocalPoint": scene["light"]["focal_point"],
+              "LightColor": scene["light"]["color"]}
 js = run([], os.path.join(tmp, "settings_defaults.json"))
 for row in table:
     want = json_value(row, from_scene.get(row["name"], row["default"]))
@@ -148,6 +158,15 @@ for row in table:
         expected[row["json_key"]] = (row, not row["default"])
         continue
     if not row["flag"]:
+        continue
+    if t == "vec3":
+        # Another valid value: colours stay in [0, 1], points and directions move.
+        if row["kind"] == "color":
+            v = [0.5, 0.25, 0.75]
+        else:
+            v = [row["default"][0] + 0.25, row["default"][1] + 0.5, row["default"][2] + 0.75]
+        args += [row["flag"], ",".join(repr(x) for x in v)]
+        expected[row["json_key"]] = (row, v)
         continue
     if t == "enum":
         v = (int(row["default"]) + 1) % len(row["choices"])

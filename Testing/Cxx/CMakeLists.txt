@@ -8,6 +8,7 @@ set(image_tests
   TestPointGIComposite)
 set(plain_tests
   TestPointGIAnalyticPlane
+  TestPointGISunPlane
   TestPointGIFormulas
   TestPointGISphereFurnace
   TestPointGIFurnaceBounces
@@ -74,7 +75,7 @@ endforeach ()
 # The light G-buffer's visibility path (chosen automatically only from 0.15
 # points per shadow-map texel, more than these tests draw) on the tests that
 # read the shadow map and the importance.
-foreach (t IN ITEMS TestPointGIAnalyticPlane TestPointGIVPLSeeding TestPointGIFurnaceBounces TestPointGIIndirectShadow)
+foreach (t IN ITEMS TestPointGIAnalyticPlane TestPointGISunPlane TestPointGIVPLSeeding TestPointGIFurnaceBounces TestPointGIIndirectShadow)
   add_test(NAME PointGI.${t}-lightvis COMMAND PointGICxxTests ${t} -T "${POINTGI_TEST_TEMP_DIR}")
   set_tests_properties(PointGI.${t}-lightvis PROPERTIES LABELS "rendering"
     ENVIRONMENT "POINTGI_LIGHT_GBUFFER=visibility")

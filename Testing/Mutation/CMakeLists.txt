@@ -90,6 +90,14 @@ pointgi_mutation(NAME fault-cache-key.LightCache FAULT cache-key SKIP "${_no_fau
   REGEX "FAIL" COMMAND ${_cxx} TestPointGILightCache)
 pointgi_mutation(NAME fault-lobe.AnalyticPlane FAULT lobe SKIP "${_no_faults}"
   REGEX "FAIL" COMMAND ${_cxx} TestPointGIAnalyticPlane)
+pointgi_mutation(NAME fault-cosine.SunPlane FAULT cosine SKIP "${_no_faults}"
+  REGEX "FAIL" COMMAND ${_cxx} TestPointGISunPlane)
+pointgi_mutation(NAME fault-shadow-lit.SunPlane FAULT shadow-lit SKIP "${_no_faults}"
+  REGEX "umbra" COMMAND ${_cxx} TestPointGISunPlane)
+pointgi_mutation(NAME fault-azimuth.SunPlane FAULT azimuth SKIP "${_no_faults}"
+  REGEX "sun direction" COMMAND ${_cxx} TestPointGISunPlane)
+pointgi_mutation(NAME fault-sun-units.SunPlane FAULT sun-units SKIP "${_no_faults}"
+  REGEX "first VPL set's flux.*FAIL" COMMAND ${_cxx} TestPointGISunPlane)
 
 # The ParaView test's and the LiDAR render's baselines planted wrong, and the exposure
 # applied twice (the ParaView test sets GIExposure 1.5).

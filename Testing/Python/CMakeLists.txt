@@ -26,6 +26,7 @@ set(_pointgi_py_tests
   TestPointGIBounces                # (g) bounce properties reach the pass
   TestPointGICaching                # (h) what a frame skips: light-side and camera G-buffer caches
   TestPointGILight                  # (i) light colour, shadows, shadow bias, Follow light mode
+  TestPointGISun                    # the sun: azimuth, elevation, irradiance, colour, date and place
   TestPointGISplats                 # (j) radius array, splat scale, geometry-aware filter
   TestPointGIViewModes              # (k) GI steps aside with a warning (value pass), AO and ray tracing
   TestPointGIBadInput)              # (l) empty, NaN/Inf, no normals, polygons, 1e7 offset, bad property values
