@@ -112,14 +112,16 @@ Camera (defaults: the scene's camera, or outside the data looking at it)
   --camera-view-angle DEG    VTK's vertical view angle
 
 Lights
-  --lights LIST              the light: spot (default) or sun; a --sun-* flag
-                             without --lights means sun. Sky and point lights,
-                             and several lights at once, are not available yet
+  --lights LIST              spot (default), or sun and/or sky, comma-separated
+                             (sun,sky: both; a light left out is off); a --sun-*
+                             or --sky-* flag without --lights means sun,sky. Point
+                             lights, and a spot with the sun, are not available yet
   --sun-date YYYY-MM-DDTHH:MM[:SS]+HH:MM
                              the sun's position at this local time (UTC offset, or
                              Z), at --latitude and --longitude (libnova; north +y)
   Sun: --sun-azimuth, --sun-elevation (or --sun-direction), --sun-irradiance
-  (DNI, W/m^2), --sun-color, --latitude, --longitude, --up: see Rendering settings
+  (DNI, W/m^2), --sun-color, --latitude, --longitude, --up; sky: --sky-irradiance (DHI,
+  W/m^2), --sky-model, --sky-color, --sky-samples, --sky-map-resolution: see Rendering settings
 
 Spot light (defaults: the scene's spot, or above the data's centre covering it)
   --light-position x,y,z  --light-focal-point x,y,z  --light-color r,g,b
@@ -513,7 +515,7 @@ Options Parse(int argc, char* argv[])
     }
     else if (ParseSettingFlag(o, a, i, argc, argv))
     {
-      if (a.rfind("--sun-", 0) == 0)
+      if (a.rfind("--sun-", 0) == 0 || a.rfind("--sky-", 0) == 0)
       {
         o.SunFlags = true;
       }
@@ -616,23 +618,23 @@ Options Parse(int argc, char* argv[])
       std::string t;
       while (std::getline(list, t, ','))
       {
-        if (t == "sky" || t == "point")
+        if (t == "point")
         {
-          throw UsageError{ "--lights: " + t +
-            " lights are not available yet; PointGI renders one spot or the sun (--lights spot | sun)" };
+          throw UsageError{ "--lights: point lights are not available yet (choose spot, or sun and sky)" };
         }
-        if (t != "spot" && t != "sun")
+        if (t != "spot" && t != "sun" && t != "sky")
         {
-          throw UsageError{ "--lights: unknown light '" + t + "' (choose spot, sun)" };
+          throw UsageError{ "--lights: unknown light '" + t + "' (choose spot, sun, sky)" };
         }
         if (std::find(o.Lights.begin(), o.Lights.end(), t) == o.Lights.end())
         {
           o.Lights.push_back(t);
         }
       }
-      if (o.Lights.size() != 1)
+      const bool spot = std::find(o.Lights.begin(), o.Lights.end(), "spot") != o.Lights.end();
+      if (o.Lights.empty() || (spot && o.Lights.size() > 1))
       {
-        throw UsageError{ "--lights needs one light, spot or sun (several lights at once are not available yet)" };
+        throw UsageError{ "--lights needs spot, or sun and/or sky (a spot with the sun or sky is not available yet)" };
       }
     }
     else if (a == "--sun-date")
@@ -648,7 +650,7 @@ Options Parse(int argc, char* argv[])
     }
     else if (ParseVectorFlag(o, a, i, argc, argv))
     {
-      if (a.rfind("--sun-", 0) == 0)
+      if (a.rfind("--sun-", 0) == 0 || a.rfind("--sky-", 0) == 0)
       {
         o.SunFlags = true;
       }
@@ -708,6 +710,19 @@ Options Parse(int argc, char* argv[])
   if (!o.Prepare.empty() && o.Input.empty())
   {
     throw UsageError{ o.Prepare.front() + " needs an INPUT file" };
+  }
+  // --lights sun / sky: a light left out of the list is off (irradiance 0).
+  auto listed = [&o](const char* t) { return std::find(o.Lights.begin(), o.Lights.end(), t) != o.Lights.end(); };
+  if (!o.Lights.empty() && !listed("spot"))
+  {
+    if (!listed("sun"))
+    {
+      o.Settings[static_cast<int>(pointgi::SettingId::SunIrradiance)] = 0.0;
+    }
+    if (!listed("sky"))
+    {
+      o.Settings[static_cast<int>(pointgi::SettingId::SkyIrradiance)] = 0.0;
+    }
   }
   return o;
 }
@@ -1092,26 +1107,26 @@ int Run(const Options& o)
   {
     const auto id = static_cast<pointgi::VectorSettingId>(kv.first);
     const double* v = kv.second.data();
+    // The spot's position and aim replace the scene's or the automatic ones (set below); the
+    // others go to their setter.
+    if (id == pointgi::VectorSettingId::LightPosition)
+    {
+      std::copy(v, v + 3, lp);
+      continue;
+    }
+    if (id == pointgi::VectorSettingId::LightFocalPoint)
+    {
+      std::copy(v, v + 3, lf);
+      continue;
+    }
     switch (id)
     {
-      case pointgi::VectorSettingId::LightPosition:
-        std::copy(v, v + 3, lp);
-        break;
-      case pointgi::VectorSettingId::LightFocalPoint:
-        std::copy(v, v + 3, lf);
-        break;
-      case pointgi::VectorSettingId::LightColor:
-        gi->SetLightColor(v[0], v[1], v[2]);
-        break;
-      case pointgi::VectorSettingId::SunDirection:
-        gi->SetSunDirection(v[0], v[1], v[2]);
-        break;
-      case pointgi::VectorSettingId::SunColor:
-        gi->SetSunColor(v[0], v[1], v[2]);
-        break;
-      case pointgi::VectorSettingId::UpDirection:
-        gi->SetUpDirection(v[0], v[1], v[2]);
-        break;
+#define PGI_CLI_SET_VECTOR(Name, ...)                                                              \
+  case pointgi::VectorSettingId::Name:                                                             \
+    gi->Set##Name(v[0], v[1], v[2]);                                                               \
+    break;
+      PGI_VECTOR_SETTINGS(PGI_CLI_SET_VECTOR)
+#undef PGI_CLI_SET_VECTOR
       case pointgi::VectorSettingId::Count:
         break;
     }
@@ -1127,8 +1142,11 @@ int Run(const Options& o)
   given(pointgi::SettingId::LightCutoffAngle, cutoff);
   given(pointgi::SettingId::LightBeamAngle, beam);
   given(pointgi::SettingId::LightIntensity, intensity);
-  // --lights sun (or a --sun-* flag without --lights): the sun; otherwise the spot, placed as above.
-  const bool sun = o.Lights.empty() ? o.SunFlags : o.Lights.front() == "sun";
+  // --lights sun and/or sky (or a --sun-* or --sky-* flag without --lights): the sun and the sky
+  // (LIGHT_SUN); a light left out of the list is off (irradiance 0). Otherwise the spot, placed as above.
+  // (Parse turned the lights left out of --lights off.)
+  const bool sun = o.Lights.empty() ? o.SunFlags
+                                    : std::find(o.Lights.begin(), o.Lights.end(), "spot") == o.Lights.end();
   gi->SetSunDate(o.SunDate.c_str());
   gi->SetLightMode(sun ? vtkPointGIPass::LIGHT_SUN : vtkPointGIPass::LIGHT_EXPLICIT);
   gi->SetLightPosition(lp);

@@ -14,6 +14,7 @@ set(classes
   vtkPointGIPullPushPass
   vtkPointGIRedistributionPass
   vtkPointGISceneSource
+  vtkPointGISkyPass
   vtkPointGIStagePass
   vtkPointGIVPLSeedingPass)
 
@@ -23,6 +24,7 @@ set(private_headers
   vtkPointGILightRecord.h
   vtkPointGISettings.h
   vtkPointGISolarPosition.h
+  vtkPointGISkyModel.h
   vtkPointGIView.h
   vtkPointGIFormulas.h
   vtkPointGIStageState.h)
@@ -61,7 +63,8 @@ set(shader_files
   pointgi_redistribute.glsl
   pointgi_redistribute_vs.glsl
   pointgi_redistribute_fs.glsl
-  pointgi_redistribute_finalize_fs.glsl)
+  pointgi_redistribute_finalize_fs.glsl
+  pointgi_sky_cs.glsl)
 
 set(sources)
 foreach (shader IN LISTS shader_files)
@@ -78,6 +81,7 @@ endforeach ()
 vtk_module_add_module(PointGI::Rendering
   CLASSES ${classes}
   SOURCES ${sources} vtkPointGILightRecord.cxx vtkPointGISettings.cxx vtkPointGISolarPosition.cxx
+    vtkPointGISkyModel.cxx
     vtkPointGIView.cxx
   PRIVATE_HEADERS ${private_headers})
 vtk_module_include(PointGI::Rendering PUBLIC

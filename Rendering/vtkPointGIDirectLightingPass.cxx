@@ -57,10 +57,21 @@ void vtkPointGIDirectLightingPass::Render(const vtkRenderState*)
     p->SetUniformi("uOrtho", r->Camera.Orthographic);
     r->LightSource.SetUniforms(p);
     p->SetUniformi("uShadows", (r->GetFrame().Shadows && shadowMap) ? 1 : 0);
+    const bool sky = r->GetFrame().Sky && cam.Sky;
+    if (sky)
+    {
+      cam.Sky->Activate();
+      p->SetUniformi("uSkyIrradiance", cam.Sky->GetTextureUnit());
+    }
+    p->SetUniformi("uSky", sky ? 1 : 0);
     r->DrawFullScreen();
     if (shadowMap)
     {
       shadowMap->Deactivate();
+    }
+    if (sky)
+    {
+      cam.Sky->Deactivate();
     }
     cam.Position->Deactivate();
     cam.Normal->Deactivate();

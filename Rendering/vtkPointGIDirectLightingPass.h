@@ -2,7 +2,10 @@
  * @class   vtkPointGIDirectLightingPass
  * @brief   PointGI stage "direct-lighting".
  *
- * Shades every camera G-buffer texel with the spot light (pgiSpotRadiance in Shaders/pointgi_formulas.glsl) and the shadow map, writing linear radiance into the Radiance target.
+ * Shades every camera G-buffer texel with the frame's light (pgiLightRadiance
+ * in Shaders/pointgi_light.glsl) and the shadow map, plus the sky's light where
+ * the sky is on (each point's sky irradiance, vtkPointGISkyPass, carried by
+ * the camera G-buffer), writing linear radiance into the Radiance target.
  *
  * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
  * reads and writes.

@@ -42,6 +42,8 @@ struct vtkPointGIFrameResources::Internals
   /// Large splats the sprite pass leaves to quads: indirect draw command + index list.
   GLuint LargeSplatCommand = 0;
   GLuint IndirectCache = 0;
+  GLuint Sky = 0;           ///< each point's sky irradiance (SSBO binding 8; 7 holds the clip planes)
+  vtkIdType SkySize = -1;
   vtkIdType IndirectCacheSize = 0;
   GLuint LargeSplatList = 0;
   vtkIdType LargeSplatListSize = 0;
@@ -98,9 +100,12 @@ vtkTextureObject* MakeTarget(vtkOpenGLRenderWindow* ctx, int w, int h, unsigned 
 }
 
 //------------------------------------------------------------------------------
-void vtkPointGIFrameResources::EnsureGBuffer(GBuffer& g, int width, int height, bool importance)
+void vtkPointGIFrameResources::EnsureGBuffer(
+  GBuffer& g, int width, int height, bool importance, bool sky)
 {
-  if (g.FBO && g.Size[0] == width && g.Size[1] == height && (g.Importance != nullptr) == importance)
+  sky = sky && !importance; // attachment 3 holds one of them
+  if (g.FBO && g.Size[0] == width && g.Size[1] == height && (g.Importance != nullptr) == importance &&
+    (g.Sky != nullptr) == sky)
   {
     return;
   }
@@ -143,7 +148,12 @@ void vtkPointGIFrameResources::EnsureGBuffer(GBuffer& g, int width, int height, 
     glGenerateMipmap(GL_TEXTURE_2D);
     g.FBO->AddColorAttachment(3, g.Importance);
   }
-  g.FBO->ActivateDrawBuffers(importance ? 4 : 3);
+  else if (sky)
+  {
+    g.Sky = MakeTarget(ctx, width, height, GL_RGBA16F);
+    g.FBO->AddColorAttachment(3, g.Sky);
+  }
+  g.FBO->ActivateDrawBuffers(importance || sky ? 4 : 3);
   if (!g.FBO->CheckFrameBufferStatus(GL_FRAMEBUFFER))
   {
     vtkErrorMacro("PointGI G-buffer framebuffer is incomplete (" << width << "x" << height << ").");
@@ -420,6 +430,10 @@ vtkTextureObject* vtkPointGIFrameResources::SetShadowUniforms(vtkShaderProgram* 
   p->SetUniformf(
     "uShadowTexelSize", static_cast<float>(this->LightSource.GetShadowTexelSize(res)));
   p->SetUniformf("uShadowBias", static_cast<float>(this->Frame.ShadowBias));
+  float eu[3], ev[3];
+  this->LightSource.GetShadowTexelEdges(res, eu, ev);
+  p->SetUniform3f("uShadowTexelU", eu);
+  p->SetUniform3f("uShadowTexelV", ev);
   float sms[2] = { static_cast<float>(light.Size[0]), static_cast<float>(light.Size[1]) };
   p->SetUniform2f("uShadowMapSize", sms);
   return light.Position;
@@ -541,13 +555,13 @@ void vtkPointGIFrameResources::EnsureIdTarget(GBuffer& g)
   g.IdFBO->AddColorAttachment(0, g.Albedo);
   g.IdFBO->AddColorAttachment(1, g.Normal);
   g.IdFBO->AddColorAttachment(2, g.Position);
-  if (g.Importance)
+  if (g.Importance || g.Sky)
   {
-    g.IdFBO->AddColorAttachment(3, g.Importance); // level 0; mipmapped after the resolve
+    g.IdFBO->AddColorAttachment(3, g.Importance ? g.Importance : g.Sky); // level 0; mipmapped after the resolve
   }
   g.IdFBO->AddColorAttachment(4, g.Ids);
   g.IdFBO->AddDepthAttachment(g.Depth);
-  IdDrawBuffers(ostate, true, g.Importance != nullptr, true);
+  IdDrawBuffers(ostate, true, g.Importance != nullptr || g.Sky != nullptr, true);
   if (!g.IdFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER))
   {
     vtkErrorMacro("PointGI visibility-buffer framebuffer is incomplete (" << g.Size[0] << "x"
@@ -581,12 +595,12 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
   {
     this->EnsureIdTarget(g);
     g.IdFBO->Bind();
-    IdDrawBuffers(ostate, true, g.Importance != nullptr, true);
+    IdDrawBuffers(ostate, true, g.Importance != nullptr || g.Sky != nullptr, true);
   }
   else
   {
     g.FBO->Bind();
-    g.FBO->ActivateDrawBuffers(g.Importance ? 4 : 3);
+    g.FBO->ActivateDrawBuffers(g.Importance || g.Sky ? 4 : 3);
   }
   vtkOpenGLState::ScopedglViewport vsaver(ostate);
   vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
@@ -621,6 +635,10 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
 
+  if (g.Sky)
+  {
+    this->BindSkyBuffer(); // each point's sky irradiance, for the splats' target 3
+  }
   // The uniforms of both splat paths.
   float clipToWorld[16];
   {
@@ -659,6 +677,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     program->SetUniformi("uDepthMode", depthMode);
     program->SetUniformi("uTwoSided", twoSided ? 1 : 0);
     program->SetUniformi("uImportance", importance ? 1 : 0);
+    program->SetUniformi("uSkyTarget", g.Sky ? 1 : 0);
     program->SetUniformi("uClipSplats", clipSplats ? 1 : 0);
     if (importanceOf)
     {
@@ -712,7 +731,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     if (visibility)
     {
       // The targets and the ids (bit 31: a quad wrote them).
-      IdDrawBuffers(ostate, true, g.Importance != nullptr, true);
+      IdDrawBuffers(ostate, true, g.Importance != nullptr || g.Sky != nullptr, true);
     }
     const std::string large = vis + (reversedDepth ? "#define PGI_REVERSED_DEPTH\n" : "") +
       "#define PGI_LARGE_SPLATS\n" + splatLibrary;
@@ -737,7 +756,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     {
       // Pass 3: the resolve writes the targets (3 or 4) of the pixels a sprite won from the ids.
       g.FBO->Bind();
-      g.FBO->ActivateDrawBuffers(g.Importance ? 4 : 3);
+      g.FBO->ActivateDrawBuffers(g.Importance || g.Sky ? 4 : 3);
       ostate->vtkglDisable(GL_DEPTH_TEST);
       ostate->vtkglDepthMask(GL_FALSE);
       if (vtkShaderProgram* program = this->ReadyProgram(
@@ -804,6 +823,10 @@ vtkTextureObject* vtkPointGIFrameResources::GetNamedTexture(const std::string& n
     return this->CameraGBuffer.Normal;
   if (name == "camera-position")
     return this->CameraGBuffer.Position;
+  if (name == "camera-sky")
+    return this->CameraGBuffer.Sky;
+  if (name == "sky-map")
+    return this->SkyGBuffer.Position;
   if (name == "light-position")
     return this->LightGBuffer.Position;
   if (name == "light-importance")
@@ -861,6 +884,38 @@ void vtkPointGIFrameResources::EnsureIndirectCache(vtkIdType points)
     im.IndirectCacheSize = points;
     this->ClearIndirectCache();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFrameResources::EnsureSkyBuffer(vtkIdType points)
+{
+  Internals& im = *this->Impl;
+  if (!im.Sky)
+  {
+    glGenBuffers(1, &im.Sky);
+  }
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.Sky);
+  if (im.SkySize != points)
+  {
+    glBufferData(GL_SHADER_STORAGE_BUFFER,
+      static_cast<GLsizeiptr>(std::max<vtkIdType>(points, 1) * 4 * sizeof(float)), nullptr,
+      GL_DYNAMIC_COPY);
+    im.SkySize = points;
+  }
+  const float zero = 0.0f;
+  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32F, GL_RED, GL_FLOAT, &zero);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFrameResources::BindSkyBuffer()
+{
+  if (!this->Impl->Sky)
+  {
+    this->EnsureSkyBuffer(0);
+  }
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, this->Impl->Sky); // 7: the clip planes
 }
 
 //------------------------------------------------------------------------------
@@ -970,8 +1025,8 @@ void vtkPointGIFrameResources::ReleaseGBuffer(GBuffer& g, vtkWindow* win)
       *f = nullptr;
     }
   }
-  vtkTextureObject** texs[6] = { &g.Albedo, &g.Normal, &g.Position, &g.Depth, &g.Importance,
-    &g.Ids };
+  vtkTextureObject** texs[7] = { &g.Albedo, &g.Normal, &g.Position, &g.Depth, &g.Importance,
+    &g.Ids, &g.Sky };
   for (vtkTextureObject** t : texs)
   {
     if (*t)
@@ -992,6 +1047,13 @@ void vtkPointGIFrameResources::ReleaseGraphicsResources(vtkWindow* win)
 {
   this->ReleaseGBuffer(this->CameraGBuffer, win);
   this->ReleaseGBuffer(this->LightGBuffer, win);
+  this->ReleaseGBuffer(this->SkyGBuffer, win);
+  if (this->Impl->Sky)
+  {
+    glDeleteBuffers(1, &this->Impl->Sky);
+    this->Impl->Sky = 0;
+    this->Impl->SkySize = -1;
+  }
   if (this->RadianceFBO)
   {
     this->RadianceFBO->ReleaseGraphicsResources(win);

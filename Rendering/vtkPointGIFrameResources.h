@@ -42,6 +42,7 @@
 #include "vtkObject.h"
 #include "PointGIRenderingModule.h" // for export macro
 #include "vtkPointGILightRecord.h" // for the frame's light
+#include "vtkPointGISkyModel.h"    // for the sky samples
 #include "vtkPointGIView.h"        // for the views
 
 #include <map>    // for std::map
@@ -73,6 +74,8 @@ public:
     vtkTextureObject* Position = nullptr;
     vtkTextureObject* Depth = nullptr;
     vtkTextureObject* Importance = nullptr; ///< light G-buffer only, mipmapped
+    /// Camera G-buffer with the sky on: each pixel's point's sky irradiance (attachment 3, RGBA16F).
+    vtkTextureObject* Sky = nullptr;
     /// Visibility path only: point id + 1 (R32UI, attachment 4 of IdFBO, which also has
     /// the targets 0-2, Importance at 3 where present, and Depth).
     vtkOpenGLFramebufferObject* IdFBO = nullptr;
@@ -161,6 +164,17 @@ public:
      * value where there is one. Set by vtkPointGIPass::RenderStages.
      */
     int IndirectCacheMode = 0;
+    /**
+     * The sky is on (vtkPointGISkyPass): each point's sky irradiance is in the
+     * sky buffer, the camera G-buffer carries it (target 3, GBuffer::Sky) and
+     * direct lighting adds it. SkySamples: its directions and weights
+     * (vtkPointGISkyModel); SkyColor multiplies the weights; SkyMapResolution:
+     * each direction's depth map.
+     */
+    bool Sky = false;
+    std::vector<vtkPointGISkyModel::Sample> SkySamples;
+    double SkyColor[3] = { 1.0, 1.0, 1.0 };
+    int SkyMapResolution = 256;
   };
 
   //@{
@@ -168,6 +182,7 @@ public:
   vtkOpenGLRenderWindow* Context = nullptr;
   vtkPointGIPointBuffer* Points = nullptr;
   View Camera;
+  GBuffer SkyGBuffer; ///< one sky direction's depth map at a time (vtkPointGISkyPass)
   Light LightSource; ///< the frame's light (vtkPointGILightRecord: a spot or the sun)
   /// The frame's settings, read-only for the stages (the root pass fills them).
   const Settings& GetFrame() const { return this->Frame; }
@@ -248,6 +263,18 @@ public:
   void BindIndirectCache();
   //@}
 
+  //@{
+  /**
+   * Each point's sky irradiance: one vec4 per point (SSBO binding 8, rgb
+   * W/m^2), written by vtkPointGISkyPass, read by the camera G-buffer's splats
+   * (Shaders/pointgi_point_buffer.glsl, pgiSkyIrradiance). EnsureSkyBuffer
+   * (re)allocates it for `points` points and clears it; BindSkyBuffer binds it
+   * (a one-element zero buffer before the first EnsureSkyBuffer).
+   */
+  void EnsureSkyBuffer(vtkIdType points);
+  void BindSkyBuffer();
+  //@}
+
   /**
    * Create or resize a target of `count` colour textures (internal format
    * `internalFormat`), optionally with a DEPTH32F attachment.
@@ -264,8 +291,12 @@ public:
   /// Bind a target's FBO for drawing into all its colour attachments, viewport = its size.
   void BindTarget(Target& t);
 
-  /// Create or resize a G-buffer's textures (no-op when the size is unchanged).
-  void EnsureGBuffer(GBuffer& g, int width, int height, bool importance = false);
+  /**
+   * Create or resize a G-buffer's textures (no-op when nothing changed): with
+   * `importance` the light G-buffer's mipmapped importance at attachment 3,
+   * with `sky` (the camera G-buffer while the sky is on) GBuffer::Sky there.
+   */
+  void EnsureGBuffer(GBuffer& g, int width, int height, bool importance = false, bool sky = false);
 
   /// Create or resize the radiance target.
   void EnsureRadiance(int width, int height);

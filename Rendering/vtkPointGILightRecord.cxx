@@ -5,6 +5,7 @@
 #include "vtkNew.h"
 #include "vtkPointGIFaults.h"
 #include "vtkShaderProgram.h"
+#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>
@@ -71,6 +72,17 @@ vtkPointGILightRecord vtkPointGILightRecord::MakeSpot(const double position[3],
   return l;
 }
 
+void vtkPointGILightRecord::SetUniforms(unsigned int program) const
+{
+  auto loc = [program](const char* name) { return glGetUniformLocation(program, name); };
+  glUniform1i(loc("uLightType"), this->Type);
+  glUniform3fv(loc("uLightPos"), 1, this->Position);
+  glUniform3fv(loc("uLightAxis"), 1, this->Direction);
+  glUniform3fv(loc("uIntensity"), 1, this->Intensity);
+  glUniform1f(loc("uBeamAngle"), this->BeamAngle);
+  glUniform1f(loc("uCutoffAngle"), this->CutoffAngle);
+}
+
 double vtkPointGILightRecord::GetTexelArea(int res) const
 {
   res = std::max(res, 1);
@@ -87,9 +99,22 @@ double vtkPointGILightRecord::GetShadowTexelSize(int res) const
   res = std::max(res, 1);
   if (this->Type == SUN)
   {
-    return std::max(this->ViewExtent[0], this->ViewExtent[1]) / static_cast<double>(res);
+    // The view's rectangle fills the square map: texels are ViewExtent / res, not
+    // square for an elongated scene; their geometric mean sizes the bias.
+    return std::sqrt(static_cast<double>(this->ViewExtent[0]) * this->ViewExtent[1]) / res;
   }
   return 2.0 * std::tan(static_cast<double>(this->CutoffAngle)) / res;
+}
+
+void vtkPointGILightRecord::GetShadowTexelEdges(int res, float edgeU[3], float edgeV[3]) const
+{
+  res = std::max(res, 1);
+  const bool sun = this->Type == SUN;
+  for (int i = 0; i < 3; ++i)
+  {
+    edgeU[i] = sun ? this->ViewRight[i] * this->ViewExtent[0] / res : 0.0f;
+    edgeV[i] = sun ? this->ViewUp[i] * this->ViewExtent[1] / res : 0.0f;
+  }
 }
 
 void vtkPointGILightRecord::AppendKey(std::vector<double>& key) const
@@ -176,6 +201,8 @@ vtkPointGILightRecord vtkPointGILightRecord::MakeSun(const double towardSun[3], 
     l.Direction[i] = static_cast<float>(axis[i]);
     l.LightView.ViewDirection[i] = static_cast<float>(axis[i]);
     l.Intensity[i] = static_cast<float>(irradiance * std::max(0.0, color[i]));
+    l.ViewRight[i] = static_cast<float>(u[i]);
+    l.ViewUp[i] = static_cast<float>(v[i]);
   }
   l.LightView.Orthographic = 1;
   l.ViewExtent[0] = static_cast<float>(width);

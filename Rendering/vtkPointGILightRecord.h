@@ -47,9 +47,13 @@ struct POINTGIRENDERING_EXPORT vtkPointGILightRecord
   float BeamAngle = 0.0f;   ///< SPOT: radians, half-angle
   float CutoffAngle = 0.0f; ///< SPOT: radians, half-angle
   float ViewExtent[2] = { 0.0f, 0.0f }; ///< SUN: the orthographic view's width and height (world)
+  float ViewRight[3] = { 1.0f, 0.0f, 0.0f }; ///< SUN: the view's unit axes across its width
+  float ViewUp[3] = { 0.0f, 1.0f, 0.0f };    ///< ... and its height
 
   /// uLightType, uLightPos, uLightAxis, uIntensity, uBeamAngle, uCutoffAngle (Shaders/pointgi_light.glsl).
   void SetUniforms(vtkShaderProgram* program) const;
+  /// The same uniforms on a raw GL program (the compute stages), which must be in use.
+  void SetUniforms(unsigned int program) const;
 
   /// The light G-buffer's depth mode (Shaders/pointgi_gbuffer_outputs.glsl): 1, the distance to the eye (SPOT); 0, along the axis (SUN).
   int GetDepthMode() const { return this->Type == SUN ? 0 : 1; }
@@ -65,9 +69,18 @@ struct POINTGIRENDERING_EXPORT vtkPointGILightRecord
   /**
    * The shadow map's texel size (Shaders/pointgi_visibility.glsl,
    * uShadowTexelSize): SPOT, its angle 2 tan(cutoff) / res (times the distance
-   * there); SUN, its world size max(width, height) / res.
+   * there); SUN, its world size sqrt(width x height) / res (the view's
+   * rectangle fills the square map, so texels are width / res by height / res).
    */
   double GetShadowTexelSize(int res) const;
+
+  /**
+   * SUN: one shadow-map texel's edges as world vectors, ViewRight x width /
+   * res and ViewUp x height / res (the slope-scaled bias of
+   * Shaders/pointgi_visibility.glsl: the depth a receiver's plane changes by
+   * across one texel); zero vectors for a SPOT.
+   */
+  void GetShadowTexelEdges(int res, float edgeU[3], float edgeV[3]) const;
 
   /// What the light side depends on (type, view, intensity, angles), for the light-side cache key.
   void AppendKey(std::vector<double>& key) const;

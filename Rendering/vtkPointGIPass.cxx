@@ -34,6 +34,7 @@
 #include "vtkPointGIVPLSeedingPass.h"
 #include "vtkPointGIFrameResources.h"
 #include "vtkPointGILightGBufferPass.h"
+#include "vtkPointGISkyPass.h"
 #include "vtkPointGIPointBuffer.h"
 #include "vtkPointSet.h"
 #include "vtkProp.h"
@@ -63,6 +64,7 @@ struct vtkPointGIPass::Internals
   vtkNew<vtkPointGIPointBuffer> Points;
   vtkNew<vtkPointGICameraGBufferPass> CameraGBuffer;
   vtkNew<vtkPointGILightGBufferPass> LightGBuffer;
+  vtkNew<vtkPointGISkyPass> Sky;
   vtkNew<vtkPointGIDirectLightingPass> DirectLighting;
   vtkNew<vtkPointGIVPLSeedingPass> VPLSeeding;
   vtkNew<vtkPointGIISMPass> ISM;
@@ -85,11 +87,14 @@ struct vtkPointGIPass::Internals
   bool RadianceValid = false;
   std::vector<double> RadianceSignature;
   bool WarnedBadLight = false;
+  bool SkyValid = false;
+  std::vector<double> SkySignature;
+  long SkyVersion = 0;
 
   /// All stages, in frame order.
   std::vector<vtkPointGIStagePass*> Stages()
   {
-    return { this->CameraGBuffer, this->LightGBuffer, this->VPLSeeding, this->ISM, this->PullPush,
+    return { this->Sky, this->CameraGBuffer, this->LightGBuffer, this->VPLSeeding, this->ISM, this->PullPush,
       this->IndirectCache, this->IndirectShading, this->Redistribution, this->DirectLighting,
       this->Filter,
       this->Compose };
@@ -660,9 +665,26 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
     vtkMath::Normalize(toward);
     std::copy_n(toward, 3, this->LastSunDirection);
     r->LightSource = vtkPointGILightRecord::MakeSun(toward, irradiance, color, b, origin);
+    // The sky dome over the same up direction (vtkPointGISkyPass, vtkPointGISkyModel).
+    bool skyColorOk = true;
+    for (int i = 0; i < 3; ++i)
+    {
+      skyColorOk = skyColorOk && std::isfinite(this->SkyColor[i]);
+    }
+    r->Frame.Sky = this->SkyIrradiance > 0.0;
+    r->Frame.SkySamples = r->Frame.Sky
+      ? vtkPointGISkyModel::MakeSamples(this->SkyModel, up, toward, this->SkySamples, this->SkyIrradiance)
+      : std::vector<vtkPointGISkyModel::Sample>();
+    for (int i = 0; i < 3; ++i)
+    {
+      r->Frame.SkyColor[i] = skyColorOk ? std::max(0.0, this->SkyColor[i]) : 1.0;
+    }
+    r->Frame.SkyMapResolution = this->SkyMapResolution;
     return;
   }
   this->LastSunDirection[0] = this->LastSunDirection[1] = this->LastSunDirection[2] = 0.0;
+  r->Frame.Sky = false; // the sky comes with the sun (LIGHT_SUN)
+  r->Frame.SkySamples.clear();
   double pos[3], fp[3], cutoff, beam, intensity;
   double color[3] = { this->LightColor[0], this->LightColor[1], this->LightColor[2] };
   int mode = this->LightMode;
@@ -951,12 +973,40 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   const vtkPointGIFrameResources::Settings& f = r->Frame;
   const double* origin = im.Points->GetOrigin();
 
+  // Each point's sky irradiance (vtkPointGISkyPass): kept while the points,
+  // the sky's settings and its sampled directions stand.
+  {
+    std::vector<double> skyKey = { static_cast<double>(im.Points->GetNumberOfBuilds()),
+      f.Sky ? 1.0 : 0.0, static_cast<double>(f.LightGBufferStride), f.ShadowBias };
+    this->AppendSettings(skyKey, PGI_SKY);
+    skyKey.insert(skyKey.end(), origin, origin + 3);
+    for (const vtkPointGISkyModel::Sample& k : f.SkySamples)
+    {
+      skyKey.insert(skyKey.end(), { k.Direction[0], k.Direction[1], k.Direction[2], k.Weight });
+    }
+    skyKey.insert(skyKey.end(), f.SkyColor, f.SkyColor + 3);
+    if (!f.Sky)
+    {
+      skyKey.resize(2); // off: nothing else matters
+    }
+    if (!im.SkyValid || skyKey != im.SkySignature)
+    {
+      if (f.Sky)
+      {
+        im.Sky->Render(s);
+      }
+      im.SkySignature = skyKey;
+      im.SkyValid = true;
+      ++im.SkyVersion;
+    }
+  }
+
   // Everything the camera G-buffer depends on (CacheCameraGBuffer): the view,
-  // the viewport, the points and the splat settings.
+  // the viewport, the points and the splat settings, and the sky it carries.
   std::vector<double> cameraSignature = { static_cast<double>(im.Points->GetNumberOfBuilds()),
     static_cast<double>(r->ViewportSize[0]), static_cast<double>(r->ViewportSize[1]),
     im.Points->HasClipPlanes() ? 1.0 : 0.0, static_cast<double>(r->Camera.Orthographic),
-    r->Camera.Near };
+    r->Camera.Near, static_cast<double>(im.SkyVersion), f.Sky ? 1.0 : 0.0 };
   this->AppendSettings(cameraSignature, PGI_CAMERA); // the settings table's camera group
   cameraSignature.insert(cameraSignature.end(), origin, origin + 3);
   cameraSignature.insert(cameraSignature.end(), r->Camera.WorldToClip, r->Camera.WorldToClip + 16);
@@ -1218,6 +1268,7 @@ void vtkPointGIPass::ReleaseGraphicsResources(vtkWindow* w)
   this->Impl->HaveHDR = false;
   this->Impl->CacheValid = false;
   this->Impl->CameraValid = false;
+  this->Impl->SkyValid = false;
   this->Impl->RadianceValid = false;
   this->Impl->Context = nullptr;
 }

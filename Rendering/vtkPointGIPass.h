@@ -92,7 +92,7 @@ public:
     LIGHT_EXPLICIT = 0,  ///< LightPosition, LightFocalPoint, angles and intensity as set
     LIGHT_AUTOMATIC = 1, ///< above the GI points' centre along the view-up, covering them
     LIGHT_FOLLOW = 2,    ///< the renderer's first switched-on positional (spot) vtkLight
-    LIGHT_SUN = 3        ///< the sun: a directional light (SunAzimuth, SunElevation or SunDirection)
+    LIGHT_SUN = 3        ///< the sun (SunAzimuth, SunElevation or SunDirection) and the sky (SkyIrradiance)
   };
 
   //@{
@@ -202,6 +202,40 @@ public:
 
   /// The sun's azimuth and elevation (degrees) of the last frame: from SunDate when set (then negative at night).
   void GetLastSunAngles(double& azimuthDeg, double& elevationDeg) const;
+
+  //@{
+  /**
+   * The sky, with the sun (LightMode LIGHT_SUN, "sun and sky"): a dome of
+   * diffuse horizontal irradiance SkyIrradiance [W/m^2] (DHI: what an open
+   * horizontal surface receives; default 0.8, 0 turns the sky off; negative
+   * and non-finite values are refused), luminance distribution SkyModel
+   * (vtkPointGISkyModel: SKY_UNIFORM, SKY_CIE_OVERCAST, SKY_CIE_CLEAR, the
+   * default, which follows the sun), colour SkyColor (linear RGB, default
+   * (1,1,1)). The scene occludes it: each point's sky irradiance comes from its
+   * visibility along SkySamples directions (default 64, [8, 1024]), each an
+   * orthographic depth map of SkyMapResolution^2 texels (default 256),
+   * computed once per change of the points or the sky (vtkPointGISkyPass), so
+   * camera moves cost nothing. Its light is reflected diffusely; it does not
+   * yet pass into the indirect bounces.
+   */
+  virtual void SetSkyIrradiance(double value); ///< W/m^2; negative and non-finite refused
+  vtkGetMacro(SkyIrradiance, double);
+  virtual void SetSkyModel(int value); ///< clamped to [SKY_UNIFORM, SKY_CIE_CLEAR]
+  vtkGetMacro(SkyModel, int);
+  virtual void SetSkySamples(int value); ///< clamped to [8, 1024]
+  vtkGetMacro(SkySamples, int);
+  virtual void SetSkyMapResolution(int value); ///< clamped to [64, 4096]
+  vtkGetMacro(SkyMapResolution, int);
+  vtkSetVector3Macro(SkyColor, double);
+  vtkGetVector3Macro(SkyColor, double);
+  //@}
+
+  enum SkyModels
+  {
+    SKY_UNIFORM = 0,
+    SKY_CIE_OVERCAST = 1,
+    SKY_CIE_CLEAR = 2
+  };
 
   //@{
   /**
@@ -717,6 +751,11 @@ protected:
   std::string SunDate;
   double LastSunAngles[2] = { 0.0, 0.0 };
   bool WarnedSunDate = false;
+  double SkyIrradiance;
+  int SkyModel;
+  int SkySamples;
+  int SkyMapResolution;
+  double SkyColor[3];
   double SunDirection[3];
   double SunColor[3];
   double UpDirection[3];

@@ -31,7 +31,9 @@
  *   everything downstream; PGI_CAMERA: the camera G-buffer, and the radiance;
  *   PGI_INDIRECT: each point's cached indirect light (vtkPointGIIndirectCachePass),
  *   and the radiance; PGI_SHADING: the radiance (direct and indirect shading);
- *   PGI_DISPLAY: only the displayed image (compose); 0: nothing.
+ *   PGI_DISPLAY: only the displayed image (compose); PGI_SKY: each point's sky
+ *   irradiance (vtkPointGISkyPass), and so the camera G-buffer that carries it;
+ *   0: nothing.
  */
 #ifndef vtkPointGISettings_h
 #define vtkPointGISettings_h
@@ -46,20 +48,29 @@
 #define PGI_INDIRECT 4u
 #define PGI_SHADING 8u
 #define PGI_DISPLAY 16u
+#define PGI_SKY 32u
 
 // clang-format off
 #define PGI_SETTINGS(X)                                                                                       \
-  X(LightMode, ENUM, 1, 0, 3, "explicit,automatic,follow view's first spot light,sun", "", "", "light_mode", \
-    PGI_LIGHT_SIDE, "the light: a spot as set, a spot placed automatically over the data, the view's first spot, or the sun") \
-  X(SunAzimuth, DOUBLE, 135, 0, 360, "", "--sun-azimuth", "", "sun_azimuth", PGI_LIGHT_SIDE,                 \
+  X(LightMode, ENUM, 1, 0, 3, "explicit,automatic,follow view's first spot light,sun and sky", "", "", "light_mode", \
+    PGI_LIGHT_SIDE | PGI_SKY, "the light: a spot as set, a spot placed automatically over the data, the view's first spot, or the sun and the sky") \
+  X(SunAzimuth, DOUBLE, 135, 0, 360, "", "--sun-azimuth", "", "sun_azimuth", PGI_LIGHT_SIDE | PGI_SKY,                 \
     "sun azimuth in degrees, clockwise from north (+y projected on the ground) seen from above")             \
-  X(SunElevation, DOUBLE, 45, 0, 90, "", "--sun-elevation", "", "sun_elevation", PGI_LIGHT_SIDE,            \
+  X(SunElevation, DOUBLE, 45, 0, 90, "", "--sun-elevation", "", "sun_elevation", PGI_LIGHT_SIDE | PGI_SKY,            \
     "sun elevation in degrees above the ground plane (normal to the up direction)")                          \
   X(SunIrradiance, DOUBLE, 3.14159265358979, 0, 1e30, "", "--sun-irradiance", "", "sun_irradiance",           \
     PGI_LIGHT_SIDE, "sun's direct normal irradiance (DNI) in W/m^2 on a surface facing it (negative values refused)") \
-  X(Latitude, DOUBLE, 0, -90, 90, "", "--latitude", "", "latitude", PGI_LIGHT_SIDE,                           \
+  X(SkyIrradiance, DOUBLE, 0.8, 0, 1e30, "", "--sky-irradiance", "", "sky_irradiance",                         \
+    PGI_SKY, "sky's diffuse horizontal irradiance (DHI) in W/m^2 on an open horizontal surface (0: no sky)") \
+  X(SkyModel, ENUM, 2, 0, 2, "uniform,cie-overcast,cie-clear", "--sky-model", "", "sky_model",                  \
+    PGI_SKY, "the sky's luminance distribution (CIE S 011 overcast and clear follow the sun)") \
+  X(SkySamples, INT, 64, 8, 1024, "", "--sky-samples", "", "sky_samples", PGI_SKY,          \
+    "sky directions whose visibility each point gets, once per geometry or sky change: smoother sky shadows, cost linear") \
+  X(SkyMapResolution, INT, 256, 64, 4096, "", "--sky-map-resolution", "", "sky_map_resolution",                  \
+    PGI_SKY, "side in texels of each sky direction's depth map: finer sky occlusion, cost grows with its square") \
+  X(Latitude, DOUBLE, 0, -90, 90, "", "--latitude", "", "latitude", PGI_LIGHT_SIDE | PGI_SKY,                           \
     "the data's latitude in degrees (north positive), for the sun's position at --sun-date")                \
-  X(Longitude, DOUBLE, 0, -180, 180, "", "--longitude", "", "longitude", PGI_LIGHT_SIDE,                       \
+  X(Longitude, DOUBLE, 0, -180, 180, "", "--longitude", "", "longitude", PGI_LIGHT_SIDE | PGI_SKY,                       \
     "the data's longitude in degrees (east positive), for the sun's position at --sun-date")                \
   X(LightCutoffAngle, DOUBLE, 45, 0.1, 89, "", "--light-cutoff-angle", "", "light_cutoff_angle", PGI_LIGHT_SIDE, \
     "spot half-angle in degrees beyond which there is no light")                                            \
@@ -74,7 +85,7 @@
     "shadow-map (light G-buffer) side in texels; cost grows with its square")                                \
   X(ShadowBias, DOUBLE, 1.5, 0, 100, "", "--shadow-bias", "", "shadow_bias", PGI_LIGHT_SIDE,                                                                             \
     "slope-scaled shadow bias in shadow-map texels: raise against acne, lower against light leaking")        \
-  X(TwoSided, BOOL, 0, 0, 1, "", "--two-sided", "", "two_sided", PGI_CAMERA | PGI_LIGHT_SIDE,             \
+  X(TwoSided, BOOL, 0, 0, 1, "", "--two-sided", "", "two_sided", PGI_CAMERA | PGI_LIGHT_SIDE | PGI_SKY,             \
     "draw back-facing splats flipped instead of culling them (clouds without consistently oriented normals)") \
   X(Bounces, INT, 3, 0, 8, "", "--bounces", "", "bounces_requested", PGI_LIGHT_SIDE,              \
     "indirect bounces: 0 is direct light only, K the light reflected up to K times")                        \
@@ -118,7 +129,7 @@
     "ISM and redistribution stages on a stratified subset of at most this many points (0: all)")             \
   X(PointSpriteSplats, BOOL, 1, 0, 1, "", "", "--quad-splats", "point_sprite_splats", PGI_CAMERA,           \
     "draw small camera G-buffer splats as point sprites (off: every splat a quad)")                          \
-  X(ClipSplatsAtEdges, BOOL, 1, 0, 1, "", "", "--no-edge-clip", "clip_splats_at_edges", PGI_LIGHT_SIDE | PGI_CAMERA, "cut each splat by the planes of the surfaces meeting its own at a sharp edge")
+  X(ClipSplatsAtEdges, BOOL, 1, 0, 1, "", "", "--no-edge-clip", "clip_splats_at_edges", PGI_LIGHT_SIDE | PGI_CAMERA | PGI_SKY, "cut each splat by the planes of the surfaces meeting its own at a sharp edge")
 // clang-format on
 
 /**
@@ -135,6 +146,10 @@
   X(SunAzimuth, GISunAzimuth, double)                                                              \
   X(SunElevation, GISunElevation, double)                                                          \
   X(SunIrradiance, GISunIrradiance, double)                                                        \
+  X(SkyIrradiance, GISkyIrradiance, double)                                                        \
+  X(SkyModel, GISkyModel, int)                                                                     \
+  X(SkySamples, GISkySamples, int)                                                                 \
+  X(SkyMapResolution, GISkyMapResolution, int)                                                     \
   X(Latitude, GILatitude, double)                                                                  \
   X(Longitude, GILongitude, double)                                                                \
   X(Shadows, GIShadows, int)                                                                       \
@@ -174,10 +189,12 @@
   X(LightColor, 1, 1, 1, COLOR, "--light-color", GILightColor, "light_color", PGI_LIGHT_SIDE,       \
     "spot colour, linear RGB multiplying its intensity")                                              \
   X(SunDirection, 0, 0, 0, DIRECTION, "--sun-direction", GISunDirection, "sun_direction",           \
-    PGI_LIGHT_SIDE, "direction towards the sun, world (0,0,0: from the sun's azimuth and elevation)") \
+    PGI_LIGHT_SIDE | PGI_SKY, "direction towards the sun, world (0,0,0: from the sun's azimuth and elevation)") \
   X(SunColor, 1, 1, 1, COLOR, "--sun-color", GISunColor, "sun_color", PGI_LIGHT_SIDE,               \
     "sun colour, linear RGB multiplying its irradiance")                                              \
-  X(UpDirection, 0, 0, 0, DIRECTION, "--up", GIUpDirection, "up_direction", PGI_LIGHT_SIDE,         \
+  X(SkyColor, 1, 1, 1, COLOR, "--sky-color", GISkyColor, "sky_color", PGI_SKY,   \
+    "sky colour, linear RGB multiplying its irradiance")                                              \
+  X(UpDirection, 0, 0, 0, DIRECTION, "--up", GIUpDirection, "up_direction", PGI_LIGHT_SIDE | PGI_SKY, \
     "the data's up direction, world (0,0,0: automatic, the camera's view-up)")
 
 /// A setting's default from the table, e.g. PGI_SETTING_DEFAULT_VALUE(Bounces).
@@ -193,10 +210,11 @@
 /// Settings whose values below Min are refused (an error), not clamped: a
 /// negative exposure or intensity would give a silently black image.
 #define PGI_SETTING_REFUSES_BELOW_MIN(id)                                                          \
-  (id == SettingId::Exposure || id == SettingId::LightIntensity || id == SettingId::SunIrradiance)
+  (id == SettingId::Exposure || id == SettingId::LightIntensity || id == SettingId::SunIrradiance ||   \
+    id == SettingId::SkyIrradiance)
 /// Settings whose infinite values are refused, not clamped (an infinite intensity).
 #define PGI_SETTING_REFUSES_INFINITE(id)                                                           \
-  (id == SettingId::LightIntensity || id == SettingId::SunIrradiance)
+  (id == SettingId::LightIntensity || id == SettingId::SunIrradiance || id == SettingId::SkyIrradiance)
 
 /// How many of ToneMapping's choices users pick from (the last, none, is set by the representation).
 #define PGI_SETTING_USER_CHOICES_ToneMapping 4

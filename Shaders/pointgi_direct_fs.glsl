@@ -1,8 +1,11 @@
-// PointGI direct lighting: the spot light with shadows, per camera G-buffer texel.
+// PointGI direct lighting: the frame's light with shadows, and the sky, per
+// camera G-buffer texel.
 //
-// L_direct = f(l, v) * E * V   (pgiLightRadiance, Shaders/pointgi_light.glsl)
-//
-// Visibility V: pgiShadowVisibility (Shaders/pointgi_visibility.glsl).
+// L_direct = f(l, v) * E * V + albedo / pi * E_sky
+//   E, f: pgiLightRadiance (Shaders/pointgi_light.glsl); V: pgiShadowVisibility
+//   (Shaders/pointgi_visibility.glsl); E_sky: the point's sky irradiance, with
+//   its occlusion (vtkPointGISkyPass), from the camera G-buffer's target 3;
+//   the sky's light is reflected diffusely.
 
 in vec2 vUV;
 
@@ -14,6 +17,8 @@ uniform vec3 uEye;                 // camera position, relative to the origin
 uniform vec3 uViewDir;
 uniform int uOrtho;
 uniform int uShadows;              // 0 disables the shadow test
+uniform int uSky;                  // 1: add the sky (uSkyIrradiance)
+uniform sampler2D uSkyIrradiance;  // camera G-buffer target 3
 
 layout(location = 0) out vec4 outRadiance;
 
@@ -34,6 +39,10 @@ void main()
   if (uShadows == 1 && (L.r + L.g + L.b) > 0.0)
   {
     L *= pgiShadowVisibility(pos.xyz, N);
+  }
+  if (uSky == 1)
+  {
+    L += alb.rgb * PGI_INV_PI * texelFetch(uSkyIrradiance, pix, 0).rgb;
   }
   outRadiance = vec4(L, 1.0);
 }

@@ -27,6 +27,7 @@ flat in vec3 vNormal;
 flat in vec4 vAlbedoShininess;
 flat in float vKs;
 flat in float vFlipped;
+flat in vec3 vSky;
 
 #ifdef PGI_VISIBILITY
 // Large splats of the visibility path (RasterizeGBuffer): the targets as above,
@@ -64,7 +65,7 @@ void main()
     discard;
   }
 #endif
-  pgiWriteGBuffer(vWorld, vNormal, vAlbedoShininess, vKs, vFlipped >= 0.5);
+  pgiWriteGBuffer(vWorld, vNormal, vAlbedoShininess, vKs, vFlipped >= 0.5, vSky);
 #ifdef PGI_VISIBILITY
   outId = (vId + 1u) | 0x80000000u;
 #endif

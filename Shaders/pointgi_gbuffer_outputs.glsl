@@ -9,7 +9,9 @@
 //   0 albedo.rgb (diffuse albedo, linear), a = specular albedo ks      RGBA16F
 //   1 normal.xyz (world, unit, facing the eye), a = shininess          RGBA16F
 //   2 position.xyz (world, relative to the buffer origin), a = depth   RGBA32F
-//   3 (light G-buffer only, uImportance = 1) r = importance, g = flux weight  RGBA32F
+//   3 light G-buffer (uImportance = 1): r = importance, g = flux weight  RGBA32F;
+//     camera G-buffer with the sky (uSkyTarget = 1): rgb = the point's sky
+//     irradiance (vtkPointGISkyPass), a = 1                          RGBA16F
 // where depth is the view-axis (linear) depth for the camera and the radial
 // distance to the light for the light G-buffer (uDepthMode), so the light
 // G-buffer's target 2 is the shadow map. a = 0 marks an empty texel (all four
@@ -30,6 +32,7 @@ uniform vec3 uEye;
 uniform vec3 uViewDir;
 uniform int uDepthMode;        // 0: view-axis depth, 1: distance to uEye
 uniform int uImportance;       // 1: write target 3 (light G-buffer)
+uniform int uSkyTarget;        // 1: write target 3 (camera G-buffer with the sky)
 uniform float uIntensityLum;   // luminance of the light's RGB intensity (spot W/sr, sun W/m^2)
 uniform float uTexelArea;      // vtkPointGILightRecord::GetTexelArea
 
@@ -39,8 +42,9 @@ layout(location = 2) out vec4 outPosition;
 layout(location = 3) out vec4 outImportance;
 
 // world: the surface point seen at the pixel (relative to the origin); n: its
-// normal facing the eye; flipped: n is the point's normal negated (two-sided).
-void pgiWriteGBuffer(vec3 world, vec3 n, vec4 albedoShininess, float ks, bool flipped)
+// normal facing the eye; flipped: n is the point's normal negated (two-sided);
+// sky: the point's sky irradiance (used with uSkyTarget = 1).
+void pgiWriteGBuffer(vec3 world, vec3 n, vec4 albedoShininess, float ks, bool flipped, vec3 sky)
 {
   float depth = (uDepthMode == 1) ? length(world - uEye) : dot(world - uEye, uViewDir);
   outAlbedo = vec4(albedoShininess.rgb, ks);
@@ -51,6 +55,10 @@ void pgiWriteGBuffer(vec3 world, vec3 n, vec4 albedoShininess, float ks, bool fl
     float g = pgiLightTexelWeight(world, uTexelArea);
     float reflectivity = pgiReflectivity(albedoShininess.rgb, ks, albedoShininess.a);
     outImportance = vec4(uIntensityLum * g * reflectivity, g, 0.0, 1.0);
+  }
+  else if (uSkyTarget == 1)
+  {
+    outImportance = vec4(sky, 1.0);
   }
   else
   {

@@ -28,6 +28,7 @@ uniform mat4 uWorldToClip;   // world (relative to the buffer origin) -> clip
 uniform vec3 uEye;           // eye / light position, relative to the origin
 uniform vec3 uViewDir;       // unit view direction (used when uOrtho == 1)
 uniform int uOrtho;          // 1 for a parallel projection
+uniform int uSkyTarget;      // 1: pass each point's sky irradiance on (vSky)
 uniform float uRadiusScale;  // radius scale: sqrt(uStride), so a subset covers the same area
 uniform int uStride;         // every uStride-th point (1: all; the light G-buffer's light-side subset)
 uniform float uTargetHeight; // target height in pixels (0: no minimum splat size)
@@ -82,6 +83,7 @@ flat out vec4 vClipLines;    // two lines in vLocal: kept iff dot(line, vLocal) 
 flat out vec3 vNormal;
 flat out vec4 vAlbedoShininess;
 flat out float vKs;
+flat out vec3 vSky;          // the point's sky irradiance (uSkyTarget 1: the camera G-buffer with the sky)
 flat out float vFlipped;     // 1 when the normal was flipped to face the eye
 #endif
 
@@ -113,6 +115,7 @@ void pgiCullSplat(vec3 n)
   vNormal = n;
   vAlbedoShininess = vec4(0.0);
   vKs = 0.0;
+  vSky = vec3(0.0);
 #endif
 }
 
@@ -288,5 +291,6 @@ void main()
   vNormal = n;
   vAlbedoShininess = pgiAlbedoShininess[id];
   vKs = pgiSpecularAlbedo(nk);
+  vSky = uSkyTarget == 1 ? pgiSkyIrradiance[id].rgb : vec3(0.0);
 #endif
 }

@@ -85,5 +85,6 @@ void main()
       world = pr.xyz + uv.x * t1 + uv.y * t2;
     }
   }
-  pgiWriteGBuffer(world, n, pgiAlbedoShininess[id], pgiSpecularAlbedo(nk), flipped);
+  pgiWriteGBuffer(world, n, pgiAlbedoShininess[id], pgiSpecularAlbedo(nk), flipped,
+    uSkyTarget == 1 ? pgiSkyIrradiance[id].rgb : vec3(0.0));
 }

@@ -5,7 +5,11 @@
 // sun's axis). A receiver is lit when its own depth exceeds the stored one by
 // no more than a bias; the bias grows with the world size of a shadow-map texel
 // at the receiver (pgiLightShadowTexel) and with the slope (1 / cos), scaled by
-// the user's ShadowBias.
+// the user's ShadowBias. The sun's orthographic map, whose texels are not
+// square for an elongated scene, takes the exact slope instead: across one
+// texel, of edges eU, eV (world vectors), the receiver's plane (normal N)
+// changes its depth along the axis a by (|N.eU| + |N.eV|) / |N.a|; the bias is
+// ShadowBias times that, plus ShadowBias x 0.5 texel.
 // 3x3 percentage-closer filtering with bilinear weights smooths the shadow edge.
 // Uniforms set by vtkPointGIFrameResources::SetShadowUniforms.
 //
@@ -26,6 +30,8 @@ uniform mat4 uLightWorldToClip;
 uniform float uShadowTexelSize;    // vtkPointGILightRecord::GetShadowTexelSize
 uniform float uShadowBias;         // in shadow-map texels
 uniform vec2 uShadowMapSize;
+uniform vec3 uShadowTexelU;        // sun: one texel's edges (vtkPointGILightRecord::GetShadowTexelEdges)
+uniform vec3 uShadowTexelV;
 
 uniform sampler2D uISM;            // filled atlas level 0 (distance)
 uniform int uTilesPerRow;
@@ -49,8 +55,11 @@ float pgiShadowVisibility(vec3 P, vec3 N)
   vec2 uv = 0.5 * ndc.xy + 0.5;
   float dist = pgiLightShadowDepth(P);
   float cosL = max(dot(N, pgiLightDirection(P)), 0.05);
-  float bias = uShadowBias * pgiLightShadowTexel(uShadowTexelSize, dist) * (1.0 + 1.0 / cosL) +
-    1e-5 * abs(dist);
+  float bias = (uLightType == PGI_LIGHT_SUN)
+    ? uShadowBias * ((abs(dot(N, uShadowTexelU)) + abs(dot(N, uShadowTexelV))) / cosL +
+        0.5 * uShadowTexelSize)
+    : uShadowBias * pgiLightShadowTexel(uShadowTexelSize, dist) * (1.0 + 1.0 / cosL);
+  bias += 1e-5 * abs(dist);
 
   vec2 texel = uv * uShadowMapSize - 0.5;
   vec2 base = floor(texel);

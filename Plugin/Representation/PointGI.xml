@@ -48,7 +48,7 @@
           <Entry value="0" text="Explicit"/>
           <Entry value="1" text="Automatic"/>
           <Entry value="2" text="Follow view's first spot light"/>
-          <Entry value="3" text="Sun"/>
+          <Entry value="3" text="Sun and sky"/>
         </EnumerationDomain>
         <Documentation>
           How the GI spot light is placed. Default Automatic: above the centre
@@ -64,11 +64,12 @@
           (as cutoff), colour and intensity of the view's first switched-on
           positional light with a cone angle below 90 degrees (add one with
           the Light Inspector, Type Positional); falls back to Automatic
-          when there is none. Sun: a directional light from Sun Azimuth and
-          Sun Elevation (or Sun Direction), with Sun Irradiance (DNI, W/m^2);
-          its shadow map is an orthographic view fitted to the points, so an
-          open scene (terrain, a city, a building from outside) is lit
-          everywhere. Changing the light re-renders the light's
+          when there is none. Sun and sky: a directional light from Sun Azimuth
+          and Sun Elevation (or Sun Direction, or Sun Date), with Sun
+          Irradiance (DNI, W/m^2); its shadow map is an orthographic view
+          fitted to the points, so an open scene (terrain, a city, a building
+          from outside) is lit everywhere; and a sky dome of Sky Irradiance
+          (DHI, W/m^2) that the scene occludes. Changing the light re-renders the light's
           shadow map (cost: one extra pass over the points).
         </Documentation>
       </IntVectorProperty>
@@ -302,6 +303,101 @@
         <Documentation>
           Sun mode with a Sun Date: the data's longitude in degrees, east
           positive. Default 0.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GISkyIrradiance"
+                            label="Sky Irradiance"
+                            command="SetGISkyIrradiance"
+                            number_of_elements="1"
+                            default_values="0.8">
+        <DoubleRangeDomain name="range" min="0" max="1e+30"/>
+        <Documentation>
+          Sun and sky mode: the sky's diffuse horizontal irradiance (DHI) in
+          W/m^2, what an open horizontal surface receives from the sky; 0
+          turns the sky off. Default 0.8. The scene occludes the sky: each
+          point's share comes from its visibility along Sky Samples
+          directions, computed once per change of the points or the sky
+          (camera moves cost nothing). This is the ambient occlusion of
+          airborne LiDAR, computed as light. Negative values are refused.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="GISkyModel"
+                         label="Sky Model"
+                         command="SetGISkyModel"
+                         number_of_elements="1"
+                         default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Uniform"/>
+          <Entry value="1" text="CIE-Overcast"/>
+          <Entry value="2" text="CIE-Clear"/>
+        </EnumerationDomain>
+        <Documentation>
+          Sun and sky mode: the sky's luminance distribution, normalised to
+          the Sky Irradiance: Uniform; CIE-Overcast (CIE S 011 standard
+          overcast sky, type 1: the zenith three times as bright as the
+          horizon); CIE-Clear (the default, type 12: bright around the sun and
+          towards the horizon). No cost.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GISkySamples"
+                         label="Sky Samples"
+                         command="SetGISkySamples"
+                         number_of_elements="1"
+                         default_values="64">
+        <IntRangeDomain name="range" min="8" max="1024"/>
+        <Documentation>
+          Sun and sky mode: sky directions whose visibility each point gets,
+          [8, 1024]. Default 64. More give smoother sky shadows; the cost, paid
+          once per change of the points or the sky, is one depth map and one
+          pass over the points per direction.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GISkyMapResolution"
+                         label="Sky Map Resolution"
+                         command="SetGISkyMapResolution"
+                         number_of_elements="1"
+                         default_values="256">
+        <IntRangeDomain name="range" min="64" max="4096"/>
+        <Documentation>
+          Sun and sky mode: side in texels of each sky direction's depth map,
+          [64, 4096]. Default 256. Finer maps resolve the occlusion of smaller
+          features; the cost grows with its square.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="GISkyColor"
+                            label="Sky Color"
+                            command="SetGISkyColor"
+                            number_of_elements="3"
+                            default_values="1 1 1">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
+        <Documentation>
+          Sun and sky mode: linear RGB colour multiplying the sky's
+          irradiance, each in [0, 1]. Default white (1, 1, 1).
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -738,6 +834,11 @@
             <Property name="GISunDate"/>
             <Property name="GILatitude"/>
             <Property name="GILongitude"/>
+            <Property name="GISkyIrradiance"/>
+            <Property name="GISkyModel"/>
+            <Property name="GISkySamples"/>
+            <Property name="GISkyMapResolution"/>
+            <Property name="GISkyColor"/>
             <Property name="GIUpDirection"/>
             <Property name="GIShadows"/>
             <Property name="GIShadowMapResolution"/>

@@ -581,6 +581,15 @@ void vtkPointGIRepresentation::SetGILightColor(double r, double g, double b)
   }
 }
 
+void vtkPointGIRepresentation::SetGISkyColor(double r, double g, double b)
+{
+  auto c = [](double v) { return std::isfinite(v) ? std::max(0.0, std::min(1.0, v)) : 1.0; };
+  if (Assign3(this->GISkyColor, c(r), c(g), c(b)))
+  {
+    this->SettingsChanged();
+  }
+}
+
 void vtkPointGIRepresentation::SetGISunColor(double r, double g, double b)
 {
   auto c = [](double v) { return std::isfinite(v) ? std::max(0.0, std::min(1.0, v)) : 1.0; };

@@ -166,6 +166,26 @@ public:
   //@}
 
   //@{
+  /**
+   * The sky (light mode 3, "Sun and sky"): its diffuse horizontal irradiance
+   * in W/m^2 (default 0.8; 0 turns the sky off), luminance model (0 uniform,
+   * 1 CIE overcast, 2 CIE clear, the default), sampled directions (default
+   * 64), their depth maps' resolution (default 256) and linear RGB colour
+   * (default (1,1,1)). See vtkPointGISkyPass.
+   */
+  void SetGISkyIrradiance(double v);
+  vtkGetMacro(GISkyIrradiance, double);
+  void SetGISkyModel(int model);
+  vtkGetMacro(GISkyModel, int);
+  void SetGISkySamples(int n);
+  vtkGetMacro(GISkySamples, int);
+  void SetGISkyMapResolution(int n);
+  vtkGetMacro(GISkyMapResolution, int);
+  void SetGISkyColor(double r, double g, double b);
+  vtkGetVector3Macro(GISkyColor, double);
+  //@}
+
+  //@{
   /// The data's up direction, world coordinates; (0,0,0), the default, is automatic (the camera's view-up).
   void SetGIUpDirection(double x, double y, double z);
   vtkGetVector3Macro(GIUpDirection, double);
@@ -394,6 +414,11 @@ protected:
   double GISunColor[3]; // default: the settings table
   double GIUpDirection[3]; // default: the settings table
   double GILatitude; // default: the settings table
+  double GISkyIrradiance; // default: the settings table
+  int GISkyModel; // default: the settings table
+  int GISkySamples; // default: the settings table
+  int GISkyMapResolution; // default: the settings table
+  double GISkyColor[3]; // default: the settings table
   double GILongitude; // default: the settings table
   std::string GISunDate;
   int GIShadows; // default: the settings table

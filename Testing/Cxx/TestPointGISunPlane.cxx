@@ -91,6 +91,7 @@ Result RenderAndCheck(double azDeg, double elDeg, int bounces, const char* label
   gi->SetSunElevation(elDeg);
   gi->SetSunIrradiance(DNI);
   gi->SetSunColor(Color[0], Color[1], Color[2]);
+  gi->SetSkyIrradiance(0.0); // the sun alone (the sky: TestPointGISky)
   gi->SetBounces(bounces);
   gi->SetDirectLighting(true);
   if (bounces > 0)

@@ -98,6 +98,10 @@ pointgi_mutation(NAME fault-azimuth.SunPlane FAULT azimuth SKIP "${_no_faults}"
   REGEX "sun direction" COMMAND ${_cxx} TestPointGISunPlane)
 pointgi_mutation(NAME fault-sun-units.SunPlane FAULT sun-units SKIP "${_no_faults}"
   REGEX "first VPL set's flux.*FAIL" COMMAND ${_cxx} TestPointGISunPlane)
+pointgi_mutation(NAME fault-sky-lit.Sky FAULT sky-lit SKIP "${_no_faults}"
+  REGEX "trench floor.*FAIL" COMMAND ${_cxx} TestPointGISky)
+pointgi_mutation(NAME fault-sky-scale.Sky FAULT sky-scale SKIP "${_no_faults}"
+  REGEX "open plane.*FAIL" COMMAND ${_cxx} TestPointGISky)
 
 # The ParaView test's and the LiDAR render's baselines planted wrong, and the exposure
 # applied twice (the ParaView test sets GIExposure 1.5).

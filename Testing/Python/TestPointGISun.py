@@ -1,4 +1,4 @@
-"""The sun through ParaView's properties (GILightMode "Sun", GISunAzimuth,
+"""The sun through ParaView's properties (GILightMode "Sun and sky", GISunAzimuth,
 GISunElevation, GISunIrradiance, GISunColor, GIUpDirection, GISunDate,
 GILatitude, GILongitude), opened as a user does: the PointGI Scene source's
 Plane (a 4 x 4 floor, albedo 0.5, and a 0.4 x 0.4 occluder square 0.5 above it
@@ -37,10 +37,11 @@ view.CameraViewAngle = 45.0
 display = Show(src, view)
 display.Representation = "Point Cloud GI"
 display.GIAlbedoArray = "albedo"  # the scene's albedo 0.5 (not the display's white)
-display.GILightMode = "Sun"
+display.GILightMode = "Sun and sky"
 display.GIUpDirection = [0.0, 1.0, 0.0]
 display.GISunAzimuth = 90.0
 display.GISunElevation = 45.0
+display.GISkyIrradiance = 0.0  # the sun alone (the sky: TestPointGISky)
 display.GIBounces = 0
 display.GIToneMapping = "Clamp"
 

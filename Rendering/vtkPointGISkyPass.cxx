@@ -1,0 +1,89 @@
+#include "vtkPointGISkyPass.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkPointGIFrameResources.h"
+#include "vtkPointGIPointBuffer.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "pointgi_sky_cs.h"
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkPointGISkyPass);
+
+//------------------------------------------------------------------------------
+void vtkPointGISkyPass::Render(const vtkRenderState*)
+{
+  vtkPointGIFrameResources* r = this->Resources;
+  const vtkPointGIFrameResources::Settings& f = r->GetFrame();
+  const vtkIdType count = r->Points ? r->Points->GetNumberOfPoints() : 0;
+  r->BeginStage(this->GetStageName());
+  r->EnsureSkyBuffer(count);
+  if (!f.Sky || count <= 0 || f.SkySamples.empty())
+  {
+    r->EndStage(this->GetStageName());
+    return;
+  }
+  const int res = std::max(16, f.SkyMapResolution);
+  r->EnsureGBuffer(r->SkyGBuffer, res, res);
+  const double* bounds = r->Points->GetBounds();
+  const double* origin = r->Points->GetOrigin();
+  const double white[3] = { 1.0, 1.0, 1.0 };
+  const int stride = std::max(1, f.LightGBufferStride);
+  for (const vtkPointGISkyModel::Sample& sample : f.SkySamples)
+  {
+    if (!(sample.Weight > 0.0))
+    {
+      continue;
+    }
+    // The direction's depth map: the sun's orthographic view along -d (quads: small maps).
+    const vtkPointGILightRecord view =
+      vtkPointGILightRecord::MakeSun(sample.Direction, 1.0, white, bounds, origin);
+    r->RasterizeGBuffer(r->SkyGBuffer, view.LightView, view.GetDepthMode(), true, nullptr, true, stride);
+    const GLuint prog = r->ReadyComputeProgram(pointgi_sky_cs, nullptr);
+    if (!prog)
+    {
+      break;
+    }
+    auto loc = [prog](const char* name) { return glGetUniformLocation(prog, name); };
+    view.SetUniforms(prog);
+    vtkTextureObject* map = r->SkyGBuffer.Position;
+    map->Activate();
+    glUniform1i(loc("uShadowMap"), map->GetTextureUnit());
+    glUniformMatrix4fv(loc("uLightWorldToClip"), 1, GL_FALSE, view.LightView.WorldToClip);
+    glUniform1f(loc("uShadowTexelSize"), static_cast<float>(view.GetShadowTexelSize(res)));
+    glUniform1f(loc("uShadowBias"), static_cast<float>(f.ShadowBias));
+    float eu[3], ev[3];
+    view.GetShadowTexelEdges(res, eu, ev);
+    glUniform3fv(loc("uShadowTexelU"), 1, eu);
+    glUniform3fv(loc("uShadowTexelV"), 1, ev);
+    glUniform2f(loc("uShadowMapSize"), static_cast<float>(res), static_cast<float>(res));
+    const float d[3] = { static_cast<float>(sample.Direction[0]),
+      static_cast<float>(sample.Direction[1]), static_cast<float>(sample.Direction[2]) };
+    glUniform3fv(loc("uSkyDirection"), 1, d);
+    const float w[3] = { static_cast<float>(sample.Weight * f.SkyColor[0]),
+      static_cast<float>(sample.Weight * f.SkyColor[1]),
+      static_cast<float>(sample.Weight * f.SkyColor[2]) };
+    glUniform3fv(loc("uSkyWeight"), 1, w);
+    const float up[3] = { static_cast<float>(f.SkySamples.front().Direction[0]),
+      static_cast<float>(f.SkySamples.front().Direction[1]),
+      static_cast<float>(f.SkySamples.front().Direction[2]) };
+    glUniform3fv(loc("uSkyUp"), 1, up); // the first sample is the one nearest the zenith
+    glUniform1i(loc("uTwoSided"), f.TwoSided ? 1 : 0);
+    glUniform1i(loc("uCount"), static_cast<GLint>(count));
+    r->Points->Bind();
+    r->BindSkyBuffer();
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    const vtkIdType groups = std::max<vtkIdType>(1, (count + 63) / 64);
+    const GLuint gx = static_cast<GLuint>(std::min<vtkIdType>(groups, 65535));
+    const GLuint gy = static_cast<GLuint>((groups + gx - 1) / gx);
+    glDispatchCompute(gx, gy, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    glUseProgram(0);
+    map->Deactivate();
+  }
+  r->StageRuns["sky-directions"] += static_cast<int>(f.SkySamples.size());
+  r->EndStage(this->GetStageName());
+}

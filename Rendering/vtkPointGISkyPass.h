@@ -1,0 +1,54 @@
+/**
+ * @class   vtkPointGISkyPass
+ * @brief   PointGI stage "sky": each point's irradiance from the sky dome, with its occlusion.
+ *
+ * The sky (vtkPointGIPass::SkyIrradiance, SkyModel) lights a point through the
+ * directions it can see: its irradiance
+ *   E_sky = sum_k w_k V_k max(0, n . d_k)
+ * over K directions d_k of the upper hemisphere with weights w_k
+ * (vtkPointGISkyModel: stratified, normalised so that an open horizontal
+ * surface receives the DHI exactly). V_k, the point's visibility along d_k,
+ * comes from an orthographic depth map of the GI points along d_k (the sun's
+ * light view, vtkPointGILightRecord::MakeSun; one map at a time in
+ * SkyGBuffer), tested with the sun's shadow test (pgiShadowVisibility) by a
+ * compute pass over the points (Shaders/pointgi_sky_cs.glsl) that accumulates
+ * E_sky in the sky buffer. This is the per-point sky visibility of
+ * CloudCompare's PCV (orthographic views over the hemisphere), computed as
+ * light rather than as a darkening factor.
+ *
+ * It runs once per change of the points or the sky (vtkPointGIPass keeps it
+ * while its key stands), so camera moves cost nothing: the camera G-buffer
+ * carries each pixel's point's E_sky (target 3) and direct lighting adds
+ * albedo / pi x E_sky (the sky's light is reflected diffusely). Cost: K
+ * rasterizations of the points at SkyMapResolution^2 plus K passes over the
+ * points. A point without a normal counts as facing up; with TwoSided the
+ * normal's sign is ignored.
+ *
+ * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
+ * reads and writes.
+ */
+#ifndef vtkPointGISkyPass_h
+#define vtkPointGISkyPass_h
+
+#include "PointGIRenderingModule.h" // for export macro
+#include "vtkPointGIStagePass.h"
+
+class POINTGIRENDERING_EXPORT vtkPointGISkyPass : public vtkPointGIStagePass
+{
+public:
+  static vtkPointGISkyPass* New();
+  vtkTypeMacro(vtkPointGISkyPass, vtkPointGIStagePass);
+
+  void Render(const vtkRenderState* s) override;
+  const char* GetStageName() const override { return "sky"; }
+
+protected:
+  vtkPointGISkyPass() = default;
+  ~vtkPointGISkyPass() override = default;
+
+private:
+  vtkPointGISkyPass(const vtkPointGISkyPass&) = delete;
+  void operator=(const vtkPointGISkyPass&) = delete;
+};
+
+#endif

@@ -1,0 +1,43 @@
+// PointGI sky stage (vtkPointGISkyPass): one sky direction d, every point.
+//
+// Adds to each point's sky irradiance (pgiSkyIrradiance, Shaders/pointgi_point_buffer.glsl)
+//   w * V * max(0, n . d)
+// w: the direction's weight times the sky's colour (vtkPointGISkyModel), V: the
+// point's visibility along d from the direction's depth map, tested as the sun's
+// shadow (pgiShadowVisibility of Shaders/pointgi_visibility.glsl; the light
+// uniforms are the direction's sun record). A point without a normal counts as
+// facing up (uSkyUp); with uTwoSided the normal's sign is ignored.
+layout(local_size_x = 64) in;
+
+uniform vec3 uSkyDirection; // unit, towards the sky
+uniform vec3 uSkyWeight;    // W/m^2 per unit cosine, RGB
+uniform vec3 uSkyUp;
+uniform int uTwoSided;
+uniform int uCount;
+
+void main()
+{
+  int i = int(gl_GlobalInvocationID.x + gl_GlobalInvocationID.y * gl_NumWorkGroups.x * 64u);
+  if (i >= uCount)
+  {
+    return;
+  }
+  vec3 P = pgiPosRadius[i].xyz;
+  vec3 n = pgiNormalKs[i].xyz;
+  n = dot(n, n) < 0.25 ? uSkyUp : normalize(n);
+  float c = dot(n, uSkyDirection);
+  if (uTwoSided == 1 && c < 0.0)
+  {
+    n = -n;
+    c = -c;
+  }
+  if (c <= 0.0)
+  {
+    return;
+  }
+  float V = PGI_FAULT_SKY_LIT != 0 ? 1.0 : pgiShadowVisibility(P, n); // a planted fault (Rendering/vtkPointGIFaults.h)
+  if (V > 0.0)
+  {
+    pgiSkyIrradiance[i].rgb += uSkyWeight * (c * V);
+  }
+}
