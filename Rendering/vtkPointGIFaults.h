@@ -34,7 +34,8 @@
   X(AZIMUTH, "azimuth", "the sun's azimuth counts anticlockwise from north instead of clockwise") \
   X(SUN_UNITS, "sun-units", "the sun's VPLs carry their texel's flux without the sun's irradiance") \
   X(SKY_LIT, "sky-lit", "every point sees the whole sky (no sky occlusion)")                    \
-  X(SKY_SCALE, "sky-scale", "the sky's weights are normalised to pi x DHI instead of DHI")
+  X(SKY_SCALE, "sky-scale", "the sky's weights are normalised to pi x DHI instead of DHI")   \
+  X(SKY_VPLS, "sky-vpls", "the sky's VPLs of the first set carry no flux")
 
 /// True when POINTGI_FAULT names this fault (read once per process).
 inline bool vtkPointGIFaultActive(const char* name)

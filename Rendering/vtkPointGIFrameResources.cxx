@@ -909,6 +909,22 @@ void vtkPointGIFrameResources::EnsureSkyBuffer(vtkIdType points)
 }
 
 //------------------------------------------------------------------------------
+bool vtkPointGIFrameResources::ReadSkyBuffer(vtkIdType first, vtkIdType count, float* rgba)
+{
+  Internals& im = *this->Impl;
+  if (!im.Sky || first < 0 || count < 0 || first + count > im.SkySize)
+  {
+    return false;
+  }
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.Sky);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(first * 4 * sizeof(float)),
+    static_cast<GLsizeiptr>(count * 4 * sizeof(float)), rgba);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIFrameResources::BindSkyBuffer()
 {
   if (!this->Impl->Sky)

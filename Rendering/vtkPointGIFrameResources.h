@@ -183,6 +183,23 @@ public:
   vtkPointGIPointBuffer* Points = nullptr;
   View Camera;
   GBuffer SkyGBuffer; ///< one sky direction's depth map at a time (vtkPointGISkyPass)
+  /**
+   * The sky's light as a source of the first VPL set (vtkPointGISkyPass fills
+   * it, vtkPointGIVPLSeedingPass draws from it): the candidate points (the
+   * light-side subset), the cumulative sampling weight lum(E_sky) a
+   * reflectivity over them, the luminance flux [W] the sky delivers to the
+   * points (sum of lum(E_sky) a), and its share of the last seeded set.
+   */
+  struct SkyEmitterSet
+  {
+    std::vector<vtkIdType> Ids;
+    std::vector<double> CDF;
+    double Flux = 0.0;
+    int Stride = 1;
+    double SeededFlux = 0.0; ///< luminance flux the sky's VPLs of the last first set carry
+    int SeededVPLs = 0;
+  };
+  SkyEmitterSet SkyEmitters;
   Light LightSource; ///< the frame's light (vtkPointGILightRecord: a spot or the sun)
   /// The frame's settings, read-only for the stages (the root pass fills them).
   const Settings& GetFrame() const { return this->Frame; }
@@ -273,6 +290,8 @@ public:
    */
   void EnsureSkyBuffer(vtkIdType points);
   void BindSkyBuffer();
+  /// Read `count` vec4 of the sky buffer from element `first` (false when it is smaller).
+  bool ReadSkyBuffer(vtkIdType first, vtkIdType count, float* rgba);
   //@}
 
   /**

@@ -977,7 +977,8 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   // the sky's settings and its sampled directions stand.
   {
     std::vector<double> skyKey = { static_cast<double>(im.Points->GetNumberOfBuilds()),
-      f.Sky ? 1.0 : 0.0, static_cast<double>(f.LightGBufferStride), f.ShadowBias };
+      f.Sky ? 1.0 : 0.0, static_cast<double>(f.LightGBufferStride), f.ShadowBias,
+      static_cast<double>(f.LightSideStride) };
     this->AppendSettings(skyKey, PGI_SKY);
     skyKey.insert(skyKey.end(), origin, origin + 3);
     for (const vtkPointGISkyModel::Sample& k : f.SkySamples)
@@ -1033,6 +1034,7 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
       static_cast<double>(f.LightGBufferStride) });
   signature.insert(signature.end(), origin, origin + 3);
   r->LightSource.AppendKey(signature); // the light's type, view and intensity
+  signature.push_back(static_cast<double>(im.SkyVersion)); // the sky's VPL sources
   const bool replay = this->CacheLightStages && im.CacheValid && signature == im.CacheSignature;
   this->LastFrameReusedLight = replay;
 
@@ -1135,7 +1137,9 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
       const bool chain = this->PreviousVPLOnly;
       im.VPLSeeding->Render(s);
       this->LastBounceFlux.push_back(NewestFlux(r));
-      im.Redistribution->BeginFrame(this->LastBounceFlux.front());
+      // The area calibration compares the light's own flux (the sky's VPLs left out).
+      im.Redistribution->BeginFrame(
+        std::max(0.0, this->LastBounceFlux.front() - r->SkyEmitters.SeededFlux));
       int k = 1;
       bool shadedLast = false;
       for (;;)

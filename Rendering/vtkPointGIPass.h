@@ -215,8 +215,10 @@ public:
    * visibility along SkySamples directions (default 64, [8, 1024]), each an
    * orthographic depth map of SkyMapResolution^2 texels (default 256),
    * computed once per change of the points or the sky (vtkPointGISkyPass), so
-   * camera moves cost nothing. Its light is reflected diffusely; it does not
-   * yet pass into the indirect bounces.
+   * camera moves cost nothing. Its light is reflected diffusely, and passes
+   * into the bounces: the first VPL set draws part of its VPLs from the
+   * sky-lit points, the budget split between the sun and the sky by the flux
+   * each delivers.
    */
   virtual void SetSkyIrradiance(double value); ///< W/m^2; negative and non-finite refused
   vtkGetMacro(SkyIrradiance, double);

@@ -1129,6 +1129,12 @@ void vtkPointGIPointBuffer::Bind()
 }
 
 //------------------------------------------------------------------------------
+unsigned int vtkPointGIPointBuffer::GetBufferObject(int which) const
+{
+  return (which >= 0 && which < 5) ? this->Impl->Buffers[which] : 0u;
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIPointBuffer::ReleaseGraphicsResources(vtkWindow* win)
 {
   Internals& im = *this->Impl;

@@ -149,6 +149,9 @@ public:
    */
   void Bind();
 
+  /// The OpenGL buffer object of SSBO `which` (0-3 as in Bind, 4 the clip planes); 0 before Upload.
+  unsigned int GetBufferObject(int which) const;
+
   //@{
   /**
    * Edge clip planes (see the class documentation). UpdateClipPlanes computes

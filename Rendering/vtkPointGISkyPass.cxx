@@ -2,6 +2,7 @@
 
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
+#include "vtkPointGIFormulas.h"
 #include "vtkPointGIFrameResources.h"
 #include "vtkPointGIPointBuffer.h"
 #include "vtkTextureObject.h"
@@ -10,8 +11,67 @@
 #include "pointgi_sky_cs.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 vtkStandardNewMacro(vtkPointGISkyPass);
+
+//------------------------------------------------------------------------------
+void vtkPointGISkyPass::BuildEmitters()
+{
+  // The sky's light as VPL sources: every point of the light-side subset with
+  // weight lum(E_sky) a reflectivity (vtkPointGIVPLSeedingPass draws from it).
+  vtkPointGIFrameResources* r = this->Resources;
+  vtkPointGIFrameResources::SkyEmitterSet& em = r->SkyEmitters;
+  em = vtkPointGIFrameResources::SkyEmitterSet();
+  const vtkIdType count = r->Points ? r->Points->GetNumberOfPoints() : 0;
+  const unsigned int areaBuffer = r->Points ? r->Points->GetBufferObject(3) : 0;
+  const unsigned int normalBuffer = r->Points ? r->Points->GetBufferObject(1) : 0;
+  const unsigned int materialBuffer = r->Points ? r->Points->GetBufferObject(2) : 0;
+  if (count <= 0 || !areaBuffer || !normalBuffer || !materialBuffer)
+  {
+    return;
+  }
+  std::vector<float> sky(static_cast<size_t>(count) * 4), area(static_cast<size_t>(count));
+  std::vector<float> nk(static_cast<size_t>(count) * 4), mat(static_cast<size_t>(count) * 4);
+  if (!r->ReadSkyBuffer(0, count, sky.data()))
+  {
+    return;
+  }
+  auto read = [](unsigned int buffer, size_t bytes, void* out) {
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
+    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(bytes), out);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  };
+  read(areaBuffer, area.size() * sizeof(float), area.data());
+  read(normalBuffer, nk.size() * sizeof(float), nk.data());
+  read(materialBuffer, mat.size() * sizeof(float), mat.data());
+  const int stride = std::max(1, r->GetFrame().LightSideStride);
+  em.Stride = stride;
+  double total = 0.0;
+  for (vtkIdType i = 0; i < count; i += stride)
+  {
+    const float* e = &sky[4 * static_cast<size_t>(i)];
+    const double lum = 0.2126 * e[0] + 0.7152 * e[1] + 0.0722 * e[2];
+    const double a = static_cast<double>(area[static_cast<size_t>(i)]) * stride;
+    if (!(lum > 0.0) || !(a > 0.0) || !std::isfinite(lum * a))
+    {
+      continue;
+    }
+    const float* m = &mat[4 * static_cast<size_t>(i)];
+    const float w4 = nk[4 * static_cast<size_t>(i) + 3];
+    const float ks = w4 >= 1.5f ? w4 - 2.0f : w4; // pgiSpecularAlbedo
+    const double reflectivity = pointgi::pgiReflectivity(glm::vec3(m[0], m[1], m[2]), ks, m[3]);
+    if (!(reflectivity > 0.0))
+    {
+      continue;
+    }
+    em.Flux += lum * a;
+    total += lum * a * reflectivity;
+    em.Ids.push_back(i);
+    em.CDF.push_back(total);
+  }
+}
 
 //------------------------------------------------------------------------------
 void vtkPointGISkyPass::Render(const vtkRenderState*)
@@ -85,5 +145,6 @@ void vtkPointGISkyPass::Render(const vtkRenderState*)
     map->Deactivate();
   }
   r->StageRuns["sky-directions"] += static_cast<int>(f.SkySamples.size());
+  this->BuildEmitters();
   r->EndStage(this->GetStageName());
 }

@@ -19,7 +19,12 @@
  * It runs once per change of the points or the sky (vtkPointGIPass keeps it
  * while its key stands), so camera moves cost nothing: the camera G-buffer
  * carries each pixel's point's E_sky (target 3) and direct lighting adds
- * albedo / pi x E_sky (the sky's light is reflected diffusely). Cost: K
+ * albedo / pi x E_sky (the sky's light is reflected diffusely). The sky-lit
+ * points also become light sources of the bounces: the first VPL set draws
+ * part of its VPLs from them, in proportion to lum(E_sky) x area x
+ * reflectivity (vtkPointGIFrameResources::SkyEmitters, drawn by
+ * vtkPointGIVPLSeedingPass), the budget split between the sun and the sky by
+ * their flux on the points. Cost: K
  * rasterizations of the points at SkyMapResolution^2 plus K passes over the
  * points. A point without a normal counts as facing up; with TwoSided the
  * normal's sign is ignored.
@@ -44,6 +49,8 @@ public:
 
 protected:
   vtkPointGISkyPass() = default;
+  /// The sky's emitters for the first VPL set (vtkPointGIFrameResources::SkyEmitters).
+  void BuildEmitters();
   ~vtkPointGISkyPass() override = default;
 
 private:

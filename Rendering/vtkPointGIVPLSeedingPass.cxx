@@ -1,9 +1,12 @@
 #include "vtkPointGIVPLSeedingPass.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkPointGIFaults.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkPointGIFormulas.h"
 #include "vtkPointGIFrameResources.h"
+#include "vtkPointGIPointBuffer.h"
 #include "vtkPointGIStageState.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -13,7 +16,137 @@
 #include "pointgi_vpl_outputs.h"
 #include "pointgi_vpl_seed_fs.h"
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 vtkStandardNewMacro(vtkPointGIVPLSeedingPass);
+
+namespace
+{
+// The flux [W, luminance] the light delivers to the surfaces its light G-buffer
+// sees: lum(I) x the sum of the flux weights g (importance target, g; its top
+// mip level is their mean).
+double LightFlux(vtkPointGIFrameResources* r, int levels)
+{
+  vtkTextureObject* imp = r->LightGBuffer.Importance;
+  if (!imp)
+  {
+    return 0.0;
+  }
+  float top[4] = { 0, 0, 0, 0 };
+  // Direct state access: binding it would take over the active texture unit,
+  // which holds one of the seeding shader's inputs.
+  glGetTextureImage(imp->GetHandle(), levels, GL_RGBA, GL_FLOAT, sizeof(top), top);
+  const float* I = r->LightSource.Intensity;
+  const double lum = 0.2126 * I[0] + 0.7152 * I[1] + 0.0722 * I[2];
+  const double texels = static_cast<double>(r->LightGBuffer.Size[0]) * r->LightGBuffer.Size[1];
+  const double g = std::isfinite(top[1]) ? top[1] : 0.0;
+  return lum * g * texels;
+}
+
+// The sky's VPLs: `count` points drawn from the sky's emitters in proportion to
+// their weight (stratified: u_j = (j + 1/2) / count on the cumulative weight),
+// each carrying E_sky a / (count p) (the incident flux, as the light's VPLs),
+// written at texels first .. first + count - 1 of the VPL set. Incident
+// direction: up (the sky's light is spread over the hemisphere; a glossy VPL
+// reflects it as if it came from the zenith).
+double WriteSkyVPLs(vtkPointGIFrameResources* r, int first, int count)
+{
+  const vtkPointGIFrameResources::SkyEmitterSet& em = r->SkyEmitters;
+  if (count <= 0 || em.CDF.empty() || !(em.CDF.back() > 0.0))
+  {
+    return 0.0;
+  }
+  const double total = em.CDF.back();
+  const unsigned int buffers[3] = { r->Points->GetBufferObject(0), r->Points->GetBufferObject(1),
+    r->Points->GetBufferObject(2) };
+  const auto& samples = r->GetFrame().SkySamples;
+  float up[3] = { 0.0f, 0.0f, 1.0f };
+  if (!samples.empty())
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      up[i] = static_cast<float>(samples.front().Direction[i]); // the sample nearest the zenith
+    }
+  }
+  std::vector<float> t[vtkPointGIFrameResources::NumberOfVPLTextures];
+  for (auto& v : t)
+  {
+    v.assign(static_cast<size_t>(count) * 4, 0.0f);
+  }
+  double seeded = 0.0;
+  for (int j = 0; j < count; ++j)
+  {
+    const double u = (j + 0.5) / count * total;
+    const size_t k = std::min(em.CDF.size() - 1,
+      static_cast<size_t>(std::lower_bound(em.CDF.begin(), em.CDF.end(), u) - em.CDF.begin()));
+    const double w = em.CDF[k] - (k > 0 ? em.CDF[k - 1] : 0.0);
+    const vtkIdType id = em.Ids[k];
+    float pr[4], nk[4], am[4], sky[4];
+    for (int b = 0; b < 3; ++b)
+    {
+      float* dst = b == 0 ? pr : (b == 1 ? nk : am);
+      glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffers[b]);
+      glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(id * 4 * sizeof(float)),
+        4 * sizeof(float), dst);
+    }
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    if (!r->ReadSkyBuffer(id, 1, sky) || !(w > 0.0))
+    {
+      continue;
+    }
+    const double p = w / total;
+    const float ks = nk[3] >= 1.5f ? nk[3] - 2.0f : nk[3];
+    float n[3] = { nk[0], nk[1], nk[2] };
+    const float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (int i = 0; i < 3; ++i)
+    {
+      n[i] = len > 0.5f ? n[i] / len : up[i];
+    }
+    // The point's area: the emitter weight is lum(E) a reflectivity; flux = E a / (count p).
+    const double lum = 0.2126 * sky[0] + 0.7152 * sky[1] + 0.0722 * sky[2];
+    const double reflectivity =
+      pointgi::pgiReflectivity(glm::vec3(am[0], am[1], am[2]), ks, am[3]);
+    const double a = (lum > 0.0 && reflectivity > 0.0) ? w / (lum * reflectivity) : 0.0;
+    // A planted fault (vtkPointGIFaults.h) leaves the sky's light out of the bounces.
+    const double scale = vtkPointGIFaultActive("sky-vpls") ? 0.0 : a / (count * p);
+    float* o[vtkPointGIFrameResources::NumberOfVPLTextures];
+    for (int q = 0; q < vtkPointGIFrameResources::NumberOfVPLTextures; ++q)
+    {
+      o[q] = &t[q][4 * static_cast<size_t>(j)];
+    }
+    const float flux[3] = { static_cast<float>(sky[0] * scale), static_cast<float>(sky[1] * scale),
+      static_cast<float>(sky[2] * scale) };
+    const float fluxLum = 0.2126f * flux[0] + 0.7152f * flux[1] + 0.0722f * flux[2];
+    for (int i = 0; i < 3; ++i)
+    {
+      o[0][i] = pr[i];
+      o[1][i] = n[i];
+      o[2][i] = am[i];
+      o[3][i] = flux[i];
+      o[4][i] = up[i];
+      o[5][i] = 0.0f;
+      o[6][i] = up[i];
+    }
+    o[0][3] = 1.0f;
+    o[1][3] = ks;
+    o[2][3] = am[3];
+    o[3][3] = static_cast<float>(p);
+    o[4][3] = 0.0f;
+    o[5][3] = fluxLum; // the newest order of reflection: all of it
+    o[6][3] = 0.0f;
+    seeded += fluxLum;
+  }
+  for (int q = 0; q < vtkPointGIFrameResources::NumberOfVPLTextures; ++q)
+  {
+    // Direct state access: no texture unit changes hands.
+    glTextureSubImage2D(
+      r->VPLs.Textures[q]->GetHandle(), 0, first, 0, count, 1, GL_RGBA, GL_FLOAT, t[q].data());
+  }
+  return seeded;
+}
+}
 
 //------------------------------------------------------------------------------
 void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
@@ -45,10 +178,26 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
     p->SetUniformi("uLightAlbedo", light.Albedo->GetTextureUnit());
     p->SetUniformi("uLightNormal", light.Normal->GetTextureUnit());
     p->SetUniformi("uLightPosition", light.Position->GetTextureUnit());
+    // The budget split between the light and the sky by the flux each delivers
+    // to the surfaces (paper, 7: several lights): the light's VPLs at texels
+    // 0 .. nLight - 1, the sky's after them.
+    const double skyFlux = r->GetFrame().Sky ? r->SkyEmitters.Flux : 0.0;
+    const double lightFlux = skyFlux > 0.0 ? LightFlux(r, levels) : 1.0;
+    int nSky = skyFlux > 0.0
+      ? static_cast<int>(std::lround(n * skyFlux / std::max(skyFlux + lightFlux, 1e-300)))
+      : 0;
+    if (lightFlux > 0.0 && nSky >= n && n > 1)
+    {
+      nSky = n - 1; // the light keeps one VPL when it delivers anything
+    }
+    nSky = std::max(0, std::min(n, nSky));
+    const int nLight = n - nSky;
     p->SetUniformi("uLevels", levels);
-    p->SetUniformi("uNumberOfVPLs", n);
+    p->SetUniformi("uNumberOfVPLs", nLight);
     r->LightSource.SetUniforms(p);
-    r->DrawFullScreen();
+    r->DrawFullScreen(); // texels nLight .. n - 1 come out empty: the sky's overwrite them
+    r->SkyEmitters.SeededVPLs = nSky;
+    r->SkyEmitters.SeededFlux = WriteSkyVPLs(r, nLight, nSky);
     r->VertexFetchBarrier(); // the ISM stage reads the VPLs in its vertex shader
     light.Position->Deactivate();
     light.Normal->Deactivate();

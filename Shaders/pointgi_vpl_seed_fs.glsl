@@ -25,13 +25,18 @@ uniform sampler2D uLightAlbedo;
 uniform sampler2D uLightNormal;
 uniform sampler2D uLightPosition;
 uniform int uLevels;            // log2(resolution)
-uniform int uNumberOfVPLs;
+uniform int uNumberOfVPLs;      // the light's share of the set (the sky's VPLs follow)
 
 // Outputs and pgiNoVPL(): Shaders/pointgi_vpl_outputs.glsl (prepended by the stage).
 
 void main()
 {
   int j = int(gl_FragCoord.x);
+  if (j >= uNumberOfVPLs)
+  {
+    pgiNoVPL(); // the sky's VPLs (vtkPointGIVPLSeedingPass) or none
+    return;
+  }
   vec2 u = pgiHalton2D(j + 1);
   ivec2 t = ivec2(0);
   for (int level = uLevels - 1; level >= 0; --level)

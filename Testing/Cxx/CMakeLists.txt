@@ -10,6 +10,7 @@ set(plain_tests
   TestPointGIAnalyticPlane
   TestPointGISunPlane
   TestPointGISky
+  TestPointGILightLinearity
   TestPointGIFormulas
   TestPointGISphereFurnace
   TestPointGIFurnaceBounces

@@ -14,8 +14,13 @@
 #include <algorithm>
 #include <cmath>
 #include <vector>
+#include "vtkCellArray.h"
+#include "vtkFloatArray.h"
+#include "vtkPointData.h"
 #include "vtkPointGIPass.h"
 #include "vtkPointGISceneSource.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 
 /// Relative RMSE of image a against image b (sum of squared differences over
 /// sum of squares of b); 1e30 when the sizes differ or b is empty.
@@ -163,5 +168,54 @@ inline PointGISceneView PointGIMakeSceneView(int scene, int points, int width, i
   v.Window->AddRenderer(v.Renderer);
   return v;
 }
+
+// A trench along z, open at its ends and top: floor y = 0, |x| <= w/2, and walls
+// x = +-w/2, 0 <= y <= h, normals inwards; points on a grid of `spacing`, each
+// with Normals and a linear float "albedo" rho (the sky and linearity tests).
+inline vtkSmartPointer<vtkPolyData> PointGITestTrench(
+  double w, double h, double length, double spacing, double rho)
+{
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  vtkNew<vtkFloatArray> albedo;
+  albedo->SetName("albedo");
+  albedo->SetNumberOfComponents(3);
+  auto add = [&](double x, double y, double z, double nx, double ny, double nz) {
+    pts->InsertNextPoint(x, y, z);
+    normals->InsertNextTuple3(nx, ny, nz);
+    albedo->InsertNextTuple3(rho, rho, rho);
+  };
+  const int nz = static_cast<int>(length / spacing);
+  const int nx = static_cast<int>(w / spacing);
+  const int ny = static_cast<int>(h / spacing);
+  for (int k = 0; k < nz; ++k)
+  {
+    const double z = -0.5 * length + (k + 0.5) * spacing;
+    for (int i = 0; i < nx; ++i)
+    {
+      add(-0.5 * w + (i + 0.5) * spacing, 0.0, z, 0, 1, 0);
+    }
+    for (int j = 0; j < ny; ++j)
+    {
+      const double y = (j + 0.5) * spacing;
+      add(-0.5 * w, y, z, 1, 0, 0);
+      add(0.5 * w, y, z, -1, 0, 0);
+    }
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->GetPointData()->SetNormals(normals);
+  pd->GetPointData()->AddArray(albedo);
+  vtkNew<vtkCellArray> verts;
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+  {
+    verts->InsertNextCell(1, &i);
+  }
+  pd->SetVerts(verts);
+  return pd;
+}
+
 
 #endif

@@ -16,8 +16,20 @@
 //     on the centre strip (|x| < 0.05, |z| < 3). 128 sky samples.
 // (c) The cache: a second frame with only the camera moved runs no sky stage
 //     ("sky" stage runs stay 1) and gives the same floor radiance.
+// (d) The sky's light bounces: with one bounce the trench floor's centre line
+//     also receives the sky light the walls reflect once. For the infinite
+//     trench (2D view factors, Hottel's crossed strings): a wall point at
+//     height y sees the sky fraction F_w(y) = (1 - sin(atan((h - y) / w))) / 2,
+//     so its radiance is rho / pi DHI F_w(y); the floor's centre sees the wall
+//     strip dy through d(sin phi) / 2, sin phi = (w/2) / sqrt((w/2)^2 + y^2),
+//     so both walls add
+//         L1 = rho / pi * 2 * int_0^h (rho DHI F_w(y)) (1/2) |d sin phi / dy| dy
+//     (integrated numerically here). The centre strip's L must be
+//     L0 + L1 within 8% (VPL noise and the trench's finite length), and L1
+//     must be at least half of what it should be (the sky's VPLs exist).
 //
 // Measured (llvmpipe): see the printed lines.
+#include "PointGITestUtilities.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -44,51 +56,6 @@ namespace
 const double Pi = 3.14159265358979323846;
 const double DHI = 2.0;
 const double Rho = 0.5;
-
-// A trench along z: floor y = 0, |x| <= w/2; walls x = +-w/2, 0 <= y <= h, normals inwards.
-vtkSmartPointer<vtkPolyData> Trench(double w, double h, double length, double spacing)
-{
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  vtkNew<vtkFloatArray> albedo;
-  albedo->SetName("albedo");
-  albedo->SetNumberOfComponents(3);
-  auto add = [&](double x, double y, double z, double nx, double ny, double nz) {
-    pts->InsertNextPoint(x, y, z);
-    normals->InsertNextTuple3(nx, ny, nz);
-    albedo->InsertNextTuple3(Rho, Rho, Rho);
-  };
-  const int nz = static_cast<int>(length / spacing);
-  const int nx = static_cast<int>(w / spacing);
-  const int ny = static_cast<int>(h / spacing);
-  for (int k = 0; k < nz; ++k)
-  {
-    const double z = -0.5 * length + (k + 0.5) * spacing;
-    for (int i = 0; i < nx; ++i)
-    {
-      add(-0.5 * w + (i + 0.5) * spacing, 0.0, z, 0, 1, 0);
-    }
-    for (int j = 0; j < ny; ++j)
-    {
-      const double y = (j + 0.5) * spacing;
-      add(-0.5 * w, y, z, 1, 0, 0);
-      add(0.5 * w, y, z, -1, 0, 0);
-    }
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(pts);
-  pd->GetPointData()->SetNormals(normals);
-  pd->GetPointData()->AddArray(albedo);
-  vtkNew<vtkCellArray> verts;
-  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
-  {
-    verts->InsertNextCell(1, &i);
-  }
-  pd->SetVerts(verts);
-  return pd;
-}
 
 struct Shot
 {
@@ -230,7 +197,7 @@ int TestPointGISky(int, char*[])
   }
   {
     // (b) the trench, and (c) the cache on a camera move.
-    vtkSmartPointer<vtkPolyData> trench = Trench(1.0, 1.0, 20.0, 0.05);
+    vtkSmartPointer<vtkPolyData> trench = PointGITestTrench(1.0, 1.0, 20.0, 0.05, Rho);
     Rig rig(trench, nullptr, 128);
     const double eye[3] = { 0.0, 5.0, 0.001 };
     const Shot s = rig.Render(eye, 0.05, 3.0);
@@ -243,6 +210,32 @@ int TestPointGISky(int, char*[])
     std::printf("camera move: sky stage runs %ld then %ld (expected 1 and 1)%s\n", s.SkyRuns,
       m.SkyRuns, cached ? "" : "  <- FAIL");
     ok = Report("trench after the camera move", m, Rho / Pi * DHI * F, 0.05, 50) && cached && ok;
+  }
+  {
+    // (d) one bounce of the sky's light in the trench.
+    vtkSmartPointer<vtkPolyData> trench = PointGITestTrench(1.0, 1.0, 20.0, 0.05, Rho);
+    Rig rig(trench, nullptr, 128);
+    rig.GI->SetBounces(1);
+    rig.GI->SetNumberOfVPLs(256);
+    const double eye[3] = { 0.0, 5.0, 0.001 };
+    const Shot s = rig.Render(eye, 0.05, 3.0);
+    const double w = 1.0, h = 1.0;
+    const double L0 = Rho / Pi * DHI * std::sin(std::atan(w / (2.0 * h)));
+    double L1 = 0.0;
+    const int steps = 20000;
+    for (int k = 0; k < steps; ++k)
+    {
+      const double y0 = h * k / steps, y1 = h * (k + 1) / steps, y = 0.5 * (y0 + y1);
+      const double Fw = 0.5 * (1.0 - std::sin(std::atan((h - y) / w)));
+      const double s0 = 0.5 * w / std::sqrt(0.25 * w * w + y0 * y0);
+      const double s1 = 0.5 * w / std::sqrt(0.25 * w * w + y1 * y1);
+      L1 += Rho / Pi * 2.0 * (Rho * DHI * Fw) * 0.5 * std::fabs(s0 - s1);
+    }
+    ok = Report("trench floor centre line with one bounce (L0 + L1)", s, L0 + L1, 0.08, 50) && ok;
+    const bool bounced = s.Valid && s.Mean - L0 >= 0.5 * L1;
+    std::printf("the sky's light bounced: L - L0 = %.5f, L1 = %.5f (at least half)%s\n", s.Mean - L0,
+      L1, bounced ? "" : "  <- FAIL");
+    ok = ok && bounced;
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

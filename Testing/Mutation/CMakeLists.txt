@@ -102,6 +102,8 @@ pointgi_mutation(NAME fault-sky-lit.Sky FAULT sky-lit SKIP "${_no_faults}"
   REGEX "trench floor.*FAIL" COMMAND ${_cxx} TestPointGISky)
 pointgi_mutation(NAME fault-sky-scale.Sky FAULT sky-scale SKIP "${_no_faults}"
   REGEX "open plane.*FAIL" COMMAND ${_cxx} TestPointGISky)
+pointgi_mutation(NAME fault-sky-vpls.Sky FAULT sky-vpls SKIP "${_no_faults}"
+  REGEX "the sky's light bounced.*FAIL" COMMAND ${_cxx} TestPointGISky)
 
 # The ParaView test's and the LiDAR render's baselines planted wrong, and the exposure
 # applied twice (the ParaView test sets GIExposure 1.5).
