@@ -78,7 +78,8 @@ Input
                              whatever cells they have. Normals: the active normals
                              or an array named Normals.
   --scene NAME               built-in scene: cornell | sphere | plane |
-                             cornell-glossy (the tall box glossy: Phong lobe)
+                             cornell-glossy (the tall box glossy: Phong lobe) |
+                             street (ground and two buildings: the outdoor case)
   --points N                 points of the built-in scene (default 100000)
   --seed S                   sampling seed of the built-in scene (default 1)
 

@@ -21,7 +21,7 @@ Prints (or writes with --out) the analytic description of a built-in scene as
 JSON: rectangles (origin, edge vectors u, v, normal, albedo), spheres (centre,
 radius, inward, albedo), the spot light and the camera.
 
-  --scene NAME               cornell | sphere | plane | cornell-glossy (default cornell)
+  --scene NAME               cornell | sphere | plane | cornell-glossy | street (default cornell)
   --no-occluder              plane: without the occluder square
   --width W  --height H      image size to record with the camera
   --out FILE.json            write to FILE instead of stdout

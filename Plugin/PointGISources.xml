@@ -8,7 +8,8 @@
         Each point has Normals and a linear float RGB array named albedo. Cornell: a closed
         2 x 2 x 3 m room with a red left wall, a green right wall, white elsewhere (albedo
         0.7) and two boxes. Sphere: a closed unit sphere with inward normals (albedo 0.5).
-        Plane: a 4 x 4 m floor with an occluder square. Cornell Glossy: the Cornell room with
+        Plane: a 4 x 4 m floor with an occluder square. Street: open ground and two
+        buildings, the outdoor case for the sun and the sky. Cornell Glossy: the Cornell room with
         a glossy tall box (diffuse 0.3 plus a normalized Phong lobe, ks 0.5, shininess 30,
         as point arrays specular and shininess). Show it with the "Point Cloud GI"
         representation.
@@ -19,6 +20,7 @@
           <Entry value="1" text="Sphere"/>
           <Entry value="2" text="Plane"/>
           <Entry value="3" text="Cornell Glossy"/>
+          <Entry value="4" text="Street"/>
         </EnumerationDomain>
         <Documentation>Which scene to sample.</Documentation>
       </IntVectorProperty>

@@ -120,6 +120,18 @@ void AddBox(std::vector<Rect>& rects, double cx, double cz, double sx, double sy
 std::vector<Rect> BuildRects(int scene, bool occluder)
 {
   std::vector<Rect> rects;
+  if (scene == vtkPointGISceneSource::STREET)
+  {
+    // Open ground and two buildings with a street between them (the outdoor case: sun and sky).
+    const double ground[3] = { 0.5, 0.5, 0.5 };
+    const double brick[3] = { 0.7, 0.35, 0.25 };
+    const double moss[3] = { 0.3, 0.6, 0.35 };
+    const double o[3] = { -4, 0, -4 }, u[3] = { 8, 0, 0 }, v[3] = { 0, 0, 8 }, n[3] = { 0, 1, 0 };
+    rects.push_back(MakeRect(o, u, v, n, ground));
+    AddBox(rects, -1.2, 0.0, 1.2, 1.6, 3.0, 0.0, brick);
+    AddBox(rects, 1.0, 0.3, 1.0, 1.0, 2.0, 0.0, moss);
+    return rects;
+  }
   if (scene == vtkPointGISceneSource::PLANE)
   {
     const double pa = vtkPointGISceneSource::PlaneAlbedo;
@@ -198,6 +210,8 @@ const char* vtkPointGISceneSource::GetSceneName(int scene)
       return "plane";
     case CORNELL_GLOSSY:
       return "cornell-glossy";
+    case STREET:
+      return "street";
     default:
       return "unknown";
   }
@@ -206,13 +220,13 @@ const char* vtkPointGISceneSource::GetSceneName(int scene)
 //------------------------------------------------------------------------------
 const char* vtkPointGISceneSource::GetSceneNames()
 {
-  return "cornell, sphere, plane, cornell-glossy";
+  return "cornell, sphere, plane, cornell-glossy, street";
 }
 
 //------------------------------------------------------------------------------
 bool vtkPointGISceneSource::SetSceneByName(const char* name)
 {
-  for (int s = CORNELL; s <= CORNELL_GLOSSY; ++s)
+  for (int s = CORNELL; s <= STREET; ++s)
   {
     if (name && std::string(name) == GetSceneName(s))
     {
@@ -240,6 +254,15 @@ void vtkPointGISceneSource::GetDefaultCamera(
       focalPoint[1] = -0.6;
       focalPoint[2] = -0.6;
       viewAngle = 70;
+      break;
+    case STREET:
+      position[0] = 0.2;
+      position[1] = 1.5;
+      position[2] = 4.2;
+      focalPoint[0] = -0.1;
+      focalPoint[1] = 0.4;
+      focalPoint[2] = 0;
+      viewAngle = 50;
       break;
     case PLANE:
       position[0] = 0;
@@ -276,6 +299,13 @@ void vtkPointGISceneSource::GetDefaultLight(double position[3], double focalPoin
       cutoffDeg = 30;
       beamDeg = 20;
       intensity = 1;
+      break;
+    case STREET:
+      position[1] = 6;
+      focalPoint[1] = 0;
+      cutoffDeg = 45;
+      beamDeg = 35;
+      intensity = 100;
       break;
     case PLANE:
       position[1] = 2;

@@ -34,6 +34,12 @@
  *   at (0, 2, 0) aiming down, cutoff 40, beam 25 degrees, 5 W/sr. Camera at
  *   (0, 6, 0.001) looking down at the origin, view angle 45 degrees. The
  *   analytic test case.
+ * - STREET: the outdoor case (for the sun and the sky): an 8 x 8 ground (y = 0,
+ *   albedo 0.5) and two buildings (five faces each, outward normals) with a
+ *   street between them: 1.2 x 1.6 x 3.0 m at x = -1.2 (brick, 0.7 0.35 0.25)
+ *   and 1.0 x 1.0 x 2.0 m at (1.0, 0.3) (moss, 0.3 0.6 0.35). Camera down the
+ *   street from (0.2, 1.5, 4.2); its spot (for the CLI's default light) 6 above
+ *   the origin aiming down, cutoff 45, beam 35 degrees, 100 W/sr.
  */
 #ifndef vtkPointGISceneSource_h
 #define vtkPointGISceneSource_h
@@ -55,14 +61,15 @@ public:
     CORNELL = 0,
     SPHERE = 1,
     PLANE = 2,
-    CORNELL_GLOSSY = 3
+    CORNELL_GLOSSY = 3,
+    STREET = 4
   };
 
   //@{
   /// Which scene. Default CORNELL.
-  vtkSetClampMacro(Scene, int, CORNELL, CORNELL_GLOSSY);
+  vtkSetClampMacro(Scene, int, CORNELL, STREET);
   vtkGetMacro(Scene, int);
-  /// Scene by name ("cornell", "sphere", "plane", "cornell-glossy"); false if unknown.
+  /// Scene by name ("cornell", "sphere", "plane", "cornell-glossy", "street"); false if unknown.
   bool SetSceneByName(const char* name);
   static const char* GetSceneName(int scene);
   //@}
@@ -103,7 +110,7 @@ public:
   static constexpr double GlossyDiffuse = 0.3;
   static constexpr double GlossySpecular = 0.5;
   static constexpr double GlossyShininess = 30.0;
-  /// Names of the built-in scenes, "cornell, sphere, plane, cornell-glossy" (for messages).
+  /// Names of the built-in scenes, "cornell, sphere, plane, cornell-glossy, street" (for messages).
   static const char* GetSceneNames();
 
   //@{

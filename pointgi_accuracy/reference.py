@@ -121,6 +121,11 @@ def scene_dict(desc, width, height, spp=16, seed=0, max_depth=2, albedo_override
         d["sphere_%03d" % i] = {"type": "sphere", "center": [float(x) for x in s["center"]],
                                 "radius": float(s["radius"]), "flip_normals": bool(s.get("inward", False)),
                                 "bsdf": bsdf(s)}
+    if desc.get("lights") is not None:
+        # The sun and the sky (scn.outdoor_lights) instead of the scene's spot.
+        for i, l in enumerate(desc["lights"]):
+            d["light_%02d" % i] = _emitter(l)
+        return d
     lp = np.array(light["position"], float)
     lf = np.array(light["focal_point"], float)
     color = np.array(light.get("color", [1, 1, 1]), float) * light["intensity"]
@@ -130,6 +135,37 @@ def scene_dict(desc, width, height, spp=16, seed=0, max_depth=2, albedo_override
                  "intensity": {"type": "rgb", "value": color.tolist()},
                  "cutoff_angle": float(light["cutoff_angle"]), "beam_width": beam}
     return d
+
+
+def _emitter(l):
+    """A Mitsuba emitter of an outdoor light (scn.outdoor_lights): the sun as `directional`
+    (irradiance = DNI x colour, travelling along -towards), the uniform sky as an `envmap` of
+    radiance DHI / pi x colour above the horizon and 0 below it, in a frame whose up is the
+    light's "up" (Mitsuba's envmap is +Y up)."""
+    mi = mitsuba()
+    T = mi.ScalarTransform4f
+    if l["type"] == "sun":
+        t = np.asarray(l["towards"], float)
+        t = t / np.linalg.norm(t)
+        return {"type": "directional", "direction": (-t).tolist(),
+                "irradiance": {"type": "rgb", "value": (float(l["dni"]) * np.asarray(l["color"], float)).tolist()}}
+    if l["type"] == "sky":
+        if l.get("model", "uniform") != "uniform":
+            raise ValueError("the reference's sky is uniform")
+        h, w = 256, 512
+        img = np.zeros((h, w, 3), np.float32)
+        img[: h // 2] = (float(l["dhi"]) / math.pi) * np.asarray(l["color"], np.float32)
+        up = np.asarray(l.get("up", [0, 1, 0]), float)
+        up = up / np.linalg.norm(up)
+        # A frame taking +Y to up.
+        a = np.array([1.0, 0.0, 0.0]) if abs(up[0]) < 0.9 else np.array([0.0, 0.0, 1.0])
+        x = np.cross(up, a)
+        x /= np.linalg.norm(x)
+        z = np.cross(x, up)
+        m = np.eye(4)
+        m[:3, 0], m[:3, 1], m[:3, 2] = x, up, z
+        return {"type": "envmap", "bitmap": mi.Bitmap(img), "to_world": T(m.tolist())}
+    raise ValueError("unknown light type %r" % l["type"])
 
 
 def _render(desc, width, height, spp, seed, max_depth, return_spp=False):

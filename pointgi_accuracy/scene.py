@@ -14,7 +14,7 @@ import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # The built-in scenes (vtkPointGISceneSource::GetSceneName).
-SCENES = ["cornell", "sphere", "plane", "cornell-glossy"]
+SCENES = ["cornell", "sphere", "plane", "cornell-glossy", "street"]
 
 
 def find_tool(name):
@@ -40,6 +40,22 @@ def load(scene="cornell", width=None, height=None, extra_args=()):
     cmd += list(extra_args)
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     return json.loads(out)
+
+
+def outdoor_lights(towards_sun, dni, dhi, up=(0.0, 1.0, 0.0), sun_color=(1, 1, 1), sky_color=(1, 1, 1)):
+    """The sun (a directional light of direct normal irradiance dni W/m^2, shining from
+    towards_sun) and a uniform sky (diffuse horizontal irradiance dhi W/m^2 over the hemisphere
+    about up): desc["lights"] for reference.scene_dict, and the pointgi-render flags that give
+    the same lights."""
+    t = [float(x) for x in towards_sun]
+    lights = [{"type": "sun", "towards": t, "dni": float(dni), "color": [float(c) for c in sun_color]},
+              {"type": "sky", "model": "uniform", "dhi": float(dhi), "up": [float(u) for u in up],
+               "color": [float(c) for c in sky_color]}]
+    vec = lambda v: ",".join(repr(float(x)) for x in v)
+    flags = ["--lights", "sun,sky", "--sun-direction", vec(t), "--sun-irradiance", repr(float(dni)),
+             "--sun-color", vec(sun_color), "--sky-model", "uniform", "--sky-irradiance", repr(float(dhi)),
+             "--sky-color", vec(sky_color), "--up", vec(up)]
+    return lights, flags
 
 
 def canonical(desc):

@@ -104,6 +104,17 @@ pointgi_mutation(NAME fault-sky-scale.Sky FAULT sky-scale SKIP "${_no_faults}"
   REGEX "open plane.*FAIL" COMMAND ${_cxx} TestPointGISky)
 pointgi_mutation(NAME fault-sky-vpls.Sky FAULT sky-vpls SKIP "${_no_faults}"
   REGEX "the sky's light bounced.*FAIL" COMMAND ${_cxx} TestPointGISky)
+# The sky's occlusion dropped, against the path tracer (the outdoor accuracy test).
+set(_acc_skip "${_no_faults}")
+if (NOT _acc_skip AND NOT EXISTS "${PROJECT_SOURCE_DIR}/.venv/bin/python")
+  set(_acc_skip "the project's venv (mitsuba) is missing: run ./pointgi setup")
+endif ()
+pointgi_mutation(NAME fault-sky-lit.AccuracyOutdoor FAULT sky-lit SKIP "${_acc_skip}"
+  REGEX "failed: relMSE" COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${PROJECT_SOURCE_DIR}"
+    "POINTGI_BUILD_DIR=${CMAKE_BINARY_DIR}" PYTHONDONTWRITEBYTECODE=1
+    "${PROJECT_SOURCE_DIR}/.venv/bin/python" -m pytest -q -p no:cacheprovider
+    "${PROJECT_SOURCE_DIR}/pointgi_accuracy/tests/test_pointgi_outdoor.py"
+    --basetemp "${_mut_tmp}/accuracy_outdoor")
 
 # The ParaView test's and the LiDAR render's baselines planted wrong, and the exposure
 # applied twice (the ParaView test sets GIExposure 1.5).
