@@ -1387,6 +1387,11 @@ int Run(const Options& o)
       const std::streamsize precision = js.precision(10);
       js << "  \"sun_date\": \"" << JsonEscape(gi->GetSunDate()) << "\",\n";
       js << "  \"sun_azimuth_used\": " << az << ",\n  \"sun_elevation_used\": " << el << ",\n";
+      double lat, lon;
+      bool fromCRS;
+      gi->GetLastLocation(lat, lon, fromCRS);
+      js << "  \"latitude_used\": " << lat << ",\n  \"longitude_used\": " << lon << ",\n";
+      js << "  \"location_source\": \"" << (fromCRS ? "crs" : "settings") << "\",\n";
       js.precision(precision);
     }
     js << "  \"ism_tile_resolution\": " << gi->GetEffectiveISMResolution() << ",\n";

@@ -25,6 +25,7 @@ set(private_headers
   vtkPointGISettings.h
   vtkPointGISolarPosition.h
   vtkPointGISkyModel.h
+  vtkPointGIGeoLocation.h
   vtkPointGIView.h
   vtkPointGIFormulas.h
   vtkPointGIStageState.h)
@@ -81,7 +82,7 @@ endforeach ()
 vtk_module_add_module(PointGI::Rendering
   CLASSES ${classes}
   SOURCES ${sources} vtkPointGILightRecord.cxx vtkPointGISettings.cxx vtkPointGISolarPosition.cxx
-    vtkPointGISkyModel.cxx
+    vtkPointGISkyModel.cxx vtkPointGIGeoLocation.cxx
     vtkPointGIView.cxx
   PRIVATE_HEADERS ${private_headers})
 vtk_module_include(PointGI::Rendering PUBLIC
@@ -92,6 +93,10 @@ find_path(POINTGI_LIBNOVA_INCLUDE_DIR libnova/libnova.h REQUIRED)
 find_library(POINTGI_LIBNOVA_LIBRARY nova REQUIRED)
 vtk_module_include(PointGI::Rendering PRIVATE "${POINTGI_LIBNOVA_INCLUDE_DIR}")
 vtk_module_link(PointGI::Rendering PRIVATE "${POINTGI_LIBNOVA_LIBRARY}")
+# Latitude and longitude from the data's CRS (vtkPointGIGeoLocation): PROJ (Debian libproj-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(POINTGI_PROJ REQUIRED IMPORTED_TARGET proj)
+vtk_module_link(PointGI::Rendering PRIVATE PkgConfig::POINTGI_PROJ)
 vtk_module_definitions(PointGI::Rendering PRIVATE
   GLM_FORCE_CXX17)
 if (POINTGI_FAULT_INJECTION)

@@ -1,6 +1,9 @@
 #include "vtkPointGIFaults.h"
 #include "vtkPointGISettings.h"
 #include "vtkPointGISolarPosition.h"
+#include "vtkPointGIGeoLocation.h"
+#include "vtkFieldData.h"
+#include "vtkStringArray.h"
 #include "vtkPointGIPass.h"
 
 #include "vtkActor.h"
@@ -89,6 +92,10 @@ struct vtkPointGIPass::Internals
   bool WarnedBadLight = false;
   bool SkyValid = false;
   std::vector<double> SkySignature;
+  std::string GeoCRS; ///< the CRS whose location GeoLatLon holds
+  double GeoCentre[3] = { 0.0, 0.0, 0.0 };
+  double GeoLatLon[2] = { 0.0, 0.0 };
+  bool GeoValid = false;
   long SkyVersion = 0;
 
   /// All stages, in frame order.
@@ -461,6 +468,30 @@ int vtkPointGIPass::GatherGIProps(
 }
 
 //------------------------------------------------------------------------------
+std::string vtkPointGIPass::FindDataCRS() const
+{
+  // The first GI input whose field data carry a "CRS" string (vtkPointGILASReader).
+  for (const vtkPointGIPointBuffer::Input& in : this->Impl->Inputs)
+  {
+    vtkFieldData* fd = in.Data ? in.Data->GetFieldData() : nullptr;
+    auto crs = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray("CRS")) : nullptr;
+    if (crs && crs->GetNumberOfValues() > 0 && !crs->GetValue(0).empty())
+    {
+      return crs->GetValue(0);
+    }
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::GetLastLocation(double& latitude, double& longitude, bool& fromCRS) const
+{
+  latitude = this->LastLocation[0];
+  longitude = this->LastLocation[1];
+  fromCRS = this->LastLocationFromCRS;
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIPass::ComputeView(vtkRenderer* ren)
 {
   vtkPointGIFrameResources* r = this->Impl->Resources;
@@ -624,10 +655,38 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
     double azimuth = this->SunAzimuth, elevation = this->SunElevation;
     if (!this->SunDate.empty())
     {
+      // The place: from the data's CRS (vtkPointGIGeoLocation) where it has one, else the settings.
+      double lat = this->Latitude, lon = this->Longitude;
+      this->LastLocationFromCRS = false;
+      const std::string crs = this->LocationFromCRS ? this->FindDataCRS() : std::string();
+      if (!crs.empty())
+      {
+        const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+        Internals& im = *this->Impl;
+        if (crs != im.GeoCRS || !std::equal(c, c + 3, im.GeoCentre))
+        {
+          std::string whyCRS;
+          im.GeoValid = vtkPointGIGeoLocation::LatitudeLongitude(crs, c, im.GeoLatLon[0], im.GeoLatLon[1], &whyCRS);
+          if (!im.GeoValid)
+          {
+            vtkWarningMacro("PointGI: " << whyCRS << "; the sun's position uses Latitude and Longitude.");
+          }
+          im.GeoCRS = crs;
+          std::copy(c, c + 3, im.GeoCentre);
+        }
+        if (im.GeoValid)
+        {
+          lat = im.GeoLatLon[0];
+          lon = im.GeoLatLon[1];
+          this->LastLocationFromCRS = true;
+        }
+      }
+      this->LastLocation[0] = lat;
+      this->LastLocation[1] = lon;
       // The sun's position at the date and place (vtkPointGISolarPosition).
       std::string why;
       double az = 0.0, el = 0.0;
-      if (vtkPointGISolarPosition::Compute(this->SunDate, this->Latitude, this->Longitude, az, el, &why))
+      if (vtkPointGISolarPosition::Compute(this->SunDate, lat, lon, az, el, &why))
       {
         azimuth = az;
         elevation = el;
@@ -635,8 +694,8 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
         {
           if (!this->WarnedSunDate)
           {
-            vtkWarningMacro("PointGI: at " << this->SunDate << " (latitude " << this->Latitude
-                                           << ", longitude " << this->Longitude
+            vtkWarningMacro("PointGI: at " << this->SunDate << " (latitude " << lat
+                                           << ", longitude " << lon
                                            << ") the sun is below the horizon (elevation " << el
                                            << " degrees): no sunlight.");
             this->WarnedSunDate = true;

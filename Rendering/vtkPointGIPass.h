@@ -200,6 +200,23 @@ public:
   vtkGetMacro(Longitude, double);
   //@}
 
+  //@{
+  /**
+   * With SunDate set, take the place from the data's coordinate reference
+   * system where the GI data carry one (the "CRS" field data of LAS/LAZ,
+   * vtkPointGILASReader): the latitude and longitude of the centre of the GI
+   * points' bounds, through PROJ (vtkPointGIGeoLocation); Latitude and
+   * Longitude are used for data without a CRS (or when PROJ cannot read it,
+   * with a warning). Default on.
+   */
+  vtkSetMacro(LocationFromCRS, bool);
+  vtkGetMacro(LocationFromCRS, bool);
+  vtkBooleanMacro(LocationFromCRS, bool);
+  //@}
+
+  /// The latitude and longitude the last frame's SunDate used, and whether they came from the data's CRS.
+  void GetLastLocation(double& latitude, double& longitude, bool& fromCRS) const;
+
   /// The sun's azimuth and elevation (degrees) of the last frame: from SunDate when set (then negative at night).
   void GetLastSunAngles(double& azimuthDeg, double& elevationDeg) const;
 
@@ -722,6 +739,8 @@ protected:
   int GatherGIProps(const vtkRenderState* s, std::vector<vtkProp*>& others,
     std::vector<vtkProp*>& overlays);
   void ComputeLight(vtkRenderer* ren);
+  /// The "CRS" string of the first GI input that has one (empty when none).
+  std::string FindDataCRS() const;
   void ComputeView(vtkRenderer* ren);
   /// Run the GI stages of one frame (bounce loop included).
   void RenderStages(const vtkRenderState* s);
@@ -750,6 +769,9 @@ protected:
   double SunIrradiance;
   double Latitude;
   double Longitude;
+  bool LocationFromCRS;
+  double LastLocation[2] = { 0.0, 0.0 };
+  bool LastLocationFromCRS = false;
   std::string SunDate;
   double LastSunAngles[2] = { 0.0, 0.0 };
   bool WarnedSunDate = false;

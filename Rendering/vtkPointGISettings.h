@@ -70,6 +70,8 @@
     PGI_SKY, "side in texels of each sky direction's depth map: finer sky occlusion, cost grows with its square") \
   X(Latitude, DOUBLE, 0, -90, 90, "", "--latitude", "", "latitude", PGI_LIGHT_SIDE | PGI_SKY,                           \
     "the data's latitude in degrees (north positive), for the sun's position at --sun-date")                \
+  X(LocationFromCRS, BOOL, 1, 0, 1, "", "", "--no-crs-location", "location_from_crs", PGI_LIGHT_SIDE | PGI_SKY, \
+    "with --sun-date: the place from the data's CRS (LAS/LAZ), through PROJ, where it has one (off: --latitude, --longitude)") \
   X(Longitude, DOUBLE, 0, -180, 180, "", "--longitude", "", "longitude", PGI_LIGHT_SIDE | PGI_SKY,                       \
     "the data's longitude in degrees (east positive), for the sun's position at --sun-date")                \
   X(LightCutoffAngle, DOUBLE, 45, 0.1, 89, "", "--light-cutoff-angle", "", "light_cutoff_angle", PGI_LIGHT_SIDE, \
@@ -151,6 +153,7 @@
   X(SkySamples, GISkySamples, int)                                                                 \
   X(SkyMapResolution, GISkyMapResolution, int)                                                     \
   X(Latitude, GILatitude, double)                                                                  \
+  X(LocationFromCRS, GILocationFromCRS, int)                                                      \
   X(Longitude, GILongitude, double)                                                                \
   X(Shadows, GIShadows, int)                                                                       \
   X(ShadowMapResolution, GIShadowMapResolution, int)                                               \

@@ -310,6 +310,25 @@
         </Hints>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="GILocationFromCRS"
+                         label="Location From CRS"
+                         command="SetGILocationFromCRS"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Sun mode with a Sun Date: take the latitude and longitude from the
+          data's coordinate reference system where it has one (LAS/LAZ files
+          opened with the PointGI LAS reader carry it), at the centre of the
+          points, through PROJ; Latitude and Longitude are then used only
+          for data without a CRS. Default on.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="GISkyIrradiance"
                             label="Sky Irradiance"
                             command="SetGISkyIrradiance"
@@ -834,6 +853,7 @@
             <Property name="GISunDate"/>
             <Property name="GILatitude"/>
             <Property name="GILongitude"/>
+            <Property name="GILocationFromCRS"/>
             <Property name="GISkyIrradiance"/>
             <Property name="GISkyModel"/>
             <Property name="GISkySamples"/>

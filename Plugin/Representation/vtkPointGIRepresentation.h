@@ -163,6 +163,9 @@ public:
   vtkGetMacro(GILatitude, double);
   void SetGILongitude(double deg);
   vtkGetMacro(GILongitude, double);
+  /// Take the place from the data's CRS (LAS/LAZ) where it has one. Default on.
+  void SetGILocationFromCRS(int on);
+  vtkGetMacro(GILocationFromCRS, int);
   //@}
 
   //@{
@@ -420,6 +423,7 @@ protected:
   int GISkyMapResolution; // default: the settings table
   double GISkyColor[3]; // default: the settings table
   double GILongitude; // default: the settings table
+  int GILocationFromCRS; // default: the settings table
   std::string GISunDate;
   int GIShadows; // default: the settings table
   int GIPreset = 0; // vtkPointGIPreset::CUSTOM

@@ -119,14 +119,15 @@ pointgi_cli_test(ISMComputeSplatting 0 "median frame"
   --frames 2 --light-orbit 3 --timings "${tmp}/cli_ism_compute.json")
 set(POINTGI_CLI_EXTRA)
 
-# The sun's position for a date and place (libnova) against pvlib's NREL SPA, in
+# The sun's position for a date and place (libnova) against pvlib's NREL SPA, and the
+# place from a LAS file's CRS (PROJ), in
 # the venv's Python (Tools/setup.d/70-solar.sh installs pvlib); skipped, naming
 # what is missing, without it.
 set(_solar_python "${PROJECT_SOURCE_DIR}/.venv/bin/python")
 if (EXISTS "${_solar_python}")
   add_test(NAME PointGI.CLI.SolarPosition
     COMMAND "${_solar_python}" "${PROJECT_SOURCE_DIR}/Testing/Python/check_solar_position.py" ${cli}
-      "${tmp}/solar_position")
+      "${tmp}/solar_position" "${PROJECT_SOURCE_DIR}/Testing/Data/LiDAR/autzen_trim.laz")
   set_tests_properties(PointGI.CLI.SolarPosition PROPERTIES LABELS "cli"
     FAIL_REGULAR_EXPRESSION "FAILED" SKIP_RETURN_CODE 77)
 else ()

@@ -7,7 +7,13 @@ night, offsets with half hours, and the SPA paper's own example.
 pvlib.spa needs only numpy; it is loaded from pvlib's package directory
 without importing pvlib itself (whose __init__ needs pandas).
 
-usage: check_solar_position.py POINTGI_RENDER TEMP_DIR
+Also, with a LAS/LAZ file that carries its CRS (autzen_trim.laz, Eugene, Oregon): a
+--sun-date without --latitude/--longitude takes the place from the CRS through PROJ (the
+data's centre, within 0.03 degree of Autzen Stadium, 44.0582 N 123.0685 W, which the tile
+surrounds), and the sun's position there agrees with the SPA's; --no-crs-location takes the
+settings instead.
+
+usage: check_solar_position.py POINTGI_RENDER TEMP_DIR [TILE.laz]
 """
 import datetime
 import importlib.util
@@ -19,6 +25,7 @@ import sys
 import numpy as np
 
 render, tmp = sys.argv[1:3]
+tile = sys.argv[3] if len(sys.argv) > 3 else None
 os.makedirs(tmp, exist_ok=True)
 spec = importlib.util.find_spec("pvlib")
 if spec is None:
@@ -81,6 +88,34 @@ for bad in ["2024-02-30T12:00+00:00", "2024-06-21 12:00", "2024-13-01T00:00+00:0
                                                p.stdout.strip().splitlines()[-1] if p.stdout.strip() else "(no message)"))
     if not ok:
         failures.append("bad date " + bad)
+
+def spa_angles(when, lat, lon):
+    t = datetime.datetime.fromisoformat(when.replace("Z", "+00:00")).timestamp()
+    r = spa.solar_position_numpy(np.array([t]), lat, lon, 0.0, 1013.25, 12.0, 69.0, 0.5667, 1)
+    return float(r[4][0]), float(r[3][0])
+
+
+if tile:
+    when = "2024-06-21T14:00:00-07:00"
+    out = os.path.join(tmp, "crs.json")
+    for extra, source in (([], "crs"), (["--no-crs-location", "--latitude", "10", "--longitude", "20"], "settings")):
+        subprocess.run([render, tile, "--width", "8", "--height", "8", "--bounces", "0", "--up", "0,0,1",
+                        "--sun-date", when, "--timings", out] + extra,
+                       check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        js = json.load(open(out))
+        lat, lon = js["latitude_used"], js["longitude_used"]
+        ref_az, ref_el = spa_angles(when, lat, lon)
+        if source == "crs":
+            ok = js["location_source"] == "crs" and abs(lat - 44.0582) < 0.03 and abs(lon + 123.0685) < 0.03
+            what = "the place from autzen's CRS: latitude %.5f, longitude %.5f (Autzen Stadium 44.0582, -123.0685)" % (lat, lon)
+        else:
+            ok = js["location_source"] == "settings" and lat == 10 and lon == 20
+            what = "--no-crs-location uses --latitude/--longitude (%.1f, %.1f)" % (lat, lon)
+        ok = ok and angle_diff(js["sun_azimuth_used"], ref_az) <= 0.1 and abs(js["sun_elevation_used"] - ref_el) <= 0.1
+        print("%s %s; sun azimuth %.4f elevation %.4f (SPA there %.4f %.4f)" % (
+            "ok:" if ok else "FAILED:", what, js["sun_azimuth_used"], js["sun_elevation_used"], ref_az, ref_el))
+        if not ok:
+            failures.append(what)
 
 print("%d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)
