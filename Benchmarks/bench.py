@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""PointGI benchmarks (run on demand: ./pointgi bench [direct|indirect|bounces|speed]; never by ctest).
+"""PointGI benchmarks (run on demand: ./pointgi bench [direct|indirect|bounces|speed|lights]; never by ctest).
 
 speed (issue 8): on the Cornell scene at 1280x720, 256 VPLs, 1 bounce,
 interleave 4, side by side in one run: (a) a GI frame after a light change
@@ -17,6 +17,13 @@ bounces: frame time against bounces (1-4) and VPL count (64, 128, 256) on the
 Cornell scene at 1280x720, previous-VPL-only (default) and full transport, with
 a --plain frame of the same cloud measured in the same run (as the paper's
 figure 10). Writes Benchmarks/results/bounces.json.
+
+lights (issue 17): stage times per light type (spot, sun, sky, sun and sky) on the
+Cornell scene and the street scene (its outdoor case), 1 bounce, 256 VPLs, with a --plain
+frame of the same cloud in the same run: the first frame (the sky's per-point visibility
+is paid there, once per change of the points or the sky) and camera-only frames (--orbit,
+median after the first), whose cost must not grow with the sky. Writes a Markdown table and
+Benchmarks/results/lights.json.
 
 direct: for 100k and 1M points of the Cornell scene at 1280x720, the median
 frame time of VTK's plain point mapper (--plain) and of PointGI direct lighting,
@@ -325,9 +332,51 @@ def bounces(opts):
           "ratio = frame / plain frame; JSON in %s)" % (opts.frames, opts.repeats, out))
 
 
+LIGHTS = {
+    "spot": [],
+    "sun": ["--lights", "sun", "--up", "0,1,0"],
+    "sky": ["--lights", "sky", "--up", "0,1,0"],
+    "sun+sky": ["--lights", "sun,sky", "--up", "0,1,0"],
+}
+
+
+def lights(opts):
+    rows = []
+    for scene in ("cornell", "street"):
+        for n in opts.points:
+            common = ["--scene", scene, "--points", str(n), "--width", str(opts.width),
+                      "--height", str(opts.height), "--bounces", "1", "--vpls", "256"]
+            plain = render(common + ["--plain", "--orbit", str(opts.orbit)], opts.frames)
+            plain_ms = after_first(plain)
+            for name, flags in LIGHTS.items():
+                first = render(common + flags, 1)
+                orbit = render(common + flags + ["--orbit", str(opts.orbit)], opts.frames)
+                rows.append({"scene": scene, "points": n, "light": name, "plain_ms": plain_ms,
+                             "first_frame_ms": first["first_frame_ms"],
+                             "first_stages_gpu_ms": first["stages_gpu_ms"],
+                             "camera_only_ms": after_first(orbit),
+                             "camera_only_stages_gpu_ms": orbit["stages_gpu_ms"]})
+    print("| scene | points | light | first frame (ms) | of it: sky, light G-buffer (GPU ms) | "
+          "camera-only frame (ms) | / plain |")
+    print("|---|---|---|---|---|---|---|")
+    for r in rows:
+        st = r["first_stages_gpu_ms"]
+        print("| %s | %s | %s | %.0f | %.0f, %.0f | %.0f | %.2f |" % (
+            r["scene"], "{:,}".format(r["points"]), r["light"], r["first_frame_ms"],
+            st.get("sky", 0.0), st.get("light-gbuffer", 0.0), r["camera_only_ms"],
+            r["camera_only_ms"] / r["plain_ms"]))
+    os.makedirs(os.path.join(ROOT, "Benchmarks", "results"), exist_ok=True)
+    out = os.path.join(ROOT, "Benchmarks", "results", "lights.json")
+    with open(out, "w") as f:
+        json.dump({"width": opts.width, "height": opts.height, "frames": opts.frames,
+                   "orbit_deg": opts.orbit, "rows": rows}, f, indent=2)
+    print("\n(camera-only: median of the %d frames after the first, the camera turning %g degrees "
+          "per frame; %dx%d; JSON in %s)" % (opts.frames - 1, opts.orbit, opts.width, opts.height, out))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("suite", nargs="?", default="direct", choices=["direct", "indirect", "bounces", "speed"])
+    ap.add_argument("suite", nargs="?", default="direct", choices=["direct", "indirect", "bounces", "speed", "lights"])
     ap.add_argument("--points", type=int, nargs="+", default=None,
                     help="point counts (default 100000 1000000; speed: 100000 1000000 4000000)")
     ap.add_argument("--orbit", type=float, default=2.0, help="speed: camera degrees per frame (b)")
@@ -341,6 +390,10 @@ def main():
         sys.exit("pointgi bench: %s is not built; run ./pointgi setup" % RENDER)
     if opts.suite == "speed":
         speed(opts)
+        return
+    if opts.suite == "lights":
+        opts.points = opts.points or [1000000]
+        lights(opts)
         return
     opts.points = opts.points or [100000, 1000000]
     if opts.suite == "indirect":

@@ -66,7 +66,7 @@ pointgi_cli_test(SceneCornellGlossy 0 "median frame"
   ${cli} --scene cornell-glossy --points 5000 --width 48 --height 32 --bounces 1
   --timings "${tmp}/cli_glossy.json")
 set(POINTGI_CLI_EXTRA)
-pointgi_cli_test(UnknownScene 2 "unknown --scene 'nope' \\(choose cornell, sphere, plane, cornell-glossy\\)"
+pointgi_cli_test(UnknownScene 2 "unknown --scene 'nope' \\(choose cornell, sphere, plane, cornell-glossy, street\\)"
   ${cli} --scene nope)
 
 # --orbit / --light-orbit (issue 8): camera-only and light-change sequences for

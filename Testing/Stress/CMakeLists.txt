@@ -81,6 +81,21 @@ pointgi_stress_cli(InfIntensity 2 "--light-intensity needs a number" "needs a nu
   ${cli} --light-intensity inf)
 pointgi_stress_cli(NaNLightPosition 2 "--light-position needs three numbers" "needs three" 1
   ${cli} --light-position nan,1,0)
+# The sun and the sky: bad values refused with a message; bad data rendered with its messages only.
+pointgi_stress_cli(NegativeSunIrradiance 2 "--sun-irradiance must be in" "must be in" 1
+  ${cli} --sun-irradiance -1)
+pointgi_stress_cli(InfSkyIrradiance 2 "--sky-irradiance needs a number" "needs a number" 1
+  ${cli} --sky-irradiance inf)
+pointgi_stress_cli(NaNSunDirection 2 "--sun-direction needs three numbers" "needs three" 1
+  ${cli} --sun-direction nan,1,0)
+pointgi_stress_cli(NegativeSkyColor 2 "--sky-color: SkyColor needs non-negative components" "non-negative" 1
+  ${cli} --sky-color 1,-1,1)
+pointgi_stress_cli(SunSkyNaNPoints 0 "dropped [0-9]+ point\\(s\\) with NaN or Inf" "ERR" 0
+  ${cli} "${sdata}/nan.vtk" ${small} --lights sun,sky --sky-samples 8 --hdr "${sdata}/nan_sun.exr")
+pointgi_stress_cli(SunSkyNoNormals 0 "Estimate normals" "ERR" 0
+  ${cli} "${sdata}/nonormals.vtk" ${small} --lights sun,sky --sky-samples 8)
+pointgi_stress_cli(SunSkyBelowHorizon 0 "below the horizon" "ERR" 0
+  ${cli} --points 2000 ${small} --sun-date 2025-12-21T12:00+01:00 --latitude 69.6 --longitude 19)
 pointgi_stress_cli(Image1x1 0 "1x1" "WARN|ERR" 0
   ${cli} --points 2000 --width 1 --height 1 --hdr "${sdata}/1x1.exr")
 pointgi_stress_cli(NaNPoints 0 "dropped [0-9]+ point\\(s\\) with NaN or Inf" "dropped [0-9]+ point" 1
