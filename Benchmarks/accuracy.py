@@ -18,6 +18,12 @@ New renderer flags become axes by adding one line to AXES below.
 
 Example (small):  ./pointgi bench accuracy --scenes plane cornell --points 20000 100000 \\
                     --shadow-map-resolution 512 1024 --width 160 --height 120 --spp 256
+
+Outdoor light: --outdoor AZIMUTH ELEVATION DNI DHI replaces the scenes' spots by the sun
+(degrees, W/m^2; up +y, north -z) and a uniform sky (W/m^2), in the reference (a directional
+emitter and an envmap zero below the horizon) and in every PointGI run (--lights sun,sky ...;
+scene.outdoor_lights), e.g. ./pointgi bench accuracy --scenes street --outdoor 120 35 3 1
+--bounces 0 1 2 --vpls 128 256.
 """
 import argparse
 import csv
@@ -86,6 +92,14 @@ def pareto_front(rows, x="median_frame_ms", y="relmse", lower_is_better=True):
             front.append(i)
             best = yv
     return front
+
+
+def outdoor(values):
+    """desc["lights"] and the pointgi-render flags of --outdoor AZIMUTH ELEVATION DNI DHI (up +y)."""
+    az, el, dni, dhi = (float(v) for v in values)
+    a, e = math.radians(az), math.radians(el)
+    towards = [math.cos(e) * math.sin(a), math.sin(e), -math.cos(e) * math.cos(a)]  # east +x, north -z
+    return scn.outdoor_lights(towards, dni, dhi, (0.0, 1.0, 0.0))
 
 
 def run_pointgi(render, scene_name, width, height, frames, config, extra, out_exr):
@@ -175,6 +189,8 @@ def main(argv=None):
                          "(e.g. 5: direct + 3 bounces, -1: unbounded), so missing bounces count as "
                          "error; default: each configuration's own depth, bounces + 2")
     ap.add_argument("--keep-images", action="store_true", help="keep PointGI's EXRs in out-dir/<name>_images")
+    ap.add_argument("--outdoor", nargs=4, type=float, default=None, metavar=("AZIMUTH", "ELEVATION", "DNI", "DHI"),
+                    help="the sun and a uniform sky instead of the scenes' spots (see above)")
     ap.add_argument("--render-args", default="",
                     help="extra pointgi-render flags for every run, e.g. '--light-orbit 0.001': the light "
                          "moves by a negligible angle each frame, so the light-side cache recomputes every "
@@ -193,8 +209,11 @@ def main(argv=None):
     rows = []
     refs = {}
     t_start = time.time()
+    lights, light_flags = outdoor(o.outdoor) if o.outdoor else (None, [])
     for s in o.scenes:
         desc = scn.load(s, o.width, o.height)
+        if lights is not None:
+            desc["lights"] = lights
         depths = sorted(set([2] + [depth_for(c, o.reference_depth) for c in configs]))
         ref = reference.render_reference(desc, o.width, o.height, o.spp, depths, cache_dir=o.cache)
         refs[s] = (desc, ref)
@@ -203,7 +222,8 @@ def main(argv=None):
         for i, c in enumerate(configs):
             label = " ".join("%s=%s" % (k, v) for k, v in c.items())
             out_exr = os.path.join(img_dir, "%s_%03d.exr" % (s, i))
-            t, cmd = run_pointgi(render, s, o.width, o.height, o.frames, c, shlex.split(o.render_args), out_exr)
+            t, cmd = run_pointgi(render, s, o.width, o.height, o.frames, c,
+                                 shlex.split(o.render_args) + light_flags, out_exr)
             img = exr.read(out_exr)
             d = depth_for(c, o.reference_depth)
             target = ref.image("depth_" + reference._depth_name(d))
@@ -211,7 +231,7 @@ def main(argv=None):
             if d > 2 or d < 0:  # indirect part of PointGI: the same configuration with bounces 0
                 c0 = dict(c, bounces=0)
                 out0 = out_exr[:-4] + "_direct.exr"
-                run_pointgi(render, s, o.width, o.height, 1, c0, [], out0)
+                run_pointgi(render, s, o.width, o.height, 1, c0, light_flags, out0)
                 direct_img = exr.read(out0)
             m = metrics.all_metrics(img, target, mask, direct_img, ref_direct if d > 2 else None)
             row = {"scene": s, "label": label, "config": c, "median_frame_ms": t["median_frame_ms"],
@@ -254,7 +274,7 @@ def main(argv=None):
             flat.update(r["config"])
             flat.update(r.get("equal_time", {}))
             w.writerow(flat)
-    meta = {"scenes": o.scenes, "axes": axes, "render_args": o.render_args, "width": o.width, "height": o.height, "frames": o.frames,
+    meta = {"scenes": o.scenes, "axes": axes, "render_args": o.render_args, "outdoor": o.outdoor, "width": o.width, "height": o.height, "frames": o.frames,
             "reference_spp": o.spp, "reference_depth": o.reference_depth, "metric": o.metric, "seconds": time.time() - t_start,
             "references": {s: {"dir": ref.dir, "noise": ref.meta["noise"], "variant": ref.meta["variant"],
                                "seconds_per_seed": ref.meta["seconds_per_seed"]} for s, (_, ref) in refs.items()},
