@@ -113,10 +113,14 @@ Camera (defaults: the scene's camera, or outside the data looking at it)
   --camera-view-angle DEG    VTK's vertical view angle
 
 Lights
-  --lights LIST              spot (default), or sun and/or sky, comma-separated
+  --lights LIST              spot (default), point, or sun and/or sky, comma-separated
                              (sun,sky: both; a light left out is off); a --sun-*
-                             or --sky-* flag without --lights means sun,sky. Point
-                             lights, and a spot with the sun, are not available yet
+                             or --sky-* flag without --lights means sun,sky, a
+                             --point-light-position without it means point. A spot
+                             or point lights with the sun are not available yet
+  --point-light-position x,y,z  --point-light-intensity W_PER_SR  --point-light-color r,g,b
+                             a point light (repeat for several: the k-th intensity and
+                             colour go with the k-th position; defaults 1 W/sr, white)
   --sun-date YYYY-MM-DDTHH:MM[:SS]+HH:MM
                              the sun's position at this local time (UTC offset, or
                              Z), at --latitude and --longitude (libnova; north +y)
@@ -181,6 +185,9 @@ struct Options
   std::vector<std::string> Lights;
   bool SunFlags = false; // a --sun-* flag was given
   std::string SunDate;    // --sun-date (validated while parsing)
+  // --point-light-position / -intensity / -color: the k-th of each make point light k.
+  std::vector<std::array<double, 3>> PointPositions, PointColors;
+  std::vector<double> PointIntensities;
 };
 
 struct UsageError
@@ -619,13 +626,9 @@ Options Parse(int argc, char* argv[])
       std::string t;
       while (std::getline(list, t, ','))
       {
-        if (t == "point")
+        if (t != "spot" && t != "sun" && t != "sky" && t != "point")
         {
-          throw UsageError{ "--lights: point lights are not available yet (choose spot, or sun and sky)" };
-        }
-        if (t != "spot" && t != "sun" && t != "sky")
-        {
-          throw UsageError{ "--lights: unknown light '" + t + "' (choose spot, sun, sky)" };
+          throw UsageError{ "--lights: unknown light '" + t + "' (choose spot, sun, sky, point)" };
         }
         if (std::find(o.Lights.begin(), o.Lights.end(), t) == o.Lights.end())
         {
@@ -633,10 +636,27 @@ Options Parse(int argc, char* argv[])
         }
       }
       const bool spot = std::find(o.Lights.begin(), o.Lights.end(), "spot") != o.Lights.end();
-      if (o.Lights.empty() || (spot && o.Lights.size() > 1))
+      const bool point = std::find(o.Lights.begin(), o.Lights.end(), "point") != o.Lights.end();
+      if (o.Lights.empty() || ((spot || point) && o.Lights.size() > 1))
       {
-        throw UsageError{ "--lights needs spot, or sun and/or sky (a spot with the sun or sky is not available yet)" };
+        throw UsageError{ "--lights needs spot, point, or sun and/or sky (a spot or point lights "
+                          "together with the sun or sky are not available yet)" };
       }
+    }
+    else if (a == "--point-light-position" || a == "--point-light-color")
+    {
+      double v[3];
+      vec3(i, a, v);
+      const bool color = a == "--point-light-color";
+      if (color && (v[0] < 0.0 || v[1] < 0.0 || v[2] < 0.0))
+      {
+        throw UsageError{ "option --point-light-color needs non-negative components" };
+      }
+      (color ? o.PointColors : o.PointPositions).push_back({ v[0], v[1], v[2] });
+    }
+    else if (a == "--point-light-intensity")
+    {
+      o.PointIntensities.push_back(num(i, a, 0.0, 1e30));
     }
     else if (a == "--sun-date")
     {
@@ -712,9 +732,23 @@ Options Parse(int argc, char* argv[])
   {
     throw UsageError{ o.Prepare.front() + " needs an INPUT file" };
   }
+  // Point lights: as many intensities and colours as positions, at most.
+  if (o.PointIntensities.size() > o.PointPositions.size() || o.PointColors.size() > o.PointPositions.size())
+  {
+    throw UsageError{ "each --point-light-intensity and --point-light-color needs a --point-light-position" };
+  }
+  const bool pointListed = std::find(o.Lights.begin(), o.Lights.end(), "point") != o.Lights.end();
+  if (pointListed && o.PointPositions.empty())
+  {
+    throw UsageError{ "--lights point needs a --point-light-position" };
+  }
+  if (!o.PointPositions.empty() && !o.Lights.empty() && !pointListed)
+  {
+    throw UsageError{ "--point-light-position needs --lights point" };
+  }
   // --lights sun / sky: a light left out of the list is off (irradiance 0).
   auto listed = [&o](const char* t) { return std::find(o.Lights.begin(), o.Lights.end(), t) != o.Lights.end(); };
-  if (!o.Lights.empty() && !listed("spot"))
+  if (!o.Lights.empty() && !listed("spot") && !listed("point"))
   {
     if (!listed("sun"))
     {
@@ -1146,10 +1180,20 @@ int Run(const Options& o)
   // --lights sun and/or sky (or a --sun-* or --sky-* flag without --lights): the sun and the sky
   // (LIGHT_SUN); a light left out of the list is off (irradiance 0). Otherwise the spot, placed as above.
   // (Parse turned the lights left out of --lights off.)
-  const bool sun = o.Lights.empty() ? o.SunFlags
-                                    : std::find(o.Lights.begin(), o.Lights.end(), "spot") == o.Lights.end();
+  auto listed = [&o](const char* t) { return std::find(o.Lights.begin(), o.Lights.end(), t) != o.Lights.end(); };
+  const bool point = listed("point") || (o.Lights.empty() && !o.PointPositions.empty());
+  const bool sun = !point && (o.Lights.empty() ? o.SunFlags : !listed("spot"));
   gi->SetSunDate(o.SunDate.c_str());
-  gi->SetLightMode(sun ? vtkPointGIPass::LIGHT_SUN : vtkPointGIPass::LIGHT_EXPLICIT);
+  gi->SetLightMode(point ? vtkPointGIPass::LIGHT_POINT
+                         : (sun ? vtkPointGIPass::LIGHT_SUN : vtkPointGIPass::LIGHT_EXPLICIT));
+  gi->RemoveAllPointLights();
+  for (size_t k = 0; k < o.PointPositions.size(); ++k)
+  {
+    const double white[3] = { 1.0, 1.0, 1.0 };
+    gi->AddPointLight(o.PointPositions[k].data(),
+      k < o.PointIntensities.size() ? o.PointIntensities[k] : 1.0,
+      k < o.PointColors.size() ? o.PointColors[k].data() : white);
+  }
   gi->SetLightPosition(lp);
   gi->SetLightFocalPoint(lf);
   gi->SetLightCutoffAngle(cutoff);

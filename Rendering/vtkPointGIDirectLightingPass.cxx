@@ -48,27 +48,43 @@ void vtkPointGIDirectLightingPass::Render(const vtkRenderState*)
     cam.Albedo->Activate();
     cam.Normal->Activate();
     cam.Position->Activate();
-    vtkTextureObject* shadowMap = r->SetShadowUniforms(p);
     p->SetUniformi("uAlbedo", cam.Albedo->GetTextureUnit());
     p->SetUniformi("uNormal", cam.Normal->GetTextureUnit());
     p->SetUniformi("uPosition", cam.Position->GetTextureUnit());
     p->SetUniform3f("uEye", r->Camera.Eye);
     p->SetUniform3f("uViewDir", r->Camera.ViewDirection);
     p->SetUniformi("uOrtho", r->Camera.Orthographic);
-    r->LightSource.SetUniforms(p);
-    p->SetUniformi("uShadows", (r->GetFrame().Shadows && shadowMap) ? 1 : 0);
     const bool sky = r->GetFrame().Sky && cam.Sky;
     if (sky)
     {
       cam.Sky->Activate();
       p->SetUniformi("uSkyIrradiance", cam.Sky->GetTextureUnit());
     }
-    p->SetUniformi("uSky", sky ? 1 : 0);
-    r->DrawFullScreen();
-    if (shadowMap)
+    // One pass per light view (six per point light), each with its own shadow
+    // map; the views after the first add to the radiance (the alpha, coverage,
+    // stays 1). The sky comes with the first.
+    vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+    vtkOpenGLState::ScopedglBlendFuncSeparate bfSaver(ostate);
+    const int views = std::max(1, r->GetNumberOfLights());
+    for (int k = 0; k < views; ++k)
     {
-      shadowMap->Deactivate();
+      r->SelectLight(k);
+      if (k == 1)
+      {
+        ostate->vtkglEnable(GL_BLEND);
+        ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
+      }
+      vtkTextureObject* shadowMap = r->SetShadowUniforms(p);
+      r->LightSource.SetUniforms(p);
+      p->SetUniformi("uShadows", (r->GetFrame().Shadows && shadowMap) ? 1 : 0);
+      p->SetUniformi("uSky", (sky && k == 0) ? 1 : 0);
+      r->DrawFullScreen();
+      if (shadowMap)
+      {
+        shadowMap->Deactivate();
+      }
     }
+    r->SelectLight(0);
     if (sky)
     {
       cam.Sky->Deactivate();

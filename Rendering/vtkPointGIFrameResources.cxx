@@ -909,6 +909,43 @@ void vtkPointGIFrameResources::EnsureSkyBuffer(vtkIdType points)
 }
 
 //------------------------------------------------------------------------------
+void vtkPointGIFrameResources::SetLights(const std::vector<Light>& lights)
+{
+  this->SelectLight(0);
+  const size_t n = std::max<size_t>(1, lights.size());
+  for (size_t k = n; k < this->LightGBuffers.size(); ++k)
+  {
+    this->ReleaseGBuffer(this->LightGBuffers[k], this->Context);
+  }
+  this->LightGBuffers.resize(n);
+  this->Lights = lights;
+  if (this->Lights.empty())
+  {
+    this->Lights.push_back(this->LightSource);
+  }
+  this->LightSource = this->Lights[0];
+  this->SelectedLight = 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFrameResources::SelectLight(int k)
+{
+  if (k < 0 || k >= static_cast<int>(this->Lights.size()) ||
+    static_cast<int>(this->LightGBuffers.size()) != static_cast<int>(this->Lights.size()))
+  {
+    return;
+  }
+  if (k != this->SelectedLight)
+  {
+    // Park the selected view's G-buffer in its slot, take view k's out of its own.
+    std::swap(this->LightGBuffer, this->LightGBuffers[static_cast<size_t>(this->SelectedLight)]);
+    std::swap(this->LightGBuffer, this->LightGBuffers[static_cast<size_t>(k)]);
+    this->SelectedLight = k;
+  }
+  this->LightSource = this->Lights[static_cast<size_t>(k)];
+}
+
+//------------------------------------------------------------------------------
 bool vtkPointGIFrameResources::ReadSkyBuffer(vtkIdType first, vtkIdType count, float* rgba)
 {
   Internals& im = *this->Impl;
@@ -1064,6 +1101,10 @@ void vtkPointGIFrameResources::ReleaseGraphicsResources(vtkWindow* win)
   this->ReleaseGBuffer(this->CameraGBuffer, win);
   this->ReleaseGBuffer(this->LightGBuffer, win);
   this->ReleaseGBuffer(this->SkyGBuffer, win);
+  for (GBuffer& g : this->LightGBuffers)
+  {
+    this->ReleaseGBuffer(g, win);
+  }
   if (this->Impl->Sky)
   {
     glDeleteBuffers(1, &this->Impl->Sky);

@@ -183,6 +183,9 @@ public:
   vtkPointGIPointBuffer* Points = nullptr;
   View Camera;
   GBuffer SkyGBuffer; ///< one sky direction's depth map at a time (vtkPointGISkyPass)
+  std::vector<Light> Lights;          ///< see SetLights
+  std::vector<GBuffer> LightGBuffers; ///< the views' G-buffers; the selected one's is in LightGBuffer
+  int SelectedLight = 0;
   /**
    * The sky's light as a source of the first VPL set (vtkPointGISkyPass fills
    * it, vtkPointGIVPLSeedingPass draws from it): the candidate points (the
@@ -200,7 +203,23 @@ public:
     int SeededVPLs = 0;
   };
   SkyEmitterSet SkyEmitters;
-  Light LightSource; ///< the frame's light (vtkPointGILightRecord: a spot or the sun)
+  Light LightSource; ///< the selected light view (vtkPointGILightRecord), with LightGBuffer its G-buffer
+
+  //@{
+  /**
+   * The frame's light views, in order (one for a spot or the sun, six per
+   * point light). LightSource and LightGBuffer hold the selected one; the
+   * others' G-buffers wait in LightGBuffers. SetLights replaces the list
+   * (selecting view 0); SelectLight(k) swaps view k in, so every stage that
+   * reads LightSource and LightGBuffer works on it unchanged.
+   */
+  void SetLights(const std::vector<Light>& lights);
+  void SelectLight(int k);
+  int GetNumberOfLights() const { return static_cast<int>(this->Lights.size()); }
+  const Light& GetLight(int k) const { return this->Lights[static_cast<size_t>(k)]; }
+  /// Luminance flux [W] each light view's VPLs of the last first set carry (vtkPointGIVPLSeedingPass).
+  std::vector<double> SeededLightFlux;
+  //@}
   /// The frame's settings, read-only for the stages (the root pass fills them).
   const Settings& GetFrame() const { return this->Frame; }
   int ViewportOrigin[2] = { 0, 0 };

@@ -209,3 +209,20 @@ vtkPointGILightRecord vtkPointGILightRecord::MakeSun(const double towardSun[3], 
   l.ViewExtent[1] = static_cast<float>(height);
   return l;
 }
+
+void vtkPointGILightRecord::MakePointFaces(const double position[3], double intensity,
+  const double color[3], const double bounds[6], const double origin[3],
+  std::vector<vtkPointGILightRecord>& faces)
+{
+  faces.clear();
+  for (int k = 0; k < 6; ++k)
+  {
+    double axis[3] = { 0.0, 0.0, 0.0 };
+    axis[k / 2] = (k % 2) ? -1.0 : 1.0;
+    const double focal[3] = { position[0] + axis[0], position[1] + axis[1], position[2] + axis[2] };
+    // A spot of cutoff 45 degrees has the face's square frustum (2 x 45 = 90 degrees).
+    vtkPointGILightRecord f = MakeSpot(position, focal, 45.0, 45.0, intensity, color, bounds, origin);
+    f.Type = POINT;
+    faces.push_back(f);
+  }
+}

@@ -18,7 +18,11 @@
  * - SUN: a directional light (Mitsuba's `directional`); an orthographic light
  *   view fitted to the points' bounds; Intensity is the direct normal
  *   irradiance (DNI) in W/m^2 on a surface facing the sun, times the colour.
- * For both, Position is the light view's eye and Direction its axis (the
+ * - POINT: one of the six faces of an isotropic point light (MakePointFaces):
+ *   a perspective 90-degree square view along one axis; it lights the
+ *   directions whose major axis is its own (the faces partition the sphere);
+ *   Intensity in W/sr.
+ * For all, Position is the light view's eye and Direction its axis (the
  * direction the light travels), so the shadow-map depth is the distance from
  * the eye (SPOT) or along the axis from the eye's plane (SUN).
  */
@@ -37,7 +41,8 @@ struct POINTGIRENDERING_EXPORT vtkPointGILightRecord
   enum Types
   {
     SPOT = 0,
-    SUN = 1
+    SUN = 1,
+    POINT = 2 ///< one face of a point light's cube (MakePointFaces)
   };
   int Type = SPOT;
   vtkPointGIView LightView;  ///< the light G-buffer's (and shadow map's) view
@@ -105,6 +110,15 @@ struct POINTGIRENDERING_EXPORT vtkPointGILightRecord
    */
   static vtkPointGILightRecord MakeSun(const double towardSun[3], double irradiance,
     const double color[3], const double bounds[6], const double origin[3]);
+
+  /**
+   * The six faces of an isotropic point light at `position` (world) with
+   * radiant intensity `intensity` [W/sr] times a linear RGB colour: face k
+   * looks along +x, -x, +y, -y, +z, -z, a square perspective view of 90
+   * degrees whose far plane lies just past the farthest corner of `bounds`.
+   */
+  static void MakePointFaces(const double position[3], double intensity, const double color[3],
+    const double bounds[6], const double origin[3], std::vector<vtkPointGILightRecord>& faces);
 };
 
 #endif

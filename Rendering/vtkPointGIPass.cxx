@@ -91,6 +91,7 @@ struct vtkPointGIPass::Internals
   std::vector<double> RadianceSignature;
   bool WarnedBadLight = false;
   bool SkyValid = false;
+  bool WarnedNoPointLight = false;
   std::vector<double> SkySignature;
   std::string GeoCRS; ///< the CRS whose location GeoLatLon holds
   double GeoCentre[3] = { 0.0, 0.0, 0.0 };
@@ -610,6 +611,40 @@ void vtkPointGIPass::GetLastSunAngles(double& azimuthDeg, double& elevationDeg) 
 }
 
 //------------------------------------------------------------------------------
+bool vtkPointGIPass::AddPointLight(const double position[3], double intensity, const double color[3])
+{
+  const double c[3] = { color ? color[0] : 1.0, color ? color[1] : 1.0, color ? color[2] : 1.0 };
+  bool finite = position && std::isfinite(intensity);
+  for (int i = 0; finite && i < 3; ++i)
+  {
+    finite = std::isfinite(position[i]) && std::isfinite(c[i]) && c[i] >= 0.0;
+  }
+  if (!finite || intensity < 0.0)
+  {
+    vtkErrorMacro("AddPointLight needs a finite position, a finite intensity >= 0 W/sr and a "
+                  "colour of finite non-negative components; the light is not added.");
+    return false;
+  }
+  PointLight pl;
+  std::copy_n(position, 3, pl.Position);
+  pl.Intensity = intensity;
+  std::copy_n(c, 3, pl.Color);
+  this->PointLights.push_back(pl);
+  this->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::RemoveAllPointLights()
+{
+  if (!this->PointLights.empty())
+  {
+    this->PointLights.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIPass::GetLastSunDirection(double towardSun[3]) const
 {
   std::copy_n(this->LastSunDirection, 3, towardSun);
@@ -622,6 +657,27 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
   vtkPointGIPointBuffer* pts = this->Impl->Points;
   const double* origin = pts->GetOrigin();
   const double* b = pts->GetBounds();
+  if (this->LightMode == LIGHT_POINT && !this->PointLights.empty())
+  {
+    // Point lights: six face views each (vtkPointGILightRecord::MakePointFaces).
+    std::vector<vtkPointGILightRecord> views, faces;
+    for (const PointLight& pl : this->PointLights)
+    {
+      vtkPointGILightRecord::MakePointFaces(pl.Position, pl.Intensity, pl.Color, b, origin, faces);
+      views.insert(views.end(), faces.begin(), faces.end());
+    }
+    r->SetLights(views);
+    this->LastSunDirection[0] = this->LastSunDirection[1] = this->LastSunDirection[2] = 0.0;
+    r->Frame.Sky = false;
+    r->Frame.SkySamples.clear();
+    return;
+  }
+  if (this->LightMode == LIGHT_POINT && !this->Impl->WarnedNoPointLight)
+  {
+    vtkWarningMacro("PointGI: LightMode is point lights but none was added (AddPointLight); "
+                    "using the automatic spot.");
+    this->Impl->WarnedNoPointLight = true;
+  }
   if (this->LightMode == LIGHT_SUN)
   {
     // The sun: from SunDirection, or from the azimuth and elevation in the up direction's frame.
@@ -723,7 +779,7 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
     }
     vtkMath::Normalize(toward);
     std::copy_n(toward, 3, this->LastSunDirection);
-    r->LightSource = vtkPointGILightRecord::MakeSun(toward, irradiance, color, b, origin);
+    r->SetLights({ vtkPointGILightRecord::MakeSun(toward, irradiance, color, b, origin) });
     // The sky dome over the same up direction (vtkPointGISkyPass, vtkPointGISkyModel).
     bool skyColorOk = true;
     for (int i = 0; i < 3; ++i)
@@ -746,7 +802,7 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
   r->Frame.SkySamples.clear();
   double pos[3], fp[3], cutoff, beam, intensity;
   double color[3] = { this->LightColor[0], this->LightColor[1], this->LightColor[2] };
-  int mode = this->LightMode;
+  int mode = this->LightMode == LIGHT_POINT ? static_cast<int>(LIGHT_AUTOMATIC) : this->LightMode;
   vtkLight* follow = nullptr;
   if (mode == LIGHT_FOLLOW)
   {
@@ -821,7 +877,7 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
   this->LastLight[8] = intensity;
 
   // The spot's record: its uniforms and its light-G-buffer view (vtkPointGILightRecord).
-  r->LightSource = vtkPointGILightRecord::MakeSpot(pos, fp, cutoff, beam, intensity, color, b, origin);
+  r->SetLights({ vtkPointGILightRecord::MakeSpot(pos, fp, cutoff, beam, intensity, color, b, origin) });
 }
 
 //------------------------------------------------------------------------------
@@ -1092,7 +1148,10 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
       f.DiffuseOnly ? 1.0 : 0.0, static_cast<double>(f.LightSideStride),
       static_cast<double>(f.LightGBufferStride) });
   signature.insert(signature.end(), origin, origin + 3);
-  r->LightSource.AppendKey(signature); // the light's type, view and intensity
+  for (int k = 0; k < r->GetNumberOfLights(); ++k)
+  {
+    r->GetLight(k).AppendKey(signature); // each light view's type, view and intensity
+  }
   signature.push_back(static_cast<double>(im.SkyVersion)); // the sky's VPL sources
   const bool replay = this->CacheLightStages && im.CacheValid && signature == im.CacheSignature;
   this->LastFrameReusedLight = replay;
@@ -1187,18 +1246,27 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
         ++slot;
       }
     };
-    im.LightGBuffer->Render(s);
+    for (int k = r->GetNumberOfLights() - 1; k >= 0; --k)
+    {
+      r->SelectLight(k); // each light view's G-buffer (view 0 stays selected)
+      im.LightGBuffer->Render(s);
+    }
     if (this->Bounces > 0)
     {
       // Bounce k: ISMs of set k, shading with set k (every set for the previous-
       // VPL-only chain; the first and the last for full transport, see
       // Shaders/pointgi_redistribute.glsl), then set k + 1 from set k.
-      const bool chain = this->PreviousVPLOnly;
+      // Several light views (point lights): the previous-VPL-only chain, whose VPLs pass on
+      // only their previous VPL's light (full transport's direct term knows one view).
+      const bool chain = this->PreviousVPLOnly || r->GetNumberOfLights() > 1;
       im.VPLSeeding->Render(s);
       this->LastBounceFlux.push_back(NewestFlux(r));
       // The area calibration compares the light's own flux (the sky's VPLs left out).
-      im.Redistribution->BeginFrame(
-        std::max(0.0, this->LastBounceFlux.front() - r->SkyEmitters.SeededFlux));
+      // With several light views: the first view's own flux (the redistribution's direct
+      // term and its area calibration use view 0; see PreviousVPLOnly).
+      im.Redistribution->BeginFrame(r->GetNumberOfLights() > 1 && !r->SeededLightFlux.empty()
+          ? r->SeededLightFlux.front()
+          : std::max(0.0, this->LastBounceFlux.front() - r->SkyEmitters.SeededFlux));
       int k = 1;
       bool shadedLast = false;
       for (;;)

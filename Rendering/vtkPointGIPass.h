@@ -92,7 +92,8 @@ public:
     LIGHT_EXPLICIT = 0,  ///< LightPosition, LightFocalPoint, angles and intensity as set
     LIGHT_AUTOMATIC = 1, ///< above the GI points' centre along the view-up, covering them
     LIGHT_FOLLOW = 2,    ///< the renderer's first switched-on positional (spot) vtkLight
-    LIGHT_SUN = 3        ///< the sun (SunAzimuth, SunElevation or SunDirection) and the sky (SkyIrradiance)
+    LIGHT_SUN = 3,       ///< the sun (SunAzimuth, SunElevation or SunDirection) and the sky (SkyIrradiance)
+    LIGHT_POINT = 4      ///< the point lights added with AddPointLight
   };
 
   //@{
@@ -113,7 +114,7 @@ public:
    * SetSunAzimuth), whose shadow map is an orthographic view fitted to the GI
    * points' bounds.
    */
-  virtual void SetLightMode(int value); ///< clamped to [LIGHT_EXPLICIT, LIGHT_SUN]
+  virtual void SetLightMode(int value); ///< clamped to [LIGHT_EXPLICIT, LIGHT_POINT]
   vtkGetMacro(LightMode, int);
   //@}
 
@@ -264,6 +265,22 @@ public:
    */
   vtkSetVector3Macro(UpDirection, double);
   vtkGetVector3Macro(UpDirection, double);
+  //@}
+
+  //@{
+  /**
+   * Point lights (LightMode LIGHT_POINT): isotropic, of radiant intensity
+   * `intensity` [W/sr] times a linear RGB colour (nullptr: white), at
+   * `position` (world). Each has six shadow maps (the faces of a cube,
+   * vtkPointGILightRecord::MakePointFaces) and seeds VPLs over the sphere of
+   * directions; the VPL budget is split between all the light views by the
+   * flux each delivers to the points. AddPointLight refuses (error, false) a
+   * non-finite position or intensity, a negative intensity or colour. With
+   * LIGHT_POINT and no point light the automatic spot is used (a warning).
+   */
+  bool AddPointLight(const double position[3], double intensity, const double color[3] = nullptr);
+  void RemoveAllPointLights();
+  int GetNumberOfPointLights() const { return static_cast<int>(this->PointLights.size()); }
   //@}
 
   /**
@@ -784,6 +801,13 @@ protected:
   double SunColor[3];
   double UpDirection[3];
   double LastSunDirection[3] = { 0.0, 0.0, 0.0 };
+  struct PointLight
+  {
+    double Position[3];
+    double Intensity;
+    double Color[3];
+  };
+  std::vector<PointLight> PointLights;
   bool Shadows;
   bool TwoSided;
   int Bounces;

@@ -156,19 +156,74 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
   const int n = r->GetFrame().NumberOfVPLs;
   r->EnsureTarget(
     r->VPLs, n, 1, vtkPointGIFrameResources::NumberOfVPLTextures, GL_RGBA32F, false);
-  vtkPointGIFrameResources::GBuffer& light = r->LightGBuffer;
 
   vtkOpenGLState* ostate = r->Context->GetState();
   vtkPointGIStageState guard(ostate);
   r->BindTarget(r->VPLs);
+  // Every texel empty first: a light view or the sky fills its range below.
+  {
+    vtkOpenGLState::ScopedglClearColor ccSaver(ostate);
+    ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+  }
   vtkShaderProgram* p = r->ReadyProgram(
     pointgi_fullscreen_vs, pointgi_vpl_seed_fs, nullptr, pointgi_vpl_outputs);
-  if (p && light.Importance)
-  {
+  const int views = std::max(1, r->GetNumberOfLights());
+  auto levelsOf = [](const vtkPointGIFrameResources::GBuffer& g) {
     int levels = 0;
-    while ((1 << levels) < light.Size[0])
+    while ((1 << levels) < g.Size[0])
     {
       ++levels;
+    }
+    return levels;
+  };
+  // The budget split between the light views and the sky by the flux each
+  // delivers to the surfaces (paper, 7: several lights): view k's VPLs at
+  // texels start_k .. start_k + n_k - 1, the sky's after them.
+  const double skyFlux = r->GetFrame().Sky ? r->SkyEmitters.Flux : 0.0;
+  std::vector<double> flux(static_cast<size_t>(views), 1.0);
+  double total = skyFlux;
+  if (views > 1 || skyFlux > 0.0)
+  {
+    total = skyFlux;
+    for (int k = 0; k < views; ++k)
+    {
+      r->SelectLight(k);
+      flux[k] = r->LightGBuffer.Importance ? LightFlux(r, levelsOf(r->LightGBuffer)) : 0.0;
+      total += flux[k];
+    }
+  }
+  else
+  {
+    total = 1.0;
+  }
+  std::vector<int> counts(static_cast<size_t>(views), 0);
+  int used = 0;
+  double cumulative = 0.0;
+  for (int k = 0; k < views; ++k)
+  {
+    // Largest-remainder rounding of the cumulative share: the counts add up.
+    cumulative += flux[k];
+    const int upTo = total > 0.0 ? static_cast<int>(std::lround(n * cumulative / total)) : 0;
+    counts[k] = std::max(0, upTo - used);
+    if (flux[k] > 0.0 && counts[k] == 0 && used < n)
+    {
+      counts[k] = 1; // a view that delivers anything keeps one VPL
+    }
+    counts[k] = std::min(counts[k], n - used);
+    used += counts[k];
+  }
+  const int nSky = skyFlux > 0.0 ? n - used : 0;
+  r->SeededLightFlux.assign(static_cast<size_t>(views), 0.0);
+  int start = 0;
+  for (int k = 0; k < views && p; ++k)
+  {
+    r->SelectLight(k);
+    vtkPointGIFrameResources::GBuffer& light = r->LightGBuffer;
+    if (!light.Importance || counts[k] <= 0)
+    {
+      start += counts[k];
+      continue;
     }
     light.Importance->Activate();
     light.Albedo->Activate();
@@ -178,31 +233,24 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
     p->SetUniformi("uLightAlbedo", light.Albedo->GetTextureUnit());
     p->SetUniformi("uLightNormal", light.Normal->GetTextureUnit());
     p->SetUniformi("uLightPosition", light.Position->GetTextureUnit());
-    // The budget split between the light and the sky by the flux each delivers
-    // to the surfaces (paper, 7: several lights): the light's VPLs at texels
-    // 0 .. nLight - 1, the sky's after them.
-    const double skyFlux = r->GetFrame().Sky ? r->SkyEmitters.Flux : 0.0;
-    const double lightFlux = skyFlux > 0.0 ? LightFlux(r, levels) : 1.0;
-    int nSky = skyFlux > 0.0
-      ? static_cast<int>(std::lround(n * skyFlux / std::max(skyFlux + lightFlux, 1e-300)))
-      : 0;
-    if (lightFlux > 0.0 && nSky >= n && n > 1)
-    {
-      nSky = n - 1; // the light keeps one VPL when it delivers anything
-    }
-    nSky = std::max(0, std::min(n, nSky));
-    const int nLight = n - nSky;
-    p->SetUniformi("uLevels", levels);
-    p->SetUniformi("uNumberOfVPLs", nLight);
+    p->SetUniformi("uLevels", levelsOf(light));
+    p->SetUniformi("uNumberOfVPLs", counts[k]);
+    p->SetUniformi("uFirstVPL", start);
     r->LightSource.SetUniforms(p);
-    r->DrawFullScreen(); // texels nLight .. n - 1 come out empty: the sky's overwrite them
-    r->SkyEmitters.SeededVPLs = nSky;
-    r->SkyEmitters.SeededFlux = WriteSkyVPLs(r, nLight, nSky);
-    r->VertexFetchBarrier(); // the ISM stage reads the VPLs in its vertex shader
+    // Only this view's texels.
+    ostate->vtkglViewport(start, 0, counts[k], 1);
+    r->DrawFullScreen();
+    r->SeededLightFlux[k] = flux[k];
     light.Position->Deactivate();
     light.Normal->Deactivate();
     light.Albedo->Deactivate();
     light.Importance->Deactivate();
+    start += counts[k];
   }
+  r->SelectLight(0);
+  ostate->vtkglViewport(0, 0, n, 1);
+  r->SkyEmitters.SeededVPLs = nSky;
+  r->SkyEmitters.SeededFlux = WriteSkyVPLs(r, n - nSky, nSky);
+  r->VertexFetchBarrier(); // the ISM stage reads the VPLs in its vertex shader
   r->EndStage(this->GetStageName());
 }

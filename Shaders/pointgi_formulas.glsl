@@ -104,6 +104,30 @@ PGI_FN vec3 pgiSpotIrradiance(vec3 P, vec3 N, vec3 lightPos, vec3 spotDir, vec3 
   return intensity * (falloff * cosSurface / d2);
 }
 
+// Irradiance [W/m^2, RGB] at a surface point P with normal N from an isotropic
+// point light at lightPos with intensity I [W/sr, RGB]:
+//   E = I * max(cos_surface, 0) / d^2
+// Visibility (the shadow maps of its faces) is applied by the caller.
+PGI_FN vec3 pgiPointIrradiance(vec3 P, vec3 N, vec3 lightPos, vec3 intensity)
+{
+  vec3 toLight = lightPos - P;
+  float d2 = dot(toLight, toLight);
+  if (d2 <= 0.0f)
+  {
+    return vec3(0.0f);
+  }
+  float cosSurface = dot(N, toLight / sqrt(d2));
+  if (cosSurface <= 0.0f)
+  {
+    return vec3(0.0f);
+  }
+  if (PGI_FAULT_COSINE != 0) // a planted fault (Rendering/vtkPointGIFaults.h)
+  {
+    cosSurface = sqrt(cosSurface);
+  }
+  return intensity * (cosSurface / d2);
+}
+
 // Irradiance [W/m^2, RGB] at a surface with normal N from a directional light
 // (the sun) shining from the unit direction towardSun with direct normal
 // irradiance E [W/m^2, RGB] (on a surface facing it):

@@ -4,10 +4,13 @@
 // light, the shadow map's depth and texel size, and a light-G-buffer texel's
 // flux weight.
 //   uLightType 0: spot (pgiSpotIrradiance of Shaders/pointgi_formulas.glsl);
-//   uLightType 1: sun, a directional light (pgiSunIrradiance).
+//   uLightType 1: sun, a directional light (pgiSunIrradiance);
+//   uLightType 2: one face of a point light (pgiPointIrradiance, on the
+//   directions whose major axis is the face's, pgiPointFace).
 
 #define PGI_LIGHT_SPOT 0
 #define PGI_LIGHT_SUN 1
+#define PGI_LIGHT_POINT 2
 
 uniform int uLightType;
 uniform vec3 uLightPos;     // the light view's eye, relative to the origin
@@ -16,6 +19,18 @@ uniform vec3 uIntensity;    // spot: W/sr; sun: W/m^2 (DNI); RGB (x colour)
 uniform float uBeamAngle;   // spot: radians, half-angle
 uniform float uCutoffAngle; // spot: radians, half-angle
 
+// 1 where the direction d from a point light belongs to the face of axis
+// `axis` (its major axis, ties to the lower axis index), else 0: the six faces
+// light each direction once.
+float pgiPointFace(vec3 d, vec3 axis)
+{
+  vec3 a = abs(d);
+  int k = (a.x >= a.y && a.x >= a.z) ? 0 : (a.y >= a.z ? 1 : 2);
+  vec3 major = vec3(0.0);
+  major[k] = d[k] >= 0.0 ? 1.0 : -1.0;
+  return dot(major, axis) > 0.5 ? 1.0 : 0.0;
+}
+
 // Irradiance [W/m^2, RGB] the light gives a surface point P with unit normal N,
 // before visibility (the shadow map).
 vec3 pgiLightIrradiance(vec3 P, vec3 N)
@@ -23,6 +38,10 @@ vec3 pgiLightIrradiance(vec3 P, vec3 N)
   if (uLightType == PGI_LIGHT_SUN)
   {
     return pgiSunIrradiance(N, -uLightAxis, uIntensity);
+  }
+  if (uLightType == PGI_LIGHT_POINT)
+  {
+    return pgiPointIrradiance(P, N, uLightPos, uIntensity) * pgiPointFace(P - uLightPos, uLightAxis);
   }
   return pgiSpotIrradiance(P, N, uLightPos, uLightAxis, uIntensity, uBeamAngle, uCutoffAngle);
 }
@@ -61,6 +80,7 @@ float pgiLightShadowTexel(float texelSize, float depth)
 // vtkPointGILightRecord::GetTexelArea.
 //   spot: g = falloff(alpha) * Omega_texel,  Omega_texel = texelArea * cos^3(alpha)
 //         (alpha: the angle between the axis and the direction to the texel);
+//   point light face: the same with falloff 1 on the face's own directions;
 //   sun:  g = texelArea (the texel's world area normal to the axis).
 float pgiLightTexelWeight(vec3 world, float texelArea)
 {
@@ -70,5 +90,7 @@ float pgiLightTexelWeight(vec3 world, float texelArea)
   }
   vec3 toP = normalize(world - uLightPos);
   float cosA = max(dot(toP, uLightAxis), 0.0);
-  return pgiSpotFalloff(cosA, uBeamAngle, uCutoffAngle) * texelArea * cosA * cosA * cosA;
+  float profile = (uLightType == PGI_LIGHT_POINT) ? pgiPointFace(toP, uLightAxis)
+                                                 : pgiSpotFalloff(cosA, uBeamAngle, uCutoffAngle);
+  return profile * texelArea * cosA * cosA * cosA;
 }

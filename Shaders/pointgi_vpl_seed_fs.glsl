@@ -25,16 +25,17 @@ uniform sampler2D uLightAlbedo;
 uniform sampler2D uLightNormal;
 uniform sampler2D uLightPosition;
 uniform int uLevels;            // log2(resolution)
-uniform int uNumberOfVPLs;      // the light's share of the set (the sky's VPLs follow)
+uniform int uNumberOfVPLs;      // this light view's share of the set
+uniform int uFirstVPL;          // its first texel (the views' ranges follow each other, then the sky's)
 
 // Outputs and pgiNoVPL(): Shaders/pointgi_vpl_outputs.glsl (prepended by the stage).
 
 void main()
 {
-  int j = int(gl_FragCoord.x);
-  if (j >= uNumberOfVPLs)
+  int j = int(gl_FragCoord.x) - uFirstVPL; // this light view's VPL index (its range of the set)
+  if (j < 0 || j >= uNumberOfVPLs)
   {
-    pgiNoVPL(); // the sky's VPLs (vtkPointGIVPLSeedingPass) or none
+    pgiNoVPL(); // another view's VPLs, the sky's (vtkPointGIVPLSeedingPass) or none
     return;
   }
   vec2 u = pgiHalton2D(j + 1);

@@ -49,6 +49,7 @@
           <Entry value="1" text="Automatic"/>
           <Entry value="2" text="Follow view's first spot light"/>
           <Entry value="3" text="Sun and sky"/>
+          <Entry value="4" text="Point lights"/>
         </EnumerationDomain>
         <Documentation>
           How the GI spot light is placed. Default Automatic: above the centre
@@ -69,7 +70,10 @@
           Irradiance (DNI, W/m^2); its shadow map is an orthographic view
           fitted to the points, so an open scene (terrain, a city, a building
           from outside) is lit everywhere; and a sky dome of Sky Irradiance
-          (DHI, W/m^2) that the scene occludes. Changing the light re-renders the light's
+          (DHI, W/m^2) that the scene occludes. Point lights: an isotropic
+          point light at Point Light Position with Point Light Intensity
+          (W/sr) and Point Light Color, shadowed by six shadow maps (a cube)
+          and seeding VPLs over the whole sphere of directions. Changing the light re-renders the light's
           shadow map (cost: one extra pass over the points).
         </Documentation>
       </IntVectorProperty>
@@ -421,6 +425,54 @@
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="GILightMode" value="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GIPointLightPosition"
+                            label="Point Light Position"
+                            command="SetGIPointLightPosition"
+                            number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>
+          Point lights mode: the point light's position, world coordinates.
+          Default (0, 0, 0).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="4"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GIPointLightIntensity"
+                            label="Point Light Intensity"
+                            command="SetGIPointLightIntensity"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1e+30"/>
+        <Documentation>
+          Point lights mode: radiant intensity in W/sr (a surface at distance
+          d facing the light receives I / d^2 W/m^2). Default 1. Negative
+          values are refused. Costs six shadow maps.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="4"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="GIPointLightColor"
+                            label="Point Light Color"
+                            command="SetGIPointLightColor"
+                            number_of_elements="3"
+                            default_values="1 1 1">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
+        <Documentation>
+          Point lights mode: linear RGB colour multiplying the intensity,
+          each in [0, 1]. Default white (1, 1, 1).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="4"/>
         </Hints>
       </DoubleVectorProperty>
 
@@ -859,6 +911,9 @@
             <Property name="GISkySamples"/>
             <Property name="GISkyMapResolution"/>
             <Property name="GISkyColor"/>
+            <Property name="GIPointLightPosition"/>
+            <Property name="GIPointLightIntensity"/>
+            <Property name="GIPointLightColor"/>
             <Property name="GIUpDirection"/>
             <Property name="GIShadows"/>
             <Property name="GIShadowMapResolution"/>

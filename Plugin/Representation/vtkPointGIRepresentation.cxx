@@ -196,6 +196,8 @@ struct vtkPointGIRepresentationRegistry
     PGI_VECTOR_SETTINGS(PGI_REP_APPLY_VECTOR)
 #undef PGI_REP_APPLY_VECTOR
     pass->SetSunDate(o->GISunDate.c_str());
+    pass->RemoveAllPointLights();
+    pass->AddPointLight(o->GIPointLightPosition, o->GIPointLightIntensity, o->GIPointLightColor);
     // Every setting ParaView shows, to the pass (PGI_SETTING_PROPERTIES).
 #define PGI_REP_APPLY(Name, Property, CType) pass->SetSetting(#Name, static_cast<double>(o->Property));
     PGI_SETTING_PROPERTIES(PGI_REP_APPLY)
@@ -585,6 +587,43 @@ void vtkPointGIRepresentation::SetGISkyColor(double r, double g, double b)
 {
   auto c = [](double v) { return std::isfinite(v) ? std::max(0.0, std::min(1.0, v)) : 1.0; };
   if (Assign3(this->GISkyColor, c(r), c(g), c(b)))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIPointLightPosition(double x, double y, double z)
+{
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+  {
+    vtkErrorMacro("GIPointLightPosition needs three finite numbers; keeping the previous value.");
+    return;
+  }
+  if (Assign3(this->GIPointLightPosition, x, y, z))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIPointLightIntensity(double v)
+{
+  if (!std::isfinite(v) || v < 0.0)
+  {
+    vtkErrorMacro("GIPointLightIntensity must be a finite value >= 0 W/sr; got " << v
+                                                                             << ". Keeping "
+                                                                             << this->GIPointLightIntensity << ".");
+    return;
+  }
+  if (Assign(this->GIPointLightIntensity, v))
+  {
+    this->SettingsChanged();
+  }
+}
+
+void vtkPointGIRepresentation::SetGIPointLightColor(double r, double g, double b)
+{
+  auto c = [](double v) { return std::isfinite(v) ? std::max(0.0, std::min(1.0, v)) : 1.0; };
+  if (Assign3(this->GIPointLightColor, c(r), c(g), c(b)))
   {
     this->SettingsChanged();
   }

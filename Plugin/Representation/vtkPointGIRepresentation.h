@@ -189,6 +189,21 @@ public:
   //@}
 
   //@{
+  /**
+   * Light mode 4, "Point lights": one isotropic point light at
+   * GIPointLightPosition (world, default (0,0,0)) of GIPointLightIntensity W/sr
+   * (default 1; negative refused) times GIPointLightColor (default (1,1,1)).
+   * See vtkPointGIPass::AddPointLight.
+   */
+  void SetGIPointLightPosition(double x, double y, double z);
+  vtkGetVector3Macro(GIPointLightPosition, double);
+  void SetGIPointLightIntensity(double v);
+  vtkGetMacro(GIPointLightIntensity, double);
+  void SetGIPointLightColor(double r, double g, double b);
+  vtkGetVector3Macro(GIPointLightColor, double);
+  //@}
+
+  //@{
   /// The data's up direction, world coordinates; (0,0,0), the default, is automatic (the camera's view-up).
   void SetGIUpDirection(double x, double y, double z);
   vtkGetVector3Macro(GIUpDirection, double);
@@ -425,6 +440,9 @@ protected:
   double GILongitude; // default: the settings table
   int GILocationFromCRS; // default: the settings table
   std::string GISunDate;
+  double GIPointLightPosition[3] = { 0.0, 0.0, 0.0 };
+  double GIPointLightIntensity = 1.0;
+  double GIPointLightColor[3] = { 1.0, 1.0, 1.0 };
   int GIShadows; // default: the settings table
   int GIPreset = 0; // vtkPointGIPreset::CUSTOM
   int GIShadowMapResolution; // default: the settings table

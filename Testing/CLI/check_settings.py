@@ -36,9 +36,11 @@ usage = subprocess.run([render, "--help"], check=True, stdout=subprocess.PIPE,
 check(len(table) >= 20, "the table lists %d settings" % len(table))
 
 # GI properties of the representation that are not rendering settings of the
-# table: the sun's date (a string), per-representation material and splat settings, the preset, and read-only
+# table: the sun's date (a string), the point light (the pass keeps a list of them,
+# vtkPointGIPass::AddPointLight), per-representation material and splat settings, the preset, and read-only
 # diagnostics. The three-component settings (type "vec3") are table rows too.
-NOT_TABLE = {"GISunDate", "GIAlbedoArray", "GIRadiusArray", "GISplatScale", "GIPreset", "GIAppliedSettings",
+NOT_TABLE = {"GISunDate", "GIPointLightPosition", "GIPointLightIntensity", "GIPointLightColor",
+             "GIAlbedoArray", "GIRadiusArray", "GISplatScale", "GIPreset", "GIAppliedSettings",
              "GIPassState", "GILastLight"}
 
 props = {}

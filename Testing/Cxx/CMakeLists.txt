@@ -11,6 +11,7 @@ set(plain_tests
   TestPointGISunPlane
   TestPointGISky
   TestPointGILightLinearity
+  TestPointGIPointLight
   TestPointGIFormulas
   TestPointGISphereFurnace
   TestPointGIFurnaceBounces

@@ -102,6 +102,10 @@ pointgi_mutation(NAME fault-sky-lit.Sky FAULT sky-lit SKIP "${_no_faults}"
   REGEX "trench floor.*FAIL" COMMAND ${_cxx} TestPointGISky)
 pointgi_mutation(NAME fault-sky-scale.Sky FAULT sky-scale SKIP "${_no_faults}"
   REGEX "open plane.*FAIL" COMMAND ${_cxx} TestPointGISky)
+pointgi_mutation(NAME fault-albedo.PointLight FAULT albedo SKIP "${_no_faults}"
+  REGEX "direct:.*FAIL" COMMAND ${_cxx} TestPointGIPointLight)
+pointgi_mutation(NAME fault-bounce.PointLight FAULT bounce SKIP "${_no_faults}"
+  REGEX "bounce 2:.*FAIL" COMMAND ${_cxx} TestPointGIPointLight)
 pointgi_mutation(NAME fault-sky-vpls.Sky FAULT sky-vpls SKIP "${_no_faults}"
   REGEX "the sky's light bounced.*FAIL" COMMAND ${_cxx} TestPointGISky)
 # The sky's occlusion dropped, against the path tracer (the outdoor accuracy test).
