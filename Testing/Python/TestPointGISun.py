@@ -18,6 +18,9 @@ With up +y, north is -z and east +x (vtkPointGIPass::SetSunAzimuth).
   south (+z) of the occluder (its centre's shadow; the window sits in the part
   of it that the occluder does not hide from the camera).
 - A bad GISunDate is reported (an error), and the azimuth and elevation are used.
+- GILightMode "Point lights": a point light of 2 W/sr at (0, 1, 0): the floor at
+  (-0.5, 0, 0.5) has radiance rho / pi I cos / d^2 = 0.1733 (within 4%), and the
+  occluder's shadow lies at x in [0.8, 1.6] (dark at (1.1, 0, 0)).
 """
 import math
 
@@ -92,5 +95,18 @@ display.GISunDate = "2024-02-30T12:00+00:00"
 img = t.grab(view, t.out_path(args, "sun_bad_date"))
 t.check(lin(img, WEST)[0] > 0.9 * o[0] and lin(img, EAST)[0] < 0.05 * o[0],
         "a date that does not parse falls back to the azimuth (270) and elevation")
+
+display.GISunDate = ""
+display.GILightMode = "Point lights"
+display.GIPointLightPosition = [0.0, 1.0, 0.0]
+display.GIPointLightIntensity = 2.0
+img = t.grab(view, t.out_path(args, "point_light"))
+P = [-0.5, 0.0, 0.5]
+d2 = 0.25 + 1.0 + 0.25
+expected = 0.5 / math.pi * 2.0 * (1.0 / math.sqrt(d2)) / d2
+p = lin(img, P)
+t.check(abs(p[0] / expected - 1.0) < 0.04,
+        "point light: floor radiance %.4f at (-0.5, 0, 0.5), expected rho/pi I cos/d^2 = %.4f" % (p[0], expected))
+t.check(lin(img, EAST)[0] < 0.05 * p[0], "point light: the occluder's shadow at (1.1, 0, 0) (%.4f)" % lin(img, EAST)[0])
 
 t.finish([display], [view], [src])
