@@ -113,11 +113,12 @@ Camera (defaults: the scene's camera, or outside the data looking at it)
   --camera-view-angle DEG    VTK's vertical view angle
 
 Lights
-  --lights LIST              spot (default), point, or sun and/or sky, comma-separated
-                             (sun,sky: both; a light left out is off); a --sun-*
-                             or --sky-* flag without --lights means sun,sky, a
-                             --point-light-position without it means point. A spot
-                             or point lights with the sun are not available yet
+  --lights LIST              spot (default), sun, sky, point, comma-separated: the
+                             spot, or the sun and/or the sky (a light left out is
+                             off), and point lights with either or alone (spot,point;
+                             sun,sky,point; point); a --sun-* or --sky-* flag
+                             without --lights means sun,sky, a --point-light-position
+                             point. A spot with the sun or sky is not available
   --point-light-position x,y,z  --point-light-intensity W_PER_SR  --point-light-color r,g,b
                              a point light (repeat for several: the k-th intensity and
                              colour go with the k-th position; defaults 1 W/sr, white)
@@ -636,11 +637,12 @@ Options Parse(int argc, char* argv[])
         }
       }
       const bool spot = std::find(o.Lights.begin(), o.Lights.end(), "spot") != o.Lights.end();
-      const bool point = std::find(o.Lights.begin(), o.Lights.end(), "point") != o.Lights.end();
-      if (o.Lights.empty() || ((spot || point) && o.Lights.size() > 1))
+      const bool outdoor = std::find(o.Lights.begin(), o.Lights.end(), "sun") != o.Lights.end() ||
+        std::find(o.Lights.begin(), o.Lights.end(), "sky") != o.Lights.end();
+      if (o.Lights.empty() || (spot && outdoor))
       {
-        throw UsageError{ "--lights needs spot, point, or sun and/or sky (a spot or point lights "
-                          "together with the sun or sky are not available yet)" };
+        throw UsageError{ "--lights needs spot, point, sun or sky (a spot with the sun or sky is "
+                          "not available: add the spot's light as a point light)" };
       }
     }
     else if (a == "--point-light-position" || a == "--point-light-color")
@@ -748,7 +750,7 @@ Options Parse(int argc, char* argv[])
   }
   // --lights sun / sky: a light left out of the list is off (irradiance 0).
   auto listed = [&o](const char* t) { return std::find(o.Lights.begin(), o.Lights.end(), t) != o.Lights.end(); };
-  if (!o.Lights.empty() && !listed("spot") && !listed("point"))
+  if (!o.Lights.empty() && (listed("sun") || listed("sky")))
   {
     if (!listed("sun"))
     {
@@ -1180,12 +1182,14 @@ int Run(const Options& o)
   // --lights sun and/or sky (or a --sun-* or --sky-* flag without --lights): the sun and the sky
   // (LIGHT_SUN); a light left out of the list is off (irradiance 0). Otherwise the spot, placed as above.
   // (Parse turned the lights left out of --lights off.)
+  // Point lights join the spot or the sun and sky (--lights spot,point or sun,sky,point), or
+  // light alone (--lights point, or --point-light-position without --lights).
   auto listed = [&o](const char* t) { return std::find(o.Lights.begin(), o.Lights.end(), t) != o.Lights.end(); };
-  const bool point = listed("point") || (o.Lights.empty() && !o.PointPositions.empty());
-  const bool sun = !point && (o.Lights.empty() ? o.SunFlags : !listed("spot"));
+  const bool sun = listed("sun") || listed("sky") || (o.Lights.empty() && o.SunFlags);
+  const bool pointOnly = !sun && !listed("spot") && !o.PointPositions.empty();
   gi->SetSunDate(o.SunDate.c_str());
-  gi->SetLightMode(point ? vtkPointGIPass::LIGHT_POINT
-                         : (sun ? vtkPointGIPass::LIGHT_SUN : vtkPointGIPass::LIGHT_EXPLICIT));
+  gi->SetLightMode(pointOnly ? vtkPointGIPass::LIGHT_POINT
+                             : (sun ? vtkPointGIPass::LIGHT_SUN : vtkPointGIPass::LIGHT_EXPLICIT));
   gi->RemoveAllPointLights();
   for (size_t k = 0; k < o.PointPositions.size(); ++k)
   {

@@ -92,6 +92,7 @@ struct vtkPointGIPass::Internals
   bool WarnedBadLight = false;
   bool SkyValid = false;
   bool WarnedNoPointLight = false;
+  std::vector<std::vector<double>> LightViewKeys; ///< what each light view's G-buffer holds
   std::vector<double> SkySignature;
   std::string GeoCRS; ///< the CRS whose location GeoLatLon holds
   double GeoCentre[3] = { 0.0, 0.0, 0.0 };
@@ -635,6 +636,66 @@ bool vtkPointGIPass::AddPointLight(const double position[3], double intensity, c
 }
 
 //------------------------------------------------------------------------------
+bool vtkPointGIPass::AddSpotLight(const double position[3], const double focalPoint[3],
+  double cutoffDeg, double beamDeg, double intensity, const double color[3])
+{
+  const double c[3] = { color ? color[0] : 1.0, color ? color[1] : 1.0, color ? color[2] : 1.0 };
+  bool finite = position && focalPoint && std::isfinite(intensity) && std::isfinite(cutoffDeg) &&
+    std::isfinite(beamDeg);
+  for (int i = 0; finite && i < 3; ++i)
+  {
+    finite = std::isfinite(position[i]) && std::isfinite(focalPoint[i]) && std::isfinite(c[i]) && c[i] >= 0.0;
+  }
+  if (!finite || intensity < 0.0)
+  {
+    vtkErrorMacro("AddSpotLight needs a finite position, aim, angles, an intensity >= 0 W/sr and a "
+                  "colour of finite non-negative components; the light is not added.");
+    return false;
+  }
+  SpotLight sl;
+  std::copy_n(position, 3, sl.Position);
+  std::copy_n(focalPoint, 3, sl.FocalPoint);
+  sl.Cutoff = std::max(0.1, std::min(89.0, cutoffDeg));
+  sl.Beam = std::max(0.0, std::min(sl.Cutoff, beamDeg));
+  sl.Intensity = intensity;
+  std::copy_n(c, 3, sl.Color);
+  this->SpotLights.push_back(sl);
+  this->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::RemoveAllSpotLights()
+{
+  if (!this->SpotLights.empty())
+  {
+    this->SpotLights.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+std::vector<vtkPointGILightRecord> vtkPointGIPass::WithAddedLights(
+  std::vector<vtkPointGILightRecord> views) const
+{
+  const double* origin = this->Impl->Points->GetOrigin();
+  const double* b = this->Impl->Points->GetBounds();
+  for (const SpotLight& sl : this->SpotLights)
+  {
+    views.push_back(vtkPointGILightRecord::MakeSpot(
+      sl.Position, sl.FocalPoint, sl.Cutoff, sl.Beam, sl.Intensity, sl.Color, b, origin));
+  }
+  std::vector<vtkPointGILightRecord> faces;
+  for (const PointLight& pl : this->PointLights)
+  {
+    // Six face views each (vtkPointGILightRecord::MakePointFaces).
+    vtkPointGILightRecord::MakePointFaces(pl.Position, pl.Intensity, pl.Color, b, origin, faces);
+    views.insert(views.end(), faces.begin(), faces.end());
+  }
+  return views;
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIPass::RemoveAllPointLights()
 {
   if (!this->PointLights.empty())
@@ -657,25 +718,76 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
   vtkPointGIPointBuffer* pts = this->Impl->Points;
   const double* origin = pts->GetOrigin();
   const double* b = pts->GetBounds();
-  if (this->LightMode == LIGHT_POINT && !this->PointLights.empty())
+  if (this->LightMode == LIGHT_POINT && (!this->PointLights.empty() || !this->SpotLights.empty()))
   {
-    // Point lights: six face views each (vtkPointGILightRecord::MakePointFaces).
-    std::vector<vtkPointGILightRecord> views, faces;
-    for (const PointLight& pl : this->PointLights)
-    {
-      vtkPointGILightRecord::MakePointFaces(pl.Position, pl.Intensity, pl.Color, b, origin, faces);
-      views.insert(views.end(), faces.begin(), faces.end());
-    }
-    r->SetLights(views);
+    // The added lights alone (no light of the mode's own).
+    r->SetLights(this->WithAddedLights({}));
     this->LastSunDirection[0] = this->LastSunDirection[1] = this->LastSunDirection[2] = 0.0;
     r->Frame.Sky = false;
     r->Frame.SkySamples.clear();
     return;
   }
+  if (this->LightMode == LIGHT_FOLLOW_ALL)
+  {
+    // Every switched-on light of the renderer (scene lights, the light kit, the
+    // headlight; the ones that move with the camera through their transformed
+    // position): a positional light with a cone below 90 degrees is a spot, a
+    // wider one a point light, a directional one a sun. vtkLight's intensity
+    // (dimensionless) times LightIntensity [W/sr] for spots and point lights, times
+    // SunIrradiance [W/m^2] for directional lights; its diffuse colour.
+    std::vector<vtkPointGILightRecord> views, faces;
+    vtkLightCollection* lights = ren->GetLights();
+    lights->InitTraversal();
+    while (vtkLight* l = lights->GetNextItem())
+    {
+      if (!l->GetSwitch() || !(l->GetIntensity() > 0.0))
+      {
+        continue;
+      }
+      double lp[3], lf[3], c[3];
+      l->GetTransformedPosition(lp);
+      l->GetTransformedFocalPoint(lf);
+      l->GetDiffuseColor(c);
+      bool finite = std::isfinite(l->GetIntensity()) && std::isfinite(l->GetConeAngle());
+      for (int i = 0; i < 3; ++i)
+      {
+        finite = finite && std::isfinite(lp[i]) && std::isfinite(lf[i]) && std::isfinite(c[i]);
+      }
+      if (!finite)
+      {
+        continue;
+      }
+      if (!l->GetPositional())
+      {
+        const double toward[3] = { lp[0] - lf[0], lp[1] - lf[1], lp[2] - lf[2] };
+        views.push_back(vtkPointGILightRecord::MakeSun(
+          toward, l->GetIntensity() * this->SunIrradiance, c, b, origin));
+      }
+      else if (l->GetConeAngle() < 90.0)
+      {
+        const double cutoff = std::max(0.1, std::min(89.0, l->GetConeAngle()));
+        views.push_back(vtkPointGILightRecord::MakeSpot(lp, lf, cutoff,
+          std::min(this->LightBeamAngle, cutoff), l->GetIntensity() * this->LightIntensity, c, b, origin));
+      }
+      else
+      {
+        vtkPointGILightRecord::MakePointFaces(lp, l->GetIntensity() * this->LightIntensity, c, b, origin, faces);
+        views.insert(views.end(), faces.begin(), faces.end());
+      }
+    }
+    if (!views.empty())
+    {
+      r->SetLights(this->WithAddedLights(views));
+      this->LastSunDirection[0] = this->LastSunDirection[1] = this->LastSunDirection[2] = 0.0;
+      r->Frame.Sky = false;
+      r->Frame.SkySamples.clear();
+      return;
+    }
+  }
   if (this->LightMode == LIGHT_POINT && !this->Impl->WarnedNoPointLight)
   {
-    vtkWarningMacro("PointGI: LightMode is point lights but none was added (AddPointLight); "
-                    "using the automatic spot.");
+    vtkWarningMacro("PointGI: LightMode is point lights but no light was added (AddPointLight, "
+                    "AddSpotLight); using the automatic spot.");
     this->Impl->WarnedNoPointLight = true;
   }
   if (this->LightMode == LIGHT_SUN)
@@ -779,7 +891,7 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
     }
     vtkMath::Normalize(toward);
     std::copy_n(toward, 3, this->LastSunDirection);
-    r->SetLights({ vtkPointGILightRecord::MakeSun(toward, irradiance, color, b, origin) });
+    r->SetLights(this->WithAddedLights({ vtkPointGILightRecord::MakeSun(toward, irradiance, color, b, origin) }));
     // The sky dome over the same up direction (vtkPointGISkyPass, vtkPointGISkyModel).
     bool skyColorOk = true;
     for (int i = 0; i < 3; ++i)
@@ -802,7 +914,9 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
   r->Frame.SkySamples.clear();
   double pos[3], fp[3], cutoff, beam, intensity;
   double color[3] = { this->LightColor[0], this->LightColor[1], this->LightColor[2] };
-  int mode = this->LightMode == LIGHT_POINT ? static_cast<int>(LIGHT_AUTOMATIC) : this->LightMode;
+  int mode = (this->LightMode == LIGHT_POINT || this->LightMode == LIGHT_FOLLOW_ALL)
+    ? static_cast<int>(LIGHT_AUTOMATIC)
+    : this->LightMode;
   vtkLight* follow = nullptr;
   if (mode == LIGHT_FOLLOW)
   {
@@ -877,7 +991,7 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
   this->LastLight[8] = intensity;
 
   // The spot's record: its uniforms and its light-G-buffer view (vtkPointGILightRecord).
-  r->SetLights({ vtkPointGILightRecord::MakeSpot(pos, fp, cutoff, beam, intensity, color, b, origin) });
+  r->SetLights(this->WithAddedLights({ vtkPointGILightRecord::MakeSpot(pos, fp, cutoff, beam, intensity, color, b, origin) }));
 }
 
 //------------------------------------------------------------------------------
@@ -1246,10 +1360,24 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
         ++slot;
       }
     };
+    // Each light view's G-buffer, kept while the view and what it draws stand, so that
+    // changing one light redraws only its own views (view 0 stays selected).
+    im.LightViewKeys.resize(static_cast<size_t>(r->GetNumberOfLights()));
     for (int k = r->GetNumberOfLights() - 1; k >= 0; --k)
     {
-      r->SelectLight(k); // each light view's G-buffer (view 0 stays selected)
-      im.LightGBuffer->Render(s);
+      std::vector<double> key = { static_cast<double>(im.Points->GetNumberOfBuilds()),
+        static_cast<double>(f.ShadowMapResolution), this->Bounces > 0 ? 1.0 : 0.0,
+        static_cast<double>(f.LightGBufferStride), f.TwoSided ? 1.0 : 0.0, f.ClipSplats ? 1.0 : 0.0,
+        f.DiffuseOnly ? 1.0 : 0.0, f.ShadowBias };
+      key.insert(key.end(), origin, origin + 3);
+      r->GetLight(k).AppendKey(key);
+      r->SelectLight(k);
+      if (!this->CacheLightStages || key != im.LightViewKeys[static_cast<size_t>(k)] ||
+        !r->LightGBuffer.FBO)
+      {
+        im.LightGBuffer->Render(s);
+        im.LightViewKeys[static_cast<size_t>(k)] = key;
+      }
     }
     if (this->Bounces > 0)
     {
@@ -1400,6 +1528,7 @@ void vtkPointGIPass::ReleaseGraphicsResources(vtkWindow* w)
   this->Impl->CacheValid = false;
   this->Impl->CameraValid = false;
   this->Impl->SkyValid = false;
+  this->Impl->LightViewKeys.clear();
   this->Impl->RadianceValid = false;
   this->Impl->Context = nullptr;
 }

@@ -49,6 +49,8 @@
 #include <string> // for std::string
 #include <vector> // for std::vector
 
+struct vtkPointGILightRecord;
+
 class vtkInformationDoubleKey;
 class vtkInformationIntegerKey;
 class vtkInformationStringKey;
@@ -93,7 +95,8 @@ public:
     LIGHT_AUTOMATIC = 1, ///< above the GI points' centre along the view-up, covering them
     LIGHT_FOLLOW = 2,    ///< the renderer's first switched-on positional (spot) vtkLight
     LIGHT_SUN = 3,       ///< the sun (SunAzimuth, SunElevation or SunDirection) and the sky (SkyIrradiance)
-    LIGHT_POINT = 4      ///< the point lights added with AddPointLight
+    LIGHT_POINT = 4,     ///< the point lights added with AddPointLight
+    LIGHT_FOLLOW_ALL = 5 ///< every switched-on vtkLight of the renderer
   };
 
   //@{
@@ -112,9 +115,16 @@ public:
    * falling back to LIGHT_AUTOMATIC when there is none.
    * LIGHT_SUN lights the scene with the sun, a directional light (see
    * SetSunAzimuth), whose shadow map is an orthographic view fitted to the GI
-   * points' bounds.
+   * points' bounds. LIGHT_FOLLOW_ALL takes every switched-on light of the
+   * renderer (ParaView's Light Inspector lights, the light kit, the headlight):
+   * a positional light with a cone below 90 degrees becomes a spot, a wider one a
+   * point light, a directional one a sun; its intensity times LightIntensity
+   * [W/sr] (spots, point lights) or SunIrradiance [W/m^2] (directional), its
+   * diffuse colour. Lights that move with the camera (the light kit, the
+   * headlight) change the light side on every camera move. Without a
+   * switched-on light it falls back to LIGHT_AUTOMATIC.
    */
-  virtual void SetLightMode(int value); ///< clamped to [LIGHT_EXPLICIT, LIGHT_POINT]
+  virtual void SetLightMode(int value); ///< clamped to [LIGHT_EXPLICIT, LIGHT_FOLLOW_ALL]
   vtkGetMacro(LightMode, int);
   //@}
 
@@ -269,7 +279,8 @@ public:
 
   //@{
   /**
-   * Point lights (LightMode LIGHT_POINT): isotropic, of radiant intensity
+   * Point lights (LightMode LIGHT_POINT, or added to any mode's light, see
+   * AddSpotLight): isotropic, of radiant intensity
    * `intensity` [W/sr] times a linear RGB colour (nullptr: white), at
    * `position` (world). Each has six shadow maps (the faces of a cube,
    * vtkPointGILightRecord::MakePointFaces) and seeds VPLs over the sphere of
@@ -281,6 +292,24 @@ public:
   bool AddPointLight(const double position[3], double intensity, const double color[3] = nullptr);
   void RemoveAllPointLights();
   int GetNumberOfPointLights() const { return static_cast<int>(this->PointLights.size()); }
+  //@}
+
+  //@{
+  /**
+   * Spot lights added to the frame's lights: position and aim point (world),
+   * cutoff and beam half-angles (degrees, clamped to [0.1, 89] and [0, cutoff]),
+   * radiant intensity [W/sr] times a linear RGB colour (nullptr: white).
+   * Added spots and point lights join the light of the LightMode (the spot,
+   * the sun and the sky), or are the only lights with LIGHT_POINT; every light
+   * view has its own shadow map, the VPL budget is split between them by the
+   * flux each delivers, and changing one light redraws only its own light
+   * G-buffers. AddSpotLight refuses (error, false) non-finite values, a
+   * negative intensity or colour.
+   */
+  bool AddSpotLight(const double position[3], const double focalPoint[3], double cutoffDeg,
+    double beamDeg, double intensity, const double color[3] = nullptr);
+  void RemoveAllSpotLights();
+  int GetNumberOfSpotLights() const { return static_cast<int>(this->SpotLights.size()); }
   //@}
 
   /**
@@ -756,6 +785,8 @@ protected:
   int GatherGIProps(const vtkRenderState* s, std::vector<vtkProp*>& others,
     std::vector<vtkProp*>& overlays);
   void ComputeLight(vtkRenderer* ren);
+  /// `views` followed by the added spots' and point lights' views.
+  std::vector<vtkPointGILightRecord> WithAddedLights(std::vector<vtkPointGILightRecord> views) const;
   /// The "CRS" string of the first GI input that has one (empty when none).
   std::string FindDataCRS() const;
   void ComputeView(vtkRenderer* ren);
@@ -808,6 +839,16 @@ protected:
     double Color[3];
   };
   std::vector<PointLight> PointLights;
+  struct SpotLight
+  {
+    double Position[3];
+    double FocalPoint[3];
+    double Cutoff;
+    double Beam;
+    double Intensity;
+    double Color[3];
+  };
+  std::vector<SpotLight> SpotLights;
   bool Shadows;
   bool TwoSided;
   int Bounces;

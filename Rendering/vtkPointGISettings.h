@@ -52,8 +52,8 @@
 
 // clang-format off
 #define PGI_SETTINGS(X)                                                                                       \
-  X(LightMode, ENUM, 1, 0, 4, "explicit,automatic,follow view's first spot light,sun and sky,point lights", "", "", "light_mode", \
-    PGI_LIGHT_SIDE | PGI_SKY, "the light: a spot as set, a spot placed automatically over the data, the view's first spot, the sun and the sky, or point lights") \
+  X(LightMode, ENUM, 1, 0, 5, "explicit,automatic,follow view's first spot light,sun and sky,point lights,follow view's lights", "", "", "light_mode", \
+    PGI_LIGHT_SIDE | PGI_SKY, "the light: a spot as set, a spot placed automatically over the data, the view's first spot, the sun and the sky, point lights, or all the view's lights") \
   X(SunAzimuth, DOUBLE, 135, 0, 360, "", "--sun-azimuth", "", "sun_azimuth", PGI_LIGHT_SIDE | PGI_SKY,                 \
     "sun azimuth in degrees, clockwise from north (+y projected on the ground) seen from above")             \
   X(SunElevation, DOUBLE, 45, 0, 90, "", "--sun-elevation", "", "sun_elevation", PGI_LIGHT_SIDE | PGI_SKY,            \

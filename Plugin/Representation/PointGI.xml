@@ -50,6 +50,7 @@
           <Entry value="2" text="Follow view's first spot light"/>
           <Entry value="3" text="Sun and sky"/>
           <Entry value="4" text="Point lights"/>
+          <Entry value="5" text="Follow view's lights"/>
         </EnumerationDomain>
         <Documentation>
           How the GI spot light is placed. Default Automatic: above the centre
@@ -73,7 +74,14 @@
           (DHI, W/m^2) that the scene occludes. Point lights: an isotropic
           point light at Point Light Position with Point Light Intensity
           (W/sr) and Point Light Color, shadowed by six shadow maps (a cube)
-          and seeding VPLs over the whole sphere of directions. Changing the light re-renders the light's
+          and seeding VPLs over the whole sphere of directions. Follow view's
+          lights: every switched-on light of the view (the Light Inspector's
+          lights, the light kit, the headlight): a positional light with a cone
+          below 90 degrees becomes a spot, a wider one a point light, a
+          directional one a sun (intensity times Light Intensity in W/sr, or
+          times Sun Irradiance in W/m^2 for directional lights; its diffuse
+          colour); lights that move with the camera redo the light side on
+          every camera move. Changing the light re-renders the light's
           shadow map (cost: one extra pass over the points).
         </Documentation>
       </IntVectorProperty>

@@ -196,8 +196,12 @@ struct vtkPointGIRepresentationRegistry
     PGI_VECTOR_SETTINGS(PGI_REP_APPLY_VECTOR)
 #undef PGI_REP_APPLY_VECTOR
     pass->SetSunDate(o->GISunDate.c_str());
+    // The point light of the "Point lights" mode (added lights join every mode's light).
     pass->RemoveAllPointLights();
-    pass->AddPointLight(o->GIPointLightPosition, o->GIPointLightIntensity, o->GIPointLightColor);
+    if (o->GILightMode == vtkPointGIPass::LIGHT_POINT)
+    {
+      pass->AddPointLight(o->GIPointLightPosition, o->GIPointLightIntensity, o->GIPointLightColor);
+    }
     // Every setting ParaView shows, to the pass (PGI_SETTING_PROPERTIES).
 #define PGI_REP_APPLY(Name, Property, CType) pass->SetSetting(#Name, static_cast<double>(o->Property));
     PGI_SETTING_PROPERTIES(PGI_REP_APPLY)

@@ -12,6 +12,7 @@ set(plain_tests
   TestPointGISky
   TestPointGILightLinearity
   TestPointGIPointLight
+  TestPointGIFollowLights
   TestPointGIFormulas
   TestPointGISphereFurnace
   TestPointGIFurnaceBounces

@@ -11,6 +11,8 @@
 //   the order of the VPL noise (measured here: the relative RMSE between two
 //   renders of A alone with 256 and 1024 VPLs, printed for scale);
 // - each light alone contributes: mean(A) and mean(B) each at least 10% of the sum.
+// The same for A and C = a point light of 0.5 W/sr in the trench (six light views of
+// its own, added to the sun: vtkPointGIPass::AddPointLight).
 //
 // Measured (llvmpipe, 160 x 120, 24k points): mean +0.37%, relative RMSE 0.036 (the
 // VPL noise for scale: 0.027); A is 65% of the sum. With one bounce: +2.8%, 0.055.
@@ -29,7 +31,7 @@
 
 namespace
 {
-std::vector<float> Render(vtkPolyData* data, double sun, double sky, int vpls)
+std::vector<float> Render(vtkPolyData* data, double sun, double sky, int vpls, double point = 0.0)
 {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(data);
@@ -47,6 +49,13 @@ std::vector<float> Render(vtkPolyData* data, double sun, double sky, int vpls)
   gi->SetBounces(2);
   gi->SetBounceThreshold(0.0);
   gi->SetNumberOfVPLs(vpls);
+  if (point > 0.0)
+  {
+    // A point light in the trench, added to the sun and the sky.
+    const double p[3] = { 0.2, 0.7, 0.5 };
+    const double warm[3] = { 1.0, 0.7, 0.4 };
+    gi->AddPointLight(p, point, warm);
+  }
   vtkNew<vtkRenderer> ren;
   ren->AddActor(actor);
   ren->SetPass(gi);
@@ -115,5 +124,24 @@ int TestPointGILightLinearity(int, char*[])
   std::snprintf(line, sizeof(line), "each light contributes: A %.1f%%, B %.1f%% of the sum (each at least 10%%)",
     100 * ma / (ma + mb), 100 * mb / (ma + mb));
   expect(ma >= 0.1 * (ma + mb) && mb >= 0.1 * (ma + mb), line);
+  {
+    // The sun and a point light (its six face views): A + C against A alone + C alone.
+    const std::vector<float> c = Render(trench, 0.0, 0.0, 256, 0.5);
+    const std::vector<float> ac = Render(trench, 2.0, 0.0, 256, 0.5);
+    std::vector<float> sumAC(a.size());
+    for (size_t i = 0; i < a.size(); ++i)
+    {
+      sumAC[i] = a[i] + c[i];
+    }
+    const double mc = Mean(c), mac = Mean(ac);
+    const double relAC = mac / (ma + mc) - 1.0;
+    const double rmseAC = PointGIRelRMSE(ac, sumAC);
+    std::snprintf(line, sizeof(line), "sun and point light: mean(A + C) %.5f against %.5f + %.5f (%+.2f%%, bound +-3%%)",
+      mac, ma, mc, 100 * relAC);
+    expect(c.size() == a.size() && std::fabs(relAC) <= 0.03, line);
+    std::snprintf(line, sizeof(line), "sun and point light: relative RMSE %.4f (bound 0.05); the point light is %.1f%% of the sum",
+      rmseAC, 100 * mc / (ma + mc));
+    expect(rmseAC <= 0.05 && mc >= 0.1 * (ma + mc), line);
+  }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

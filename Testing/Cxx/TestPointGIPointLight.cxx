@@ -18,6 +18,10 @@
 //     at 3). Measured (100k points, 160 x 160): -0.62%, -1.86%, -2.91%.
 // (c) Two point lights of intensities I1 and I2 at (+-0.3, 0, 0): direct light
 //     (mean over the wall pixels) within 2% of the sum of each alone.
+// (d) The light side is kept per light: moving the second of the two point
+//     lights redraws its six light G-buffers only (6 "light-gbuffer" runs, not
+//     12), and gives the same image as a pass that draws all of them afresh
+//     (relative RMSE < 1e-5).
 #include "PointGITestUtilities.h"
 
 #include "vtkActor.h"
@@ -144,6 +148,44 @@ int TestPointGIPointLight(int, char*[])
     const bool good = s.NonFinite == 0 && std::fabs(s.Mean / alone - 1.0) <= 0.02;
     std::printf("two point lights: mean %.6g, each alone summed %.6g (%+.2f%%, bound +-2%%)%s\n",
       s.Mean, alone, 100.0 * (s.Mean / alone - 1.0), good ? "" : "  <- FAIL");
+    ok = ok && good;
+  }
+  // (d) moving one of two lights redraws only its own views.
+  {
+    auto runs = [gi]() {
+      const auto& m = gi->GetStageRuns();
+      const auto it = m.find("light-gbuffer");
+      return it == m.end() ? 0L : it->second;
+    };
+    gi->SetBounces(1);
+    win->Render();
+    const long before = runs();
+    const double moved[3] = { -0.3, 0.2, 0.1 };
+    gi->RemoveAllPointLights();
+    gi->AddPointLight(p1, 1.0, red);
+    gi->AddPointLight(moved, 3.0);
+    win->Render();
+    const long redrawn = runs() - before;
+    std::vector<float> kept;
+    int w = 0, h = 0;
+    gi->ReadHDRImage(ren, kept, w, h);
+    // The same lights in a fresh pass.
+    PointGISceneView fresh = PointGIMakeSceneView(vtkPointGISceneSource::SPHERE, 100000, 160, 160);
+    fresh.GI->SetLightMode(vtkPointGIPass::LIGHT_POINT);
+    fresh.GI->AddPointLight(p1, 1.0, red);
+    fresh.GI->AddPointLight(moved, 3.0);
+    fresh.GI->SetNumberOfVPLs(256);
+    fresh.GI->SetBounceThreshold(0.0);
+    fresh.GI->SetBounces(1);
+    fresh.Window->Render();
+    std::vector<float> full;
+    fresh.GI->ReadHDRImage(fresh.Renderer, full, w, h);
+    const double e = PointGIRelRMSE(kept, full);
+    fresh.GI->ReleaseGraphicsResources(fresh.Window);
+    const bool good = redrawn == 6 && e < 1e-5;
+    std::printf("moving one of two point lights: %ld light G-buffers redrawn (expected 6), relative "
+                "RMSE against a fresh pass %.2g (bound 1e-5)%s\n",
+      redrawn, e, good ? "" : "  <- FAIL");
     ok = ok && good;
   }
   gi->ReleaseGraphicsResources(win);
