@@ -23,7 +23,9 @@ Outdoor light: --outdoor AZIMUTH ELEVATION DNI DHI replaces the scenes' spots by
 (degrees, W/m^2; up +y, north -z) and a uniform sky (W/m^2), in the reference (a directional
 emitter and an envmap zero below the horizon) and in every PointGI run (--lights sun,sky ...;
 scene.outdoor_lights), e.g. ./pointgi bench accuracy --scenes street --outdoor 120 35 3 1
---bounces 0 1 2 --vpls 128 256.
+--bounces 0 1 2 --vpls 128 256. --point-light X Y Z INTENSITY (repeatable) replaces them by
+white point lights (W/sr; Mitsuba point emitters; scene.point_lights); with --outdoor, the
+point lights join the sun and the sky.
 """
 import argparse
 import csv
@@ -191,6 +193,8 @@ def main(argv=None):
     ap.add_argument("--keep-images", action="store_true", help="keep PointGI's EXRs in out-dir/<name>_images")
     ap.add_argument("--outdoor", nargs=4, type=float, default=None, metavar=("AZIMUTH", "ELEVATION", "DNI", "DHI"),
                     help="the sun and a uniform sky instead of the scenes' spots (see above)")
+    ap.add_argument("--point-light", nargs=4, type=float, action="append", default=None,
+                    metavar=("X", "Y", "Z", "INTENSITY"), help="a white point light (repeatable, see above)")
     ap.add_argument("--render-args", default="",
                     help="extra pointgi-render flags for every run, e.g. '--light-orbit 0.001': the light "
                          "moves by a negligible angle each frame, so the light-side cache recomputes every "
@@ -210,6 +214,14 @@ def main(argv=None):
     refs = {}
     t_start = time.time()
     lights, light_flags = outdoor(o.outdoor) if o.outdoor else (None, [])
+    if o.point_light:
+        pl, pflags = scn.point_lights([(p[:3], p[3], (1.0, 1.0, 1.0)) for p in o.point_light])
+        if lights is None:
+            lights, light_flags = pl, pflags
+        else:
+            # --lights sun,sky,point: the point lights join the sun and the sky.
+            lights = lights + pl
+            light_flags = light_flags[:1] + [light_flags[1] + ",point"] + light_flags[2:] + pflags[2:]
     for s in o.scenes:
         desc = scn.load(s, o.width, o.height)
         if lights is not None:
@@ -274,7 +286,7 @@ def main(argv=None):
             flat.update(r["config"])
             flat.update(r.get("equal_time", {}))
             w.writerow(flat)
-    meta = {"scenes": o.scenes, "axes": axes, "render_args": o.render_args, "outdoor": o.outdoor, "width": o.width, "height": o.height, "frames": o.frames,
+    meta = {"scenes": o.scenes, "axes": axes, "render_args": o.render_args, "outdoor": o.outdoor, "point_lights": o.point_light, "width": o.width, "height": o.height, "frames": o.frames,
             "reference_spp": o.spp, "reference_depth": o.reference_depth, "metric": o.metric, "seconds": time.time() - t_start,
             "references": {s: {"dir": ref.dir, "noise": ref.meta["noise"], "variant": ref.meta["variant"],
                                "seconds_per_seed": ref.meta["seconds_per_seed"]} for s, (_, ref) in refs.items()},

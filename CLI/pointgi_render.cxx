@@ -68,8 +68,9 @@ namespace
 const char* kUsage =
   R"(usage: pointgi render [INPUT.vtp|.vtk|.ply] [options]
 
-Renders a point cloud with PointGI (spot light, shadows; global illumination
-stages as they land) or, with --plain, with VTK's ordinary point mapper.
+Renders a point cloud with PointGI (a spot, the sun and the sky, or point lights,
+with shadows and global illumination) or, with --plain, with VTK's ordinary
+point mapper.
 Without INPUT, renders a built-in scene (--scene, default cornell).
 
 Input

@@ -235,10 +235,10 @@ public:
   /**
    * The current VPL set, NumberOfVPLTextures attachments: 0 position (a: 1
    * valid), 1 normal (a: ks), 2 albedo (a: shininess), 3 flux from the
-   * previous VPL or, for the first set, from the spot [W] (a: the probability
+   * previous VPL or, for the first set, from its light view or the sky [W] (a: the probability
    * the set's sampler gave it), 4 unit direction that flux came from, 5 flux
-   * reaching it directly from the spot [W] (a: luminance flux of the newest
-   * order of reflection it carries), 6 unit direction to the spot.
+   * reaching it directly from the light [W] (a: luminance flux of the newest
+   * order of reflection it carries), 6 unit direction to the light.
    */
   Target VPLs;
   Target NextVPLs;             ///< the set the redistribution stage writes

@@ -2,7 +2,13 @@
  * @class   vtkPointGILightGBufferPass
  * @brief   PointGI stage "light-gbuffer".
  *
- * Rasterizes the GI points seen from the spot light (square perspective frustum, field of view 2 x cutoff angle) into the light G-buffer; its target 2 stores the radial distance to the light and is the shadow map.
+ * Rasterizes the GI points seen from the selected light view
+ * (vtkPointGIFrameResources::SelectLight; the view of its
+ * vtkPointGILightRecord: a spot's or a point-light face's square perspective
+ * frustum, the sun's orthographic view) into the light G-buffer; its target 2
+ * stores the light's depth (the distance to a spot or point light, the
+ * distance along the sun's axis) and is the shadow map. vtkPointGIPass runs
+ * it once per light view whose key changed.
  *
  * A cloud of more than two points per shadow-map texel (4M points at the
  * default 1024^2) gains nothing from its extra points here but pays for each

@@ -2,7 +2,15 @@
  * @class   vtkPointGIVPLSeedingPass
  * @brief   PointGI stage "vpl-seeding".
  *
- * Places the VPLs: 2D Halton points warped hierarchically on the mip pyramid of the light G-buffer's importance (Clarberg et al. 2005); writes the VPL buffer (position, normal, material, flux, incident direction). See Shaders/pointgi_vpl_seed_fs.glsl for the estimator.
+ * Places the first VPL set: the budget of N VPLs is split between the light
+ * views (vtkPointGIFrameResources::SetLights) and the sky by the flux each
+ * delivers to the points (largest-remainder rounding; a view that delivers
+ * anything keeps one). A view's VPLs, in their own range of the set, are 2D
+ * Halton points warped hierarchically on the mip pyramid of its light
+ * G-buffer's importance (Clarberg et al. 2005; see
+ * Shaders/pointgi_vpl_seed_fs.glsl for the estimator); the sky's are points
+ * drawn from vtkPointGIFrameResources::SkyEmitters. Writes the VPL buffer
+ * (position, normal, material, flux, incident direction).
  *
  * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
  * reads and writes.

@@ -20,9 +20,12 @@
 //   P_i = [sum over the channels c of VPL j: Phi_c f_j(in_c, w) ] cos_j cos_i / max(d^2, dMin^2) V_j(i) * N a_i
 // be the flux VPL j sends onto the area point i stands for (w: unit direction
 // from VPL j to the point, V_j the ISM test of VPL j, the channels as below),
-// and, with the spot's irradiance E_spot (pgiSpotIrradiance, shadow map),
+// and, with the light's irradiance E_spot (pgiLightIrradiance of the selected
+// light view, Shaders/pointgi_light.glsl, and its shadow map),
 //   D_i = E_spot(i) * N a_i / N = E_spot(i) a_i
-// the spot's flux onto the area point i stands for, shared by the N new VPLs.
+// the light's flux onto the area point i stands for, shared by the N new VPLs
+// (with several light views the root pass uses the previous-VPL-only chain,
+// which does not pass D on).
 // With the weights wP_i = lum(P_i) r_i and wD_i = lum(D_i) r_i (r_i =
 // pgiReflectivity: steers VPLs to surfaces that pass more light on, glossy
 // ones first) and their totals WP, WD over S_j, the point is drawn from the
@@ -86,7 +89,7 @@ uniform float uAreaCalibration; // finalize: scales the areas (see above)
 struct pgiCandidate
 {
   vec3 P;         // flux from VPL j onto the point's area (times N: see above)
-  vec3 D;         // the spot's flux onto the point's area
+  vec3 D;         // the light's flux onto the point's area
   float newest;   // luminance of P's newest order
   float wP;       // sampling weight of the P channel
   float wD;       // sampling weight of the D channel

@@ -138,7 +138,8 @@ def scene_dict(desc, width, height, spp=16, seed=0, max_depth=2, albedo_override
 
 
 def _emitter(l):
-    """A Mitsuba emitter of an outdoor light (scn.outdoor_lights): the sun as `directional`
+    """A Mitsuba emitter of a light description (scn.outdoor_lights, scn.point_lights): a point
+    light as `point` (intensity in W/sr x colour), the sun as `directional`
     (irradiance = DNI x colour, travelling along -towards), the uniform sky as an `envmap` of
     radiance DHI / pi x colour above the horizon and 0 below it, in a frame whose up is the
     light's "up" (Mitsuba's envmap is +Y up)."""
@@ -165,7 +166,10 @@ def _emitter(l):
         m = np.eye(4)
         m[:3, 0], m[:3, 1], m[:3, 2] = x, up, z
         return {"type": "envmap", "bitmap": mi.Bitmap(img), "to_world": T(m.tolist())}
-    raise ValueError("unknown light type %r" % l["type"])
+    if l["type"] == "point":
+        return {"type": "point", "position": [float(x) for x in l["position"]],
+                "intensity": {"type": "rgb", "value": (float(l["intensity"]) * np.asarray(l["color"], float)).tolist()}}
+        raise ValueError("unknown light type %r" % l["type"])
 
 
 def _render(desc, width, height, spp, seed, max_depth, return_spp=False):

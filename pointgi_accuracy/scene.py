@@ -58,6 +58,19 @@ def outdoor_lights(towards_sun, dni, dhi, up=(0.0, 1.0, 0.0), sun_color=(1, 1, 1
     return lights, flags
 
 
+def point_lights(lights):
+    """Point lights [(position, intensity W/sr, colour), ...]: desc["lights"] for
+    reference.scene_dict, and the pointgi-render flags that give the same lights."""
+    out, flags = [], []
+    vec = lambda v: ",".join(repr(float(x)) for x in v)
+    for position, intensity, color in lights:
+        out.append({"type": "point", "position": [float(x) for x in position],
+                    "intensity": float(intensity), "color": [float(c) for c in color]})
+        flags += ["--point-light-position", vec(position), "--point-light-intensity", repr(float(intensity)),
+                  "--point-light-color", vec(color)]
+    return out, ["--lights", "point"] + flags
+
+
 def canonical(desc):
     """Canonical text of a description (for hashing)."""
     return json.dumps(desc, sort_keys=True, separators=(",", ":"))

@@ -3,7 +3,8 @@
 # orientation of plane and cornell), pointgi-render's direct light against a Mitsuba
 # reference of the plane, its indirect light (1 and 3 bounces) against one of cornell
 # (issue 15; that reference is cached, about 30 s the first time), the sun and the sky
-# against one of the street scene (a directional emitter and an envmap sky), and the bookkeeping
+# against one of the street scene (a directional emitter and an envmap sky), two point
+# lights against one of cornell (Mitsuba point emitters), and the bookkeeping
 # of Benchmarks/accuracy.py. They run the
 # pytest files of pointgi_accuracy/tests with the project's venv (Tools/setup.d/
 # 50-python-accuracy.sh makes it; ./pointgi setup runs that). A few seconds each after
@@ -24,7 +25,8 @@ set(_pgi_acc_tests
   sweep:test_sweep.py
   phong:test_phong.py
   pointgi_indirect:test_pointgi_indirect.py
-  pointgi_outdoor:test_pointgi_outdoor.py)
+  pointgi_outdoor:test_pointgi_outdoor.py
+  pointgi_point_light:test_pointgi_point_light.py)
 foreach (entry IN LISTS _pgi_acc_tests)
   string(REPLACE ":" ";" parts "${entry}")
   list(GET parts 0 name)

@@ -8,7 +8,9 @@
 // exact: each dependency changed in turn (camera only, exposure, resize,
 // light intensity, light position, VPL count, ISM bias, bounces, transport,
 // two-sided splats, interleave, direct light, edge clipping, the points, the
-// material) runs exactly the stages it should (stage counters), and the image
+// material) runs exactly the stages it should (stage counters; the light
+// G-buffer is kept when only VPL settings change, as each light view's G-buffer
+// is kept while its own key stands), and the image
 // equals that of a pass without either cache rendering the same state
 // (relative RMSE <= 1e-6; both are deterministic). The per-point indirect
 // cache (CacheIndirectLight) is off here: it makes a camera-only frame show the
@@ -85,7 +87,10 @@ int TestPointGILightCache(int, char*[])
   // Render with the cached pass, check which stages ran, compare with the uncached pass.
   // light / camera / shading: whether the light-side stages, the camera G-buffer
   // and the shading stages must run (the compose stage always does).
-  auto step = [&](const char* what, bool light, bool camera, bool shading) {
+  // lightGBuffer: whether the light G-buffer must be redrawn too (-1: as the light
+  // side); it is kept while the light and what it draws stand, whatever the VPL
+  // settings (each light view's own key).
+  auto step = [&](const char* what, bool light, bool camera, bool shading, int lightGBuffer = -1) {
     ren->SetPass(cached);
     auto before = Runs(cached);
     win->Render();
@@ -107,7 +112,8 @@ int TestPointGILightCache(int, char*[])
     };
     for (const char* st : LightStages)
     {
-      expect(st, light);
+      const bool gbuffer = std::string(st) == "light-gbuffer";
+      expect(st, gbuffer && lightGBuffer >= 0 ? lightGBuffer == 1 : light);
     }
     expect("camera-gbuffer", camera);
     for (const char* st : ShadingStages)
@@ -145,13 +151,13 @@ int TestPointGILightCache(int, char*[])
   both([&](vtkPointGIPass* gi) { gi->SetLightPosition(p); });
   step("light position", true, false, true);
   both([](vtkPointGIPass* gi) { gi->SetNumberOfVPLs(128); });
-  step("VPL count", true, false, true);
+  step("VPL count", true, false, true, 0);
   both([](vtkPointGIPass* gi) { gi->SetISMBias(0.05); });
-  step("ISM bias", true, false, true);
+  step("ISM bias", true, false, true, 0);
   both([](vtkPointGIPass* gi) { gi->SetBounces(3); });
-  step("bounces", true, false, true);
+  step("bounces", true, false, true, 0);
   both([](vtkPointGIPass* gi) { gi->SetPreviousVPLOnly(false); });
-  step("transport", true, false, true);
+  step("transport", true, false, true, 0);
   both([](vtkPointGIPass* gi) { gi->SetTwoSided(true); });
   // Two-sided: edges are found with normals compared up to their sign, so the
   // clip planes change and the light side (whose splats are clipped too) reruns.
