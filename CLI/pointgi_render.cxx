@@ -114,12 +114,10 @@ Camera (defaults: the scene's camera, or outside the data looking at it)
   --camera-view-angle DEG    VTK's vertical view angle
 
 Lights
-  --lights LIST              spot (default), sun, sky, point, comma-separated: the
-                             spot, or the sun and/or the sky (a light left out is
-                             off), and point lights with either or alone (spot,point;
-                             sun,sky,point; point); a --sun-* or --sky-* flag
-                             without --lights means sun,sky, a --point-light-position
-                             point. A spot with the sun or sky is not available
+  --lights LIST              spot (default), sun, sky, point, comma-separated, in any
+                             combination (spot,sun,sky,point: all of them; a light
+                             left out is off); a --sun-* or --sky-* flag without
+                             --lights means sun,sky, a --point-light-position point
   --point-light-position x,y,z  --point-light-intensity W_PER_SR  --point-light-color r,g,b
                              a point light (repeat for several: the k-th intensity and
                              colour go with the k-th position; defaults 1 W/sr, white)
@@ -637,13 +635,9 @@ Options Parse(int argc, char* argv[])
           o.Lights.push_back(t);
         }
       }
-      const bool spot = std::find(o.Lights.begin(), o.Lights.end(), "spot") != o.Lights.end();
-      const bool outdoor = std::find(o.Lights.begin(), o.Lights.end(), "sun") != o.Lights.end() ||
-        std::find(o.Lights.begin(), o.Lights.end(), "sky") != o.Lights.end();
-      if (o.Lights.empty() || (spot && outdoor))
+      if (o.Lights.empty())
       {
-        throw UsageError{ "--lights needs spot, point, sun or sky (a spot with the sun or sky is "
-                          "not available: add the spot's light as a point light)" };
+        throw UsageError{ "--lights needs spot, sun, sky or point" };
       }
     }
     else if (a == "--point-light-position" || a == "--point-light-color")
@@ -1183,8 +1177,9 @@ int Run(const Options& o)
   // --lights sun and/or sky (or a --sun-* or --sky-* flag without --lights): the sun and the sky
   // (LIGHT_SUN); a light left out of the list is off (irradiance 0). Otherwise the spot, placed as above.
   // (Parse turned the lights left out of --lights off.)
-  // Point lights join the spot or the sun and sky (--lights spot,point or sun,sky,point), or
-  // light alone (--lights point, or --point-light-position without --lights).
+  // Point lights (and with the sun or sky, the spot) join the mode's light
+  // (--lights spot,point, sun,sky,point, spot,sun,sky), or light alone (--lights point,
+  // or --point-light-position without --lights).
   auto listed = [&o](const char* t) { return std::find(o.Lights.begin(), o.Lights.end(), t) != o.Lights.end(); };
   const bool sun = listed("sun") || listed("sky") || (o.Lights.empty() && o.SunFlags);
   const bool pointOnly = !sun && !listed("spot") && !o.PointPositions.empty();
@@ -1204,6 +1199,14 @@ int Run(const Options& o)
   gi->SetLightCutoffAngle(cutoff);
   gi->SetLightBeamAngle(std::min(beam, cutoff));
   gi->SetLightIntensity(intensity);
+  gi->RemoveAllSpotLights();
+  if (sun && listed("spot"))
+  {
+    // --lights spot,sun[,sky]: the spot (as placed above) joins the sun and the sky.
+    double spotColor[3] = { 1.0, 1.0, 1.0 };
+    gi->GetLightColor(spotColor);
+    gi->AddSpotLight(lp, lf, cutoff, std::min(beam, cutoff), intensity, spotColor);
+  }
   gi->SetCollectTimings(!o.Timings.empty());
   for (const auto& kv : o.Settings)
   {
@@ -1443,6 +1446,7 @@ int Run(const Options& o)
       js << "  \"location_source\": \"" << (fromCRS ? "crs" : "settings") << "\",\n";
       js.precision(precision);
     }
+    js << "  \"light_views\": " << (o.Plain ? 0 : gi->GetNumberOfLightViews()) << ",\n";
     js << "  \"ism_tile_resolution\": " << gi->GetEffectiveISMResolution() << ",\n";
     js << "  \"median_frame_ms\": " << Median(frameMs) << ",\n";
     js << "  \"first_frame_ms\": " << frameMs.front() << ",\n";
@@ -1469,7 +1473,13 @@ int Run(const Options& o)
   }
   std::cerr << "pointgi render: " << data->GetNumberOfPoints() << " points, " << o.Width << "x"
             << o.Height << ", median frame " << Median(frameMs) << " ms ("
-            << (o.Plain ? "plain" : "PointGI") << ")\n";
+            << (o.Plain ? "plain" : "PointGI") << ")";
+  if (!o.Plain)
+  {
+    std::cerr << ", " << gi->GetNumberOfLightViews() << " light view(s)"
+              << (gi->GetLastFrameHadSky() ? " and the sky" : "");
+  }
+  std::cerr << "\n";
   gi->ReleaseGraphicsResources(win);
   return 0;
 }

@@ -706,6 +706,18 @@ void vtkPointGIPass::RemoveAllPointLights()
 }
 
 //------------------------------------------------------------------------------
+int vtkPointGIPass::GetNumberOfLightViews() const
+{
+  return this->Impl->Resources->GetNumberOfLights();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGIPass::GetLastFrameHadSky() const
+{
+  return this->Impl->Resources->GetFrame().Sky;
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIPass::GetLastSunDirection(double towardSun[3]) const
 {
   std::copy_n(this->LastSunDirection, 3, towardSun);

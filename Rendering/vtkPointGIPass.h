@@ -320,6 +320,10 @@ public:
   static void ComputeSunDirection(
     const double up[3], double azimuthDeg, double elevationDeg, double towardSun[3]);
 
+  /// The light views of the last frame (one per spot or sun, six per point light), and whether it had the sky.
+  int GetNumberOfLightViews() const;
+  bool GetLastFrameHadSky() const;
+
   /// The direction towards the sun used in the last frame (unit, world), or (0,0,0) without a sun.
   void GetLastSunDirection(double towardSun[3]) const;
 

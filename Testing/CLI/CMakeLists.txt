@@ -66,6 +66,16 @@ pointgi_cli_test(SceneCornellGlossy 0 "median frame"
   ${cli} --scene cornell-glossy --points 5000 --width 48 --height 32 --bounces 1
   --timings "${tmp}/cli_glossy.json")
 set(POINTGI_CLI_EXTRA)
+# --lights in any combination: the spot, the sun, the sky and a point light (its six views).
+pointgi_cli_test(LightsAll 0 "median frame .* 8 light view\\(s\\) and the sky"
+  ${cli} --scene street --points 3000 --width 32 --height 24 --sky-samples 8
+  --lights spot,sun,sky,point --point-light-position 0,0.5,1.5 --up 0,1,0)
+pointgi_cli_test(LightsSunNoSky 0 "median frame .* 1 light view\\(s\\)\n"
+  ${cli} --scene street --points 3000 --width 32 --height 24 --lights sun --up 0,1,0)
+pointgi_cli_test(LightsUnknown 2 "--lights: unknown light 'moon' \\(choose spot, sun, sky, point\\)"
+  ${cli} --lights sun,moon)
+pointgi_cli_test(PointLightNeedsPosition 2 "--lights point needs a --point-light-position"
+  ${cli} --lights point)
 pointgi_cli_test(UnknownScene 2 "unknown --scene 'nope' \\(choose cornell, sphere, plane, cornell-glossy, street\\)"
   ${cli} --scene nope)
 
