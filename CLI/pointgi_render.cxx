@@ -286,6 +286,28 @@ bool ParseSettingFlag(Options& o, const std::string& a, int& i, int argc, char* 
   return false;
 }
 
+// The value "x,y,z" of option `flag`: three finite numbers, or a UsageError.
+void ParseVec3(const std::string& flag, const std::string& v, double out[3])
+{
+  std::stringstream ss(v);
+  std::string part;
+  int n = 0;
+  while (std::getline(ss, part, ','))
+  {
+    double d;
+    if (n >= 3 || !ParseDouble(part, d) || !std::isfinite(d))
+    {
+      n = -1;
+      break;
+    }
+    out[n++] = d;
+  }
+  if (n != 3)
+  {
+    throw UsageError{ "option " + flag + " needs three numbers x,y,z, got '" + v + "'" };
+  }
+}
+
 // A flag of the three-component settings (PGI_VECTOR_SETTINGS) at argv[i],
 // "x,y,z": parsed into o.Vectors (finite numbers; colours non-negative); false
 // when `a` is not one of their flags.
@@ -303,25 +325,8 @@ bool ParseVectorFlag(Options& o, const std::string& a, int& i, int argc, char* a
     {
       throw UsageError{ "option " + a + " needs a value" };
     }
-    const std::string v = argv[++i];
-    std::stringstream ss(v);
-    std::string part;
     std::array<double, 3> out{};
-    int n = 0;
-    while (std::getline(ss, part, ','))
-    {
-      double d;
-      if (n >= 3 || !ParseDouble(part, d) || !std::isfinite(d))
-      {
-        n = -1;
-        break;
-      }
-      out[n++] = d;
-    }
-    if (n != 3)
-    {
-      throw UsageError{ "option " + a + " needs three numbers x,y,z, got '" + v + "'" };
-    }
+    ParseVec3(a, argv[++i], out.data());
     std::string why;
     if (!pointgi::ValidateVectorSetting(id, out.data(), &why))
     {
@@ -487,26 +492,7 @@ Options Parse(int argc, char* argv[])
     }
     return d;
   };
-  auto vec3 = [&](int& i, const std::string& flag, double out[3]) {
-    std::string v = need(i, flag);
-    std::stringstream ss(v);
-    std::string part;
-    int n = 0;
-    while (std::getline(ss, part, ','))
-    {
-      double d;
-      if (n >= 3 || !ParseDouble(part, d) || !std::isfinite(d))
-      {
-        n = -1;
-        break;
-      }
-      out[n++] = d;
-    }
-    if (n != 3)
-    {
-      throw UsageError{ "option " + flag + " needs three numbers x,y,z, got '" + v + "'" };
-    }
-  };
+  auto vec3 = [&](int& i, const std::string& flag, double out[3]) { ParseVec3(flag, need(i, flag), out); };
   for (int i = 1; i < argc; ++i)
   {
     std::string a = argv[i];

@@ -127,3 +127,26 @@ def all_metrics(test, ref, mask=None, test_direct=None, ref_direct=None):
         except ValueError:
             out["indirect_mre"] = None
     return out
+
+
+def check_against_measured(label, img, ref, mask, measured, margin, band, noise_relmse=None):
+    """The accuracy tests' comparison of a PointGI image with its reference: relMSE and MRE
+    under margin x the measured values, the mean ratio PointGI / reference within +-band of the
+    measured one, every pixel finite. measured = (relMSE, MRE, mean ratio), or None to only
+    print the values (measuring a new configuration). Prints one line; returns the names of
+    the failed checks."""
+    r, m = relmse(img, ref, mask), mre(img, ref, mask)
+    ratio = float(img[mask].sum() / ref[mask].sum())
+    line = "pointgi vs mitsuba, %s: relMSE %.4f, MRE %.4f, mean ratio %.4f" % (label, r, m, ratio)
+    checks = {"finite": bool(np.isfinite(img).all())}
+    if measured is not None and measured[0] is not None:
+        m_relmse, m_mre, m_ratio = measured
+        line += " (bounds < %.4f, < %.4f, %.3f .. %.3f)" % (margin * m_relmse, margin * m_mre,
+                                                           m_ratio - band, m_ratio + band)
+        checks.update({"relMSE": r < margin * m_relmse, "MRE": m < margin * m_mre,
+                       "mean ratio lower bound": ratio >= m_ratio - band,
+                       "mean ratio upper bound": ratio <= m_ratio + band})
+    if noise_relmse is not None:
+        line += "; reference noise relMSE %.2g" % noise_relmse
+    print(line)
+    return [name for name, ok in checks.items() if not ok]

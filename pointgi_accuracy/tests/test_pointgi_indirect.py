@@ -56,20 +56,7 @@ def render(tmp_path, bounces):
 def test_cornell_indirect_vs_mitsuba(tmp_path, reference, bounces):
     img = render(tmp_path, bounces)
     ref = reference.image("depth_%d" % (bounces + 2))
-    mask = reference.mask()
-    relmse = M.relmse(img, ref, mask)
-    mre = M.mre(img, ref, mask)
-    ratio = float(img[mask].sum() / ref[mask].sum())
-    m_relmse, m_mre, m_ratio = MEASURED[bounces]
-    print("pointgi vs mitsuba, cornell, %d bounce(s) (max_depth %d): relMSE %.4f (bound < %.4f), "
-          "MRE %.4f (bound < %.4f), mean ratio %.4f (bounds %.3f .. %.3f); reference noise relMSE %.2g"
-          % (bounces, bounces + 2, relmse, MARGIN * m_relmse, mre, MARGIN * m_mre, ratio,
-             m_ratio - RATIO_BAND, m_ratio + RATIO_BAND,
-             reference.meta["noise"]["depth_%d" % (bounces + 2)]["relmse"]))
-    checks = {"finite": bool(np.isfinite(img).all()),
-              "relMSE": relmse < MARGIN * m_relmse,
-              "MRE": mre < MARGIN * m_mre,
-              "mean ratio lower bound": ratio >= m_ratio - RATIO_BAND,
-              "mean ratio upper bound": ratio <= m_ratio + RATIO_BAND}
-    failed = [name for name, ok in checks.items() if not ok]
+    failed = M.check_against_measured(
+        "cornell, %d bounce(s) (max_depth %d)" % (bounces, bounces + 2), img, ref, reference.mask(), MEASURED[bounces], MARGIN, RATIO_BAND,
+        reference.meta["noise"]["depth_%d" % (bounces + 2)]["relmse"])
     assert not failed, "failed: " + ", ".join(failed)
