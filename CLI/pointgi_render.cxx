@@ -22,6 +22,7 @@
 #include "vtkPointGIPointBuffer.h"
 #include "vtkPointGIPreset.h"
 #include "vtkPointGISceneSource.h"
+#include "vtkPointGISceneAnalysis.h"
 #include "vtkPointGISettings.h"
 #include "vtkPointGISolarPosition.h"
 #include "vtkPointSet.h"
@@ -1083,7 +1084,53 @@ int Run(const Options& o)
   }
   else
   {
-    ren->ResetCamera(finiteBounds);
+    // A file: a view that fits the data's up direction (vtkPointGISceneAnalysis, or --up):
+    // an oblique view from 40 degrees above the ground for open scenes, from inside for
+    // enclosed ones (a room, an indoor scan).
+    double givenUp[3] = { 0.0, 0.0, 0.0 };
+    auto upFlag = o.Vectors.find(static_cast<int>(pointgi::VectorSettingId::UpDirection));
+    if (upFlag != o.Vectors.end())
+    {
+      std::copy_n(upFlag->second.data(), 3, givenUp);
+    }
+    vtkPointGISceneAnalysis::Input ain;
+    ain.Data = data;
+    const vtkPointGISceneAnalysis::Result scene = vtkPointGISceneAnalysis::Analyse({ ain }, givenUp);
+    const double* up = scene.Up;
+    double north[3], east[3];
+    vtkPointGIPass::ComputeSunDirection(up, 0.0, 0.0, north);
+    vtkPointGIPass::ComputeSunDirection(up, 90.0, 0.0, east);
+    const double c[3] = { 0.5 * (finiteBounds[0] + finiteBounds[1]), 0.5 * (finiteBounds[2] + finiteBounds[3]),
+      0.5 * (finiteBounds[4] + finiteBounds[5]) };
+    cam->SetViewUp(up[0], up[1], up[2]);
+    if (scene.Enclosed)
+    {
+      // Inside: from the centre at mid height, looking along the longer horizontal extent.
+      double extentN = 0.0, extentE = 0.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        extentN += std::fabs(north[a]) * (finiteBounds[2 * a + 1] - finiteBounds[2 * a]);
+        extentE += std::fabs(east[a]) * (finiteBounds[2 * a + 1] - finiteBounds[2 * a]);
+      }
+      const double* along = extentN >= extentE ? north : east;
+      const double reach = 0.45 * std::max(extentN, extentE);
+      cam->SetPosition(c[0] - reach * along[0], c[1] - reach * along[1], c[2] - reach * along[2]);
+      cam->SetFocalPoint(c);
+      cam->SetViewAngle(70.0);
+    }
+    else
+    {
+      // From the south-south-west (azimuth 200 degrees), 40 degrees above the ground.
+      const double az = vtkMath::RadiansFromDegrees(200.0), el = vtkMath::RadiansFromDegrees(40.0);
+      double dir[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        dir[a] = std::cos(el) * (std::cos(az) * north[a] + std::sin(az) * east[a]) + std::sin(el) * up[a];
+      }
+      cam->SetFocalPoint(c);
+      cam->SetPosition(c[0] + dir[0], c[1] + dir[1], c[2] + dir[2]);
+      ren->ResetCamera(finiteBounds);
+    }
   }
   if (o.HasCamPos)
   {
@@ -1114,11 +1161,20 @@ int Run(const Options& o)
   }
   else
   {
-    double up[3], eye[3];
-    cam->GetViewUp(up);
+    // --lights spot on a file: the automatic spot over the data, along the data's up.
+    double givenUp[3] = { 0.0, 0.0, 0.0 };
+    auto upFlag = o.Vectors.find(static_cast<int>(pointgi::VectorSettingId::UpDirection));
+    if (upFlag != o.Vectors.end())
+    {
+      std::copy_n(upFlag->second.data(), 3, givenUp);
+    }
+    vtkPointGISceneAnalysis::Input ain;
+    ain.Data = data;
+    const vtkPointGISceneAnalysis::Result scene = vtkPointGISceneAnalysis::Analyse({ ain }, givenUp);
+    double eye[3];
     cam->GetPosition(eye);
     vtkPointGIPass::ComputeAutomaticLight(
-      finiteBounds, up, vtkMath::Pi(), lp, lf, cutoff, beam, intensity, eye);
+      finiteBounds, scene.Up, vtkMath::Pi(), lp, lf, cutoff, beam, intensity, eye);
   }
   // The vector flags (--light-position, --sun-direction, --up, ...) go to the pass as given.
   for (const auto& kv : o.Vectors)
@@ -1170,8 +1226,16 @@ int Run(const Options& o)
   const bool sun = listed("sun") || listed("sky") || (o.Lights.empty() && o.SunFlags);
   const bool pointOnly = !sun && !listed("spot") && !o.PointPositions.empty();
   gi->SetSunDate(o.SunDate.c_str());
+  // A file with no light flag: the light that fits the scene (LIGHT_AUTOMATIC: sun and sky
+  // outdoors, a spot indoors), as in ParaView.
+  const bool spotGiven = listed("spot") ||
+    o.Vectors.count(static_cast<int>(pointgi::VectorSettingId::LightPosition)) ||
+    o.Vectors.count(static_cast<int>(pointgi::VectorSettingId::LightFocalPoint));
+  const bool automatic = !builtin && o.Lights.empty() && !sun && !spotGiven && o.PointPositions.empty();
   gi->SetLightMode(pointOnly ? vtkPointGIPass::LIGHT_POINT
-                             : (sun ? vtkPointGIPass::LIGHT_SUN : vtkPointGIPass::LIGHT_EXPLICIT));
+                             : (sun ? vtkPointGIPass::LIGHT_SUN
+                                    : (automatic ? vtkPointGIPass::LIGHT_AUTOMATIC
+                                                 : vtkPointGIPass::LIGHT_EXPLICIT)));
   gi->RemoveAllPointLights();
   for (size_t k = 0; k < o.PointPositions.size(); ++k)
   {
@@ -1415,7 +1479,8 @@ int Run(const Options& o)
       js << "  \"" << info.JSONKey << "\": [" << v[0] << ", " << v[1] << ", " << v[2] << "],\n";
       js.precision(precision);
     }
-    if (!o.Plain && gi->GetLightMode() == vtkPointGIPass::LIGHT_SUN)
+    if (!o.Plain && (gi->GetLightMode() == vtkPointGIPass::LIGHT_SUN ||
+                      std::string(gi->GetLastAutomaticLight()) == "sun and sky"))
     {
       double d[3];
       gi->GetLastSunDirection(d);
@@ -1433,6 +1498,17 @@ int Run(const Options& o)
       js.precision(precision);
     }
     js << "  \"light_views\": " << (o.Plain ? 0 : gi->GetNumberOfLightViews()) << ",\n";
+    if (!o.Plain)
+    {
+      double u[3];
+      gi->GetLastUpDirection(u);
+      js << "  \"up_direction_used\": [" << u[0] << ", " << u[1] << ", " << u[2] << "],\n";
+      js << "  \"up_source\": \"" << gi->GetLastUpSource() << "\",\n";
+      js << "  \"automatic_light\": \"" << gi->GetLastAutomaticLight() << "\",\n";
+      js << "  \"roofed_fraction\": " << gi->GetLastRoofedFraction() << ",\n";
+      js << "  \"exposure_applied\": " << gi->GetLastExposure() << ",\n";
+      js << "  \"exposure_automatic\": " << (gi->GetExposure() > 0.0 ? "false" : "true") << ",\n";
+    }
     js << "  \"ism_tile_resolution\": " << gi->GetEffectiveISMResolution() << ",\n";
     js << "  \"median_frame_ms\": " << Median(frameMs) << ",\n";
     js << "  \"first_frame_ms\": " << frameMs.front() << ",\n";
@@ -1464,6 +1540,12 @@ int Run(const Options& o)
   {
     std::cerr << ", " << gi->GetNumberOfLightViews() << " light view(s)"
               << (gi->GetLastFrameHadSky() ? " and the sky" : "");
+    if (*gi->GetLastAutomaticLight())
+    {
+      std::cerr << " (automatic: " << gi->GetLastAutomaticLight() << ")";
+    }
+    std::cerr << ", exposure " << gi->GetLastExposure()
+              << (gi->GetExposure() > 0.0 ? "" : " (automatic)");
   }
   std::cerr << "\n";
   gi->ReleaseGraphicsResources(win);

@@ -150,6 +150,8 @@ void vtkPointGINormalEstimation::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "SearchRadius: " << this->SearchRadius << "\n"
      << indent << "Backend: " << (this->Backend == PCL ? "PCL" : "VTK") << "\n"
      << indent << "Orientation: " << this->Orientation << "\n"
+     << indent << "UpDirection: " << this->UpDirection[0] << " " << this->UpDirection[1] << " " << this->UpDirection[2] << "\n"
+     << indent << "WallOrientation: " << this->WallOrientation << "\n"
      << indent << "AlbedoFrom: " << this->AlbedoFrom << "\n";
 }
 
@@ -313,6 +315,12 @@ int vtkPointGINormalEstimation::RequestData(
 
   if (this->ComputeNormals)
   {
+    double up[3] = { this->UpDirection[0], this->UpDirection[1], this->UpDirection[2] };
+    if (!(vtkMath::Normalize(up) > 0.0))
+    {
+      up[0] = up[1] = 0.0;
+      up[2] = 1.0;
+    }
     for (vtkIdType i = 0; i < n; ++i)
     {
       float v[3];
@@ -320,7 +328,20 @@ int vtkPointGINormalEstimation::RequestData(
       bool flip = false;
       if (this->Orientation == UP)
       {
-        flip = v[2] < 0;
+        const double d = v[0] * up[0] + v[1] * up[1] + v[2] * up[2];
+        if (this->WallOrientation == WALLS_BY_UP || std::fabs(d) >= 0.25)
+        {
+          flip = d < 0;
+        }
+        else
+        {
+          double p[3];
+          pts->GetPoint(i, p);
+          double q[3] = { p[0] - c[0], p[1] - c[1], p[2] - c[2] };
+          const double h = q[0] * up[0] + q[1] * up[1] + q[2] * up[2];
+          const double s = (q[0] - h * up[0]) * v[0] + (q[1] - h * up[1]) * v[1] + (q[2] - h * up[2]) * v[2];
+          flip = this->WallOrientation == WALLS_OUTWARD ? s < 0 : s > 0;
+        }
       }
       else if (this->Orientation == VIEWPOINT)
       {

@@ -14,9 +14,12 @@
  * - "albedo" (float x3, linear RGB) from AlbedoFrom: RGB, Intensity or
  *   Classification (vtkPointGIAttributeAlbedo).
  *
- * Orientation: UP (default, aerial scans) flips normals to n.z >= 0;
- * VIEWPOINT flips them towards ViewPoint (scanner position); NONE keeps PCA's
- * sign. Coordinates are centred in double precision before PCL's float
+ * Orientation: UP (default, aerial scans) flips normals to n.up >= 0 (UpDirection,
+ * default +z); with WallOrientation OUTWARD or INWARD the near-vertical ones
+ * (|n.up| < 0.25: walls) instead face away from, or towards, the vertical axis
+ * through the centre of the bounds (a building seen from outside, a room seen
+ * from inside); VIEWPOINT flips them towards ViewPoint (scanner position); NONE
+ * keeps PCA's sign. Coordinates are centred in double precision before PCL's float
  * clouds, so georeferenced data (~1e6) keeps its precision. Progress is
  * reported during the neighbourhood pass.
  */
@@ -67,6 +70,18 @@ public:
   vtkGetMacro(Orientation, int);
   vtkSetVector3Macro(ViewPoint, double);
   vtkGetVector3Macro(ViewPoint, double);
+  /// Orientation UP: the up direction (default (0,0,1)).
+  vtkSetVector3Macro(UpDirection, double);
+  vtkGetVector3Macro(UpDirection, double);
+  enum WallOrientations
+  {
+    WALLS_BY_UP = 0,
+    WALLS_OUTWARD = 1,
+    WALLS_INWARD = 2
+  };
+  /// Orientation UP: how walls (|n.up| < 0.25) are oriented. Default WALLS_BY_UP (as the rest).
+  vtkSetClampMacro(WallOrientation, int, WALLS_BY_UP, WALLS_INWARD);
+  vtkGetMacro(WallOrientation, int);
 
   /// Splat radius = RadiusScale x local spacing h (default 1.3, as PointGI's default).
   vtkSetClampMacro(RadiusScale, double, 0.0, VTK_DOUBLE_MAX);
@@ -104,6 +119,8 @@ protected:
   int Backend = PCL;
   int Orientation = UP;
   double ViewPoint[3] = { 0, 0, 0 };
+  double UpDirection[3] = { 0, 0, 1 };
+  int WallOrientation = WALLS_BY_UP;
   double RadiusScale = 1.3;
   vtkTypeBool ComputeRadius = 1;
   int AlbedoFrom = 0;

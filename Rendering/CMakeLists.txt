@@ -26,6 +26,7 @@ set(private_headers
   vtkPointGISolarPosition.h
   vtkPointGISkyModel.h
   vtkPointGIGeoLocation.h
+  vtkPointGISceneAnalysis.h
   vtkPointGIView.h
   vtkPointGIFormulas.h
   vtkPointGIStageState.h)
@@ -65,7 +66,8 @@ set(shader_files
   pointgi_redistribute_vs.glsl
   pointgi_redistribute_fs.glsl
   pointgi_redistribute_finalize_fs.glsl
-  pointgi_sky_cs.glsl)
+  pointgi_sky_cs.glsl
+  pointgi_exposure_cs.glsl)
 
 set(sources)
 foreach (shader IN LISTS shader_files)
@@ -82,7 +84,7 @@ endforeach ()
 vtk_module_add_module(PointGI::Rendering
   CLASSES ${classes}
   SOURCES ${sources} vtkPointGILightRecord.cxx vtkPointGISettings.cxx vtkPointGISolarPosition.cxx
-    vtkPointGISkyModel.cxx vtkPointGIGeoLocation.cxx
+    vtkPointGISkyModel.cxx vtkPointGIGeoLocation.cxx vtkPointGISceneAnalysis.cxx
     vtkPointGIView.cxx
   PRIVATE_HEADERS ${private_headers})
 vtk_module_include(PointGI::Rendering PUBLIC

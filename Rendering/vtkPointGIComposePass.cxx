@@ -10,7 +10,11 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "pointgi_compose_fs.h"
+#include "pointgi_exposure_cs.h"
 #include "pointgi_fullscreen_vs.h"
 
 vtkStandardNewMacro(vtkPointGIComposePass);
@@ -34,6 +38,19 @@ void vtkPointGIComposePass::Render(const vtkRenderState*)
   ostate->vtkglDepthMask(GL_TRUE);
   ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
+  double exposure = r->GetFrame().Exposure;
+  if (!(exposure > 0.0))
+  {
+    exposure = this->ComputeAutomaticExposure();
+    ostate->vtkglViewport(o[0], o[1], sz[0], sz[1]);
+  }
+  // PGI_FAULT_EXPOSURE: a planted fault (vtkPointGIFaults.h): the exposure squared.
+  this->LastExposure = exposure;
+  if (vtkPointGIFaultActive("exposure"))
+  {
+    exposure *= exposure;
+  }
+
   vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_compose_fs);
   if (p)
   {
@@ -41,8 +58,6 @@ void vtkPointGIComposePass::Render(const vtkRenderState*)
     r->CameraGBuffer.Depth->Activate();
     p->SetUniformi("uRadiance", r->Radiance->GetTextureUnit());
     p->SetUniformi("uDepth", r->CameraGBuffer.Depth->GetTextureUnit());
-    // PGI_FAULT_EXPOSURE: a planted fault (vtkPointGIFaults.h).
-    const double exposure = r->GetFrame().Exposure * (vtkPointGIFaultActive("exposure") ? r->GetFrame().Exposure : 1.0);
     p->SetUniformf("uExposure", static_cast<float>(exposure));
     p->SetUniformi("uToneMapping", r->GetFrame().ToneMapping);
     float origin[2] = { static_cast<float>(o[0]), static_cast<float>(o[1]) };
@@ -52,4 +67,99 @@ void vtkPointGIComposePass::Render(const vtkRenderState*)
     r->Radiance->Deactivate();
   }
   r->EndStage(this->GetStageName());
+}
+
+//------------------------------------------------------------------------------
+double vtkPointGIComposePass::ComputeAutomaticExposure()
+{
+  vtkPointGIFrameResources* r = this->Resources;
+  if (!r->Radiance || !r->CameraGBuffer.Depth)
+  {
+    return 1.0;
+  }
+  r->BeginStage("exposure");
+  const GLuint prog = r->ReadyComputeProgram(pointgi_exposure_cs, nullptr);
+  double exposure = 1.0;
+  if (prog)
+  {
+    unsigned int zero[64] = { 0 };
+    if (!this->HistogramBuffer)
+    {
+      glGenBuffers(1, &this->HistogramBuffer);
+      glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->HistogramBuffer);
+      glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof(zero), zero, GL_DYNAMIC_READ);
+    }
+    else
+    {
+      glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->HistogramBuffer);
+      glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(zero), zero);
+    }
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, this->HistogramBuffer);
+    r->Radiance->Activate();
+    r->CameraGBuffer.Depth->Activate();
+    glUniform1i(glGetUniformLocation(prog, "uRadiance"), r->Radiance->GetTextureUnit());
+    glUniform1i(glGetUniformLocation(prog, "uDepth"), r->CameraGBuffer.Depth->GetTextureUnit());
+    const int* sz = r->ViewportSize;
+    glUniform2i(glGetUniformLocation(prog, "uSize"), sz[0], sz[1]);
+    glMemoryBarrier(GL_ALL_BARRIER_BITS); // the radiance and depth just written
+    glDispatchCompute(static_cast<GLuint>((sz[0] + 15) / 16), static_cast<GLuint>((sz[1] + 15) / 16), 1);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    unsigned int bins[64] = { 0 };
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->HistogramBuffer);
+    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(bins), bins);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, 0);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    glUseProgram(0);
+    r->CameraGBuffer.Depth->Deactivate();
+    r->Radiance->Deactivate();
+    exposure = ExposureFromHistogram(bins);
+  }
+  r->EndStage("exposure");
+  return exposure;
+}
+
+//------------------------------------------------------------------------------
+double vtkPointGIComposePass::ExposureFromHistogram(const unsigned int bins[64])
+{
+  double lit = 0.0;
+  for (int b = 1; b < 64; ++b)
+  {
+    lit += bins[b];
+  }
+  if (!(lit > 0.0))
+  {
+    return 1.0;
+  }
+  // The log-average of the lit pixels between their 5th and 98th percentiles.
+  const double lo = 0.05 * lit, hi = 0.98 * lit;
+  double below = 0.0, sum = 0.0, weight = 0.0;
+  for (int b = 1; b < 64; ++b)
+  {
+    const double n = bins[b];
+    const double take = std::max(0.0, std::min(below + n, hi) - std::max(below, lo));
+    below += n;
+    if (take > 0.0)
+    {
+      const double log2Y = (b - 0.5) / 1.5 - 20.0; // the bin's centre
+      sum += take * log2Y;
+      weight += take;
+    }
+  }
+  if (!(weight > 0.0))
+  {
+    return 1.0;
+  }
+  const double average = std::exp2(sum / weight);
+  return std::max(std::exp2(-20.0), std::min(std::exp2(20.0), ExposureKey / average));
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIComposePass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  if (this->HistogramBuffer)
+  {
+    glDeleteBuffers(1, &this->HistogramBuffer);
+    this->HistogramBuffer = 0;
+  }
+  this->Superclass::ReleaseGraphicsResources(w);
 }

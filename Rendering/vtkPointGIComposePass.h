@@ -4,6 +4,16 @@
  *
  * Applies exposure and tone mapping to the Radiance target and writes the result, with the camera G-buffer depth, into the framebuffer the renderer draws to; pixels without a GI point are left untouched.
  *
+ * Automatic exposure (the frame's Exposure 0, the default): a compute pass
+ * (Shaders/pointgi_exposure_cs.glsl) bins the luminance of every pixel a GI
+ * point covers (the background never counts) into a histogram of 64 bins, read
+ * back (256 bytes), and ExposureFromHistogram turns it into the exposure: the
+ * log-average luminance of the lit pixels, leaving out the darkest 5% and the
+ * brightest 2% of them (a few highlights or specks do not move it), is mapped
+ * to the key value 0.18 (middle grey). Only the displayed image changes: the
+ * HDR radiance (ReadHDRImage, --hdr) stays physical. GetLastExposure() is the
+ * exposure the last frame applied, automatic or not.
+ *
  * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
  * reads and writes.
  */
@@ -21,10 +31,32 @@ public:
 
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "compose"; }
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  /// The exposure the last frame applied (the setting, or the automatic one).
+  double GetLastExposure() const { return this->LastExposure; }
+
+  /// Middle grey: the log-average luminance of the lit pixels maps to it.
+  static constexpr double ExposureKey = 0.18;
+
+  /**
+   * The automatic exposure for a luminance histogram (64 bins: bin 0 black,
+   * bins 1..63 log2 Y from -20 at 1.5 bins per octave; see
+   * Shaders/pointgi_exposure_cs.glsl): ExposureKey over the log-average of the
+   * lit pixels between their 5th and 98th percentiles; 1 when no pixel is lit.
+   * Within [2^-20, 2^20].
+   */
+  static double ExposureFromHistogram(const unsigned int bins[64]);
 
 protected:
   vtkPointGIComposePass() = default;
   ~vtkPointGIComposePass() override = default;
+
+  /// Run the histogram pass and return the automatic exposure (1 when it cannot run).
+  double ComputeAutomaticExposure();
+
+  double LastExposure = 1.0;
+  unsigned int HistogramBuffer = 0; ///< SSBO, binding 9, 64 uints
 
 private:
   vtkPointGIComposePass(const vtkPointGIComposePass&) = delete;

@@ -1,6 +1,7 @@
 #include "vtkPointGIFaults.h"
 #include "vtkPointGISettings.h"
 #include "vtkPointGISolarPosition.h"
+#include "vtkPointGISceneAnalysis.h"
 #include "vtkPointGIGeoLocation.h"
 #include "vtkFieldData.h"
 #include "vtkStringArray.h"
@@ -44,6 +45,7 @@
 #include "vtkPropCollection.h"
 #include "vtkProperty.h"
 #include "vtkRenderState.h"
+#include "vtkScalarsToColors.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
@@ -99,6 +101,17 @@ struct vtkPointGIPass::Internals
   double GeoLatLon[2] = { 0.0, 0.0 };
   bool GeoValid = false;
   long SkyVersion = 0;
+  // The scene analysis (up direction, enclosure), once per data and UpDirection change.
+  bool AnalysisValid = false;
+  double AnalysisUpKey[3] = { 0.0, 0.0, 0.0 };
+  vtkPointGISceneAnalysis::Result Analysis;
+  // LIGHT_AUTOMATIC's choice, fixed in the world until the analysis changes.
+  enum AutoKinds { AUTO_NONE, AUTO_SUN, AUTO_CEILING_SPOT, AUTO_CAMERA_SPOT };
+  int AutoKind = AUTO_NONE;
+  double AutoSunAzimuth = 0.0;
+  double AutoSpot[5] = { 0, 0, 0, 0, 0 }; // eye-side spot: cutoff, beam, unused
+  double AutoSpotPosition[3] = { 0, 0, 0 };
+  double AutoSpotFocalPoint[3] = { 0, 0, 0 };
 
   /// All stages, in frame order.
   std::vector<vtkPointGIStagePass*> Stages()
@@ -446,6 +459,21 @@ int vtkPointGIPass::GatherGIProps(
       double sc = keys->Get(SPLAT_SCALE());
       in.SplatScale = (std::isfinite(sc) && sc > 0.0) ? std::min(sc, 100.0) : 1.0;
     }
+    // Colouring by a point array (what the plain mapper shows): the albedo where
+    // there is no albedo array (vtkPointGIPointBuffer::Input::ColorMap).
+    const int scalarMode = mapper->GetScalarMode();
+    if (mapper->GetScalarVisibility() &&
+      (scalarMode == VTK_SCALAR_MODE_DEFAULT || scalarMode == VTK_SCALAR_MODE_USE_POINT_DATA ||
+        scalarMode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA))
+    {
+      vtkScalarsToColors* lut = mapper->GetLookupTable();
+      in.ColorMap = lut;
+      in.ColorArray = (scalarMode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA && mapper->GetArrayName())
+        ? mapper->GetArrayName()
+        : "";
+      in.ColorMode = mapper->GetColorMode();
+      in.ColorMapMTime = std::max(lut ? lut->GetMTime() : 0, mapper->GetMTime());
+    }
     ++count;
     if (auto ps = vtkPointSet::SafeDownCast(dobj))
     {
@@ -724,12 +752,173 @@ void vtkPointGIPass::GetLastSunDirection(double towardSun[3]) const
 }
 
 //------------------------------------------------------------------------------
+void vtkPointGIPass::ComputeSunAndSky(vtkRenderer* ren, const double upDirection[3],
+  double azimuthDeg, double elevationDeg, bool useDate)
+{
+  (void)ren;
+  vtkPointGIFrameResources* r = this->Impl->Resources;
+  vtkPointGIPointBuffer* pts = this->Impl->Points;
+  const double* origin = pts->GetOrigin();
+  const double* b = pts->GetBounds();
+  // The sun: from SunDirection, or from the azimuth and elevation in the up direction's frame.
+  double toward[3] = { this->SunDirection[0], this->SunDirection[1], this->SunDirection[2] };
+  double color[3] = { this->SunColor[0], this->SunColor[1], this->SunColor[2] };
+  bool finite = std::isfinite(toward[0]) && std::isfinite(toward[1]) && std::isfinite(toward[2]) &&
+    std::isfinite(color[0]) && std::isfinite(color[1]) && std::isfinite(color[2]);
+  double up[3] = { upDirection[0], upDirection[1], upDirection[2] };
+  if (!finite)
+  {
+    if (!this->Impl->WarnedBadLight)
+    {
+      vtkErrorMacro("PointGI: the sun has a NaN or Inf direction, up direction or colour; "
+                    "using the default sun (white, from the azimuth and elevation) until it is fixed.");
+      this->Impl->WarnedBadLight = true;
+    }
+    toward[0] = toward[1] = toward[2] = 0.0;
+    color[0] = color[1] = color[2] = 1.0;
+  }
+  else
+  {
+    this->Impl->WarnedBadLight = false;
+  }
+  double irradiance = this->SunIrradiance;
+  double azimuth = azimuthDeg, elevation = elevationDeg;
+  if (useDate && !this->SunDate.empty())
+  {
+    // The place: from the data's CRS (vtkPointGIGeoLocation) where it has one, else the settings.
+    double lat = this->Latitude, lon = this->Longitude;
+    this->LastLocationFromCRS = false;
+    const std::string crs = this->LocationFromCRS ? this->FindDataCRS() : std::string();
+    if (!crs.empty())
+    {
+      const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+      Internals& im = *this->Impl;
+      if (crs != im.GeoCRS || !std::equal(c, c + 3, im.GeoCentre))
+      {
+        std::string whyCRS;
+        im.GeoValid = vtkPointGIGeoLocation::LatitudeLongitude(crs, c, im.GeoLatLon[0], im.GeoLatLon[1], &whyCRS);
+        if (!im.GeoValid)
+        {
+          vtkWarningMacro("PointGI: " << whyCRS << "; the sun's position uses Latitude and Longitude.");
+        }
+        im.GeoCRS = crs;
+        std::copy(c, c + 3, im.GeoCentre);
+      }
+      if (im.GeoValid)
+      {
+        lat = im.GeoLatLon[0];
+        lon = im.GeoLatLon[1];
+        this->LastLocationFromCRS = true;
+      }
+    }
+    this->LastLocation[0] = lat;
+    this->LastLocation[1] = lon;
+    // The sun's position at the date and place (vtkPointGISolarPosition).
+    std::string why;
+    double az = 0.0, el = 0.0;
+    if (vtkPointGISolarPosition::Compute(this->SunDate, lat, lon, az, el, &why))
+    {
+      azimuth = az;
+      elevation = el;
+      if (el < 0.0)
+      {
+        if (!this->WarnedSunDate)
+        {
+          vtkWarningMacro("PointGI: at " << this->SunDate << " (latitude " << lat
+                                         << ", longitude " << lon
+                                         << ") the sun is below the horizon (elevation " << el
+                                         << " degrees): no sunlight.");
+          this->WarnedSunDate = true;
+        }
+        irradiance = 0.0;
+        this->LastSunAngles[1] = el; // reported as computed
+        elevation = 0.0;
+      }
+      else
+      {
+        this->WarnedSunDate = false;
+      }
+    }
+    else if (!this->WarnedSunDate)
+    {
+      vtkErrorMacro("PointGI: SunDate " << why << "; using SunAzimuth and SunElevation.");
+      this->WarnedSunDate = true;
+    }
+  }
+  this->LastSunAngles[0] = azimuth;
+  this->LastSunAngles[1] = irradiance > 0.0 || !useDate || this->SunDate.empty() ? elevation : this->LastSunAngles[1];
+  if (!useDate || !(vtkMath::Norm(toward) > 0.0))
+  {
+    ComputeSunDirection(up, azimuth, elevation, toward);
+  }
+  vtkMath::Normalize(toward);
+  std::copy_n(toward, 3, this->LastSunDirection);
+  r->SetLights(this->WithAddedLights({ vtkPointGILightRecord::MakeSun(toward, irradiance, color, b, origin) }));
+  // The sky dome over the same up direction (vtkPointGISkyPass, vtkPointGISkyModel).
+  bool skyColorOk = true;
+  for (int i = 0; i < 3; ++i)
+  {
+    skyColorOk = skyColorOk && std::isfinite(this->SkyColor[i]);
+  }
+  r->Frame.Sky = this->SkyIrradiance > 0.0;
+  r->Frame.SkySamples = r->Frame.Sky
+    ? vtkPointGISkyModel::MakeSamples(this->SkyModel, up, toward, this->SkySamples, this->SkyIrradiance)
+    : std::vector<vtkPointGISkyModel::Sample>();
+  for (int i = 0; i < 3; ++i)
+  {
+    r->Frame.SkyColor[i] = skyColorOk ? std::max(0.0, this->SkyColor[i]) : 1.0;
+  }
+  r->Frame.SkyMapResolution = this->SkyMapResolution;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::UpdateSceneAnalysis()
+{
+  Internals& im = *this->Impl;
+  double key[3] = { this->UpDirection[0], this->UpDirection[1], this->UpDirection[2] };
+  const bool finite = std::isfinite(key[0]) && std::isfinite(key[1]) && std::isfinite(key[2]);
+  if (!finite || !(vtkMath::Norm(key) > 0.0))
+  {
+    key[0] = key[1] = key[2] = 0.0; // automatic
+  }
+  if (im.AnalysisValid && std::equal(key, key + 3, im.AnalysisUpKey))
+  {
+    return;
+  }
+  std::vector<vtkPointGISceneAnalysis::Input> inputs;
+  for (const vtkPointGIPointBuffer::Input& in : im.Inputs)
+  {
+    inputs.push_back({ in.Data, in.Matrix });
+  }
+  im.Analysis = vtkPointGISceneAnalysis::Analyse(inputs, key);
+  im.AnalysisValid = true;
+  std::copy_n(key, 3, im.AnalysisUpKey);
+  im.AutoKind = Internals::AUTO_NONE; // LIGHT_AUTOMATIC chooses again
+  this->LastUpSource = im.Analysis.UpSource;
+  this->LastRoofedFraction = im.Analysis.RoofedFraction;
+}
+
+//------------------------------------------------------------------------------
+double vtkPointGIPass::GetLastExposure() const
+{
+  return this->Impl->Compose->GetLastExposure();
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::GetLastUpDirection(double up[3]) const
+{
+  std::copy_n(this->Impl->Analysis.Up, 3, up);
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
 {
   vtkPointGIFrameResources* r = this->Impl->Resources;
   vtkPointGIPointBuffer* pts = this->Impl->Points;
   const double* origin = pts->GetOrigin();
   const double* b = pts->GetBounds();
+  this->UpdateSceneAnalysis(); // the up direction, and what LIGHT_AUTOMATIC needs
+  this->LastAutomaticLight.clear();
   if (this->LightMode == LIGHT_POINT && (!this->PointLights.empty() || !this->SpotLights.empty()))
   {
     // The added lights alone (no light of the mode's own).
@@ -802,123 +991,84 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
                     "AddSpotLight); using the automatic spot.");
     this->Impl->WarnedNoPointLight = true;
   }
-  if (this->LightMode == LIGHT_SUN)
+  Internals& im = *this->Impl;
+  const double* up = im.Analysis.Up;
+  if (this->LightMode == LIGHT_AUTOMATIC && im.AutoKind == Internals::AUTO_NONE)
   {
-    // The sun: from SunDirection, or from the azimuth and elevation in the up direction's frame.
-    double toward[3] = { this->SunDirection[0], this->SunDirection[1], this->SunDirection[2] };
-    double color[3] = { this->SunColor[0], this->SunColor[1], this->SunColor[2] };
-    bool finite = std::isfinite(toward[0]) && std::isfinite(toward[1]) && std::isfinite(toward[2]) &&
-      std::isfinite(color[0]) && std::isfinite(color[1]) && std::isfinite(color[2]);
-    double up[3] = { this->UpDirection[0], this->UpDirection[1], this->UpDirection[2] };
-    finite = finite && std::isfinite(up[0]) && std::isfinite(up[1]) && std::isfinite(up[2]);
-    if (!finite)
+    // Choose once per data (and up) change, with this frame's camera; then fixed in the world.
+    vtkCamera* cam = ren->GetActiveCamera();
+    double eye[3], focal[3], viewUp[3];
+    cam->GetPosition(eye);
+    cam->GetFocalPoint(focal);
+    cam->GetViewUp(viewUp);
+    if (!im.Analysis.Enclosed)
     {
-      if (!this->Impl->WarnedBadLight)
+      // Over the camera's shoulder: the ground-plane direction from the focal point to the
+      // camera, turned 35 degrees clockwise seen from above (the sun behind the camera's right).
+      double back[3] = { eye[0] - focal[0], eye[1] - focal[1], eye[2] - focal[2] };
+      double dist = vtkMath::Normalize(back);
+      double flat[3];
+      const double along = vtkMath::Dot(back, up);
+      for (int a = 0; a < 3; ++a)
       {
-        vtkErrorMacro("PointGI: the sun has a NaN or Inf direction, up direction or colour; "
-                      "using the default sun (white, from the azimuth and elevation) until it is fixed.");
-        this->Impl->WarnedBadLight = true;
+        flat[a] = back[a] - along * up[a];
       }
-      toward[0] = toward[1] = toward[2] = 0.0;
-      up[0] = up[1] = up[2] = 0.0;
-      color[0] = color[1] = color[2] = 1.0;
+      if (!(dist > 0.0) || vtkMath::Norm(flat) < 0.2)
+      {
+        // Looking (nearly) straight down: light from the top left of the picture.
+        double right[3];
+        vtkMath::Cross(back, viewUp, right);
+        for (int a = 0; a < 3; ++a)
+        {
+          flat[a] = viewUp[a] + right[a] - vtkMath::Dot(viewUp, up) * up[a] - vtkMath::Dot(right, up) * up[a];
+        }
+        if (!(vtkMath::Norm(flat) > 0.0))
+        {
+          double v2[3];
+          vtkMath::Perpendiculars(up, flat, v2, 0.0);
+        }
+      }
+      vtkMath::Normalize(flat);
+      // Its azimuth in the data's frame (ComputeSunDirection's north and east).
+      double north[3], east[3];
+      ComputeSunDirection(up, 0.0, 0.0, north);
+      ComputeSunDirection(up, 90.0, 0.0, east);
+      double az = vtkMath::DegreesFromRadians(std::atan2(vtkMath::Dot(flat, east), vtkMath::Dot(flat, north)));
+      az = std::fmod(az + 35.0 + 720.0, 360.0);
+      im.AutoSunAzimuth = az;
+      im.AutoKind = Internals::AUTO_SUN;
+    }
+    else if (vtkPointGISceneAnalysis::Inside(im.Analysis, eye))
+    {
+      im.AutoKind = Internals::AUTO_CEILING_SPOT;
     }
     else
     {
-      this->Impl->WarnedBadLight = false;
-    }
-    if (!(vtkMath::Norm(up) > 0.0))
-    {
-      ren->GetActiveCamera()->GetViewUp(up); // automatic: the camera's view-up
-    }
-    double irradiance = this->SunIrradiance;
-    double azimuth = this->SunAzimuth, elevation = this->SunElevation;
-    if (!this->SunDate.empty())
-    {
-      // The place: from the data's CRS (vtkPointGIGeoLocation) where it has one, else the settings.
-      double lat = this->Latitude, lon = this->Longitude;
-      this->LastLocationFromCRS = false;
-      const std::string crs = this->LocationFromCRS ? this->FindDataCRS() : std::string();
-      if (!crs.empty())
+      // A spot at the camera, a little above it, aimed at the focal point, covering the view.
+      const double d = std::sqrt(vtkMath::Distance2BetweenPoints(eye, focal));
+      for (int a = 0; a < 3; ++a)
       {
-        const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-        Internals& im = *this->Impl;
-        if (crs != im.GeoCRS || !std::equal(c, c + 3, im.GeoCentre))
-        {
-          std::string whyCRS;
-          im.GeoValid = vtkPointGIGeoLocation::LatitudeLongitude(crs, c, im.GeoLatLon[0], im.GeoLatLon[1], &whyCRS);
-          if (!im.GeoValid)
-          {
-            vtkWarningMacro("PointGI: " << whyCRS << "; the sun's position uses Latitude and Longitude.");
-          }
-          im.GeoCRS = crs;
-          std::copy(c, c + 3, im.GeoCentre);
-        }
-        if (im.GeoValid)
-        {
-          lat = im.GeoLatLon[0];
-          lon = im.GeoLatLon[1];
-          this->LastLocationFromCRS = true;
-        }
+        im.AutoSpotPosition[a] = eye[a] + 0.05 * d * up[a];
+        im.AutoSpotFocalPoint[a] = focal[a];
       }
-      this->LastLocation[0] = lat;
-      this->LastLocation[1] = lon;
-      // The sun's position at the date and place (vtkPointGISolarPosition).
-      std::string why;
-      double az = 0.0, el = 0.0;
-      if (vtkPointGISolarPosition::Compute(this->SunDate, lat, lon, az, el, &why))
-      {
-        azimuth = az;
-        elevation = el;
-        if (el < 0.0)
-        {
-          if (!this->WarnedSunDate)
-          {
-            vtkWarningMacro("PointGI: at " << this->SunDate << " (latitude " << lat
-                                           << ", longitude " << lon
-                                           << ") the sun is below the horizon (elevation " << el
-                                           << " degrees): no sunlight.");
-            this->WarnedSunDate = true;
-          }
-          irradiance = 0.0;
-          this->LastSunAngles[1] = el; // reported as computed
-          elevation = 0.0;
-        }
-        else
-        {
-          this->WarnedSunDate = false;
-        }
-      }
-      else if (!this->WarnedSunDate)
-      {
-        vtkErrorMacro("PointGI: SunDate " << why << "; using SunAzimuth and SunElevation.");
-        this->WarnedSunDate = true;
-      }
+      const double aspect = std::max(1e-3, ren->GetTiledAspectRatio());
+      const double halfV = vtkMath::RadiansFromDegrees(0.5 * cam->GetViewAngle());
+      const double halfDiag =
+        vtkMath::DegreesFromRadians(std::atan(std::tan(halfV) * std::sqrt(1.0 + aspect * aspect)));
+      im.AutoSpot[0] = std::max(5.0, std::min(80.0, halfDiag + 5.0));
+      im.AutoSpot[1] = std::max(0.0, im.AutoSpot[0] - 10.0);
+      im.AutoKind = Internals::AUTO_CAMERA_SPOT;
     }
-    this->LastSunAngles[0] = azimuth;
-    this->LastSunAngles[1] = irradiance > 0.0 || this->SunDate.empty() ? elevation : this->LastSunAngles[1];
-    if (!(vtkMath::Norm(toward) > 0.0))
-    {
-      ComputeSunDirection(up, azimuth, elevation, toward);
-    }
-    vtkMath::Normalize(toward);
-    std::copy_n(toward, 3, this->LastSunDirection);
-    r->SetLights(this->WithAddedLights({ vtkPointGILightRecord::MakeSun(toward, irradiance, color, b, origin) }));
-    // The sky dome over the same up direction (vtkPointGISkyPass, vtkPointGISkyModel).
-    bool skyColorOk = true;
-    for (int i = 0; i < 3; ++i)
-    {
-      skyColorOk = skyColorOk && std::isfinite(this->SkyColor[i]);
-    }
-    r->Frame.Sky = this->SkyIrradiance > 0.0;
-    r->Frame.SkySamples = r->Frame.Sky
-      ? vtkPointGISkyModel::MakeSamples(this->SkyModel, up, toward, this->SkySamples, this->SkyIrradiance)
-      : std::vector<vtkPointGISkyModel::Sample>();
-    for (int i = 0; i < 3; ++i)
-    {
-      r->Frame.SkyColor[i] = skyColorOk ? std::max(0.0, this->SkyColor[i]) : 1.0;
-    }
-    r->Frame.SkyMapResolution = this->SkyMapResolution;
+  }
+  if (this->LightMode == LIGHT_SUN)
+  {
+    this->ComputeSunAndSky(ren, up, this->SunAzimuth, this->SunElevation, true);
+    return;
+  }
+  if (this->LightMode == LIGHT_AUTOMATIC && im.AutoKind == Internals::AUTO_SUN)
+  {
+    this->LastAutomaticLight = "sun and sky";
+    this->ComputeSunAndSky(ren, up, im.AutoSunAzimuth, this->SunElevation, false);
     return;
   }
   this->LastSunDirection[0] = this->LastSunDirection[1] = this->LastSunDirection[2] = 0.0;
@@ -927,7 +1077,7 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
   double pos[3], fp[3], cutoff, beam, intensity;
   double color[3] = { this->LightColor[0], this->LightColor[1], this->LightColor[2] };
   int mode = (this->LightMode == LIGHT_POINT || this->LightMode == LIGHT_FOLLOW_ALL)
-    ? static_cast<int>(LIGHT_AUTOMATIC)
+    ? static_cast<int>(LIGHT_AUTOMATIC_SPOT)
     : this->LightMode;
   vtkLight* follow = nullptr;
   if (mode == LIGHT_FOLLOW)
@@ -944,7 +1094,20 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
     }
     if (!follow)
     {
-      mode = LIGHT_AUTOMATIC;
+      mode = LIGHT_AUTOMATIC_SPOT;
+    }
+  }
+  if (mode == LIGHT_AUTOMATIC)
+  {
+    // LIGHT_AUTOMATIC in an enclosed scene (the open one returned above with the sun).
+    if (im.AutoKind == Internals::AUTO_CAMERA_SPOT)
+    {
+      this->LastAutomaticLight = "spot at the camera";
+    }
+    else
+    {
+      this->LastAutomaticLight = "spot under the ceiling";
+      mode = LIGHT_AUTOMATIC_SPOT;
     }
   }
   if (mode == LIGHT_FOLLOW)
@@ -958,8 +1121,15 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
   }
   else if (mode == LIGHT_AUTOMATIC)
   {
-    double up[3], eye[3];
-    ren->GetActiveCamera()->GetViewUp(up);
+    std::copy_n(im.AutoSpotPosition, 3, pos);
+    std::copy_n(im.AutoSpotFocalPoint, 3, fp);
+    cutoff = im.AutoSpot[0];
+    beam = im.AutoSpot[1];
+    intensity = this->LightIntensity * vtkMath::Distance2BetweenPoints(pos, fp); // E at the aim point
+  }
+  else if (mode == LIGHT_AUTOMATIC_SPOT)
+  {
+    double eye[3];
     ren->GetActiveCamera()->GetPosition(eye);
     ComputeAutomaticLight(b, up, this->LightIntensity, pos, fp, cutoff, beam, intensity, eye);
   }
@@ -987,8 +1157,6 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
                     "colour or intensity; using the automatic light (white) until it is fixed.");
       this->Impl->WarnedBadLight = true;
     }
-    double up[3];
-    ren->GetActiveCamera()->GetViewUp(up);
     ComputeAutomaticLight(b, up, this->LightIntensity, pos, fp, cutoff, beam, intensity);
     color[0] = color[1] = color[2] = 1.0;
   }
@@ -1061,6 +1229,7 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
   vtkPointGIPointBuffer* pts = this->Impl->Points;
   if (pts->Update(this->Impl->Inputs))
   {
+    this->Impl->AnalysisValid = false; // the up direction and the automatic light are found again
     if (pts->GetNumberOfDroppedPoints() > 0)
     {
       vtkWarningMacro("PointGI: dropped " << pts->GetNumberOfDroppedPoints()

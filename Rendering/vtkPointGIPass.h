@@ -92,18 +92,39 @@ public:
   enum LightModes
   {
     LIGHT_EXPLICIT = 0,  ///< LightPosition, LightFocalPoint, angles and intensity as set
-    LIGHT_AUTOMATIC = 1, ///< above the GI points' centre along the view-up, covering them
+    LIGHT_AUTOMATIC = 1, ///< the light that fits the scene: sun and sky, or a spot (see SetLightMode)
     LIGHT_FOLLOW = 2,    ///< the renderer's first switched-on positional (spot) vtkLight
     LIGHT_SUN = 3,       ///< the sun (SunAzimuth, SunElevation or SunDirection) and the sky (SkyIrradiance)
     LIGHT_POINT = 4,     ///< the point lights added with AddPointLight
-    LIGHT_FOLLOW_ALL = 5 ///< every switched-on vtkLight of the renderer
+    LIGHT_FOLLOW_ALL = 5, ///< every switched-on vtkLight of the renderer
+    LIGHT_AUTOMATIC_SPOT = 6 ///< a spot placed over the data (ComputeAutomaticLight)
   };
 
   //@{
   /**
-   * How the spot light is placed. LIGHT_AUTOMATIC (the default): the spot sits above
-   * the centre of the GI points' bounds (along the camera's view-up) at 1.5 x
-   * their diagonal, aims at the centre and its cutoff covers the bounds; the
+   * Which light. LIGHT_AUTOMATIC (the default) picks the light that fits the
+   * scene, once per data change (and per UpDirection change), from the data
+   * (vtkPointGISceneAnalysis) and the camera of that first frame; it then
+   * stays fixed in the world, so orbiting keeps the shadows and the light-side
+   * cache:
+   *  - open scenes (terrain, cities, building exteriors, single objects: the
+   *    data do not roof over the ground plane) get the sun and the sky, as
+   *    LIGHT_SUN with the sun's azimuth over the camera's shoulder (35 degrees
+   *    to the right of the direction from the focal point to the camera,
+   *    projected on the ground; for a camera looking straight down, from the
+   *    top left of the picture, the cartographers' convention) at SunElevation,
+   *    SunIrradiance and the sky's settings;
+   *  - enclosed scenes (a room, an indoor scan: floor and ceiling over at least
+   *    60% of the ground plane) with the camera inside their bounds: the spot
+   *    under the ceiling of LIGHT_AUTOMATIC_SPOT;
+   *  - enclosed scenes seen from outside: a spot at the camera (slightly above
+   *    it along up) aimed at the focal point, its cone covering the view, with
+   *    irradiance LightIntensity [W/m^2] at the focal point: it reaches what the
+   *    camera sees.
+   * GetLastAutomaticLight() tells which was chosen.
+   * LIGHT_AUTOMATIC_SPOT: the spot sits above the centre of the GI points'
+   * bounds (along the up direction, see SetUpDirection) at 1.5 x their
+   * diagonal, aims at the centre and its cutoff covers the bounds; the
    * intensity is then LightIntensity x d^2, so LightIntensity is the irradiance
    * [W/m^2] at the aim point. With the camera inside the bounds (a room, an
    * indoor scan) the spot hangs under the top of the bounds instead, aimed at
@@ -112,7 +133,7 @@ public:
    * LIGHT_FOLLOW takes position, focal point, cone angle (as the cutoff),
    * colour and intensity (times LightIntensity, in W/sr) from the renderer's
    * first switched-on positional light whose cone angle is below 90 degrees,
-   * falling back to LIGHT_AUTOMATIC when there is none.
+   * falling back to LIGHT_AUTOMATIC_SPOT when there is none.
    * LIGHT_SUN lights the scene with the sun, a directional light (see
    * SetSunAzimuth), whose shadow map is an orthographic view fitted to the GI
    * points' bounds. LIGHT_FOLLOW_ALL takes every switched-on light of the
@@ -122,9 +143,9 @@ public:
    * [W/sr] (spots, point lights) or SunIrradiance [W/m^2] (directional), its
    * diffuse colour. Lights that move with the camera (the light kit, the
    * headlight) change the light side on every camera move. Without a
-   * switched-on light it falls back to LIGHT_AUTOMATIC.
+   * switched-on light it falls back to LIGHT_AUTOMATIC_SPOT.
    */
-  virtual void SetLightMode(int value); ///< clamped to [LIGHT_EXPLICIT, LIGHT_FOLLOW_ALL]
+  virtual void SetLightMode(int value); ///< clamped to [LIGHT_EXPLICIT, LIGHT_AUTOMATIC_SPOT]
   vtkGetMacro(LightMode, int);
   //@}
 
@@ -168,7 +189,7 @@ public:
   //@{
   /**
    * The sun (LightMode LIGHT_SUN), in the data's frame: up is UpDirection
-   * (automatic, (0,0,0): the camera's view-up), north is +y projected on the
+   * (automatic, (0,0,0): from the data, see SetUpDirection), north is +y projected on the
    * ground plane normal to up (-z when up is along y), east is north x up.
    * SunAzimuth: degrees clockwise from north seen from above (90 east), default
    * 135; SunElevation: degrees above the ground plane, [0, 90], default 45 (as
@@ -231,6 +252,23 @@ public:
   /// The sun's azimuth and elevation (degrees) of the last frame: from SunDate when set (then negative at night).
   void GetLastSunAngles(double& azimuthDeg, double& elevationDeg) const;
 
+  /**
+   * The up direction the last frame used (unit, world) and where it came from:
+   * "setting" (UpDirection), or from the data (vtkPointGISceneAnalysis):
+   * "field" (an "UpDirection" field-data array), "crs" (georeferenced: +z),
+   * "normals", "shape", "default" (+z).
+   */
+  void GetLastUpDirection(double up[3]) const;
+  const char* GetLastUpSource() const { return this->LastUpSource.c_str(); }
+
+  /**
+   * LIGHT_AUTOMATIC's choice in the last frame: "sun and sky", "spot under the
+   * ceiling" or "spot at the camera" (empty in the other modes), and the
+   * fraction of the ground plane that the data roof over (vtkPointGISceneAnalysis).
+   */
+  const char* GetLastAutomaticLight() const { return this->LastAutomaticLight.c_str(); }
+  double GetLastRoofedFraction() const { return this->LastRoofedFraction; }
+
   //@{
   /**
    * The sky, with the sun (LightMode LIGHT_SUN, "sun and sky"): a dome of
@@ -270,8 +308,11 @@ public:
   //@{
   /**
    * The data's up direction in world coordinates; (0,0,0), the default, is
-   * automatic: the camera's view-up. The sun's azimuth and elevation are
-   * measured in its frame.
+   * automatic: from the data, once per data change (vtkPointGISceneAnalysis:
+   * an "UpDirection" field-data array, +z for georeferenced data such as
+   * LAS/LAZ, else the normals or the shape of the cloud, else +z). The sun's
+   * azimuth and elevation are measured in its frame; the automatic light
+   * (LightMode) and the sky use it. GetLastUpDirection() tells what was used.
    */
   vtkSetVector3Macro(UpDirection, double);
   vtkGetVector3Macro(UpDirection, double);
@@ -514,9 +555,16 @@ public:
   //@}
 
   //@{
-  /// Exposure: linear multiplier applied to radiance before tone mapping.
+  /**
+   * Exposure: linear multiplier applied to radiance before tone mapping; 0,
+   * the default, is automatic: the log-average luminance of the lit pixels
+   * maps to middle grey, every frame (vtkPointGIComposePass). Any value above 0
+   * turns the automatic exposure off. The HDR radiance (ReadHDRImage) is never
+   * exposed. GetLastExposure() is the exposure the last frame applied.
+   */
   virtual void SetExposure(double value); ///< clamped to its range; NaN and negative values are rejected (error, value kept)
   vtkGetMacro(Exposure, double);
+  double GetLastExposure() const;
   //@}
 
   enum ToneMappingOperators
@@ -789,6 +837,11 @@ protected:
   int GatherGIProps(const vtkRenderState* s, std::vector<vtkProp*>& others,
     std::vector<vtkProp*>& overlays);
   void ComputeLight(vtkRenderer* ren);
+  /// The sun and the sky (LIGHT_SUN, and LIGHT_AUTOMATIC's open scenes) for an up direction.
+  void ComputeSunAndSky(vtkRenderer* ren, const double up[3], double azimuth, double elevation,
+    bool useDate);
+  /// The up direction (UpDirection, else from the data) and the scene analysis, once per data change.
+  void UpdateSceneAnalysis();
   /// `views` followed by the added spots' and point lights' views.
   std::vector<vtkPointGILightRecord> WithAddedLights(std::vector<vtkPointGILightRecord> views) const;
   /// The "CRS" string of the first GI input that has one (empty when none).
@@ -827,6 +880,9 @@ protected:
   std::string SunDate;
   double LastSunAngles[2] = { 0.0, 0.0 };
   bool WarnedSunDate = false;
+  std::string LastUpSource;
+  std::string LastAutomaticLight;
+  double LastRoofedFraction = 0.0;
   double SkyIrradiance;
   int SkyModel;
   int SkySamples;

@@ -12,6 +12,8 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
+#include "vtkScalarsToColors.h"
+#include "vtkSmartPointer.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocalObject.h"
@@ -446,6 +448,47 @@ struct ClipPlaneWorker
   void Reduce() {}
 };
 
+/// Whether at least 90% of an RGB(A) array's points are black (0,0,0): a colour
+/// field the data left empty (LAS formats with RGB often store zeros).
+bool MostlyBlack(vtkUnsignedCharArray* u)
+{
+  const vtkIdType n = u->GetNumberOfTuples();
+  const int nc = u->GetNumberOfComponents();
+  const vtkIdType stride = std::max<vtkIdType>(1, n / 10000);
+  vtkIdType black = 0, seen = 0;
+  for (vtkIdType i = 0; i < n; i += stride, ++seen)
+  {
+    const unsigned char* t = u->GetPointer(i * nc);
+    black += (t[0] == 0 && t[1] == 0 && t[2] == 0) ? 1 : 0;
+  }
+  return seen > 0 && black >= 0.9 * seen;
+}
+
+vtkDataArray* FindColorArray(vtkPointData* pd)
+{
+  auto rgb = [](vtkAbstractArray* a) {
+    auto u = vtkUnsignedCharArray::SafeDownCast(a);
+    return (u && (u->GetNumberOfComponents() == 3 || u->GetNumberOfComponents() == 4) && !MostlyBlack(u))
+      ? u
+      : nullptr;
+  };
+  for (const char* name : { "RGB", "RGBA", "Colors", "colors", "Color", "rgb" })
+  {
+    if (auto u = rgb(pd->GetAbstractArray(name)))
+    {
+      return u;
+    }
+  }
+  for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
+  {
+    if (auto u = rgb(pd->GetAbstractArray(i)))
+    {
+      return u;
+    }
+  }
+  return nullptr;
+}
+
 vtkDataArray* FindNormals(vtkPointSet* data)
 {
   vtkPointData* pd = data->GetPointData();
@@ -504,6 +547,11 @@ bool vtkPointGIPointBuffer::Update(const std::vector<Input>& inputs)
     sig.push_back(static_cast<double>(std::hash<std::string>()(in.RadiusArray)));
     sig.push_back(static_cast<double>(std::hash<std::string>()(in.SpecularArray)));
     sig.push_back(static_cast<double>(std::hash<std::string>()(in.ShininessArray)));
+    sig.push_back(static_cast<double>(reinterpret_cast<uintptr_t>(in.ColorMap)));
+    sig.push_back(static_cast<double>(in.ColorMapMTime));
+    sig.push_back(static_cast<double>(std::hash<std::string>()(in.ColorArray)));
+    sig.push_back(in.ColorMode);
+    sig.push_back(in.AutomaticColorArray ? 1.0 : 0.0);
   }
   if (sig == this->Impl->Signature && this->NumberOfBuilds > 0)
   {
@@ -759,6 +807,27 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     if (albedo && albedo->GetNumberOfComponents() < 3)
     {
       albedo = nullptr;
+    }
+    // What the plain mapper shows: the colour-mapped array (sRGB, opacity ignored).
+    vtkSmartPointer<vtkUnsignedCharArray> mapped;
+    if (!albedo && in.ColorMap && !vtkPointGIFaultActive("albedo"))
+    {
+      vtkDataArray* s = in.ColorArray.empty() ? pd->GetScalars() : pd->GetArray(in.ColorArray.c_str());
+      auto direct = vtkUnsignedCharArray::SafeDownCast(s);
+      if (direct && (direct->GetNumberOfComponents() == 3 || direct->GetNumberOfComponents() == 4) &&
+        !MostlyBlack(direct))
+      {
+        albedo = direct; // the data's own RGB(A) colours, even where the view maps them
+      }
+      else if (s && s->GetNumberOfTuples() == n)
+      {
+        mapped.TakeReference(in.ColorMap->MapScalars(s, in.ColorMode, -1, VTK_RGB));
+        albedo = (mapped && mapped->GetNumberOfTuples() == n) ? mapped.Get() : nullptr;
+      }
+    }
+    if (!albedo && in.AutomaticColorArray && !vtkPointGIFaultActive("albedo"))
+    {
+      albedo = FindColorArray(pd);
     }
     const bool srgb = albedo && vtkUnsignedCharArray::SafeDownCast(albedo) != nullptr;
     vtkDataArray* radius = in.RadiusArray.empty() ? nullptr : pd->GetArray(in.RadiusArray.c_str());

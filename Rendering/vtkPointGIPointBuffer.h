@@ -107,6 +107,7 @@
 class vtkMatrix4x4;
 class vtkOpenGLRenderWindow;
 class vtkPointSet;
+class vtkScalarsToColors;
 class vtkWindow;
 
 class POINTGIRENDERING_EXPORT vtkPointGIPointBuffer : public vtkObject
@@ -131,6 +132,28 @@ public:
     /// Per-point shininess (1 component, >= 0); replaces SpecularPower where present.
     std::string ShininessArray = "shininess";
     double SplatScale = 1.0;
+    /**
+     * The prop's colour mapping (what the plain mapper shows when it colours by
+     * an array): its lookup table, colour mode (vtkMapper::GetColorMode) and
+     * the point array (empty: the active scalars). Where AlbedoArray is absent
+     * and the array exists, the albedo is the array mapped through the table
+     * (opacity ignored), read as sRGB; an unsigned char array of 3 or 4
+     * components is the data's own colours and is used directly (sRGB), even
+     * where the view maps it (unless at least 90% of its points are black: an
+     * empty colour field, then mapped like any array). ColorMapMTime joins the buffer's signature, so a
+     * colour-map edit rebuilds it.
+     */
+    vtkScalarsToColors* ColorMap = nullptr;
+    std::string ColorArray;
+    int ColorMode = 0;
+    vtkMTimeType ColorMapMTime = 0;
+    /**
+     * Without AlbedoArray or a colour mapping: an unsigned char array of 3 or 4
+     * components (LAS/LAZ RGB, PLY red/green/blue), read as sRGB: "RGB",
+     * "RGBA", "Colors", "colors", "Color", "rgb", else the first such array;
+     * one whose points are at least 90% black (an empty colour field) is skipped.
+     */
+    bool AutomaticColorArray = true;
   };
 
   /**

@@ -1,6 +1,8 @@
 #include "vtkPointGISceneSource.h"
 
 #include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -424,6 +426,12 @@ int vtkPointGISceneSource::RequestData(
     output->GetPointData()->AddArray(specular);
     output->GetPointData()->AddArray(shininess);
   }
+  // Every scene stands on +y: the field data say so (vtkPointGISceneAnalysis reads it).
+  vtkNew<vtkDoubleArray> up;
+  up->SetName("UpDirection");
+  up->SetNumberOfComponents(3);
+  up->InsertNextTuple3(0.0, 1.0, 0.0);
+  output->GetFieldData()->AddArray(up);
   return 1;
 }
 

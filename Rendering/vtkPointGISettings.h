@@ -52,8 +52,8 @@
 
 // clang-format off
 #define PGI_SETTINGS(X)                                                                                       \
-  X(LightMode, ENUM, 1, 0, 5, "explicit,automatic,follow view's first spot light,sun and sky,point lights,follow view's lights", "", "", "light_mode", \
-    PGI_LIGHT_SIDE | PGI_SKY, "the light: a spot as set, a spot placed automatically over the data, the view's first spot, the sun and the sky, point lights, or all the view's lights") \
+  X(LightMode, ENUM, 1, 0, 6, "explicit,automatic,follow view's first spot light,sun and sky,point lights,follow view's lights,automatic spot", "", "", "light_mode", \
+    PGI_LIGHT_SIDE | PGI_SKY, "the light: a spot as set, the light that fits the scene (sun and sky outdoors, a spot indoors), the view's first spot, the sun and the sky, point lights, all the view's lights, or a spot placed over the data") \
   X(SunAzimuth, DOUBLE, 135, 0, 360, "", "--sun-azimuth", "", "sun_azimuth", PGI_LIGHT_SIDE | PGI_SKY,                 \
     "sun azimuth in degrees, clockwise from north (+y projected on the ground) seen from above")             \
   X(SunElevation, DOUBLE, 45, 0, 90, "", "--sun-elevation", "", "sun_elevation", PGI_LIGHT_SIDE | PGI_SKY,            \
@@ -115,8 +115,8 @@
   X(DirectLighting, BOOL, 1, 0, 1, "", "", "--no-direct", "direct", PGI_SHADING,                   \
     "direct light in the output (off: indirect light only)")                                                  \
   X(IndirectVisibility, BOOL, 1, 0, 1, "", "", "--no-indirect-visibility", "indirect_visibility", PGI_LIGHT_SIDE, "ISM visibility for indirect light (off: every VPL visible, for references)") \
-  X(Exposure, DOUBLE, 1, 0, 1e6, "", "--exposure", "", "exposure", PGI_DISPLAY,                  \
-    "linear multiplier before tone mapping (negative values refused); the HDR values are never changed")                               \
+  X(Exposure, DOUBLE, 0, 0, 1e6, "", "--exposure", "", "exposure", PGI_DISPLAY,                  \
+    "linear multiplier before tone mapping, or 0: automatic, from the image's log-average luminance (negative values refused); the HDR values are never changed")                               \
   X(ToneMapping, ENUM, 3, 0, 4, "clamp,reinhard,exponential,aces,none", "--tone-mapping", "", \
     "tone_mapping", PGI_DISPLAY,                                                                              \
     "tone-mapping operator, then sRGB encoding (none: linear values for the view's own tone mapping)")       \
@@ -198,7 +198,7 @@
   X(SkyColor, 1, 1, 1, COLOR, "--sky-color", GISkyColor, "sky_color", PGI_SKY,   \
     "sky colour, linear RGB multiplying its irradiance")                                              \
   X(UpDirection, 0, 0, 0, DIRECTION, "--up", GIUpDirection, "up_direction", PGI_LIGHT_SIDE | PGI_SKY, \
-    "the data's up direction, world (0,0,0: automatic, the camera's view-up)")
+    "the data's up direction, world (0,0,0: automatic, from the data: +z for LAS/LAZ, else the normals or the shape)")
 
 /// A setting's default from the table, e.g. PGI_SETTING_DEFAULT_VALUE(Bounces).
 #define PGI_SETTING_DEFAULT_VALUE(Name) (pointgi::GetSettingInfo(pointgi::SettingId::Name).Default)

@@ -51,22 +51,29 @@
           <Entry value="3" text="Sun and sky"/>
           <Entry value="4" text="Point lights"/>
           <Entry value="5" text="Follow view's lights"/>
+          <Entry value="6" text="Automatic spot"/>
         </EnumerationDomain>
         <Documentation>
-          How the GI spot light is placed. Default Automatic: above the centre
-          of the points' bounds (along the camera's view-up) at 1.5 times their
-          diagonal, aimed at the centre, cutoff covering the bounds; Light
-          Intensity is then the irradiance in W/m^2 at the aim point, so any
-          data set is lit sensibly. With the camera inside the bounds (a
-          room, an indoor scan) the spot instead hangs just under the top of
-          the bounds, aimed at the bottom's centre, so interiors are lit too.
-          Explicit: Light Position, Light Focal
+          Which light. Default Automatic: the light that fits the scene,
+          chosen from the data and the camera of the first frame after the
+          data change, then fixed in the world (orbiting keeps the shadows).
+          Open scenes (terrain, cities, building exteriors, single objects)
+          get the sun and the sky, the sun over the camera's shoulder at Sun
+          Elevation; enclosed scenes (a room: floor and ceiling over most of
+          the ground plane) with the camera inside get a spot under the
+          ceiling; enclosed scenes seen from outside a spot at the camera,
+          aimed at the focal point (Light Intensity: W/m^2 there). Automatic
+          spot: a spot above the centre of the points' bounds (along Up
+          Direction) at 1.5 times their diagonal, aimed at the centre, cutoff
+          covering the bounds, or under the top of the bounds with the camera
+          inside them; Light Intensity is then the irradiance in W/m^2 at the
+          aim point. Explicit: Light Position, Light Focal
           Point, Light Cutoff/Beam Angle and Light Intensity (W/sr) as given.
           Follow view's first spot light: position, focal point, cone angle
           (as cutoff), colour and intensity of the view's first switched-on
           positional light with a cone angle below 90 degrees (add one with
           the Light Inspector, Type Positional); falls back to Automatic
-          when there is none. Sun and sky: a directional light from Sun Azimuth
+          spot when there is none. Sun and sky: a directional light from Sun Azimuth
           and Sun Elevation (or Sun Direction, or Sun Date), with Sun
           Irradiance (DNI, W/m^2); its shadow map is an orthographic view
           fitted to the points, so an open scene (terrain, a city, a building
@@ -491,8 +498,11 @@
                             default_values="0 0 0">
         <Documentation>
           The data's up direction in world coordinates, in which the sun's
-          azimuth and elevation are measured. Default (0, 0, 0): automatic,
-          the camera's view-up.
+          azimuth and elevation are measured and by which the automatic light
+          is placed. Default (0, 0, 0): automatic, from the data: an
+          "UpDirection" field-data array, +z for georeferenced data (LAS/LAZ),
+          else the side most surfaces face (scanned surfaces face up, walls
+          come in pairs), else the flat axis of a flat cloud, else +z.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -767,12 +777,16 @@
                             label="Exposure"
                             command="SetGIExposure"
                             number_of_elements="1"
-                            default_values="1">
+                            default_values="0">
         <DoubleRangeDomain name="range" min="0" max="1e6"/>
         <Documentation>
           Linear factor applied to the radiance before tone mapping
           (dimensionless; 2 = one photographic stop brighter), [0, 1e6].
-          Default 1. No cost. Does not change the linear HDR image.
+          Default 0: automatic, every frame the log-average luminance of the
+          lit pixels (the background and the brightest 2% left out) maps to
+          middle grey; any value above 0 turns it off. Cost: one pass over
+          the image and a 256-byte read-back. Does not change the linear HDR
+          image.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -804,22 +818,26 @@
                             label="Albedo Array"
                             command="SetGIAlbedoArray"
                             number_of_elements="1"
-                            default_values="Solid Color"
+                            default_values="Automatic"
                             no_custom_default="1">
         <ArrayListDomain name="array_list"
                          input_domain_name="input_array_point_3"
-                         none_string="Solid Color">
+                         none_string="Automatic">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>
-          Point array with 3 components giving each point's diffuse albedo as
-          linear RGB in [0, 1] (the fraction of light reflected; values are
-          clamped). "Solid Color" (default): every point uses the
-          representation's Diffuse Color (Solid Color in the Coloring
-          section). Colour mapping through a lookup table does not apply to GI
-          points. No cost beyond a re-upload of the points when changed.
+          Point array with 3 components giving each point's diffuse albedo:
+          float arrays as linear RGB in [0, 1] (the fraction of light
+          reflected; values are clamped), unsigned char arrays as sRGB.
+          "Automatic" (default): an array named "albedo" where there is one;
+          else what ParaView shows: with Coloring by an array, its colours
+          through the colour map (opacity ignored, read as sRGB, so the scalar
+          bar tells the truth; an unsigned char RGB(A) array coloured by is
+          used as the data's own sRGB colours); else an unsigned char RGB(A) array (LAS/LAZ
+          RGB, PLY red/green/blue: "RGB", "RGBA", "Colors", ...); else the
+          Solid Color. No cost beyond a re-upload of the points when changed.
         </Documentation>
       </StringVectorProperty>
 
@@ -885,6 +903,196 @@
     <Extension name="GeometryRepresentation">
       <Documentation>
         Adds the "Point Cloud GI" representation type (PointGI plugin).
+      </Documentation>
+      <RepresentationType subproxy="PointGIRepresentation" text="Point Cloud GI"/>
+      <SubProxy>
+        <Proxy name="PointGIRepresentation"
+               proxygroup="representations"
+               proxyname="PointGIRepresentation"/>
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input"/>
+          <Exception name="Visibility"/>
+          <Exception name="Representation"/>
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Point Cloud GI Light">
+            <Property name="GILightMode"/>
+            <Property name="GILightPosition"/>
+            <Property name="GILightFocalPoint"/>
+            <Property name="GILightCutoffAngle"/>
+            <Property name="GILightBeamAngle"/>
+            <Property name="GILightIntensity"/>
+            <Property name="GILightColor"/>
+            <Property name="GISunAzimuth"/>
+            <Property name="GISunElevation"/>
+            <Property name="GISunDirection"/>
+            <Property name="GISunIrradiance"/>
+            <Property name="GISunColor"/>
+            <Property name="GISunDate"/>
+            <Property name="GILatitude"/>
+            <Property name="GILongitude"/>
+            <Property name="GILocationFromCRS"/>
+            <Property name="GISkyIrradiance"/>
+            <Property name="GISkyModel"/>
+            <Property name="GISkySamples"/>
+            <Property name="GISkyMapResolution"/>
+            <Property name="GISkyColor"/>
+            <Property name="GIPointLightPosition"/>
+            <Property name="GIPointLightIntensity"/>
+            <Property name="GIPointLightColor"/>
+            <Property name="GIUpDirection"/>
+            <Property name="GIShadows"/>
+            <Property name="GIShadowMapResolution"/>
+            <Property name="GIShadowBias"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Point Cloud GI"/>
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Point Cloud GI Indirect">
+            <Property name="GIPreset"/>
+            <Property name="GIAppliedSettings"/>
+            <Property name="GIPassState"/>
+            <Property name="GILastLight"/>
+            <Property name="GIBounces"/>
+            <Property name="GIBounceThreshold"/>
+            <Property name="GIPreviousVPLOnly"/>
+            <Property name="GICacheIndirectLight"/>
+            <Property name="GICacheCameraGBuffer"/>
+            <Property name="GIVPLs"/>
+            <Property name="GIISMResolution"/>
+            <Property name="GIISMAtlasResolution"/>
+            <Property name="GIInterleave"/>
+            <Property name="GIPullPush"/>
+            <Property name="GIISMBias"/>
+            <Property name="GIGeometryClamp"/>
+            <Property name="GIFilter"/>
+            <Property name="GIDirect"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Point Cloud GI"/>
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Point Cloud GI Image">
+            <Property name="GIExposure"/>
+            <Property name="GIToneMapping"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Point Cloud GI"/>
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Point Cloud GI Material">
+            <Property name="GIAlbedoArray"/>
+            <Property name="GISplatScale"/>
+            <Property name="GIRadiusArray"/>
+            <Property name="GIClipSplatsAtEdges"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Point Cloud GI"/>
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+
+    <Extension name="UnstructuredGridRepresentation">
+      <Documentation>
+        Adds the "Point Cloud GI" representation type (PointGI plugin) for unstructured grids (the outputs of Clip, Threshold, Extract Selection, RedistributeDataSet, D3; multiblock and partitioned datasets): every point is drawn.
+      </Documentation>
+      <RepresentationType subproxy="PointGIRepresentation" text="Point Cloud GI"/>
+      <SubProxy>
+        <Proxy name="PointGIRepresentation"
+               proxygroup="representations"
+               proxyname="PointGIRepresentation"/>
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input"/>
+          <Exception name="Visibility"/>
+          <Exception name="Representation"/>
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Point Cloud GI Light">
+            <Property name="GILightMode"/>
+            <Property name="GILightPosition"/>
+            <Property name="GILightFocalPoint"/>
+            <Property name="GILightCutoffAngle"/>
+            <Property name="GILightBeamAngle"/>
+            <Property name="GILightIntensity"/>
+            <Property name="GILightColor"/>
+            <Property name="GISunAzimuth"/>
+            <Property name="GISunElevation"/>
+            <Property name="GISunDirection"/>
+            <Property name="GISunIrradiance"/>
+            <Property name="GISunColor"/>
+            <Property name="GISunDate"/>
+            <Property name="GILatitude"/>
+            <Property name="GILongitude"/>
+            <Property name="GILocationFromCRS"/>
+            <Property name="GISkyIrradiance"/>
+            <Property name="GISkyModel"/>
+            <Property name="GISkySamples"/>
+            <Property name="GISkyMapResolution"/>
+            <Property name="GISkyColor"/>
+            <Property name="GIPointLightPosition"/>
+            <Property name="GIPointLightIntensity"/>
+            <Property name="GIPointLightColor"/>
+            <Property name="GIUpDirection"/>
+            <Property name="GIShadows"/>
+            <Property name="GIShadowMapResolution"/>
+            <Property name="GIShadowBias"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Point Cloud GI"/>
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Point Cloud GI Indirect">
+            <Property name="GIPreset"/>
+            <Property name="GIAppliedSettings"/>
+            <Property name="GIPassState"/>
+            <Property name="GILastLight"/>
+            <Property name="GIBounces"/>
+            <Property name="GIBounceThreshold"/>
+            <Property name="GIPreviousVPLOnly"/>
+            <Property name="GICacheIndirectLight"/>
+            <Property name="GICacheCameraGBuffer"/>
+            <Property name="GIVPLs"/>
+            <Property name="GIISMResolution"/>
+            <Property name="GIISMAtlasResolution"/>
+            <Property name="GIInterleave"/>
+            <Property name="GIPullPush"/>
+            <Property name="GIISMBias"/>
+            <Property name="GIGeometryClamp"/>
+            <Property name="GIFilter"/>
+            <Property name="GIDirect"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Point Cloud GI"/>
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Point Cloud GI Image">
+            <Property name="GIExposure"/>
+            <Property name="GIToneMapping"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Point Cloud GI"/>
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Point Cloud GI Material">
+            <Property name="GIAlbedoArray"/>
+            <Property name="GISplatScale"/>
+            <Property name="GIRadiusArray"/>
+            <Property name="GIClipSplatsAtEdges"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Point Cloud GI"/>
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+
+    <Extension name="StructuredGridRepresentation">
+      <Documentation>
+        Adds the "Point Cloud GI" representation type (PointGI plugin) for structured grids (the outputs of Clip, Threshold, Extract Selection, RedistributeDataSet, D3; multiblock and partitioned datasets): every point is drawn.
       </Documentation>
       <RepresentationType subproxy="PointGIRepresentation" text="Point Cloud GI"/>
       <SubProxy>

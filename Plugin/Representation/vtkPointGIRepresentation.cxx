@@ -1,7 +1,21 @@
 #include "vtkPointGIRepresentation.h"
 #include "vtkPointGISettings.h"
 
+#include "vtkAlgorithmOutput.h"
 #include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataObjectTree.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformationVector.h"
+#include "vtkPointData.h"
+#include "vtkPointGINormalEstimation.h"
+#include "vtkPointGISceneAnalysis.h"
+#include "vtkPointSet.h"
+#include "vtkPolyData.h"
+#include "vtkTrivialProducer.h"
 #include "vtkCameraPass.h"
 #include "vtkCommand.h"
 #include "vtkImageProcessingPass.h"
@@ -332,6 +346,143 @@ vtkPointGIRepresentation::~vtkPointGIRepresentation()
 }
 
 //----------------------------------------------------------------------------
+namespace
+{
+bool HasNormals(vtkPointSet* ps)
+{
+  vtkPointData* pd = ps->GetPointData();
+  vtkDataArray* n = pd->GetNormals() ? pd->GetNormals() : pd->GetArray("Normals");
+  return n && n->GetNumberOfComponents() == 3;
+}
+
+/// A point set as a point cloud: its points, one vertex each, its point and field data.
+/// `estimated` counts the points whose normals and radius were estimated.
+vtkSmartPointer<vtkDataObject> PointCloudOf(
+  vtkDataObject* in, vtkAlgorithm* progress, vtkIdType& estimated)
+{
+  auto ps = vtkPointSet::SafeDownCast(in);
+  if (!ps)
+  {
+    return in; // not a point set (image data, ...): ParaView's geometry filter as usual
+  }
+  const vtkIdType n = ps->GetNumberOfPoints();
+  auto poly = vtkPolyData::SafeDownCast(ps);
+  const bool isCloud = poly && n > 0 && poly->GetNumberOfVerts() == n &&
+    poly->GetNumberOfCells() == n;
+  const bool normals = n == 0 || HasNormals(ps);
+  if (isCloud && normals)
+  {
+    return in;
+  }
+  vtkNew<vtkPolyData> cloud;
+  if (n > 0)
+  {
+    cloud->SetPoints(ps->GetPoints());
+    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    offsets->SetNumberOfValues(n + 1);
+    connectivity->SetNumberOfValues(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      offsets->SetValue(i, i);
+      connectivity->SetValue(i, i);
+    }
+    offsets->SetValue(n, n);
+    vtkNew<vtkCellArray> verts;
+    verts->SetData(offsets, connectivity);
+    cloud->SetVerts(verts);
+  }
+  cloud->GetPointData()->ShallowCopy(ps->GetPointData());
+  cloud->GetFieldData()->ShallowCopy(ps->GetFieldData());
+  if (normals)
+  {
+    return cloud;
+  }
+  // Normals (and per-point radii) for a cloud that has none, oriented by the data's up.
+  vtkPointGISceneAnalysis::Input ain;
+  ain.Data = cloud;
+  const vtkPointGISceneAnalysis::Result scene = vtkPointGISceneAnalysis::Analyse({ ain });
+  vtkNew<vtkPointGINormalEstimation> est;
+  est->SetInputData(cloud);
+  est->SetBackend(vtkPointGINormalEstimation::HasPCL() ? vtkPointGINormalEstimation::PCL
+                                                        : vtkPointGINormalEstimation::VTK);
+  est->SetOrientation(vtkPointGINormalEstimation::UP);
+  est->SetUpDirection(scene.Up[0], scene.Up[1], scene.Up[2]);
+  est->SetWallOrientation(scene.Enclosed ? vtkPointGINormalEstimation::WALLS_INWARD
+                                         : vtkPointGINormalEstimation::WALLS_OUTWARD);
+  est->SetComputeRadius(!ps->GetPointData()->GetArray("radius"));
+  vtkNew<vtkCallbackCommand> forward;
+  forward->SetClientData(progress);
+  forward->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
+    static_cast<vtkAlgorithm*>(client)->UpdateProgress(static_cast<vtkAlgorithm*>(caller)->GetProgress());
+  });
+  est->AddObserver(vtkCommand::ProgressEvent, forward);
+  est->Update();
+  vtkPolyData* out = est->GetOutput();
+  if (!out || out->GetNumberOfPoints() != n || !HasNormals(out))
+  {
+    return cloud;
+  }
+  vtkNew<vtkPolyData> result;
+  result->ShallowCopy(out);
+  result->SetVerts(cloud->GetVerts());
+  result->GetFieldData()->ShallowCopy(ps->GetFieldData());
+  estimated += n;
+  return result;
+}
+} // namespace
+
+//----------------------------------------------------------------------------
+int vtkPointGIRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input =
+    inputVector[0]->GetNumberOfInformationObjects() == 1 ? vtkDataObject::GetData(inputVector[0], 0) : nullptr;
+  vtkAlgorithmOutput* port = input ? this->GetInternalOutputPort() : nullptr;
+  auto producer = vtkTrivialProducer::SafeDownCast(port ? port->GetProducer() : nullptr);
+  if (producer && producer->GetOutputDataObject(0))
+  {
+    vtkDataObject* copy = producer->GetOutputDataObject(0); // the input's shallow copy
+    if (copy != this->PointCloud)
+    {
+      if (copy != this->PointCloudSource || copy->GetMTime() != this->PointCloudSourceMTime)
+      {
+        vtkIdType estimated = 0;
+        if (auto cds = vtkCompositeDataSet::SafeDownCast(copy))
+        {
+          vtkSmartPointer<vtkCompositeDataSet> out;
+          out.TakeReference(cds->NewInstance());
+          out->CopyStructure(cds);
+          vtkSmartPointer<vtkCompositeDataIterator> it;
+          it.TakeReference(cds->NewIterator());
+          for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+          {
+            out->SetDataSet(it, PointCloudOf(it->GetCurrentDataObject(), this, estimated));
+          }
+          this->PointCloud = out;
+        }
+        else
+        {
+          this->PointCloud = PointCloudOf(copy, this, estimated);
+        }
+        if (estimated > 0)
+        {
+          vtkWarningMacro("PointGI: the data have no normals; estimated normals (PCA of 16 "
+            "neighbours, oriented by the up direction) and splat radii for "
+            << estimated << " point(s). Add a 'Normals' array to use your own.");
+        }
+        this->PointCloudSource = copy;
+        this->PointCloudSourceMTime = copy->GetMTime();
+      }
+      if (this->PointCloud && this->PointCloud != copy)
+      {
+        producer->SetOutput(this->PointCloud);
+      }
+    }
+  }
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+//----------------------------------------------------------------------------
 void vtkPointGIRepresentation::SetRepresentation(int)
 {
   this->Superclass::SetRepresentation(POINTS);
@@ -513,10 +664,12 @@ void vtkPointGIRepresentation::UpdatePropKeys()
     return;
   }
   auto isNone = [](const std::string& s) {
-    return s.empty() || s == "Solid Color" || s == "None";
+    return s.empty() || s == "Solid Color" || s == "None" || s == "Automatic";
   };
+  // Automatic: "albedo" where present, else the pass falls back to the colour
+  // mapping, an RGB array, the solid colour (vtkPointGIPointBuffer::Input).
   keys->Set(vtkPointGIPass::ALBEDO_ARRAY(),
-    isNone(this->GIAlbedoArray) ? "" : this->GIAlbedoArray.c_str());
+    isNone(this->GIAlbedoArray) ? "albedo" : this->GIAlbedoArray.c_str());
   keys->Set(vtkPointGIPass::RADIUS_ARRAY(),
     isNone(this->GIRadiusArray) ? "" : this->GIRadiusArray.c_str());
   keys->Set(vtkPointGIPass::SPLAT_SCALE(), this->GISplatScale);

@@ -54,6 +54,8 @@
 #include "PointGIParaViewRepresentationModule.h" // for export macro
 #include "vtkGeometryRepresentation.h"
 
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
 #include <string> // for std::string
 
 class vtkPointGIPass;
@@ -331,7 +333,7 @@ public:
   //@}
 
   //@{
-  /// Exposure: linear factor on radiance before tone mapping. Default 1.
+  /// Exposure: linear factor on radiance before tone mapping; 0 (default): automatic.
   void SetGIExposure(double e);
   vtkGetMacro(GIExposure, double);
   //@}
@@ -347,9 +349,11 @@ public:
 
   //@{
   /**
-   * Point array (3 components, linear RGB in [0,1]) used as diffuse albedo.
-   * Empty, "Solid Color" or "None": the representation's DiffuseColor.
-   * Default "Solid Color".
+   * Point array (3 components; float: linear RGB in [0,1], unsigned char:
+   * sRGB) used as diffuse albedo. "Automatic" (default; also empty, "Solid
+   * Color", "None"): an array named "albedo" where present, else the colours
+   * ParaView shows when colouring by an array (through the colour map, opacity
+   * ignored), else an unsigned char RGB(A) array, else the DiffuseColor.
    */
   void SetGIAlbedoArray(const char* name);
   const char* GetGIAlbedoArray() { return this->GIAlbedoArray.c_str(); }
@@ -413,6 +417,23 @@ protected:
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
 
+  /**
+   * Before ParaView's geometry filter: every point set of the input (a
+   * vtkPolyData without cells, as ParaView's PLY reader gives; an unstructured
+   * grid from Clip, Threshold, Extract Selection, RedistributeDataSet or D3; a
+   * structured grid; the blocks of a multiblock or partitioned dataset)
+   * becomes a point cloud, all its points with one vertex cell each and its
+   * point and field data (nothing the user gave is modified), so that every
+   * point is drawn, picked and counted in the view's bounds. A point set
+   * without normals gets them estimated (vtkPointGINormalEstimation: PCA of 16
+   * neighbours, PCL where built with it, with ParaView's progress bar), oriented
+   * by the data's up direction (vtkPointGISceneAnalysis), walls facing out of
+   * an open scene or into an enclosed one, plus a per-point splat radius from
+   * the local spacing ("radius"); a warning names what was estimated. Done
+   * once per data change and cached.
+   */
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
   void Attach();
   void Detach();
   void UpdatePropKeys();
@@ -464,11 +485,15 @@ protected:
   int GIDirect; // default: the settings table
   double GIExposure; // default: the settings table
   int GIToneMapping; // default: the settings table
-  std::string GIAlbedoArray = "Solid Color";
+  std::string GIAlbedoArray = "Automatic";
   std::string GIRadiusArray = "None";
   double GISplatScale = 1.0;
 
   vtkRenderer* AttachedRenderer = nullptr;
+  // The point cloud made from the input (RequestData), and what it was made from.
+  vtkSmartPointer<vtkDataObject> PointCloud;
+  vtkDataObject* PointCloudSource = nullptr;
+  vtkMTimeType PointCloudSourceMTime = 0;
   int GIAppliedSettings[6] = { 0, 0, 0, 0, 0, 0 };
   int GIPassState[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
   double GILastLight[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };

@@ -1,0 +1,48 @@
+// PointGI automatic exposure: a histogram of the luminance of the covered pixels.
+//
+// Each pixel a GI point covers (camera G-buffer depth below 1) adds one to the
+// bin of its luminance Y (Rec. 709 weights of the linear radiance): bin 0 holds
+// black pixels (Y <= 2^-20, and non-finite ones), bins 1..63 the octaves
+// log2 Y in [-20, 22) at PGI_EXPOSURE_BINS_PER_OCTAVE bins each. The CPU side
+// (vtkPointGIComposePass::ComputeAutomaticExposure) turns the histogram into
+// the exposure. Pixels no point covers (the background) never count.
+
+layout(local_size_x = 16, local_size_y = 16) in;
+
+uniform sampler2D uRadiance;
+uniform sampler2D uDepth;
+uniform ivec2 uSize;
+
+layout(std430, binding = 9) buffer PointGIExposureHistogram { uint pgiExposureBins[64]; };
+
+shared uint sBins[64];
+
+const float PGI_EXPOSURE_BINS_PER_OCTAVE = 1.5;
+const float PGI_EXPOSURE_MIN_LOG2 = -20.0;
+
+void main()
+{
+  uint li = gl_LocalInvocationIndex;
+  if (li < 64u)
+  {
+    sBins[li] = 0u;
+  }
+  barrier();
+  ivec2 pix = ivec2(gl_GlobalInvocationID.xy);
+  if (all(lessThan(pix, uSize)) && texelFetch(uDepth, pix, 0).r < 1.0)
+  {
+    vec3 L = max(texelFetch(uRadiance, pix, 0).rgb, vec3(0.0));
+    float y = dot(L, vec3(0.2126, 0.7152, 0.0722));
+    uint bin = 0u;
+    if (y > exp2(PGI_EXPOSURE_MIN_LOG2) && !isinf(y) && !isnan(y))
+    {
+      bin = uint(clamp(floor((log2(y) - PGI_EXPOSURE_MIN_LOG2) * PGI_EXPOSURE_BINS_PER_OCTAVE) + 1.0, 1.0, 63.0));
+    }
+    atomicAdd(sBins[bin], 1u);
+  }
+  barrier();
+  if (li < 64u && sBins[li] > 0u)
+  {
+    atomicAdd(pgiExposureBins[li], sBins[li]);
+  }
+}
