@@ -82,7 +82,7 @@ double vtkPointGIComposePass::ComputeAutomaticExposure()
   double exposure = 1.0;
   if (prog)
   {
-    unsigned int zero[64] = { 0 };
+    unsigned int zero[256] = { 0 };
     if (!this->HistogramBuffer)
     {
       glGenBuffers(1, &this->HistogramBuffer);
@@ -104,7 +104,7 @@ double vtkPointGIComposePass::ComputeAutomaticExposure()
     glMemoryBarrier(GL_ALL_BARRIER_BITS); // the radiance and depth just written
     glDispatchCompute(static_cast<GLuint>((sz[0] + 15) / 16), static_cast<GLuint>((sz[1] + 15) / 16), 1);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
-    unsigned int bins[64] = { 0 };
+    unsigned int bins[256] = { 0 };
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->HistogramBuffer);
     glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(bins), bins);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, 0);
@@ -119,10 +119,10 @@ double vtkPointGIComposePass::ComputeAutomaticExposure()
 }
 
 //------------------------------------------------------------------------------
-double vtkPointGIComposePass::ExposureFromHistogram(const unsigned int bins[64])
+double vtkPointGIComposePass::ExposureFromHistogram(const unsigned int bins[256])
 {
   double lit = 0.0;
-  for (int b = 1; b < 64; ++b)
+  for (int b = 1; b < 256; ++b)
   {
     lit += bins[b];
   }
@@ -133,14 +133,14 @@ double vtkPointGIComposePass::ExposureFromHistogram(const unsigned int bins[64])
   // The log-average of the lit pixels between their 5th and 98th percentiles.
   const double lo = 0.05 * lit, hi = 0.98 * lit;
   double below = 0.0, sum = 0.0, weight = 0.0;
-  for (int b = 1; b < 64; ++b)
+  for (int b = 1; b < 256; ++b)
   {
     const double n = bins[b];
     const double take = std::max(0.0, std::min(below + n, hi) - std::max(below, lo));
     below += n;
     if (take > 0.0)
     {
-      const double log2Y = (b - 0.5) / 1.5 - 20.0; // the bin's centre
+      const double log2Y = (b - 0.5) / 6.0 - 20.0; // the bin's centre
       sum += take * log2Y;
       weight += take;
     }

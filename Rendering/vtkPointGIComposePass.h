@@ -6,8 +6,8 @@
  *
  * Automatic exposure (the frame's Exposure 0, the default): a compute pass
  * (Shaders/pointgi_exposure_cs.glsl) bins the luminance of every pixel a GI
- * point covers (the background never counts) into a histogram of 64 bins, read
- * back (256 bytes), and ExposureFromHistogram turns it into the exposure: the
+ * point covers (the background never counts) into a histogram of 256 bins
+ * (6 per octave), read back (1 KiB), and ExposureFromHistogram turns it into the exposure: the
  * log-average luminance of the lit pixels, leaving out the darkest 5% and the
  * brightest 2% of them (a few highlights or specks do not move it), is mapped
  * to the key value 0.18 (middle grey). Only the displayed image changes: the
@@ -40,13 +40,13 @@ public:
   static constexpr double ExposureKey = 0.18;
 
   /**
-   * The automatic exposure for a luminance histogram (64 bins: bin 0 black,
-   * bins 1..63 log2 Y from -20 at 1.5 bins per octave; see
+   * The automatic exposure for a luminance histogram (256 bins: bin 0 black,
+   * bins 1..255 log2 Y from -20 at 6 bins per octave; see
    * Shaders/pointgi_exposure_cs.glsl): ExposureKey over the log-average of the
    * lit pixels between their 5th and 98th percentiles; 1 when no pixel is lit.
    * Within [2^-20, 2^20].
    */
-  static double ExposureFromHistogram(const unsigned int bins[64]);
+  static double ExposureFromHistogram(const unsigned int bins[256]);
 
 protected:
   vtkPointGIComposePass() = default;
@@ -56,7 +56,7 @@ protected:
   double ComputeAutomaticExposure();
 
   double LastExposure = 1.0;
-  unsigned int HistogramBuffer = 0; ///< SSBO, binding 9, 64 uints
+  unsigned int HistogramBuffer = 0; ///< SSBO, binding 9, 256 uints
 
 private:
   vtkPointGIComposePass(const vtkPointGIComposePass&) = delete;

@@ -1038,9 +1038,9 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
       im.AutoSunAzimuth = az;
       im.AutoKind = Internals::AUTO_SUN;
     }
-    else if (vtkPointGISceneAnalysis::Inside(im.Analysis, eye))
+    else if (vtkPointGISceneAnalysis::Inside(im.Analysis, eye) || im.Analysis.InwardNormals)
     {
-      im.AutoKind = Internals::AUTO_CEILING_SPOT;
+      im.AutoKind = Internals::AUTO_CEILING_SPOT; // inside, or seen from outside through its walls
     }
     else
     {
@@ -1107,7 +1107,6 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
     else
     {
       this->LastAutomaticLight = "spot under the ceiling";
-      mode = LIGHT_AUTOMATIC_SPOT;
     }
   }
   if (mode == LIGHT_FOLLOW)
@@ -1118,6 +1117,12 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
     beam = std::min(this->LightBeamAngle, cutoff);
     intensity = follow->GetIntensity() * this->LightIntensity;
     follow->GetDiffuseColor(color);
+  }
+  else if (mode == LIGHT_AUTOMATIC && im.AutoKind == Internals::AUTO_CEILING_SPOT)
+  {
+    // The inside placement whatever the camera (the centre of the bounds as the eye).
+    const double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+    ComputeAutomaticLight(b, up, this->LightIntensity, pos, fp, cutoff, beam, intensity, centre);
   }
   else if (mode == LIGHT_AUTOMATIC)
   {

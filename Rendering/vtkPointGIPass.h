@@ -115,12 +115,14 @@ public:
    *    top left of the picture, the cartographers' convention) at SunElevation,
    *    SunIrradiance and the sky's settings;
    *  - enclosed scenes (a room, an indoor scan: floor and ceiling over at least
-   *    60% of the ground plane) with the camera inside their bounds: the spot
-   *    under the ceiling of LIGHT_AUTOMATIC_SPOT;
-   *  - enclosed scenes seen from outside: a spot at the camera (slightly above
-   *    it along up) aimed at the focal point, its cone covering the view, with
-   *    irradiance LightIntensity [W/m^2] at the focal point: it reaches what the
-   *    camera sees.
+   *    60% of the ground plane) with the camera inside their bounds, or with
+   *    normals facing inwards (a room scan seen from outside: the camera sees
+   *    its inside through the back-facing walls): the spot under the ceiling
+   *    of LIGHT_AUTOMATIC_SPOT's inside placement;
+   *  - enclosed scenes with outward normals seen from outside (a closed
+   *    object): a spot at the camera (slightly above it along up) aimed at the
+   *    focal point, its cone covering the view, with irradiance LightIntensity
+   *    [W/m^2] at the focal point: it reaches what the camera sees.
    * GetLastAutomaticLight() tells which was chosen.
    * LIGHT_AUTOMATIC_SPOT: the spot sits above the centre of the GI points'
    * bounds (along the up direction, see SetUpDirection) at 1.5 x their

@@ -334,6 +334,26 @@ vtkPointGISceneAnalysis::Result vtkPointGISceneAnalysis::Analyse(
     FindUp(inputs, samples, r);
   }
 
+  // Which way the normals face: away from the centre or towards it.
+  {
+    const double c[3] = { 0.5 * (r.Bounds[0] + r.Bounds[1]), 0.5 * (r.Bounds[2] + r.Bounds[3]),
+      0.5 * (r.Bounds[4] + r.Bounds[5]) };
+    double sum = 0.0;
+    size_t count = 0;
+    for (const Sample& s : samples)
+    {
+      if (s.N[0] == 0.0 && s.N[1] == 0.0 && s.N[2] == 0.0)
+      {
+        continue;
+      }
+      const double d = (s.P[0] - c[0]) * s.N[0] + (s.P[1] - c[1]) * s.N[1] + (s.P[2] - c[2]) * s.N[2];
+      sum += d > 0.0 ? 1.0 : (d < 0.0 ? -1.0 : 0.0);
+      ++count;
+    }
+    r.Outwardness = count ? sum / count : 0.0;
+    r.InwardNormals = r.Outwardness < -0.2;
+  }
+
   // The ground plane's axes and each point's height.
   double u[3], v[3];
   vtkMath::Perpendiculars(r.Up, u, v, 0.0);
@@ -391,8 +411,7 @@ bool vtkPointGISceneAnalysis::Inside(const Result& r, const double eye[3])
   }
   for (int a = 0; a < 3; ++a)
   {
-    const double m = 0.02 * (r.Bounds[2 * a + 1] - r.Bounds[2 * a]);
-    if (!(eye[a] > r.Bounds[2 * a] + m && eye[a] < r.Bounds[2 * a + 1] - m))
+    if (!(eye[a] > r.Bounds[2 * a] && eye[a] < r.Bounds[2 * a + 1]))
     {
       return false;
     }

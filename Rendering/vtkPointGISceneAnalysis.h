@@ -37,10 +37,15 @@
  * The scene is enclosed when at least 60% of the occupied columns are roofed
  * (RoofedFraction).
  *
+ * The normals' orientation (Outwardness): the mean sign of n.(p - c) over the
+ * points with a normal, c the centre of the bounds; below -0.2 the normals face
+ * inwards (InwardNormals: a room scanned from inside).
+ *
  * **The light that fits** (vtkPointGIPass LIGHT_AUTOMATIC, the rule documented
- * there): open scenes get the sun and the sky, enclosed scenes with the
- * camera inside the data's bounds the spot under the ceiling, enclosed
- * scenes seen from outside a spot at the camera.
+ * there): open scenes get the sun and the sky; enclosed scenes with the camera
+ * inside the data's bounds, or with inward normals (the camera outside sees
+ * the inside through the back-facing walls), the spot under the ceiling;
+ * enclosed scenes with outward normals seen from outside a spot at the camera.
  */
 #ifndef vtkPointGISceneAnalysis_h
 #define vtkPointGISceneAnalysis_h
@@ -70,6 +75,10 @@ public:
     std::string UpSource;         ///< "field", "crs", "normals", "shape", "default"
     bool Enclosed = false;        ///< RoofedFraction >= 0.6
     double RoofedFraction = 0.0;  ///< roofed / occupied ground-plane columns
+    /// Mean sign of n.(p - centre) over the points with normals: below -0.2 they face
+    /// inwards (a room scan, whose inside a camera outside sees through the culled walls).
+    double Outwardness = 0.0;
+    bool InwardNormals = false;
     double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; ///< world bounds of the finite points
     /// Fractions of the sampled points with a normal within 30 degrees of +x, -x, +y, -y, +z, -z.
     double AxisFractions[6] = { 0, 0, 0, 0, 0, 0 };
@@ -84,7 +93,7 @@ public:
   /// The up direction (or `up` when it is not null and not zero) and the enclosure.
   static Result Analyse(const std::vector<Input>& inputs, const double* up = nullptr);
 
-  /// True when `eye` lies inside the bounds (each side shrunk by 2% of its extent).
+  /// True when `eye` lies strictly inside the bounds.
   static bool Inside(const Result& r, const double eye[3]);
 };
 

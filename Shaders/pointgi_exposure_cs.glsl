@@ -2,8 +2,8 @@
 //
 // Each pixel a GI point covers (camera G-buffer depth below 1) adds one to the
 // bin of its luminance Y (Rec. 709 weights of the linear radiance): bin 0 holds
-// black pixels (Y <= 2^-20, and non-finite ones), bins 1..63 the octaves
-// log2 Y in [-20, 22) at PGI_EXPOSURE_BINS_PER_OCTAVE bins each. The CPU side
+// black pixels (Y <= 2^-20, and non-finite ones), bins 1..255 log2 Y in
+// [-20, 22.5) at PGI_EXPOSURE_BINS_PER_OCTAVE (6) bins per octave. The CPU side
 // (vtkPointGIComposePass::ComputeAutomaticExposure) turns the histogram into
 // the exposure. Pixels no point covers (the background) never count.
 
@@ -13,20 +13,17 @@ uniform sampler2D uRadiance;
 uniform sampler2D uDepth;
 uniform ivec2 uSize;
 
-layout(std430, binding = 9) buffer PointGIExposureHistogram { uint pgiExposureBins[64]; };
+layout(std430, binding = 9) buffer PointGIExposureHistogram { uint pgiExposureBins[256]; };
 
-shared uint sBins[64];
+shared uint sBins[256];
 
-const float PGI_EXPOSURE_BINS_PER_OCTAVE = 1.5;
+const float PGI_EXPOSURE_BINS_PER_OCTAVE = 6.0;
 const float PGI_EXPOSURE_MIN_LOG2 = -20.0;
 
 void main()
 {
   uint li = gl_LocalInvocationIndex;
-  if (li < 64u)
-  {
-    sBins[li] = 0u;
-  }
+  sBins[li] = 0u; // 256 invocations, one bin each
   barrier();
   ivec2 pix = ivec2(gl_GlobalInvocationID.xy);
   if (all(lessThan(pix, uSize)) && texelFetch(uDepth, pix, 0).r < 1.0)
@@ -36,12 +33,12 @@ void main()
     uint bin = 0u;
     if (y > exp2(PGI_EXPOSURE_MIN_LOG2) && !isinf(y) && !isnan(y))
     {
-      bin = uint(clamp(floor((log2(y) - PGI_EXPOSURE_MIN_LOG2) * PGI_EXPOSURE_BINS_PER_OCTAVE) + 1.0, 1.0, 63.0));
+      bin = uint(clamp(floor((log2(y) - PGI_EXPOSURE_MIN_LOG2) * PGI_EXPOSURE_BINS_PER_OCTAVE) + 1.0, 1.0, 255.0));
     }
     atomicAdd(sBins[bin], 1u);
   }
   barrier();
-  if (li < 64u && sBins[li] > 0u)
+  if (sBins[li] > 0u)
   {
     atomicAdd(pgiExposureBins[li], sBins[li]);
   }

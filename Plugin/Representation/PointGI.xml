@@ -785,7 +785,7 @@
           Default 0: automatic, every frame the log-average luminance of the
           lit pixels (the background and the brightest 2% left out) maps to
           middle grey; any value above 0 turns it off. Cost: one pass over
-          the image and a 256-byte read-back. Does not change the linear HDR
+          the image and a 1 KiB read-back. Does not change the linear HDR
           image.
         </Documentation>
       </DoubleVectorProperty>

@@ -14,6 +14,7 @@ set(plain_tests
   TestPointGIPointLight
   TestPointGIFollowLights
   TestPointGIFormulas
+  TestPointGISceneAnalysis
   TestPointGISphereFurnace
   TestPointGIFurnaceBounces
   TestPointGICornellBounces

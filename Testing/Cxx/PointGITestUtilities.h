@@ -157,6 +157,7 @@ inline PointGISceneView PointGIMakeSceneView(int scene, int points, int width, i
   v.Actor->SetMapper(mapper);
   vtkPointGIPass::MarkGIProp(v.Actor);
   v.GI = vtkSmartPointer<vtkPointGIPass>::New();
+  v.GI->SetExposure(1.0); // the window images meet baselines at a fixed exposure
   PointGIUseSceneLight(v.Scene, v.GI);
   v.Renderer = vtkSmartPointer<vtkRenderer>::New();
   v.Renderer->AddActor(v.Actor);

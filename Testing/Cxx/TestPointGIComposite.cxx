@@ -55,6 +55,7 @@ int TestPointGIComposite(int argc, char* argv[])
   ren->AddActor2D(text);
   vtkNew<vtkPointGIPass> gi;
   PointGIUseSceneLight(scene, gi);
+  gi->SetExposure(1.0); // the window image meets its baseline at a fixed exposure
   gi->SetBounces(0); // direct light only
   gi->SetToneMapping(vtkPointGIPass::TONEMAP_REINHARD);
   ren->SetPass(gi);

@@ -370,7 +370,7 @@ bool CheckSilhouettes(vtkPolyData* cube, bool noisy = false)
   mapper->SetInputData(cube);
   v.Actor->SetMapper(mapper);
   v.GI->SetBounces(0);
-  v.GI->SetLightMode(vtkPointGIPass::LIGHT_AUTOMATIC);
+  v.GI->SetLightMode(vtkPointGIPass::LIGHT_AUTOMATIC_SPOT);
   vtkCamera* cam = v.Renderer->GetActiveCamera();
   cam->SetPosition(2.1, 1.6, 2.7);
   cam->SetFocalPoint(0.0, 0.0, 0.0);
@@ -608,7 +608,7 @@ bool CheckNoisyNormals(double tilt)
   mapper->SetInputData(plane);
   v.Actor->SetMapper(mapper);
   v.GI->SetBounces(0);
-  v.GI->SetLightMode(vtkPointGIPass::LIGHT_AUTOMATIC);
+  v.GI->SetLightMode(vtkPointGIPass::LIGHT_AUTOMATIC_SPOT);
   vtkCamera* cam = v.Renderer->GetActiveCamera();
   cam->SetPosition(0.3, -0.4, 2.2);
   cam->SetFocalPoint(0.0, 0.0, 0.0);

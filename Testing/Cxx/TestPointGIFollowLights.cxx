@@ -8,7 +8,7 @@
 // (b) a camera light (vtkLight::SetLightTypeToCameraLight: it moves with the
 //     camera) redraws the light G-buffer on a camera move, a scene light does not;
 // (c) with every light switched off, the automatic spot (the image of
-//     LIGHT_AUTOMATIC).
+//     LIGHT_AUTOMATIC_SPOT).
 #include "PointGITestUtilities.h"
 
 #include "vtkCamera.h"
@@ -136,7 +136,7 @@ int TestPointGIFollowLights(int, char*[])
   sun->SwitchOff();
   head->SwitchOff();
   const std::vector<float> none = HDR(follow);
-  follow.GI->SetLightMode(vtkPointGIPass::LIGHT_AUTOMATIC);
+  follow.GI->SetLightMode(vtkPointGIPass::LIGHT_AUTOMATIC_SPOT);
   const std::vector<float> automatic = HDR(follow);
   const double ea = PointGIRelRMSE(none, automatic);
   std::snprintf(line, sizeof(line), "every light off: relative RMSE %.2g against the automatic spot (bound 1e-6)", ea);

@@ -79,6 +79,7 @@ def place(offset=(0.0, 0.0)):
 def show(src, offset=(0.0, 0.0)):
     d = Show(src, view)
     d.SetRepresentationType("Point Cloud GI")
+    d.GIExposure = 1.0  # the pictures are compared with one another
     d.DiffuseColor = [0.8, 0.8, 0.8]
     d.GILightMode = "Explicit"
     d.GILightPosition = [offset[0], offset[1], 2.0]
@@ -140,7 +141,8 @@ with t.CaptureOutput() as out:
     dnn = show(nonormal_src)
     nonormal = t.grab(view, t.out_path(args, "bad_no_normals"))
 print("no normals: output: %s" % out.text.strip().replace("\n", " | "))
-t.check("have no usable normal" in out.text, "no normals: a warning says the points have no usable normal")
+t.check("no normals; estimated normals" in out.text,
+        "no normals: a warning says the representation estimated them")
 t.check_lit(nonormal, "grid without normals", min_fraction=0.3, min_mean=20.0)
 t.check(grey(nonormal), "grid without normals: grey image")
 Hide(nonormal_src, view)

@@ -47,6 +47,7 @@ display.GISunElevation = 45.0
 display.GISkyIrradiance = 0.0  # the sun alone (the sky: TestPointGISky)
 display.GIBounces = 0
 display.GIToneMapping = "Clamp"
+display.GIExposure = 1.0  # linear read-back of the radiance
 
 OPEN = [-1.0, 0.0, 0.8]
 WEST = [0.1, 0.0, 0.0]

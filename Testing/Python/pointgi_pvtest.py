@@ -109,6 +109,9 @@ def cornell_camera(view):
 def explicit_spot_gi(display, position, focal, cutoff, beam, intensity):
     """Point Cloud GI with the scene's albedo array and an explicit spot light."""
     display.SetRepresentationType("Point Cloud GI")
+    # A fixed exposure: these tests compare pictures across settings (the automatic
+    # exposure is TestPointGIFirstPicture's and TestPointGIAutoExposure's).
+    display.GIExposure = 1.0
     display.GIAlbedoArray = "albedo"
     display.GILightMode = "Explicit"
     display.GILightPosition = position
