@@ -592,6 +592,49 @@
           position, focal point, cutoff and beam angles (degrees), intensity (W/sr).
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="GILastFrame"
+                            label="Last Frame"
+                            command="GetGILastFrame"
+                            information_only="1"
+                            number_of_elements="6"
+                            default_values="0 0 0 0 0 0"
+                            panel_visibility="advanced">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>
+          What the GI pass chose in its last frame: the exposure applied, 1 when
+          it was automatic (Exposure 0), the up direction (x, y, z), and the
+          fraction of the ground plane the data roof over (at least 0.6:
+          enclosed, a room).
+        </Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="GILastUpSource"
+                            label="Up Direction From"
+                            command="GetGILastUpSource"
+                            information_only="1"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="advanced">
+        <SimpleStringInformationHelper/>
+        <Documentation>
+          Where the last frame's up direction came from: setting (Up
+          Direction), field (an UpDirection field-data array), crs
+          (georeferenced data: +z), normals, shape, default (+z).
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="GILastAutomaticLight"
+                            label="Automatic Light"
+                            command="GetGILastAutomaticLight"
+                            information_only="1"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="advanced">
+        <SimpleStringInformationHelper/>
+        <Documentation>
+          The light the Automatic light mode chose in the last frame: sun and
+          sky, spot under the ceiling, or spot at the camera (empty in the
+          other modes).
+        </Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="GIPreset"
                          label="Preset"
                          command="SetGIPreset"
@@ -976,6 +1019,9 @@
           <PropertyGroup label="Point Cloud GI Image">
             <Property name="GIExposure"/>
             <Property name="GIToneMapping"/>
+            <Property name="GILastFrame"/>
+            <Property name="GILastUpSource"/>
+            <Property name="GILastAutomaticLight"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Point Cloud GI"/>
@@ -1071,6 +1117,9 @@
           <PropertyGroup label="Point Cloud GI Image">
             <Property name="GIExposure"/>
             <Property name="GIToneMapping"/>
+            <Property name="GILastFrame"/>
+            <Property name="GILastUpSource"/>
+            <Property name="GILastAutomaticLight"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Point Cloud GI"/>
@@ -1166,6 +1215,9 @@
           <PropertyGroup label="Point Cloud GI Image">
             <Property name="GIExposure"/>
             <Property name="GIToneMapping"/>
+            <Property name="GILastFrame"/>
+            <Property name="GILastUpSource"/>
+            <Property name="GILastAutomaticLight"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Point Cloud GI"/>

@@ -16,6 +16,7 @@
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkTrivialProducer.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkCameraPass.h"
 #include "vtkCommand.h"
 #include "vtkImageProcessingPass.h"
@@ -355,78 +356,95 @@ bool HasNormals(vtkPointSet* ps)
   return n && n->GetNumberOfComponents() == 3;
 }
 
-/// A point set as a point cloud: its points, one vertex each, its point and field data.
-/// `estimated` counts the points whose normals and radius were estimated.
+/// One vertex cell per point, as a cell array.
+vtkSmartPointer<vtkCellArray> Vertices(vtkIdType n)
+{
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    offsets->SetValue(i, i);
+    connectivity->SetValue(i, i);
+  }
+  offsets->SetValue(n, n);
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  verts->SetData(offsets, connectivity);
+  return verts;
+}
+
+/// A point set as a point cloud of the same kind (a vtkPolyData with verts, or a
+/// vtkUnstructuredGrid of vertex cells: ParaView's pipeline keeps its data type):
+/// its points, one vertex each, its point and field data, plus estimated normals
+/// and radii where it has no normals. `estimated` counts the points estimated.
 vtkSmartPointer<vtkDataObject> PointCloudOf(
   vtkDataObject* in, vtkAlgorithm* progress, vtkIdType& estimated)
 {
   auto ps = vtkPointSet::SafeDownCast(in);
-  if (!ps)
+  if (!ps || (!vtkPolyData::SafeDownCast(ps) && !vtkUnstructuredGrid::SafeDownCast(ps)))
   {
-    return in; // not a point set (image data, ...): ParaView's geometry filter as usual
+    return in; // image data, structured grids, ...: ParaView's geometry filter as usual
   }
   const vtkIdType n = ps->GetNumberOfPoints();
   auto poly = vtkPolyData::SafeDownCast(ps);
-  const bool isCloud = poly && n > 0 && poly->GetNumberOfVerts() == n &&
-    poly->GetNumberOfCells() == n;
+  const bool isCloud = poly && n > 0 && poly->GetNumberOfVerts() == n && poly->GetNumberOfCells() == n;
   const bool normals = n == 0 || HasNormals(ps);
   if (isCloud && normals)
   {
     return in;
   }
+  vtkSmartPointer<vtkCellArray> verts = Vertices(n);
   vtkNew<vtkPolyData> cloud;
-  if (n > 0)
-  {
-    cloud->SetPoints(ps->GetPoints());
-    vtkNew<vtkIdTypeArray> offsets, connectivity;
-    offsets->SetNumberOfValues(n + 1);
-    connectivity->SetNumberOfValues(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      offsets->SetValue(i, i);
-      connectivity->SetValue(i, i);
-    }
-    offsets->SetValue(n, n);
-    vtkNew<vtkCellArray> verts;
-    verts->SetData(offsets, connectivity);
-    cloud->SetVerts(verts);
-  }
+  cloud->SetPoints(ps->GetPoints());
+  cloud->SetVerts(verts);
   cloud->GetPointData()->ShallowCopy(ps->GetPointData());
   cloud->GetFieldData()->ShallowCopy(ps->GetFieldData());
-  if (normals)
+  vtkPointData* pointData = cloud->GetPointData();
+  vtkSmartPointer<vtkPolyData> estimatedCloud;
+  if (!normals)
   {
-    return cloud;
+    // Normals (and per-point radii) for a cloud that has none, oriented by the data's up.
+    vtkPointGISceneAnalysis::Input ain;
+    ain.Data = cloud;
+    const vtkPointGISceneAnalysis::Result scene = vtkPointGISceneAnalysis::Analyse({ ain });
+    vtkNew<vtkPointGINormalEstimation> est;
+    est->SetInputData(cloud);
+    est->SetBackend(vtkPointGINormalEstimation::HasPCL() ? vtkPointGINormalEstimation::PCL
+                                                          : vtkPointGINormalEstimation::VTK);
+    est->SetOrientation(vtkPointGINormalEstimation::UP);
+    est->SetUpDirection(scene.Up[0], scene.Up[1], scene.Up[2]);
+    est->SetWallOrientation(scene.Enclosed ? vtkPointGINormalEstimation::WALLS_INWARD
+                                           : vtkPointGINormalEstimation::WALLS_OUTWARD);
+    est->SetComputeRadius(!ps->GetPointData()->GetArray("radius"));
+    vtkNew<vtkCallbackCommand> forward;
+    forward->SetClientData(progress);
+    forward->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
+      static_cast<vtkAlgorithm*>(client)->UpdateProgress(static_cast<vtkAlgorithm*>(caller)->GetProgress());
+    });
+    est->AddObserver(vtkCommand::ProgressEvent, forward);
+    est->Update();
+    vtkPolyData* out = est->GetOutput();
+    if (out && out->GetNumberOfPoints() == n && HasNormals(out))
+    {
+      estimatedCloud = out;
+      pointData = out->GetPointData();
+      estimated += n;
+    }
   }
-  // Normals (and per-point radii) for a cloud that has none, oriented by the data's up.
-  vtkPointGISceneAnalysis::Input ain;
-  ain.Data = cloud;
-  const vtkPointGISceneAnalysis::Result scene = vtkPointGISceneAnalysis::Analyse({ ain });
-  vtkNew<vtkPointGINormalEstimation> est;
-  est->SetInputData(cloud);
-  est->SetBackend(vtkPointGINormalEstimation::HasPCL() ? vtkPointGINormalEstimation::PCL
-                                                        : vtkPointGINormalEstimation::VTK);
-  est->SetOrientation(vtkPointGINormalEstimation::UP);
-  est->SetUpDirection(scene.Up[0], scene.Up[1], scene.Up[2]);
-  est->SetWallOrientation(scene.Enclosed ? vtkPointGINormalEstimation::WALLS_INWARD
-                                         : vtkPointGINormalEstimation::WALLS_OUTWARD);
-  est->SetComputeRadius(!ps->GetPointData()->GetArray("radius"));
-  vtkNew<vtkCallbackCommand> forward;
-  forward->SetClientData(progress);
-  forward->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
-    static_cast<vtkAlgorithm*>(client)->UpdateProgress(static_cast<vtkAlgorithm*>(caller)->GetProgress());
-  });
-  est->AddObserver(vtkCommand::ProgressEvent, forward);
-  est->Update();
-  vtkPolyData* out = est->GetOutput();
-  if (!out || out->GetNumberOfPoints() != n || !HasNormals(out))
+  if (poly)
   {
-    return cloud;
+    vtkNew<vtkPolyData> result;
+    result->SetPoints(ps->GetPoints());
+    result->SetVerts(verts);
+    result->GetPointData()->ShallowCopy(pointData);
+    result->GetFieldData()->ShallowCopy(ps->GetFieldData());
+    return result;
   }
-  vtkNew<vtkPolyData> result;
-  result->ShallowCopy(out);
-  result->SetVerts(cloud->GetVerts());
+  vtkNew<vtkUnstructuredGrid> result;
+  result->SetPoints(ps->GetPoints());
+  result->SetCells(VTK_VERTEX, verts);
+  result->GetPointData()->ShallowCopy(pointData);
   result->GetFieldData()->ShallowCopy(ps->GetFieldData());
-  estimated += n;
   return result;
 }
 } // namespace
@@ -641,6 +659,38 @@ int* vtkPointGIRepresentation::GetGIPassState()
     p ? static_cast<int>(p->GetNumberOfGIPoints()) : 0, p && p->GetTwoSided() ? 1 : 0 };
   std::copy(v, v + 8, this->GIPassState);
   return this->GIPassState;
+}
+
+//----------------------------------------------------------------------------
+double* vtkPointGIRepresentation::GetGILastFrame()
+{
+  std::fill(this->GILastFrame, this->GILastFrame + 6, 0.0);
+  this->GILastUpSource.clear();
+  this->GILastAutomaticLight.clear();
+  if (vtkPointGIPass* p = this->GetGIPass())
+  {
+    this->GILastFrame[0] = p->GetLastExposure();
+    this->GILastFrame[1] = p->GetExposure() > 0.0 ? 0.0 : 1.0;
+    p->GetLastUpDirection(this->GILastFrame + 2);
+    this->GILastFrame[5] = p->GetLastRoofedFraction();
+    this->GILastUpSource = p->GetLastUpSource();
+    this->GILastAutomaticLight = p->GetLastAutomaticLight();
+  }
+  return this->GILastFrame;
+}
+
+//----------------------------------------------------------------------------
+const char* vtkPointGIRepresentation::GetGILastUpSource()
+{
+  this->GetGILastFrame();
+  return this->GILastUpSource.c_str();
+}
+
+//----------------------------------------------------------------------------
+const char* vtkPointGIRepresentation::GetGILastAutomaticLight()
+{
+  this->GetGILastFrame();
+  return this->GILastAutomaticLight.c_str();
 }
 
 //----------------------------------------------------------------------------

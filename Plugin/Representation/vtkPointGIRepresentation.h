@@ -410,6 +410,19 @@ public:
    */
   double* GetGILastLight() VTK_SIZEHINT(9);
 
+  /**
+   * What the view's GI pass chose in its last frame (information-only
+   * properties GILastFrame, GILastUpSource, GILastAutomaticLight, shown in the
+   * Properties panel's advanced view): the exposure applied, 1 when it was
+   * automatic, the up direction (3), the fraction of the ground plane the data
+   * roof over; where the up direction came from ("setting", "field", "crs",
+   * "normals", "shape", "default"); the automatic light ("sun and sky", "spot
+   * under the ceiling", "spot at the camera"; empty in the other light modes).
+   */
+  double* GetGILastFrame() VTK_SIZEHINT(6);
+  const char* GetGILastUpSource();
+  const char* GetGILastAutomaticLight();
+
 protected:
   vtkPointGIRepresentation();
   ~vtkPointGIRepresentation() override;
@@ -497,6 +510,9 @@ protected:
   int GIAppliedSettings[6] = { 0, 0, 0, 0, 0, 0 };
   int GIPassState[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
   double GILastLight[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
+  double GILastFrame[6] = { 0, 0, 0, 0, 0, 0 };
+  std::string GILastUpSource;
+  std::string GILastAutomaticLight;
 
   friend struct vtkPointGIRepresentationRegistry;
 

@@ -6,7 +6,7 @@ execute_process(
     --width 320 --height 240
     --light-position 636590,849216,1900 --light-focal-point 636590,849216,420
     --light-cutoff-angle 30 --light-beam-angle 25
-    --out "${OUT}.png" --hdr "${OUT}.exr"
+    --exposure 1 --out "${OUT}.png" --hdr "${OUT}.exr"
   RESULT_VARIABLE rc)
 if (NOT rc EQUAL 0)
   message(FATAL_ERROR "FAILED: ./pointgi render exited with ${rc}")

@@ -57,3 +57,47 @@ foreach (_test IN LISTS _pointgi_py_tests)
       ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
       FAIL_REGULAR_EXPRESSION "FAILED:;GLXBadContext;Traceback")
 endforeach ()
+
+# The first picture a newcomer gets, on real data with default settings
+# (TestPointGIFirstPicture.py): ParaView (open, Show, "Point Cloud GI",
+# ResetCamera) and the CLI (./pointgi render FILE). autzen_trim.laz ships in
+# Testing/Data; CGAL's building scan is unpacked by ./pointgi setup
+# (Tools/setup.d/65-cgal-data.sh) into .deps/cgal-data.
+set(_autzen "${PROJECT_SOURCE_DIR}/Testing/Data/LiDAR/autzen_trim.laz")
+set(_building "${PROJECT_SOURCE_DIR}/.deps/cgal-data/building.ply")
+function (pointgi_first_picture name case data)
+  set(_test "PointGI.FirstPicture.${name}")
+  set(_why "")
+  if (_pointgi_py_skip)
+    set(_why "${_pointgi_py_skip}")
+  elseif (data AND NOT EXISTS "${data}")
+    set(_why "the real scan ${data} is missing (CGAL's libcgal-demo data: run ./pointgi setup)")
+  endif ()
+  if (_why)
+    add_test(NAME "${_test}" COMMAND "${CMAKE_COMMAND}" -E echo "SKIPPED: ${_why}")
+    set_tests_properties("${_test}" PROPERTIES LABELS "paraview;firstpicture" SKIP_REGULAR_EXPRESSION "SKIPPED:")
+    return ()
+  endif ()
+  set(_data_args)
+  if (data)
+    set(_data_args --data "${data}")
+  endif ()
+  add_test(NAME "${_test}"
+    COMMAND "${POINTGI_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPointGIFirstPicture.py"
+      --plugin "$<TARGET_FILE:PointGI>" --case "${case}" ${_data_args}
+      --temp-dir "${CMAKE_CURRENT_BINARY_DIR}/Temporary/FirstPicture_${name}" ${ARGN})
+  set_tests_properties("${_test}" PROPERTIES
+    LABELS "paraview;firstpicture"
+    TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};POINTGI_BUILD_DIR=${CMAKE_BINARY_DIR}"
+    FAIL_REGULAR_EXPRESSION "FAILED:;GLXBadContext;Traceback")
+endfunction ()
+
+set(_cli --cli "${PROJECT_SOURCE_DIR}/pointgi")
+pointgi_first_picture(autzen autzen "${_autzen}" --colour --expect-up 0,0,1 --expect-light "sun and sky")
+pointgi_first_picture(building building "${_building}" --expect-up 0,0,1 --expect-light "sun and sky")
+pointgi_first_picture(cornell cornell "" --expect-light "spot under the ceiling")
+pointgi_first_picture(clip clip "${_autzen}" --colour --expect-light "sun and sky")
+pointgi_first_picture(colormap colormap "${_building}" --colour)
+pointgi_first_picture(cli_autzen autzen "${_autzen}" ${_cli} --colour --expect-up 0,0,1 --expect-light "sun and sky")
+pointgi_first_picture(cli_building building "${_building}" ${_cli} --expect-up 0,0,1 --expect-light "sun and sky")

@@ -18,8 +18,8 @@ Cases (the data the tests ship or download):
   autzen      autzen_trim.laz (laspy's test data: airborne LiDAR with RGB and a CRS)
   building    building.ply (CGAL's libcgal-demo data: an ASCII PLY scan with normals, no cells)
   cornell     the PointGI Scene source's Cornell room, seen from outside (ResetCamera)
-  clip        building.ply through Clip (an unstructured grid, half the building)
-  colormap    building.ply coloured by its "segment_index" array (a colour map)
+  clip        autzen_trim.laz through Clip (an unstructured grid, half the tile)
+  colormap    building.ply through Elevation, shown coloured by "Elevation" (a colour map)
 """
 import argparse
 import os
@@ -81,7 +81,7 @@ def check_picture(path, background, colour):
 
 def paraview_picture(args, out):
     import paraview.simple as pvs
-    ns = {}
+    ns = globals()
     pvs.LoadPlugin(args.plugin, remote=False, ns=ns)
     if args.case == "cornell":
         src = ns["PointGIScene"](Scene="Cornell", NumberOfPoints=40000, Seed=1)
@@ -89,10 +89,16 @@ def paraview_picture(args, out):
         src = pvs.OpenDataFile(args.data)
         if src is None:
             fail("ParaView could not open %s" % args.data)
+        src.UpdatePipeline()  # its bounds, for the filters below
     if args.case == "clip":
+        b = src.GetDataInformation().GetBounds()
         src = pvs.Clip(Input=src)
         src.ClipType = "Plane"
+        src.ClipType.Origin = [0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5])]
         src.ClipType.Normal = [0.0, 1.0, 0.0]
+    if args.case == "colormap":
+        b = src.GetDataInformation().GetBounds()
+        src = pvs.Elevation(Input=src, LowPoint=[0.0, 0.0, b[4]], HighPoint=[0.0, 0.0, b[5]])
     view = pvs.CreateView("RenderView")
     view.ViewSize = SIZE
     view.OrientationAxesVisibility = 0
@@ -103,20 +109,22 @@ def paraview_picture(args, out):
             args.case, src.GetDataInformation().GetDataSetTypeAsString(), available))
     display.SetRepresentationType("Point Cloud GI")
     if args.case == "colormap":
-        pvs.ColorBy(display, ("POINTS", "segment_index"))
+        pvs.ColorBy(display, ("POINTS", "Elevation"))  # what Show does for Elevation's output anyway
         display.RescaleTransferFunctionToDataRange(True, False)
     view.ResetCamera()
     pvs.Render(view)
     pvs.SaveScreenshot(out, view, ImageResolution=SIZE)
-    gi = display.GetClientSideObject().GetActiveRepresentation()
-    p = gi.GetGIPass() if hasattr(gi, "GetGIPass") else None
-    if p is None or not p.GetLastFrameRanGI():
-        fail("the GI pass did not render the frame")
-    up = [0.0, 0.0, 0.0]
-    p.GetLastUpDirection(up)
-    print("pass: up %s from %s, light %r, exposure %.4g" % (
-        up, p.GetLastUpSource(), p.GetLastAutomaticLight(), p.GetLastExposure()))
-    return view.Background if not getattr(view, "UseColorPaletteForBackground", 0) else None, p
+    display.UpdatePropertyInformation()
+    frame = [float(x) for x in display.GetPropertyValue("GILastFrame")]
+    info = dict(exposure=frame[0], automatic_exposure=frame[1], up=frame[2:5], roofed=frame[5],
+                up_source=display.GetPropertyValue("GILastUpSource"),
+                light=display.GetPropertyValue("GILastAutomaticLight"))
+    if not frame[0] > 0.0:
+        fail("the GI pass did not render the frame (no exposure reported)")
+    print("pass: up %s from %s, light %r, exposure %.4g (%s), roofed %.2f" % (
+        info["up"], info["up_source"], info["light"], info["exposure"],
+        "automatic" if info["automatic_exposure"] else "set", info["roofed"]))
+    return info
 
 
 def main():
@@ -150,13 +158,11 @@ def main():
         print("cli: up %s from %s, light %r, exposure %.4g" % (up, t.get("up_source"), light, t.get("exposure_applied", 0)))
         check_picture(out, [0.0, 0.0, 0.0], args.colour)
     else:
-        background, p = paraview_picture(args, out)
+        info = paraview_picture(args, out)
         # ParaView's background: read it from the picture's corner (the palette's colour).
         corner = read_png(out)[0, 0]
         check_picture(out, corner, args.colour)
-        light = p.GetLastAutomaticLight()
-        up = [0.0, 0.0, 0.0]
-        p.GetLastUpDirection(up)
+        light, up = info["light"], info["up"]
     if args.expect_light and light != args.expect_light:
         fail("automatic light %r, expected %r" % (light, args.expect_light))
     if args.expect_up:
