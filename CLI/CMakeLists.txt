@@ -2,6 +2,7 @@
 add_executable(pointgi-render pointgi_render.cxx)
 target_link_libraries(pointgi-render PRIVATE
   PointGI::Rendering
+  PointGI::Filters
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::IOCore

@@ -22,6 +22,7 @@
 #include "vtkPointGIPointBuffer.h"
 #include "vtkPointGIPreset.h"
 #include "vtkPointGISceneSource.h"
+#include "vtkPointGINormalEstimation.h"
 #include "vtkPointGISceneAnalysis.h"
 #include "vtkPointGISettings.h"
 #include "vtkPointGISolarPosition.h"
@@ -999,6 +1000,35 @@ int Run(const Options& o)
     const bool las = in.size() > 4 &&
       (in.compare(in.size() - 4, 4, ".las") == 0 || in.compare(in.size() - 4, 4, ".laz") == 0);
     data = ReadInput(las || !o.Prepare.empty() ? Prepare(o) : o.Input);
+    // No normals (and no --estimate-normals asked for above): estimated here, as the
+    // "Point Cloud GI" representation does, oriented by the data's up direction.
+    vtkPointData* pd = data->GetPointData();
+    vtkDataArray* n = pd->GetNormals() ? pd->GetNormals() : pd->GetArray("Normals");
+    if (!o.Plain && data->GetNumberOfPoints() > 0 && !(n && n->GetNumberOfComponents() == 3))
+    {
+      vtkNew<vtkPolyData> cloud;
+      cloud->SetPoints(data->GetPoints());
+      cloud->GetPointData()->ShallowCopy(pd);
+      cloud->GetFieldData()->ShallowCopy(data->GetFieldData());
+      double givenUp[3] = { 0.0, 0.0, 0.0 };
+      auto upFlag = o.Vectors.find(static_cast<int>(pointgi::VectorSettingId::UpDirection));
+      if (upFlag != o.Vectors.end())
+      {
+        std::copy_n(upFlag->second.data(), 3, givenUp);
+      }
+      vtkPointGISceneAnalysis::Input ain;
+      ain.Data = cloud;
+      const vtkPointGISceneAnalysis::Result scene = vtkPointGISceneAnalysis::Analyse({ ain }, givenUp);
+      vtkSmartPointer<vtkPolyData> est =
+        vtkPointGINormalEstimation::EstimateMissing(cloud, scene.Up, scene.Enclosed);
+      if (est)
+      {
+        est->GetFieldData()->ShallowCopy(data->GetFieldData());
+        data = est;
+        std::cerr << "pointgi render: " << o.Input << " has no normals: estimated normals and splat "
+                  << "radii for " << data->GetNumberOfPoints() << " points (oriented by the up direction)\n";
+      }
+    }
   }
   std::string albedoArray = o.AlbedoArray.empty() ? "albedo" : o.AlbedoArray;
   if (!o.AlbedoArray.empty())
@@ -1538,14 +1568,14 @@ int Run(const Options& o)
             << (o.Plain ? "plain" : "PointGI") << ")";
   if (!o.Plain)
   {
+    std::cerr << ", exposure " << gi->GetLastExposure()
+              << (gi->GetExposure() > 0.0 ? "" : " (automatic)");
     std::cerr << ", " << gi->GetNumberOfLightViews() << " light view(s)"
               << (gi->GetLastFrameHadSky() ? " and the sky" : "");
     if (*gi->GetLastAutomaticLight())
     {
       std::cerr << " (automatic: " << gi->GetLastAutomaticLight() << ")";
     }
-    std::cerr << ", exposure " << gi->GetLastExposure()
-              << (gi->GetExposure() > 0.0 ? "" : " (automatic)");
   }
   std::cerr << "\n";
   gi->ReleaseGraphicsResources(win);

@@ -1,4 +1,5 @@
 #include "vtkPointGINormalEstimation.h"
+#include "vtkCallbackCommand.h"
 
 #include "vtkPointGIAttributeAlbedo.h"
 
@@ -419,4 +420,39 @@ int vtkPointGINormalEstimation::RequestData(
   }
   this->UpdateProgress(1.0);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> vtkPointGINormalEstimation::EstimateMissing(
+  vtkPolyData* cloud, const double up[3], bool enclosed, vtkAlgorithm* progressTarget)
+{
+  if (!cloud || cloud->GetNumberOfPoints() == 0)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkPointGINormalEstimation> est;
+  est->SetInputData(cloud);
+  est->SetBackend(HasPCL() ? PCL : VTK);
+  est->SetOrientation(UP);
+  est->SetUpDirection(up[0], up[1], up[2]);
+  est->SetWallOrientation(enclosed ? WALLS_INWARD : WALLS_OUTWARD);
+  est->SetComputeRadius(!cloud->GetPointData()->GetArray("radius"));
+  vtkNew<vtkCallbackCommand> forward;
+  if (progressTarget)
+  {
+    forward->SetClientData(progressTarget);
+    forward->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
+      static_cast<vtkAlgorithm*>(client)->UpdateProgress(static_cast<vtkAlgorithm*>(caller)->GetProgress());
+    });
+    est->AddObserver(vtkCommand::ProgressEvent, forward);
+  }
+  est->Update();
+  vtkPolyData* out = est->GetOutput();
+  vtkDataArray* n = out ? out->GetPointData()->GetNormals() : nullptr;
+  if (!out || out->GetNumberOfPoints() != cloud->GetNumberOfPoints() || !n)
+  {
+    return nullptr;
+  }
+  vtkSmartPointer<vtkPolyData> result = out;
+  return result;
 }

@@ -28,6 +28,7 @@
 
 #include "PointGIFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
 
 class POINTGIFILTERS_EXPORT vtkPointGINormalEstimation : public vtkPolyDataAlgorithm
 {
@@ -50,6 +51,18 @@ public:
 
   /// 1 when built with PCL.
   static int HasPCL();
+
+  /**
+   * Normals and splat radii for a point cloud that has no normals, as the
+   * "Point Cloud GI" representation and `pointgi render` estimate them: PCA of
+   * 16 neighbours (PCL where built with it), oriented UP along `up`, walls
+   * facing inwards for an enclosed scene (a room) and outwards otherwise, a
+   * per-point "radius" unless the cloud has one. Returns the cloud's points
+   * with its point data plus "Normals" (and "radius"), or nullptr when the
+   * estimate failed. `progressTarget`, when given, receives the progress.
+   */
+  static vtkSmartPointer<vtkPolyData> EstimateMissing(
+    vtkPolyData* cloud, const double up[3], bool enclosed, vtkAlgorithm* progressTarget = nullptr);
 
   vtkSetClampMacro(ComputeNormals, vtkTypeBool, 0, 1);
   vtkGetMacro(ComputeNormals, vtkTypeBool);

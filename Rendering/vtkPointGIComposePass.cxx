@@ -42,6 +42,7 @@ void vtkPointGIComposePass::Render(const vtkRenderState*)
   if (!(exposure > 0.0))
   {
     exposure = this->ComputeAutomaticExposure();
+    exposure = vtkPointGIFaultActive("auto-exposure") ? 1.0 : exposure; // planted fault
     ostate->vtkglViewport(o[0], o[1], sz[0], sz[1]);
   }
   // PGI_FAULT_EXPOSURE: a planted fault (vtkPointGIFaults.h): the exposure squared.

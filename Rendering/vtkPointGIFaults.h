@@ -35,7 +35,10 @@
   X(SUN_UNITS, "sun-units", "the sun's VPLs carry their texel's flux without the sun's irradiance") \
   X(SKY_LIT, "sky-lit", "every point sees the whole sky (no sky occlusion)")                    \
   X(SKY_SCALE, "sky-scale", "the sky's weights are normalised to pi x DHI instead of DHI")   \
-  X(SKY_VPLS, "sky-vpls", "the sky's VPLs of the first set carry no flux")
+  X(SKY_VPLS, "sky-vpls", "the sky's VPLs of the first set carry no flux")                      \
+  X(UP_DEFAULT, "up-default", "the up direction ignores the data's normals and shape (+y, a viewer's default)") \
+  X(AUTO_EXPOSURE, "auto-exposure", "the automatic exposure is always 1")                      \
+  X(COLOR_MAP, "color-map", "the colour mapping is ignored (grey points)")
 
 /// True when POINTGI_FAULT names this fault (read once per process).
 inline bool vtkPointGIFaultActive(const char* name)

@@ -810,7 +810,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     }
     // What the plain mapper shows: the colour-mapped array (sRGB, opacity ignored).
     vtkSmartPointer<vtkUnsignedCharArray> mapped;
-    if (!albedo && in.ColorMap && !vtkPointGIFaultActive("albedo"))
+    if (!albedo && in.ColorMap && !vtkPointGIFaultActive("albedo") && !vtkPointGIFaultActive("color-map"))
     {
       vtkDataArray* s = in.ColorArray.empty() ? pd->GetScalars() : pd->GetArray(in.ColorArray.c_str());
       auto direct = vtkUnsignedCharArray::SafeDownCast(s);

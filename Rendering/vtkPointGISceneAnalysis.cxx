@@ -1,4 +1,5 @@
 #include "vtkPointGISceneAnalysis.h"
+#include "vtkPointGIFaults.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -150,6 +151,13 @@ void FindUp(const std::vector<vtkPointGISceneAnalysis::Input>& inputs,
     r.Up[0] = r.Up[1] = 0.0;
     r.Up[2] = 1.0;
     r.UpSource = "crs";
+    return;
+  }
+  if (vtkPointGIFaultActive("up-default")) // planted fault: a viewer's default up
+  {
+    r.Up[0] = r.Up[2] = 0.0;
+    r.Up[1] = 1.0;
+    r.UpSource = "default";
     return;
   }
   // The normals: scanned surfaces face up, walls come in opposite pairs.

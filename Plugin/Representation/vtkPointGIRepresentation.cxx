@@ -407,24 +407,9 @@ vtkSmartPointer<vtkDataObject> PointCloudOf(
     vtkPointGISceneAnalysis::Input ain;
     ain.Data = cloud;
     const vtkPointGISceneAnalysis::Result scene = vtkPointGISceneAnalysis::Analyse({ ain });
-    vtkNew<vtkPointGINormalEstimation> est;
-    est->SetInputData(cloud);
-    est->SetBackend(vtkPointGINormalEstimation::HasPCL() ? vtkPointGINormalEstimation::PCL
-                                                          : vtkPointGINormalEstimation::VTK);
-    est->SetOrientation(vtkPointGINormalEstimation::UP);
-    est->SetUpDirection(scene.Up[0], scene.Up[1], scene.Up[2]);
-    est->SetWallOrientation(scene.Enclosed ? vtkPointGINormalEstimation::WALLS_INWARD
-                                           : vtkPointGINormalEstimation::WALLS_OUTWARD);
-    est->SetComputeRadius(!ps->GetPointData()->GetArray("radius"));
-    vtkNew<vtkCallbackCommand> forward;
-    forward->SetClientData(progress);
-    forward->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
-      static_cast<vtkAlgorithm*>(client)->UpdateProgress(static_cast<vtkAlgorithm*>(caller)->GetProgress());
-    });
-    est->AddObserver(vtkCommand::ProgressEvent, forward);
-    est->Update();
-    vtkPolyData* out = est->GetOutput();
-    if (out && out->GetNumberOfPoints() == n && HasNormals(out))
+    vtkSmartPointer<vtkPolyData> out =
+      vtkPointGINormalEstimation::EstimateMissing(cloud, scene.Up, scene.Enclosed, progress);
+    if (out)
     {
       estimatedCloud = out;
       pointData = out->GetPointData();

@@ -41,7 +41,7 @@ check(len(table) >= 20, "the table lists %d settings" % len(table))
 # diagnostics. The three-component settings (type "vec3") are table rows too.
 NOT_TABLE = {"GISunDate", "GIPointLightPosition", "GIPointLightIntensity", "GIPointLightColor",
              "GIAlbedoArray", "GIRadiusArray", "GISplatScale", "GIPreset", "GIAppliedSettings",
-             "GIPassState", "GILastLight"}
+             "GIPassState", "GILastLight", "GILastFrame", "GILastUpSource", "GILastAutomaticLight"}
 
 props = {}
 for p in ET.parse(xml_path).getroot().iter():

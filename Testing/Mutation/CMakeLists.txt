@@ -108,6 +108,8 @@ pointgi_mutation(NAME fault-bounce.PointLight FAULT bounce SKIP "${_no_faults}"
   REGEX "bounce 2:.*FAIL" COMMAND ${_cxx} TestPointGIPointLight)
 pointgi_mutation(NAME fault-sky-vpls.Sky FAULT sky-vpls SKIP "${_no_faults}"
   REGEX "the sky's light bounced.*FAIL" COMMAND ${_cxx} TestPointGISky)
+pointgi_mutation(NAME fault-up-default.SceneAnalysis FAULT up-default SKIP "${_no_faults}"
+  REGEX "FAILED: .a. terrain with normals" COMMAND ${_cxx} TestPointGISceneAnalysis)
 # The sky's occlusion dropped, against the path tracer (the outdoor accuracy test).
 set(_acc_skip "${_no_faults}")
 if (NOT _acc_skip AND NOT EXISTS "${PROJECT_SOURCE_DIR}/.venv/bin/python")
@@ -149,6 +151,25 @@ endforeach ()
 if (NOT _pv_skip)
   set(_pv_skip "${_no_faults}")
 endif ()
+# The first picture of a real scan: its up direction, its exposure, its colours.
+set(_fp_skip "${_pv_skip}")
+set(_building "${PROJECT_SOURCE_DIR}/.deps/cgal-data/building.ply")
+if (NOT _fp_skip AND NOT EXISTS "${_building}")
+  set(_fp_skip "CGAL's building scan is missing: run ./pointgi setup")
+endif ()
+set(_fp_test "${PROJECT_SOURCE_DIR}/Testing/Python/TestPointGIFirstPicture.py")
+pointgi_mutation(NAME fault-up-default.FirstPicture FAULT up-default SKIP "${_fp_skip}"
+  REGEX "FAILED: up direction"
+  COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_fp_test}" --plugin "$<TARGET_FILE:PointGI>"
+    --case building --data "${_building}" --expect-up 0,0,1 --temp-dir "${_mut_tmp}/fp-up")
+pointgi_mutation(NAME fault-auto-exposure.FirstPicture FAULT auto-exposure SKIP "${_fp_skip}"
+  REGEX "FAILED: .*(clipped white|mean luminance)"
+  COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_fp_test}" --plugin "$<TARGET_FILE:PointGI>"
+    --case building --data "${_building}" --temp-dir "${_mut_tmp}/fp-exposure")
+pointgi_mutation(NAME fault-color-map.FirstPicture FAULT color-map SKIP "${_fp_skip}"
+  REGEX "FAILED: .*grey picture"
+  COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_fp_test}" --plugin "$<TARGET_FILE:PointGI>"
+    --case colormap --data "${_building}" --colour --temp-dir "${_mut_tmp}/fp-colormap")
 pointgi_mutation(NAME fault-exposure.RepresentationImage FAULT exposure SKIP "${_pv_skip}"
   REGEX "FAILED: TestPointGIRepresentationImage matches its baseline"
   COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_pv_test}" --plugin "$<TARGET_FILE:PointGI>"
