@@ -430,8 +430,61 @@ vtkSmartPointer<vtkPolyData> vtkPointGINormalEstimation::EstimateMissing(
   {
     return nullptr;
   }
+  // Only the finite points take part (a NaN or Inf coordinate would break the
+  // neighbour search); the others get a zero normal and radius (PointGI drops them).
+  const vtkIdType total = cloud->GetNumberOfPoints();
+  std::vector<vtkIdType> finite;
+  finite.reserve(total);
+  for (vtkIdType i = 0; i < total; ++i)
+  {
+    double p[3];
+    cloud->GetPoint(i, p);
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      finite.push_back(i);
+    }
+  }
+  if (finite.size() < 3)
+  {
+    return nullptr;
+  }
+  // All points at one place: no surface to fit (and a degenerate neighbour search).
+  double lo[3], hi[3];
+  cloud->GetPoint(finite[0], lo);
+  std::copy_n(lo, 3, hi);
+  for (vtkIdType i : finite)
+  {
+    double p[3];
+    cloud->GetPoint(i, p);
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], p[a]);
+      hi[a] = std::max(hi[a], p[a]);
+    }
+  }
+  if (!(hi[0] > lo[0] || hi[1] > lo[1] || hi[2] > lo[2]))
+  {
+    return nullptr;
+  }
+  vtkSmartPointer<vtkPolyData> input = cloud;
+  if (static_cast<vtkIdType>(finite.size()) < total)
+  {
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    pts->SetNumberOfPoints(static_cast<vtkIdType>(finite.size()));
+    for (size_t j = 0; j < finite.size(); ++j)
+    {
+      pts->SetPoint(static_cast<vtkIdType>(j), cloud->GetPoint(finite[j]));
+    }
+    input = vtkSmartPointer<vtkPolyData>::New();
+    input->SetPoints(pts);
+    if (vtkDataArray* r = cloud->GetPointData()->GetArray("radius"))
+    {
+      input->GetPointData()->AddArray(r); // (only its presence matters below)
+    }
+  }
   vtkNew<vtkPointGINormalEstimation> est;
-  est->SetInputData(cloud);
+  est->SetInputData(input);
   est->SetBackend(HasPCL() ? PCL : VTK);
   est->SetOrientation(UP);
   est->SetUpDirection(up[0], up[1], up[2]);
@@ -449,10 +502,43 @@ vtkSmartPointer<vtkPolyData> vtkPointGINormalEstimation::EstimateMissing(
   est->Update();
   vtkPolyData* out = est->GetOutput();
   vtkDataArray* n = out ? out->GetPointData()->GetNormals() : nullptr;
-  if (!out || out->GetNumberOfPoints() != cloud->GetNumberOfPoints() || !n)
+  if (!out || out->GetNumberOfPoints() != input->GetNumberOfPoints() || !n)
   {
     return nullptr;
   }
-  vtkSmartPointer<vtkPolyData> result = out;
+  if (input == cloud)
+  {
+    vtkSmartPointer<vtkPolyData> result = out;
+    return result;
+  }
+  // Back onto every point of the cloud.
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->SetPoints(cloud->GetPoints());
+  result->GetPointData()->ShallowCopy(cloud->GetPointData());
+  for (const char* name : { "Normals", "radius" })
+  {
+    vtkDataArray* src = out->GetPointData()->GetArray(name);
+    if (!src || (std::string(name) == "radius" && cloud->GetPointData()->GetArray("radius")))
+    {
+      continue;
+    }
+    vtkNew<vtkFloatArray> full;
+    full->SetName(name);
+    full->SetNumberOfComponents(src->GetNumberOfComponents());
+    full->SetNumberOfTuples(total);
+    full->Fill(0.0);
+    for (size_t j = 0; j < finite.size(); ++j)
+    {
+      full->SetTuple(finite[j], src->GetTuple(static_cast<vtkIdType>(j)));
+    }
+    if (std::string(name) == "Normals")
+    {
+      result->GetPointData()->SetNormals(full);
+    }
+    else
+    {
+      result->GetPointData()->AddArray(full);
+    }
+  }
   return result;
 }

@@ -707,7 +707,7 @@ std::vector<vtkPointGILightRecord> vtkPointGIPass::WithAddedLights(
   std::vector<vtkPointGILightRecord> views) const
 {
   const double* origin = this->Impl->Points->GetOrigin();
-  const double* b = this->Impl->Points->GetBounds();
+  const double* b = this->Impl->Points->GetSplatBounds();
   for (const SpotLight& sl : this->SpotLights)
   {
     views.push_back(vtkPointGILightRecord::MakeSpot(
@@ -759,7 +759,7 @@ void vtkPointGIPass::ComputeSunAndSky(vtkRenderer* ren, const double upDirection
   vtkPointGIFrameResources* r = this->Impl->Resources;
   vtkPointGIPointBuffer* pts = this->Impl->Points;
   const double* origin = pts->GetOrigin();
-  const double* b = pts->GetBounds();
+  const double* b = pts->GetSplatBounds(); // the light views fit the splats
   // The sun: from SunDirection, or from the azimuth and elevation in the up direction's frame.
   double toward[3] = { this->SunDirection[0], this->SunDirection[1], this->SunDirection[2] };
   double color[3] = { this->SunColor[0], this->SunColor[1], this->SunColor[2] };
@@ -916,7 +916,7 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
   vtkPointGIFrameResources* r = this->Impl->Resources;
   vtkPointGIPointBuffer* pts = this->Impl->Points;
   const double* origin = pts->GetOrigin();
-  const double* b = pts->GetBounds();
+  const double* b = pts->GetSplatBounds(); // the light views fit the splats
   this->UpdateSceneAnalysis(); // the up direction, and what LIGHT_AUTOMATIC needs
   this->LastAutomaticLight.clear();
   if (this->LightMode == LIGHT_POINT && (!this->PointLights.empty() || !this->SpotLights.empty()))
@@ -1304,6 +1304,17 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
       : 1;
     r->Frame.MeanSpacing = pts->GetLastMeanSpacing() > 0.0 ? pts->GetLastMeanSpacing()
                                                            : pts->GetMaximumRadius() / 1.3;
+    {
+      // A degenerate cloud, all of it within a few splats (every point at one place): each
+      // splat fills the light views, so a few of them draw the same maps.
+      const double* sb = pts->GetSplatBounds();
+      const double extent = std::max({ sb[1] - sb[0], sb[3] - sb[2], sb[5] - sb[4] });
+      if (pts->GetNumberOfPoints() > 16 && extent <= 4.0 * pts->GetMaximumRadius())
+      {
+        const int few = static_cast<int>((pts->GetNumberOfPoints() + 15) / 16);
+        r->Frame.LightGBufferStride = std::max(r->Frame.LightGBufferStride, few);
+      }
+    }
     // Hierarchical warping needs a power-of-two light G-buffer.
     if (this->Bounces > 0)
     {

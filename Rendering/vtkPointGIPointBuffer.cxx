@@ -769,6 +769,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
   {
     std::fill(this->Bounds, this->Bounds + 6, 0.0);
     this->Bounds[1] = this->Bounds[3] = this->Bounds[5] = -1.0;
+    std::copy_n(this->Bounds, 6, this->SplatBounds);
     std::fill(this->Origin, this->Origin + 3, 0.0);
     for (const Input& in : inputs)
     {
@@ -972,6 +973,14 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
       this->NumberOfClippedPoints = oldClipped;
       this->MarkClippedNormals();
     }
+  }
+  // The light views' bounds: each axis at least one splat wide.
+  for (int a = 0; a < 3; ++a)
+  {
+    const double c = 0.5 * (this->Bounds[2 * a] + this->Bounds[2 * a + 1]);
+    const double half = std::max(0.5 * (this->Bounds[2 * a + 1] - this->Bounds[2 * a]), this->MaximumRadius);
+    this->SplatBounds[2 * a] = this->Bounds[2 * a + 1] >= this->Bounds[2 * a] ? c - half : this->Bounds[2 * a];
+    this->SplatBounds[2 * a + 1] = this->Bounds[2 * a + 1] >= this->Bounds[2 * a] ? c + half : this->Bounds[2 * a + 1];
   }
 }
 

@@ -243,6 +243,14 @@ public:
   /// World-space bounds of the points (double precision, including the origin).
   const double* GetBounds() const { return this->Bounds; }
 
+  /**
+   * The bounds the light views are fitted to: GetBounds(), each axis at least
+   * 2 x GetMaximumRadius() wide (about its centre), so that a degenerate cloud
+   * (all points at one place, or a thin line) still gets views its splats fit
+   * in, rather than views that one splat fills.
+   */
+  const double* GetSplatBounds() const { return this->SplatBounds; }
+
   /// Largest splat radius in the buffer (world units).
   double GetMaximumRadius() const { return this->MaximumRadius; }
 
@@ -287,6 +295,7 @@ protected:
 
   double Origin[3] = { 0, 0, 0 };
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
+  double SplatBounds[6] = { 0, -1, 0, -1, 0, -1 };
   double MaximumRadius = 0.0;
   double MaximumSpecular = 0.0;
   double LastMeanSpacing = 0.0;

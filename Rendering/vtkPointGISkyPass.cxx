@@ -88,7 +88,7 @@ void vtkPointGISkyPass::Render(const vtkRenderState*)
   }
   const int res = std::max(16, f.SkyMapResolution);
   r->EnsureGBuffer(r->SkyGBuffer, res, res);
-  const double* bounds = r->Points->GetBounds();
+  const double* bounds = r->Points->GetSplatBounds();
   const double* origin = r->Points->GetOrigin();
   const double white[3] = { 1.0, 1.0, 1.0 };
   const int stride = std::max(1, f.LightGBufferStride);
