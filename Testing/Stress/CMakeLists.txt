@@ -92,7 +92,7 @@ pointgi_stress_cli(NegativeSkyColor 2 "--sky-color: SkyColor needs non-negative 
   ${cli} --sky-color 1,-1,1)
 pointgi_stress_cli(SunSkyNaNPoints 0 "dropped [0-9]+ point\\(s\\) with NaN or Inf" "ERR" 0
   ${cli} "${sdata}/nan.vtk" ${small} --lights sun,sky --sky-samples 8 --hdr "${sdata}/nan_sun.exr")
-pointgi_stress_cli(SunSkyNoNormals 0 "Estimate normals" "ERR" 0
+pointgi_stress_cli(SunSkyNoNormals 0 "has no normals: estimated normals" "ERR" 0
   ${cli} "${sdata}/nonormals.vtk" ${small} --lights sun,sky --sky-samples 8)
 pointgi_stress_cli(SunSkyBelowHorizon 0 "below the horizon" "ERR" 0
   ${cli} --points 2000 ${small} --sun-date 2025-12-21T12:00+01:00 --latitude 69.6 --longitude 19)
@@ -114,7 +114,8 @@ add_test(NAME PointGI.Stress.CLI.NaNPointsNotBlack
 set_tests_properties(PointGI.Stress.CLI.NaNPoints PROPERTIES FIXTURES_SETUP stress_nan_png)
 set_tests_properties(PointGI.Stress.CLI.NaNPointsNotBlack PROPERTIES LABELS "stress"
   FIXTURES_REQUIRED "stress_data;stress_nan_png")
-pointgi_stress_cli(NoNormals 0 "Estimate normals" "no usable normal" 1
+# Points without normals: the CLI estimates them (as the ParaView representation does), once.
+pointgi_stress_cli(NoNormals 0 "has no normals: estimated normals" "estimated normals" 1
   ${cli} "${sdata}/nonormals.vtk" ${small} --hdr "${sdata}/nonormals.exr")
 pointgi_stress_cli(Triangles 0 "median frame" "WARN|ERR" 0
   ${cli} "${sdata}/triangles.vtk" ${small} --hdr "${sdata}/triangles.exr")
