@@ -99,5 +99,6 @@ pointgi_first_picture(building building "${_building}" --expect-up 0,0,1 --expec
 pointgi_first_picture(cornell cornell "" --expect-light "spot under the ceiling")
 pointgi_first_picture(clip clip "${_autzen}" --colour --expect-light "sun and sky")
 pointgi_first_picture(colormap colormap "${_building}" --colour)
+pointgi_first_picture(multiblock multiblock "${_building}" --expect-up 0,0,1 --expect-light "sun and sky")
 pointgi_first_picture(cli_autzen autzen "${_autzen}" ${_cli} --colour --expect-up 0,0,1 --expect-light "sun and sky")
 pointgi_first_picture(cli_building building "${_building}" ${_cli} --expect-up 0,0,1 --expect-light "sun and sky")

@@ -20,6 +20,8 @@ Cases (the data the tests ship or download):
   cornell     the PointGI Scene source's Cornell room, seen from outside (ResetCamera)
   clip        autzen_trim.laz through Clip (an unstructured grid, half the tile)
   colormap    building.ply through Elevation, shown coloured by "Elevation" (a colour map)
+  multiblock  building.ply and its Elevation output through Group Datasets (a multiblock dataset
+              of two cell-less blocks)
 """
 import argparse
 import os
@@ -96,9 +98,10 @@ def paraview_picture(args, out):
         src.ClipType = "Plane"
         src.ClipType.Origin = [0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5])]
         src.ClipType.Normal = [0.0, 1.0, 0.0]
-    if args.case == "colormap":
+    if args.case in ("colormap", "multiblock"):
         b = src.GetDataInformation().GetBounds()
-        src = pvs.Elevation(Input=src, LowPoint=[0.0, 0.0, b[4]], HighPoint=[0.0, 0.0, b[5]])
+        elevation = pvs.Elevation(Input=src, LowPoint=[0.0, 0.0, b[4]], HighPoint=[0.0, 0.0, b[5]])
+        src = elevation if args.case == "colormap" else pvs.GroupDatasets(Input=[src, elevation])
     view = pvs.CreateView("RenderView")
     view.ViewSize = SIZE
     view.OrientationAxesVisibility = 0
