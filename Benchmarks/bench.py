@@ -19,7 +19,8 @@ a --plain frame of the same cloud measured in the same run (as the paper's
 figure 10). Writes Benchmarks/results/bounces.json.
 
 lights (issue 17): stage times per light type (spot, sun, sky, sun and sky) on the
-Cornell scene and the street scene (its outdoor case), 1 bounce, 256 VPLs, with a --plain
+Cornell scene, the street scene (its outdoor case) and a real LiDAR tile (autzen_trim.laz
+prepared and tiled k x k to about --points), 1 bounce, 256 VPLs, with a --plain
 frame of the same cloud in the same run: the first frame (the sky's per-point visibility
 is paid there, once per change of the points or the sky) and camera-only frames (--orbit,
 median after the first), whose cost must not grow with the sky. Writes a Markdown table and
@@ -332,6 +333,48 @@ def bounces(opts):
           "ratio = frame / plain frame; JSON in %s)" % (opts.frames, opts.repeats, out))
 
 
+TILE_SCRIPT = r"""
+import sys
+from vtkmodules.vtkIOLegacy import vtkPolyDataReader, vtkPolyDataWriter
+from vtkmodules.vtkFiltersCore import vtkAppendPolyData
+from vtkmodules.vtkFiltersGeneral import vtkTransformFilter
+from vtkmodules.vtkCommonTransforms import vtkTransform
+src, k, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+r = vtkPolyDataReader(); r.SetFileName(src); r.ReadAllScalarsOn(); r.ReadAllVectorsOn(); r.ReadAllNormalsOn()
+r.ReadAllFieldsOn(); r.Update()
+b = r.GetOutput().GetBounds()
+app = vtkAppendPolyData()
+for i in range(k):
+    for j in range(k):
+        t = vtkTransform(); t.Translate(i * (b[1] - b[0]), j * (b[3] - b[2]), 0.0)
+        f = vtkTransformFilter(); f.SetTransform(t); f.SetInputConnection(r.GetOutputPort())
+        f.SetOutputPointsPrecision(1); f.Update()
+        app.AddInputData(f.GetOutput())
+app.Update()
+w = vtkPolyDataWriter(); w.SetFileName(out); w.SetInputData(app.GetOutput()); w.SetFileTypeToBinary(); w.Write()
+"""
+
+
+def lidar_tile(points):
+    """autzen_trim.laz (110,000 points) prepared (PCL normals, RGB albedo, radius) and tiled
+    k x k side by side (no overlap) to about `points` points; cached in the build directory."""
+    import math
+    k = max(1, int(round(math.sqrt(points / 110000.0))))
+    cache = os.path.join(BUILD, "bench-data")
+    os.makedirs(cache, exist_ok=True)
+    prepared = os.path.join(cache, "autzen_prepared.vtk")
+    tiled = os.path.join(cache, "autzen_tiled_%dx%d.vtk" % (k, k))
+    if not os.path.exists(prepared):
+        subprocess.run([os.path.join(BUILD, "bin", "pointgi-prepare"),
+                        os.path.join(ROOT, "Testing", "Data", "LiDAR", "autzen_trim.laz"),
+                        "--output", prepared, "--estimate-normals", "16", "--albedo-from", "rgb"],
+                       check=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    if not os.path.exists(tiled):
+        subprocess.run(["pvpython", "-c", TILE_SCRIPT, prepared, str(k), tiled], check=True,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    return tiled, k * k * 110000
+
+
 LIGHTS = {
     "spot": [],
     "sun": ["--lights", "sun", "--up", "0,1,0"],
@@ -342,13 +385,23 @@ LIGHTS = {
 
 def lights(opts):
     rows = []
-    for scene in ("cornell", "street"):
+    for scene in ("cornell", "street", "lidar"):
         for n in opts.points:
-            common = ["--scene", scene, "--points", str(n), "--width", str(opts.width),
-                      "--height", str(opts.height), "--bounces", "1", "--vpls", "256"]
+            if scene == "lidar":
+                # A real LiDAR tile (autzen, tiled to about n points), z up; the spot is the
+                # automatic spot over it (--lights spot), the others as for the street.
+                tile, n = lidar_tile(n)
+                common = [tile, "--width", str(opts.width), "--height", str(opts.height),
+                          "--bounces", "1", "--vpls", "256"]
+                table = {k: ([a if a != "0,1,0" else "0,0,1" for a in v] or ["--lights", "spot"])
+                         for k, v in LIGHTS.items()}
+            else:
+                common = ["--scene", scene, "--points", str(n), "--width", str(opts.width),
+                          "--height", str(opts.height), "--bounces", "1", "--vpls", "256"]
+                table = LIGHTS
             plain = render(common + ["--plain", "--orbit", str(opts.orbit)], opts.frames)
             plain_ms = after_first(plain)
-            for name, flags in LIGHTS.items():
+            for name, flags in table.items():
                 first = render(common + flags, 1)
                 orbit = render(common + flags + ["--orbit", str(opts.orbit)], opts.frames)
                 rows.append({"scene": scene, "points": n, "light": name, "plain_ms": plain_ms,

@@ -38,7 +38,8 @@
   X(SKY_VPLS, "sky-vpls", "the sky's VPLs of the first set carry no flux")                      \
   X(UP_DEFAULT, "up-default", "the up direction ignores the data's normals and shape (+y, a viewer's default)") \
   X(AUTO_EXPOSURE, "auto-exposure", "the automatic exposure is always 1")                      \
-  X(COLOR_MAP, "color-map", "the colour mapping is ignored (grey points)")
+  X(COLOR_MAP, "color-map", "the colour mapping is ignored (grey points)")                     \
+  X(SUN_HARD, "sun-hard", "the sun's angular diameter is ignored (hard shadows)")
 
 /// True when POINTGI_FAULT names this fault (read once per process).
 inline bool vtkPointGIFaultActive(const char* name)

@@ -18,6 +18,7 @@ void vtkPointGILightRecord::SetUniforms(vtkShaderProgram* p) const
   p->SetUniform3f("uIntensity", this->Intensity);
   p->SetUniformf("uBeamAngle", this->BeamAngle);
   p->SetUniformf("uCutoffAngle", this->CutoffAngle);
+  p->SetUniformf("uSunPenumbra", this->GetSunPenumbra());
 }
 
 vtkPointGILightRecord vtkPointGILightRecord::MakeSpot(const double position[3],
@@ -81,6 +82,7 @@ void vtkPointGILightRecord::SetUniforms(unsigned int program) const
   glUniform3fv(loc("uIntensity"), 1, this->Intensity);
   glUniform1f(loc("uBeamAngle"), this->BeamAngle);
   glUniform1f(loc("uCutoffAngle"), this->CutoffAngle);
+  glUniform1f(loc("uSunPenumbra"), this->GetSunPenumbra());
 }
 
 double vtkPointGILightRecord::GetTexelArea(int res) const
@@ -133,11 +135,22 @@ void vtkPointGILightRecord::AppendKey(std::vector<double>& key) const
   }
 }
 
+double vtkPointGILightRecord::GetSunPenumbra() const
+{
+  if (vtkPointGIFaultActive("sun-hard")) // planted fault: hard shadows
+  {
+    return 0.0;
+  }
+  return this->Type == SUN ? 2.0 * std::tan(0.5 * static_cast<double>(this->AngularDiameter)) : 0.0;
+}
+
 vtkPointGILightRecord vtkPointGILightRecord::MakeSun(const double towardSun[3], double irradiance,
-  const double color[3], const double bounds[6], const double origin[3])
+  const double color[3], const double bounds[6], const double origin[3], double angularDiameterDeg)
 {
   vtkPointGILightRecord l;
   l.Type = SUN;
+  l.AngularDiameter = static_cast<float>(
+    vtkMath::RadiansFromDegrees(std::isfinite(angularDiameterDeg) ? std::max(0.0, std::min(10.0, angularDiameterDeg)) : 0.0));
   double s[3] = { towardSun[0], towardSun[1], towardSun[2] };
   if (!(vtkMath::Normalize(s) > 0.0))
   {

@@ -54,8 +54,9 @@ struct POINTGIRENDERING_EXPORT vtkPointGILightRecord
   float ViewExtent[2] = { 0.0f, 0.0f }; ///< SUN: the orthographic view's width and height (world)
   float ViewRight[3] = { 1.0f, 0.0f, 0.0f }; ///< SUN: the view's unit axes across its width
   float ViewUp[3] = { 0.0f, 1.0f, 0.0f };    ///< ... and its height
+  float AngularDiameter = 0.0f; ///< SUN: radians (soft shadows; 0: hard)
 
-  /// uLightType, uLightPos, uLightAxis, uIntensity, uBeamAngle, uCutoffAngle (Shaders/pointgi_light.glsl).
+  /// uLightType, uLightPos, uLightAxis, uIntensity, uBeamAngle, uCutoffAngle, uSunPenumbra (Shaders/pointgi_light.glsl).
   void SetUniforms(vtkShaderProgram* program) const;
   /// The same uniforms on a raw GL program (the compute stages), which must be in use.
   void SetUniforms(unsigned int program) const;
@@ -87,6 +88,9 @@ struct POINTGIRENDERING_EXPORT vtkPointGILightRecord
    */
   void GetShadowTexelEdges(int res, float edgeU[3], float edgeV[3]) const;
 
+  /// SUN: the penumbra's width per unit of occluder-to-receiver distance, 2 tan(AngularDiameter / 2); 0 otherwise.
+  double GetSunPenumbra() const;
+
   /// What the light side depends on (type, view, intensity, angles), for the light-side cache key.
   void AppendKey(std::vector<double>& key) const;
 
@@ -107,9 +111,11 @@ struct POINTGIRENDERING_EXPORT vtkPointGILightRecord
    * direct normal irradiance `irradiance` [W/m^2] times a linear RGB colour.
    * Its view: orthographic along -towardSun, fitted to the rectangle that the
    * corners of `bounds` project to (a 1% margin), the eye in front of them all.
+   * `angularDiameterDeg`: the sun's angular diameter (soft shadows; 0: hard).
    */
   static vtkPointGILightRecord MakeSun(const double towardSun[3], double irradiance,
-    const double color[3], const double bounds[6], const double origin[3]);
+    const double color[3], const double bounds[6], const double origin[3],
+    double angularDiameterDeg = 0.0);
 
   /**
    * The six faces of an isotropic point light at `position` (world) with

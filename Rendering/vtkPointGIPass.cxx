@@ -853,7 +853,7 @@ void vtkPointGIPass::ComputeSunAndSky(vtkRenderer* ren, const double upDirection
   }
   vtkMath::Normalize(toward);
   std::copy_n(toward, 3, this->LastSunDirection);
-  r->SetLights(this->WithAddedLights({ vtkPointGILightRecord::MakeSun(toward, irradiance, color, b, origin) }));
+  r->SetLights(this->WithAddedLights({ vtkPointGILightRecord::MakeSun(toward, irradiance, color, b, origin, this->SunAngularDiameter) }));
   // The sky dome over the same up direction (vtkPointGISkyPass, vtkPointGISkyModel).
   bool skyColorOk = true;
   for (int i = 0; i < 3; ++i)
@@ -962,7 +962,7 @@ void vtkPointGIPass::ComputeLight(vtkRenderer* ren)
       {
         const double toward[3] = { lp[0] - lf[0], lp[1] - lf[1], lp[2] - lf[2] };
         views.push_back(vtkPointGILightRecord::MakeSun(
-          toward, l->GetIntensity() * this->SunIrradiance, c, b, origin));
+          toward, l->GetIntensity() * this->SunIrradiance, c, b, origin, this->SunAngularDiameter));
       }
       else if (l->GetConeAngle() < 90.0)
       {

@@ -206,6 +206,15 @@ public:
   vtkGetMacro(SunAzimuth, double);
   virtual void SetSunElevation(double value); ///< clamped to [0, 90]; NaN refused
   vtkGetMacro(SunElevation, double);
+  /**
+   * The sun's angular diameter in degrees (default 0.53, the real sun's; 0:
+   * hard shadows): its shadows are soft, the penumbra about angular diameter x
+   * the distance from the occluder to the receiver wide (percentage-closer
+   * soft shadows: a blocker search in the shadow map, then a filter of that
+   * width; Shaders/pointgi_visibility.glsl).
+   */
+  virtual void SetSunAngularDiameter(double value); ///< clamped to [0, 10]; NaN refused
+  vtkGetMacro(SunAngularDiameter, double);
   virtual void SetSunIrradiance(double value); ///< W/m^2; negative and non-finite refused
   vtkGetMacro(SunIrradiance, double);
   vtkSetVector3Macro(SunDirection, double);
@@ -873,6 +882,7 @@ protected:
   double LightColor[3];
   double SunAzimuth;
   double SunElevation;
+  double SunAngularDiameter;
   double SunIrradiance;
   double Latitude;
   double Longitude;

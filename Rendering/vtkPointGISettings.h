@@ -58,6 +58,8 @@
     "sun azimuth in degrees, clockwise from north (+y projected on the ground) seen from above")             \
   X(SunElevation, DOUBLE, 45, 0, 90, "", "--sun-elevation", "", "sun_elevation", PGI_LIGHT_SIDE | PGI_SKY,            \
     "sun elevation in degrees above the ground plane (normal to the up direction)")                          \
+  X(SunAngularDiameter, DOUBLE, 0.53, 0, 10, "", "--sun-angular-diameter", "", "sun_angular_diameter", PGI_LIGHT_SIDE | PGI_SHADING, \
+    "the sun's angular diameter in degrees: shadows whose penumbra widens with the distance to the occluder, 0.53 for the real sun (0: hard shadows)") \
   X(SunIrradiance, DOUBLE, 3.14159265358979, 0, 1e30, "", "--sun-irradiance", "", "sun_irradiance",           \
     PGI_LIGHT_SIDE, "sun's direct normal irradiance (DNI) in W/m^2 on a surface facing it (negative values refused)") \
   X(SkyIrradiance, DOUBLE, 0.8, 0, 1e30, "", "--sky-irradiance", "", "sky_irradiance",                         \
@@ -147,6 +149,7 @@
   X(LightIntensity, GILightIntensity, double)                                                      \
   X(SunAzimuth, GISunAzimuth, double)                                                              \
   X(SunElevation, GISunElevation, double)                                                          \
+  X(SunAngularDiameter, GISunAngularDiameter, double)                                              \
   X(SunIrradiance, GISunIrradiance, double)                                                        \
   X(SkyIrradiance, GISkyIrradiance, double)                                                        \
   X(SkyModel, GISkyModel, int)                                                                     \

@@ -18,6 +18,7 @@ uniform vec3 uLightAxis;    // unit: the spot's aim; the direction the sun's lig
 uniform vec3 uIntensity;    // spot: W/sr; sun: W/m^2 (DNI); RGB (x colour)
 uniform float uBeamAngle;   // spot: radians, half-angle
 uniform float uCutoffAngle; // spot: radians, half-angle
+uniform float uSunPenumbra; // sun: penumbra width per unit occluder distance, 2 tan(diameter / 2); 0: hard
 
 // 1 where the direction d from a point light belongs to the face of axis
 // `axis` (its major axis, ties to the lower axis index), else 0: the six faces

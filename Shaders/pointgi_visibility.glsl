@@ -11,6 +11,12 @@
 // changes its depth along the axis a by (|N.eU| + |N.eV|) / |N.a|; the bias is
 // ShadowBias times that, plus ShadowBias x 0.5 texel.
 // 3x3 percentage-closer filtering with bilinear weights smooths the shadow edge.
+// The sun's soft shadows (uSunPenumbra > 0: its angular diameter; percentage-
+// closer soft shadows): a blocker search over 5 x 5 texels spread across the
+// penumbra the farthest possible occluder would cast gives the occluders' mean
+// depth d_B; the penumbra is w = (d - d_B) uSunPenumbra wide, and the light is
+// the lit fraction of 7 x 7 samples over a disc of diameter w (each tested with
+// the receiver plane's depth change to it). Narrower than two texels: the 3x3 PCF.
 // Uniforms set by vtkPointGIFrameResources::SetShadowUniforms.
 //
 // Visibility V_j from VPL j's imperfect shadow map: the receiver is lit when its
@@ -62,6 +68,60 @@ float pgiShadowVisibility(vec3 P, vec3 N)
   bias += 1e-5 * abs(dist);
 
   vec2 texel = uv * uShadowMapSize - 0.5;
+  if (uLightType == PGI_LIGHT_SUN && uSunPenumbra > 0.0)
+  {
+    // the receiver plane's depth change per texel of offset (sun: exact slope)
+    float slope = (abs(dot(N, uShadowTexelU)) + abs(dot(N, uShadowTexelV))) / cosL;
+    float searchR = clamp(0.5 * dist * uSunPenumbra / uShadowTexelSize, 1.0, 24.0);
+    float blockers = 0.0, blockerDepth = 0.0;
+    for (int j = 0; j < 5; ++j)
+    {
+      for (int i = 0; i < 5; ++i)
+      {
+        vec2 o = (vec2(i, j) - 2.0) * (0.5 * searchR);
+        ivec2 t = ivec2(floor(texel + o + 0.5));
+        if (any(lessThan(t, ivec2(0))) || any(greaterThanEqual(t, ivec2(uShadowMapSize))))
+        {
+          continue;
+        }
+        float stored = texelFetch(uShadowMap, t, 0).a;
+        if (stored > 0.0 && stored + bias + slope * length(o) < dist)
+        {
+          blockers += 1.0;
+          blockerDepth += stored;
+        }
+      }
+    }
+    if (blockers == 0.0)
+    {
+      return 1.0;
+    }
+    float radius = min(0.5 * (dist - blockerDepth / blockers) * uSunPenumbra / uShadowTexelSize, 24.0);
+    if (radius > 1.0)
+    {
+      float lit = 0.0, count = 0.0;
+      for (int j = 0; j < 7; ++j)
+      {
+        for (int i = 0; i < 7; ++i)
+        {
+          vec2 o = (vec2(i, j) - 3.0) * (radius / 3.0);
+          if (dot(o, o) > radius * radius * 1.0001)
+          {
+            continue;
+          }
+          ivec2 t = ivec2(floor(texel + o + 0.5));
+          if (any(lessThan(t, ivec2(0))) || any(greaterThanEqual(t, ivec2(uShadowMapSize))))
+          {
+            continue;
+          }
+          float stored = texelFetch(uShadowMap, t, 0).a;
+          lit += (stored <= 0.0 || dist <= stored + bias + slope * length(o)) ? 1.0 : 0.0;
+          count += 1.0;
+        }
+      }
+      return count > 0.0 ? lit / count : 1.0;
+    }
+  }
   vec2 base = floor(texel);
   vec2 f = texel - base;
   // Tent weights over the 4 x 4 texels base + (-1..2) = 3x3 PCF with bilinear

@@ -227,6 +227,25 @@
         </Hints>
       </DoubleVectorProperty>
 
+      <DoubleVectorProperty name="GISunAngularDiameter"
+                            label="Sun Angular Diameter"
+                            command="SetGISunAngularDiameter"
+                            number_of_elements="1"
+                            default_values="0.53">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>
+          The sun's angular diameter in degrees, [0, 10]. Default 0.53, the
+          real sun's: shadows are soft, the penumbra about this angle times
+          the distance from the occluder wide. 0: hard shadows. Cost: a
+          blocker search and a wider filter per shaded pixel in the sun's
+          shadow test (a few ms per frame).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GILightMode" value="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+
       <DoubleVectorProperty name="GISunDirection"
                             label="Sun Direction"
                             command="SetGISunDirection"
@@ -968,6 +987,7 @@
             <Property name="GILightColor"/>
             <Property name="GISunAzimuth"/>
             <Property name="GISunElevation"/>
+            <Property name="GISunAngularDiameter"/>
             <Property name="GISunDirection"/>
             <Property name="GISunIrradiance"/>
             <Property name="GISunColor"/>
@@ -1066,6 +1086,7 @@
             <Property name="GILightColor"/>
             <Property name="GISunAzimuth"/>
             <Property name="GISunElevation"/>
+            <Property name="GISunAngularDiameter"/>
             <Property name="GISunDirection"/>
             <Property name="GISunIrradiance"/>
             <Property name="GISunColor"/>
@@ -1164,6 +1185,7 @@
             <Property name="GILightColor"/>
             <Property name="GISunAzimuth"/>
             <Property name="GISunElevation"/>
+            <Property name="GISunAngularDiameter"/>
             <Property name="GISunDirection"/>
             <Property name="GISunIrradiance"/>
             <Property name="GISunColor"/>

@@ -144,6 +144,9 @@ public:
   vtkGetMacro(GISunAzimuth, double);
   void SetGISunElevation(double deg);
   vtkGetMacro(GISunElevation, double);
+  /// The sun's angular diameter in degrees (default 0.53; 0: hard shadows). See vtkPointGIPass.
+  void SetGISunAngularDiameter(double deg);
+  vtkGetMacro(GISunAngularDiameter, double);
   void SetGISunIrradiance(double v);
   vtkGetMacro(GISunIrradiance, double);
   void SetGISunDirection(double x, double y, double z);
@@ -461,6 +464,7 @@ protected:
   double GILightColor[3]; // default: the settings table
   double GISunAzimuth; // default: the settings table
   double GISunElevation; // default: the settings table
+  double GISunAngularDiameter; // default: the settings table
   double GISunIrradiance; // default: the settings table
   double GISunDirection[3]; // default: the settings table
   double GISunColor[3]; // default: the settings table

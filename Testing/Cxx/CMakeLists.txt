@@ -9,6 +9,7 @@ set(image_tests
 set(plain_tests
   TestPointGIAnalyticPlane
   TestPointGISunPlane
+  TestPointGISunSoftShadow
   TestPointGISky
   TestPointGILightLinearity
   TestPointGIPointLight

@@ -108,6 +108,8 @@ pointgi_mutation(NAME fault-bounce.PointLight FAULT bounce SKIP "${_no_faults}"
   REGEX "bounce 2:.*FAIL" COMMAND ${_cxx} TestPointGIPointLight)
 pointgi_mutation(NAME fault-sky-vpls.Sky FAULT sky-vpls SKIP "${_no_faults}"
   REGEX "the sky's light bounced.*FAIL" COMMAND ${_cxx} TestPointGISky)
+pointgi_mutation(NAME fault-sun-hard.SunSoftShadow FAULT sun-hard SKIP "${_no_faults}"
+  REGEX "FAILED: the soft shadow's penumbra" COMMAND ${_cxx} TestPointGISunSoftShadow)
 pointgi_mutation(NAME fault-up-default.SceneAnalysis FAULT up-default SKIP "${_no_faults}"
   REGEX "FAILED: .a. terrain with normals" COMMAND ${_cxx} TestPointGISceneAnalysis)
 # The sky's occlusion dropped, against the path tracer (the outdoor accuracy test).
