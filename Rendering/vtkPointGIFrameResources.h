@@ -197,6 +197,8 @@ public:
   {
     std::vector<vtkIdType> Ids;
     std::vector<double> CDF;
+    /// Every point's sky irradiance (rgba, as SSBO 8), kept from the read-back that built the CDF.
+    std::vector<float> Irradiance;
     double Flux = 0.0;
     int Stride = 1;
     double SeededFlux = 0.0; ///< luminance flux the sky's VPLs of the last first set carry

@@ -521,6 +521,22 @@ vtkPointGIPointBuffer::~vtkPointGIPointBuffer()
 }
 
 //------------------------------------------------------------------------------
+bool vtkPointGIPointBuffer::GetPointEntries(
+  vtkIdType id, float position[4], float normal[4], float material[4]) const
+{
+  const Internals& im = *this->Impl;
+  const size_t k = 4 * static_cast<size_t>(id);
+  if (id < 0 || k + 4 > im.Positions.size() || k + 4 > im.Normals.size() || k + 4 > im.Materials.size())
+  {
+    return false;
+  }
+  std::copy_n(&im.Positions[k], 4, position);
+  std::copy_n(&im.Normals[k], 4, normal);
+  std::copy_n(&im.Materials[k], 4, material);
+  return true;
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkPointGIPointBuffer::GetNumberOfPoints() const
 {
   return static_cast<vtkIdType>(this->Impl->Positions.size() / 4);

@@ -175,6 +175,13 @@ public:
   /// The OpenGL buffer object of SSBO `which` (0-3 as in Bind, 4 the clip planes); 0 before Upload.
   unsigned int GetBufferObject(int which) const;
 
+  /**
+   * Point `id`'s entries of SSBOs 0-2 from the CPU copy (what the GPU holds:
+   * position xyz + radius, normal + ks (+ ClipFlagOffset), albedo + shininess);
+   * false for an id out of range. No GPU read-back.
+   */
+  bool GetPointEntries(vtkIdType id, float position[4], float normal[4], float material[4]) const;
+
   //@{
   /**
    * Edge clip planes (see the class documentation). UpdateClipPlanes computes

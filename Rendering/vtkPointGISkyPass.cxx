@@ -71,6 +71,7 @@ void vtkPointGISkyPass::BuildEmitters()
     em.Ids.push_back(i);
     em.CDF.push_back(total);
   }
+  em.Irradiance.swap(sky); // for the sky's VPLs (vtkPointGIVPLSeedingPass): no per-VPL read-back
 }
 
 //------------------------------------------------------------------------------

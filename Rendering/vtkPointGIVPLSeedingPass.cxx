@@ -59,8 +59,6 @@ double WriteSkyVPLs(vtkPointGIFrameResources* r, int first, int count)
     return 0.0;
   }
   const double total = em.CDF.back();
-  const unsigned int buffers[3] = { r->Points->GetBufferObject(0), r->Points->GetBufferObject(1),
-    r->Points->GetBufferObject(2) };
   const auto& samples = r->GetFrame().SkySamples;
   float up[3] = { 0.0f, 0.0f, 1.0f };
   if (!samples.empty())
@@ -83,19 +81,15 @@ double WriteSkyVPLs(vtkPointGIFrameResources* r, int first, int count)
       static_cast<size_t>(std::lower_bound(em.CDF.begin(), em.CDF.end(), u) - em.CDF.begin()));
     const double w = em.CDF[k] - (k > 0 ? em.CDF[k - 1] : 0.0);
     const vtkIdType id = em.Ids[k];
+    // The point's entries from the CPU copies (the point buffer's, the sky irradiance
+    // kept by vtkPointGISkyPass): no GPU read-back per VPL.
     float pr[4], nk[4], am[4], sky[4];
-    for (int b = 0; b < 3; ++b)
-    {
-      float* dst = b == 0 ? pr : (b == 1 ? nk : am);
-      glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffers[b]);
-      glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(id * 4 * sizeof(float)),
-        4 * sizeof(float), dst);
-    }
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-    if (!r->ReadSkyBuffer(id, 1, sky) || !(w > 0.0))
+    const size_t s4 = 4 * static_cast<size_t>(id);
+    if (!r->Points->GetPointEntries(id, pr, nk, am) || s4 + 4 > em.Irradiance.size() || !(w > 0.0))
     {
       continue;
     }
+    std::copy_n(&em.Irradiance[s4], 4, sky);
     const double p = w / total;
     const float ks = nk[3] >= 1.5f ? nk[3] - 2.0f : nk[3];
     float n[3] = { nk[0], nk[1], nk[2] };
