@@ -147,6 +147,36 @@ t.check_lit(nonormal, "grid without normals", min_fraction=0.3, min_mean=20.0)
 t.check(grey(nonormal), "grid without normals: grey image")
 Hide(nonormal_src, view)
 
+# NaN/Inf points and no normals: the representation estimates the normals of the finite
+# points only (a NaN in PCL's neighbour search aborted the process).
+nan_nonormal_src = producer(grid(bad=40, normals=False))
+with t.CaptureOutput() as out:
+    dnn2 = show(nan_nonormal_src)
+    nan_nonormal = t.grab(view, t.out_path(args, "bad_nan_no_normals"))
+print("NaN/Inf, no normals: output: %s" % out.text.strip().replace("\n", " | "))
+t.check_lit(nan_nonormal, "NaN/Inf grid without normals", min_fraction=0.3, min_mean=20.0)
+t.check(grey(nan_nonormal), "NaN/Inf grid without normals: grey image")
+Hide(nan_nonormal_src, view)
+
+# Every point at one place, no normals: no estimate (no surface), and the light views draw a few
+# of the points (each fills them): a frame in about a second, not a minute (the test's timeout).
+coincident = vtkPolyData()
+cpts = vtkPoints()
+cverts = vtkCellArray()
+for k in range(2000):
+    cverts.InsertNextCell(1)
+    cverts.InsertCellPoint(cpts.InsertNextPoint(0.0, 0.0, 0.0))
+coincident.SetPoints(cpts)
+coincident.SetVerts(cverts)
+coincident_src = producer(coincident)
+with t.CaptureOutput() as out:
+    dc = show(coincident_src)
+    coincident_img = t.grab(view, t.out_path(args, "bad_coincident"))
+print("coincident, no normals: output: %s" % out.text.strip().replace("\n", " | "))
+t.check(grey(coincident_img), "2000 coincident points without normals: a finite, grey image")
+t.check(t.pass_state(dc)["gi_points"] == 2000, "2000 coincident points without normals: all drawn")
+Hide(coincident_src, view)
+
 # Triangles and quads, no vertex cells.
 plane = vtkPlaneSource()
 plane.SetOrigin(-1.0, -1.0, 0.0)
