@@ -114,13 +114,13 @@ public:
    *    projected on the ground; for a camera looking straight down, from the
    *    top left of the picture, the cartographers' convention) at SunElevation,
    *    SunIrradiance and the sky's settings;
-   *  - enclosed scenes (a room, an indoor scan: floor and ceiling over at least
-   *    60% of the ground plane) with the camera inside their bounds, or with
+   *  - enclosed scenes (a room, an indoor scan: floor and a ceiling, facing
+   *    down, over at least 60% of the ground plane) with the camera inside their bounds, or with
    *    normals facing inwards (a room scan seen from outside: the camera sees
    *    its inside through the back-facing walls): the spot under the ceiling
    *    of LIGHT_AUTOMATIC_SPOT's inside placement;
-   *  - enclosed scenes with outward normals seen from outside (a closed
-   *    object): a spot at the camera (slightly above it along up) aimed at the
+   *  - enclosed scenes with outward normals, or none, seen from outside (a
+   *    closed shell): a spot at the camera (slightly above it along up) aimed at the
    *    focal point, its cone covering the view, with irradiance LightIntensity
    *    [W/m^2] at the focal point: it reaches what the camera sees.
    * GetLastAutomaticLight() tells which was chosen.

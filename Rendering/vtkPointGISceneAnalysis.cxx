@@ -384,9 +384,14 @@ vtkPointGISceneAnalysis::Result vtkPointGISceneAnalysis::Analyse(
     return r; // a flat sheet: open
   }
   constexpr int G = 24;
-  std::vector<unsigned char> flags(G * G, 0); // 1: occupied, 2: low points, 4: high points
-  for (const auto& p : q)
+  std::vector<unsigned char> flags(G * G, 0); // 1: occupied, 2: low points, 4: a ceiling above
+  for (size_t idx = 0; idx < q.size(); ++idx)
   {
+    const auto& p = q[idx];
+    const double* n = samples[idx].N.data();
+    const bool hasNormal = n[0] != 0.0 || n[1] != 0.0 || n[2] != 0.0;
+    // A ceiling faces down; a point without a normal might.
+    const bool ceiling = !hasNormal || vtkMath::Dot(n, r.Up) < -0.25;
     int gi[2];
     for (int a = 0; a < 2; ++a)
     {
@@ -397,7 +402,7 @@ vtkPointGISceneAnalysis::Result vtkPointGISceneAnalysis::Analyse(
     f |= 1;
     const double t = (p[2] - lo[2]) / height;
     f |= t <= 0.25 ? 2 : 0;
-    f |= t >= 0.75 ? 4 : 0;
+    f |= (t >= 0.75 && ceiling) ? 4 : 0;
   }
   int occupied = 0, roofed = 0;
   for (unsigned char f : flags)

@@ -31,10 +31,12 @@
  *
  * **Enclosure** (Analyse): the points are binned in a 24 x 24 grid over the
  * ground plane (normal to up). A column is roofed when it holds points within
- * the lowest quarter and within the highest quarter of the data's height
- * range: a room has floor and ceiling over nearly every column; a terrain, a
- * city or a building's exterior have both only under trees and overhangs.
- * The scene is enclosed when at least 60% of the occupied columns are roofed
+ * the lowest quarter of the data's height range and a ceiling within the
+ * highest quarter: a point there whose normal faces down (n.up < -0.25), or
+ * any point there without a normal. A room has floor and ceiling over nearly
+ * every column; a terrain, a city, a building's exterior or a single object
+ * (whose top faces up) have them only under trees and overhangs. The scene is
+ * enclosed when at least 60% of the occupied columns are roofed
  * (RoofedFraction).
  *
  * The normals' orientation (Outwardness): the mean sign of n.(p - c) over the
@@ -45,7 +47,8 @@
  * there): open scenes get the sun and the sky; enclosed scenes with the camera
  * inside the data's bounds, or with inward normals (the camera outside sees
  * the inside through the back-facing walls), the spot under the ceiling;
- * enclosed scenes with outward normals seen from outside a spot at the camera.
+ * enclosed scenes with outward normals seen from outside (a closed shell
+ * without normals' help, e.g. normals estimated outward) a spot at the camera.
  */
 #ifndef vtkPointGISceneAnalysis_h
 #define vtkPointGISceneAnalysis_h

@@ -10,8 +10,10 @@
 // outside (its normals face inwards: the camera sees the inside through the
 // back-facing front wall) the spot under the ceiling too, which lights at least
 // 20% of the room's pixels (measured 29%; a spot at the camera, behind the
-// front wall, 8%; the spot above the bounds none); a closed box with outward normals seen from outside
-// a spot at the camera, which lights at least 90% of the box's pixels; the street (an open scene) the sun and the sky,
+// front wall, 8%; the spot above the bounds none); a closed box with outward
+// normals (a single object: its top faces up, no ceiling) the sun and the sky;
+// the same box without normals (no ceiling can be told from a roof) a spot at
+// the camera, which lights at least 90% of the box's pixels; the street (an open scene) the sun and the sky,
 // with the sun's azimuth over the camera's shoulder, and orbiting the camera
 // then keeps the sun (fixed in the world) and the light G-buffer (no redraw).
 #include "PointGITestUtilities.h"
@@ -157,11 +159,20 @@ int TestPointGIAutomaticLight(int, char*[])
     cam->SetViewUp(0, 1, 0);
     v.Renderer->ResetCameraClippingRange();
     v.GI->SetUpDirection(0, 1, 0);
+    v.GI->SetSkySamples(8);
+    v.Window->Render();
+    const std::string objectLight = v.GI->GetLastAutomaticLight();
+    std::printf("automatic, closed box with outward normals: %s (roofed %.2f)\n", objectLight.c_str(),
+      v.GI->GetLastRoofedFraction());
+    ok = ok && objectLight == "sun and sky";
+    // Without normals: a closed shell, seen from outside: a spot at the camera.
+    box->GetPointData()->SetNormals(nullptr);
+    box->Modified();
     v.Window->Render();
     const std::string boxLight = v.GI->GetLastAutomaticLight();
     const double boxShare = litShare();
-    std::printf("automatic, closed box from outside: %s, %.0f%% of %d box pixels lit (roofed %.2f)\n",
-      boxLight.c_str(), 100 * boxShare, room, v.GI->GetLastRoofedFraction());
+    std::printf("automatic, closed box without normals from outside: %s, %.0f%% of %d box pixels lit "
+                "(roofed %.2f)\n", boxLight.c_str(), 100 * boxShare, room, v.GI->GetLastRoofedFraction());
     ok = ok && boxLight == "spot at the camera" && boxShare >= 0.9;
   }
   v.GI->ReleaseGraphicsResources(v.Window);
