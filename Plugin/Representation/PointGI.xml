@@ -59,10 +59,12 @@
           data change, then fixed in the world (orbiting keeps the shadows).
           Open scenes (terrain, cities, building exteriors, single objects)
           get the sun and the sky, the sun over the camera's shoulder at Sun
-          Elevation; enclosed scenes (a room: floor and ceiling over most of
-          the ground plane) with the camera inside get a spot under the
-          ceiling; enclosed scenes seen from outside a spot at the camera,
-          aimed at the focal point (Light Intensity: W/m^2 there). Automatic
+          Elevation; enclosed scenes (a room: a floor and a ceiling facing
+          down over most of the ground plane) get a spot under the ceiling,
+          with the camera inside or outside (then it sees the inside through
+          the back-facing walls); a closed shell without normals seen from
+          outside gets a spot at the camera, aimed at the focal point (Light
+          Intensity: W/m^2 there). Automatic
           spot: a spot above the centre of the points' bounds (along Up
           Direction) at 1.5 times their diagonal, aimed at the centre, cutoff
           covering the bounds, or under the top of the bounds with the camera
