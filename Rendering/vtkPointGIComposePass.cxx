@@ -41,9 +41,24 @@ void vtkPointGIComposePass::Render(const vtkRenderState*)
   double exposure = r->GetFrame().Exposure;
   if (!(exposure > 0.0))
   {
-    exposure = this->ComputeAutomaticExposure();
-    exposure = vtkPointGIFaultActive("auto-exposure") ? 1.0 : exposure; // planted fault
-    ostate->vtkglViewport(o[0], o[1], sz[0], sz[1]);
+    // A tiled render (a screenshot larger than the window: VTK's tile scale) shows
+    // the whole image one tile at a time: every tile takes the exposure of the last
+    // whole frame (or of the first tile), so that the tiles match.
+    int tileScale[2] = { 1, 1 };
+    r->Context->GetTileScale(tileScale);
+    const bool tiled = tileScale[0] > 1 || tileScale[1] > 1;
+    if (tiled && this->HaveAutomaticExposure)
+    {
+      exposure = this->LastAutomaticExposure;
+    }
+    else
+    {
+      exposure = this->ComputeAutomaticExposure();
+      exposure = vtkPointGIFaultActive("auto-exposure") ? 1.0 : exposure; // planted fault
+      this->LastAutomaticExposure = exposure;
+      this->HaveAutomaticExposure = true;
+      ostate->vtkglViewport(o[0], o[1], sz[0], sz[1]);
+    }
   }
   // PGI_FAULT_EXPOSURE: a planted fault (vtkPointGIFaults.h): the exposure squared.
   this->LastExposure = exposure;
@@ -157,6 +172,7 @@ double vtkPointGIComposePass::ExposureFromHistogram(const unsigned int bins[256]
 //------------------------------------------------------------------------------
 void vtkPointGIComposePass::ReleaseGraphicsResources(vtkWindow* w)
 {
+  this->HaveAutomaticExposure = false;
   if (this->HistogramBuffer)
   {
     glDeleteBuffers(1, &this->HistogramBuffer);

@@ -12,7 +12,9 @@
  * brightest 2% of them (a few highlights or specks do not move it), is mapped
  * to the key value 0.18 (middle grey). Only the displayed image changes: the
  * HDR radiance (ReadHDRImage, --hdr) stays physical. GetLastExposure() is the
- * exposure the last frame applied, automatic or not.
+ * exposure the last frame applied, automatic or not. A tiled render (VTK's
+ * tile scale above 1: ParaView's screenshots larger than the view) keeps the
+ * exposure of the last whole frame, or of its first tile, for every tile.
  *
  * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
  * reads and writes.
@@ -56,6 +58,8 @@ protected:
   double ComputeAutomaticExposure();
 
   double LastExposure = 1.0;
+  double LastAutomaticExposure = 1.0; ///< kept for the tiles of a tiled render
+  bool HaveAutomaticExposure = false;
   unsigned int HistogramBuffer = 0; ///< SSBO, binding 9, 256 uints
 
 private:

@@ -94,7 +94,7 @@ function (pointgi_first_picture name case data)
 endfunction ()
 
 set(_cli --cli "${PROJECT_SOURCE_DIR}/pointgi")
-pointgi_first_picture(autzen autzen "${_autzen}" --colour --expect-up 0,0,1 --expect-light "sun and sky")
+pointgi_first_picture(autzen autzen "${_autzen}" --colour --tiled --expect-up 0,0,1 --expect-light "sun and sky")
 pointgi_first_picture(building building "${_building}" --expect-up 0,0,1 --expect-light "sun and sky")
 pointgi_first_picture(cornell cornell "" --expect-light "spot under the ceiling")
 pointgi_first_picture(clip clip "${_autzen}" --colour --expect-light "sun and sky")

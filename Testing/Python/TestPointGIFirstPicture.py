@@ -117,6 +117,24 @@ def paraview_picture(args, out):
     view.ResetCamera()
     pvs.Render(view)
     pvs.SaveScreenshot(out, view, ImageResolution=SIZE)
+    if args.tiled:
+        # A screenshot twice the view's size is rendered in 2 x 2 tiles: they must share one
+        # exposure (each tile exposing itself showed seams): each quadrant of the tiled
+        # picture, averaged down 2 x 2, matches the same quadrant of the view's picture.
+        big = os.path.join(args.temp_dir, "tiled.png")
+        pvs.SaveScreenshot(big, view, ImageResolution=[2 * SIZE[0], 2 * SIZE[1]])
+        a = read_png(out)
+        b = read_png(big)
+        b = b.reshape(SIZE[1], 2, SIZE[0], 2, 3).mean(axis=(1, 3))
+        h2, w2 = SIZE[1] // 2, SIZE[0] // 2
+        for qy in range(2):
+            for qx in range(2):
+                qa = a[qy * h2:(qy + 1) * h2, qx * w2:(qx + 1) * w2].mean()
+                qb = b[qy * h2:(qy + 1) * h2, qx * w2:(qx + 1) * w2].mean()
+                print("quadrant %d,%d: view %.4f, tiled %.4f" % (qx, qy, qa, qb))
+                if abs(qb / max(qa, 1e-6) - 1.0) > 0.05:
+                    fail("tiled screenshot: quadrant %d,%d mean %.4f against the view's %.4f "
+                         "(the tiles are exposed apart)" % (qx, qy, qb, qa))
     display.UpdatePropertyInformation()
     frame = [float(x) for x in display.GetPropertyValue("GILastFrame")]
     info = dict(exposure=frame[0], automatic_exposure=frame[1], up=frame[2:5], roofed=frame[5],
@@ -138,6 +156,7 @@ def main():
     ap.add_argument("--data", default="")
     ap.add_argument("--temp-dir", required=True)
     ap.add_argument("--colour", action="store_true")
+    ap.add_argument("--tiled", action="store_true", help="also check a 2x screenshot (tiles) against the view")
     ap.add_argument("--expect-light", default="", help="the automatic light expected")
     ap.add_argument("--expect-up", default="", help="x,y,z expected up direction")
     args = ap.parse_args()
