@@ -975,6 +975,20 @@ std::string Prepare(const Options& o)
   return prepared;
 }
 
+/// The scene analysis of a file's points (vtkPointGISceneAnalysis), with --up when given.
+vtkPointGISceneAnalysis::Result AnalyseFile(const Options& o, vtkPointSet* data)
+{
+  double givenUp[3] = { 0.0, 0.0, 0.0 };
+  auto upFlag = o.Vectors.find(static_cast<int>(pointgi::VectorSettingId::UpDirection));
+  if (upFlag != o.Vectors.end())
+  {
+    std::copy_n(upFlag->second.data(), 3, givenUp);
+  }
+  vtkPointGISceneAnalysis::Input ain;
+  ain.Data = data;
+  return vtkPointGISceneAnalysis::Analyse({ ain }, givenUp);
+}
+
 int Run(const Options& o)
 {
   // Data
@@ -1010,15 +1024,7 @@ int Run(const Options& o)
       cloud->SetPoints(data->GetPoints());
       cloud->GetPointData()->ShallowCopy(pd);
       cloud->GetFieldData()->ShallowCopy(data->GetFieldData());
-      double givenUp[3] = { 0.0, 0.0, 0.0 };
-      auto upFlag = o.Vectors.find(static_cast<int>(pointgi::VectorSettingId::UpDirection));
-      if (upFlag != o.Vectors.end())
-      {
-        std::copy_n(upFlag->second.data(), 3, givenUp);
-      }
-      vtkPointGISceneAnalysis::Input ain;
-      ain.Data = cloud;
-      const vtkPointGISceneAnalysis::Result scene = vtkPointGISceneAnalysis::Analyse({ ain }, givenUp);
+      const vtkPointGISceneAnalysis::Result scene = AnalyseFile(o, cloud);
       vtkSmartPointer<vtkPolyData> est =
         vtkPointGINormalEstimation::EstimateMissing(cloud, scene.Up, scene.Enclosed);
       if (est)
@@ -1030,6 +1036,9 @@ int Run(const Options& o)
       }
     }
   }
+  // A file's up direction and enclosure, for its default camera and automatic spot.
+  const vtkPointGISceneAnalysis::Result fileScene =
+    builtin ? vtkPointGISceneAnalysis::Result() : AnalyseFile(o, data);
   std::string albedoArray = o.AlbedoArray.empty() ? "albedo" : o.AlbedoArray;
   if (!o.AlbedoArray.empty())
   {
@@ -1117,15 +1126,7 @@ int Run(const Options& o)
     // A file: a view that fits the data's up direction (vtkPointGISceneAnalysis, or --up):
     // an oblique view from 40 degrees above the ground for open scenes, from inside for
     // enclosed ones (a room, an indoor scan).
-    double givenUp[3] = { 0.0, 0.0, 0.0 };
-    auto upFlag = o.Vectors.find(static_cast<int>(pointgi::VectorSettingId::UpDirection));
-    if (upFlag != o.Vectors.end())
-    {
-      std::copy_n(upFlag->second.data(), 3, givenUp);
-    }
-    vtkPointGISceneAnalysis::Input ain;
-    ain.Data = data;
-    const vtkPointGISceneAnalysis::Result scene = vtkPointGISceneAnalysis::Analyse({ ain }, givenUp);
+    const vtkPointGISceneAnalysis::Result& scene = fileScene;
     const double* up = scene.Up;
     double north[3], east[3];
     vtkPointGIPass::ComputeSunDirection(up, 0.0, 0.0, north);
@@ -1192,19 +1193,10 @@ int Run(const Options& o)
   else
   {
     // --lights spot on a file: the automatic spot over the data, along the data's up.
-    double givenUp[3] = { 0.0, 0.0, 0.0 };
-    auto upFlag = o.Vectors.find(static_cast<int>(pointgi::VectorSettingId::UpDirection));
-    if (upFlag != o.Vectors.end())
-    {
-      std::copy_n(upFlag->second.data(), 3, givenUp);
-    }
-    vtkPointGISceneAnalysis::Input ain;
-    ain.Data = data;
-    const vtkPointGISceneAnalysis::Result scene = vtkPointGISceneAnalysis::Analyse({ ain }, givenUp);
     double eye[3];
     cam->GetPosition(eye);
     vtkPointGIPass::ComputeAutomaticLight(
-      finiteBounds, scene.Up, vtkMath::Pi(), lp, lf, cutoff, beam, intensity, eye);
+      finiteBounds, fileScene.Up, vtkMath::Pi(), lp, lf, cutoff, beam, intensity, eye);
   }
   // The vector flags (--light-position, --sun-direction, --up, ...) go to the pass as given.
   for (const auto& kv : o.Vectors)

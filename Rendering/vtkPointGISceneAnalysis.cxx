@@ -297,17 +297,7 @@ void Bounds(const std::vector<Sample>& samples, double b[6])
 //------------------------------------------------------------------------------
 vtkPointGISceneAnalysis::Result vtkPointGISceneAnalysis::EstimateUp(const std::vector<Input>& inputs)
 {
-  Result r;
-  const std::vector<Sample> samples = Gather(inputs);
-  if (samples.empty())
-  {
-    r.UpSource = "default";
-    return r;
-  }
-  r.Valid = true;
-  Bounds(samples, r.Bounds);
-  FindUp(inputs, samples, r);
-  return r;
+  return Analyse(inputs); // the enclosure costs one pass over the sampled points more
 }
 
 //------------------------------------------------------------------------------

@@ -90,7 +90,7 @@ public:
   /// Points sampled (stratified by index) from all inputs together.
   static constexpr int SampleBudget = 20000;
 
-  /// The up direction alone (rules 1-5 above).
+  /// The up direction (rules 1-5 above); the same as Analyse(inputs).
   static Result EstimateUp(const std::vector<Input>& inputs);
 
   /// The up direction (or `up` when it is not null and not zero) and the enclosure.
