@@ -2,6 +2,7 @@
 
 #include "vtkObjectFactory.h"
 #include "vtkPointGIFrameResources.h"
+#include "vtkPointGIPointBuffer.h"
 
 vtkStandardNewMacro(vtkPointGICameraGBufferPass);
 
@@ -12,6 +13,8 @@ void vtkPointGICameraGBufferPass::Render(const vtkRenderState*)
   r->BeginStage(this->GetStageName());
   // With the sky on, target 3 carries each point's sky irradiance (vtkPointGISkyPass).
   r->EnsureGBuffer(r->CameraGBuffer, r->ViewportSize[0], r->ViewportSize[1], false, r->GetFrame().Sky);
-  r->RasterizeGBuffer(r->CameraGBuffer, r->Camera, 0, r->GetFrame().TwoSided, nullptr, true);
+  // Distributed: this rank's own points (IceT composites the ranks' images).
+  r->RasterizeGBuffer(r->CameraGBuffer, r->Camera, 0, r->GetFrame().TwoSided, nullptr, true, 1,
+    r->Points ? r->Points->GetLocalFirst() : 0, r->Points ? r->Points->GetLocalCount() : -1);
   r->EndStage(this->GetStageName());
 }

@@ -4,6 +4,9 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointGIFrameResources.h"
+#include "vtkPointGIPointBuffer.h"
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
 #include "vtkPointGIStageState.h"
 #include "vtkShaderProgram.h"
 #include "vtkPointGIFaults.h"
@@ -128,6 +131,18 @@ double vtkPointGIComposePass::ComputeAutomaticExposure()
     glUseProgram(0);
     r->CameraGBuffer.Depth->Deactivate();
     r->Radiance->Deactivate();
+    if (r->Points && r->Points->IsDistributed())
+    {
+      // Distributed: the histogram of every rank's pixels, so that all ranks tone-map
+      // with one exposure (2 KB per frame; a fixed exposure needs none).
+      double local[256], global[256];
+      std::copy(bins, bins + 256, local);
+      r->Points->GetController()->AllReduce(local, global, 256, vtkCommunicator::SUM_OP);
+      for (int b = 0; b < 256; ++b)
+      {
+        bins[b] = static_cast<unsigned int>(std::min(global[b], 4.0e9));
+      }
+    }
     exposure = ExposureFromHistogram(bins);
   }
   r->EndStage("exposure");

@@ -470,7 +470,7 @@ void vtkPointGIFrameResources::SetViewUniforms(vtkShaderProgram* program, const 
 }
 
 //------------------------------------------------------------------------------
-void vtkPointGIFrameResources::DrawSplats(int stride)
+void vtkPointGIFrameResources::DrawSplats(int stride, vtkIdType count)
 {
   if (!this->Impl->EmptyVAO)
   {
@@ -478,6 +478,10 @@ void vtkPointGIFrameResources::DrawSplats(int stride)
   }
   stride = std::max(1, stride);
   vtkIdType n = this->Points ? this->Points->GetNumberOfPoints() : 0;
+  if (count >= 0 && count < n)
+  {
+    n = count;
+  }
   n = (n + stride - 1) / stride;
   if (n <= 0)
   {
@@ -572,13 +576,16 @@ void vtkPointGIFrameResources::EnsureIdTarget(GBuffer& g)
 
 //------------------------------------------------------------------------------
 void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, int depthMode,
-  bool twoSided, const Light* importanceOf, bool spritesWanted, int stride)
+  bool twoSided, const Light* importanceOf, bool spritesWanted, int stride, vtkIdType first,
+  vtkIdType count)
 {
   stride = std::max(1, stride);
   GLfloat sizeRange[2] = { 1.0f, 1.0f };
   glGetFloatv(GL_POINT_SIZE_RANGE, sizeRange);
   const float maxPointSize = std::min(sizeRange[1], static_cast<float>(SpriteLimit()));
-  const vtkIdType n = this->Points ? this->Points->GetNumberOfPoints() : 0;
+  const vtkIdType all = this->Points ? this->Points->GetNumberOfPoints() : 0;
+  first = std::max<vtkIdType>(0, std::min(first, all));
+  const vtkIdType n = count < 0 ? all - first : std::min(count, all - first);
   const bool useSprites = spritesWanted && this->Frame.PointSprites && maxPointSize >= 2.0f && n > 0;
   // Visibility buffer: the sprite and large-splat passes write point ids, a resolve the targets.
   // The light G-buffer uses sprites only through it (its direct sprites were slower than quads),
@@ -667,6 +674,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     SetViewUniforms(program, view);
     program->SetUniformf("uRadiusScale", static_cast<float>(std::sqrt(static_cast<double>(stride))));
     program->SetUniformi("uStride", stride);
+    program->SetUniformi("uFirst", static_cast<int>(first));
     program->SetUniformf("uTargetHeight", static_cast<float>(g.Size[1]));
     float viewport[2] = { static_cast<float>(g.Size[0]), static_cast<float>(g.Size[1]) };
     program->SetUniform2f("uViewportSize", viewport);
@@ -776,7 +784,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
              pointgi_splat_vs, pointgi_gbuffer_fs, splatLibrary.c_str(), pointgi_gbuffer_outputs))
   {
     setUniforms(program, -1.0f); // quads for every point
-    this->DrawSplats(stride);
+    this->DrawSplats(stride, n);
   }
   ostate->PopFramebufferBindings();
   if (importanceOf && g.Importance)

@@ -374,8 +374,9 @@ public:
   /// Set the uniforms of a view (uWorldToClip, uEye, uViewDir, uOrtho).
   static void SetViewUniforms(vtkShaderProgram* program, const View& view);
 
-  /// Draw all points as splats (6 vertices each) with the bound program.
-  void DrawSplats(int stride = 1);
+  /// Draw all points as splats (6 vertices each) with the bound program; `count` >= 0:
+  /// that many (the points from the program's uFirst on).
+  void DrawSplats(int stride = 1, vtkIdType count = -1);
 
   /// Number of G-buffer rasterizations that used point sprites (for tests).
   int SpritePasses = 0;
@@ -445,9 +446,14 @@ public:
    * sqrt(s) so that the subset covers the same area (the light G-buffer on
    * the light-side subset, Settings::LightSideStride); the camera G-buffer
    * always draws every point.
+   *
+   * `first` and `count` (count < 0: to the end) restrict it to a range of points:
+   * distributed, the camera G-buffer draws this rank's own points
+   * (vtkPointGIPointBuffer::GetLocalFirst) and the light views every point.
    */
   void RasterizeGBuffer(GBuffer& g, const View& view, int depthMode, bool twoSided,
-    const Light* importanceOf = nullptr, bool sprites = false, int stride = 1);
+    const Light* importanceOf = nullptr, bool sprites = false, int stride = 1,
+    vtkIdType first = 0, vtkIdType count = -1);
 
   /// The ISM atlas the indirect stage reads (filled level 0, or the raw one).
   vtkTextureObject* GetShadingISM();

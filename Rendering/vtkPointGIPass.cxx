@@ -6,6 +6,13 @@
 #include "vtkFieldData.h"
 #include "vtkStringArray.h"
 #include "vtkPointGIPass.h"
+#include "vtkPointData.h"
+#include "vtkFloatArray.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -97,6 +104,7 @@ struct vtkPointGIPass::Internals
   std::vector<std::vector<double>> LightViewKeys; ///< what each light view's G-buffer holds
   std::vector<double> SkySignature;
   std::string GeoCRS; ///< the CRS whose location GeoLatLon holds
+  std::string DistributedCRS; ///< distributed: the whole cloud's CRS (first rank that has one)
   double GeoCentre[3] = { 0.0, 0.0, 0.0 };
   double GeoLatLon[2] = { 0.0, 0.0 };
   bool GeoValid = false;
@@ -357,6 +365,21 @@ int vtkPointGIPass::GetNumberOfSpritePasses() const
 }
 
 //------------------------------------------------------------------------------
+void vtkPointGIPass::SetController(vtkMultiProcessController* controller)
+{
+  if (this->Impl->Points->GetController() != controller)
+  {
+    this->Impl->Points->SetController(controller);
+    this->Impl->AnalysisValid = false;
+    this->Modified();
+  }
+}
+
+vtkMultiProcessController* vtkPointGIPass::GetController() const
+{
+  return this->Impl->Points->GetController();
+}
+
 vtkPointGIPointBuffer* vtkPointGIPass::GetPointBuffer() const
 {
   return this->Impl->Points;
@@ -498,7 +521,33 @@ int vtkPointGIPass::GatherGIProps(
 }
 
 //------------------------------------------------------------------------------
+std::string vtkPointGIPass::GatherDataCRS() const
+{
+  // Distributed: the CRS of the lowest rank that has one (collective, once per build).
+  vtkMultiProcessController* ctrl = this->Impl->Points->GetController();
+  std::string crs = this->FindLocalDataCRS();
+  int me = crs.empty() ? VTK_INT_MAX : ctrl->GetLocalProcessId();
+  int src = VTK_INT_MAX;
+  ctrl->AllReduce(&me, &src, 1, vtkCommunicator::MIN_OP);
+  if (src == VTK_INT_MAX)
+  {
+    return std::string();
+  }
+  double length = static_cast<double>(crs.size());
+  ctrl->Broadcast(&length, 1, src);
+  std::vector<char> text(static_cast<size_t>(length) + 1, '\0');
+  std::copy(crs.begin(), crs.end(), text.begin());
+  ctrl->Broadcast(text.data(), static_cast<vtkIdType>(text.size()), src);
+  return std::string(text.data(), static_cast<size_t>(length));
+}
+
 std::string vtkPointGIPass::FindDataCRS() const
+{
+  return this->Impl->Points->IsDistributed() ? this->Impl->DistributedCRS
+                                             : this->FindLocalDataCRS();
+}
+
+std::string vtkPointGIPass::FindLocalDataCRS() const
 {
   // The first GI input whose field data carry a "CRS" string (vtkPointGILASReader).
   for (const vtkPointGIPointBuffer::Input& in : this->Impl->Inputs)
@@ -886,11 +935,82 @@ void vtkPointGIPass::UpdateSceneAnalysis()
     return;
   }
   std::vector<vtkPointGISceneAnalysis::Input> inputs;
-  for (const vtkPointGIPointBuffer::Input& in : im.Inputs)
+  vtkNew<vtkPolyData> whole;
+  vtkPointGIPointBuffer* pts = im.Points;
+  if (pts->IsDistributed())
   {
-    inputs.push_back({ in.Data, in.Matrix });
+    // The whole cloud, as every rank holds it (world positions and normals from the
+    // point buffer), with this rank's field data (an UpDirection array, a CRS).
+    const vtkIdType n = pts->GetNumberOfPoints();
+    const double* o = pts->GetOrigin();
+    vtkNew<vtkPoints> p;
+    p->SetDataTypeToDouble();
+    p->SetNumberOfPoints(n);
+    vtkNew<vtkFloatArray> normals;
+    normals->SetName("Normals");
+    normals->SetNumberOfComponents(3);
+    normals->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      float x[4], nk[4], m[4];
+      pts->GetPointEntries(i, x, nk, m);
+      p->SetPoint(i, x[0] + o[0], x[1] + o[1], x[2] + o[2]);
+      normals->SetTuple3(i, nk[0], nk[1], nk[2]);
+    }
+    whole->SetPoints(p);
+    if (pts->GetNumberOfPointsWithoutNormals() < n)
+    {
+      whole->GetPointData()->SetNormals(normals);
+    }
+    for (const vtkPointGIPointBuffer::Input& in : im.Inputs)
+    {
+      if (in.Data && in.Data->GetFieldData()->GetNumberOfArrays() > 0)
+      {
+        whole->GetFieldData()->ShallowCopy(in.Data->GetFieldData());
+        break;
+      }
+    }
+    inputs.push_back({ whole, nullptr });
+  }
+  else
+  {
+    for (const vtkPointGIPointBuffer::Input& in : im.Inputs)
+    {
+      inputs.push_back({ in.Data, in.Matrix });
+    }
   }
   im.Analysis = vtkPointGISceneAnalysis::Analyse(inputs, key);
+  if (pts->IsDistributed())
+  {
+    // One decision for all ranks: rank 0's (the same cloud everywhere; only the
+    // field data may differ between pieces).
+    static const char* sources[] = { "field", "crs", "normals", "shape", "default", "setting" };
+    vtkPointGISceneAnalysis::Result& a = im.Analysis;
+    double packed[24] = { a.Valid ? 1.0 : 0.0, a.Up[0], a.Up[1], a.Up[2], a.Enclosed ? 1.0 : 0.0,
+      a.RoofedFraction, a.Outwardness, a.InwardNormals ? 1.0 : 0.0, -1.0 };
+    for (int k = 0; k < 6; ++k)
+    {
+      if (a.UpSource == sources[k])
+      {
+        packed[8] = k;
+      }
+      packed[9 + k] = a.Bounds[k];
+      packed[15 + k] = a.AxisFractions[k];
+    }
+    pts->GetController()->Broadcast(packed, 24, 0);
+    a.Valid = packed[0] != 0.0;
+    std::copy_n(packed + 1, 3, a.Up);
+    a.Enclosed = packed[4] != 0.0;
+    a.RoofedFraction = packed[5];
+    a.Outwardness = packed[6];
+    a.InwardNormals = packed[7] != 0.0;
+    if (packed[8] >= 0.0)
+    {
+      a.UpSource = sources[static_cast<int>(packed[8])];
+    }
+    std::copy_n(packed + 9, 6, a.Bounds);
+    std::copy_n(packed + 15, 6, a.AxisFractions);
+  }
   im.AnalysisValid = true;
   std::copy_n(key, 3, im.AnalysisUpKey);
   im.AutoKind = Internals::AUTO_NONE; // LIGHT_AUTOMATIC chooses again
@@ -1196,7 +1316,24 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
 
   std::vector<vtkProp*> others;
   std::vector<vtkProp*> overlays;
-  if (this->GatherGIProps(s, others, overlays) == 0)
+  const int giProps = this->GatherGIProps(s, others, overlays);
+  vtkPointGIPointBuffer* pts = this->Impl->Points;
+  bool rebuild = false;
+  if (pts->IsDistributed())
+  {
+    // One agreement per frame: any GI points anywhere, any rank's data changed. A rank
+    // without GI props of its own still takes part (its piece may be empty).
+    int flags[2] = { giProps > 0 ? 1 : 0, pts->NeedsBuild(this->Impl->Inputs) ? 1 : 0 };
+    int any[2] = { 0, 0 };
+    pts->GetController()->AllReduce(flags, any, 2, vtkCommunicator::MAX_OP);
+    if (!any[0])
+    {
+      this->RenderDelegate(s, s->GetPropArray(), s->GetPropArrayCount());
+      return;
+    }
+    rebuild = any[1] != 0;
+  }
+  else if (giProps == 0)
   {
     this->RenderDelegate(s, s->GetPropArray(), s->GetPropArrayCount());
     return;
@@ -1231,10 +1368,13 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
   this->Impl->Context = win;
   r->Context = win;
 
-  vtkPointGIPointBuffer* pts = this->Impl->Points;
-  if (pts->Update(this->Impl->Inputs))
+  if (pts->Update(this->Impl->Inputs, rebuild))
   {
     this->Impl->AnalysisValid = false; // the up direction and the automatic light are found again
+    if (pts->IsDistributed())
+    {
+      this->Impl->DistributedCRS = this->GatherDataCRS();
+    }
     if (pts->GetNumberOfDroppedPoints() > 0)
     {
       vtkWarningMacro("PointGI: dropped " << pts->GetNumberOfDroppedPoints()

@@ -54,6 +54,7 @@ struct vtkPointGILightRecord;
 class vtkInformationDoubleKey;
 class vtkInformationIntegerKey;
 class vtkInformationStringKey;
+class vtkMultiProcessController;
 class vtkPointGIFrameResources;
 class vtkPointGIPointBuffer;
 class vtkProp;
@@ -648,6 +649,32 @@ public:
   /// The shared point buffer (for diagnostics: dropped points, spacing, builds).
   vtkPointGIPointBuffer* GetPointBuffer() const;
 
+  //@{
+  /**
+   * Distributed rendering: the ranks that render one image together (ParaView sets
+   * the IceT compositor's controller; a VTK application with vtkIceTCompositePass
+   * or vtkCompositeZPass sets its own). With several processes:
+   * - every rank gathers the whole cloud once per data change
+   *   (vtkPointGIPointBuffer::SetController), so the light side (light views and
+   *   shadow maps, sky, VPL sets, ISM atlases) is built from the same points with
+   *   the same global bounds, matrices and seeds on every rank, and is cached as
+   *   in one process;
+   * - the camera G-buffer draws only the rank's own points; shading stays per
+   *   pixel; the compositor (IceT) combines the ranks' images by depth;
+   * - the scene analysis (up direction, automatic light) runs on the whole cloud
+   *   and rank 0's result is broadcast; automatic exposure uses the histogram of
+   *   all ranks' pixels (a 2 KB reduction per frame);
+   * - each frame starts with one 8-byte reduction (whether any rank has GI points,
+   *   whether any needs a rebuild), so ranks without points of their own take part
+   *   in every collective step. The renderer must call this pass on every rank
+   *   (IceT: render empty images, vtkPVRenderView::RENDER_EMPTY_IMAGES).
+   * The geometry-aware filter and the interleave merge run on each rank's own
+   * image (see the README's distributed section). nullptr (default): one process.
+   */
+  void SetController(vtkMultiProcessController* controller);
+  vtkMultiProcessController* GetController() const;
+  //@}
+
   /// Whether the last frame ran the GI stages (false: delegate only).
   bool GetLastFrameRanGI() const { return this->LastFrameRanGI; }
 
@@ -855,8 +882,12 @@ protected:
   void UpdateSceneAnalysis();
   /// `views` followed by the added spots' and point lights' views.
   std::vector<vtkPointGILightRecord> WithAddedLights(std::vector<vtkPointGILightRecord> views) const;
-  /// The "CRS" string of the first GI input that has one (empty when none).
+  /// The "CRS" string of the first GI input that has one (empty when none); distributed:
+  /// the whole cloud's (GatherDataCRS at the last build).
   std::string FindDataCRS() const;
+  std::string FindLocalDataCRS() const;
+  /// Distributed: the CRS of the lowest rank whose inputs have one (collective).
+  std::string GatherDataCRS() const;
   void ComputeView(vtkRenderer* ren);
   /// Run the GI stages of one frame (bounce loop included).
   void RenderStages(const vtkRenderState* s);

@@ -7,6 +7,8 @@
 #include "vtkIdList.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -31,6 +33,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 
 vtkStandardNewMacro(vtkPointGIPointBuffer);
 
@@ -46,12 +49,31 @@ struct vtkPointGIPointBuffer::Internals
   bool ClipChanged = false;     // Clip is newer than its GPU copy
   std::vector<double> Signature;
   bool CPUChanged = false;
+  vtkSmartPointer<vtkMultiProcessController> Controller; // SetController
+  bool Distributed() const
+  {
+    return this->Controller && this->Controller->GetNumberOfProcesses() > 1;
+  }
   GLuint Buffers[5] = { 0, 0, 0, 0, 0 }; // bindings 0-3, then the clip planes (binding 7)
   vtkOpenGLRenderWindow* Context = nullptr;
 };
 
 namespace
 {
+
+// The scale of a model matrix: the cube root of its 3x3 determinant.
+double MatrixScale(vtkMatrix4x4* m)
+{
+  double a[3][3];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      a[r][c] = m->GetElement(r, c);
+    }
+  }
+  return std::cbrt(std::fabs(vtkMath::Determinant3x3(a)));
+}
 
 // A point locator over the finite points of a point set (nullptr if none):
 // the neighbour searches of the spacing and area estimates.
@@ -543,11 +565,13 @@ vtkIdType vtkPointGIPointBuffer::GetNumberOfPoints() const
 }
 
 //------------------------------------------------------------------------------
-bool vtkPointGIPointBuffer::Update(const std::vector<Input>& inputs)
+namespace
+{
+std::vector<double> InputSignature(const std::vector<vtkPointGIPointBuffer::Input>& inputs)
 {
   std::vector<double> sig;
   sig.reserve(inputs.size() * 32);
-  for (const Input& in : inputs)
+  for (const vtkPointGIPointBuffer::Input& in : inputs)
   {
     sig.push_back(static_cast<double>(reinterpret_cast<uintptr_t>(in.Data)));
     sig.push_back(in.Data ? static_cast<double>(in.Data->GetMTime()) : 0.0);
@@ -569,13 +593,56 @@ bool vtkPointGIPointBuffer::Update(const std::vector<Input>& inputs)
     sig.push_back(in.ColorMode);
     sig.push_back(in.AutomaticColorArray ? 1.0 : 0.0);
   }
-  if (sig == this->Impl->Signature && this->NumberOfBuilds > 0)
+  return sig;
+}
+}
+
+bool vtkPointGIPointBuffer::NeedsBuild(const std::vector<Input>& inputs) const
+{
+  return this->NumberOfBuilds == 0 || InputSignature(inputs) != this->Impl->Signature;
+}
+
+bool vtkPointGIPointBuffer::Update(const std::vector<Input>& inputs)
+{
+  return this->Update(inputs, false);
+}
+
+bool vtkPointGIPointBuffer::Update(const std::vector<Input>& inputs, bool force)
+{
+  std::vector<double> sig = InputSignature(inputs);
+  if (!force && sig == this->Impl->Signature && this->NumberOfBuilds > 0)
   {
     return false;
   }
   this->Impl->Signature = sig;
   this->Build(inputs);
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPointBuffer::SetController(vtkMultiProcessController* controller)
+{
+  if (this->Impl->Controller != controller)
+  {
+    this->Impl->Controller = controller;
+    this->Impl->Signature.clear(); // the next Update rebuilds
+    this->Modified();
+  }
+}
+
+vtkMultiProcessController* vtkPointGIPointBuffer::GetController() const
+{
+  return this->Impl->Controller;
+}
+
+bool vtkPointGIPointBuffer::IsDistributed() const
+{
+  return this->Impl->Distributed();
+}
+
+vtkIdType vtkPointGIPointBuffer::GetLocalCount() const
+{
+  return this->LocalCount < 0 ? this->GetNumberOfPoints() : this->LocalCount;
 }
 
 //------------------------------------------------------------------------------
@@ -781,6 +848,47 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
       ++total;
     }
   }
+  // Distributed: the whole cloud's bounds and size (every rank takes part, with or
+  // without points of its own).
+  const bool distributed = im.Distributed();
+  vtkMultiProcessController* ctrl = im.Controller;
+  double collectiveSeconds = 0.0;
+  auto collective = [&](const std::function<void()>& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    collectiveSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  this->LocalFirst = 0;
+  this->LocalCount = -1;
+  this->LastGatherBytes = 0.0;
+  this->LastGatherSeconds = 0.0;
+  vtkIdType localTotal = total;
+  if (distributed)
+  {
+    double lo[3] = { bounds[0], bounds[2], bounds[4] };
+    double hi[3] = { bounds[1], bounds[3], bounds[5] };
+    double glo[3], ghi[3];
+    collective([&] {
+      ctrl->AllReduce(lo, glo, 3, vtkCommunicator::MIN_OP);
+      ctrl->AllReduce(hi, ghi, 3, vtkCommunicator::MAX_OP);
+    });
+    double counts[2] = { static_cast<double>(total), 0.0 }, gcounts[2];
+    for (const Input& in : inputs)
+    {
+      counts[1] += in.Data ? static_cast<double>(in.Data->GetNumberOfPoints()) : 0.0;
+    }
+    collective([&] { ctrl->AllReduce(counts, gcounts, 2, vtkCommunicator::SUM_OP); });
+    total = static_cast<vtkIdType>(gcounts[0]);
+    for (int c = 0; c < 3; ++c)
+    {
+      bounds[2 * c] = glo[c];
+      bounds[2 * c + 1] = ghi[c];
+    }
+    if (total == 0)
+    {
+      this->NumberOfDroppedPoints = static_cast<vtkIdType>(gcounts[1]);
+    }
+  }
   if (total == 0)
   {
     std::fill(this->Bounds, this->Bounds + 6, 0.0);
@@ -789,7 +897,11 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     std::fill(this->Origin, this->Origin + 3, 0.0);
     for (const Input& in : inputs)
     {
-      this->NumberOfDroppedPoints += in.Data ? in.Data->GetNumberOfPoints() : 0;
+      this->NumberOfDroppedPoints += (in.Data && !distributed) ? in.Data->GetNumberOfPoints() : 0;
+    }
+    if (distributed)
+    {
+      this->LocalCount = 0;
     }
     return;
   }
@@ -802,10 +914,60 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
 
-  im.Positions.reserve(4 * total);
-  im.Normals.reserve(4 * total);
-  im.Materials.reserve(4 * total);
-  im.Areas.reserve(total);
+  im.Positions.reserve(4 * localTotal);
+  im.Normals.reserve(4 * localTotal);
+  im.Materials.reserve(4 * localTotal);
+  im.Areas.reserve(localTotal);
+
+  // Each input's splat spacing and area per point (where it has no radius array).
+  // Distributed: the mean of the pieces' estimates, weighted by their points, so that
+  // every rank gets the whole cloud's radii (a piece's own estimate differs a little).
+  const size_t ninputs = inputs.size();
+  std::vector<double> spacings(ninputs, 0.0), areas(ninputs, 0.0);
+  std::vector<double> weights(ninputs, 0.0);
+  for (size_t k = 0; k < ninputs; ++k)
+  {
+    const Input& in = inputs[k];
+    if (!in.Data)
+    {
+      continue;
+    }
+    vtkDataArray* radius =
+      in.RadiusArray.empty() ? nullptr : in.Data->GetPointData()->GetArray(in.RadiusArray.c_str());
+    if (radius && radius->GetNumberOfComponents() == 1)
+    {
+      continue;
+    }
+    const double scale = in.Matrix ? MatrixScale(in.Matrix) : 1.0;
+    const double sp = EstimateMeanSpacing(in.Data) * scale;
+    if (sp > 0.0)
+    {
+      spacings[k] = sp;
+      areas[k] = EstimateAreaPerPoint(in.Data, sp / scale) * scale * scale;
+      weights[k] = static_cast<double>(in.Data->GetNumberOfPoints());
+    }
+  }
+  if (distributed)
+  {
+    int nk = static_cast<int>(ninputs), gk = 0;
+    collective([&] { ctrl->AllReduce(&nk, &gk, 1, vtkCommunicator::MAX_OP); });
+    std::vector<double> sums(3 * static_cast<size_t>(gk), 0.0), gsums(sums.size(), 0.0);
+    for (size_t k = 0; k < ninputs; ++k)
+    {
+      sums[3 * k] = weights[k] * spacings[k];
+      sums[3 * k + 1] = weights[k] * areas[k];
+      sums[3 * k + 2] = weights[k];
+    }
+    collective([&] { ctrl->AllReduce(sums.data(), gsums.data(), static_cast<vtkIdType>(sums.size()), vtkCommunicator::SUM_OP); });
+    for (size_t k = 0; k < ninputs; ++k)
+    {
+      if (gsums[3 * k + 2] > 0.0)
+      {
+        spacings[k] = gsums[3 * k] / gsums[3 * k + 2];
+        areas[k] = gsums[3 * k + 1] / gsums[3 * k + 2];
+      }
+    }
+  }
 
   // Pass 2: the arrays.
   for (const Input& in : inputs)
@@ -870,9 +1032,10 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
       vtkMath::Transpose3x3(inv, nm);
     }
     double spacing = 0.0;
+    const size_t inputIndex = static_cast<size_t>(&in - inputs.data());
     if (!radius)
     {
-      spacing = EstimateMeanSpacing(data) * scale;
+      spacing = spacings[inputIndex];
       if (spacing <= 0.0)
       {
         // one point, or all points coincide: a splat 1/1000 of the bounds' size
@@ -883,8 +1046,8 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     // Surface area per point (for the VPL redistribution): estimated from the
     // point density when the radius is ours, else from the given radius
     // (assumed to be 1.3 x the local spacing, as ours is).
-    const double areaPerPoint =
-      radius ? 0.0 : EstimateAreaPerPoint(data, spacing / scale) * scale * scale;
+    const double areaPerPoint = radius ? 0.0
+      : (areas[inputIndex] > 0.0 ? areas[inputIndex] : EstimateAreaPerPoint(data, spacing / scale) * scale * scale);
     const double defaultRadius = 1.3 * spacing * in.SplatScale;
     const float ks = static_cast<float>(Clamp01(in.Specular));
     const float shininess = static_cast<float>(std::max(0.0, std::min(in.SpecularPower, 1.0e4)));
@@ -973,6 +1136,55 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
           ? static_cast<float>(std::isfinite(ni) ? std::max(0.0, std::min(ni, 1.0e4)) : 0.0)
           : shininess);
     }
+  }
+  if (distributed)
+  {
+    // Every rank's points, in rank order: the whole cloud on every rank.
+    double maxima[2] = { this->MaximumRadius, this->MaximumSpecular }, gmaxima[2];
+    double sums[2] = { static_cast<double>(this->NumberOfDroppedPoints),
+      static_cast<double>(this->NumberOfPointsWithoutNormals) }, gsums[2];
+    const int ranks = ctrl->GetNumberOfProcesses();
+    const int me = ctrl->GetLocalProcessId();
+    double local = static_cast<double>(im.Areas.size());
+    std::vector<double> counts(static_cast<size_t>(ranks), 0.0);
+    collective([&] {
+      ctrl->AllReduce(maxima, gmaxima, 2, vtkCommunicator::MAX_OP);
+      ctrl->AllReduce(sums, gsums, 2, vtkCommunicator::SUM_OP);
+      ctrl->AllGather(&local, counts.data(), 1);
+    });
+    this->MaximumRadius = gmaxima[0];
+    this->MaximumSpecular = gmaxima[1];
+    this->NumberOfDroppedPoints = static_cast<vtkIdType>(gsums[0]);
+    this->NumberOfPointsWithoutNormals = static_cast<vtkIdType>(gsums[1]);
+    std::vector<vtkIdType> lengths(static_cast<size_t>(ranks)), offsets(static_cast<size_t>(ranks));
+    vtkIdType all = 0;
+    for (int q = 0; q < ranks; ++q)
+    {
+      offsets[static_cast<size_t>(q)] = all;
+      lengths[static_cast<size_t>(q)] = static_cast<vtkIdType>(counts[static_cast<size_t>(q)]);
+      all += lengths[static_cast<size_t>(q)];
+    }
+    this->LocalFirst = offsets[static_cast<size_t>(me)];
+    this->LocalCount = lengths[static_cast<size_t>(me)];
+    auto gather = [&](std::vector<float>& v, int width) {
+      std::vector<vtkIdType> l(lengths), o(offsets);
+      for (int q = 0; q < ranks; ++q)
+      {
+        l[static_cast<size_t>(q)] *= width;
+        o[static_cast<size_t>(q)] *= width;
+      }
+      std::vector<float> whole(static_cast<size_t>(all) * static_cast<size_t>(width));
+      collective([&] {
+        ctrl->AllGatherV(v.data(), whole.data(), static_cast<vtkIdType>(v.size()), l.data(), o.data());
+      });
+      this->LastGatherBytes += static_cast<double>(whole.size() - v.size()) * sizeof(float);
+      v.swap(whole);
+    };
+    gather(im.Positions, 4);
+    gather(im.Normals, 4);
+    gather(im.Materials, 4);
+    gather(im.Areas, 1);
+    this->LastGatherSeconds = collectiveSeconds;
   }
   if (hadClip && im.Positions == oldPositions && im.Normals.size() == oldNormals.size())
   {

@@ -105,6 +105,7 @@
 #include <vector> // for std::vector
 
 class vtkMatrix4x4;
+class vtkMultiProcessController;
 class vtkOpenGLRenderWindow;
 class vtkPointSet;
 class vtkScalarsToColors;
@@ -162,6 +163,40 @@ public:
    * when the buffer changed (and must be uploaded again).
    */
   bool Update(const std::vector<Input>& inputs);
+
+  /**
+   * Whether Update(inputs) would rebuild (the inputs differ from the last build's).
+   * Distributed (SetController with several processes), every rank calls
+   * Update(inputs, true) when any rank needs a rebuild.
+   */
+  bool NeedsBuild(const std::vector<Input>& inputs) const;
+  bool Update(const std::vector<Input>& inputs, bool force);
+
+  //@{
+  /**
+   * Distributed rendering (MPI ranks, ParaView's pvserver / pvbatch under IceT).
+   * With a controller of several processes a build is collective: every rank
+   * converts its own points (its piece) as above, with the origin, the bounds,
+   * the splat spacing and the area per point of the whole cloud (the piece
+   * estimates averaged, weighted by their points), and the ranks then gather
+   * everyone's points (AllGatherV, rank order), so that every rank holds the
+   * whole cloud and the light side (light views, VPLs, ISMs, the sky) sees every
+   * point, with identical matrices and seeds on every rank. Its own points are
+   * [GetLocalFirst(), GetLocalFirst() + GetLocalCount()): the camera G-buffer
+   * draws only those, and IceT composites the ranks' images by depth.
+   * Without a controller, or with one process: the local cloud, first 0, count
+   * all points. nullptr by default.
+   */
+  void SetController(vtkMultiProcessController* controller);
+  vtkMultiProcessController* GetController() const;
+  bool IsDistributed() const;
+  vtkIdType GetLocalFirst() const { return this->LocalFirst; }
+  vtkIdType GetLocalCount() const;
+  /// Bytes this rank received in the last build's gather (0 single-process).
+  double GetLastGatherBytes() const { return this->LastGatherBytes; }
+  /// Wall-clock seconds of the last build's collective steps (reductions and gather).
+  double GetLastGatherSeconds() const { return this->LastGatherSeconds; }
+  //@}
 
   /// Upload to the GPU if the CPU copy is newer than the GPU copy.
   void Upload(vtkOpenGLRenderWindow* win);
@@ -311,6 +346,10 @@ protected:
   vtkIdType NumberOfClippedPoints = 0;
   double LastClipPlaneSeconds = 0.0;
   int NumberOfBuilds = 0;
+  vtkIdType LocalFirst = 0;
+  vtkIdType LocalCount = -1; ///< -1: every point (single-process)
+  double LastGatherBytes = 0.0;
+  double LastGatherSeconds = 0.0;
 
   struct Internals;
   std::unique_ptr<Internals> Impl;

@@ -31,6 +31,7 @@ uniform int uOrtho;          // 1 for a parallel projection
 uniform int uSkyTarget;      // 1: pass each point's sky irradiance on (vSky)
 uniform float uRadiusScale;  // radius scale: sqrt(uStride), so a subset covers the same area
 uniform int uStride;         // every uStride-th point (1: all; the light G-buffer's light-side subset)
+uniform int uFirst;          // the first point drawn (distributed: this rank's own points for the camera)
 uniform float uTargetHeight; // target height in pixels (0: no minimum splat size)
 uniform int uTwoSided;       // 1: flip back-facing splats, 0: cull them
 uniform vec2 uViewportSize;  // target size in pixels
@@ -122,7 +123,7 @@ void pgiCullSplat(vec3 n)
 void main()
 {
 #ifdef PGI_POINT_SPRITES
-  int id = gl_VertexID * uStride;
+  int id = uFirst + gl_VertexID * uStride;
   vec2 corner = vec2(0.0);
 #elif defined(PGI_LARGE_SPLATS)
   if (gl_VertexID / 6 >= pgiLargeList.length())
@@ -133,7 +134,7 @@ void main()
   int id = int(pgiLargeList[gl_VertexID / 6]);
   vec2 corner = pgiCorners[gl_VertexID - 6 * (gl_VertexID / 6)];
 #else
-  int id = (gl_VertexID / 6) * uStride;
+  int id = uFirst + (gl_VertexID / 6) * uStride;
   vec2 corner = pgiCorners[gl_VertexID - 6 * (gl_VertexID / 6)];
 #endif
   vec4 pr = pgiPosRadius[id];

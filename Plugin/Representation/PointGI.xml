@@ -601,6 +601,21 @@
           camera-gbuffer stage runs, light-gbuffer stage runs, GI points drawn, TwoSided.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="GIDistributed"
+                            command="GetGIDistributed"
+                            information_only="1"
+                            number_of_elements="6"
+                            default_values="1 0 0 0 0 0"
+                            panel_visibility="never">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>
+          Diagnostics (tests, benchmarks): distributed rendering as the GI pass on the
+          first server rank sees it: render ranks sharing the light side (1: one process),
+          this rank's own points (the camera G-buffer's), points in the whole cloud (every
+          rank holds them for the light side), bytes this rank received in the last
+          gather, seconds of the last build's collective steps, and the number of builds.
+        </Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="GILastLight"
                             command="GetGILastLight"
                             information_only="1"
@@ -1018,6 +1033,7 @@
             <Property name="GIPreset"/>
             <Property name="GIAppliedSettings"/>
             <Property name="GIPassState"/>
+            <Property name="GIDistributed"/>
             <Property name="GILastLight"/>
             <Property name="GIBounces"/>
             <Property name="GIBounceThreshold"/>
@@ -1117,6 +1133,7 @@
             <Property name="GIPreset"/>
             <Property name="GIAppliedSettings"/>
             <Property name="GIPassState"/>
+            <Property name="GIDistributed"/>
             <Property name="GILastLight"/>
             <Property name="GIBounces"/>
             <Property name="GIBounceThreshold"/>
@@ -1216,6 +1233,7 @@
             <Property name="GIPreset"/>
             <Property name="GIAppliedSettings"/>
             <Property name="GIPassState"/>
+            <Property name="GIDistributed"/>
             <Property name="GILastLight"/>
             <Property name="GIBounces"/>
             <Property name="GIBounceThreshold"/>

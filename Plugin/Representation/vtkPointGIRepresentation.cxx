@@ -1,4 +1,8 @@
 #include "vtkPointGIRepresentation.h"
+#include "vtkPointGIPointBuffer.h"
+
+#include "vtkIceTCompositePass.h"
+#include "vtkMultiProcessController.h"
 #include "vtkPointGISettings.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -170,6 +174,7 @@ struct vtkPointGIRepresentationRegistry
     vtkCameraPass* cam = FindCameraPass(ren, toneAbove);
     bool ok = false;
     std::string why;
+    vtkMultiProcessController* controller = nullptr;
     if (!cam)
     {
       why = "the renderer's pass chain has no vtkCameraPass reachable through image-processing "
@@ -185,6 +190,30 @@ struct vtkPointGIRepresentationRegistry
       cam->SetDelegatePass(e.Pass);
       ok = true;
     }
+    else if (auto icet = vtkIceTCompositePass::SafeDownCast(cam->GetDelegatePass()))
+    {
+      // Several render ranks (pvserver / pvbatch under MPI): IceT draws each rank's
+      // image with its render pass, then composites them by depth. The GI pass takes
+      // the default pass's place there and shares IceT's controller: the light side is
+      // built from the whole cloud on every rank (vtkPointGIPass::SetController).
+      vtkRenderPass* inner = icet->GetRenderPass();
+      if (inner == e.Pass)
+      {
+        ok = true;
+      }
+      else if (inner && inner->IsA("vtkPVDefaultPass"))
+      {
+        e.Pass->SetDelegatePass(inner);
+        icet->SetRenderPass(e.Pass);
+        ok = true;
+      }
+      else
+      {
+        why = std::string("the IceT compositor's render pass is ") +
+          (inner ? inner->GetClassName() : "nothing") + " (for example a value pass is on)";
+      }
+      controller = icet->GetController();
+    }
     else
     {
       why = std::string("the view's camera pass delegates to ") +
@@ -192,6 +221,7 @@ struct vtkPointGIRepresentationRegistry
         " (for example a value pass is on)";
     }
     e.Installed = ok;
+    e.Pass->SetController(ok ? controller : nullptr);
     if (!ok && !e.Warned)
     {
       vtkGenericWarningMacro("Point Cloud GI: global illumination is off in this view because "
@@ -248,6 +278,13 @@ struct vtkPointGIRepresentationRegistry
       if (cam && cam->GetDelegatePass() == e.Pass)
       {
         cam->SetDelegatePass(e.Pass->GetDelegatePass());
+      }
+      else if (auto icet = cam ? vtkIceTCompositePass::SafeDownCast(cam->GetDelegatePass()) : nullptr)
+      {
+        if (icet->GetRenderPass() == e.Pass)
+        {
+          icet->SetRenderPass(e.Pass->GetDelegatePass());
+        }
       }
       if (vtkRenderWindow* win = ren->GetRenderWindow())
       {
@@ -546,6 +583,13 @@ int vtkPointGIRepresentation::ProcessViewRequest(
   {
     return 0;
   }
+  if (request_type == vtkPVView::REQUEST_UPDATE())
+  {
+    // Distributed, every rank takes part in the GI pass's collective steps (the
+    // whole cloud's gather, the exposure histogram): IceT must call the render pass
+    // on ranks whose own points are out of view (as vtkSurfaceLICRepresentation).
+    outInfo->Set(vtkPVRenderView::RENDER_EMPTY_IMAGES(), 1);
+  }
   if (request_type == vtkPVView::REQUEST_RENDER())
   {
     // The pass chain may have been rebuilt (FXAA / tone mapping toggled).
@@ -644,6 +688,25 @@ int* vtkPointGIRepresentation::GetGIPassState()
     p ? static_cast<int>(p->GetNumberOfGIPoints()) : 0, p && p->GetTwoSided() ? 1 : 0 };
   std::copy(v, v + 8, this->GIPassState);
   return this->GIPassState;
+}
+
+//----------------------------------------------------------------------------
+double* vtkPointGIRepresentation::GetGIDistributed()
+{
+  std::fill(this->GIDistributed, this->GIDistributed + 6, 0.0);
+  this->GIDistributed[0] = 1.0;
+  if (vtkPointGIPass* p = this->GetGIPass())
+  {
+    vtkPointGIPointBuffer* b = p->GetPointBuffer();
+    vtkMultiProcessController* c = p->GetController();
+    this->GIDistributed[0] = c ? c->GetNumberOfProcesses() : 1;
+    this->GIDistributed[1] = static_cast<double>(b->GetLocalCount());
+    this->GIDistributed[2] = static_cast<double>(b->GetNumberOfPoints());
+    this->GIDistributed[3] = b->GetLastGatherBytes();
+    this->GIDistributed[4] = b->GetLastGatherSeconds();
+    this->GIDistributed[5] = b->GetNumberOfBuilds();
+  }
+  return this->GIDistributed;
 }
 
 //----------------------------------------------------------------------------

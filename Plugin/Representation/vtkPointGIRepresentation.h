@@ -406,6 +406,14 @@ public:
   int* GetGIPassState() VTK_SIZEHINT(8);
 
   /**
+   * Distributed rendering as this rank's GI pass sees it (information-only property
+   * GIDistributed): ranks sharing the light side (1: one process), this rank's own
+   * points, points in the whole cloud, bytes received in the last gather, seconds of
+   * the last build's collective steps, point-buffer builds so far.
+   */
+  double* GetGIDistributed() VTK_SIZEHINT(6);
+
+  /**
    * The spot light the view's GI pass used in its last frame, after the light
    * mode (information-only property GILastLight): position (3), focal point
    * (3), cutoff and beam angles (degrees), intensity (W/sr). All 0 without a
@@ -515,6 +523,7 @@ protected:
   int GIPassState[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
   double GILastLight[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
   double GILastFrame[6] = { 0, 0, 0, 0, 0, 0 };
+  double GIDistributed[6] = { 1, 0, 0, 0, 0, 0 };
   std::string GILastUpSource;
   std::string GILastAutomaticLight;
 
