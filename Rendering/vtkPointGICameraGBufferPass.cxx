@@ -14,7 +14,6 @@ void vtkPointGICameraGBufferPass::Render(const vtkRenderState*)
   // With the sky on, target 3 carries each point's sky irradiance (vtkPointGISkyPass).
   r->EnsureGBuffer(r->CameraGBuffer, r->ViewportSize[0], r->ViewportSize[1], false, r->GetFrame().Sky);
   // Distributed: this rank's own points (IceT composites the ranks' images).
-  r->RasterizeGBuffer(r->CameraGBuffer, r->Camera, 0, r->GetFrame().TwoSided, nullptr, true, 1,
-    r->Points ? r->Points->GetLocalFirst() : 0, r->Points ? r->Points->GetLocalCount() : -1);
+  r->RasterizeGBuffer(r->CameraGBuffer, r->Camera, 0, r->GetFrame().TwoSided, nullptr, true, 1, true);
   r->EndStage(this->GetStageName());
 }

@@ -39,7 +39,9 @@
   X(UP_DEFAULT, "up-default", "the up direction ignores the data's normals and shape (+y, a viewer's default)") \
   X(AUTO_EXPOSURE, "auto-exposure", "the automatic exposure is always 1")                      \
   X(COLOR_MAP, "color-map", "the colour mapping is ignored (grey points)")                     \
-  X(SUN_HARD, "sun-hard", "the sun's angular diameter is ignored (hard shadows)")
+  X(SUN_HARD, "sun-hard", "the sun's angular diameter is ignored (hard shadows)")             \
+  X(LOCAL_LIGHT_SIDE, "local-light-side", "distributed: each rank builds its light side from its own points alone") \
+  X(POINT_ORDER, "point-order", "the points keep their pieces' order (no canonical order): the VPLs depend on the distribution")
 
 /// True when POINTGI_FAULT names this fault (read once per process).
 inline bool vtkPointGIFaultActive(const char* name)

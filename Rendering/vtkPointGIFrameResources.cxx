@@ -576,16 +576,16 @@ void vtkPointGIFrameResources::EnsureIdTarget(GBuffer& g)
 
 //------------------------------------------------------------------------------
 void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, int depthMode,
-  bool twoSided, const Light* importanceOf, bool spritesWanted, int stride, vtkIdType first,
-  vtkIdType count)
+  bool twoSided, const Light* importanceOf, bool spritesWanted, int stride, bool ownPoints)
 {
   stride = std::max(1, stride);
   GLfloat sizeRange[2] = { 1.0f, 1.0f };
   glGetFloatv(GL_POINT_SIZE_RANGE, sizeRange);
   const float maxPointSize = std::min(sizeRange[1], static_cast<float>(SpriteLimit()));
-  const vtkIdType all = this->Points ? this->Points->GetNumberOfPoints() : 0;
-  first = std::max<vtkIdType>(0, std::min(first, all));
-  const vtkIdType n = count < 0 ? all - first : std::min(count, all - first);
+  const bool ownList = ownPoints && this->Points && this->Points->HasOwnPointList();
+  const vtkIdType n = !this->Points ? 0
+    : (ownPoints && this->Points->GetLocalCount() >= 0 ? this->Points->GetLocalCount()
+                                                        : this->Points->GetNumberOfPoints());
   const bool useSprites = spritesWanted && this->Frame.PointSprites && maxPointSize >= 2.0f && n > 0;
   // Visibility buffer: the sprite and large-splat passes write point ids, a resolve the targets.
   // The light G-buffer uses sprites only through it (its direct sprites were slower than quads),
@@ -674,7 +674,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     SetViewUniforms(program, view);
     program->SetUniformf("uRadiusScale", static_cast<float>(std::sqrt(static_cast<double>(stride))));
     program->SetUniformi("uStride", stride);
-    program->SetUniformi("uFirst", static_cast<int>(first));
+    program->SetUniformi("uOwnList", ownList ? 1 : 0);
     program->SetUniformf("uTargetHeight", static_cast<float>(g.Size[1]));
     float viewport[2] = { static_cast<float>(g.Size[0]), static_cast<float>(g.Size[1]) };
     program->SetUniform2f("uViewportSize", viewport);

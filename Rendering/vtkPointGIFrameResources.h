@@ -375,7 +375,7 @@ public:
   static void SetViewUniforms(vtkShaderProgram* program, const View& view);
 
   /// Draw all points as splats (6 vertices each) with the bound program; `count` >= 0:
-  /// that many (the points from the program's uFirst on).
+  /// that many (the first of the program's point list, uOwnList).
   void DrawSplats(int stride = 1, vtkIdType count = -1);
 
   /// Number of G-buffer rasterizations that used point sprites (for tests).
@@ -447,13 +447,13 @@ public:
    * the light-side subset, Settings::LightSideStride); the camera G-buffer
    * always draws every point.
    *
-   * `first` and `count` (count < 0: to the end) restrict it to a range of points:
-   * distributed, the camera G-buffer draws this rank's own points
-   * (vtkPointGIPointBuffer::GetLocalFirst) and the light views every point.
+   * `ownPoints`: distributed, only this rank's own points (through the point
+   * buffer's own-point list, vtkPointGIPointBuffer::HasOwnPointList): the camera
+   * G-buffer; the light views draw every point.
    */
   void RasterizeGBuffer(GBuffer& g, const View& view, int depthMode, bool twoSided,
     const Light* importanceOf = nullptr, bool sprites = false, int stride = 1,
-    vtkIdType first = 0, vtkIdType count = -1);
+    bool ownPoints = false);
 
   /// The ISM atlas the indirect stage reads (filled level 0, or the raw one).
   vtkTextureObject* GetShadingISM();

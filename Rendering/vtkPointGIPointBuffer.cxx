@@ -34,6 +34,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <tuple>
 
 vtkStandardNewMacro(vtkPointGIPointBuffer);
 
@@ -54,7 +55,8 @@ struct vtkPointGIPointBuffer::Internals
   {
     return this->Controller && this->Controller->GetNumberOfProcesses() > 1;
   }
-  GLuint Buffers[5] = { 0, 0, 0, 0, 0 }; // bindings 0-3, then the clip planes (binding 7)
+  GLuint Buffers[6] = { 0, 0, 0, 0, 0, 0 }; // bindings 0-3, the clip planes (binding 7), own points (10)
+  std::vector<uint32_t> Own; // distributed: the buffer indices of this rank's own points
   vtkOpenGLRenderWindow* Context = nullptr;
 };
 
@@ -1137,7 +1139,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
           : shininess);
     }
   }
-  if (distributed)
+  if (distributed && !vtkPointGIFaultActive("local-light-side"))
   {
     // Every rank's points, in rank order: the whole cloud on every rank.
     double maxima[2] = { this->MaximumRadius, this->MaximumSpecular }, gmaxima[2];
@@ -1185,6 +1187,19 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     gather(im.Materials, 4);
     gather(im.Areas, 1);
     this->LastGatherSeconds = collectiveSeconds;
+  }
+  im.Own.clear();
+  if (this->LocalCount >= 0)
+  {
+    for (vtkIdType i = 0; i < this->LocalCount; ++i)
+    {
+      im.Own.push_back(static_cast<uint32_t>(this->LocalFirst + i));
+    }
+  }
+  if (ctrl && !vtkPointGIFaultActive("point-order"))
+  {
+    // With a controller (ParaView, distributed or not): one order whatever the pieces.
+    this->SortCanonical();
   }
   if (hadClip && im.Positions == oldPositions && im.Normals.size() == oldNormals.size())
   {
@@ -1393,7 +1408,7 @@ void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
   im.Context = win;
   if (im.Buffers[0] == 0)
   {
-    glGenBuffers(5, im.Buffers);
+    glGenBuffers(6, im.Buffers);
     im.CPUChanged = true;
     im.ClipChanged = true;
   }
@@ -1410,6 +1425,10 @@ void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
         a.empty() ? sizeof(zero) : static_cast<GLsizeiptr>(a.size() * sizeof(float)),
         a.empty() ? zero : a.data(), GL_STATIC_DRAW);
     }
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.Buffers[5]);
+    glBufferData(GL_SHADER_STORAGE_BUFFER,
+      im.Own.empty() ? sizeof(zero) : static_cast<GLsizeiptr>(im.Own.size() * sizeof(uint32_t)),
+      im.Own.empty() ? static_cast<const void*>(zero) : im.Own.data(), GL_STATIC_DRAW);
     im.CPUChanged = false;
   }
   if (im.ClipChanged)
@@ -1432,6 +1451,96 @@ void vtkPointGIPointBuffer::Bind()
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b, this->Impl->Buffers[b]);
   }
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, this->Impl->Buffers[4]);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 10, this->Impl->Buffers[5]);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGIPointBuffer::HasOwnPointList() const
+{
+  return this->LocalCount >= 0 && !this->Impl->Own.empty();
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPointBuffer::SortCanonical()
+{
+  Internals& im = *this->Impl;
+  const size_t n = im.Areas.size();
+  // Morton code of the position on a 2^21 grid over the bounds, ties broken by the
+  // entries themselves: the order depends on the set of points only.
+  double lo[3], ext[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    lo[c] = this->Bounds[2 * c] - this->Origin[c];
+    ext[c] = std::max(this->Bounds[2 * c + 1] - this->Bounds[2 * c], 1e-30);
+  }
+  auto spread = [](uint64_t v) {
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  };
+  std::vector<uint64_t> key(n);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      uint64_t m = 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        double t = (im.Positions[4 * i + c] - lo[c]) / ext[c];
+        t = std::min(std::max(t, 0.0), 1.0);
+        m |= spread(static_cast<uint64_t>(t * 2097151.0)) << c;
+      }
+      key[i] = m;
+    }
+  });
+  std::vector<uint32_t> order(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    order[i] = static_cast<uint32_t>(i);
+  }
+  auto entries = [&](uint32_t i) {
+    return std::make_tuple(im.Positions[4 * i], im.Positions[4 * i + 1], im.Positions[4 * i + 2],
+      im.Positions[4 * i + 3], im.Normals[4 * i], im.Normals[4 * i + 1], im.Normals[4 * i + 2],
+      im.Normals[4 * i + 3], im.Materials[4 * i], im.Materials[4 * i + 1], im.Materials[4 * i + 2],
+      im.Materials[4 * i + 3]);
+  };
+  vtkSMPTools::Sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    if (key[a] != key[b])
+    {
+      return key[a] < key[b];
+    }
+    return entries(a) < entries(b);
+  });
+  auto permute = [&](std::vector<float>& v, int width) {
+    std::vector<float> out(v.size());
+    for (size_t k = 0; k < n; ++k)
+    {
+      std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(order[k]) * width, width,
+        out.begin() + static_cast<std::ptrdiff_t>(k) * width);
+    }
+    v.swap(out);
+  };
+  permute(im.Positions, 4);
+  permute(im.Normals, 4);
+  permute(im.Materials, 4);
+  permute(im.Areas, 1);
+  if (!im.Own.empty())
+  {
+    // The own points' new indices, ascending (spatially coherent).
+    std::vector<uint32_t> where(n);
+    for (size_t k = 0; k < n; ++k)
+    {
+      where[order[k]] = static_cast<uint32_t>(k);
+    }
+    for (uint32_t& i : im.Own)
+    {
+      i = where[i];
+    }
+    std::sort(im.Own.begin(), im.Own.end());
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -1451,8 +1560,8 @@ void vtkPointGIPointBuffer::ReleaseGraphicsResources(vtkWindow* win)
     {
       glw->MakeCurrent();
     }
-    glDeleteBuffers(5, im.Buffers);
-    std::fill(im.Buffers, im.Buffers + 5, 0u);
+    glDeleteBuffers(6, im.Buffers);
+    std::fill(im.Buffers, im.Buffers + 6, 0u);
   }
   im.CPUChanged = true;
   im.ClipChanged = true;

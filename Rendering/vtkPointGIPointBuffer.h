@@ -184,14 +184,26 @@ public:
    * point, with identical matrices and seeds on every rank. Its own points are
    * [GetLocalFirst(), GetLocalFirst() + GetLocalCount()): the camera G-buffer
    * draws only those, and IceT composites the ranks' images by depth.
-   * Without a controller, or with one process: the local cloud, first 0, count
-   * all points. nullptr by default.
+   * With a controller (one process or several) the points are then put in one
+   * canonical order (Morton order of their positions over the bounds, ties by their
+   * entries), which depends on the set of points only: the VPL assignments and the
+   * light-side subsets, chosen by index, are then the same whether the cloud came
+   * in one piece or in many, in whatever order. Its own points are then listed
+   * (HasOwnPointList).
+   * Without a controller: the local cloud in its input order, first 0, count all
+   * points. nullptr by default.
    */
   void SetController(vtkMultiProcessController* controller);
   vtkMultiProcessController* GetController() const;
   bool IsDistributed() const;
   vtkIdType GetLocalFirst() const { return this->LocalFirst; }
   vtkIdType GetLocalCount() const;
+  /**
+   * Distributed: the buffer indices of this rank's own points are an SSBO (binding
+   * 10, bound by Bind()), which the camera G-buffer draws through (GetLocalCount()
+   * of them).
+   */
+  bool HasOwnPointList() const;
   /// Bytes this rank received in the last build's gather (0 single-process).
   double GetLastGatherBytes() const { return this->LastGatherBytes; }
   /// Wall-clock seconds of the last build's collective steps (reductions and gather).
@@ -332,6 +344,8 @@ protected:
   ~vtkPointGIPointBuffer() override;
 
   void Build(const std::vector<Input>& inputs);
+  /// Put the points in the canonical order (SetController), the own-point list along.
+  void SortCanonical();
   /// Sets the ClipFlagOffset of the normal buffer's w from the clip planes.
   void MarkClippedNormals();
 

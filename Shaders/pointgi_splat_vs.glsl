@@ -31,7 +31,7 @@ uniform int uOrtho;          // 1 for a parallel projection
 uniform int uSkyTarget;      // 1: pass each point's sky irradiance on (vSky)
 uniform float uRadiusScale;  // radius scale: sqrt(uStride), so a subset covers the same area
 uniform int uStride;         // every uStride-th point (1: all; the light G-buffer's light-side subset)
-uniform int uFirst;          // the first point drawn (distributed: this rank's own points for the camera)
+uniform int uOwnList;        // 1: the points are those of pgiOwn (distributed: this rank's own, for the camera)
 uniform float uTargetHeight; // target height in pixels (0: no minimum splat size)
 uniform int uTwoSided;       // 1: flip back-facing splats, 0: cull them
 uniform vec2 uViewportSize;  // target size in pixels
@@ -51,6 +51,7 @@ uniform float uDepthNear;   // PGI_REVERSED_DEPTH: the view's near distance (rev
 layout(std430, binding = 4) buffer PointGILargeSplatDraw { uint pgiLargeVertexCount; uint pgiLargeInstances; uint pgiLargeFirst; uint pgiLargeBase; };
 layout(std430, binding = 5) buffer PointGILargeSplats { uint pgiLargeList[]; };
 #endif
+layout(std430, binding = 10) readonly buffer PointGIOwnPoints { uint pgiOwn[]; };
 
 // Visibility buffer (PGI_VISIBILITY, camera and light G-buffers; see
 // vtkPointGIFrameResources::RasterizeGBuffer): every splat also writes its point
@@ -123,7 +124,7 @@ void pgiCullSplat(vec3 n)
 void main()
 {
 #ifdef PGI_POINT_SPRITES
-  int id = uFirst + gl_VertexID * uStride;
+  int id = uOwnList != 0 ? int(pgiOwn[gl_VertexID]) : gl_VertexID * uStride;
   vec2 corner = vec2(0.0);
 #elif defined(PGI_LARGE_SPLATS)
   if (gl_VertexID / 6 >= pgiLargeList.length())
@@ -134,7 +135,7 @@ void main()
   int id = int(pgiLargeList[gl_VertexID / 6]);
   vec2 corner = pgiCorners[gl_VertexID - 6 * (gl_VertexID / 6)];
 #else
-  int id = uFirst + (gl_VertexID / 6) * uStride;
+  int id = uOwnList != 0 ? int(pgiOwn[gl_VertexID / 6]) : (gl_VertexID / 6) * uStride;
   vec2 corner = pgiCorners[gl_VertexID - 6 * (gl_VertexID / 6)];
 #endif
   vec4 pr = pgiPosRadius[id];

@@ -601,6 +601,17 @@
           camera-gbuffer stage runs, light-gbuffer stage runs, GI points drawn, TwoSided.
         </Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="GIWriteHDR"
+                            command="WriteGIHDR"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="never">
+        <Documentation>
+          Diagnostics (tests): setting a path prefix writes the last GI frame's linear HDR
+          radiance and view depth on every render rank, as prefix.rankN.pfm and
+          prefix.rankN.depth.pfm (portable float maps, before compositing).
+        </Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty name="GIDistributed"
                             command="GetGIDistributed"
                             information_only="1"
@@ -1034,6 +1045,7 @@
             <Property name="GIAppliedSettings"/>
             <Property name="GIPassState"/>
             <Property name="GIDistributed"/>
+            <Property name="GIWriteHDR"/>
             <Property name="GILastLight"/>
             <Property name="GIBounces"/>
             <Property name="GIBounceThreshold"/>
@@ -1134,6 +1146,7 @@
             <Property name="GIAppliedSettings"/>
             <Property name="GIPassState"/>
             <Property name="GIDistributed"/>
+            <Property name="GIWriteHDR"/>
             <Property name="GILastLight"/>
             <Property name="GIBounces"/>
             <Property name="GIBounceThreshold"/>
@@ -1234,6 +1247,7 @@
             <Property name="GIAppliedSettings"/>
             <Property name="GIPassState"/>
             <Property name="GIDistributed"/>
+            <Property name="GIWriteHDR"/>
             <Property name="GILastLight"/>
             <Property name="GIBounces"/>
             <Property name="GIBounceThreshold"/>

@@ -41,6 +41,8 @@
 #include "vtkWeakPointer.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
 #include <cmath>
 #include <map>
 #include <vector>
@@ -221,7 +223,10 @@ struct vtkPointGIRepresentationRegistry
         " (for example a value pass is on)";
     }
     e.Installed = ok;
-    e.Pass->SetController(ok ? controller : nullptr);
+    // One process: the process's own controller (a dummy one in the client), so that
+    // the cloud is in the same canonical order as on N ranks (vtkPointGIPass::SetController).
+    e.Pass->SetController(
+      ok ? (controller ? controller : vtkMultiProcessController::GetGlobalController()) : nullptr);
     if (!ok && !e.Warned)
     {
       vtkGenericWarningMacro("Point Cloud GI: global illumination is off in this view because "
@@ -688,6 +693,62 @@ int* vtkPointGIRepresentation::GetGIPassState()
     p ? static_cast<int>(p->GetNumberOfGIPoints()) : 0, p && p->GetTwoSided() ? 1 : 0 };
   std::copy(v, v + 8, this->GIPassState);
   return this->GIPassState;
+}
+
+//----------------------------------------------------------------------------
+void vtkPointGIRepresentation::WriteGIHDR(const char* prefix)
+{
+  if (!prefix || !*prefix)
+  {
+    return;
+  }
+  vtkPointGIPass* p = this->GetGIPass();
+  vtkRenderer* ren = this->AttachedRenderer;
+  if (!p || !ren || !ren->GetRenderWindow())
+  {
+    vtkErrorMacro("WriteGIHDR: no GI frame to write (the representation is not shown with GI).");
+    return;
+  }
+  if (!p->GetLastFrameRanGI())
+  {
+    return; // e.g. the client of a remote-rendering session: the servers render
+  }
+  ren->GetRenderWindow()->MakeCurrent();
+  std::vector<float> rgb, position;
+  int w = 0, h = 0, pw = 0, ph = 0;
+  if (!p->ReadHDRImage(ren, rgb, w, h) || !p->ReadResource(ren, "camera-position", position, pw, ph) ||
+    pw != w || ph != h)
+  {
+    vtkErrorMacro("WriteGIHDR: the last frame has no GI image.");
+    return;
+  }
+  vtkMultiProcessController* c = p->GetController();
+  const int rank = c ? c->GetLocalProcessId() : 0;
+  // Portable float maps (bottom row first, little-endian): radiance (RGB) and the
+  // camera G-buffer's view depth (0: no GI point), so that a test can composite
+  // the ranks' HDR images by depth.
+  auto write = [&](const std::string& name, int channels, const std::vector<float>& v, int stride, int first) {
+    FILE* f = std::fopen(name.c_str(), "wb");
+    if (!f)
+    {
+      vtkErrorMacro("WriteGIHDR: cannot write " << name);
+      return;
+    }
+    std::fprintf(f, "%s\n%d %d\n-1.0\n", channels == 3 ? "PF" : "Pf", w, h);
+    std::vector<float> out(static_cast<size_t>(w) * h * channels);
+    for (size_t i = 0; i < static_cast<size_t>(w) * h; ++i)
+    {
+      for (int k = 0; k < channels; ++k)
+      {
+        out[i * channels + k] = v[i * stride + first + k];
+      }
+    }
+    std::fwrite(out.data(), sizeof(float), out.size(), f);
+    std::fclose(f);
+  };
+  const std::string base = std::string(prefix) + ".rank" + std::to_string(rank);
+  write(base + ".pfm", 3, rgb, 3, 0);
+  write(base + ".depth.pfm", 1, position, 4, 3);
 }
 
 //----------------------------------------------------------------------------

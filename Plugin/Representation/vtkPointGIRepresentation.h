@@ -414,6 +414,17 @@ public:
   double* GetGIDistributed() VTK_SIZEHINT(6);
 
   /**
+   * Write the last GI frame's linear HDR radiance and view depth as portable float
+   * maps, `prefix`.rank<r>.pfm (RGB) and `prefix`.rank<r>.depth.pfm (0: no GI
+   * point), r the render rank (0 in one process). Every server rank writes its own
+   * image (before compositing), so a test can composite them by depth and compare
+   * the result with one process's (property GIWriteHDR; an empty prefix does
+   * nothing, nor does a process whose last frame did not run GI, such as the
+   * client of a remote-rendering session).
+   */
+  void WriteGIHDR(const char* prefix);
+
+  /**
    * The spot light the view's GI pass used in its last frame, after the light
    * mode (information-only property GILastLight): position (3), focal point
    * (3), cutoff and beam angles (degrees), intensity (W/sr). All 0 without a

@@ -176,3 +176,20 @@ pointgi_mutation(NAME fault-exposure.RepresentationImage FAULT exposure SKIP "${
   REGEX "FAILED: TestPointGIRepresentationImage matches its baseline"
   COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_pv_test}" --plugin "$<TARGET_FILE:PointGI>"
     --baseline-dir "${_base}" --temp-dir "${_mut_tmp}/pv-exposure")
+
+# Distributed rendering: each rank's light side from its own piece alone, and the pieces'
+# point order kept (the VPL assignments then depend on the distribution).
+set(_mpi_skip "${_pv_skip}")
+find_program(POINTGI_MPIEXEC NAMES mpiexec mpirun)
+if (NOT _mpi_skip AND NOT POINTGI_MPIEXEC)
+  set(_mpi_skip "MPI is absent (no mpiexec)")
+endif ()
+set(_mpi_test "${PROJECT_SOURCE_DIR}/Testing/Python/TestPointGIDistributed.py")
+pointgi_mutation(NAME fault-local-light-side.Distributed FAULT local-light-side SKIP "${_mpi_skip}"
+  REGEX "FAILED: pvbatch on 2 ranks, .*(HDR relative RMSE|LDR mean absolute)"
+  COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_mpi_test}" --plugin "$<TARGET_FILE:PointGI>"
+    --ranks 2 --temp-dir "${_mut_tmp}/mpi-local")
+pointgi_mutation(NAME fault-point-order.Distributed FAULT point-order SKIP "${_mpi_skip}"
+  REGEX "FAILED: pvbatch on 2 ranks, .*(HDR relative RMSE|LDR mean absolute)"
+  COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_mpi_test}" --plugin "$<TARGET_FILE:PointGI>"
+    --ranks 2 --temp-dir "${_mut_tmp}/mpi-order")

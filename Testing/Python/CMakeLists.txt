@@ -102,3 +102,35 @@ pointgi_first_picture(colormap colormap "${_building}" --colour)
 pointgi_first_picture(multiblock multiblock "${_building}" --expect-up 0,0,1 --expect-light "sun and sky")
 pointgi_first_picture(cli_autzen autzen "${_autzen}" ${_cli} --colour --expect-up 0,0,1 --expect-light "sun and sky")
 pointgi_first_picture(cli_building building "${_building}" ${_cli} --expect-up 0,0,1 --expect-light "sun and sky")
+
+# Distributed rendering (TestPointGIDistributed.py): mpiexec with 2 and 3 pvbatch ranks, and
+# a pvserver on 2 ranks with a pvpython client (remote and local rendering), each against
+# one process. Skipped, with the reason, where MPI (mpiexec) is absent.
+find_program(POINTGI_MPIEXEC NAMES mpiexec mpirun DOC "mpiexec for PointGI's distributed tests")
+foreach (_mode IN ITEMS pvbatch pvserver)
+  set(_test "PointGI.MPI.${_mode}")
+  if (_pointgi_py_skip OR NOT POINTGI_MPIEXEC)
+    set(_why "${_pointgi_py_skip}")
+    if (NOT _why)
+      set(_why "MPI is absent (no mpiexec: install openmpi-bin); distributed rendering is not tested")
+    endif ()
+    add_test(NAME "${_test}" COMMAND "${CMAKE_COMMAND}" -E echo "SKIPPED: ${_why}")
+    set_tests_properties("${_test}" PROPERTIES LABELS "paraview;mpi" SKIP_REGULAR_EXPRESSION "SKIPPED:")
+    continue ()
+  endif ()
+  set(_ranks 2,3)
+  if (_mode STREQUAL "pvserver")
+    set(_ranks 2)
+  endif ()
+  add_test(NAME "${_test}"
+    COMMAND "${POINTGI_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPointGIDistributed.py"
+      --plugin "$<TARGET_FILE:PointGI>" --mode ${_mode} --ranks ${_ranks}
+      --temp-dir "${CMAKE_CURRENT_BINARY_DIR}/Temporary/MPI_${_mode}")
+  set_tests_properties("${_test}" PROPERTIES
+    LABELS "paraview;mpi"
+    TIMEOUT 600
+    RUN_SERIAL TRUE
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+    SKIP_REGULAR_EXPRESSION "SKIPPED:"
+    FAIL_REGULAR_EXPRESSION "FAILED:;GLXBadContext;Traceback")
+endforeach ()

@@ -1,0 +1,309 @@
+"""GI on several MPI ranks equals GI in one process (pvbatch and pvserver, IceT compositing).
+
+Driver (what ctest runs, under the suite's Xvfb):
+
+    pvpython TestPointGIDistributed.py --plugin <PointGI.so> --temp-dir <dir>
+        [--mode pvbatch|pvserver] [--ranks 2,3] [--bounces 0,1,3]
+
+--mode pvbatch (default): `mpiexec -np N pvbatch` renders the scene on N ranks, for each N
+and the single-process reference (N = 1). --mode pvserver: `mpiexec -np N pvserver` with a
+pvpython client that connects to it, once with remote rendering (the servers render, IceT
+composites, the client gets the image) and once with local rendering (the geometry is
+delivered to the client, which renders it alone); the reference is a builtin session.
+
+The scene: the Cornell room of 40,000 points (PointGIScene), spread over the ranks by
+RedistributeDataSet and turned into a polygonal point cloud by ExtractSurface, as a user
+does; seen from inside with its spot light, so that the box's shadow on the floor and the
+walls' colour bleeding cross the ranks' pieces (each rank holds a spatial block of the
+room). For 0, 1 and 3 bounces the test checks against the reference:
+  - the LDR screenshot: mean absolute difference under 1% (of 255, over all pixels);
+  - the HDR radiance (GIWriteHDR: each rank's linear radiance and view depth, composited
+    here by depth): relative RMSE under 3% over the covered pixels.
+It also checks that the points really are spread (every rank holds a part of them and
+none all of them: property GIDistributed) and that GI ran. A missing mpiexec skips the
+test and says so. The mutation test PointGI.Mutation.local-light-side plants a fault
+(each rank builds its light side from its own piece alone): the HDR check then fails.
+"""
+import argparse
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+LDR_LIMIT = 0.01
+HDR_LIMIT = 0.03
+SIZE = [200, 150]
+
+
+def log(msg):
+    print(msg)
+    sys.stdout.flush()
+
+
+def fail(msg):
+    log("FAILED: " + msg)
+    os._exit(1)
+
+
+def check(cond, msg):
+    if not cond:
+        fail(msg)
+    log("ok: " + msg)
+
+
+def read_pfm(path):
+    with open(path, "rb") as f:
+        kind = f.readline().strip()
+        w, h = (int(v) for v in f.readline().split())
+        scale = float(f.readline())
+        data = np.frombuffer(f.read(), dtype="<f4" if scale < 0 else ">f4")
+    c = 3 if kind == b"PF" else 1
+    return data.reshape(h, w, c)
+
+
+def composite_hdr(prefix, ranks):
+    """Z-composite the ranks' HDR images (GIWriteHDR files): nearest positive depth wins."""
+    best_depth = None
+    best_rgb = None
+    for r in range(ranks):
+        rgb = read_pfm("%s.rank%d.pfm" % (prefix, r))
+        depth = read_pfm("%s.rank%d.depth.pfm" % (prefix, r))[:, :, 0]
+        depth = np.where(depth > 0.0, depth, np.inf)
+        if best_depth is None:
+            best_depth, best_rgb = depth, rgb.copy()
+        else:
+            nearer = depth < best_depth
+            best_depth = np.where(nearer, depth, best_depth)
+            best_rgb[nearer] = rgb[nearer]
+    return best_rgb, np.isfinite(best_depth)
+
+
+def read_png(path):
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    img = r.GetOutput()
+    w, h, _ = img.GetDimensions()
+    return vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(float)
+
+
+# ---------------------------------------------------------------------------------------
+# Render mode: one session (pvbatch on N ranks, or a client of a pvserver, or builtin).
+def render(args):
+    import paraview.simple as pvs
+    if args.connect:
+        pvs.Connect("localhost", args.connect)
+        pvs.LoadPlugin(args.plugin, remote=True, ns=globals())
+    pvs.LoadPlugin(args.plugin, remote=False, ns=globals())
+    pvs._DisableFirstRenderCameraReset()
+    sys.path.insert(0, HERE)
+    import pointgi_pvtest as t
+    if args.connect:
+        settings = pvs.GetSettingsProxy("RenderViewSettings")
+        # 0: the servers render (remote rendering); huge: the client renders (local).
+        settings.RemoteRenderThreshold = 0.0 if args.remote else 1.0e9
+    src = globals()["PointGIScene"](Scene="Cornell", NumberOfPoints=40000, Seed=1)
+    red = pvs.RedistributeDataSet(Input=src)
+    surf = pvs.ExtractSurface(Input=red)
+    view = t.make_view(SIZE)
+    t.cornell_camera(view)
+    d = pvs.Show(surf, view)
+    t.cornell_gi(d)
+    for b in args.bounce_list:
+        d.GIBounces = b
+        pvs.Render(view)
+        png = "%s.b%d.png" % (args.out, b)
+        pvs.SaveScreenshot(png, view, ImageResolution=SIZE, TransparentBackground=0)
+        d.GIWriteHDR = "%s.b%d" % (args.out, b)
+        d.UpdateVTKObjects()
+        d.GIWriteHDR = ""
+        d.UpdateVTKObjects()
+        d.UpdatePropertyInformation()
+        state = list(d.GetProperty("GIPassState").GetData())
+        dist = list(d.GetProperty("GIDistributed").GetData())
+        log("RESULT bounces=%d ran_gi=%d ranks=%d local=%d whole=%d gather_bytes=%d"
+            % (b, state[1], dist[0], dist[1], dist[2], dist[3]))
+    pvs.Delete(d)
+    pvs.Delete(view)
+    if args.connect:
+        pvs.Disconnect()
+    log("RENDERED")
+
+
+# ---------------------------------------------------------------------------------------
+# Driver mode.
+def free_port():
+    s = socket.socket()
+    s.bind(("localhost", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def mpiexec_prefix(n):
+    return ["mpiexec", "--allow-run-as-root", "--oversubscribe", "-np", str(n)]
+
+
+def run(cmd, what, env=None, timeout=600):
+    log("running: " + " ".join(cmd))
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, timeout=timeout)
+    out = p.stdout.decode(errors="replace")
+    if p.returncode != 0 or "RENDERED" not in out:
+        log(out[-6000:])
+        fail("%s did not finish (exit code %d)" % (what, p.returncode))
+    results = {}
+    for line in out.splitlines():
+        if line.startswith("RESULT "):
+            fields = dict(kv.split("=") for kv in line.split()[1:])
+            results[int(fields["bounces"])] = {k: int(v) for k, v in fields.items()}
+    for line in out.splitlines():
+        if "Warning" in line or "ERROR" in line:
+            log("  [%s] %s" % (what, line.strip()))
+    return results
+
+
+def self_cmd(args, extra):
+    cmd = ["--plugin", args.plugin, "--render", "--bounces", args.bounces] + extra
+    return [os.path.join(HERE, os.path.basename(__file__))] + cmd
+
+
+def env_with_path():
+    # pvpython (the driver) is an MPI singleton: its Open MPI / PMIx variables would make
+    # the children's mpiexec think it runs inside a job.
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))}
+    env["PYTHONPATH"] = HERE + os.pathsep + env.get("PYTHONPATH", "")
+    return env
+
+
+def render_pvbatch(args, n, out):
+    cmd = ([] if n == 1 else mpiexec_prefix(n)) + [args.pvbatch] + self_cmd(args, ["--out", out])
+    return run(cmd, "pvbatch on %d rank(s)" % n, env_with_path())
+
+
+def render_pvserver(args, n, out, remote):
+    import select
+    port = free_port()
+    server = subprocess.Popen(mpiexec_prefix(n) + [args.pvserver, "--server-port=%d" % port],
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env_with_path())
+    try:
+        # pvserver prints "Accepting connection(s): host:port" once it listens.
+        deadline = time.time() + 120
+        seen = b""
+        while b"Accepting connection" not in seen:
+            if time.time() > deadline or server.poll() is not None:
+                print(seen.decode(errors="replace")[-3000:])
+                fail("pvserver on %d ranks did not start listening on port %d" % (n, port))
+            ready, _, _ = select.select([server.stdout], [], [], 1.0)
+            if ready:
+                seen += os.read(server.stdout.fileno(), 4096)
+        extra = ["--out", out, "--connect", str(port)] + (["--remote"] if remote else [])
+        return run([args.pvpython] + self_cmd(args, extra),
+                   "pvpython client of pvserver on %d ranks (%s rendering)"
+                   % (n, "remote" if remote else "local"), env_with_path())
+    finally:
+        server.kill()
+        server.wait()
+
+
+def compare(ref, test, bounces, what, hdr_ranks):
+    a = read_png("%s.b%d.png" % (ref, bounces))
+    b = read_png("%s.b%d.png" % (test, bounces))
+    mad = float(np.abs(a - b).mean() / 255.0)
+    check(a.mean() > 8.0, "%s, %d bounce(s): the reference is lit (mean %.1f)" % (what, bounces, a.mean()))
+    check(mad < LDR_LIMIT, "%s, %d bounce(s): LDR mean absolute difference %.4f < %.2f"
+          % (what, bounces, mad, LDR_LIMIT))
+    if hdr_ranks:
+        h0, m0 = composite_hdr("%s.b%d" % (ref, bounces), 1)
+        h1, m1 = composite_hdr("%s.b%d" % (test, bounces), hdr_ranks)
+        covered = m0 | m1
+        diff = np.sqrt(np.mean((h1[covered] - h0[covered]) ** 2))
+        norm = np.sqrt(np.mean(h0[covered] ** 2))
+        rel = float(diff / max(norm, 1e-30))
+        check(rel < HDR_LIMIT, "%s, %d bounce(s): HDR relative RMSE %.4f < %.2f (ranks' images "
+              "composited by depth)" % (what, bounces, rel, HDR_LIMIT))
+
+
+def drive(args):
+    missing = [t for t in ("mpiexec",) if shutil.which(t) is None]
+    if missing:
+        log("SKIPPED: MPI is absent (no mpiexec in PATH: install openmpi-bin); distributed "
+            "rendering cannot be tested")
+        sys.exit(0)
+    tmp = args.temp_dir or os.getcwd()
+    os.makedirs(tmp, exist_ok=True)
+    for f in os.listdir(tmp):
+        os.remove(os.path.join(tmp, f))
+    ranks = [int(v) for v in args.ranks.split(",")]
+    bounces = [int(v) for v in args.bounces.split(",")]
+    if args.mode == "pvbatch":
+        ref = os.path.join(tmp, "np1")
+        res = render_pvbatch(args, 1, ref)
+        check(all(res[b]["ran_gi"] == 1 for b in bounces), "one process: GI ran")
+        for n in ranks:
+            out = os.path.join(tmp, "np%d" % n)
+            res = render_pvbatch(args, n, out)
+            r = res[bounces[0]]
+            check(r["ranks"] == n, "pvbatch on %d ranks: the GI pass shares the light side over %d "
+                  "ranks (GIDistributed %d)" % (n, n, r["ranks"]))
+            check(all(res[b]["ran_gi"] == 1 for b in bounces), "pvbatch on %d ranks: GI ran" % n)
+            for b in bounces:
+                compare(ref, out, b, "pvbatch on %d ranks" % n, n)
+            check(0 < r["local"] < r["whole"], "pvbatch on %d ranks: the points are spread and every "
+                  "rank holds the whole cloud (rank 0 draws %d of %d)" % (n, r["local"], r["whole"]))
+    else:
+        ref = os.path.join(tmp, "builtin")
+        render_pvbatch(args, 1, ref)
+        for n in ranks:
+            for remote in (True, False):
+                out = os.path.join(tmp, "pvserver%d_%s" % (n, "remote" if remote else "local"))
+                res = render_pvserver(args, n, out, remote)
+                what = "pvserver on %d ranks, %s rendering" % (n, "remote" if remote else "local")
+                if remote:
+                    # The servers render: every rank wrote its GI frame (GIWriteHDR writes only
+                    # after a GI frame; the client's diagnostics are the client's own).
+                    for b in bounces:
+                        got = [r for r in range(n)
+                               if os.path.exists("%s.b%d.rank%d.pfm" % (out, b, r))]
+                        check(got == list(range(n)), "%s, %d bounce(s): every server rank ran GI "
+                              "(ranks %s wrote their HDR frame)" % (what, b, got))
+                else:
+                    check(all(res[b]["ran_gi"] == 1 for b in bounces),
+                          "%s: the client ran GI on the delivered points" % what)
+                for b in bounces:
+                    compare(ref, out, b, what, n if remote else 1)
+    log("PASSED")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--plugin", required=True)
+    ap.add_argument("--temp-dir", default="")
+    ap.add_argument("--baseline-dir", default="")
+    ap.add_argument("--mode", default="pvbatch", choices=["pvbatch", "pvserver"])
+    ap.add_argument("--ranks", default="2,3")
+    ap.add_argument("--bounces", default="0,1,3")
+    ap.add_argument("--pvbatch", default=shutil.which("pvbatch") or "pvbatch")
+    ap.add_argument("--pvserver", default=shutil.which("pvserver") or "pvserver")
+    ap.add_argument("--pvpython", default=shutil.which("pvpython") or "pvpython")
+    ap.add_argument("--render", action="store_true", help="(internal) render one session")
+    ap.add_argument("--out", default="")
+    ap.add_argument("--connect", type=int, default=0)
+    ap.add_argument("--remote", action="store_true")
+    args, _ = ap.parse_known_args()
+    args.bounce_list = [int(v) for v in args.bounces.split(",")]
+    if args.render:
+        render(args)
+    else:
+        drive(args)
+
+
+if __name__ == "__main__":
+    main()
