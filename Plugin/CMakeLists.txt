@@ -2,6 +2,9 @@
 # the ParaView representation module (Plugin/Representation/).
 paraview_add_plugin(PointGI
   VERSION "${PointGI_VERSION}"
+  # The representation and its GI pass run where the rendering happens: on the
+  # render servers in client-server sessions (the client loads it too).
+  REQUIRED_ON_SERVER
   MODULES PointGI::Rendering PointGI::ParaViewRepresentation PointGI::Filters
   MODULE_FILES
     "${PROJECT_SOURCE_DIR}/Rendering/vtk.module"

@@ -612,6 +612,26 @@
           prefix.rankN.depth.pfm (portable float maps, before compositing).
         </Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="GIWriteStats"
+                            command="WriteGIStats"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="never">
+        <Documentation>
+          Benchmarks: setting a path prefix writes every render rank's view of the last GI
+          frame (points, gather bytes and time, memory, stage times) as prefix.rankN.json.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="GICollectTimings"
+                         command="SetGICollectTimings"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="never">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Benchmarks: measure each GI stage's GPU time (costs a query per stage).
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="GIDistributed"
                             command="GetGIDistributed"
                             information_only="1"
@@ -1046,6 +1066,8 @@
             <Property name="GIPassState"/>
             <Property name="GIDistributed"/>
             <Property name="GIWriteHDR"/>
+            <Property name="GIWriteStats"/>
+            <Property name="GICollectTimings"/>
             <Property name="GILastLight"/>
             <Property name="GIBounces"/>
             <Property name="GIBounceThreshold"/>
@@ -1147,6 +1169,8 @@
             <Property name="GIPassState"/>
             <Property name="GIDistributed"/>
             <Property name="GIWriteHDR"/>
+            <Property name="GIWriteStats"/>
+            <Property name="GICollectTimings"/>
             <Property name="GILastLight"/>
             <Property name="GIBounces"/>
             <Property name="GIBounceThreshold"/>
@@ -1248,6 +1272,8 @@
             <Property name="GIPassState"/>
             <Property name="GIDistributed"/>
             <Property name="GIWriteHDR"/>
+            <Property name="GIWriteStats"/>
+            <Property name="GICollectTimings"/>
             <Property name="GILastLight"/>
             <Property name="GIBounces"/>
             <Property name="GIBounceThreshold"/>

@@ -246,6 +246,7 @@ struct vtkPointGIRepresentationRegistry
     PGI_VECTOR_SETTINGS(PGI_REP_APPLY_VECTOR)
 #undef PGI_REP_APPLY_VECTOR
     pass->SetSunDate(o->GISunDate.c_str());
+    pass->SetCollectTimings(o->GICollectTimings);
     // The point light of the "Point lights" mode (added lights join every mode's light).
     pass->RemoveAllPointLights();
     if (o->GILightMode == vtkPointGIPass::LIGHT_POINT)
@@ -749,6 +750,71 @@ void vtkPointGIRepresentation::WriteGIHDR(const char* prefix)
   const std::string base = std::string(prefix) + ".rank" + std::to_string(rank);
   write(base + ".pfm", 3, rgb, 3, 0);
   write(base + ".depth.pfm", 1, position, 4, 3);
+}
+
+//----------------------------------------------------------------------------
+void vtkPointGIRepresentation::SetGICollectTimings(int on)
+{
+  this->GICollectTimings = on != 0;
+  if (vtkPointGIPass* p = this->GetGIPass())
+  {
+    p->SetCollectTimings(this->GICollectTimings);
+  }
+}
+
+//----------------------------------------------------------------------------
+void vtkPointGIRepresentation::WriteGIStats(const char* path)
+{
+  if (!path || !*path)
+  {
+    return;
+  }
+  vtkPointGIPass* p = this->GetGIPass();
+  if (!p || !p->GetLastFrameRanGI())
+  {
+    return;
+  }
+  vtkMultiProcessController* c = p->GetController();
+  const int rank = c ? c->GetLocalProcessId() : 0;
+  vtkPointGIPointBuffer* b = p->GetPointBuffer();
+  long rssKB = 0;
+  if (FILE* st = std::fopen("/proc/self/status", "r"))
+  {
+    char line[256];
+    while (std::fgets(line, sizeof(line), st))
+    {
+      if (std::sscanf(line, "VmRSS: %ld", &rssKB) == 1)
+      {
+        break;
+      }
+    }
+    std::fclose(st);
+  }
+  const std::string name = std::string(path) + ".rank" + std::to_string(rank) + ".json";
+  FILE* f = std::fopen(name.c_str(), "w");
+  if (!f)
+  {
+    vtkErrorMacro("WriteGIStats: cannot write " << name);
+    return;
+  }
+  // The point buffer's GPU bytes: 4 x vec4 + area per point, the own-point list.
+  const double bufferBytes = 52.0 * static_cast<double>(b->GetNumberOfPoints()) +
+    (b->HasOwnPointList() ? 4.0 * static_cast<double>(b->GetLocalCount()) : 0.0);
+  std::fprintf(f,
+    "{\"rank\": %d, \"ranks\": %d, \"own_points\": %lld, \"whole_points\": %lld, "
+    "\"gather_bytes\": %.0f, \"gather_seconds\": %.6f, \"builds\": %d, \"rss_kb\": %ld, "
+    "\"point_buffer_bytes\": %.0f, \"stages_ms\": {",
+    rank, c ? c->GetNumberOfProcesses() : 1, static_cast<long long>(b->GetLocalCount()),
+    static_cast<long long>(b->GetNumberOfPoints()), b->GetLastGatherBytes(),
+    b->GetLastGatherSeconds(), b->GetNumberOfBuilds(), rssKB, bufferBytes);
+  bool first = true;
+  for (const auto& kv : p->GetLastStageTimes())
+  {
+    std::fprintf(f, "%s\"%s\": %.3f", first ? "" : ", ", kv.first.c_str(), kv.second);
+    first = false;
+  }
+  std::fprintf(f, "}}\n");
+  std::fclose(f);
 }
 
 //----------------------------------------------------------------------------

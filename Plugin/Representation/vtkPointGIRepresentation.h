@@ -425,6 +425,16 @@ public:
   void WriteGIHDR(const char* prefix);
 
   /**
+   * Benchmarks (Benchmarks/distributed.py): write this rank's view of the last GI
+   * frame as JSON to `prefix`.rank<r>.json: ranks, own and whole points, the last
+   * gather's bytes and seconds, builds, resident memory (VmRSS), the point buffer's
+   * GPU bytes and the stage times (GICollectTimings on). Property GIWriteStats.
+   */
+  void WriteGIStats(const char* prefix);
+  /// GPU stage timings (vtkPointGIPass::CollectTimings); property GICollectTimings.
+  void SetGICollectTimings(int on);
+
+  /**
    * The spot light the view's GI pass used in its last frame, after the light
    * mode (information-only property GILastLight): position (3), focal point
    * (3), cutoff and beam angles (degrees), intensity (W/sr). All 0 without a
@@ -535,6 +545,7 @@ protected:
   double GILastLight[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
   double GILastFrame[6] = { 0, 0, 0, 0, 0, 0 };
   double GIDistributed[6] = { 1, 0, 0, 0, 0, 0 };
+  bool GICollectTimings = false;
   std::string GILastUpSource;
   std::string GILastAutomaticLight;
 
