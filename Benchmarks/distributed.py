@@ -57,10 +57,14 @@ def render(args):
     t0 = time.time()
     pvs.Render(view)
     first = time.time() - t0
-    d.GIWriteStats = args.out_prefix + ".first"
-    d.UpdateVTKObjects()
-    d.GIWriteStats = ""
-    d.UpdateVTKObjects()
+    def write_stats(tag):
+        # Every rank writes its own JSON (vtkPointGIRepresentation::WriteGIStats).
+        d.GIWriteStats = args.out_prefix + "." + tag
+        d.UpdateVTKObjects()
+        d.GIWriteStats = ""
+        d.UpdateVTKObjects()
+
+    write_stats("first")
     cam = pvs.GetActiveCamera()
     times = []
     for _ in range(args.frames):
@@ -68,10 +72,7 @@ def render(args):
         t0 = time.time()
         pvs.Render(view)
         times.append(time.time() - t0)
-    d.GIWriteStats = args.out_prefix + ".camera"
-    d.UpdateVTKObjects()
-    d.GIWriteStats = ""
-    d.UpdateVTKObjects()
+    write_stats("camera")
     d.SetRepresentationType("Points")
     pvs.Render(view)
     plain = []

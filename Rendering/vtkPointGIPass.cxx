@@ -1368,7 +1368,10 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
   this->Impl->Context = win;
   r->Context = win;
 
-  if (pts->Update(this->Impl->Inputs, rebuild))
+  // Distributed, the agreement above already compared the inputs: rebuild only on its word.
+  const bool built =
+    pts->IsDistributed() ? (rebuild && pts->Update(this->Impl->Inputs, true)) : pts->Update(this->Impl->Inputs);
+  if (built)
   {
     this->Impl->AnalysisValid = false; // the up direction and the automatic light are found again
     if (pts->IsDistributed())

@@ -4,6 +4,7 @@
 #include "vtkIceTCompositePass.h"
 #include "vtkMultiProcessController.h"
 #include "vtkPointGISettings.h"
+#include "vtkPointGIFaults.h"
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkCallbackCommand.h"
@@ -594,7 +595,11 @@ int vtkPointGIRepresentation::ProcessViewRequest(
     // Distributed, every rank takes part in the GI pass's collective steps (the
     // whole cloud's gather, the exposure histogram): IceT must call the render pass
     // on ranks whose own points are out of view (as vtkSurfaceLICRepresentation).
-    outInfo->Set(vtkPVRenderView::RENDER_EMPTY_IMAGES(), 1);
+    // PGI_FAULT_EMPTY_IMAGES: a planted fault (vtkPointGIFaults.h): IceT skips those ranks.
+    if (!vtkPointGIFaultActive("empty-images"))
+    {
+      outInfo->Set(vtkPVRenderView::RENDER_EMPTY_IMAGES(), 1);
+    }
   }
   if (request_type == vtkPVView::REQUEST_RENDER())
   {

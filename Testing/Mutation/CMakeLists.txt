@@ -193,3 +193,7 @@ pointgi_mutation(NAME fault-point-order.Distributed FAULT point-order SKIP "${_m
   REGEX "FAILED: pvbatch on 2 ranks, .*(HDR relative RMSE|LDR mean absolute)"
   COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_mpi_test}" --plugin "$<TARGET_FILE:PointGI>"
     --ranks 2 --temp-dir "${_mut_tmp}/mpi-order")
+pointgi_mutation(NAME fault-empty-images.Distributed FAULT empty-images SKIP "${_mpi_skip}"
+  REGEX "FAILED: pvbatch on 2 rank.*did not finish within"
+  COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_mpi_test}" --plugin "$<TARGET_FILE:PointGI>"
+    --ranks 2 --bounces 1 --session-timeout 60 --temp-dir "${_mut_tmp}/mpi-empty")

@@ -38,6 +38,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 LDR_LIMIT = 0.01
 HDR_LIMIT = 0.03
 SIZE = [200, 150]
+# Close to the floor's corner under the red wall (x = -1, z = 1.45 is the room's open side).
+CORNER_CAMERA = dict(position=[-0.55, 0.45, 0.2], focal=[-1.0, 0.0, -0.4], angle=35.0)
 
 
 def log(msg):
@@ -84,14 +86,8 @@ def composite_hdr(prefix, ranks):
 
 
 def read_png(path):
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    img = r.GetOutput()
-    w, h, _ = img.GetDimensions()
-    return vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(float)
+    import pointgi_pvtest
+    return pointgi_pvtest.read_png(path).astype(float)
 
 
 # ---------------------------------------------------------------------------------------
@@ -130,6 +126,19 @@ def render(args):
         dist = list(d.GetProperty("GIDistributed").GetData())
         log("RESULT bounces=%d ran_gi=%d ranks=%d local=%d whole=%d gather_bytes=%d"
             % (b, state[1], dist[0], dist[1], dist[2], dist[3]))
+    # A close view of one corner: some ranks have no point in view. IceT must still call
+    # the pass there (RENDER_EMPTY_IMAGES), or their missing collective steps hang the frame.
+    d.GIBounces = 1
+    view.CameraPosition = CORNER_CAMERA["position"]
+    view.CameraFocalPoint = CORNER_CAMERA["focal"]
+    view.CameraViewAngle = CORNER_CAMERA["angle"]
+    pvs.Render(view)
+    pvs.SaveScreenshot("%s.corner.png" % args.out, view, ImageResolution=SIZE, TransparentBackground=0)
+    d.GIWriteHDR = "%s.corner" % args.out
+    d.UpdateVTKObjects()
+    d.GIWriteHDR = ""
+    d.UpdateVTKObjects()
+    log("RESULT bounces=-1 ran_gi=1 ranks=0 local=0 whole=0 gather_bytes=0")
     pvs.Delete(d)
     pvs.Delete(view)
     if args.connect:
@@ -151,9 +160,20 @@ def mpiexec_prefix(n):
     return ["mpiexec", "--allow-run-as-root", "--oversubscribe", "-np", str(n)]
 
 
-def run(cmd, what, env=None, timeout=600):
+SESSION_TIMEOUT = 180  # seconds; a session takes 5-15 s here (--session-timeout)
+
+
+def run(cmd, what, env=None):
     log("running: " + " ".join(cmd))
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, timeout=timeout)
+    try:
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env,
+                           timeout=SESSION_TIMEOUT, start_new_session=True)
+    except subprocess.TimeoutExpired as e:
+        out = (e.output or b"").decode(errors="replace")
+        log(out[-3000:])
+        subprocess.run(["pkill", "-f", "--", "--out " + cmd[cmd.index("--out") + 1]])
+        fail("%s did not finish within %d s (a hang: a rank left out of a collective step?)"
+             % (what, SESSION_TIMEOUT))
     out = p.stdout.decode(errors="replace")
     if p.returncode != 0 or "RENDERED" not in out:
         log(out[-6000:])
@@ -162,7 +182,8 @@ def run(cmd, what, env=None, timeout=600):
     for line in out.splitlines():
         if line.startswith("RESULT "):
             fields = dict(kv.split("=") for kv in line.split()[1:])
-            results[int(fields["bounces"])] = {k: int(v) for k, v in fields.items()}
+            if int(fields["bounces"]) >= 0:
+                results[int(fields["bounces"])] = {k: int(v) for k, v in fields.items()}
     for line in out.splitlines():
         if "Warning" in line or "ERROR" in line:
             log("  [%s] %s" % (what, line.strip()))
@@ -213,16 +234,17 @@ def render_pvserver(args, n, out, remote):
         server.wait()
 
 
-def compare(ref, test, bounces, what, hdr_ranks):
-    a = read_png("%s.b%d.png" % (ref, bounces))
-    b = read_png("%s.b%d.png" % (test, bounces))
+def compare(ref, test, bounces, what, hdr_ranks, tag=None):
+    tag = tag or "b%d" % bounces
+    a = read_png("%s.%s.png" % (ref, tag))
+    b = read_png("%s.%s.png" % (test, tag))
     mad = float(np.abs(a - b).mean() / 255.0)
     check(a.mean() > 8.0, "%s, %d bounce(s): the reference is lit (mean %.1f)" % (what, bounces, a.mean()))
     check(mad < LDR_LIMIT, "%s, %d bounce(s): LDR mean absolute difference %.4f < %.2f"
           % (what, bounces, mad, LDR_LIMIT))
     if hdr_ranks:
-        h0, m0 = composite_hdr("%s.b%d" % (ref, bounces), 1)
-        h1, m1 = composite_hdr("%s.b%d" % (test, bounces), hdr_ranks)
+        h0, m0 = composite_hdr("%s.%s" % (ref, tag), 1)
+        h1, m1 = composite_hdr("%s.%s" % (test, tag), hdr_ranks)
         covered = m0 | m1
         diff = np.sqrt(np.mean((h1[covered] - h0[covered]) ** 2))
         norm = np.sqrt(np.mean(h0[covered] ** 2))
@@ -256,6 +278,12 @@ def drive(args):
             check(all(res[b]["ran_gi"] == 1 for b in bounces), "pvbatch on %d ranks: GI ran" % n)
             for b in bounces:
                 compare(ref, out, b, "pvbatch on %d ranks" % n, n)
+            # The corner view: ranks without a point in view took part (the frame finished).
+            empty = [q for q in range(n)
+                     if not (read_pfm("%s.corner.rank%d.depth.pfm" % (out, q)) > 0).any()]
+            check(len(empty) > 0, "pvbatch on %d ranks, corner view: rank(s) %s have no point in view "
+                  "and the frame finished" % (n, empty))
+            compare(ref, out, 1, "pvbatch on %d ranks, corner view" % n, n, tag="corner")
             check(0 < r["local"] < r["whole"], "pvbatch on %d ranks: the points are spread and every "
                   "rank holds the whole cloud (rank 0 draws %d of %d)" % (n, r["local"], r["whole"]))
     else:
@@ -283,6 +311,7 @@ def drive(args):
 
 
 def main():
+    global SESSION_TIMEOUT
     ap = argparse.ArgumentParser()
     ap.add_argument("--plugin", required=True)
     ap.add_argument("--temp-dir", default="")
@@ -293,12 +322,14 @@ def main():
     ap.add_argument("--pvbatch", default=shutil.which("pvbatch") or "pvbatch")
     ap.add_argument("--pvserver", default=shutil.which("pvserver") or "pvserver")
     ap.add_argument("--pvpython", default=shutil.which("pvpython") or "pvpython")
+    ap.add_argument("--session-timeout", type=int, default=SESSION_TIMEOUT)
     ap.add_argument("--render", action="store_true", help="(internal) render one session")
     ap.add_argument("--out", default="")
     ap.add_argument("--connect", type=int, default=0)
     ap.add_argument("--remote", action="store_true")
     args, _ = ap.parse_known_args()
     args.bounce_list = [int(v) for v in args.bounces.split(",")]
+    SESSION_TIMEOUT = args.session_timeout
     if args.render:
         render(args)
     else:
