@@ -39,6 +39,7 @@ LDR_LIMIT = 0.01
 HDR_LIMIT = 0.03
 SIZE = [200, 150]
 # Close to the floor's corner under the red wall (x = -1, z = 1.45 is the room's open side).
+SELECT_RECT = [60, 40, 140, 110]  # display pixels of the 200 x 150 view: the back wall, the box
 CORNER_CAMERA = dict(position=[-0.55, 0.45, 0.2], focal=[-1.0, 0.0, -0.4], angle=35.0)
 
 
@@ -139,6 +140,24 @@ def render(args):
     d.GIWriteHDR = ""
     d.UpdateVTKObjects()
     log("RESULT bounces=-1 ran_gi=1 ranks=0 local=0 whole=0 gather_bytes=0")
+    # Selection while GI is shown: a rectangle over the back wall and the box picks what it
+    # picks with the plain Points representation in the same session; then GI again.
+    t.cornell_camera(view)
+    counts = {}
+    for rep in ("Points", "Point Cloud GI"):
+        d.SetRepresentationType(rep)
+        pvs.Render(view)
+        pvs.SelectSurfacePoints(Rectangle=SELECT_RECT, View=view)
+        picked = pvs.ExtractSelection(Input=surf, Selection=surf.GetSelectionInput(surf.Port))
+        picked.UpdatePipeline()
+        counts[rep] = picked.GetDataInformation().GetNumberOfPoints()
+        pvs.ClearSelection(surf)
+        pvs.Delete(picked)
+    d.GIBounces = 1
+    pvs.Render(view)
+    pvs.SaveScreenshot("%s.after_selection.png" % args.out, view, ImageResolution=SIZE,
+                       TransparentBackground=0)
+    log("SELECTED %d %d" % (counts["Points"], counts["Point Cloud GI"]))
     pvs.Delete(d)
     pvs.Delete(view)
     if args.connect:
@@ -184,6 +203,8 @@ def run(cmd, what, env=None):
             fields = dict(kv.split("=") for kv in line.split()[1:])
             if int(fields["bounces"]) >= 0:
                 results[int(fields["bounces"])] = {k: int(v) for k, v in fields.items()}
+        if line.startswith("SELECTED "):
+            results["selected"] = [int(v) for v in line.split()[1:3]]
     for line in out.splitlines():
         if "Warning" in line or "ERROR" in line:
             log("  [%s] %s" % (what, line.strip()))
@@ -253,6 +274,22 @@ def compare(ref, test, bounces, what, hdr_ranks, tag=None):
               "composited by depth)" % (what, bounces, rel, HDR_LIMIT))
 
 
+def select_checks(ref_res, res, out, ref, what):
+    """Point selection while GI is shown picks about what the plain Points representation picks
+    in the same session, and GI renders the same picture after it. (ParaView's parallel
+    selection itself picks fewer points on N ranks than in one process: 1341 of 2452 with the
+    Points representation on 2 ranks; and with GI shown it picks 10-25% fewer than the Points
+    representation, in one process too: 1925 of 2452.)"""
+    plain, gi = res.get("selected", [0, 0])
+    check(plain > 100 and 0.7 * plain <= gi <= 1.05 * plain, "%s: a rectangle selection while GI "
+          "is shown picks %d points (the Points representation: %d; at least 70%% of it)"
+          % (what, gi, plain))
+    after = read_png("%s.after_selection.png" % out)
+    mad = float(np.abs(after - read_png("%s.b1.png" % ref)).mean() / 255.0)
+    check(mad < LDR_LIMIT, "%s: after the selection GI renders the same picture (mean absolute "
+          "difference %.4f to one process's)" % (what, mad))
+
+
 def drive(args):
     missing = [t for t in ("mpiexec",) if shutil.which(t) is None]
     if missing:
@@ -267,7 +304,7 @@ def drive(args):
     bounces = [int(v) for v in args.bounces.split(",")]
     if args.mode == "pvbatch":
         ref = os.path.join(tmp, "np1")
-        res = render_pvbatch(args, 1, ref)
+        ref_res = res = render_pvbatch(args, 1, ref)
         check(all(res[b]["ran_gi"] == 1 for b in bounces), "one process: GI ran")
         for n in ranks:
             out = os.path.join(tmp, "np%d" % n)
@@ -284,11 +321,12 @@ def drive(args):
             check(len(empty) > 0, "pvbatch on %d ranks, corner view: rank(s) %s have no point in view "
                   "and the frame finished" % (n, empty))
             compare(ref, out, 1, "pvbatch on %d ranks, corner view" % n, n, tag="corner")
+            select_checks(ref_res, res, out, ref, "pvbatch on %d ranks" % n)
             check(0 < r["local"] < r["whole"], "pvbatch on %d ranks: the points are spread and every "
                   "rank holds the whole cloud (rank 0 draws %d of %d)" % (n, r["local"], r["whole"]))
     else:
         ref = os.path.join(tmp, "builtin")
-        render_pvbatch(args, 1, ref)
+        ref_res = render_pvbatch(args, 1, ref)
         for n in ranks:
             for remote in (True, False):
                 out = os.path.join(tmp, "pvserver%d_%s" % (n, "remote" if remote else "local"))
@@ -307,6 +345,7 @@ def drive(args):
                           "%s: the client ran GI on the delivered points" % what)
                 for b in bounces:
                     compare(ref, out, b, what, n if remote else 1)
+                select_checks(ref_res, res, out, ref, what)
     log("PASSED")
 
 
