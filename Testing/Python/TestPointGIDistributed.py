@@ -9,7 +9,10 @@ Driver (what ctest runs, under the suite's Xvfb):
 and the single-process reference (N = 1). --mode pvserver: `mpiexec -np N pvserver` with a
 pvpython client that connects to it, once with remote rendering (the servers render, IceT
 composites, the client gets the image) and once with local rendering (the geometry is
-delivered to the client, which renders it alone); the reference is a builtin session.
+delivered to the client, which renders it alone), then the ParaView GUI connected to such a
+server (`paraview --server-url=cs://... --script=this file`, remote rendering; the arguments
+come through POINTGI_DIST_ARGS, the output through POINTGI_DIST_RESULT); the reference is a
+builtin session.
 
 The scene: the Cornell room of 40,000 points (PointGIScene), spread over the ranks by
 RedistributeDataSet and turned into a polygonal point cloud by ExtractSurface, as a user
@@ -19,12 +22,16 @@ room). For 0, 1 and 3 bounces the test checks against the reference:
   - the LDR screenshot: mean absolute difference under 1% (of 255, over all pixels);
   - the HDR radiance (GIWriteHDR: each rank's linear radiance and view depth, composited
     here by depth): relative RMSE under 3% over the covered pixels.
-It also checks that the points really are spread (every rank holds a part of them and
+A close view of one corner leaves some ranks with no point in view: the frame must finish
+(a hang fails the session timeout) and match. A rectangle selection while GI is shown must
+pick about what the Points representation picks in the same session, and GI must render the
+same picture afterwards (not in the GUI session). It also checks that the points really are spread (every rank holds a part of them and
 none all of them: property GIDistributed) and that GI ran. A missing mpiexec skips the
 test and says so. The mutation test PointGI.Mutation.local-light-side plants a fault
 (each rank builds its light side from its own piece alone): the HDR check then fails.
 """
 import argparse
+import json
 import os
 import shutil
 import socket
@@ -34,7 +41,9 @@ import time
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+# (paraview --script may run this file without __file__: the driver then names its folder)
+HERE = os.environ.get("POINTGI_DIST_HERE") or os.path.dirname(os.path.abspath(__file__))
+SCRIPT = os.path.join(HERE, "TestPointGIDistributed.py")
 LDR_LIMIT = 0.01
 HDR_LIMIT = 0.03
 SIZE = [200, 150]
@@ -46,6 +55,10 @@ CORNER_CAMERA = dict(position=[-0.55, 0.45, 0.2], focal=[-1.0, 0.0, -0.4], angle
 def log(msg):
     print(msg)
     sys.stdout.flush()
+    if os.environ.get("POINTGI_DIST_RESULT"):
+        # Inside the ParaView GUI (paraview --script) the output goes to this file.
+        with open(os.environ["POINTGI_DIST_RESULT"], "a") as f:
+            f.write(msg + "\n")
 
 
 def fail(msg):
@@ -95,8 +108,9 @@ def read_png(path):
 # Render mode: one session (pvbatch on N ranks, or a client of a pvserver, or builtin).
 def render(args):
     import paraview.simple as pvs
-    if args.connect:
+    if args.connect and not args.gui:
         pvs.Connect("localhost", args.connect)
+    if args.connect:
         pvs.LoadPlugin(args.plugin, remote=True, ns=globals())
     pvs.LoadPlugin(args.plugin, remote=False, ns=globals())
     pvs._DisableFirstRenderCameraReset()
@@ -110,6 +124,8 @@ def render(args):
     red = pvs.RedistributeDataSet(Input=src)
     surf = pvs.ExtractSurface(Input=red)
     view = t.make_view(SIZE)
+    if args.gui:
+        pvs.AssignViewToLayout(view)  # a GUI view renders once it is in a layout
     t.cornell_camera(view)
     d = pvs.Show(surf, view)
     t.cornell_gi(d)
@@ -142,9 +158,11 @@ def render(args):
     log("RESULT bounces=-1 ran_gi=1 ranks=0 local=0 whole=0 gather_bytes=0")
     # Selection while GI is shown: a rectangle over the back wall and the box picks what it
     # picks with the plain Points representation in the same session; then GI again.
+    # (Not inside the GUI: a scripted selection there waits on the GUI's own event loop;
+    # the pvpython client covers the client-server path.)
     t.cornell_camera(view)
     counts = {}
-    for rep in ("Points", "Point Cloud GI"):
+    for rep in (() if args.gui else ("Points", "Point Cloud GI")):
         d.SetRepresentationType(rep)
         pvs.Render(view)
         pvs.SelectSurfacePoints(Rectangle=SELECT_RECT, View=view)
@@ -157,10 +175,11 @@ def render(args):
     pvs.Render(view)
     pvs.SaveScreenshot("%s.after_selection.png" % args.out, view, ImageResolution=SIZE,
                        TransparentBackground=0)
-    log("SELECTED %d %d" % (counts["Points"], counts["Point Cloud GI"]))
+    if counts:
+        log("SELECTED %d %d" % (counts["Points"], counts["Point Cloud GI"]))
     pvs.Delete(d)
     pvs.Delete(view)
-    if args.connect:
+    if args.connect and not args.gui:
         pvs.Disconnect()
     log("RENDERED")
 
@@ -182,7 +201,7 @@ def mpiexec_prefix(n):
 SESSION_TIMEOUT = 180  # seconds; a session takes 5-15 s here (--session-timeout)
 
 
-def run(cmd, what, env=None):
+def run(cmd, what, env=None, result_file=None):
     log("running: " + " ".join(cmd))
     try:
         p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env,
@@ -190,10 +209,14 @@ def run(cmd, what, env=None):
     except subprocess.TimeoutExpired as e:
         out = (e.output or b"").decode(errors="replace")
         log(out[-3000:])
-        subprocess.run(["pkill", "-f", "--", "--out " + cmd[cmd.index("--out") + 1]])
+        if "--out" in cmd:
+            subprocess.run(["pkill", "-f", "--", "--out " + cmd[cmd.index("--out") + 1]])
         fail("%s did not finish within %d s (a hang: a rank left out of a collective step?)"
              % (what, SESSION_TIMEOUT))
     out = p.stdout.decode(errors="replace")
+    if result_file:
+        # The GUI's exit code and output do not report the script's: its log file does.
+        out = open(result_file).read() if os.path.exists(result_file) else out
     if p.returncode != 0 or "RENDERED" not in out:
         log(out[-6000:])
         fail("%s did not finish (exit code %d)" % (what, p.returncode))
@@ -213,7 +236,7 @@ def run(cmd, what, env=None):
 
 def self_cmd(args, extra):
     cmd = ["--plugin", args.plugin, "--render", "--bounces", args.bounces] + extra
-    return [os.path.join(HERE, os.path.basename(__file__))] + cmd
+    return [SCRIPT] + cmd
 
 
 def env_with_path():
@@ -230,7 +253,7 @@ def render_pvbatch(args, n, out):
     return run(cmd, "pvbatch on %d rank(s)" % n, env_with_path())
 
 
-def render_pvserver(args, n, out, remote):
+def render_pvserver(args, n, out, remote, gui=False):
     import select
     port = free_port()
     server = subprocess.Popen(mpiexec_prefix(n) + [args.pvserver, "--server-port=%d" % port],
@@ -247,6 +270,24 @@ def render_pvserver(args, n, out, remote):
             if ready:
                 seen += os.read(server.stdout.fileno(), 4096)
         extra = ["--out", out, "--connect", str(port)] + (["--remote"] if remote else [])
+        if gui:
+            # The ParaView GUI connected to the server (as File > Connect does), running
+            # this script in its Python shell; the arguments come through the environment.
+            env = env_with_path()
+            env["POINTGI_DIST_ARGS"] = json.dumps(self_cmd(args, extra + ["--gui"])[1:])
+            env["POINTGI_DIST_RESULT"] = out + ".log"
+            env["POINTGI_DIST_HERE"] = HERE
+            # A settings folder of its own, without the welcome dialog (a modal dialog blocks
+            # the GUI while it connects).
+            config = out + ".config"
+            os.makedirs(os.path.join(config, "ParaView"), exist_ok=True)
+            with open(os.path.join(config, "ParaView", "ParaView5.11.0.ini"), "w") as f:
+                f.write("[General]\nGeneralSettings.ShowWelcomeDialog=0\n")
+            env["XDG_CONFIG_HOME"] = config
+            return run([args.paraview, "--server-url=cs://localhost:%d" % port,
+                        "--script=" + SCRIPT, "--exit"],
+                       "the ParaView GUI connected to pvserver on %d ranks" % n, env,
+                       result_file=out + ".log")
         return run([args.pvpython] + self_cmd(args, extra),
                    "pvpython client of pvserver on %d ranks (%s rendering)"
                    % (n, "remote" if remote else "local"), env_with_path())
@@ -298,8 +339,8 @@ def drive(args):
         sys.exit(0)
     tmp = args.temp_dir or os.getcwd()
     os.makedirs(tmp, exist_ok=True)
-    for f in os.listdir(tmp):
-        os.remove(os.path.join(tmp, f))
+    shutil.rmtree(tmp, ignore_errors=True)
+    os.makedirs(tmp, exist_ok=True)
     ranks = [int(v) for v in args.ranks.split(",")]
     bounces = [int(v) for v in args.bounces.split(",")]
     if args.mode == "pvbatch":
@@ -346,10 +387,22 @@ def drive(args):
                 for b in bounces:
                     compare(ref, out, b, what, n if remote else 1)
                 select_checks(ref_res, res, out, ref, what)
+            # The ParaView GUI connected to the same kind of server, remote rendering.
+            if not shutil.which(args.paraview):
+                log("not tested: the ParaView GUI connected to pvserver (no paraview executable)")
+                continue
+            out = os.path.join(tmp, "pvserver%d_gui" % n)
+            res = render_pvserver(args, n, out, True, gui=True)
+            what = "the ParaView GUI connected to pvserver on %d ranks" % n
+            for b in bounces:
+                got = [r for r in range(n) if os.path.exists("%s.b%d.rank%d.pfm" % (out, b, r))]
+                check(got == list(range(n)), "%s, %d bounce(s): every server rank ran GI (ranks %s "
+                      "wrote their HDR frame)" % (what, b, got))
+                compare(ref, out, b, what, n)
     log("PASSED")
 
 
-def main():
+def main(argv=None):
     global SESSION_TIMEOUT
     ap = argparse.ArgumentParser()
     ap.add_argument("--plugin", required=True)
@@ -361,12 +414,14 @@ def main():
     ap.add_argument("--pvbatch", default=shutil.which("pvbatch") or "pvbatch")
     ap.add_argument("--pvserver", default=shutil.which("pvserver") or "pvserver")
     ap.add_argument("--pvpython", default=shutil.which("pvpython") or "pvpython")
+    ap.add_argument("--paraview", default=shutil.which("paraview") or "paraview")
     ap.add_argument("--session-timeout", type=int, default=SESSION_TIMEOUT)
     ap.add_argument("--render", action="store_true", help="(internal) render one session")
     ap.add_argument("--out", default="")
     ap.add_argument("--connect", type=int, default=0)
     ap.add_argument("--remote", action="store_true")
-    args, _ = ap.parse_known_args()
+    ap.add_argument("--gui", action="store_true", help="(internal) inside the ParaView GUI")
+    args, _ = ap.parse_known_args(argv)
     args.bounce_list = [int(v) for v in args.bounces.split(",")]
     SESSION_TIMEOUT = args.session_timeout
     if args.render:
@@ -375,5 +430,7 @@ def main():
         drive(args)
 
 
-if __name__ == "__main__":
+if os.environ.get("POINTGI_DIST_ARGS"):
+    main(json.loads(os.environ["POINTGI_DIST_ARGS"]))  # inside the ParaView GUI
+elif __name__ == "__main__":
     main()
