@@ -57,6 +57,7 @@ struct vtkPointGIPointBuffer::Internals
   }
   GLuint Buffers[6] = { 0, 0, 0, 0, 0, 0 }; // bindings 0-3, the clip planes (binding 7), own points (10)
   std::vector<uint32_t> Own; // distributed: the buffer indices of this rank's own points
+  std::vector<float> Groups; // with a controller, during a build: each point's input (-1: own radius)
   vtkOpenGLRenderWindow* Context = nullptr;
 };
 
@@ -921,13 +922,14 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
   im.Materials.reserve(4 * localTotal);
   im.Areas.reserve(localTotal);
 
-  // Each input's splat spacing and area per point (where it has no radius array).
-  // Distributed: the mean of the pieces' estimates, weighted by their points, so that
-  // every rank gets the whole cloud's radii (a piece's own estimate differs a little).
+  // Each input's splat spacing and area per point (where it has no radius array). With a
+  // controller (ParaView, one process or N) they are estimated later, on the whole cloud in
+  // its canonical order (EstimateGroupSpacings), so that they do not depend on how the
+  // cloud was split; the points get their radii then.
+  const bool late = ctrl != nullptr;
   const size_t ninputs = inputs.size();
   std::vector<double> spacings(ninputs, 0.0), areas(ninputs, 0.0);
-  std::vector<double> weights(ninputs, 0.0);
-  for (size_t k = 0; k < ninputs; ++k)
+  for (size_t k = 0; k < ninputs && !late; ++k)
   {
     const Input& in = inputs[k];
     if (!in.Data)
@@ -946,30 +948,9 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     {
       spacings[k] = sp;
       areas[k] = EstimateAreaPerPoint(in.Data, sp / scale) * scale * scale;
-      weights[k] = static_cast<double>(in.Data->GetNumberOfPoints());
     }
   }
-  if (distributed)
-  {
-    int nk = static_cast<int>(ninputs), gk = 0;
-    collective([&] { ctrl->AllReduce(&nk, &gk, 1, vtkCommunicator::MAX_OP); });
-    std::vector<double> sums(3 * static_cast<size_t>(gk), 0.0), gsums(sums.size(), 0.0);
-    for (size_t k = 0; k < ninputs; ++k)
-    {
-      sums[3 * k] = weights[k] * spacings[k];
-      sums[3 * k + 1] = weights[k] * areas[k];
-      sums[3 * k + 2] = weights[k];
-    }
-    collective([&] { ctrl->AllReduce(sums.data(), gsums.data(), static_cast<vtkIdType>(sums.size()), vtkCommunicator::SUM_OP); });
-    for (size_t k = 0; k < ninputs; ++k)
-    {
-      if (gsums[3 * k + 2] > 0.0)
-      {
-        spacings[k] = gsums[3 * k] / gsums[3 * k + 2];
-        areas[k] = gsums[3 * k + 1] / gsums[3 * k + 2];
-      }
-    }
-  }
+  im.Groups.clear();
 
   // Pass 2: the arrays.
   for (const Input& in : inputs)
@@ -1035,7 +1016,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     }
     double spacing = 0.0;
     const size_t inputIndex = static_cast<size_t>(&in - inputs.data());
-    if (!radius)
+    if (!radius && !late)
     {
       spacing = spacings[inputIndex];
       if (spacing <= 0.0)
@@ -1048,8 +1029,10 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     // Surface area per point (for the VPL redistribution): estimated from the
     // point density when the radius is ours, else from the given radius
     // (assumed to be 1.3 x the local spacing, as ours is).
-    const double areaPerPoint = radius ? 0.0
+    const double areaPerPoint = (radius || late) ? 0.0
       : (areas[inputIndex] > 0.0 ? areas[inputIndex] : EstimateAreaPerPoint(data, spacing / scale) * scale * scale);
+    // Late estimate: the point's group (its input) until EstimateGroupSpacings gives the radius.
+    const float group = (late && !radius) ? static_cast<float>(inputIndex) : -1.0f;
     const double defaultRadius = 1.3 * spacing * in.SplatScale;
     const float ks = static_cast<float>(Clamp01(in.Specular));
     const float shininess = static_cast<float>(std::max(0.0, std::min(in.SpecularPower, 1.0e4)));
@@ -1080,6 +1063,10 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
         }
       }
       this->MaximumRadius = std::max(this->MaximumRadius, r);
+      if (late)
+      {
+        im.Groups.push_back(group);
+      }
       const double h = r / (1.3 * in.SplatScale);
       im.Areas.push_back(static_cast<float>(radius ? h * h : areaPerPoint));
       im.Positions.push_back(static_cast<float>(w[0] - this->Origin[0]));
@@ -1186,6 +1173,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     gather(im.Normals, 4);
     gather(im.Materials, 4);
     gather(im.Areas, 1);
+    gather(im.Groups, 1);
     this->LastGatherSeconds = collectiveSeconds;
   }
   im.Own.clear();
@@ -1200,6 +1188,10 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
   {
     // With a controller (ParaView, distributed or not): one order whatever the pieces.
     this->SortCanonical();
+  }
+  if (late)
+  {
+    this->EstimateGroupSpacings(inputs, diagonal);
   }
   if (hadClip && im.Positions == oldPositions && im.Normals.size() == oldNormals.size())
   {
@@ -1461,6 +1453,71 @@ bool vtkPointGIPointBuffer::HasOwnPointList() const
 }
 
 //------------------------------------------------------------------------------
+void vtkPointGIPointBuffer::EstimateGroupSpacings(const std::vector<Input>& inputs, double diagonal)
+{
+  Internals& im = *this->Impl;
+  const size_t n = im.Areas.size();
+  if (im.Groups.size() != n)
+  {
+    return;
+  }
+  int groups = 0;
+  for (float g : im.Groups)
+  {
+    groups = std::max(groups, static_cast<int>(g) + 1);
+  }
+  std::vector<std::vector<size_t>> byGroup(static_cast<size_t>(groups));
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (im.Groups[i] >= 0.0f)
+    {
+      byGroup[static_cast<size_t>(im.Groups[i])].push_back(i);
+    }
+  }
+  for (int k = 0; k < groups; ++k)
+  {
+    // The group's points in the canonical order (world units, relative to the origin).
+    const std::vector<size_t>& members = byGroup[static_cast<size_t>(k)];
+    if (members.empty())
+    {
+      continue;
+    }
+    vtkNew<vtkPoints> p;
+    p->SetDataTypeToFloat();
+    p->SetNumberOfPoints(static_cast<vtkIdType>(members.size()));
+    for (size_t m = 0; m < members.size(); ++m)
+    {
+      const size_t i = members[m];
+      p->SetPoint(static_cast<vtkIdType>(m), im.Positions[4 * i], im.Positions[4 * i + 1],
+        im.Positions[4 * i + 2]);
+    }
+    vtkNew<vtkPolyData> pd;
+    pd->SetPoints(p);
+    double spacing = EstimateMeanSpacing(pd);
+    if (spacing <= 0.0)
+    {
+      // one point, or all points coincide: a splat 1/1000 of the bounds' size
+      spacing = diagonal > 0.0 ? diagonal * 1e-3 : 1.0;
+    }
+    const double area = EstimateAreaPerPoint(pd, spacing);
+    const double splatScale = static_cast<size_t>(k) < inputs.size() ? inputs[k].SplatScale : 1.0;
+    const float r = static_cast<float>(1.3 * spacing * splatScale);
+    for (size_t i : members)
+    {
+      im.Positions[4 * i + 3] = r;
+      im.Areas[i] = static_cast<float>(area);
+    }
+    this->LastMeanSpacing = spacing;
+  }
+  this->MaximumRadius = 0.0;
+  for (size_t i = 0; i < n; ++i)
+  {
+    this->MaximumRadius = std::max(this->MaximumRadius, static_cast<double>(im.Positions[4 * i + 3]));
+  }
+  std::vector<float>().swap(im.Groups);
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIPointBuffer::SortCanonical()
 {
   Internals& im = *this->Impl;
@@ -1527,6 +1584,10 @@ void vtkPointGIPointBuffer::SortCanonical()
   permute(im.Normals, 4);
   permute(im.Materials, 4);
   permute(im.Areas, 1);
+  if (im.Groups.size() == n)
+  {
+    permute(im.Groups, 1);
+  }
   if (!im.Own.empty())
   {
     // The own points' new indices, ascending (spatially coherent).

@@ -176,16 +176,15 @@ public:
   /**
    * Distributed rendering (MPI ranks, ParaView's pvserver / pvbatch under IceT).
    * With a controller of several processes a build is collective: every rank
-   * converts its own points (its piece) as above, with the origin, the bounds,
-   * the splat spacing and the area per point of the whole cloud (the piece
-   * estimates averaged, weighted by their points), and the ranks then gather
-   * everyone's points (AllGatherV, rank order), so that every rank holds the
+   * converts its own points (its piece) as above, with the origin and the bounds
+   * of the whole cloud, and the ranks then gather everyone's points (AllGatherV,
+   * rank order), so that every rank holds the
    * whole cloud and the light side (light views, VPLs, ISMs, the sky) sees every
    * point, with identical matrices and seeds on every rank. Its own points are
    * [GetLocalFirst(), GetLocalFirst() + GetLocalCount()): the camera G-buffer
    * draws only those, and IceT composites the ranks' images by depth.
-   * With a controller (one process or several) the points are then put in one
-   * canonical order (Morton order of their positions over the bounds, ties by their
+   * With a controller (one process or several) the splat spacing and area per point
+   * are estimated on the whole cloud, and the points are put in one canonical order (Morton order of their positions over the bounds, ties by their
    * entries), which depends on the set of points only: the VPL assignments and the
    * light-side subsets, chosen by index, are then the same whether the cloud came
    * in one piece or in many, in whatever order. Its own points are then listed
@@ -346,6 +345,9 @@ protected:
   void Build(const std::vector<Input>& inputs);
   /// Put the points in the canonical order (SetController), the own-point list along.
   void SortCanonical();
+  /// With a controller: each input's spacing and area per point estimated on its points of
+  /// the whole cloud in canonical order, and the radii of the points without a radius array.
+  void EstimateGroupSpacings(const std::vector<Input>& inputs, double diagonal);
   /// Sets the ClipFlagOffset of the normal buffer's w from the clip planes.
   void MarkClippedNormals();
 
