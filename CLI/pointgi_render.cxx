@@ -98,6 +98,13 @@ Image
   --hdr FILE.exr             linear radiance, RGB float32 OpenEXR, top row first
   --timings FILE.json        median frame time over --frames, per-stage GPU times
   --frames F                 frames to render (default 1)
+  --interactive              render every frame as an interactive one (as while the
+                             camera moves in ParaView): the camera G-buffer from a
+                             stratified subset of --interactive-budget points,
+                             no accumulation
+  (--accumulate N: each frame is the mean of N progressive still frames, written
+                             to --out and --hdr; timings: the first one's time,
+                             and accumulation_ms for all N)
   --plain                    VTK's plain point mapper instead of PointGI (the
                              baseline for speed ratios)
   --plain-point-size S       pixel size of --plain's points, [1, 64] (default 2)
@@ -166,6 +173,7 @@ struct Options
   int Height = 600;
   std::string Out, Hdr, Timings;
   int Frames = 1;
+  bool Interactive = false;
   bool Plain = false;
   double PlainPointSize = 2.0;
   double Orbit = 0.0;      // camera azimuth per frame, degrees
@@ -574,6 +582,10 @@ Options Parse(int argc, char* argv[])
     else if (a == "--plain")
     {
       o.Plain = true;
+    }
+    else if (a == "--interactive")
+    {
+      o.Interactive = true;
     }
     else if (a == "--plain-point-size")
     {
@@ -1317,8 +1329,14 @@ int Run(const Options& o)
     }
   }
 
+  if (o.Interactive)
+  {
+    gi->SetInteractiveMode(vtkPointGIPass::INTERACTIVE_ALWAYS);
+  }
   // Frames
   std::vector<double> frameMs;
+  std::vector<double> accumulationMs; // --accumulate: all N frames of each mean
+  int accumulated = 0;
   std::map<std::string, std::vector<double>> stageMs;
   for (int f = 0; f < o.Frames; ++f)
   {
@@ -1354,6 +1372,22 @@ int Run(const Options& o)
       {
         stageMs[st.first].push_back(st.second);
       }
+      // --accumulate N: render again, nothing changed, until the mean holds N frames.
+      int last = gi->GetAccumulatedFrames();
+      while (gi->GetAccumulationPending())
+      {
+        win->Render();
+        win->WaitForCompletion();
+        const int now = gi->GetAccumulatedFrames();
+        if (now <= last)
+        {
+          break; // no frame was added (nothing to render): never loop forever
+        }
+        last = now;
+      }
+      accumulated = gi->GetAccumulatedFrames();
+      accumulationMs.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
   }
   if (!o.Plain && !gi->GetLastFrameRanGI())
@@ -1412,6 +1446,13 @@ int Run(const Options& o)
     js << "  \"points\": " << data->GetNumberOfPoints() << ",\n";
     js << "  \"width\": " << o.Width << ",\n  \"height\": " << o.Height << ",\n";
     js << "  \"frames\": " << o.Frames << ",\n";
+    js << "  \"interactive\": " << (!o.Plain && gi->GetLastFrameInteractive() ? "true" : "false") << ",\n";
+    js << "  \"accumulated_frames\": " << accumulated << ",\n";
+    {
+      std::vector<double> a = accumulationMs;
+      std::sort(a.begin(), a.end());
+      js << "  \"accumulation_ms\": " << (a.empty() ? 0.0 : a[a.size() / 2]) << ",\n";
+    }
     js << "  \"orbit_deg\": " << o.Orbit << ",\n";
     js << "  \"light_orbit_deg\": " << o.LightOrbit << ",\n";
     js << "  \"indirect_cache_mode\": " << (o.Plain ? 0 : gi->GetLastIndirectCacheMode()) << ",\n";

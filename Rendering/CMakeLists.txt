@@ -1,4 +1,5 @@
 set(classes
+  vtkPointGIAccumulatePass
   vtkPointGICameraGBufferPass
   vtkPointGIComposePass
   vtkPointGIDirectLightingPass
@@ -67,7 +68,8 @@ set(shader_files
   pointgi_redistribute_fs.glsl
   pointgi_redistribute_finalize_fs.glsl
   pointgi_sky_cs.glsl
-  pointgi_exposure_cs.glsl)
+  pointgi_exposure_cs.glsl
+  pointgi_accumulate_fs.glsl)
 
 set(sources)
 foreach (shader IN LISTS shader_files)

@@ -71,28 +71,57 @@ void vtkPointGIComposePass::Render(const vtkRenderState*)
   }
 
   vtkShaderProgram* p = r->ReadyProgram(pointgi_fullscreen_vs, pointgi_compose_fs);
-  if (p)
+  vtkTextureObject* radiance = nullptr;
+  vtkTextureObject* depth = nullptr;
+  const bool accumulated = this->Inputs(radiance, depth);
+  if (p && radiance && depth)
   {
-    r->Radiance->Activate();
-    r->CameraGBuffer.Depth->Activate();
-    p->SetUniformi("uRadiance", r->Radiance->GetTextureUnit());
-    p->SetUniformi("uDepth", r->CameraGBuffer.Depth->GetTextureUnit());
+    if (accumulated)
+    {
+      // Edge pixels a part of the frames covered: blended by that fraction.
+      ostate->vtkglEnable(GL_BLEND);
+      ostate->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE);
+    }
+    radiance->Activate();
+    depth->Activate();
+    p->SetUniformi("uAccumulated", accumulated ? 1 : 0);
+    p->SetUniformi("uRadiance", radiance->GetTextureUnit());
+    p->SetUniformi("uDepth", depth->GetTextureUnit());
     p->SetUniformf("uExposure", static_cast<float>(exposure));
     p->SetUniformi("uToneMapping", r->GetFrame().ToneMapping);
     float origin[2] = { static_cast<float>(o[0]), static_cast<float>(o[1]) };
     p->SetUniform2f("uViewportOrigin", origin);
     r->DrawFullScreen();
-    r->CameraGBuffer.Depth->Deactivate();
-    r->Radiance->Deactivate();
+    depth->Deactivate();
+    radiance->Deactivate();
   }
   r->EndStage(this->GetStageName());
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGIComposePass::Inputs(vtkTextureObject*& radiance, vtkTextureObject*& depth)
+{
+  vtkPointGIFrameResources* r = this->Resources;
+  const vtkPointGIFrameResources::Target& a = r->Accumulation[r->AccumulationCurrent];
+  if (r->ComposeAccumulated && a.Textures.size() == 2)
+  {
+    radiance = a.Textures[0];
+    depth = a.Textures[1];
+    return true;
+  }
+  radiance = r->Radiance;
+  depth = r->CameraGBuffer.Depth;
+  return false;
 }
 
 //------------------------------------------------------------------------------
 double vtkPointGIComposePass::ComputeAutomaticExposure()
 {
   vtkPointGIFrameResources* r = this->Resources;
-  if (!r->Radiance || !r->CameraGBuffer.Depth)
+  vtkTextureObject* radiance = nullptr;
+  vtkTextureObject* depth = nullptr;
+  const bool accumulated = this->Inputs(radiance, depth);
+  if (!radiance || !depth)
   {
     return 1.0;
   }
@@ -114,10 +143,11 @@ double vtkPointGIComposePass::ComputeAutomaticExposure()
       glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(zero), zero);
     }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, this->HistogramBuffer);
-    r->Radiance->Activate();
-    r->CameraGBuffer.Depth->Activate();
-    glUniform1i(glGetUniformLocation(prog, "uRadiance"), r->Radiance->GetTextureUnit());
-    glUniform1i(glGetUniformLocation(prog, "uDepth"), r->CameraGBuffer.Depth->GetTextureUnit());
+    radiance->Activate();
+    depth->Activate();
+    glUniform1i(glGetUniformLocation(prog, "uRadiance"), radiance->GetTextureUnit());
+    glUniform1i(glGetUniformLocation(prog, "uDepth"), depth->GetTextureUnit());
+    glUniform1i(glGetUniformLocation(prog, "uAccumulated"), accumulated ? 1 : 0);
     const int* sz = r->ViewportSize;
     glUniform2i(glGetUniformLocation(prog, "uSize"), sz[0], sz[1]);
     glMemoryBarrier(GL_ALL_BARRIER_BITS); // the radiance and depth just written
@@ -129,8 +159,8 @@ double vtkPointGIComposePass::ComputeAutomaticExposure()
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, 0);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
     glUseProgram(0);
-    r->CameraGBuffer.Depth->Deactivate();
-    r->Radiance->Deactivate();
+    depth->Deactivate();
+    radiance->Deactivate();
     if (r->Points && r->Points->IsDistributed())
     {
       // Distributed: the histogram of every rank's pixels, so that all ranks tone-map

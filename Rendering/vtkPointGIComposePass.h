@@ -3,6 +3,8 @@
  * @brief   PointGI stage "compose".
  *
  * Applies exposure and tone mapping to the Radiance target and writes the result, with the camera G-buffer depth, into the framebuffer the renderer draws to; pixels without a GI point are left untouched.
+ * While progressive still frames accumulate (vtkPointGIAccumulatePass) it shows their
+ * mean instead, edge pixels blended by the fraction of the frames that covered them.
  *
  * Automatic exposure (the frame's Exposure 0, the default): a compute pass
  * (Shaders/pointgi_exposure_cs.glsl) bins the luminance of every pixel a GI
@@ -24,6 +26,7 @@
 
 #include "PointGIRenderingModule.h" // for export macro
 #include "vtkPointGIStagePass.h"
+class vtkTextureObject;
 
 class POINTGIRENDERING_EXPORT vtkPointGIComposePass : public vtkPointGIStagePass
 {
@@ -56,6 +59,8 @@ protected:
 
   /// Run the histogram pass and return the automatic exposure (1 when it cannot run).
   double ComputeAutomaticExposure();
+  /// The radiance and depth to show: the progressive mean (true) or this frame's.
+  bool Inputs(vtkTextureObject*& radiance, vtkTextureObject*& depth);
 
   double LastExposure = 1.0;
   double LastAutomaticExposure = 1.0; ///< kept for the tiles of a tiled render

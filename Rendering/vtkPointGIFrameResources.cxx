@@ -843,6 +843,11 @@ vtkTextureObject* vtkPointGIFrameResources::GetNamedTexture(const std::string& n
     return this->Radiance;
   if (name == "indirect")
     return this->Indirect.Textures.empty() ? nullptr : this->Indirect.Textures[0];
+  if (name == "accumulation")
+  {
+    Target& a = this->Accumulation[this->AccumulationCurrent];
+    return a.Textures.empty() ? nullptr : a.Textures[0];
+  }
   if (name == "ism")
     return this->GetShadingISM();
   if (name == "ism-raw")
@@ -1165,6 +1170,10 @@ void vtkPointGIFrameResources::ReleaseGraphicsResources(vtkWindow* win)
   }
   this->ReleaseTarget(this->IndirectNeed, win);
   this->ReleaseTarget(this->FilteredIndirect, win);
+  this->ReleaseTarget(this->Accumulation[0], win);
+  this->ReleaseTarget(this->Accumulation[1], win);
+  this->AccumulatedFrames = 0;
+  this->ComposeAccumulated = false;
   this->ReleaseTarget(this->PackedVPLs, win);
   if (this->Impl->IndirectCache)
   {

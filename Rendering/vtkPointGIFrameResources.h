@@ -27,7 +27,8 @@
  * | IndirectCache (SSBO 6) | vec4 per point | indirect-cache (spread; diffuse scenes) | indirect-cache |
  * | IndirectNeed        | R32F, W/S x H/S | indirect-cache      | indirect shading         |
  * | FilteredIndirect    | RGBA32F  | merge + filter (with the cache) | indirect-cache (spread, display) |
- * | Radiance            | RGBA32F  | direct, + filter (additive) | compose, HDR read-back |
+ * | Radiance            | RGBA32F  | direct, + filter (additive) | compose, HDR read-back, accumulate |
+ * | Accumulation[2]     | 2 x RGBA32F (ping-pong) | accumulate (progressive still frames) | compose, HDR read-back |
  *
  * Float formats: positions and distances need 24 bits of mantissa (RGBA32F);
  * albedo, normals and material fit half floats; radiance is RGBA32F so HDR
@@ -172,6 +173,24 @@ public:
      * each direction's depth map.
      */
     bool Sky = false;
+    /**
+     * Progressive still frames (vtkPointGIPass::ProgressiveFrames): the frame's
+     * sample s, 0 for a single frame and the first of an accumulation. Frame s
+     * takes the Halton points s N + 1 .. (s + 1) N for its VPLs
+     * (vtkPointGIVPLSeedingPass; the sky's VPLs a shifted stratum), another
+     * point-to-ISM assignment (vtkPointGIISMPass), another redistribution hash
+     * (vtkPointGIRedistributionPass), another interleave pattern
+     * (Shaders/pointgi_indirect_fs.glsl) and a sub-pixel offset of the camera
+     * (Jitter, in pixels, applied to Camera.WorldToClip by vtkPointGIPass).
+     */
+    int SampleIndex = 0;
+    double Jitter[2] = { 0.0, 0.0 };
+    /**
+     * The camera G-buffer draws every CameraStride-th point, radius times
+     * sqrt(stride) (interactive renders: vtkPointGIPass::InteractivePointBudget);
+     * 1 = all points.
+     */
+    int CameraStride = 1;
     std::vector<vtkPointGISkyModel::Sample> SkySamples;
     double SkyColor[3] = { 1.0, 1.0, 1.0 };
     int SkyMapResolution = 256;
@@ -234,6 +253,19 @@ public:
   GBuffer LightGBuffer;
   vtkOpenGLFramebufferObject* RadianceFBO = nullptr;
   vtkTextureObject* Radiance = nullptr;
+  /**
+   * Progressive still frames (vtkPointGIAccumulatePass): the running mean of
+   * the frames so far, ping-pong (Accumulation[AccumulationCurrent] is the
+   * newest). Texture 0: rgb the mean radiance with uncovered pixels as 0
+   * (so edges average their coverage: anti-aliasing), a the covered
+   * fraction of the frames; texture 1: r the nearest depth any frame had
+   * there. ComposeAccumulated: compose, the automatic exposure and
+   * ReadHDRImage read the mean instead of Radiance.
+   */
+  Target Accumulation[2];
+  int AccumulationCurrent = 0;
+  int AccumulatedFrames = 0;
+  bool ComposeAccumulated = false;
   /**
    * The current VPL set, NumberOfVPLTextures attachments: 0 position (a: 1
    * valid), 1 normal (a: ks), 2 albedo (a: shininess), 3 flux from the

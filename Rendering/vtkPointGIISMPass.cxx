@@ -22,6 +22,16 @@
 
 vtkStandardNewMacro(vtkPointGIISMPass);
 
+namespace
+{
+// Which VPL's map point i goes to: (i + offset) mod N. Progressive frame s deals the
+// points anew (each map gets another subset), so the ISMs' imperfections average out.
+int OwnerOffset(int sample, int n)
+{
+  return n > 0 ? static_cast<int>((static_cast<long long>(sample) * 7877) % n) : 0;
+}
+}
+
 //------------------------------------------------------------------------------
 vtkPointGIISMPass::vtkPointGIISMPass()
 {
@@ -57,7 +67,7 @@ bool vtkPointGIISMPass::SplatCompute(int tiles, int res, int atlas, double maxDi
   glUniform1i(loc("uVPLPosition"), vpos->GetTextureUnit());
   glUniform1i(loc("uVPLNormal"), vnrm->GetTextureUnit());
   glUniform1i(loc("uNumberOfVPLs"), n);
-  glUniform1i(loc("uOffset"), 0);
+  glUniform1i(loc("uOffset"), OwnerOffset(r->GetFrame().SampleIndex, n));
   glUniform1i(loc("uStride"), stride);
   glUniform1i(loc("uCount"), static_cast<GLint>(invocations));
   glUniform1i(loc("uTilesPerRow"), tiles);
@@ -159,7 +169,7 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
     p->SetUniformi("uVPLPosition", vpos->GetTextureUnit());
     p->SetUniformi("uVPLNormal", vnrm->GetTextureUnit());
     p->SetUniformi("uNumberOfVPLs", n);
-    p->SetUniformi("uOffset", 0);
+    p->SetUniformi("uOffset", OwnerOffset(r->GetFrame().SampleIndex, n));
     const int stride = std::max(1, r->GetFrame().LightSideStride);
     p->SetUniformi("uStride", stride);
     p->SetUniformi("uTilesPerRow", tiles);

@@ -107,6 +107,10 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
     const double dmin = r->GetFrame().GeometryClamp * spacing;
     p->SetUniformi("uNumberOfVPLs", r->GetFrame().NumberOfVPLs);
     p->SetUniformi("uInterleave", r->GetFrame().Interleave);
+    {
+      const int K = std::max(1, r->GetFrame().Interleave * r->GetFrame().Interleave);
+      p->SetUniformi("uInterleaveShift", r->GetFrame().SampleIndex % K);
+    }
     p->SetUniformi("uVisibility", r->GetFrame().IndirectVisibility ? 1 : 0);
     p->SetUniformf("uMinDistance2", static_cast<float>(dmin * dmin));
     p->SetUniform3f("uEye", r->Camera.Eye);

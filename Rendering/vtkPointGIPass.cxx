@@ -6,6 +6,9 @@
 #include "vtkFieldData.h"
 #include "vtkStringArray.h"
 #include "vtkPointGIPass.h"
+
+#include "vtkPointGIAccumulatePass.h"
+#include "vtkPointGIFormulas.h"
 #include "vtkPointData.h"
 #include "vtkFloatArray.h"
 #include "vtkPoints.h"
@@ -85,8 +88,11 @@ struct vtkPointGIPass::Internals
   vtkNew<vtkPointGIIndirectCachePass> IndirectCache;
   vtkNew<vtkPointGIRedistributionPass> Redistribution;
   vtkNew<vtkPointGIFilterPass> Filter;
+  vtkNew<vtkPointGIAccumulatePass> Accumulate;
   vtkNew<vtkPointGIComposePass> Compose;
   std::vector<vtkPointGIPointBuffer::Input> Inputs;
+  /// What the progressive mean is of (the radiance signature of its frame 0).
+  std::vector<double> AccumulationKey;
   vtkOpenGLRenderWindow* Context = nullptr;
   bool HaveHDR = false;
   bool WarnedUnsupported = false;
@@ -126,7 +132,7 @@ struct vtkPointGIPass::Internals
   {
     return { this->Sky, this->CameraGBuffer, this->LightGBuffer, this->VPLSeeding, this->ISM, this->PullPush,
       this->IndirectCache, this->IndirectShading, this->Redistribution, this->DirectLighting,
-      this->Filter,
+      this->Filter, this->Accumulate,
       this->Compose };
   }
 };
@@ -1468,6 +1474,15 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
       }
       r->Frame.ShadowMapResolution = res;
     }
+    // Interactive renders (the camera moving): a stratified subset of the points in the
+    // camera G-buffer (InteractiveMode, InteractivePointBudget).
+    this->LastFrameInteractive = this->InteractiveMode == INTERACTIVE_ALWAYS ||
+      (this->InteractiveMode == INTERACTIVE_AUTOMATIC && win->GetDesiredUpdateRate() >= 1.0);
+    const vtkIdType ownPoints = pts->GetLocalCount() >= 0 ? pts->GetLocalCount() : pts->GetNumberOfPoints();
+    const vtkIdType ibudget = this->InteractivePointBudget;
+    r->Frame.CameraStride = (this->LastFrameInteractive && ibudget > 0 && ownPoints > ibudget)
+      ? static_cast<int>((ownPoints + ibudget - 1) / ibudget)
+      : 1;
     r->CollectTimings = this->CollectTimings;
     this->ComputeView(ren);
     this->ComputeLight(ren);
@@ -1576,22 +1591,14 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   std::vector<double> cameraSignature = { static_cast<double>(im.Points->GetNumberOfBuilds()),
     static_cast<double>(r->ViewportSize[0]), static_cast<double>(r->ViewportSize[1]),
     im.Points->HasClipPlanes() ? 1.0 : 0.0, static_cast<double>(r->Camera.Orthographic),
-    r->Camera.Near, static_cast<double>(im.SkyVersion), f.Sky ? 1.0 : 0.0 };
+    r->Camera.Near, static_cast<double>(im.SkyVersion), f.Sky ? 1.0 : 0.0,
+    static_cast<double>(f.CameraStride) };
   this->AppendSettings(cameraSignature, PGI_CAMERA); // the settings table's camera group
   cameraSignature.insert(cameraSignature.end(), origin, origin + 3);
   cameraSignature.insert(cameraSignature.end(), r->Camera.WorldToClip, r->Camera.WorldToClip + 16);
   cameraSignature.insert(cameraSignature.end(), r->Camera.Eye, r->Camera.Eye + 3);
   cameraSignature.insert(
     cameraSignature.end(), r->Camera.ViewDirection, r->Camera.ViewDirection + 3);
-  const bool cameraReused = this->CacheCameraGBuffer && im.CameraValid &&
-    cameraSignature == im.CameraSignature && r->CameraGBuffer.FBO;
-  this->LastFrameReusedCamera = cameraReused;
-  if (!cameraReused)
-  {
-    im.CameraGBuffer->Render(s);
-    im.CameraSignature = cameraSignature;
-    im.CameraValid = this->CacheCameraGBuffer;
-  }
 
   // Everything the light side (light G-buffer, VPL sets, ISMs) depends on.
   // Settings: the table's light-side group; then what the frame derived.
@@ -1607,8 +1614,6 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     r->GetLight(k).AppendKey(signature); // each light view's type, view and intensity
   }
   signature.push_back(static_cast<double>(im.SkyVersion)); // the sky's VPL sources
-  const bool replay = this->CacheLightStages && im.CacheValid && signature == im.CacheSignature;
-  this->LastFrameReusedLight = replay;
 
   // The per-point indirect cache (vtkPointGIIndirectCachePass): valid while
   // the light side, the point set and the camera-side settings the filtered
@@ -1622,13 +1627,76 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   std::vector<double> radianceSignature = indirectSignature;
   radianceSignature.insert(radianceSignature.end(), cameraSignature.begin(), cameraSignature.end());
   this->AppendSettings(radianceSignature, PGI_SHADING);
+
+  // Progressive still frames (ProgressiveFrames): the frame's sample s, the number of
+  // still frames with this radiance signature before it.
+  int sample = 0;
+  const bool progressive = this->ProgressiveFrames > 1 && !this->LastFrameInteractive;
+  if (progressive)
+  {
+    if (r->AccumulatedFrames <= 0 || radianceSignature != im.AccumulationKey)
+    {
+      r->AccumulatedFrames = 0;
+      im.AccumulationKey = radianceSignature;
+    }
+    if (r->AccumulatedFrames >= this->ProgressiveFrames)
+    {
+      // The mean is complete: it is composed as it is.
+      this->LastFrameReusedCamera = this->LastFrameReusedLight = this->LastFrameReusedRadiance = true;
+      r->ComposeAccumulated = true;
+      im.Compose->Render(s);
+      return;
+    }
+    sample = r->AccumulatedFrames;
+  }
+  else
+  {
+    r->AccumulatedFrames = 0;
+    im.AccumulationKey.clear();
+  }
+  r->ComposeAccumulated = false;
+  r->Frame.SampleIndex = sample;
+  r->Frame.Jitter[0] = r->Frame.Jitter[1] = 0.0;
+  if (sample > 0)
+  {
+    // Its own caches' keys (frame 0's caches stay as they are), and a sub-pixel
+    // offset of the camera, Halton (2, 3) in [-1/2, 1/2) pixels.
+    cameraSignature.push_back(sample);
+    signature.push_back(sample);
+    indirectSignature.push_back(sample);
+    const glm::vec2 h = pointgi::pgiHalton2D(sample); // Shaders/pointgi_formulas.glsl
+    r->Frame.Jitter[0] = h.x - 0.5;
+    r->Frame.Jitter[1] = h.y - 0.5;
+    const double jx = 2.0 * r->Frame.Jitter[0] / std::max(1, r->ViewportSize[0]);
+    const double jy = 2.0 * r->Frame.Jitter[1] / std::max(1, r->ViewportSize[1]);
+    float* m = r->Camera.WorldToClip; // column-major: element (row, col) at col * 4 + row
+    for (int c = 0; c < 4; ++c)
+    {
+      m[c * 4 + 0] += static_cast<float>(jx * m[c * 4 + 3]);
+      m[c * 4 + 1] += static_cast<float>(jy * m[c * 4 + 3]);
+    }
+  }
+
+  const bool cameraReused = this->CacheCameraGBuffer && im.CameraValid &&
+    cameraSignature == im.CameraSignature && r->CameraGBuffer.FBO;
+  this->LastFrameReusedCamera = cameraReused;
+  if (!cameraReused)
+  {
+    im.CameraGBuffer->Render(s);
+    im.CameraSignature = cameraSignature;
+    im.CameraValid = this->CacheCameraGBuffer;
+  }
+
+  const bool replay = this->CacheLightStages && im.CacheValid && signature == im.CacheSignature;
+  this->LastFrameReusedLight = replay;
   const bool radianceReused =
     cameraReused && replay && im.RadianceValid && radianceSignature == im.RadianceSignature;
   this->LastFrameReusedRadiance = radianceReused;
   // Without the light cache every frame fills it (mode 1): the image does not
-  // depend on CacheLightStages.
-  const bool indirectCache =
-    this->CacheIndirectLight && this->Bounces > 0 && f.DiffuseOnly && r->CameraGBuffer.IdsValid;
+  // depend on CacheLightStages. Progressive frames s > 0 shade every pixel (mode 0)
+  // and leave frame 0's cache as it is.
+  const bool indirectCache = sample == 0 && this->CacheIndirectLight && this->Bounces > 0 &&
+    f.DiffuseOnly && r->CameraGBuffer.IdsValid;
   r->Frame.IndirectCacheMode = 0;
   if (indirectCache)
   {
@@ -1649,7 +1717,7 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     im.IndirectCacheSignature = indirectSignature;
     im.IndirectCacheValid = true;
   }
-  else
+  else if (sample == 0)
   {
     im.IndirectCacheValid = false;
   }
@@ -1676,13 +1744,19 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   {
     this->LastBouncesRun = 0;
     this->LastBounceFlux.clear();
-    im.CacheValid = false;
+    // A progressive frame s > 0 computes its own light side and keeps frame 0's cache.
+    const bool ownSample = sample > 0;
+    if (!ownSample)
+    {
+      im.CacheValid = false;
+    }
     // The cache holds one VPL set and one ISM atlas per shading pass; past
     // CacheBudget bytes the light side is recomputed every frame instead.
     const int tiles = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(f.NumberOfVPLs))));
     const double atlasBytes = 4.0 * std::pow(static_cast<double>(tiles) * f.ISMResolution, 2.0);
     const int shadings = this->PreviousVPLOnly ? this->Bounces : std::min(this->Bounces, 2);
-    const bool cacheable = this->CacheLightStages && shadings * atlasBytes <= CacheBudget;
+    const bool cacheable =
+      !ownSample && this->CacheLightStages && shadings * atlasBytes <= CacheBudget;
     size_t slot = 0;
     auto shade = [&](bool accumulate) {
       im.IndirectShading->SetAccumulate(accumulate);
@@ -1772,13 +1846,16 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
       this->LastBouncesRun = k;
     }
     // Drop cached sets beyond this frame's (fewer bounces than before).
-    for (size_t t = slot; t < r->CachedVPLs.size(); ++t)
+    for (size_t t = slot; !ownSample && t < r->CachedVPLs.size(); ++t)
     {
       r->ReleaseTarget(r->CachedVPLs[t], r->Context);
       r->ReleaseTarget(r->CachedISMs[t].Atlas, r->Context);
     }
-    r->CachedVPLs.resize(slot);
-    r->CachedISMs.resize(slot);
+    if (!ownSample)
+    {
+      r->CachedVPLs.resize(slot);
+      r->CachedISMs.resize(slot);
+    }
     if (cacheable)
     {
       im.CacheSignature = signature;
@@ -1798,7 +1875,14 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
       }
     }
     im.RadianceSignature = radianceSignature;
-    im.RadianceValid = true;
+    im.RadianceValid = sample == 0; // a later frame 0 must not reuse sample s's radiance
+  }
+  if (progressive)
+  {
+    // Frame s + 1 of the mean; frame 0 shows its own radiance (the single frame's image).
+    im.Accumulate->SetFrame(sample + 1);
+    im.Accumulate->Render(s);
+    r->ComposeAccumulated = sample > 0;
   }
   im.Compose->Render(s);
 }
@@ -1821,6 +1905,17 @@ bool vtkPointGIPass::ReadHDRImage(
   width = static_cast<int>(r->Radiance->GetWidth());
   height = static_cast<int>(r->Radiance->GetHeight());
   rgb.assign(static_cast<size_t>(width) * height * 3, 0.0f);
+  const vtkPointGIFrameResources::Target& mean = r->Accumulation[r->AccumulationCurrent];
+  if (r->ComposeAccumulated && !mean.Textures.empty() &&
+    static_cast<int>(mean.Textures[0]->GetWidth()) == width &&
+    static_cast<int>(mean.Textures[0]->GetHeight()) == height)
+  {
+    // Progressive frames: their mean (uncovered frames counted as 0 radiance).
+    mean.Textures[0]->Bind();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGB, GL_FLOAT, rgb.data());
+    return true;
+  }
   vtkOpenGLState* ostate = win->GetState();
   ostate->PushReadFramebufferBinding();
   r->RadianceFBO->Bind(GL_READ_FRAMEBUFFER);
@@ -1871,6 +1966,24 @@ void vtkPointGIPass::ReleaseGraphicsResources(vtkWindow* w)
   this->Impl->LightViewKeys.clear();
   this->Impl->RadianceValid = false;
   this->Impl->Context = nullptr;
+}
+
+//------------------------------------------------------------------------------
+int vtkPointGIPass::GetAccumulatedFrames() const
+{
+  const vtkPointGIFrameResources* r = this->Impl->Resources;
+  if (!this->LastFrameRanGI)
+  {
+    return 0;
+  }
+  return (this->ProgressiveFrames > 1 && !this->LastFrameInteractive) ? r->AccumulatedFrames : 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGIPass::GetAccumulationPending() const
+{
+  return this->LastFrameRanGI && this->ProgressiveFrames > 1 && !this->LastFrameInteractive &&
+    this->Impl->Resources->AccumulatedFrames < this->ProgressiveFrames;
 }
 
 //------------------------------------------------------------------------------

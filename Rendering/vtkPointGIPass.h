@@ -798,6 +798,63 @@ public:
 
   //@{
   /**
+   * Progressive still frames. With ProgressiveFrames N > 1, each still render
+   * whose inputs (points, settings, lights, camera, viewport) did not change
+   * since the last adds one frame to a running mean, up to N frames; the
+   * display (and ReadHDRImage) shows the mean. Frame s (0-based) uses its own
+   * sample: the Halton points s V + 1 .. (s + 1) V for its V VPLs, another
+   * point-to-ISM dealing, another redistribution hash, another interleave
+   * pattern and a sub-pixel camera offset (Halton, bases 2 and 3), so the
+   * mean converges towards the method's expected image and edges are
+   * anti-aliased (edge pixels are blended by the fraction of the frames that
+   * covered them). Frame 0 is the single frame's image, so N > 1 changes
+   * nothing until the application renders again. Any change restarts the
+   * mean; frames past N only re-compose it (no stage runs). Frames s > 0 run
+   * every stage but the sky (each costs a full frame with the light side) and
+   * leave the light-side and indirect caches of frame 0 intact, so the next
+   * camera move shades from them. Interactive renders never accumulate.
+   * An application renders again while GetAccumulationPending() (ParaView's
+   * "Point Cloud GI" representation does so after each still render).
+   * Default 1 (no accumulation); range 1..1024.
+   */
+  virtual void SetProgressiveFrames(int value); ///< clamped to its range (vtkPointGISettings.h)
+  vtkGetMacro(ProgressiveFrames, int);
+  /// Frames in the mean the last render showed (1 for a single frame; 0 before any).
+  int GetAccumulatedFrames() const;
+  /// Whether rendering again (nothing changed) would add a frame to the mean.
+  bool GetAccumulationPending() const;
+  //@}
+
+  //@{
+  /**
+   * Interactive renders (the camera moving). INTERACTIVE_AUTOMATIC (default):
+   * a render is interactive when its window's desired update rate is at least
+   * 1 frame per second, as VTK's interactor sets it during interaction (its
+   * InteractiveUpdateRate, 15) and ParaView's render view for its interactive
+   * renders (5), against 0.0001 and 0.002 for still ones.
+   * INTERACTIVE_ALWAYS / INTERACTIVE_NEVER force it (pointgi-render
+   * --interactive: always). An interactive render draws the camera G-buffer
+   * from a stratified subset of at most InteractivePointBudget points (every
+   * s-th point, s = ceil(points / budget), radii times sqrt(s)) and never
+   * accumulates; the light side and the caches are those of still frames.
+   */
+  enum InteractiveModes
+  {
+    INTERACTIVE_AUTOMATIC = 0,
+    INTERACTIVE_ALWAYS = 1,
+    INTERACTIVE_NEVER = 2
+  };
+  vtkSetClampMacro(InteractiveMode, int, INTERACTIVE_AUTOMATIC, INTERACTIVE_NEVER);
+  vtkGetMacro(InteractiveMode, int);
+  /// Whether the last render was an interactive one.
+  bool GetLastFrameInteractive() const { return this->LastFrameInteractive; }
+  /// Default 1,000,000 points (0: every point, interactive or not).
+  virtual void SetInteractivePointBudget(vtkIdType value); ///< clamped to its range (vtkPointGISettings.h)
+  vtkGetMacro(InteractivePointBudget, vtkIdType);
+  //@}
+
+  //@{
+  /**
    * Testing: build the shaders with the specular lobe even when no point has
    * specular albedo (by default such frames use diffuse-only shaders). Default off.
    */
@@ -984,6 +1041,10 @@ protected:
   double ShadowBias;
   double Exposure;
   int ToneMapping;
+  int ProgressiveFrames;
+  vtkIdType InteractivePointBudget;
+  int InteractiveMode = INTERACTIVE_AUTOMATIC;
+  bool LastFrameInteractive = false;
   bool CollectTimings = false;
   bool SimulateMissingCapability = false;
   bool LastFrameRanGI = false;

@@ -54,8 +54,10 @@ std::vector<vtkTextureObject*> SetCandidateUniforms(
   const double dmin = r->GetFrame().GeometryClamp * r->GetFrame().MeanSpacing;
   p->SetUniformi("uNumberOfVPLs", n);
   // A different dealing each bounce decorrelates a VPL's subset from its ISM's.
-  p->SetUniformi("uOffset", (bounce * 7919) % n);
-  p->SetUniformi("uBounce", bounce);
+  // Progressive frame s: another dealing and another hash (a new VPL set per bounce).
+  const long long s = r->GetFrame().SampleIndex;
+  p->SetUniformi("uOffset", static_cast<int>((bounce * 7919 + s * 104729) % n));
+  p->SetUniformi("uBounce", static_cast<int>(bounce + 16 * s));
   p->SetUniformi("uStride", std::max(1, r->GetFrame().LightSideStride));
   p->SetUniformi("uCarryDirect", carryDirect ? 1 : 0);
   p->SetUniformi("uVisibility", r->GetFrame().IndirectVisibility ? 1 : 0);

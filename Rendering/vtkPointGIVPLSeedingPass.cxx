@@ -46,7 +46,8 @@ double LightFlux(vtkPointGIFrameResources* r, int levels)
 }
 
 // The sky's VPLs: `count` points drawn from the sky's emitters in proportion to
-// their weight (stratified: u_j = (j + 1/2) / count on the cumulative weight),
+// their weight (stratified: u_j = (j + 1/2) / count on the cumulative weight, the 1/2
+// shifted for progressive frames),
 // each carrying E_sky a / (count p) (the incident flux, as the light's VPLs),
 // written at texels first .. first + count - 1 of the VPL set. Incident
 // direction: up (the sky's light is spread over the hemisphere; a glossy VPL
@@ -74,9 +75,13 @@ double WriteSkyVPLs(vtkPointGIFrameResources* r, int first, int count)
     v.assign(static_cast<size_t>(count) * 4, 0.0f);
   }
   double seeded = 0.0;
+  // Where in its stratum each sample lies: the middle, or for progressive frame s a
+  // shift by the golden ratio's fraction (another stratified set each frame).
+  const int s = r->GetFrame().SampleIndex;
+  const double shift = s == 0 ? 0.5 : std::fmod(0.5 + s * 0.6180339887498949, 1.0);
   for (int j = 0; j < count; ++j)
   {
-    const double u = (j + 0.5) / count * total;
+    const double u = (j + shift) / count * total;
     const size_t k = std::min(em.CDF.size() - 1,
       static_cast<size_t>(std::lower_bound(em.CDF.begin(), em.CDF.end(), u) - em.CDF.begin()));
     const double w = em.CDF[k] - (k > 0 ? em.CDF[k - 1] : 0.0);
@@ -230,6 +235,8 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
     p->SetUniformi("uLevels", levelsOf(light));
     p->SetUniformi("uNumberOfVPLs", counts[k]);
     p->SetUniformi("uFirstVPL", start);
+    // Progressive frame s continues the Halton sequence: points s n + 1 .. (s + 1) n.
+    p->SetUniformi("uHaltonOffset", r->GetFrame().SampleIndex * counts[k]);
     r->LightSource.SetUniforms(p);
     // Only this view's texels.
     ostate->vtkglViewport(start, 0, counts[k], 1);

@@ -10,6 +10,12 @@
 // 2015 fit), 4 none: exposure-scaled linear radiance, no sRGB encoding, for an
 // outer tone-mapping pass (ParaView's view setting) to process.
 // The LDR image is sRGB-encoded (IEC 61966-2-1) after tone mapping.
+//
+// Progressive still frames (uAccumulated = 1): uRadiance is the running mean
+// (Shaders/pointgi_accumulate_fs.glsl: rgb the mean with uncovered frames as
+// 0, a the covered fraction) and uDepth the nearest depth of the frames. The
+// pixel shows the mean over the frames that covered it, blended over what the
+// delegate drew with the covered fraction as alpha: anti-aliased edges.
 
 in vec2 vUV;
 
@@ -18,6 +24,7 @@ uniform sampler2D uDepth;        // camera G-buffer depth attachment
 uniform float uExposure;         // linear multiplier
 uniform int uToneMapping;
 uniform vec2 uViewportOrigin;  // lower-left corner of the renderer in the target
+uniform int uAccumulated;        // 1: uRadiance holds (mean, coverage), blended by coverage
 
 layout(location = 0) out vec4 outColor;
 
@@ -54,8 +61,19 @@ void main()
     discard;
   }
   // bounded before tone mapping: ACES and Reinhard would turn radiance above ~1e19 into inf/inf = NaN
-  vec3 L = min(max(texelFetch(uRadiance, pix, 0).rgb, vec3(0.0)) * uExposure, vec3(1e6));
+  vec4 R = texelFetch(uRadiance, pix, 0);
+  float alpha = 1.0;
+  if (uAccumulated == 1)
+  {
+    alpha = clamp(R.a, 0.0, 1.0);
+    if (alpha <= 0.0)
+    {
+      discard;
+    }
+    R.rgb /= alpha; // the mean over the frames that covered the pixel
+  }
+  vec3 L = min(max(R.rgb, vec3(0.0)) * uExposure, vec3(1e6));
   vec3 c = (uToneMapping == 4) ? L : pgiLinearToSRGB(pgiToneMap(L, uToneMapping));
-  outColor = vec4(c, 1.0);
+  outColor = vec4(c, alpha);
   gl_FragDepth = depth;
 }

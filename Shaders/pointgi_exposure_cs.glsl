@@ -12,6 +12,7 @@ layout(local_size_x = 16, local_size_y = 16) in;
 uniform sampler2D uRadiance;
 uniform sampler2D uDepth;
 uniform ivec2 uSize;
+uniform int uAccumulated; // 1: uRadiance holds (mean, coverage): the pixel's value is rgb / a
 
 layout(std430, binding = 9) buffer PointGIExposureHistogram { uint pgiExposureBins[256]; };
 
@@ -28,7 +29,8 @@ void main()
   ivec2 pix = ivec2(gl_GlobalInvocationID.xy);
   if (all(lessThan(pix, uSize)) && texelFetch(uDepth, pix, 0).r < 1.0)
   {
-    vec3 L = max(texelFetch(uRadiance, pix, 0).rgb, vec3(0.0));
+    vec4 R = texelFetch(uRadiance, pix, 0);
+    vec3 L = max(uAccumulated == 1 ? R.rgb / max(R.a, 1e-6) : R.rgb, vec3(0.0));
     float y = dot(L, vec3(0.2126, 0.7152, 0.0722));
     uint bin = 0u;
     if (y > exp2(PGI_EXPOSURE_MIN_LOG2) && !isinf(y) && !isnan(y))

@@ -4,7 +4,8 @@
 //
 // Interleaved sampling (Keller and Heidrich 2001; paper, 4.4): the image is S x S
 // interleaved sub-images; pixel (px, py) belongs to sub-image k = (px mod S) +
-// S (py mod S) and is shaded only by the VPLs j = k, k + S^2, k + 2 S^2, ... The
+// S (py mod S) (plus the progressive frame's shift, mod S^2) and is shaded only by the
+// VPLs j = k, k + S^2, k + 2 S^2, ... The
 // subset's sum is scaled by N / |subset| so that every sub-image is an unbiased
 // estimate; the geometry-aware filter then merges neighbouring sub-images. (The
 // sub-images are not copied into separate tiles: on a CPU rasterizer that copy
@@ -33,6 +34,7 @@ uniform sampler2D uVPLPacked;
 #endif
 uniform int uNumberOfVPLs;
 uniform int uInterleave;
+uniform int uInterleaveShift;    // progressive frame s: s mod S^2 (another VPL subset per pixel)
 uniform int uVisibility;         // 0: V = 1 (reference comparisons)
 uniform float uMinDistance2;     // geometry-term clamp: d^2 >= this
 uniform vec3 uEye;
@@ -85,7 +87,7 @@ void main()
   vec3 V = (uOrtho == 1) ? -uViewDir : normalize(uEye - pos.xyz);
   int S = uInterleave;
   int K = S * S;
-  int k = (pix.x % S) + S * (pix.y % S);
+  int k = ((pix.x % S) + S * (pix.y % S) + uInterleaveShift) % K;
   vec3 L = vec3(0.0);
   int count = 0;
   for (int j = k; j < uNumberOfVPLs; j += K)

@@ -30,7 +30,7 @@ uniform vec3 uViewDir;       // unit view direction (used when uOrtho == 1)
 uniform int uOrtho;          // 1 for a parallel projection
 uniform int uSkyTarget;      // 1: pass each point's sky irradiance on (vSky)
 uniform float uRadiusScale;  // radius scale: sqrt(uStride), so a subset covers the same area
-uniform int uStride;         // every uStride-th point (1: all; the light G-buffer's light-side subset)
+uniform int uStride;         // every uStride-th point (1: all; the light G-buffer's light-side subset, interactive camera frames)
 uniform int uOwnList;        // 1: the points are those of pgiOwn (distributed: this rank's own, for the camera)
 uniform float uTargetHeight; // target height in pixels (0: no minimum splat size)
 uniform int uTwoSided;       // 1: flip back-facing splats, 0: cull them
@@ -124,7 +124,7 @@ void pgiCullSplat(vec3 n)
 void main()
 {
 #ifdef PGI_POINT_SPRITES
-  int id = uOwnList != 0 ? int(pgiOwn[gl_VertexID]) : gl_VertexID * uStride;
+  int id = uOwnList != 0 ? int(pgiOwn[gl_VertexID * uStride]) : gl_VertexID * uStride;
   vec2 corner = vec2(0.0);
 #elif defined(PGI_LARGE_SPLATS)
   if (gl_VertexID / 6 >= pgiLargeList.length())
@@ -135,7 +135,7 @@ void main()
   int id = int(pgiLargeList[gl_VertexID / 6]);
   vec2 corner = pgiCorners[gl_VertexID - 6 * (gl_VertexID / 6)];
 #else
-  int id = uOwnList != 0 ? int(pgiOwn[gl_VertexID / 6]) : (gl_VertexID / 6) * uStride;
+  int id = uOwnList != 0 ? int(pgiOwn[(gl_VertexID / 6) * uStride]) : (gl_VertexID / 6) * uStride;
   vec2 corner = pgiCorners[gl_VertexID - 6 * (gl_VertexID / 6)];
 #endif
   vec4 pr = pgiPosRadius[id];

@@ -1,6 +1,7 @@
 // PointGI VPL seeding: one fragment per VPL (target: N x 1 texels).
 //
-// VPL j starts from the 2D Halton point u = H(j + 1) and walks down the mip
+// VPL j starts from the 2D Halton point u = H(j + 1 + uHaltonOffset) (the offset: the
+// progressive frame's s N, so successive frames continue the sequence) and walks down the mip
 // pyramid of the light G-buffer's importance (hierarchical sample warping,
 // Clarberg et al. 2005): at each level the 2x2 children of the current texel
 // split u first between the left and right column in proportion to their
@@ -27,6 +28,7 @@ uniform sampler2D uLightPosition;
 uniform int uLevels;            // log2(resolution)
 uniform int uNumberOfVPLs;      // this light view's share of the set
 uniform int uFirstVPL;          // its first texel (the views' ranges follow each other, then the sky's)
+uniform int uHaltonOffset;      // progressive frame s: s x uNumberOfVPLs (0: a single frame)
 
 // Outputs and pgiNoVPL(): Shaders/pointgi_vpl_outputs.glsl (prepended by the stage).
 
@@ -38,7 +40,7 @@ void main()
     pgiNoVPL(); // another view's VPLs, the sky's (vtkPointGIVPLSeedingPass) or none
     return;
   }
-  vec2 u = pgiHalton2D(j + 1);
+  vec2 u = pgiHalton2D(j + 1 + uHaltonOffset);
   ivec2 t = ivec2(0);
   for (int level = uLevels - 1; level >= 0; --level)
   {
