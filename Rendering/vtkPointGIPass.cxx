@@ -1655,7 +1655,8 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     im.AccumulationKey.clear();
   }
   r->ComposeAccumulated = false;
-  r->Frame.SampleIndex = sample;
+  // PGI_FAULT_PROGRESSIVE_SAMPLE: a planted fault (vtkPointGIFaults.h): every frame frame 0's sample.
+  r->Frame.SampleIndex = vtkPointGIFaultActive("progressive-sample") ? 0 : sample;
   r->Frame.Jitter[0] = r->Frame.Jitter[1] = 0.0;
   if (sample > 0)
   {
@@ -1664,7 +1665,8 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     cameraSignature.push_back(sample);
     signature.push_back(sample);
     indirectSignature.push_back(sample);
-    const glm::vec2 h = pointgi::pgiHalton2D(sample); // Shaders/pointgi_formulas.glsl
+    const glm::vec2 h = r->Frame.SampleIndex > 0 ? pointgi::pgiHalton2D(r->Frame.SampleIndex)
+                                                 : glm::vec2(0.5f, 0.5f); // Shaders/pointgi_formulas.glsl
     r->Frame.Jitter[0] = h.x - 0.5;
     r->Frame.Jitter[1] = h.y - 0.5;
     const double jx = 2.0 * r->Frame.Jitter[0] / std::max(1, r->ViewportSize[0]);

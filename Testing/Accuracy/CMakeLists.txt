@@ -26,7 +26,8 @@ set(_pgi_acc_tests
   phong:test_phong.py
   pointgi_indirect:test_pointgi_indirect.py
   pointgi_outdoor:test_pointgi_outdoor.py
-  pointgi_point_light:test_pointgi_point_light.py)
+  pointgi_point_light:test_pointgi_point_light.py
+  progressive:test_pointgi_progressive.py)
 foreach (entry IN LISTS _pgi_acc_tests)
   string(REPLACE ":" ";" parts "${entry}")
   list(GET parts 0 name)

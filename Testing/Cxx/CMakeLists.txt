@@ -31,7 +31,8 @@ set(plain_tests
   TestPointGIVPLReference
   TestPointGIISMUnits
   TestPointGIVPLSeeding
-  TestPointGIIndirectShadow)
+  TestPointGIIndirectShadow
+  TestPointGIProgressive)
 set(extra_sources
   TestPointGICornellGI)
 

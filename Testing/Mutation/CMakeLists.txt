@@ -112,6 +112,8 @@ pointgi_mutation(NAME fault-sun-hard.SunSoftShadow FAULT sun-hard SKIP "${_no_fa
   REGEX "FAILED: the soft shadow's penumbra" COMMAND ${_cxx} TestPointGISunSoftShadow)
 pointgi_mutation(NAME fault-up-default.SceneAnalysis FAULT up-default SKIP "${_no_faults}"
   REGEX "FAILED: .a. terrain with normals" COMMAND ${_cxx} TestPointGISceneAnalysis)
+pointgi_mutation(NAME fault-progressive-sample.Progressive FAULT progressive-sample SKIP "${_no_faults}"
+  REGEX "FAIL: anti-aliasing" COMMAND ${_cxx} TestPointGIProgressive)
 # The sky's occlusion dropped, against the path tracer (the outdoor accuracy test).
 set(_acc_skip "${_no_faults}")
 if (NOT _acc_skip AND NOT EXISTS "${PROJECT_SOURCE_DIR}/.venv/bin/python")
@@ -197,3 +199,9 @@ pointgi_mutation(NAME fault-empty-images.Distributed FAULT empty-images SKIP "${
   REGEX "FAILED: pvbatch on 2 rank.*did not finish within"
   COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_mpi_test}" --plugin "$<TARGET_FILE:PointGI>"
     --ranks 2 --bounces 1 --session-timeout 60 --temp-dir "${_mut_tmp}/mpi-empty")
+pointgi_mutation(NAME fault-progressive-sample.AccuracyProgressive FAULT progressive-sample SKIP "${_acc_skip}"
+  REGEX "failed: relMSE ratio" COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${PROJECT_SOURCE_DIR}"
+    "POINTGI_BUILD_DIR=${CMAKE_BINARY_DIR}" PYTHONDONTWRITEBYTECODE=1
+    "${PROJECT_SOURCE_DIR}/.venv/bin/python" -m pytest -q -p no:cacheprovider
+    "${PROJECT_SOURCE_DIR}/pointgi_accuracy/tests/test_pointgi_progressive.py"
+    --basetemp "${_mut_tmp}/accuracy_progressive")

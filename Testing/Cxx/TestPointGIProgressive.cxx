@@ -1,0 +1,154 @@
+// Progressive still frames (vtkPointGIPass::ProgressiveFrames) and interactive
+// renders (InteractiveMode, InteractivePointBudget), on the Cornell cloud:
+//  - frame 0 of an accumulation is the single frame's image, bit for bit;
+//  - after N still renders the mean holds N frames and differs from frame 0 (the
+//    frames draw new samples: with the planted fault progressive-sample every
+//    frame repeats frame 0's and the mean stays frame 0); raising N continues
+//    it, and the mean converges (the mean of N is closer to that of 2N than
+//    frame 0 is; PointGI.Accuracy.progressive measures it against a
+//    path-traced reference);
+//  - edge pixels get fractional coverage (anti-aliasing); frame 0 has only 0 or 1;
+//  - past N frames a render only re-composes the mean;
+//  - a camera move restarts the mean and shades from frame 0's light-side cache;
+//  - an interactive render draws the camera G-buffer from a subset, never
+//    accumulates, and loses a bounded amount against the still frame.
+#include "PointGITestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkNew.h"
+#include "vtkPointGIPass.h"
+#include "vtkPointGISceneSource.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+int TestPointGIProgressive(int, char*[])
+{
+  const int points = 30000;
+  PointGISceneView view = PointGIMakeSceneView(vtkPointGISceneSource::CORNELL, points, 96, 72);
+  vtkPointGIPass* gi = view.GI;
+  vtkRenderer* ren = view.Renderer;
+  vtkRenderWindow* win = view.Window;
+  gi->SetNumberOfVPLs(64);
+  gi->SetBounces(2);
+  bool ok = true;
+  auto expect = [&ok](bool c, const char* what, double v) {
+    std::printf("%s: %s (%.4g)\n", c ? "ok  " : "FAIL", what, v);
+    ok = ok && c;
+  };
+  int w = 0, h = 0;
+
+  std::vector<float> single, first, mean, again;
+  win->Render();
+  gi->ReadHDRImage(ren, single, w, h);
+  expect(gi->GetAccumulatedFrames() == 1 && !gi->GetAccumulationPending(),
+    "ProgressiveFrames 1: one frame, nothing pending", gi->GetAccumulatedFrames());
+
+  const int N = 12;
+  gi->SetProgressiveFrames(N);
+  win->Render();
+  gi->ReadHDRImage(ren, first, w, h);
+  expect(first == single && gi->GetAccumulatedFrames() == 1 && gi->GetAccumulationPending(),
+    "frame 0 of the accumulation is the single frame's image, more pending", PointGIRelRMSE(first, single));
+  int renders = 1;
+  while (gi->GetAccumulationPending() && renders < 2 * N)
+  {
+    win->Render();
+    ++renders;
+  }
+  gi->ReadHDRImage(ren, mean, w, h);
+  expect(renders == N && gi->GetAccumulatedFrames() == N, "N renders give a mean of N frames",
+    gi->GetAccumulatedFrames());
+  const double moved = PointGIRelRMSE(mean, first);
+  expect(moved > 0.01, "the mean differs from frame 0, relative RMSE", moved);
+
+  // Complete: only re-composed.
+  win->Render();
+  gi->ReadHDRImage(ren, again, w, h);
+  expect(again == mean && gi->GetLastFrameReusedRadiance() && gi->GetAccumulatedFrames() == N,
+    "past N frames a render re-composes the mean", gi->GetAccumulatedFrames());
+
+  // The running mean converges: the mean of N frames is much closer to the mean of
+  // 2N than frame 0 is (the accuracy test PointGI.Accuracy.progressive measures it
+  // against a path-traced reference).
+  std::vector<float> mean2;
+  gi->SetProgressiveFrames(2 * N);
+  while (gi->GetAccumulationPending() && renders < 4 * N)
+  {
+    win->Render();
+    ++renders;
+  }
+  gi->ReadHDRImage(ren, mean2, w, h);
+  const double e1 = PointGIRelRMSE(first, mean2);
+  const double eN = PointGIRelRMSE(mean, mean2);
+  std::printf("      relative RMSE to the mean of %d frames: frame 0 %.4f, mean of %d %.4f\n", 2 * N, e1, N, eN);
+  expect(gi->GetAccumulatedFrames() == 2 * N && e1 > 0.01 && eN < 0.6 * e1,
+    "raising ProgressiveFrames continues the mean, which converges (ratio)", eN / std::max(e1, 1e-30));
+
+  // A camera move restarts it, from frame 0's light-side cache.
+  ren->GetActiveCamera()->Azimuth(3.0);
+  win->Render();
+  expect(gi->GetAccumulatedFrames() == 1 && gi->GetLastFrameReusedLight(),
+    "a camera move restarts the mean and replays frame 0's light side", gi->GetAccumulatedFrames());
+
+  // Interactive renders: a quarter of the points, no accumulation.
+  std::vector<float> still, moving;
+  gi->SetProgressiveFrames(1);
+  win->Render();
+  gi->ReadHDRImage(ren, still, w, h);
+  gi->SetProgressiveFrames(N);
+  gi->SetInteractivePointBudget(points / 4);
+  gi->SetInteractiveMode(vtkPointGIPass::INTERACTIVE_ALWAYS);
+  win->Render();
+  win->Render();
+  gi->ReadHDRImage(ren, moving, w, h);
+  const double lost = PointGIRelRMSE(moving, still);
+  std::printf("      interactive (a quarter of the points) against the still frame: relative RMSE %.4f\n", lost);
+  expect(gi->GetLastFrameInteractive() && gi->GetAccumulatedFrames() == 1 &&
+      !gi->GetAccumulationPending(),
+    "interactive renders never accumulate", gi->GetAccumulatedFrames());
+  expect(lost > 1e-4 && lost < 0.25, "an interactive frame draws a subset, and loses little", lost);
+  gi->SetInteractiveMode(vtkPointGIPass::INTERACTIVE_NEVER);
+  win->Render();
+  expect(!gi->GetLastFrameInteractive() && gi->GetAccumulationPending(),
+    "the next still render starts accumulating", gi->GetAccumulatedFrames());
+
+  gi->ReleaseGraphicsResources(win);
+
+  // Coverage: fractional at the edges of the plane scene's floor and occluder
+  // against the background after jittered frames; frame 0 has only 0 or 1.
+  PointGISceneView plane = PointGIMakeSceneView(vtkPointGISceneSource::PLANE, 20000, 96, 72);
+  plane.Renderer->GetActiveCamera()->Zoom(0.6);
+  plane.Renderer->ResetCameraClippingRange();
+  plane.GI->SetBounces(1);
+  plane.GI->SetNumberOfVPLs(64);
+  plane.GI->SetProgressiveFrames(8);
+  auto coverage = [&](int& partial, int& covered) {
+    std::vector<float> acc;
+    plane.GI->ReadResource(plane.Renderer, "accumulation", acc, w, h);
+    partial = covered = 0;
+    for (size_t i = 3; i < acc.size(); i += 4)
+    {
+      partial += (acc[i] > 0.01f && acc[i] < 0.99f) ? 1 : 0;
+      covered += acc[i] > 0.0f ? 1 : 0;
+    }
+  };
+  int partial0 = 0, covered0 = 0, partial = 0, covered = 0;
+  plane.Window->Render();
+  coverage(partial0, covered0);
+  while (plane.GI->GetAccumulationPending())
+  {
+    plane.Window->Render();
+  }
+  coverage(partial, covered);
+  std::printf("      covered %d of %d pixels, %d partly (frame 0: %d, %d)\n", covered, w * h, partial,
+    covered0, partial0);
+  expect(partial0 == 0 && partial > 20 && partial < covered / 4 && covered < w * h,
+    "anti-aliasing: edge pixels with fractional coverage", partial);
+  plane.GI->ReleaseGraphicsResources(plane.Window);
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
