@@ -181,7 +181,9 @@
   X(ToneMapping, GIToneMapping, int)                                                               \
   X(CacheCameraGBuffer, GICacheCameraGBuffer, int)                                                 \
   X(CacheIndirectLight, GICacheIndirectLight, int)                                                 \
-  X(ClipSplatsAtEdges, GIClipSplatsAtEdges, int)
+  X(ClipSplatsAtEdges, GIClipSplatsAtEdges, int)                                                   \
+  X(ProgressiveFrames, GIProgressiveFrames, int)                                                   \
+  X(InteractivePointBudget, GIInteractivePointBudget, int)
 
 /**
  * The three-component settings: X(Name, X0, Y0, Z0, KIND, Flag, Property,

@@ -985,6 +985,54 @@
         </Documentation>
       </StringVectorProperty>
 
+      <IntVectorProperty name="GIProgressiveFrames"
+                         label="Progressive Frames"
+                         command="SetGIProgressiveFrames"
+                         number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="1" max="1024"/>
+        <Documentation>
+          Progressive still frames. 1 (default): each render is one frame.
+          Above 1: while nothing changes, each still render adds a frame with
+          new virtual point lights, interleave pattern and sub-pixel offset to
+          a running mean that the view shows, up to this many frames; ParaView
+          renders again by itself after you stop interacting until the mean is
+          complete. The picture converges (Cornell scene against a path-traced
+          reference: 16 frames have 0.34 x the error of one) and edges are
+          anti-aliased. Each frame costs about one full GI frame; moving the
+          camera or changing any setting restarts the mean. One setting per
+          view: the most recently shown GI representation's applies.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GIInteractivePointBudget"
+                         label="Interactive Point Budget"
+                         command="SetGIInteractivePointBudget"
+                         number_of_elements="1"
+                         default_values="1000000"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000000000"/>
+        <Documentation>
+          While you drag the camera (interactive renders), the camera image is
+          drawn from a stratified subset of at most this many points, with
+          larger splats, so large clouds stay responsive; the still render
+          that follows draws every point. 0: every point always. Default
+          1,000,000. One setting per view.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GIAccumulation"
+                         command="GetGIAccumulation"
+                         information_only="1"
+                         number_of_elements="2"
+                         default_values="0 0"
+                         panel_visibility="never">
+        <SimpleIntInformationHelper/>
+        <Documentation>
+          The view's progressive frames: the number of frames in the mean it
+          shows, and 1 while another still render would add one (a script
+          renders again while it is 1).
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="GIClipSplatsAtEdges"
                          label="Clip Splats At Edges"
                          command="SetGIClipSplatsAtEdges"
@@ -1065,6 +1113,7 @@
             <Property name="GIAppliedSettings"/>
             <Property name="GIPassState"/>
             <Property name="GIDistributed"/>
+            <Property name="GIAccumulation"/>
             <Property name="GIWriteHDR"/>
             <Property name="GIWriteStats"/>
             <Property name="GICollectTimings"/>
@@ -1091,6 +1140,8 @@
           <PropertyGroup label="Point Cloud GI Image">
             <Property name="GIExposure"/>
             <Property name="GIToneMapping"/>
+            <Property name="GIProgressiveFrames"/>
+            <Property name="GIInteractivePointBudget"/>
             <Property name="GILastFrame"/>
             <Property name="GILastUpSource"/>
             <Property name="GILastAutomaticLight"/>
@@ -1168,6 +1219,7 @@
             <Property name="GIAppliedSettings"/>
             <Property name="GIPassState"/>
             <Property name="GIDistributed"/>
+            <Property name="GIAccumulation"/>
             <Property name="GIWriteHDR"/>
             <Property name="GIWriteStats"/>
             <Property name="GICollectTimings"/>
@@ -1194,6 +1246,8 @@
           <PropertyGroup label="Point Cloud GI Image">
             <Property name="GIExposure"/>
             <Property name="GIToneMapping"/>
+            <Property name="GIProgressiveFrames"/>
+            <Property name="GIInteractivePointBudget"/>
             <Property name="GILastFrame"/>
             <Property name="GILastUpSource"/>
             <Property name="GILastAutomaticLight"/>
@@ -1271,6 +1325,7 @@
             <Property name="GIAppliedSettings"/>
             <Property name="GIPassState"/>
             <Property name="GIDistributed"/>
+            <Property name="GIAccumulation"/>
             <Property name="GIWriteHDR"/>
             <Property name="GIWriteStats"/>
             <Property name="GICollectTimings"/>
@@ -1297,6 +1352,8 @@
           <PropertyGroup label="Point Cloud GI Image">
             <Property name="GIExposure"/>
             <Property name="GIToneMapping"/>
+            <Property name="GIProgressiveFrames"/>
+            <Property name="GIInteractivePointBudget"/>
             <Property name="GILastFrame"/>
             <Property name="GILastUpSource"/>
             <Property name="GILastAutomaticLight"/>

@@ -682,6 +682,15 @@ int* vtkPointGIRepresentation::GetGIAppliedSettings()
 }
 
 //----------------------------------------------------------------------------
+int* vtkPointGIRepresentation::GetGIAccumulation()
+{
+  vtkPointGIPass* p = this->GetGIPass();
+  this->GIAccumulation[0] = p ? p->GetAccumulatedFrames() : 0;
+  this->GIAccumulation[1] = p && p->GetAccumulationPending() ? 1 : 0;
+  return this->GIAccumulation;
+}
+
+//----------------------------------------------------------------------------
 int* vtkPointGIRepresentation::GetGIPassState()
 {
   vtkPointGIPass* p = this->GetGIPass();

@@ -269,6 +269,17 @@ public:
   //@}
 
   //@{
+  /// Progressive still frames, 1-1024 (vtkPointGIPass::ProgressiveFrames). Default 1. Above 1, while nothing changes each still render adds a frame with new VPLs, interleave pattern and sub-pixel offset to a running mean, which the view shows: the image converges and edges are anti-aliased. The ParaView client renders again after each still render until the mean is complete (the plugin's progressive-rendering behaviour); pvpython scripts call Render() again while GIAccumulationPending is 1. Pass-level.
+  void SetGIProgressiveFrames(int v);
+  vtkGetMacro(GIProgressiveFrames, int);
+  /// Interactive renders (mouse drags): the camera G-buffer draws a stratified subset of at most this many points, 0-1e9 (vtkPointGIPass::InteractivePointBudget). Default 1,000,000; 0: every point. Pass-level.
+  void SetGIInteractivePointBudget(int v);
+  vtkGetMacro(GIInteractivePointBudget, int);
+  /// Diagnostics: [frames in the mean the view shows, 1 while more still frames would add to it] (property GIAccumulation).
+  int* GetGIAccumulation() VTK_SIZEHINT(2);
+  //@}
+
+  //@{
   /// Number of virtual point lights, 1-1024. Default 256. More VPLs: smoother indirect light and shadows; indirect shading cost grows linearly (divided by Interleave squared), the shadow-map stage cost does not.
   void SetGIVPLs(int v);
   vtkGetMacro(GIVPLs, int);
@@ -520,6 +531,9 @@ protected:
   int GICacheIndirectLight; // default: the settings table
   int GICacheCameraGBuffer; // default: the settings table
   int GIClipSplatsAtEdges; // default: the settings table
+  int GIProgressiveFrames; // default: the settings table
+  int GIInteractivePointBudget; // default: the settings table
+  int GIAccumulation[2] = { 0, 0 };
   int GIVPLs; // default: the settings table
   int GIISMResolution; // default: the settings table
   int GIISMAtlasResolution; // default: the settings table

@@ -38,13 +38,13 @@ check(len(table) >= 20, "the table lists %d settings" % len(table))
 # GI properties of the representation that are not rendering settings of the
 # table: the sun's date (a string), the point light (the pass keeps a list of them,
 # vtkPointGIPass::AddPointLight), per-representation material and splat settings, the preset, and read-only
-# diagnostics (GIDistributed; GIWriteHDR, GIWriteStats and GICollectTimings, the distributed
+# diagnostics (GIDistributed, GIAccumulation; GIWriteHDR, GIWriteStats and GICollectTimings, the distributed
 # tests' and benchmark's per-rank output). The three-component settings (type "vec3") are table
 # rows too.
 NOT_TABLE = {"GISunDate", "GIPointLightPosition", "GIPointLightIntensity", "GIPointLightColor",
              "GIAlbedoArray", "GIRadiusArray", "GISplatScale", "GIPreset", "GIAppliedSettings",
              "GIPassState", "GILastLight", "GILastFrame", "GILastUpSource", "GILastAutomaticLight",
-             "GIDistributed", "GIWriteHDR", "GIWriteStats", "GICollectTimings"}
+             "GIDistributed", "GIAccumulation", "GIWriteHDR", "GIWriteStats", "GICollectTimings"}
 
 props = {}
 for p in ET.parse(xml_path).getroot().iter():

@@ -29,7 +29,8 @@ set(_pointgi_py_tests
   TestPointGISun                    # the sun: azimuth, elevation, irradiance, colour, date and place
   TestPointGISplats                 # (j) radius array, splat scale, geometry-aware filter
   TestPointGIViewModes              # (k) GI steps aside with a warning (value pass), AO and ray tracing
-  TestPointGIBadInput)              # (l) empty, NaN/Inf, no normals, polygons, 1e7 offset, bad property values
+  TestPointGIBadInput               # (l) empty, NaN/Inf, no normals, polygons, 1e7 offset, bad property values
+  TestPointGIProgressive)           # (m) progressive still frames, interactive renders
 
 if (NOT POINTGI_BASELINE_DIR)
   set(POINTGI_BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
