@@ -43,7 +43,8 @@
   X(LOCAL_LIGHT_SIDE, "local-light-side", "distributed: each rank builds its light side from its own points alone") \
   X(POINT_ORDER, "point-order", "the points keep their pieces' order (no canonical order): the VPLs depend on the distribution") \
   X(EMPTY_IMAGES, "empty-images", "distributed: the representation does not ask IceT to render ranks with nothing in view") \
-  X(PROGRESSIVE_SAMPLE, "progressive-sample", "progressive frames all use frame 0's sample (the same VPLs, pattern and pixel position)")
+  X(PROGRESSIVE_SAMPLE, "progressive-sample", "progressive frames all use frame 0's sample (the same VPLs, pattern and pixel position)") \
+  X(PROGRESSIVE_CLIENT, "progressive-client", "the ParaView client does not render again while progressive frames are pending")
 
 /// True when POINTGI_FAULT names this fault (read once per process).
 inline bool vtkPointGIFaultActive(const char* name)

@@ -205,3 +205,14 @@ pointgi_mutation(NAME fault-progressive-sample.AccuracyProgressive FAULT progres
     "${PROJECT_SOURCE_DIR}/.venv/bin/python" -m pytest -q -p no:cacheprovider
     "${PROJECT_SOURCE_DIR}/pointgi_accuracy/tests/test_pointgi_progressive.py"
     --basetemp "${_mut_tmp}/accuracy_progressive")
+# The ParaView client not rendering again while progressive frames are pending.
+set(_gui_mut_skip "${_pv_skip}")
+if (NOT _gui_mut_skip AND _no_faults)
+  set(_gui_mut_skip "${_no_faults}")
+elseif (NOT _gui_mut_skip AND (NOT PARAVIEW_USE_QT OR NOT POINTGI_PARAVIEW))
+  set(_gui_mut_skip "the ParaView GUI (paraview, Qt) is absent")
+endif ()
+pointgi_mutation(NAME fault-progressive-client.ProgressiveGUI FAULT progressive-client SKIP "${_gui_mut_skip}"
+  REGEX "FAILED: the GUI rendered again by itself"
+  COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Testing/Python/TestPointGIProgressiveGUI.py"
+    --plugin "$<TARGET_FILE:PointGI>" --paraview "${POINTGI_PARAVIEW}" --temp-dir "${_mut_tmp}/progressive-gui")

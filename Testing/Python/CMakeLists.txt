@@ -59,6 +59,33 @@ foreach (_test IN LISTS _pointgi_py_tests)
       FAIL_REGULAR_EXPRESSION "FAILED:;GLXBadContext;Traceback")
 endforeach ()
 
+# The ParaView GUI accumulating progressive frames by itself (the plugin's client
+# behaviour, pqPointGIProgressiveBehavior): paraview --script, a waiting test script, --exit.
+find_program(POINTGI_PARAVIEW NAMES paraview HINTS /usr/bin DOC "the ParaView GUI for PointGI's GUI test")
+set(_gui_skip "${_pointgi_py_skip}")
+if (NOT _gui_skip AND NOT PARAVIEW_USE_QT)
+  set(_gui_skip "ParaView was built without its Qt GUI: the plugin has no client behaviour")
+elseif (NOT _gui_skip AND NOT POINTGI_PARAVIEW)
+  set(_gui_skip "the ParaView GUI (paraview) is not installed")
+endif ()
+if (_gui_skip)
+  add_test(NAME "PointGI.Python.TestPointGIProgressiveGUI" COMMAND "${CMAKE_COMMAND}" -E echo "SKIPPED: ${_gui_skip}")
+  set_tests_properties("PointGI.Python.TestPointGIProgressiveGUI" PROPERTIES
+    LABELS "paraview" SKIP_REGULAR_EXPRESSION "SKIPPED:")
+else ()
+  add_test(NAME "PointGI.Python.TestPointGIProgressiveGUI"
+    COMMAND "${POINTGI_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPointGIProgressiveGUI.py"
+      --plugin "$<TARGET_FILE:PointGI>" --paraview "${POINTGI_PARAVIEW}"
+      --temp-dir "${CMAKE_CURRENT_BINARY_DIR}/Temporary/ProgressiveGUI")
+  set_tests_properties("PointGI.Python.TestPointGIProgressiveGUI" PROPERTIES
+    LABELS "paraview"
+    TIMEOUT 300
+    RUN_SERIAL TRUE
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+    SKIP_REGULAR_EXPRESSION "SKIPPED:"
+    FAIL_REGULAR_EXPRESSION "FAILED:;GLXBadContext;Traceback")
+endif ()
+
 # The first picture a newcomer gets, on real data with default settings
 # (TestPointGIFirstPicture.py): ParaView (open, Show, "Point Cloud GI",
 # ResetCamera) and the CLI (./pointgi render FILE). autzen_trim.laz ships in
