@@ -1449,6 +1449,31 @@ int Run(const Options& o)
     js << "  \"interactive\": " << (!o.Plain && gi->GetLastFrameInteractive() ? "true" : "false") << ",\n";
     js << "  \"accumulated_frames\": " << accumulated << ",\n";
     {
+      // Memory (issue 20): the GI data's bytes for the points, GPU and host, and the process's
+      // peak resident set.
+      const double n = std::max<double>(1.0, static_cast<double>(data->GetNumberOfPoints()));
+      const double gpu = o.Plain ? 0.0 : gi->GetPointGPUBytes();
+      const double host = o.Plain ? 0.0 : gi->GetPointHostBytes();
+      long peakKB = 0;
+      if (FILE* st = std::fopen("/proc/self/status", "r"))
+      {
+        char line[256];
+        while (std::fgets(line, sizeof(line), st))
+        {
+          if (std::sscanf(line, "VmHWM: %ld", &peakKB) == 1)
+          {
+            break;
+          }
+        }
+        std::fclose(st);
+      }
+      js << "  \"gi_gpu_bytes\": " << static_cast<long long>(gpu) << ",\n";
+      js << "  \"gi_host_bytes\": " << static_cast<long long>(host) << ",\n";
+      js << "  \"gi_gpu_bytes_per_point\": " << gpu / n << ",\n";
+      js << "  \"gi_host_bytes_per_point\": " << host / n << ",\n";
+      js << "  \"peak_rss_kb\": " << peakKB << ",\n";
+    }
+    {
       std::vector<double> a = accumulationMs;
       std::sort(a.begin(), a.end());
       js << "  \"accumulation_ms\": " << (a.empty() ? 0.0 : a[a.size() / 2]) << ",\n";

@@ -900,6 +900,22 @@ void vtkPointGIFrameResources::EnsureIndirectCache(vtkIdType points)
 }
 
 //------------------------------------------------------------------------------
+double vtkPointGIFrameResources::GetPerPointGPUBytes() const
+{
+  const Internals& im = *this->Impl;
+  return 16.0 * static_cast<double>(im.IndirectCacheSize) +
+    16.0 * static_cast<double>(std::max<vtkIdType>(im.SkySize, 0)) +
+    4.0 * static_cast<double>(im.LargeSplatListSize);
+}
+
+//------------------------------------------------------------------------------
+double vtkPointGIFrameResources::GetPerPointHostBytes() const
+{
+  return 4.0 * static_cast<double>(this->SkyEmitters.Irradiance.capacity()) +
+    8.0 * static_cast<double>(this->SkyEmitters.Ids.capacity() + this->SkyEmitters.CDF.capacity());
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIFrameResources::EnsureSkyBuffer(vtkIdType points)
 {
   Internals& im = *this->Impl;

@@ -348,6 +348,15 @@ public:
   //@}
 
   /**
+   * Bytes of the per-point buffers the stages allocated (the indirect-light
+   * cache and the sky irradiance, 16 per point each where in use, the large-
+   * splat list, 4 per point), on the GPU, and of the CPU copy of the sky
+   * irradiance (16 per point with the sky).
+   */
+  double GetPerPointGPUBytes() const;
+  double GetPerPointHostBytes() const;
+
+  /**
    * Create or resize a target of `count` colour textures (internal format
    * `internalFormat`), optionally with a DEPTH32F attachment.
    */

@@ -1971,6 +1971,18 @@ void vtkPointGIPass::ReleaseGraphicsResources(vtkWindow* w)
 }
 
 //------------------------------------------------------------------------------
+double vtkPointGIPass::GetPointGPUBytes() const
+{
+  return this->Impl->Points->GetGPUBytes() + this->Impl->Resources->GetPerPointGPUBytes();
+}
+
+//------------------------------------------------------------------------------
+double vtkPointGIPass::GetPointHostBytes() const
+{
+  return this->Impl->Points->GetHostBytes() + this->Impl->Resources->GetPerPointHostBytes();
+}
+
+//------------------------------------------------------------------------------
 int vtkPointGIPass::GetAccumulatedFrames() const
 {
   const vtkPointGIFrameResources* r = this->Impl->Resources;

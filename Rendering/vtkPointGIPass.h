@@ -646,6 +646,19 @@ public:
   /// Number of GI points drawn in the last frame.
   vtkIdType GetNumberOfGIPoints() const;
 
+  //@{
+  /**
+   * The memory the GI data take beyond what VTK holds, for the points (not the
+   * per-pixel targets): GPU bytes (the point buffer's vertex-pulling buffers,
+   * the indirect-light cache, the sky irradiance, the large-splat list) and
+   * host bytes (the point buffer's CPU copies, the sky's per-point data). The
+   * per-point figures divide by GetNumberOfGIPoints(); pointgi-render
+   * --timings writes them, the scale benchmark reports them.
+   */
+  double GetPointGPUBytes() const;
+  double GetPointHostBytes() const;
+  //@}
+
   /// The shared point buffer (for diagnostics: dropped points, spacing, builds).
   vtkPointGIPointBuffer* GetPointBuffer() const;
 

@@ -57,6 +57,7 @@ struct vtkPointGIPointBuffer::Internals
   }
   GLuint Buffers[6] = { 0, 0, 0, 0, 0, 0 }; // bindings 0-3, the clip planes (binding 7), own points (10)
   std::vector<uint32_t> Own; // distributed: the buffer indices of this rank's own points
+  double UploadedBytes = 0.0; // the GPU buffers' sizes after the last Upload
   std::vector<float> Groups; // with a controller, during a build: each point's input (-1: own radius)
   vtkOpenGLRenderWindow* Context = nullptr;
 };
@@ -1432,7 +1433,24 @@ void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
       im.Clip.empty() ? static_cast<const void*>(zero) : im.Clip.data(), GL_STATIC_DRAW);
     im.ClipChanged = false;
   }
+  im.UploadedBytes = 4.0 * static_cast<double>(im.Positions.size() + im.Normals.size() +
+                       im.Materials.size() + im.Areas.size() + im.Own.size() + im.Clip.size());
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+}
+
+//------------------------------------------------------------------------------
+double vtkPointGIPointBuffer::GetGPUBytes() const
+{
+  return this->Impl->Buffers[0] != 0 ? this->Impl->UploadedBytes : 0.0;
+}
+
+//------------------------------------------------------------------------------
+double vtkPointGIPointBuffer::GetHostBytes() const
+{
+  const Internals& im = *this->Impl;
+  return 4.0 * static_cast<double>(im.Positions.capacity() + im.Normals.capacity() +
+           im.Materials.capacity() + im.Areas.capacity() + im.Clip.capacity() + im.Own.capacity() +
+           im.Groups.capacity());
 }
 
 //------------------------------------------------------------------------------

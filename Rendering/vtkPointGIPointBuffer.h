@@ -256,6 +256,18 @@ public:
   /// Wall-clock seconds the last UpdateClipPlanes computation took (locator + queries).
   double GetLastClipPlaneSeconds() const { return this->LastClipPlaneSeconds; }
 
+  //@{
+  /**
+   * Memory: the bytes of the GPU buffers the last Upload made (positions,
+   * normals, materials: 16 each per point, area 4, clip planes 16 once
+   * computed, the own-point list 4 per own point when distributed), and of
+   * the CPU copies the buffer keeps (the same arrays, for re-uploads, the
+   * clip planes and the sky's VPLs).
+   */
+  double GetGPUBytes() const;
+  double GetHostBytes() const;
+  //@}
+
   /**
    * The clip planes of point i as decoded from the stored half floats: returns
    * their number (0-2) and fills planes[k] = (m.x, m.y, m.z, o): world unit
