@@ -1,5 +1,15 @@
 #!/usr/bin/env python3
-"""PointGI benchmarks (run on demand: ./pointgi bench [direct|indirect|bounces|speed|lights]; never by ctest).
+"""PointGI benchmarks (run on demand: ./pointgi bench [direct|indirect|bounces|speed|lights|scale]; never by ctest).
+
+scale (issue 20): real LiDAR (autzen_trim.laz prepared, tiled k x k) at --points (default
+1M 4M 10M), 640x480, 1 bounce, default settings otherwise, side by side in one run per size
+against --plain: the first picture, whole process (read, upload, radii, clip planes, first
+frame: the wall time of pointgi-render --frames 1), the clip planes' seconds, camera-only
+still frames and interactive frames (--interactive: the camera G-buffer from a subset of
+--interactive-budget points) over an orbit (median after the first) and their ratios to
+plain, the interactive frame's error against the still one (relative RMSE of the HDR images
+of one view), and the GI data's bytes per point (GPU, host) and the peak RSS of both runs.
+Writes a Markdown table and Benchmarks/results/scale.json.
 
 speed (issue 8): on the Cornell scene at 1280x720, 256 VPLs, 1 bounce,
 interleave 4, side by side in one run: (a) a GI frame after a light change
@@ -427,9 +437,88 @@ def lights(opts):
           "per frame; %dx%d; JSON in %s)" % (opts.frames - 1, opts.orbit, opts.width, opts.height, out))
 
 
+def timed_render(args, frames):
+    """render() with the wall time of the whole process (read to exit)."""
+    import time
+    t0 = time.time()
+    data = render(args, frames)
+    data["process_s"] = time.time() - t0
+    return data
+
+
+HDR_DIFF = r"""
+import sys
+import numpy as np
+import OpenEXR, Imath
+def read(p):
+    f = OpenEXR.InputFile(p)
+    dw = f.header()["dataWindow"]
+    w, h = dw.max.x - dw.min.x + 1, dw.max.y - dw.min.y + 1
+    pt = Imath.PixelType(Imath.PixelType.FLOAT)
+    return np.stack([np.frombuffer(f.channel(c, pt), np.float32).reshape(h, w) for c in "RGB"], -1)
+a, b = read(sys.argv[1]), read(sys.argv[2])
+print(float(np.sqrt(((a - b) ** 2).sum() / max((b ** 2).sum(), 1e-30))))
+"""
+
+
+def hdr_relrmse(test, ref):
+    py = os.path.join(ROOT, ".venv", "bin", "python")
+    if not os.path.exists(py):
+        return None
+    out = subprocess.run([py, "-c", HDR_DIFF, test, ref], check=True, stdout=subprocess.PIPE)
+    return float(out.stdout.decode().strip())
+
+
+def scale(opts):
+    rows = []
+    tmp = tempfile.mkdtemp(prefix="pointgi_scale_")
+    for n in opts.points:
+        tile, n = lidar_tile(n)
+        common = [tile, "--width", str(opts.width), "--height", str(opts.height), "--bounces", "1"]
+        plain_first = timed_render(common + ["--plain"], 1)
+        plain = render(common + ["--plain", "--orbit", str(opts.orbit)], opts.frames)
+        gi_first = timed_render(common + ["--hdr", os.path.join(tmp, "still.exr")], 1)
+        still = render(common + ["--orbit", str(opts.orbit)], opts.frames)
+        inter_one = render(common + ["--interactive", "--hdr", os.path.join(tmp, "interactive.exr")], 1)
+        inter = render(common + ["--interactive", "--orbit", str(opts.orbit)], opts.frames)
+        err = hdr_relrmse(os.path.join(tmp, "interactive.exr"), os.path.join(tmp, "still.exr"))
+        p_ms, s_ms, i_ms = after_first(plain), after_first(still), after_first(inter)
+        rows.append({
+            "points": n, "plain_first_picture_s": plain_first["process_s"],
+            "gi_first_picture_s": gi_first["process_s"],
+            "first_picture_ratio": gi_first["process_s"] / plain_first["process_s"],
+            "plain_first_frame_ms": plain_first["first_frame_ms"],
+            "gi_first_frame_ms": gi_first["first_frame_ms"],
+            "clip_plane_s": gi_first.get("clip_plane_seconds", 0.0),
+            "plain_frame_ms": p_ms, "still_frame_ms": s_ms, "interactive_frame_ms": i_ms,
+            "still_ratio": s_ms / p_ms, "interactive_ratio": i_ms / p_ms,
+            "interactive_relrmse": err,
+            "gi_gpu_bytes_per_point": gi_first.get("gi_gpu_bytes_per_point"),
+            "gi_host_bytes_per_point": gi_first.get("gi_host_bytes_per_point"),
+            "plain_peak_rss_mb": plain_first.get("peak_rss_kb", 0) / 1024.0,
+            "gi_peak_rss_mb": gi_first.get("peak_rss_kb", 0) / 1024.0})
+    print("| points | first picture, plain / GI (s) | ratio | of it: clip planes (s) | frame: plain / still / interactive (ms) | still / plain | interactive / plain | interactive error (rel. RMSE) | GI bytes/point GPU, host | peak RSS plain / GI (MB) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print("| %s | %.1f / %.1f | %.2f | %.1f | %.0f / %.0f / %.0f | %.2f | %.2f | %s | %.0f, %.0f | %.0f / %.0f |" % (
+            "{:,}".format(r["points"]), r["plain_first_picture_s"], r["gi_first_picture_s"],
+            r["first_picture_ratio"], r["clip_plane_s"], r["plain_frame_ms"], r["still_frame_ms"],
+            r["interactive_frame_ms"], r["still_ratio"], r["interactive_ratio"],
+            "%.3f" % r["interactive_relrmse"] if r["interactive_relrmse"] is not None else "n/a",
+            r["gi_gpu_bytes_per_point"] or 0, r["gi_host_bytes_per_point"] or 0,
+            r["plain_peak_rss_mb"], r["gi_peak_rss_mb"]))
+    os.makedirs(os.path.join(ROOT, "Benchmarks", "results"), exist_ok=True)
+    out = os.path.join(ROOT, "Benchmarks", "results", "scale.json")
+    with open(out, "w") as f:
+        json.dump({"width": opts.width, "height": opts.height, "frames": opts.frames,
+                   "orbit_deg": opts.orbit, "rows": rows}, f, indent=2)
+    print("\n(frames: median of the %d after the first, the camera turning %g degrees per frame; "
+          "%dx%d, 1 bounce; JSON in %s)" % (opts.frames - 1, opts.orbit, opts.width, opts.height, out))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("suite", nargs="?", default="direct", choices=["direct", "indirect", "bounces", "speed", "lights"])
+    ap.add_argument("suite", nargs="?", default="direct", choices=["direct", "indirect", "bounces", "speed", "lights", "scale"])
     ap.add_argument("--points", type=int, nargs="+", default=None,
                     help="point counts (default 100000 1000000; speed: 100000 1000000 4000000)")
     ap.add_argument("--orbit", type=float, default=2.0, help="speed: camera degrees per frame (b)")
@@ -447,6 +536,12 @@ def main():
     if opts.suite == "lights":
         opts.points = opts.points or [1000000]
         lights(opts)
+        return
+    if opts.suite == "scale":
+        opts.points = opts.points or [1000000, 4000000, 10000000]
+        if "--width" not in sys.argv:
+            opts.width, opts.height = 640, 480
+        scale(opts)
         return
     opts.points = opts.points or [100000, 1000000]
     if opts.suite == "indirect":

@@ -144,6 +144,10 @@ public:
      * (1 when LightSidePointBudget is 0). See vtkPointGILightGBufferPass.
      */
     int LightGBufferStride = 1;
+    /// The sky's depth maps (vtkPointGISkyPass) draw every SkyMapStride-th point, radius
+    /// times sqrt(stride): at most two points per texel of a SkyMapResolution^2 map (and
+    /// at least LightGBufferStride; 1 when LightSidePointBudget is 0).
+    int SkyMapStride = 1;
     /**
      * Splats as point sprites (one vertex each; the fragment shader intersects
      * the pixel's ray with the disk) where their footprint fits the context's

@@ -1451,6 +1451,12 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
     r->Frame.LightGBufferStride = budget > 0
       ? std::max(1, static_cast<int>(std::ceil(static_cast<double>(pts->GetNumberOfPoints()) / (2.0 * texels))))
       : 1;
+    // Each sky direction's depth map likewise: at most two points per texel of its map.
+    const double skyTexels = static_cast<double>(this->SkyMapResolution) * this->SkyMapResolution;
+    r->Frame.SkyMapStride = budget > 0
+      ? std::max(r->Frame.LightGBufferStride,
+          static_cast<int>(std::ceil(static_cast<double>(pts->GetNumberOfPoints()) / (2.0 * skyTexels))))
+      : 1;
     r->Frame.MeanSpacing = pts->GetLastMeanSpacing() > 0.0 ? pts->GetLastMeanSpacing()
                                                            : pts->GetMaximumRadius() / 1.3;
     {
@@ -1561,7 +1567,7 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   // the sky's settings and its sampled directions stand.
   {
     std::vector<double> skyKey = { static_cast<double>(im.Points->GetNumberOfBuilds()),
-      f.Sky ? 1.0 : 0.0, static_cast<double>(f.LightGBufferStride), f.ShadowBias,
+      f.Sky ? 1.0 : 0.0, static_cast<double>(f.SkyMapStride), f.ShadowBias,
       static_cast<double>(f.LightSideStride) };
     this->AppendSettings(skyKey, PGI_SKY);
     skyKey.insert(skyKey.end(), origin, origin + 3);

@@ -92,7 +92,7 @@ void vtkPointGISkyPass::Render(const vtkRenderState*)
   const double* bounds = r->Points->GetSplatBounds();
   const double* origin = r->Points->GetOrigin();
   const double white[3] = { 1.0, 1.0, 1.0 };
-  const int stride = std::max(1, f.LightGBufferStride);
+  const int stride = std::max(1, f.SkyMapStride); // at most two points per map texel
   for (const vtkPointGISkyModel::Sample& sample : f.SkySamples)
   {
     if (!(sample.Weight > 0.0))
