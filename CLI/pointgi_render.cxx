@@ -1372,18 +1372,15 @@ int Run(const Options& o)
       {
         stageMs[st.first].push_back(st.second);
       }
-      // --accumulate N: render again, nothing changed, until the mean holds N frames.
-      int last = gi->GetAccumulatedFrames();
-      while (gi->GetAccumulationPending())
+      // --accumulate N, and a large cloud's sky refined over frames (SkyRefinePoints):
+      // render again, nothing changed, while that refines the image.
+      int extra = 0;
+      while (gi->GetAccumulationPending() && gi->GetLastFrameRanGI() &&
+        extra < gi->GetProgressiveFrames() + 64) // never loop forever
       {
         win->Render();
         win->WaitForCompletion();
-        const int now = gi->GetAccumulatedFrames();
-        if (now <= last)
-        {
-          break; // no frame was added (nothing to render): never loop forever
-        }
-        last = now;
+        ++extra;
       }
       accumulated = gi->GetAccumulatedFrames();
       accumulationMs.push_back(

@@ -916,6 +916,12 @@ double vtkPointGIFrameResources::GetPerPointHostBytes() const
 }
 
 //------------------------------------------------------------------------------
+bool vtkPointGIFrameResources::HasSkyBuffer(vtkIdType points) const
+{
+  return this->Impl->Sky != 0 && this->Impl->SkySize == points;
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIFrameResources::EnsureSkyBuffer(vtkIdType points)
 {
   Internals& im = *this->Impl;

@@ -347,6 +347,8 @@ public:
    */
   void EnsureSkyBuffer(vtkIdType points);
   void BindSkyBuffer();
+  /// Whether the sky buffer exists for `points` points (its values kept).
+  bool HasSkyBuffer(vtkIdType points) const;
   /// Read `count` vec4 of the sky buffer from element `first` (false when it is smaller).
   bool ReadSkyBuffer(vtkIdType first, vtkIdType count, float* rgba);
   //@}

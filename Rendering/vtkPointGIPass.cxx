@@ -115,6 +115,8 @@ struct vtkPointGIPass::Internals
   double GeoLatLon[2] = { 0.0, 0.0 };
   bool GeoValid = false;
   long SkyVersion = 0;
+  int SkyBatch = 0;   ///< the sky's batches done (of SkyBatches) for SkySignature
+  int SkyBatches = 1;
   // The scene analysis (up direction, enclosure), once per data and UpDirection change.
   bool AnalysisValid = false;
   double AnalysisUpKey[3] = { 0.0, 0.0, 0.0 };
@@ -1580,12 +1582,23 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     {
       skyKey.resize(2); // off: nothing else matters
     }
-    if (!im.SkyValid || skyKey != im.SkySignature)
+    // Large clouds: the sky in batches of directions, one per still frame (SkyRefinePoints).
+    const bool restart = !im.SkyValid || skyKey != im.SkySignature;
+    const bool refine = !restart && im.SkyBatch < im.SkyBatches && !this->LastFrameInteractive;
+    if (restart || refine)
     {
+      if (restart)
+      {
+        const vtkIdType n = im.Points->GetNumberOfPoints();
+        im.SkyBatches = (f.Sky && this->SkyRefinePoints > 0 && n > this->SkyRefinePoints) ? 8 : 1;
+        im.SkyBatch = 0;
+      }
       if (f.Sky)
       {
+        im.Sky->SetBatch(im.SkyBatch, im.SkyBatches);
         im.Sky->Render(s);
       }
+      ++im.SkyBatch;
       im.SkySignature = skyKey;
       im.SkyValid = true;
       ++im.SkyVersion;
@@ -2002,8 +2015,9 @@ int vtkPointGIPass::GetAccumulatedFrames() const
 //------------------------------------------------------------------------------
 bool vtkPointGIPass::GetAccumulationPending() const
 {
-  return this->LastFrameRanGI && this->ProgressiveFrames > 1 && !this->LastFrameInteractive &&
-    this->Impl->Resources->AccumulatedFrames < this->ProgressiveFrames;
+  const bool sky = this->Impl->SkyValid && this->Impl->SkyBatch < this->Impl->SkyBatches;
+  return this->LastFrameRanGI && !this->LastFrameInteractive &&
+    (sky || (this->ProgressiveFrames > 1 && this->Impl->Resources->AccumulatedFrames < this->ProgressiveFrames));
 }
 
 //------------------------------------------------------------------------------

@@ -834,8 +834,20 @@ public:
   vtkGetMacro(ProgressiveFrames, int);
   /// Frames in the mean the last render showed (1 for a single frame; 0 before any).
   int GetAccumulatedFrames() const;
-  /// Whether rendering again (nothing changed) would add a frame to the mean.
+  /// Whether rendering again (nothing changed) would refine the image: add a frame to the
+  /// mean, or the sky's next batch of directions (SkyRefinePoints).
   bool GetAccumulationPending() const;
+  /**
+   * Large clouds: above this many points (default 2,000,000; 0: never) the
+   * sky's per-point visibility (vtkPointGISkyPass) is computed over 8 still
+   * frames, a stratified eighth of the directions each, its estimate scaled
+   * to stay unbiased: the first picture costs an eighth of the sky (at 1M
+   * LiDAR points the sky is about 9 s of a 14 s first frame on llvmpipe), and
+   * GetAccumulationPending() stays true until the last batch, so ParaView
+   * and pointgi-render render again. Interactive renders add no batch.
+   */
+  virtual void SetSkyRefinePoints(vtkIdType value); ///< clamped to its range (vtkPointGISettings.h)
+  vtkGetMacro(SkyRefinePoints, vtkIdType);
   //@}
 
   //@{
@@ -1055,6 +1067,7 @@ protected:
   double Exposure;
   int ToneMapping;
   int ProgressiveFrames;
+  vtkIdType SkyRefinePoints;
   vtkIdType InteractivePointBudget;
   int InteractiveMode = INTERACTIVE_AUTOMATIC;
   bool LastFrameInteractive = false;

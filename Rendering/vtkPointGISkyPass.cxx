@@ -81,7 +81,12 @@ void vtkPointGISkyPass::Render(const vtkRenderState*)
   const vtkPointGIFrameResources::Settings& f = r->GetFrame();
   const vtkIdType count = r->Points ? r->Points->GetNumberOfPoints() : 0;
   r->BeginStage(this->GetStageName());
-  r->EnsureSkyBuffer(count);
+  const int batches = std::max(1, this->Batches);
+  const int batch = std::min(std::max(0, this->Batch), batches - 1);
+  if (batch == 0 || !r->HasSkyBuffer(count))
+  {
+    r->EnsureSkyBuffer(count); // cleared: a new sum
+  }
   if (!f.Sky || count <= 0 || f.SkySamples.empty())
   {
     r->EndStage(this->GetStageName());
@@ -93,9 +98,26 @@ void vtkPointGISkyPass::Render(const vtkRenderState*)
   const double* origin = r->Points->GetOrigin();
   const double white[3] = { 1.0, 1.0, 1.0 };
   const int stride = std::max(1, f.SkyMapStride); // at most two points per map texel
-  for (const vtkPointGISkyModel::Sample& sample : f.SkySamples)
+  // Batches: the weight fraction F of the directions taken before this batch and after it.
+  double all = 0.0, before = 0.0, after = 0.0;
+  for (size_t k = 0; k < f.SkySamples.size(); ++k)
   {
-    if (!(sample.Weight > 0.0))
+    const double w = std::max(0.0, f.SkySamples[k].Weight);
+    all += w;
+    before += (static_cast<int>(k % batches) < batch) ? w : 0.0;
+    after += (static_cast<int>(k % batches) <= batch) ? w : 0.0;
+  }
+  if (!(after > 0.0))
+  {
+    r->EndStage(this->GetStageName());
+    return;
+  }
+  const double scale = all / after;            // this batch's directions over F_after
+  float rescale = before > 0.0 ? static_cast<float>(before / after) : 1.0f; // F_before / F_after, once
+  for (size_t k = 0; k < f.SkySamples.size(); ++k)
+  {
+    const vtkPointGISkyModel::Sample& sample = f.SkySamples[k];
+    if (!(sample.Weight > 0.0) || static_cast<int>(k % batches) != batch)
     {
       continue;
     }
@@ -124,10 +146,12 @@ void vtkPointGISkyPass::Render(const vtkRenderState*)
     const float d[3] = { static_cast<float>(sample.Direction[0]),
       static_cast<float>(sample.Direction[1]), static_cast<float>(sample.Direction[2]) };
     glUniform3fv(loc("uSkyDirection"), 1, d);
-    const float w[3] = { static_cast<float>(sample.Weight * f.SkyColor[0]),
-      static_cast<float>(sample.Weight * f.SkyColor[1]),
-      static_cast<float>(sample.Weight * f.SkyColor[2]) };
+    const float w[3] = { static_cast<float>(scale * sample.Weight * f.SkyColor[0]),
+      static_cast<float>(scale * sample.Weight * f.SkyColor[1]),
+      static_cast<float>(scale * sample.Weight * f.SkyColor[2]) };
     glUniform3fv(loc("uSkyWeight"), 1, w);
+    glUniform1f(loc("uRescale"), rescale); // the first direction of a later batch rescales the sum
+    rescale = 1.0f;
     const float up[3] = { static_cast<float>(f.SkySamples.front().Direction[0]),
       static_cast<float>(f.SkySamples.front().Direction[1]),
       static_cast<float>(f.SkySamples.front().Direction[2]) };
@@ -145,7 +169,8 @@ void vtkPointGISkyPass::Render(const vtkRenderState*)
     glUseProgram(0);
     map->Deactivate();
   }
-  r->StageRuns["sky-directions"] += static_cast<int>(f.SkySamples.size());
+  r->StageRuns["sky-directions"] +=
+    static_cast<int>((f.SkySamples.size() + batches - 1 - batch) / batches);
   this->BuildEmitters();
   r->EndStage(this->GetStageName());
 }

@@ -29,6 +29,14 @@
  * points. A point without a normal counts as facing up; with TwoSided the
  * normal's sign is ignored.
  *
+ * Large clouds (vtkPointGIPass::SkyRefinePoints) get their sky over several
+ * frames: SetBatch(b, B) takes the directions k with k mod B = b (a
+ * stratified share of the hemisphere) and keeps the estimate unbiased in
+ * between: with S the directions taken so far and F = sum_S w_k / sum_all w_k,
+ * the buffer holds sum_S w_k V_k max(0, n . d_k) / F (each batch rescales what
+ * is there by F_before / F_after and adds its own directions over F_after);
+ * after the last batch it is the full sum.
+ *
  * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
  * reads and writes.
  */
@@ -47,11 +55,20 @@ public:
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "sky"; }
 
+  /// The next Render computes batch `batch` of `batches` (0 of 1: every direction; batch 0 starts anew).
+  void SetBatch(int batch, int batches)
+  {
+    this->Batch = batch;
+    this->Batches = batches < 1 ? 1 : batches;
+  }
+
 protected:
   vtkPointGISkyPass() = default;
   /// The sky's emitters for the first VPL set (vtkPointGIFrameResources::SkyEmitters).
   void BuildEmitters();
   ~vtkPointGISkyPass() override = default;
+  int Batch = 0;
+  int Batches = 1;
 
 private:
   vtkPointGISkyPass(const vtkPointGISkyPass&) = delete;

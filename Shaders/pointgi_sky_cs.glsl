@@ -14,6 +14,7 @@ uniform vec3 uSkyWeight;    // W/m^2 per unit cosine, RGB
 uniform vec3 uSkyUp;
 uniform int uTwoSided;
 uniform int uCount;
+uniform float uRescale;     // 1, or for the first direction of a later batch F_before / F_after
 
 void main()
 {
@@ -31,13 +32,13 @@ void main()
     n = -n;
     c = -c;
   }
-  if (c <= 0.0)
+  float V = 0.0;
+  if (c > 0.0)
   {
-    return;
+    V = PGI_FAULT_SKY_LIT != 0 ? 1.0 : pgiShadowVisibility(P, n); // a planted fault (Rendering/vtkPointGIFaults.h)
   }
-  float V = PGI_FAULT_SKY_LIT != 0 ? 1.0 : pgiShadowVisibility(P, n); // a planted fault (Rendering/vtkPointGIFaults.h)
-  if (V > 0.0)
+  if (V > 0.0 || uRescale != 1.0)
   {
-    pgiSkyIrradiance[i].rgb += uSkyWeight * (c * V);
+    pgiSkyIrradiance[i].rgb = pgiSkyIrradiance[i].rgb * uRescale + uSkyWeight * (max(c, 0.0) * V);
   }
 }

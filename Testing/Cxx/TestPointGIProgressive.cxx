@@ -150,5 +150,42 @@ int TestPointGIProgressive(int, char*[])
   expect(partial0 == 0 && partial > 20 && partial < covered / 4 && covered < w * h,
     "anti-aliasing: edge pixels with fractional coverage", partial);
   plane.GI->ReleaseGraphicsResources(plane.Window);
+
+  // A large cloud's sky over 8 frames (SkyRefinePoints): the first frame takes an eighth of
+  // the directions, renders while pending add the rest, and the result is the sky computed
+  // in one frame (the batches' estimate rescaled each time: unbiased in between).
+  std::vector<float> once, firstBatch, refined;
+  auto street = [&](vtkIdType refine, std::vector<float>& firstImage, std::vector<float>& lastImage,
+                  long& directionsFirst, int& frames) {
+    PointGISceneView v = PointGIMakeSceneView(vtkPointGISceneSource::STREET, 20000, 96, 72);
+    v.GI->SetLightMode(vtkPointGIPass::LIGHT_SUN);
+    v.GI->SetBounces(1);
+    v.GI->SetNumberOfVPLs(64);
+    v.GI->SetSkyRefinePoints(refine);
+    v.Window->Render();
+    v.GI->ReadHDRImage(v.Renderer, firstImage, w, h);
+    directionsFirst = v.GI->GetStageRuns().at("sky-directions");
+    frames = 1;
+    while (v.GI->GetAccumulationPending() && frames < 32)
+    {
+      v.Window->Render();
+      ++frames;
+    }
+    v.GI->ReadHDRImage(v.Renderer, lastImage, w, h);
+    v.GI->ReleaseGraphicsResources(v.Window);
+  };
+  long dirsOnce = 0, dirsFirst = 0;
+  int framesOnce = 0, framesRefined = 0;
+  std::vector<float> onceLast;
+  street(0, once, onceLast, dirsOnce, framesOnce);
+  street(1000, firstBatch, refined, dirsFirst, framesRefined);
+  const double firstError = PointGIRelRMSE(firstBatch, once);
+  const double refinedError = PointGIRelRMSE(refined, once);
+  std::printf("      sky in 8 batches: first frame %ld of %ld directions, relative RMSE %.4f; after %d "
+              "frames %.2g\n", dirsFirst, dirsOnce, firstError, framesRefined, refinedError);
+  expect(framesOnce == 1 && framesRefined == 8 && dirsFirst * 8 == dirsOnce,
+    "a large cloud's sky: an eighth of the directions per frame, 8 frames", framesRefined);
+  expect(firstError > 1e-4 && firstError < 0.2 && refinedError < 1e-3,
+    "the first batch approximates the sky, the eighth equals it (relative RMSE)", refinedError);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
