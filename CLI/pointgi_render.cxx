@@ -1372,12 +1372,16 @@ int Run(const Options& o)
       {
         stageMs[st.first].push_back(st.second);
       }
-      // --accumulate N, and a large cloud's sky refined over frames (SkyRefinePoints):
+      // --accumulate N, and a large cloud's sky refined over frames (RefinePoints):
       // render again, nothing changed, while that refines the image.
       int extra = 0;
       while (gi->GetAccumulationPending() && gi->GetLastFrameRanGI() &&
         extra < gi->GetProgressiveFrames() + 64) // never loop forever
       {
+        if (gi->GetRefinementInBackground())
+        {
+          gi->WaitForBackgroundWork(); // the clip planes of a large cloud
+        }
         win->Render();
         win->WaitForCompletion();
         ++extra;

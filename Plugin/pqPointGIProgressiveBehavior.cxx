@@ -56,11 +56,11 @@ void pqPointGIProgressiveBehavior::onViewAdded(pqView* view)
 }
 
 //-----------------------------------------------------------------------------
-bool pqPointGIProgressiveBehavior::AccumulationPending(pqView* view)
+int pqPointGIProgressiveBehavior::AccumulationPending(pqView* view)
 {
   if (!view)
   {
-    return false;
+    return 0;
   }
   for (pqRepresentation* rep : view->getRepresentations())
   {
@@ -70,12 +70,12 @@ bool pqPointGIProgressiveBehavior::AccumulationPending(pqView* view)
       continue;
     }
     proxy->UpdatePropertyInformation(proxy->GetProperty("GIAccumulation"));
-    if (vtkSMPropertyHelper(proxy, "GIAccumulation").GetAsInt(1) != 0)
+    if (const int state = vtkSMPropertyHelper(proxy, "GIAccumulation").GetAsInt(1))
     {
-      return true; // one pass per view: one representation's answer is the view's
+      return state; // one pass per view: one representation's answer is the view's
     }
   }
-  return false;
+  return 0;
 }
 
 //-----------------------------------------------------------------------------
@@ -83,10 +83,13 @@ void pqPointGIProgressiveBehavior::onRenderEnded()
 {
   pqView* view = qobject_cast<pqView*>(this->sender());
   // PGI_FAULT_PROGRESSIVE_CLIENT: a planted fault (vtkPointGIFaults.h): never render again.
-  if (!this->Interacting && !vtkPointGIFaultActive("progressive-client") && AccumulationPending(view))
+  const int state =
+    this->Interacting || vtkPointGIFaultActive("progressive-client") ? 0 : AccumulationPending(view);
+  if (state != 0)
   {
     this->Next = view;
-    this->Timer.start(0); // after the events waiting (a new interaction comes first)
+    // After the events waiting (a new interaction comes first); background work: later.
+    this->Timer.start(state == 2 ? 250 : 0);
   }
 }
 

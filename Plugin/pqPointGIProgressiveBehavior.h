@@ -34,8 +34,9 @@ public:
   void startup();
   void shutdown();
 
-  /// Whether another still render of `view` would add a frame to a GI representation's mean.
-  static bool AccumulationPending(pqView* view);
+  /// Whether another still render of `view` would refine a GI representation's picture:
+  /// 0 no, 1 now, 2 once background work is done (GIAccumulation[1]).
+  static int AccumulationPending(pqView* view);
 
 private Q_SLOTS:
   void onViewAdded(pqView* view);

@@ -1417,7 +1417,9 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
       // Two-sided clouds may have normals of mixed orientation: edges are then
       // found with the normals compared up to their sign.
       pts->SetClipIgnoresNormalSign(this->TwoSided);
-      pts->UpdateClipPlanes(); // once per data change (and per TwoSided change)
+      // Once per data change (and per TwoSided change); large clouds in the background.
+      const vtkIdType refine = this->RefinePoints;
+      pts->UpdateClipPlanes(refine > 0 && pts->GetNumberOfPoints() > refine);
     }
     pts->Upload(win);
     r->ViewportOrigin[0] = origin[0];
@@ -1570,7 +1572,8 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   {
     std::vector<double> skyKey = { static_cast<double>(im.Points->GetNumberOfBuilds()),
       f.Sky ? 1.0 : 0.0, static_cast<double>(f.SkyMapStride), f.ShadowBias,
-      static_cast<double>(f.LightSideStride) };
+      static_cast<double>(f.LightSideStride),
+      im.Points->HasClipPlanes() ? 1.0 : 0.0 }; // the sky maps' splats are clipped (RefinePoints: later)
     this->AppendSettings(skyKey, PGI_SKY);
     skyKey.insert(skyKey.end(), origin, origin + 3);
     for (const vtkPointGISkyModel::Sample& k : f.SkySamples)
@@ -1582,7 +1585,7 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
     {
       skyKey.resize(2); // off: nothing else matters
     }
-    // Large clouds: the sky in batches of directions, one per still frame (SkyRefinePoints).
+    // Large clouds: the sky in batches of directions, one per still frame (RefinePoints).
     const bool restart = !im.SkyValid || skyKey != im.SkySignature;
     const bool refine = !restart && im.SkyBatch < im.SkyBatches && !this->LastFrameInteractive;
     if (restart || refine)
@@ -1590,7 +1593,7 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
       if (restart)
       {
         const vtkIdType n = im.Points->GetNumberOfPoints();
-        im.SkyBatches = (f.Sky && this->SkyRefinePoints > 0 && n > this->SkyRefinePoints) ? 8 : 1;
+        im.SkyBatches = (f.Sky && this->RefinePoints > 0 && n > this->RefinePoints) ? 8 : 1;
         im.SkyBatch = 0;
       }
       if (f.Sky)
@@ -1621,7 +1624,8 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
 
   // Everything the light side (light G-buffer, VPL sets, ISMs) depends on.
   // Settings: the table's light-side group; then what the frame derived.
-  std::vector<double> signature = { static_cast<double>(im.Points->GetNumberOfBuilds()) };
+  std::vector<double> signature = { static_cast<double>(im.Points->GetNumberOfBuilds()),
+    im.Points->HasClipPlanes() ? 1.0 : 0.0 };
   this->AppendSettings(signature, PGI_LIGHT_SIDE);
   signature.insert(signature.end(),
     { static_cast<double>(f.ShadowMapResolution), static_cast<double>(f.ISMResolution), f.MeanSpacing,
@@ -1803,7 +1807,7 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
       std::vector<double> key = { static_cast<double>(im.Points->GetNumberOfBuilds()),
         static_cast<double>(f.ShadowMapResolution), this->Bounces > 0 ? 1.0 : 0.0,
         static_cast<double>(f.LightGBufferStride), f.TwoSided ? 1.0 : 0.0, f.ClipSplats ? 1.0 : 0.0,
-        f.DiffuseOnly ? 1.0 : 0.0, f.ShadowBias };
+        f.DiffuseOnly ? 1.0 : 0.0, f.ShadowBias, im.Points->HasClipPlanes() ? 1.0 : 0.0 };
       key.insert(key.end(), origin, origin + 3);
       r->GetLight(k).AppendKey(key);
       r->SelectLight(k);
@@ -2016,8 +2020,23 @@ int vtkPointGIPass::GetAccumulatedFrames() const
 bool vtkPointGIPass::GetAccumulationPending() const
 {
   const bool sky = this->Impl->SkyValid && this->Impl->SkyBatch < this->Impl->SkyBatches;
-  return this->LastFrameRanGI && !this->LastFrameInteractive &&
-    (sky || (this->ProgressiveFrames > 1 && this->Impl->Resources->AccumulatedFrames < this->ProgressiveFrames));
+  const bool clip = this->ClipSplatsAtEdges && this->Impl->Points->IsComputingClipPlanes();
+  return this->LastFrameRanGI &&
+    (clip ||
+      (!this->LastFrameInteractive &&
+        (sky || (this->ProgressiveFrames > 1 && this->Impl->Resources->AccumulatedFrames < this->ProgressiveFrames))));
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGIPass::GetRefinementInBackground() const
+{
+  return this->ClipSplatsAtEdges && this->Impl->Points->IsComputingClipPlanes();
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::WaitForBackgroundWork()
+{
+  this->Impl->Points->WaitForClipPlanes();
 }
 
 //------------------------------------------------------------------------------

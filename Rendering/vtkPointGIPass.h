@@ -835,19 +835,29 @@ public:
   /// Frames in the mean the last render showed (1 for a single frame; 0 before any).
   int GetAccumulatedFrames() const;
   /// Whether rendering again (nothing changed) would refine the image: add a frame to the
-  /// mean, or the sky's next batch of directions (SkyRefinePoints).
+  /// mean, the sky's next batch of directions, or the clip planes once computed (RefinePoints).
   bool GetAccumulationPending() const;
+  /// Whether the pending refinement waits for background work (the clip planes): render
+  /// again a little later, or after WaitForBackgroundWork().
+  bool GetRefinementInBackground() const;
+  void WaitForBackgroundWork();
   /**
    * Large clouds: above this many points (default 2,000,000; 0: never) the
-   * sky's per-point visibility (vtkPointGISkyPass) is computed over 8 still
-   * frames, a stratified eighth of the directions each, its estimate scaled
-   * to stay unbiased: the first picture costs an eighth of the sky (at 1M
-   * LiDAR points the sky is about 9 s of a 14 s first frame on llvmpipe), and
-   * GetAccumulationPending() stays true until the last batch, so ParaView
-   * and pointgi-render render again. Interactive renders add no batch.
+   * first picture leaves out what costs most once per data change, and still
+   * renders refine it:
+   * - the sky's per-point visibility (vtkPointGISkyPass) is computed over 8
+   *   still frames, a stratified eighth of the directions each, its estimate
+   *   scaled to stay unbiased (at 1M LiDAR points on llvmpipe the whole sky
+   *   is about 9 s of a 14 s first frame);
+   * - the edge clip planes (ClipSplatsAtEdges) are computed by a background
+   *   task (vtkPointGIPointBuffer::UpdateClipPlanes(true)); frames draw whole
+   *   disks until they are ready.
+   * GetAccumulationPending() stays true until both are complete, so ParaView
+   * (the plugin's client behaviour) and pointgi-render render again.
+   * Interactive renders add no sky batch.
    */
-  virtual void SetSkyRefinePoints(vtkIdType value); ///< clamped to its range (vtkPointGISettings.h)
-  vtkGetMacro(SkyRefinePoints, vtkIdType);
+  virtual void SetRefinePoints(vtkIdType value); ///< clamped to its range (vtkPointGISettings.h)
+  vtkGetMacro(RefinePoints, vtkIdType);
   //@}
 
   //@{
@@ -1067,7 +1077,7 @@ protected:
   double Exposure;
   int ToneMapping;
   int ProgressiveFrames;
-  vtkIdType SkyRefinePoints;
+  vtkIdType RefinePoints;
   vtkIdType InteractivePointBudget;
   int InteractiveMode = INTERACTIVE_AUTOMATIC;
   bool LastFrameInteractive = false;

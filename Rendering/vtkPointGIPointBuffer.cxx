@@ -34,6 +34,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <future>
 #include <tuple>
 
 vtkStandardNewMacro(vtkPointGIPointBuffer);
@@ -60,6 +61,19 @@ struct vtkPointGIPointBuffer::Internals
   double UploadedBytes = 0.0; // the GPU buffers' sizes after the last Upload
   std::vector<float> Groups; // with a controller, during a build: each point's input (-1: own radius)
   vtkOpenGLRenderWindow* Context = nullptr;
+  // UpdateClipPlanes(true): the planes computed by a background task (ClipTask: Clip, clipped).
+  std::future<std::pair<std::vector<uint32_t>, vtkIdType>> ClipTask;
+  bool ClipTaskSign = false; // the ClipIgnoresSign the task computes with
+  std::chrono::steady_clock::time_point ClipTaskStart;
+  /// Wait for a background clip-plane task and drop its result (the points change).
+  void DropClipTask()
+  {
+    if (this->ClipTask.valid())
+    {
+      this->ClipTask.wait();
+      this->ClipTask = {};
+    }
+  }
 };
 
 namespace
@@ -540,6 +554,7 @@ vtkPointGIPointBuffer::vtkPointGIPointBuffer()
 //------------------------------------------------------------------------------
 vtkPointGIPointBuffer::~vtkPointGIPointBuffer()
 {
+  this->Impl->DropClipTask();
   if (this->Impl->Buffers[0] != 0)
   {
     vtkWarningMacro("vtkPointGIPointBuffer destroyed before ReleaseGraphicsResources().");
@@ -781,6 +796,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
 {
   ++this->NumberOfBuilds;
   Internals& im = *this->Impl;
+  im.DropClipTask(); // it reads the arrays rebuilt below
   // The clip planes depend on the geometry only (positions, radii, normals):
   // kept below when a rebuild (a colour, albedo or material change) leaves it
   // as it was, so only a change of the points pays for them again.
@@ -1227,6 +1243,7 @@ void vtkPointGIPointBuffer::SetClipIgnoresNormalSign(bool ignore)
   if (im.ClipIgnoresSign != ignore)
   {
     im.ClipIgnoresSign = ignore;
+    im.DropClipTask();
     im.ClipValid = false; // recomputed by the next UpdateClipPlanes
     im.ClipChanged = true;
   }
@@ -1244,19 +1261,20 @@ bool vtkPointGIPointBuffer::HasClipPlanes() const
 }
 
 //------------------------------------------------------------------------------
-void vtkPointGIPointBuffer::UpdateClipPlanes()
+namespace
 {
-  Internals& im = *this->Impl;
-  if (im.ClipValid)
-  {
-    return;
-  }
-  const auto start = std::chrono::steady_clock::now();
-  const vtkIdType n = this->GetNumberOfPoints();
-  im.Clip.assign(static_cast<size_t>(4 * n), 0u);
-  im.ClipValid = true;
-  im.ClipChanged = true;
-  this->NumberOfClippedPoints = 0;
+// The edge clip planes of `n` points (positions and normals, 4 floats each): 4 words per
+// point, and how many points got a plane. `threads`: with vtkSMPTools (the main thread);
+// otherwise on the calling thread alone (a background task).
+std::pair<std::vector<uint32_t>, vtkIdType> ComputeClipPlanes(
+  const float* positions, const float* normals, vtkIdType n, bool ignoreSign, bool threads)
+{
+  std::pair<std::vector<uint32_t>, vtkIdType> result;
+  std::vector<uint32_t>& clip = result.first;
+  vtkIdType& clippedTotal = result.second;
+  clip.assign(static_cast<size_t>(4 * n), 0u);
+  clippedTotal = 0;
+  using B = vtkPointGIPointBuffer;
   if (n >= 2)
   {
     // A locator over every point of the buffer (all inputs: an edge between two props counts).
@@ -1269,12 +1287,12 @@ void vtkPointGIPointBuffer::UpdateClipPlanes()
     radii.reserve(static_cast<size_t>(n));
     for (vtkIdType i = 0; i < n; ++i)
     {
-      dst[3 * i] = im.Positions[4 * i];
-      dst[3 * i + 1] = im.Positions[4 * i + 1];
-      dst[3 * i + 2] = im.Positions[4 * i + 2];
-      if (im.Positions[4 * i + 3] > 0.0f)
+      dst[3 * i] = positions[4 * i];
+      dst[3 * i + 1] = positions[4 * i + 1];
+      dst[3 * i + 2] = positions[4 * i + 2];
+      if (positions[4 * i + 3] > 0.0f)
       {
-        radii.push_back(im.Positions[4 * i + 3]);
+        radii.push_back(positions[4 * i + 3]);
       }
     }
     if (!radii.empty())
@@ -1291,7 +1309,7 @@ void vtkPointGIPointBuffer::UpdateClipPlanes()
     // Buckets about the typical search radius: the points lie on surfaces, so
     // the automatic division (which assumes a volume) would make them too large.
     const double* b = pts->GetBounds();
-    const double bin = std::max(ClipSearchRadius * median, 1e-30);
+    const double bin = std::max(B::ClipSearchRadius * median, 1e-30);
     int div[3];
     double cells = 1.0;
     for (int c = 0; c < 3; ++c)
@@ -1313,28 +1331,111 @@ void vtkPointGIPointBuffer::UpdateClipPlanes()
     locator->SetDivisions(div);
     locator->BuildLocator();
 
-    // The build's default SMP backend is Sequential: use threads here unless
-    // the application chose a backend (VTK_SMP_BACKEND_IN_USE, SetBackend).
-    // The worker's thread-local storage follows the backend it is made under.
-    const std::string backend = vtkSMPTools::GetBackend();
-    vtkSMPTools::LocalScope(
-      vtkSMPTools::Config(backend == "Sequential" ? "STDThread" : backend), [&]() {
-        ClipPlaneWorker worker;
-        worker.Positions = im.Positions.data();
-        worker.Normals = im.Normals.data();
-        worker.Locator = locator;
-        worker.Clip = im.Clip.data();
-        worker.IgnoreSign = im.ClipIgnoresSign;
+    auto run = [&](bool parallel) {
+      ClipPlaneWorker worker;
+      worker.Positions = positions;
+      worker.Normals = normals;
+      worker.Locator = locator;
+      worker.Clip = clip.data();
+      worker.IgnoreSign = ignoreSign;
+      if (parallel)
+      {
         vtkSMPTools::For(0, n, 256, worker);
-        for (vtkIdType c : worker.Clipped)
-        {
-          this->NumberOfClippedPoints += c;
-        }
-      });
+      }
+      else
+      {
+        worker.Initialize();
+        worker(0, n);
+      }
+      for (vtkIdType c : worker.Clipped)
+      {
+        clippedTotal += c;
+      }
+    };
+    if (threads)
+    {
+      // The build's default SMP backend is Sequential: use threads here unless
+      // the application chose a backend (VTK_SMP_BACKEND_IN_USE, SetBackend).
+      // The worker's thread-local storage follows the backend it is made under.
+      const std::string backend = vtkSMPTools::GetBackend();
+      vtkSMPTools::LocalScope(
+        vtkSMPTools::Config(backend == "Sequential" ? "STDThread" : backend), [&]() { run(true); });
+    }
+    else
+    {
+      run(false); // a background task: this thread alone (the SMP configuration is global)
+    }
   }
+  return result;
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPointBuffer::UpdateClipPlanes(bool background)
+{
+  Internals& im = *this->Impl;
+  if (im.ClipValid)
+  {
+    return;
+  }
+  const vtkIdType n = this->GetNumberOfPoints();
+  if (im.ClipTask.valid())
+  {
+    if (im.ClipTask.wait_for(std::chrono::seconds(0)) != std::future_status::ready && background)
+    {
+      return; // still computing: the frame goes without them
+    }
+    auto result = im.ClipTask.get();
+    im.ClipTask = {};
+    if (im.ClipTaskSign == im.ClipIgnoresSign && result.first.size() == static_cast<size_t>(4 * n))
+    {
+      im.Clip.swap(result.first);
+      this->NumberOfClippedPoints = result.second;
+      im.ClipValid = true;
+      im.ClipChanged = true;
+      this->MarkClippedNormals();
+      this->LastClipPlaneSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - im.ClipTaskStart).count();
+      return;
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  if (background && n >= 2)
+  {
+    // On a thread of its own: the arrays it reads stay as they are until Build or
+    // SetClipIgnoresNormalSign, which wait for it first.
+    im.ClipTaskSign = im.ClipIgnoresSign;
+    im.ClipTaskStart = start;
+    const float* positions = im.Positions.data();
+    const float* normals = im.Normals.data();
+    const bool sign = im.ClipIgnoresSign;
+    im.ClipTask = std::async(std::launch::async,
+      [positions, normals, n, sign]() { return ComputeClipPlanes(positions, normals, n, sign, false); });
+    return;
+  }
+  auto result = ComputeClipPlanes(im.Positions.data(), im.Normals.data(), n, im.ClipIgnoresSign, true);
+  im.Clip.swap(result.first);
+  this->NumberOfClippedPoints = result.second;
+  im.ClipValid = true;
+  im.ClipChanged = true;
   this->MarkClippedNormals();
   this->LastClipPlaneSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGIPointBuffer::IsComputingClipPlanes() const
+{
+  return this->Impl->ClipTask.valid() && !this->Impl->ClipValid;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPointBuffer::WaitForClipPlanes()
+{
+  if (this->Impl->ClipTask.valid())
+  {
+    this->Impl->ClipTask.wait();
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -235,8 +235,18 @@ public:
    * Upload sends them to the GPU. HasClipPlanes: computed for the current
    * points (the shaders read binding 7 only then).
    */
-  void UpdateClipPlanes();
+  void UpdateClipPlanes(bool background = false);
   bool HasClipPlanes() const;
+  /**
+   * UpdateClipPlanes(true) (large clouds, vtkPointGIPass::RefinePoints):
+   * the planes are computed by a background task on a thread of its own; each
+   * call returns at once, and the call after the task finished takes its
+   * result (HasClipPlanes then true). IsComputingClipPlanes: a task is under
+   * way; WaitForClipPlanes blocks until it is done. A rebuild or a change of
+   * SetClipIgnoresNormalSign waits for the task and drops its result.
+   */
+  bool IsComputingClipPlanes() const;
+  void WaitForClipPlanes();
   //@}
 
   /**

@@ -29,7 +29,7 @@
  * points. A point without a normal counts as facing up; with TwoSided the
  * normal's sign is ignored.
  *
- * Large clouds (vtkPointGIPass::SkyRefinePoints) get their sky over several
+ * Large clouds (vtkPointGIPass::RefinePoints) get their sky over several
  * frames: SetBatch(b, B) takes the directions k with k mod B = b (a
  * stratified share of the hemisphere) and keeps the estimate unbiased in
  * between: with S the directions taken so far and F = sum_S w_k / sum_all w_k,

@@ -1027,9 +1027,12 @@
                          panel_visibility="never">
         <SimpleIntInformationHelper/>
         <Documentation>
-          The view's progressive frames: the number of frames in the mean it
-          shows, and 1 while another still render would add one (a script
-          renders again while it is 1).
+          The view's progressive refinement: the number of frames in the mean
+          it shows, and 1 while another still render would refine the picture
+          (a progressive frame; a large cloud's next sky batch), 2 while that
+          waits for background work (a large cloud's edge clip planes: render
+          a little later), 0 when it is complete. A script renders again while
+          it is not 0.
         </Documentation>
       </IntVectorProperty>
 

@@ -686,7 +686,9 @@ int* vtkPointGIRepresentation::GetGIAccumulation()
 {
   vtkPointGIPass* p = this->GetGIPass();
   this->GIAccumulation[0] = p ? p->GetAccumulatedFrames() : 0;
-  this->GIAccumulation[1] = p && p->GetAccumulationPending() ? 1 : 0;
+  // 1: render again now; 2: background work (a large cloud's clip planes) first, render later.
+  this->GIAccumulation[1] =
+    p && p->GetAccumulationPending() ? (p->GetRefinementInBackground() ? 2 : 1) : 0;
   return this->GIAccumulation;
 }
 

@@ -275,7 +275,7 @@ public:
   /// Interactive renders (mouse drags): the camera G-buffer draws a stratified subset of at most this many points, 0-1e9 (vtkPointGIPass::InteractivePointBudget). Default 1,000,000; 0: every point. Pass-level.
   void SetGIInteractivePointBudget(int v);
   vtkGetMacro(GIInteractivePointBudget, int);
-  /// Diagnostics: [frames in the mean the view shows, 1 while more still frames would add to it] (property GIAccumulation).
+  /// Diagnostics: [frames in the mean the view shows, 1 while another still render would refine the picture (a progressive frame, a large cloud's sky batch), 2 while that waits for background work (a large cloud's clip planes): render a little later] (property GIAccumulation).
   int* GetGIAccumulation() VTK_SIZEHINT(2);
   //@}
 

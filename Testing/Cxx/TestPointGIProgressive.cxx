@@ -151,7 +151,7 @@ int TestPointGIProgressive(int, char*[])
     "anti-aliasing: edge pixels with fractional coverage", partial);
   plane.GI->ReleaseGraphicsResources(plane.Window);
 
-  // A large cloud's sky over 8 frames (SkyRefinePoints): the first frame takes an eighth of
+  // A large cloud's sky over 8 frames (RefinePoints): the first frame takes an eighth of
   // the directions, renders while pending add the rest, and the result is the sky computed
   // in one frame (the batches' estimate rescaled each time: unbiased in between).
   std::vector<float> once, firstBatch, refined;
@@ -161,13 +161,14 @@ int TestPointGIProgressive(int, char*[])
     v.GI->SetLightMode(vtkPointGIPass::LIGHT_SUN);
     v.GI->SetBounces(1);
     v.GI->SetNumberOfVPLs(64);
-    v.GI->SetSkyRefinePoints(refine);
+    v.GI->SetRefinePoints(refine);
     v.Window->Render();
     v.GI->ReadHDRImage(v.Renderer, firstImage, w, h);
     directionsFirst = v.GI->GetStageRuns().at("sky-directions");
     frames = 1;
     while (v.GI->GetAccumulationPending() && frames < 32)
     {
+      v.GI->WaitForBackgroundWork(); // the clip planes (then the sky starts again with them)
       v.Window->Render();
       ++frames;
     }
@@ -183,9 +184,39 @@ int TestPointGIProgressive(int, char*[])
   const double refinedError = PointGIRelRMSE(refined, once);
   std::printf("      sky in 8 batches: first frame %ld of %ld directions, relative RMSE %.4f; after %d "
               "frames %.2g\n", dirsFirst, dirsOnce, firstError, framesRefined, refinedError);
-  expect(framesOnce == 1 && framesRefined == 8 && dirsFirst * 8 == dirsOnce,
-    "a large cloud's sky: an eighth of the directions per frame, 8 frames", framesRefined);
-  expect(firstError > 1e-4 && firstError < 0.2 && refinedError < 1e-3,
-    "the first batch approximates the sky, the eighth equals it (relative RMSE)", refinedError);
+  expect(framesOnce == 1 && framesRefined == 9 && dirsFirst * 8 == dirsOnce,
+    "a large cloud's sky: an eighth of the directions per frame, 8 frames after the clip planes", framesRefined);
+  expect(firstError > 1e-4 && firstError < 0.35 && refinedError < 1e-3,
+    "the first picture (an eighth of the sky, no clip planes) approximates the refined one, which equals the one-frame image (relative RMSE)", refinedError);
+
+  // A large cloud's edge clip planes in the background: the first frame draws whole disks,
+  // the frame after the task finished has them and equals the frame computed with them.
+  {
+    std::vector<float> sync, early, late;
+    PointGISceneView a = PointGIMakeSceneView(vtkPointGISceneSource::CORNELL, points, 96, 72);
+    a.GI->SetBounces(1);
+    a.GI->SetNumberOfVPLs(64);
+    a.Window->Render();
+    a.GI->ReadHDRImage(a.Renderer, sync, w, h);
+    const bool syncClip = a.GI->GetPointBuffer()->HasClipPlanes() && !a.GI->GetAccumulationPending();
+    a.GI->ReleaseGraphicsResources(a.Window);
+    PointGISceneView b = PointGIMakeSceneView(vtkPointGISceneSource::CORNELL, points, 96, 72);
+    b.GI->SetBounces(1);
+    b.GI->SetNumberOfVPLs(64);
+    b.GI->SetRefinePoints(1000);
+    b.Window->Render();
+    b.GI->ReadHDRImage(b.Renderer, early, w, h);
+    const bool earlyNoClip = !b.GI->GetPointBuffer()->HasClipPlanes() && b.GI->GetAccumulationPending();
+    b.GI->WaitForBackgroundWork();
+    b.Window->Render();
+    b.GI->ReadHDRImage(b.Renderer, late, w, h);
+    const bool lateClip = b.GI->GetPointBuffer()->HasClipPlanes() && !b.GI->GetAccumulationPending();
+    b.GI->ReleaseGraphicsResources(b.Window);
+    const double before = PointGIRelRMSE(early, sync), after = PointGIRelRMSE(late, sync);
+    std::printf("      clip planes in the background: first frame against the clipped one %.4f, "
+                "after them %.2g\n", before, after);
+    expect(syncClip && earlyNoClip && lateClip && before > 1e-4 && after < 1e-6,
+      "large clouds: the clip planes come in the background, then the image is the clipped one", after);
+  }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
