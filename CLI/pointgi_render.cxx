@@ -67,6 +67,9 @@ extern char** environ;
 
 namespace
 {
+// When the process started (the first picture's and the refined picture's times count from it).
+const auto kProcessStart = std::chrono::steady_clock::now();
+
 const char* kUsage =
   R"(usage: pointgi render [INPUT.vtp|.vtk|.ply] [options]
 
@@ -1337,6 +1340,7 @@ int Run(const Options& o)
   std::vector<double> frameMs;
   std::vector<double> accumulationMs; // --accumulate: all N frames of each mean
   int accumulated = 0;
+  double firstPictureS = 0.0, refinedPictureS = 0.0; // since the process started
   std::map<std::string, std::vector<double>> stageMs;
   for (int f = 0; f < o.Frames; ++f)
   {
@@ -1366,6 +1370,10 @@ int Run(const Options& o)
     win->WaitForCompletion();
     auto t1 = std::chrono::steady_clock::now();
     frameMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    if (f == 0)
+    {
+      firstPictureS = std::chrono::duration<double>(t1 - kProcessStart).count();
+    }
     if (!o.Plain)
     {
       for (const auto& st : gi->GetLastStageTimes())
@@ -1387,6 +1395,10 @@ int Run(const Options& o)
         ++extra;
       }
       accumulated = gi->GetAccumulatedFrames();
+      if (f == 0)
+      {
+        refinedPictureS = std::chrono::duration<double>(std::chrono::steady_clock::now() - kProcessStart).count();
+      }
       accumulationMs.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
@@ -1449,6 +1461,10 @@ int Run(const Options& o)
     js << "  \"frames\": " << o.Frames << ",\n";
     js << "  \"interactive\": " << (!o.Plain && gi->GetLastFrameInteractive() ? "true" : "false") << ",\n";
     js << "  \"accumulated_frames\": " << accumulated << ",\n";
+    // The first picture (end of the first frame) and the refined one (pending refinement and
+    // --accumulate done), in seconds since the process started: read, preparation, upload included.
+    js << "  \"first_picture_s\": " << firstPictureS << ",\n";
+    js << "  \"refined_picture_s\": " << (o.Plain ? firstPictureS : refinedPictureS) << ",\n";
     {
       // Memory (issue 20): the GI data's bytes for the points, GPU and host, and the process's
       // peak resident set.

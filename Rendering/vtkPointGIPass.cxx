@@ -9,6 +9,8 @@
 
 #include "vtkPointGIAccumulatePass.h"
 #include "vtkPointGIFormulas.h"
+#include "vtkMaskPoints.h"
+#include <sstream>
 #include "vtkPointData.h"
 #include "vtkFloatArray.h"
 #include "vtkPoints.h"
@@ -93,6 +95,15 @@ struct vtkPointGIPass::Internals
   std::vector<vtkPointGIPointBuffer::Input> Inputs;
   /// What the progressive mean is of (the radiance signature of its frame 0).
   std::vector<double> AccumulationKey;
+  /// LimitInputsToGPU's subsets: input -> (its MTime, stride, the subset).
+  struct Subset
+  {
+    vtkMTimeType MTime = 0;
+    int Stride = 1;
+    vtkSmartPointer<vtkPointSet> Data;
+  };
+  std::map<vtkPointSet*, Subset> Subsets;
+  std::string WarnedGPULimit;
   vtkOpenGLRenderWindow* Context = nullptr;
   bool HaveHDR = false;
   bool WarnedUnsupported = false;
@@ -526,6 +537,86 @@ int vtkPointGIPass::GatherGIProps(
     }
   }
   return count;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::LimitInputsToGPU()
+{
+  Internals& im = *this->Impl;
+  GLint64 block = 0;
+  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &block);
+  double limit = block > 0 ? static_cast<double>(block) / 16.0 : 1e18;
+  const char* why = "the largest shader storage block";
+  if (GLEW_NVX_gpu_memory_info)
+  {
+    GLint kb = 0;
+    glGetIntegerv(GL_GPU_MEMORY_INFO_TOTAL_AVAILABLE_MEMORY_NVX, &kb);
+    const double byMemory = 0.5 * 1024.0 * static_cast<double>(kb) / 100.0;
+    if (kb > 0 && byMemory < limit)
+    {
+      limit = byMemory;
+      why = "half the GPU's memory";
+    }
+  }
+  if (this->SimulatedGPUPointLimit > 0)
+  {
+    limit = static_cast<double>(this->SimulatedGPUPointLimit);
+    why = "the simulated limit";
+  }
+  this->MaximumGPUPoints = static_cast<vtkIdType>(std::min(limit, 1e18));
+  double total = 0.0;
+  for (const auto& in : im.Inputs)
+  {
+    total += in.Data ? static_cast<double>(in.Data->GetNumberOfPoints()) : 0.0;
+  }
+  // Distributed, every rank holds the whole cloud for the light side and the ranks would
+  // have to agree on the subset: not limited here (see the README's cluster section).
+  if (im.Points->IsDistributed() || !(total > limit) || limit < 1.0)
+  {
+    im.Subsets.clear();
+    return;
+  }
+  const int stride = static_cast<int>(std::ceil(total / limit));
+  std::map<vtkPointSet*, Internals::Subset> kept;
+  for (auto& in : im.Inputs)
+  {
+    if (!in.Data)
+    {
+      continue;
+    }
+    auto it = im.Subsets.find(in.Data);
+    Internals::Subset sub;
+    if (it != im.Subsets.end() && it->second.MTime == in.Data->GetMTime() && it->second.Stride == stride)
+    {
+      sub = it->second;
+    }
+    else
+    {
+      vtkNew<vtkMaskPoints> mask; // every stride-th point, the point data with them
+      mask->SetInputData(in.Data);
+      mask->SetOnRatio(stride);
+      mask->SetMaximumNumberOfPoints(VTK_ID_MAX);
+      mask->RandomModeOff();
+      mask->GenerateVerticesOff();
+      mask->Update();
+      sub.MTime = in.Data->GetMTime();
+      sub.Stride = stride;
+      sub.Data = mask->GetOutput();
+    }
+    kept[in.Data] = sub;
+    in.Data = sub.Data;
+  }
+  im.Subsets.swap(kept);
+  std::ostringstream key;
+  key << total << " " << stride;
+  if (im.WarnedGPULimit != key.str())
+  {
+    im.WarnedGPULimit = key.str();
+    vtkWarningMacro("PointGI: the cloud's " << static_cast<long long>(total)
+      << " points exceed what this GPU holds (at most " << this->MaximumGPUPoints << " points: "
+      << why << "); drawing a stratified subset, every " << stride << "th point ("
+      << static_cast<long long>(total / stride) << " points), with larger splats.");
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -1367,6 +1458,7 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
   }
 
   this->RenderDelegate(s, others.data(), static_cast<int>(others.size()));
+  this->LimitInputsToGPU();
 
   vtkPointGIFrameResources* r = this->Impl->Resources;
   if (this->Impl->Context && this->Impl->Context != win)

@@ -609,6 +609,25 @@ public:
 
   //@{
   /**
+   * Clouds larger than the GPU holds. Each point takes 16 bytes in each of
+   * its vertex-pulling buffers, and one shader storage block may be at most
+   * GL_MAX_SHADER_STORAGE_BLOCK_SIZE bytes (Mesa llvmpipe: 128 MiB, 8.4
+   * million points; desktop GPUs 2 GiB and more); where the driver reports
+   * its memory (GL_NVX_gpu_memory_info), at most half of it at about 100
+   * bytes per point. A single-process frame whose GI points exceed this
+   * draws a stratified subset (every k-th point of each input, through
+   * vtkMaskPoints, cached while the input stands; the splats grow with the
+   * spacing) and warns once per data change with the numbers.
+   * GetMaximumGPUPoints: the limit the last frame used. Testing:
+   * SetSimulatedGPUPointLimit(n > 0) imposes a limit of n points.
+   */
+  vtkIdType GetMaximumGPUPoints() const { return this->MaximumGPUPoints; }
+  vtkSetMacro(SimulatedGPUPointLimit, vtkIdType);
+  vtkGetMacro(SimulatedGPUPointLimit, vtkIdType);
+  //@}
+
+  //@{
+  /**
    * Testing and diagnostics: behave as if the OpenGL context lacked what
    * PointGI needs (OpenGL 4.3: shader storage buffers), so that the fallback
    * can be exercised on any machine: one error, then plain rendering of every
@@ -1083,6 +1102,10 @@ protected:
   bool LastFrameInteractive = false;
   bool CollectTimings = false;
   bool SimulateMissingCapability = false;
+  vtkIdType MaximumGPUPoints = 0;
+  vtkIdType SimulatedGPUPointLimit = 0;
+  /// Replace the inputs by stratified subsets where they exceed MaximumGPUPoints.
+  void LimitInputsToGPU();
   bool LastFrameRanGI = false;
 
   double LastLight[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };

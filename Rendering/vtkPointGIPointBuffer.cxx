@@ -35,6 +35,11 @@
 #include <cstdint>
 #include <functional>
 #include <future>
+#ifdef __linux__
+#include <sys/resource.h> // setpriority: the background clip-plane task
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
 #include <tuple>
 
 vtkStandardNewMacro(vtkPointGIPointBuffer);
@@ -1409,8 +1414,13 @@ void vtkPointGIPointBuffer::UpdateClipPlanes(bool background)
     const float* positions = im.Positions.data();
     const float* normals = im.Normals.data();
     const bool sign = im.ClipIgnoresSign;
-    im.ClipTask = std::async(std::launch::async,
-      [positions, normals, n, sign]() { return ComputeClipPlanes(positions, normals, n, sign, false); });
+    im.ClipTask = std::async(std::launch::async, [positions, normals, n, sign]() {
+#ifdef __linux__
+      // Below the rendering threads (Mesa's llvmpipe renders on the same cores).
+      setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+#endif
+      return ComputeClipPlanes(positions, normals, n, sign, false);
+    });
     return;
   }
   auto result = ComputeClipPlanes(im.Positions.data(), im.Normals.data(), n, im.ClipIgnoresSign, true);

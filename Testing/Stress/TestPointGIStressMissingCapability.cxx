@@ -3,9 +3,14 @@
 // per frame), the GI props drawn by plain rendering (their own mappers): the
 // view is not black, it shows as many points as VTK's own rendering does.
 // Switching the setting off brings GI back.
+// A cloud larger than the GPU holds (simulated with SetSimulatedGPUPointLimit): one
+// warning with the numbers, a stratified subset drawn, an image close to the whole
+// cloud's, and the user's data untouched.
 #include "PointGIStressUtilities.h"
 
 #include "vtkUnsignedCharArray.h"
+
+#include <cmath>
 
 namespace
 {
@@ -67,5 +72,35 @@ int TestPointGIStressMissingCapability(int, char*[])
   POINTGI_STRESS_CHECK(rig.Render(hdr), "GI did not come back");
   POINTGI_STRESS_CHECK(PointGIStressImageStats(hdr).Lit > 0, "GI came back black");
   POINTGI_STRESS_CHECK(caught.Messages->Errors == 0, "errors after the capability came back");
+
+  // More points than the GPU holds: a subset, one warning, the data untouched.
+  const vtkIdType before = pd->GetNumberOfPoints();
+  const vtkMTimeType mtime = pd->GetMTime();
+  caught.Messages->Reset();
+  rig.GI->SetSimulatedGPUPointLimit(before / 3);
+  std::vector<float> subset;
+  for (int f = 0; f < 3; ++f)
+  {
+    POINTGI_STRESS_CHECK(rig.Render(subset), "no GI frame with the GPU point limit");
+  }
+  const vtkIdType drawn = rig.GI->GetNumberOfGIPoints();
+  double num = 0.0, den = 0.0;
+  for (size_t i = 0; i < subset.size() && i < hdr.size(); ++i)
+  {
+    num += (subset[i] - hdr[i]) * (subset[i] - hdr[i]);
+    den += hdr[i] * hdr[i];
+  }
+  const double e = std::sqrt(num / std::max(den, 1e-30));
+  std::cout << "GPU point limit " << before / 3 << ": drew " << drawn << " of " << before
+            << " points, relative RMSE to the whole cloud's image " << e << ", warnings "
+            << caught.Messages->Warnings << "\n";
+  caught.Dump("GPU point limit");
+  POINTGI_STRESS_CHECK(drawn <= before / 3 && drawn >= before / 4, "the subset is not about a third");
+  POINTGI_STRESS_CHECK(caught.Messages->Warnings == 1 && caught.Messages->Contains("exceed what this GPU holds") &&
+      caught.Messages->Contains("subset"),
+    "expected one warning naming the GPU limit and the subset");
+  POINTGI_STRESS_CHECK(PointGIStressImageStats(subset).Lit > 0 && e < 0.25, "the subset's image is far off");
+  POINTGI_STRESS_CHECK(pd->GetNumberOfPoints() == before && pd->GetMTime() == mtime, "the user's data were modified");
+  rig.GI->SetSimulatedGPUPointLimit(0);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
