@@ -3,13 +3,15 @@
 
 scale (issue 20): real LiDAR (autzen_trim.laz prepared, tiled k x k) at --points (default
 1M 4M 10M), 640x480, 1 bounce, default settings otherwise, side by side in one run per size
-against --plain: the first picture, whole process (read, upload, radii, clip planes, first
-frame: the wall time of pointgi-render --frames 1), the clip planes' seconds, camera-only
-still frames and interactive frames (--interactive: the camera G-buffer from a subset of
---interactive-budget points) over an orbit (median after the first) and their ratios to
-plain, the interactive frame's error against the still one (relative RMSE of the HDR images
-of one view), and the GI data's bytes per point (GPU, host) and the peak RSS of both runs.
-Writes a Markdown table and Benchmarks/results/scale.json.
+against --plain: the first picture, whole process (read, upload, radii, first frame: the end
+of pointgi-render's first frame since its start, first_picture_s) and the refined picture
+(refined_picture_s: above RefinePoints the sky's batches and the clip planes after it), the
+clip planes' seconds, camera-only still frames and interactive frames (--interactive: the
+camera G-buffer from a subset of --interactive-budget points) over an orbit (median after
+the first) and their ratios to plain, the interactive frame's error against the still one
+(relative RMSE of the HDR images of one view, both with the whole sky: --refine-points 0),
+and the GI data's bytes per point (GPU, host) and the peak RSS of both runs. Writes a
+Markdown table and Benchmarks/results/scale.json.
 
 speed (issue 8): on the Cornell scene at 1280x720, 256 VPLs, 1 bounce,
 interleave 4, side by side in one run: (a) a GI frame after a light change
@@ -456,8 +458,14 @@ def read(p):
     w, h = dw.max.x - dw.min.x + 1, dw.max.y - dw.min.y + 1
     pt = Imath.PixelType(Imath.PixelType.FLOAT)
     return np.stack([np.frombuffer(f.channel(c, pt), np.float32).reshape(h, w) for c in "RGB"], -1)
-a, b = read(sys.argv[1]), read(sys.argv[2])
-print(float(np.sqrt(((a - b) ** 2).sum() / max((b ** 2).sum(), 1e-30))))
+a, b = read(sys.argv[1]).astype(np.float64), read(sys.argv[2]).astype(np.float64)
+out = []
+for B in (1, 8):  # per pixel, and of 8 x 8 pixel block means
+    h, w = a.shape[0] // B * B, a.shape[1] // B * B
+    A = a[:h, :w].reshape(h // B, B, w // B, B, 3).mean(axis=(1, 3))
+    R = b[:h, :w].reshape(h // B, B, w // B, B, 3).mean(axis=(1, 3))
+    out.append(float(np.sqrt(((A - R) ** 2).sum() / max((R ** 2).sum(), 1e-30))))
+print(out[0], out[1])
 """
 
 
@@ -466,7 +474,7 @@ def hdr_relrmse(test, ref):
     if not os.path.exists(py):
         return None
     out = subprocess.run([py, "-c", HDR_DIFF, test, ref], check=True, stdout=subprocess.PIPE)
-    return float(out.stdout.decode().strip())
+    return [float(v) for v in out.stdout.decode().split()]
 
 
 def scale(opts):
@@ -477,38 +485,50 @@ def scale(opts):
         common = [tile, "--width", str(opts.width), "--height", str(opts.height), "--bounces", "1"]
         plain_first = timed_render(common + ["--plain"], 1)
         plain = render(common + ["--plain", "--orbit", str(opts.orbit)], opts.frames)
-        gi_first = timed_render(common + ["--hdr", os.path.join(tmp, "still.exr")], 1)
+        gi_first = timed_render(common, 1)
         still = render(common + ["--orbit", str(opts.orbit)], opts.frames)
-        inter_one = render(common + ["--interactive", "--hdr", os.path.join(tmp, "interactive.exr")], 1)
         inter = render(common + ["--interactive", "--orbit", str(opts.orbit)], opts.frames)
+        whole_sky = common + ["--refine-points", "0"]
+        render(whole_sky + ["--hdr", os.path.join(tmp, "still.exr")], 1)
+        render(whole_sky + ["--interactive", "--hdr", os.path.join(tmp, "interactive.exr")], 1)
         err = hdr_relrmse(os.path.join(tmp, "interactive.exr"), os.path.join(tmp, "still.exr"))
         p_ms, s_ms, i_ms = after_first(plain), after_first(still), after_first(inter)
         rows.append({
-            "points": n, "plain_first_picture_s": plain_first["process_s"],
-            "gi_first_picture_s": gi_first["process_s"],
-            "first_picture_ratio": gi_first["process_s"] / plain_first["process_s"],
+            "points": n, "plain_first_picture_s": plain_first["first_picture_s"],
+            "gi_first_picture_s": gi_first["first_picture_s"],
+            "gi_refined_picture_s": gi_first["refined_picture_s"],
+            "gi_process_s": gi_first["process_s"],
+            "first_picture_ratio": gi_first["first_picture_s"] / plain_first["first_picture_s"],
             "plain_first_frame_ms": plain_first["first_frame_ms"],
             "gi_first_frame_ms": gi_first["first_frame_ms"],
             "clip_plane_s": gi_first.get("clip_plane_seconds", 0.0),
             "plain_frame_ms": p_ms, "still_frame_ms": s_ms, "interactive_frame_ms": i_ms,
             "still_ratio": s_ms / p_ms, "interactive_ratio": i_ms / p_ms,
-            "interactive_relrmse": err,
+            "interactive_relrmse": err[0] if err else None,
+            "interactive_relrmse_8x8": err[1] if err else None,
             "gi_gpu_bytes_per_point": gi_first.get("gi_gpu_bytes_per_point"),
             "gi_host_bytes_per_point": gi_first.get("gi_host_bytes_per_point"),
             "plain_peak_rss_mb": plain_first.get("peak_rss_kb", 0) / 1024.0,
             "gi_peak_rss_mb": gi_first.get("peak_rss_kb", 0) / 1024.0})
-    print("| points | first picture, plain / GI (s) | ratio | of it: clip planes (s) | frame: plain / still / interactive (ms) | still / plain | interactive / plain | interactive error (rel. RMSE) | GI bytes/point GPU, host | peak RSS plain / GI (MB) |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    # Rows of other sizes from an earlier run stay (a run per size is one side-by-side run).
+    out = os.path.join(ROOT, "Benchmarks", "results", "scale.json")
+    if os.path.exists(out):
+        with open(out) as f:
+            old = json.load(f).get("rows", [])
+        sizes = {r["points"] for r in rows}
+        rows = sorted([r for r in old if r["points"] not in sizes] + rows, key=lambda r: r["points"])
+    print("| points | first picture, plain / GI (s) | ratio | GI refined (s) | clip planes (s) | frame: plain / still / interactive (ms) | still / plain | interactive / plain | interactive error, per pixel / 8x8 blocks (rel. RMSE) | GI bytes/point GPU, host | peak RSS plain / GI (MB) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print("| %s | %.1f / %.1f | %.2f | %.1f | %.0f / %.0f / %.0f | %.2f | %.2f | %s | %.0f, %.0f | %.0f / %.0f |" % (
+        print("| %s | %.1f / %.1f | %.2f | %.1f | %.1f | %.0f / %.0f / %.0f | %.2f | %.2f | %s | %.0f, %.0f | %.0f / %.0f |" % (
             "{:,}".format(r["points"]), r["plain_first_picture_s"], r["gi_first_picture_s"],
-            r["first_picture_ratio"], r["clip_plane_s"], r["plain_frame_ms"], r["still_frame_ms"],
+            r["first_picture_ratio"], r["gi_refined_picture_s"], r["clip_plane_s"], r["plain_frame_ms"], r["still_frame_ms"],
             r["interactive_frame_ms"], r["still_ratio"], r["interactive_ratio"],
-            "%.3f" % r["interactive_relrmse"] if r["interactive_relrmse"] is not None else "n/a",
+            ("%.3f / %.3f" % (r["interactive_relrmse"], r["interactive_relrmse_8x8"]))
+            if r.get("interactive_relrmse_8x8") is not None else "n/a",
             r["gi_gpu_bytes_per_point"] or 0, r["gi_host_bytes_per_point"] or 0,
             r["plain_peak_rss_mb"], r["gi_peak_rss_mb"]))
     os.makedirs(os.path.join(ROOT, "Benchmarks", "results"), exist_ok=True)
-    out = os.path.join(ROOT, "Benchmarks", "results", "scale.json")
     with open(out, "w") as f:
         json.dump({"width": opts.width, "height": opts.height, "frames": opts.frames,
                    "orbit_deg": opts.orbit, "rows": rows}, f, indent=2)

@@ -861,7 +861,7 @@ public:
   bool GetRefinementInBackground() const;
   void WaitForBackgroundWork();
   /**
-   * Large clouds: above this many points (default 2,000,000; 0: never) the
+   * Large clouds: above this many points (default 500,000; 0: never) the
    * first picture leaves out what costs most once per data change, and still
    * renders refine it:
    * - the sky's per-point visibility (vtkPointGISkyPass) is computed over 8
