@@ -1471,19 +1471,7 @@ int Run(const Options& o)
       const double n = std::max<double>(1.0, static_cast<double>(data->GetNumberOfPoints()));
       const double gpu = o.Plain ? 0.0 : gi->GetPointGPUBytes();
       const double host = o.Plain ? 0.0 : gi->GetPointHostBytes();
-      long peakKB = 0;
-      if (FILE* st = std::fopen("/proc/self/status", "r"))
-      {
-        char line[256];
-        while (std::fgets(line, sizeof(line), st))
-        {
-          if (std::sscanf(line, "VmHWM: %ld", &peakKB) == 1)
-          {
-            break;
-          }
-        }
-        std::fclose(st);
-      }
+      const long peakKB = vtkPointGIPass::GetProcessMemoryKB("VmHWM");
       js << "  \"gi_gpu_bytes\": " << static_cast<long long>(gpu) << ",\n";
       js << "  \"gi_host_bytes\": " << static_cast<long long>(host) << ",\n";
       js << "  \"gi_gpu_bytes_per_point\": " << gpu / n << ",\n";

@@ -10,6 +10,7 @@
 #include "vtkPointGIAccumulatePass.h"
 #include "vtkPointGIFormulas.h"
 #include "vtkMaskPoints.h"
+#include <cstdio>
 #include <sstream>
 #include "vtkPointData.h"
 #include "vtkFloatArray.h"
@@ -2089,6 +2090,26 @@ void vtkPointGIPass::ReleaseGraphicsResources(vtkWindow* w)
 double vtkPointGIPass::GetPointGPUBytes() const
 {
   return this->Impl->Points->GetGPUBytes() + this->Impl->Resources->GetPerPointGPUBytes();
+}
+
+//------------------------------------------------------------------------------
+long vtkPointGIPass::GetProcessMemoryKB(const char* field)
+{
+  long kb = 0;
+  if (FILE* st = std::fopen("/proc/self/status", "r"))
+  {
+    const std::string key = std::string(field) + ": %ld";
+    char line[256];
+    while (std::fgets(line, sizeof(line), st))
+    {
+      if (std::sscanf(line, key.c_str(), &kb) == 1)
+      {
+        break;
+      }
+    }
+    std::fclose(st);
+  }
+  return kb;
 }
 
 //------------------------------------------------------------------------------

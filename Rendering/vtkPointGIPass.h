@@ -676,6 +676,8 @@ public:
    */
   double GetPointGPUBytes() const;
   double GetPointHostBytes() const;
+  /// A memory figure of this process in kB from /proc/self/status ("VmRSS", "VmHWM"); 0 where there is none.
+  static long GetProcessMemoryKB(const char* field);
   //@}
 
   /// The shared point buffer (for diagnostics: dropped points, spacing, builds).

@@ -1384,6 +1384,17 @@ void vtkPointGIPointBuffer::UpdateClipPlanes(bool background)
     return;
   }
   const vtkIdType n = this->GetNumberOfPoints();
+  // The planes computed (here or by the task started at `since`) become the buffer's.
+  auto take = [&](std::pair<std::vector<uint32_t>, vtkIdType>& result,
+                std::chrono::steady_clock::time_point since) {
+    im.Clip.swap(result.first);
+    this->NumberOfClippedPoints = result.second;
+    im.ClipValid = true;
+    im.ClipChanged = true;
+    this->MarkClippedNormals();
+    this->LastClipPlaneSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+  };
   if (im.ClipTask.valid())
   {
     if (im.ClipTask.wait_for(std::chrono::seconds(0)) != std::future_status::ready && background)
@@ -1394,13 +1405,7 @@ void vtkPointGIPointBuffer::UpdateClipPlanes(bool background)
     im.ClipTask = {};
     if (im.ClipTaskSign == im.ClipIgnoresSign && result.first.size() == static_cast<size_t>(4 * n))
     {
-      im.Clip.swap(result.first);
-      this->NumberOfClippedPoints = result.second;
-      im.ClipValid = true;
-      im.ClipChanged = true;
-      this->MarkClippedNormals();
-      this->LastClipPlaneSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - im.ClipTaskStart).count();
+      take(result, im.ClipTaskStart);
       return;
     }
   }
@@ -1424,13 +1429,7 @@ void vtkPointGIPointBuffer::UpdateClipPlanes(bool background)
     return;
   }
   auto result = ComputeClipPlanes(im.Positions.data(), im.Normals.data(), n, im.ClipIgnoresSign, true);
-  im.Clip.swap(result.first);
-  this->NumberOfClippedPoints = result.second;
-  im.ClipValid = true;
-  im.ClipChanged = true;
-  this->MarkClippedNormals();
-  this->LastClipPlaneSeconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  take(result, start);
 }
 
 //------------------------------------------------------------------------------

@@ -793,19 +793,7 @@ void vtkPointGIRepresentation::WriteGIStats(const char* path)
   vtkMultiProcessController* c = p->GetController();
   const int rank = c ? c->GetLocalProcessId() : 0;
   vtkPointGIPointBuffer* b = p->GetPointBuffer();
-  long rssKB = 0;
-  if (FILE* st = std::fopen("/proc/self/status", "r"))
-  {
-    char line[256];
-    while (std::fgets(line, sizeof(line), st))
-    {
-      if (std::sscanf(line, "VmRSS: %ld", &rssKB) == 1)
-      {
-        break;
-      }
-    }
-    std::fclose(st);
-  }
+  const long rssKB = vtkPointGIPass::GetProcessMemoryKB("VmRSS");
   const std::string name = std::string(path) + ".rank" + std::to_string(rank) + ".json";
   FILE* f = std::fopen(name.c_str(), "w");
   if (!f)
