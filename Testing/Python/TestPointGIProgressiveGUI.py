@@ -22,7 +22,7 @@ import time
 HERE = os.environ.get("POINTGI_PROG_HERE") or os.path.dirname(os.path.abspath(__file__))
 SCRIPT = os.path.join(HERE, "TestPointGIProgressiveGUI.py")
 FRAMES = 6
-PAUSE_MS = 8000
+PAUSE_MS = 15000
 TIMEOUT = 240
 
 
