@@ -1022,8 +1022,8 @@
       <IntVectorProperty name="GIAccumulation"
                          command="GetGIAccumulation"
                          information_only="1"
-                         number_of_elements="2"
-                         default_values="0 0"
+                         number_of_elements="3"
+                         default_values="0 0 0"
                          panel_visibility="never">
         <SimpleIntInformationHelper/>
         <Documentation>
@@ -1031,8 +1031,10 @@
           it shows, and 1 while another still render would refine the picture
           (a progressive frame; a large cloud's next sky batch), 2 while that
           waits for background work (a large cloud's edge clip planes: render
-          a little later), 0 when it is complete. A script renders again while
-          it is not 0.
+          a little later), 0 when it is complete (a script renders again while
+          it is not 0), and the point count above which a cloud is refined
+          after its first picture (0 in pvbatch, which has no client to render
+          again: everything comes in the first frame).
         </Documentation>
       </IntVectorProperty>
 

@@ -1,4 +1,6 @@
 #include "vtkPointGIRepresentation.h"
+
+#include "vtkProcessModule.h"
 #include "vtkPointGIPointBuffer.h"
 
 #include "vtkIceTCompositePass.h"
@@ -258,6 +260,11 @@ struct vtkPointGIRepresentationRegistry
 #define PGI_REP_APPLY(Name, Property, CType) pass->SetSetting(#Name, static_cast<double>(o->Property));
     PGI_SETTING_PROPERTIES(PGI_REP_APPLY)
 #undef PGI_REP_APPLY
+    // pvbatch has no client that renders again: a large cloud's sky and clip planes come in
+    // its first frame (RefinePoints 0), so its screenshots are the refined picture.
+    pass->SetRefinePoints(vtkProcessModule::GetProcessType() == vtkProcessModule::PROCESS_BATCH
+        ? 0
+        : static_cast<vtkIdType>(PGI_SETTING_DEFAULT_VALUE(RefinePoints)));
     if (toneAbove)
     {
       pass->SetToneMapping(vtkPointGIPass::TONEMAP_NONE); // the view tone-maps the linear values
@@ -689,6 +696,8 @@ int* vtkPointGIRepresentation::GetGIAccumulation()
   // 1: render again now; 2: background work (a large cloud's clip planes) first, render later.
   this->GIAccumulation[1] =
     p && p->GetAccumulationPending() ? (p->GetRefinementInBackground() ? 2 : 1) : 0;
+  this->GIAccumulation[2] =
+    p ? static_cast<int>(std::min<vtkIdType>(p->GetRefinePoints(), VTK_INT_MAX)) : 0;
   return this->GIAccumulation;
 }
 

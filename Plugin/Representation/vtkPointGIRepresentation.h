@@ -275,8 +275,8 @@ public:
   /// Interactive renders (mouse drags): the camera G-buffer draws a stratified subset of at most this many points, 0-1e9 (vtkPointGIPass::InteractivePointBudget). Default 1,000,000; 0: every point. Pass-level.
   void SetGIInteractivePointBudget(int v);
   vtkGetMacro(GIInteractivePointBudget, int);
-  /// Diagnostics: [frames in the mean the view shows, 1 while another still render would refine the picture (a progressive frame, a large cloud's sky batch), 2 while that waits for background work (a large cloud's clip planes): render a little later] (property GIAccumulation).
-  int* GetGIAccumulation() VTK_SIZEHINT(2);
+  /// Diagnostics: [frames in the mean the view shows, 1 while another still render would refine the picture (a progressive frame, a large cloud's sky batch), 2 while that waits for background work (a large cloud's clip planes): render a little later, the pass's RefinePoints (0 in pvbatch: everything in the first frame)] (property GIAccumulation).
+  int* GetGIAccumulation() VTK_SIZEHINT(3);
   //@}
 
   //@{
@@ -533,7 +533,7 @@ protected:
   int GIClipSplatsAtEdges; // default: the settings table
   int GIProgressiveFrames; // default: the settings table
   int GIInteractivePointBudget; // default: the settings table
-  int GIAccumulation[2] = { 0, 0 };
+  int GIAccumulation[3] = { 0, 0, 0 };
   int GIVPLs; // default: the settings table
   int GIISMResolution; // default: the settings table
   int GIISMAtlasResolution; // default: the settings table

@@ -141,6 +141,11 @@ def render(args):
         d.UpdatePropertyInformation()
         state = list(d.GetProperty("GIPassState").GetData())
         dist = list(d.GetProperty("GIDistributed").GetData())
+        refine = int(d.GetProperty("GIAccumulation").GetData()[2])
+        # pvbatch has no client to render again: large clouds come refined in one frame.
+        check(args.connect or refine == 0,
+              "pvbatch renders a large cloud's sky and clip planes in its first frame (RefinePoints %d)"
+              % refine)
         log("RESULT bounces=%d ran_gi=%d ranks=%d local=%d whole=%d gather_bytes=%d"
             % (b, state[1], dist[0], dist[1], dist[2], dist[3]))
     # A close view of one corner: some ranks have no point in view. IceT must still call

@@ -28,13 +28,16 @@ src, view, display = t.cornell_scene()
 
 def accumulation():
     display.UpdatePropertyInformation()
-    frames, pending = [int(x) for x in display.GetPropertyValue("GIAccumulation")]
+    frames, pending, refine = [int(x) for x in display.GetPropertyValue("GIAccumulation")]
     return frames, pending
 
 
 single = t.grab(view, t.out_path(args, "progressive_single")).astype(float)
 t.check_lit(single, "single frame")
 t.check(accumulation() == (1, 0), "GIProgressiveFrames 1: one frame, nothing pending %s" % (accumulation(),))
+display.UpdatePropertyInformation()
+refine = int(display.GetPropertyValue("GIAccumulation")[2])
+t.check(refine == 500000, "pvpython: clouds above 500,000 points are refined after the first picture (%d)" % refine)
 
 N = 6
 display.GIProgressiveFrames = N

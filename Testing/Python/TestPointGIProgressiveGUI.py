@@ -62,7 +62,7 @@ def gui(result):
 
     def on_render(obj, event):
         d.UpdatePropertyInformation()
-        frames, pending = [int(x) for x in d.GetPropertyValue("GIAccumulation")]
+        frames, pending = [int(x) for x in d.GetPropertyValue("GIAccumulation")[:2]]
         with open(result, "a") as f:
             f.write("RENDER %d %d %.2f\n" % (frames, pending, time.time()))
 
