@@ -32,6 +32,16 @@ def find_tool(name):
     raise FileNotFoundError("%s is not built (looked in %s); run ./pointgi setup" % (name, ", ".join(dirs)))
 
 
+def render_hdr(out, args):
+    """pointgi-render with `args` writing its HDR image to `out` (a stale one removed first);
+    returns the image (HxWx3 float, top row first)."""
+    from pointgi_accuracy import exr
+    if os.path.exists(out):
+        os.unlink(out)
+    subprocess.run([find_tool("pointgi-render")] + list(args) + ["--hdr", out], check=True)
+    return exr.read(out)
+
+
 def load(scene="cornell", width=None, height=None, extra_args=()):
     """The scene description as a dict, from `pointgi-scene` (camera/light flags in extra_args)."""
     cmd = [find_tool("pointgi-scene"), "--scene", scene]

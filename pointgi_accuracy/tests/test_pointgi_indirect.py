@@ -20,13 +20,11 @@ a margin for driver changes, not noise). For scale (measured): 0 bounces against
 give a mean ratio of 0.818 (relMSE 0.090, MRE 0.196); 2 bounces against max_depth 5 0.943,
 4 bounces 1.024; the 1- and 3-bounce images 10% darker MRE 0.116 and 0.127.
 """
-import os
-import subprocess
 
 import numpy as np
 import pytest
 
-from pointgi_accuracy import exr, metrics as M, reference as R, scene as S
+from pointgi_accuracy import metrics as M, reference as R, scene as S
 
 W, H, POINTS, VPLS, SPP = 128, 96, 30000, 256, 256
 
@@ -43,13 +41,9 @@ def reference():
 
 
 def render(tmp_path, bounces):
-    out = str(tmp_path / ("pointgi_cornell_b%d.exr" % bounces))
-    if os.path.exists(out):
-        os.unlink(out)
-    subprocess.run([S.find_tool("pointgi-render"), "--scene", "cornell", "--points", str(POINTS),
-                    "--bounces", str(bounces), "--vpls", str(VPLS), "--width", str(W), "--height", str(H),
-                    "--hdr", out], check=True)
-    return exr.read(out)
+    return S.render_hdr(str(tmp_path / ("pointgi_cornell_b%d.exr" % bounces)),
+                        ["--scene", "cornell", "--points", str(POINTS), "--bounces", str(bounces),
+                         "--vpls", str(VPLS), "--width", str(W), "--height", str(H)])
 
 
 @pytest.mark.parametrize("bounces", [1, 3])

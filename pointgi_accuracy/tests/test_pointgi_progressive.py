@@ -9,12 +9,10 @@ bounces against Mitsuba's max_depth 5, the same cached reference). Measured here
 1.5 x the measured 0.0053; 4 frames below 1 frame. With the planted fault
 progressive-sample (every frame repeats frame 0's sample) the ratio is about 1.
 """
-import os
-import subprocess
 
 import pytest
 
-from pointgi_accuracy import exr, metrics as M, reference as R, scene as S
+from pointgi_accuracy import metrics as M, reference as R, scene as S
 
 W, H, POINTS, VPLS, SPP, BOUNCES = 128, 96, 30000, 256, 256, 3
 MEASURED_16 = 0.0053
@@ -28,13 +26,10 @@ def reference():
 
 
 def render(tmp_path, frames):
-    out = str(tmp_path / ("pointgi_cornell_n%d.exr" % frames))
-    if os.path.exists(out):
-        os.unlink(out)
-    subprocess.run([S.find_tool("pointgi-render"), "--scene", "cornell", "--points", str(POINTS),
-                    "--bounces", str(BOUNCES), "--vpls", str(VPLS), "--width", str(W), "--height", str(H),
-                    "--accumulate", str(frames), "--hdr", out], check=True)
-    return exr.read(out)
+    return S.render_hdr(str(tmp_path / ("pointgi_cornell_n%d.exr" % frames)),
+                        ["--scene", "cornell", "--points", str(POINTS), "--bounces", str(BOUNCES),
+                         "--vpls", str(VPLS), "--width", str(W), "--height", str(H),
+                         "--accumulate", str(frames)])
 
 
 def test_progressive_frames_converge(tmp_path, reference):
