@@ -4,6 +4,7 @@ set(classes
   vtkPointGIComposePass
   vtkPointGIDirectLightingPass
   vtkPointGIFilterPass
+  vtkPointGIFrameGraph
   vtkPointGIFrameResources
   vtkPointGIIndirectCachePass
   vtkPointGIIndirectShadingPass

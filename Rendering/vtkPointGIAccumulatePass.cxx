@@ -62,3 +62,12 @@ void vtkPointGIAccumulatePass::Render(const vtkRenderState*)
   }
   r->EndStage(this->GetStageName());
 }
+
+//------------------------------------------------------------------------------
+void vtkPointGIAccumulatePass::Declare(vtkPointGIFrameGraph::Builder& b)
+{
+  // The running mean of the progressive still frames.
+  b.Read("radiance");
+  b.Read("camera-gbuffer");
+  b.Write("accumulation");
+}

@@ -30,6 +30,7 @@ public:
   void SetFrame(int frame) { this->Frame = frame; }
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "accumulate"; }
+  void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
 protected:
   vtkPointGIAccumulatePass() = default;

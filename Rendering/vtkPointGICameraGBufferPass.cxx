@@ -1,4 +1,5 @@
 #include "vtkPointGICameraGBufferPass.h"
+#include "vtkPointGISettings.h"
 
 #include "vtkObjectFactory.h"
 #include "vtkPointGIFrameResources.h"
@@ -18,4 +19,25 @@ void vtkPointGICameraGBufferPass::Render(const vtkRenderState*)
   r->RasterizeGBuffer(r->CameraGBuffer, r->Camera, 0, r->GetFrame().TwoSided, nullptr, true,
     r->GetFrame().CameraStride, true);
   r->EndStage(this->GetStageName());
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGICameraGBufferPass::Declare(vtkPointGIFrameGraph::Builder& b)
+{
+  // The camera's G-buffer: the points seen from the view (jittered by the sample), with their sky.
+  const vtkPointGIFrameResources::Settings& f = this->Resources->GetFrame();
+  b.Read("points");
+  b.Read("view");
+  b.Read("sky-irradiance");
+  b.Settings(PGI_CAMERA);
+  b.Key(f.Sky ? 1.0 : 0.0);
+  b.Key(f.CameraStride);
+  b.Key(f.PointSprites ? 1.0 : 0.0);
+  b.Key(f.ClipSplats ? 1.0 : 0.0);
+  b.Key(f.TwoSided ? 1.0 : 0.0);
+  b.Key(f.MeanSpacing);
+  b.Sample(f.SampleIndex);
+  b.Write("camera-gbuffer",
+    { static_cast<double>(this->Resources->ViewportSize[0]),
+      static_cast<double>(this->Resources->ViewportSize[1]) });
 }

@@ -1,4 +1,5 @@
 #include "vtkPointGIComposePass.h"
+#include "vtkPointGISettings.h"
 
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -224,4 +225,15 @@ void vtkPointGIComposePass::ReleaseGraphicsResources(vtkWindow* w)
     this->HistogramBuffer = 0;
   }
   this->Superclass::ReleaseGraphicsResources(w);
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIComposePass::Declare(vtkPointGIFrameGraph::Builder& b)
+{
+  // The displayed image: exposure, tone mapping, depth for the other props.
+  b.Read("radiance");
+  b.Read("accumulation");
+  b.Read("camera-gbuffer");
+  b.Settings(PGI_DISPLAY);
+  b.Write("display");
 }

@@ -36,6 +36,7 @@ public:
 
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "compose"; }
+  void Declare(vtkPointGIFrameGraph::Builder& b) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;
 
   /// The exposure the last frame applied (the setting, or the automatic one).

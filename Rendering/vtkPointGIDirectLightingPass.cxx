@@ -1,4 +1,5 @@
 #include "vtkPointGIDirectLightingPass.h"
+#include "vtkPointGISettings.h"
 
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -94,4 +95,23 @@ void vtkPointGIDirectLightingPass::Render(const vtkRenderState*)
     cam.Albedo->Deactivate();
   }
   r->EndStage(this->GetStageName());
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIDirectLightingPass::Declare(vtkPointGIFrameGraph::Builder& b)
+{
+  // Direct light from every light view (with its shadow map) and the sky, into the radiance.
+  const vtkPointGIFrameResources::Settings& f = this->Resources->GetFrame();
+  b.Read("camera-gbuffer");
+  b.Read("view");
+  b.ReadAll("light-gbuffer/");
+  b.Read("sky-irradiance");
+  b.Settings(PGI_SHADING);
+  b.Key(f.Direct ? 1.0 : 0.0);
+  b.Key(f.Shadows ? 1.0 : 0.0);
+  b.Key(f.Sky ? 1.0 : 0.0);
+  b.Key(f.ShadowBias);
+  b.Write("radiance",
+    { static_cast<double>(this->Resources->ViewportSize[0]),
+      static_cast<double>(this->Resources->ViewportSize[1]) });
 }

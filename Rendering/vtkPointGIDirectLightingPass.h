@@ -24,6 +24,7 @@ public:
 
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "direct-lighting"; }
+  void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
 protected:
   vtkPointGIDirectLightingPass() = default;

@@ -1,4 +1,5 @@
 #include "vtkPointGIFilterPass.h"
+#include "vtkPointGISettings.h"
 
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -68,4 +69,18 @@ void vtkPointGIFilterPass::Render(const vtkRenderState*)
     ind->Deactivate();
   }
   r->EndStage(this->GetStageName());
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFilterPass::Declare(vtkPointGIFrameGraph::Builder& b)
+{
+  // The geometry-aware merge of the interleaved indirect light, added to the radiance.
+  const vtkPointGIFrameResources::Settings& f = this->Resources->GetFrame();
+  b.Read("indirect");
+  b.Read("camera-gbuffer");
+  b.Read("radiance");
+  b.Settings(PGI_INDIRECT);
+  b.Key(f.Filter ? 1.0 : 0.0);
+  b.Key(f.Interleave);
+  b.Write("filtered-indirect");
 }

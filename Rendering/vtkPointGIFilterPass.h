@@ -21,6 +21,7 @@ public:
 
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "merge-filter"; }
+  void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
   //@{
   /**

@@ -447,7 +447,7 @@ vtkTextureObject* vtkPointGIFrameResources::SetISMUniforms(vtkShaderProgram* p)
   {
     return nullptr;
   }
-  // The atlas's own layout: the cached copy's while replaying.
+  // The atlas's own layout: the kept copy's when shading a kept set.
   const ISMAtlasLayout& layout =
     this->ShadingISMOverride ? this->ShadingISMOverride->Layout : this->ISMLayout;
   ism->Activate();

@@ -30,6 +30,17 @@
  * | Radiance            | RGBA32F  | direct, + filter (additive) | compose, HDR read-back, accumulate |
  * | Accumulation[2]     | 2 x RGBA32F (ping-pong) | accumulate (progressive still frames) | compose, HDR read-back |
  *
+ * The frame graph (vtkPointGIFrameGraph) names these by what the stages
+ * declare: "points" (vtkPointGIPointBuffer), "view" (Camera) and "light/k"
+ * (Lights[k]) are imports; "sky-irradiance" the sky buffer; "camera-gbuffer"
+ * CameraGBuffer; "light-gbuffer/k" light view k's G-buffer (LightGBuffer when
+ * selected, else LightGBuffers[k]); "vpl-set" and "vpl-set-next" VPLs and
+ * NextVPLs; "ism-levels" and "ism-filled" ISMLevels and ISMFilled (layout:
+ * ISMLayout); "vpl-sets" and "ism-atlases" the kept shading sets CachedVPLs
+ * and CachedISMs (each with its layout); "indirect-cache" and "indirect-need"
+ * the per-point cache and IndirectNeed; "indirect", "filtered-indirect",
+ * "radiance" and "accumulation" as named; "display" the view's framebuffer.
+ *
  * Float formats: positions and distances need 24 bits of mantissa (RGBA32F);
  * albedo, normals and material fit half floats; radiance is RGBA32F so HDR
  * values (1e4 dynamic range and more) neither overflow nor band.
@@ -166,7 +177,7 @@ public:
      * at its point; 2 in addition the cache is read: the indirect-cache stage
      * marks the blocks with uncached points, indirect shading skips pixels no
      * uncached pixel's filter window holds, and the filter takes the cached
-     * value where there is one. Set by vtkPointGIPass::RenderStages.
+     * value where there is one. Set by the frame graph's indirect-cache-validity node (vtkPointGIPass::BuildFrameGraph).
      */
     int IndirectCacheMode = 0;
     /**
@@ -241,6 +252,13 @@ public:
   void SetLights(const std::vector<Light>& lights);
   void SelectLight(int k);
   int GetNumberOfLights() const { return static_cast<int>(this->Lights.size()); }
+  /// Whether light view k's G-buffer exists (it may be parked in LightGBuffers).
+  bool HasLightGBuffer(int k) const
+  {
+    return k == this->SelectedLight ? this->LightGBuffer.FBO != nullptr
+      : (k >= 0 && k < static_cast<int>(this->LightGBuffers.size()) &&
+          this->LightGBuffers[static_cast<size_t>(k)].FBO != nullptr);
+  }
   const Light& GetLight(int k) const { return this->Lights[static_cast<size_t>(k)]; }
   /// Luminance flux [W] each light view's VPLs of the last first set carry (vtkPointGIVPLSeedingPass).
   std::vector<double> SeededLightFlux;
@@ -283,10 +301,12 @@ public:
   /// Diffuse frames: the shading set packed into N x 2 texels (Shaders/pointgi_vpl_pack_fs.glsl).
   Target PackedVPLs;
   /**
-   * Light-side cache (vtkPointGIPass::RenderStages): for every VPL set that
-   * shades the camera, a copy of the set and of its shading ISM, so that a
-   * frame whose light side did not change shades from them without running
-   * the light G-buffer, seeding, ISM, pull-push and redistribution stages.
+   * The light side's outputs ("vpl-sets", "ism-atlases"; vtkPointGIPass::RunLightSide):
+   * for every VPL set that shades the camera, a copy of the set and of its
+   * shading ISM. The shading node shades from them, so a frame whose light side
+   * did not change runs none of the light G-buffer, seeding, ISM, pull-push and
+   * redistribution stages. (Not kept past CacheBudget, and not for progressive
+   * frames s > 0: those sets are shaded as they are made.)
    */
   std::vector<Target> CachedVPLs;
   /**
@@ -308,7 +328,7 @@ public:
     ISMAtlasLayout Layout;
   };
   std::vector<ISMAtlas> CachedISMs;
-  /// While replaying: the set and ISM the indirect shading reads instead of VPLs / GetShadingISM().
+  /// A kept set's turn: the set and ISM the indirect shading reads instead of VPLs / GetShadingISM().
   Target* ShadingVPLs = nullptr;
   const ISMAtlas* ShadingISMOverride = nullptr;
   Target RedistributionWeights;

@@ -186,3 +186,19 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
   }
   r->EndStage(this->GetStageName());
 }
+
+//------------------------------------------------------------------------------
+void vtkPointGIISMPass::Declare(vtkPointGIFrameGraph::Builder& b)
+{
+  // The ISM atlas of the current set: its descriptor holds the tile (the effective ISM
+  // resolution, clamped to the atlas), so whoever reads it reads it with its own layout.
+  const vtkPointGIFrameResources::Settings& f = this->Resources->GetFrame();
+  b.Read("vpl-set");
+  b.Read("points");
+  b.Key(f.LightSideStride);
+  b.Key(f.MeanSpacing);
+  b.Key(f.ISMBias);
+  b.Sample(f.SampleIndex);
+  const int tiles = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(f.NumberOfVPLs))));
+  b.Write("ism-levels", { static_cast<double>(tiles), static_cast<double>(f.ISMResolution) });
+}

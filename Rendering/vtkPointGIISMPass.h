@@ -38,6 +38,7 @@ public:
 
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "ism"; }
+  void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
   enum SplatModes
   {

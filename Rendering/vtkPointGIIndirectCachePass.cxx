@@ -136,3 +136,17 @@ void vtkPointGIIndirectCachePass::Display()
   }
   r->EndStage("indirect-cache-display");
 }
+
+//------------------------------------------------------------------------------
+void vtkPointGIIndirectCachePass::Declare(vtkPointGIFrameGraph::Builder& b)
+{
+  // The block mask of pixels whose points have no cached indirect light; the spread and
+  // display refine the per-point cache (its meaning, and so its key, stays).
+  const vtkPointGIFrameResources::Settings& f = this->Resources->GetFrame();
+  b.Read("camera-gbuffer");
+  b.Read("view");
+  b.Read("indirect-cache");
+  b.Key(f.Interleave);
+  b.Key(f.TwoSided ? 1.0 : 0.0);
+  b.Write("indirect-need");
+}

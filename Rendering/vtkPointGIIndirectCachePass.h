@@ -20,8 +20,9 @@
  * the frame that fills the cache and on every frame that reuses it: the same
  * view gives the same image.
  *
- * vtkPointGIPass::RenderStages clears the cache whenever the light side is
- * recomputed or a setting the indirect light depends on changes, and does not
+ * The frame graph's indirect-cache-validity node (vtkPointGIPass::BuildFrameGraph)
+ * clears the cache whenever what it reads changes (the light side's kept sets, the
+ * points) or a setting the indirect light depends on changes, and does not
  * use it for scenes with specular points (view-dependent) or without the
  * camera G-buffer's point ids (POINTGI_GBUFFER=direct).
  * vtkPointGIPass::CacheIndirectLight turns it off.
@@ -58,6 +59,7 @@ public:
    */
   void Display();
   const char* GetStageName() const override { return "indirect-cache"; }
+  void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
 protected:
   vtkPointGIIndirectCachePass() = default;

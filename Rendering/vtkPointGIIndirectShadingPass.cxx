@@ -1,4 +1,5 @@
 #include "vtkPointGIIndirectShadingPass.h"
+#include "vtkPointGISettings.h"
 
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -147,4 +148,28 @@ void vtkPointGIIndirectShadingPass::Render(const vtkRenderState*)
     ism->Deactivate();
   }
   r->EndStage(this->GetStageName());
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIIndirectShadingPass::Declare(vtkPointGIFrameGraph::Builder& b)
+{
+  // Indirect light at each (interleaved) pixel from every shading VPL set, with ISM visibility.
+  const vtkPointGIFrameResources::Settings& f = this->Resources->GetFrame();
+  b.Read("camera-gbuffer");
+  b.Read("view");
+  b.Read("vpl-sets");
+  b.Read("ism-atlases");
+  b.Read("indirect-need");
+  b.Read("indirect-cache");
+  b.Settings(PGI_INDIRECT | PGI_SHADING);
+  b.Key(f.DiffuseOnly ? 1.0 : 0.0);
+  b.Key(f.GeometryClamp);
+  b.Key(f.IndirectVisibility ? 1.0 : 0.0);
+  b.Key(f.Interleave);
+  b.Key(f.MeanSpacing);
+  b.Key(f.NumberOfVPLs);
+  b.Sample(f.SampleIndex);
+  b.Write("indirect",
+    { static_cast<double>(this->Resources->ViewportSize[0]),
+      static_cast<double>(this->Resources->ViewportSize[1]) });
 }

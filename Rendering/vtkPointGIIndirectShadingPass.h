@@ -21,6 +21,7 @@ public:
 
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "indirect-shading"; }
+  void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
   /**
    * Off (the first shading pass of a frame): write the Indirect target. On:

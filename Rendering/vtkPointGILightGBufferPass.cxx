@@ -48,3 +48,23 @@ void vtkPointGILightGBufferPass::Render(const vtkRenderState*)
   }
   r->EndStage(this->GetStageName());
 }
+
+//------------------------------------------------------------------------------
+void vtkPointGILightGBufferPass::Declare(vtkPointGIFrameGraph::Builder& b)
+{
+  // Light view k's G-buffer and shadow map: the points seen from that view.
+  const vtkPointGIFrameResources::Settings& f = this->Resources->GetFrame();
+  const std::string k = std::to_string(b.GetInstance());
+  b.Read("points");
+  b.Read("light/" + k);
+  b.Key(f.Bounces > 0 ? 1.0 : 0.0); // the importance and albedo targets only with bounces
+  b.Key(f.LightGBufferStride);
+  b.Key(f.TwoSided ? 1.0 : 0.0);
+  b.Key(f.ClipSplats ? 1.0 : 0.0);
+  b.Key(f.DiffuseOnly ? 1.0 : 0.0);
+  b.Key(f.ShadowBias);
+  b.Key(f.PointSprites ? 1.0 : 0.0);
+  b.Key(f.MeanSpacing);
+  b.Write("light-gbuffer/" + k,
+    { static_cast<double>(f.ShadowMapResolution), static_cast<double>(f.ShadowMapResolution) });
+}

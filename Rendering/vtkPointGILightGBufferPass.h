@@ -114,6 +114,7 @@ public:
 
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "light-gbuffer"; }
+  void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
 protected:
   vtkPointGILightGBufferPass() = default;

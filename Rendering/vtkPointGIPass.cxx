@@ -49,6 +49,7 @@
 #include "vtkPointGIPullPushPass.h"
 #include "vtkPointGIRedistributionPass.h"
 #include "vtkPointGIVPLSeedingPass.h"
+#include "vtkPointGIFrameGraph.h"
 #include "vtkPointGIFrameResources.h"
 #include "vtkPointGILightGBufferPass.h"
 #include "vtkPointGISkyPass.h"
@@ -66,6 +67,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 vtkStandardNewMacro(vtkPointGIPass);
@@ -94,8 +96,17 @@ struct vtkPointGIPass::Internals
   vtkNew<vtkPointGIAccumulatePass> Accumulate;
   vtkNew<vtkPointGIComposePass> Compose;
   std::vector<vtkPointGIPointBuffer::Input> Inputs;
-  /// What the progressive mean is of (the radiance signature of its frame 0).
-  std::vector<double> AccumulationKey;
+  /// The frame as a graph of stages (BuildFrameGraph), and what it keeps.
+  vtkNew<vtkPointGIFrameGraph> Graph;
+  bool GraphBuilt = false;
+  bool WarnedGraph = false;
+  const vtkRenderState* State = nullptr; ///< this frame's, for the graph's nodes
+  /// What the progressive mean is of (the radiance's stand key).
+  std::uint64_t AccumulationStand = 0;
+  bool Progressive = false; ///< this frame is one of a progressive mean
+  int Sample = 0;           ///< its sample
+  bool LightSideStreams = false;  ///< the light side shades each set as it is made (not kept)
+  bool LightSideStreamed = false; ///< ... and did so this frame
   /// LimitInputsToGPU's subsets: input -> (its MTime, stride, the subset).
   struct Subset
   {
@@ -108,26 +119,15 @@ struct vtkPointGIPass::Internals
   vtkOpenGLRenderWindow* Context = nullptr;
   bool HaveHDR = false;
   bool WarnedUnsupported = false;
-  bool CacheValid = false;
-  std::vector<double> CacheSignature;
-  bool IndirectCacheValid = false;
-  std::vector<double> IndirectCacheSignature;
-  bool CameraValid = false;
-  std::vector<double> CameraSignature;
-  bool RadianceValid = false;
-  std::vector<double> RadianceSignature;
   bool WarnedBadLight = false;
   bool SkyValid = false;
   bool WarnedNoPointLight = false;
-  std::vector<std::vector<double>> LightViewKeys; ///< what each light view's G-buffer holds
-  std::vector<double> SkySignature;
   std::string GeoCRS; ///< the CRS whose location GeoLatLon holds
   std::string DistributedCRS; ///< distributed: the whole cloud's CRS (first rank that has one)
   double GeoCentre[3] = { 0.0, 0.0, 0.0 };
   double GeoLatLon[2] = { 0.0, 0.0 };
   bool GeoValid = false;
-  long SkyVersion = 0;
-  int SkyBatch = 0;   ///< the sky's batches done (of SkyBatches) for SkySignature
+  int SkyBatch = 0;   ///< the sky's batches done (of SkyBatches) for the sky's key
   int SkyBatches = 1;
   // The scene analysis (up direction, enclosure), once per data and UpDirection change.
   bool AnalysisValid = false;
@@ -1653,107 +1653,363 @@ double NewestFlux(vtkPointGIFrameResources* r)
 }
 
 //------------------------------------------------------------------------------
+void vtkPointGIPass::BuildFrameGraph()
+{
+  // The frame, as nodes in frame order. Each node runs stages; what a node reads,
+  // writes and depends on is what its stages declare (vtkPointGIStagePass::Declare)
+  // plus the node's policy below; vtkPointGIFrameGraph keeps a node's outputs while
+  // that is unchanged. Adding a stage: its class, its Declare, one entry here.
+  Internals& im = *this->Impl;
+  vtkPointGIFrameResources* r = im.Resources;
+  using Graph = vtkPointGIFrameGraph;
+  std::vector<Graph::Node> nodes;
+
+  // Each point's sky irradiance, in batches of directions for large clouds (RefinePoints).
+  Graph::Node sky;
+  sky.Name = "sky";
+  sky.Stages = { im.Sky };
+  sky.Always = true;
+  auto skyPending = [this, &im](const Graph::Run& run) {
+    return run.Unchanged && im.SkyBatch < im.SkyBatches && !this->LastFrameInteractive;
+  };
+  sky.Plan = [skyPending](const Graph::Run& run) {
+    return (!run.Unchanged || skyPending(run)) ? Graph::Result::Changed : Graph::Result::Kept;
+  };
+  sky.Execute = [this, &im, r, skyPending](const Graph::Run& run) {
+    const bool refine = skyPending(run);
+    if (run.Unchanged && !refine)
+    {
+      return Graph::Result::Kept;
+    }
+    const bool on = r->GetFrame().Sky;
+    if (!run.Unchanged)
+    {
+      const vtkIdType n = im.Points->GetNumberOfPoints();
+      im.SkyBatches = (on && this->RefinePoints > 0 && n > this->RefinePoints) ? 8 : 1;
+      im.SkyBatch = 0;
+    }
+    if (on)
+    {
+      im.Sky->SetBatch(im.SkyBatch, im.SkyBatches);
+      im.Sky->Render(im.State);
+    }
+    ++im.SkyBatch;
+    im.SkyValid = true;
+    return Graph::Result::Changed;
+  };
+  nodes.push_back(sky);
+
+  // The camera G-buffer (CacheCameraGBuffer).
+  Graph::Node camera;
+  camera.Name = "camera-gbuffer";
+  camera.Stages = { im.CameraGBuffer };
+  camera.Setup = [this, r](Graph::Builder& b) {
+    b.Retain(this->CacheCameraGBuffer, r->CameraGBuffer.FBO != nullptr);
+  };
+  camera.Execute = [&im](const Graph::Run&) {
+    im.CameraGBuffer->Render(im.State);
+    return Graph::Result::Done;
+  };
+  nodes.push_back(camera);
+
+  // Each light view's G-buffer and shadow map: changing one light redraws only its views.
+  Graph::Node light;
+  light.Name = "light-gbuffer";
+  light.Stages = { im.LightGBuffer };
+  light.Instances = [r]() { return r->GetNumberOfLights(); };
+  light.Setup = [this, r](Graph::Builder& b) {
+    b.Retain(this->CacheLightStages, r->HasLightGBuffer(b.GetInstance()));
+  };
+  light.Execute = [&im, r](const Graph::Run& run) {
+    r->SelectLight(run.Instance);
+    im.LightGBuffer->Render(im.State);
+    r->SelectLight(0);
+    return Graph::Result::Done;
+  };
+  nodes.push_back(light);
+
+  // The light side: the first VPL set, then per bounce its ISMs, pull-push and the next
+  // set. Its outputs, every shading set with its ISM atlas, are kept while they fit
+  // CacheBudget; otherwise (and for progressive frames s > 0, whose sets are their own)
+  // each set is shaded as it is made.
+  Graph::Node side;
+  side.Name = "light-side";
+  side.Stages = { im.VPLSeeding, im.ISM, im.PullPush, im.Redistribution };
+  side.Setup = [this, &im, r](Graph::Builder& b) {
+    const vtkPointGIFrameResources::Settings& f = r->GetFrame();
+    const int tiles = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(f.NumberOfVPLs))));
+    const double atlasBytes = 4.0 * std::pow(static_cast<double>(tiles) * f.ISMResolution, 2.0);
+    const int shadings = this->PreviousVPLOnly ? this->Bounces : std::min(this->Bounces, 2);
+    b.Retain(this->CacheLightStages && shadings * atlasBytes <= CacheBudget);
+    b.Transient(f.SampleIndex > 0);
+    im.LightSideStreams = !(this->CacheLightStages && shadings * atlasBytes <= CacheBudget) ||
+      f.SampleIndex > 0;
+    b.Write("vpl-sets", { static_cast<double>(f.Bounces), static_cast<double>(f.NumberOfVPLs) });
+    b.Write("ism-atlases", { static_cast<double>(tiles), static_cast<double>(f.ISMResolution) });
+  };
+  side.Execute = [this](const Graph::Run&) {
+    this->RunLightSide();
+    return Graph::Result::Done;
+  };
+  nodes.push_back(side);
+
+  // Whether each point's cached indirect light (CacheIndirectLight) still holds for this
+  // light side: kept (mode 2: read it), or cleared and filled again (mode 1).
+  Graph::Node cache;
+  cache.Name = "indirect-cache-validity";
+  cache.Always = true;
+  cache.Setup = [r](Graph::Builder& b) {
+    b.Read("vpl-sets");
+    b.Read("ism-atlases");
+    b.Read("points");
+    b.Settings(PGI_INDIRECT);
+    b.Write("indirect-cache", { static_cast<double>(r->Points ? r->Points->GetNumberOfPoints() : 0) });
+  };
+  cache.Execute = [this, &im, r](const Graph::Run& run) {
+    const int sample = r->GetFrame().SampleIndex;
+    r->Frame.IndirectCacheMode = 0;
+    const bool enabled = sample == 0 && this->CacheIndirectLight && this->Bounces > 0 &&
+      r->GetFrame().DiffuseOnly && r->CameraGBuffer.IdsValid;
+    if (!enabled)
+    {
+      // Progressive frames s > 0 shade every pixel and leave frame 0's cache as it is.
+      return sample == 0 ? Graph::Result::Forgotten : Graph::Result::Skipped;
+    }
+    r->EnsureIndirectCache(im.Points->GetNumberOfPoints());
+    if (run.Unchanged)
+    {
+      r->Frame.IndirectCacheMode = 2;
+      return Graph::Result::Kept;
+    }
+    r->ClearIndirectCache();
+    r->Frame.IndirectCacheMode = 1;
+    return Graph::Result::Refined;
+  };
+  nodes.push_back(cache);
+
+  // The radiance: indirect shading from every kept (or just shaded) set, direct light,
+  // the merge-filter, and the per-point indirect cache's spread and display.
+  Graph::Node shading;
+  shading.Name = "shading";
+  shading.Stages = { im.IndirectCache, im.IndirectShading, im.DirectLighting, im.Filter };
+  shading.Execute = [this, &im, r](const Graph::Run&) {
+    if (r->GetFrame().IndirectCacheMode == 2)
+    {
+      im.IndirectCache->Render(im.State); // the blocks whose points have no cached light
+    }
+    if (this->Bounces > 0 && !im.LightSideStreamed)
+    {
+      for (size_t t = 0; t < r->CachedVPLs.size(); ++t)
+      {
+        this->ShadeSet(static_cast<int>(t), t > 0);
+      }
+    }
+    im.DirectLighting->Render(im.State);
+    if (this->Bounces > 0)
+    {
+      im.Filter->Render(im.State);
+      if (r->GetFrame().IndirectCacheMode > 0)
+      {
+        im.IndirectCache->Spread();
+        im.IndirectCache->Display();
+      }
+    }
+    return Graph::Result::Done;
+  };
+  nodes.push_back(shading);
+
+  // The progressive mean (ProgressiveFrames).
+  Graph::Node accumulate;
+  accumulate.Name = "accumulate";
+  accumulate.Stages = { im.Accumulate };
+  accumulate.Always = true;
+  accumulate.Execute = [&im, r](const Graph::Run&) {
+    if (!im.Progressive)
+    {
+      return Graph::Result::Kept;
+    }
+    // Frame s + 1 of the mean; frame 0 shows its own radiance (the single frame's image).
+    im.Accumulate->SetFrame(im.Sample + 1);
+    im.Accumulate->Render(im.State);
+    r->ComposeAccumulated = im.Sample > 0;
+    return Graph::Result::Changed;
+  };
+  nodes.push_back(accumulate);
+
+  Graph::Node compose;
+  compose.Name = "compose";
+  compose.Stages = { im.Compose };
+  compose.Always = true;
+  compose.Execute = [&im](const Graph::Run&) {
+    im.Compose->Render(im.State);
+    return Graph::Result::Changed;
+  };
+  nodes.push_back(compose);
+
+  im.Graph->SetSettingsSource(
+    [this](std::vector<double>& key, unsigned groups) { this->AppendSettings(key, groups); });
+  im.Graph->SetNodes(nodes);
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::ShadeSet(int set, bool accumulate)
+{
+  // One VPL set's indirect light (vtkPointGIIndirectShadingPass): kept set `set` and its
+  // atlas, or (set < 0) the set and atlas the light side just made.
+  Internals& im = *this->Impl;
+  vtkPointGIFrameResources* r = im.Resources;
+  r->ShadingVPLs = set >= 0 ? &r->CachedVPLs[static_cast<size_t>(set)] : nullptr;
+  r->ShadingISMOverride = set >= 0 ? &r->CachedISMs[static_cast<size_t>(set)] : nullptr;
+  im.IndirectShading->SetAccumulate(accumulate);
+  im.IndirectShading->Render(im.State);
+  r->ShadingVPLs = nullptr;
+  r->ShadingISMOverride = nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIPass::RunLightSide()
+{
+  Internals& im = *this->Impl;
+  vtkPointGIFrameResources* r = im.Resources;
+  const vtkRenderState* s = im.State;
+  this->LastBouncesRun = 0;
+  this->LastBounceFlux.clear();
+  // Kept: each shading set and its ISM atlas is copied into the kept slots (the node's
+  // outputs), shaded by the shading node. Streamed: shaded here, as it is made.
+  const bool stream = im.LightSideStreams;
+  const bool transient = r->GetFrame().SampleIndex > 0;
+  im.LightSideStreamed = stream && this->Bounces > 0;
+  size_t slot = 0;
+  auto emit = [&](bool accumulate) {
+    if (stream)
+    {
+      this->ShadeSet(-1, accumulate);
+      return;
+    }
+    if (r->CachedVPLs.size() <= slot)
+    {
+      r->CachedVPLs.resize(slot + 1);
+      r->CachedISMs.resize(slot + 1);
+    }
+    r->CopyTarget(r->VPLs, r->CachedVPLs[slot], GL_RGBA32F);
+    r->CopyTexture(r->GetShadingISM(), r->CachedISMs[slot].Atlas, GL_R32F);
+    r->CachedISMs[slot].Layout = r->ISMLayout; // the atlas's own descriptor
+    ++slot;
+  };
+  if (this->Bounces > 0)
+  {
+    // Bounce k: ISMs of set k, shading with set k (every set for the previous-
+    // VPL-only chain; the first and the last for full transport, see
+    // Shaders/pointgi_redistribute.glsl), then set k + 1 from set k.
+    // Several light views (point lights): the previous-VPL-only chain, whose VPLs pass on
+    // only their previous VPL's light (full transport's direct term knows one view).
+    const bool chain = this->PreviousVPLOnly || r->GetNumberOfLights() > 1;
+    im.VPLSeeding->Render(s);
+    this->LastBounceFlux.push_back(NewestFlux(r));
+    // The area calibration compares the light's own flux (the sky's VPLs left out).
+    // With several light views: the first view's own flux (the redistribution's direct
+    // term and its area calibration use view 0; see PreviousVPLOnly).
+    im.Redistribution->BeginFrame(r->GetNumberOfLights() > 1 && !r->SeededLightFlux.empty()
+        ? r->SeededLightFlux.front()
+        : std::max(0.0, this->LastBounceFlux.front() - r->SkyEmitters.SeededFlux));
+    int k = 1;
+    bool shadedLast = false;
+    for (;;)
+    {
+      im.ISM->Render(s);
+      im.PullPush->Render(s);
+      shadedLast = chain || k == 1;
+      if (shadedLast)
+      {
+        emit(k > 1);
+      }
+      // PGI_FAULT_BOUNCE: a planted fault (vtkPointGIFaults.h) drops the last bounce.
+      if (k >= this->Bounces - (this->Bounces > 1 && vtkPointGIFaultActive("bounce") ? 1 : 0))
+      {
+        break;
+      }
+      im.Redistribution->SetBounce(k);
+      im.Redistribution->SetCarryDirect(!chain);
+      im.Redistribution->Render(s);
+      std::swap(r->VPLs, r->NextVPLs);
+      const double flux = NewestFlux(r);
+      const double first = this->LastBounceFlux.front();
+      if (!(flux > 0.0) || !(first > 0.0) || flux < this->BounceThreshold * first)
+      {
+        std::swap(r->VPLs, r->NextVPLs); // the set that would add too little is dropped
+        break;
+      }
+      this->LastBounceFlux.push_back(flux);
+      ++k;
+    }
+    if (!shadedLast)
+    {
+      emit(true);
+    }
+    this->LastBouncesRun = k;
+  }
+  // Drop kept sets beyond this frame's (fewer bounces than before, or none kept); a
+  // progressive frame s > 0 leaves frame 0's sets as they are.
+  if (!transient)
+  {
+    for (size_t t = slot; t < r->CachedVPLs.size(); ++t)
+    {
+      r->ReleaseTarget(r->CachedVPLs[t], r->Context);
+      r->ReleaseTarget(r->CachedISMs[t].Atlas, r->Context);
+    }
+    r->CachedVPLs.resize(slot);
+    r->CachedISMs.resize(slot);
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGIPass::RenderStages(const vtkRenderState* s)
 {
   Internals& im = *this->Impl;
   vtkPointGIFrameResources* r = im.Resources;
-  const vtkPointGIFrameResources::Settings& f = r->Frame;
   const double* origin = im.Points->GetOrigin();
-
-  // Each point's sky irradiance (vtkPointGISkyPass): kept while the points,
-  // the sky's settings and its sampled directions stand.
+  im.State = s;
+  if (!im.GraphBuilt)
   {
-    std::vector<double> skyKey = { static_cast<double>(im.Points->GetNumberOfBuilds()),
-      f.Sky ? 1.0 : 0.0, static_cast<double>(f.SkyMapStride), f.ShadowBias,
-      static_cast<double>(f.LightSideStride),
-      im.Points->HasClipPlanes() ? 1.0 : 0.0 }; // the sky maps' splats are clipped (RefinePoints: later)
-    this->AppendSettings(skyKey, PGI_SKY);
-    skyKey.insert(skyKey.end(), origin, origin + 3);
-    for (const vtkPointGISkyModel::Sample& k : f.SkySamples)
-    {
-      skyKey.insert(skyKey.end(), { k.Direction[0], k.Direction[1], k.Direction[2], k.Weight });
-    }
-    skyKey.insert(skyKey.end(), f.SkyColor, f.SkyColor + 3);
-    if (!f.Sky)
-    {
-      skyKey.resize(2); // off: nothing else matters
-    }
-    // Large clouds: the sky in batches of directions, one per still frame (RefinePoints).
-    const bool restart = !im.SkyValid || skyKey != im.SkySignature;
-    const bool refine = !restart && im.SkyBatch < im.SkyBatches && !this->LastFrameInteractive;
-    if (restart || refine)
-    {
-      if (restart)
-      {
-        const vtkIdType n = im.Points->GetNumberOfPoints();
-        im.SkyBatches = (f.Sky && this->RefinePoints > 0 && n > this->RefinePoints) ? 8 : 1;
-        im.SkyBatch = 0;
-      }
-      if (f.Sky)
-      {
-        im.Sky->SetBatch(im.SkyBatch, im.SkyBatches);
-        im.Sky->Render(s);
-      }
-      ++im.SkyBatch;
-      im.SkySignature = skyKey;
-      im.SkyValid = true;
-      ++im.SkyVersion;
-    }
+    this->BuildFrameGraph();
+    im.GraphBuilt = true;
   }
 
-  // Everything the camera G-buffer depends on (CacheCameraGBuffer): the view,
-  // the viewport, the points and the splat settings, and the sky it carries.
-  std::vector<double> cameraSignature = { static_cast<double>(im.Points->GetNumberOfBuilds()),
-    static_cast<double>(r->ViewportSize[0]), static_cast<double>(r->ViewportSize[1]),
-    im.Points->HasClipPlanes() ? 1.0 : 0.0, static_cast<double>(r->Camera.Orthographic),
-    r->Camera.Near, static_cast<double>(im.SkyVersion), f.Sky ? 1.0 : 0.0,
-    static_cast<double>(f.CameraStride) };
-  this->AppendSettings(cameraSignature, PGI_CAMERA); // the settings table's camera group
-  cameraSignature.insert(cameraSignature.end(), origin, origin + 3);
-  cameraSignature.insert(cameraSignature.end(), r->Camera.WorldToClip, r->Camera.WorldToClip + 16);
-  cameraSignature.insert(cameraSignature.end(), r->Camera.Eye, r->Camera.Eye + 3);
-  cameraSignature.insert(
-    cameraSignature.end(), r->Camera.ViewDirection, r->Camera.ViewDirection + 3);
-
-  // Everything the light side (light G-buffer, VPL sets, ISMs) depends on.
-  // Settings: the table's light-side group; then what the frame derived.
-  std::vector<double> signature = { static_cast<double>(im.Points->GetNumberOfBuilds()),
-    im.Points->HasClipPlanes() ? 1.0 : 0.0 };
-  this->AppendSettings(signature, PGI_LIGHT_SIDE);
-  signature.insert(signature.end(),
-    { static_cast<double>(f.ShadowMapResolution), static_cast<double>(f.ISMResolution), f.MeanSpacing,
-      f.DiffuseOnly ? 1.0 : 0.0, static_cast<double>(f.LightSideStride),
-      static_cast<double>(f.LightGBufferStride) });
-  signature.insert(signature.end(), origin, origin + 3);
-  for (int k = 0; k < r->GetNumberOfLights(); ++k)
+  // What the graph's nodes read from outside it: the points, the view, each light view.
+  vtkPointGIFrameGraph* graph = im.Graph;
+  graph->BeginFrame();
   {
-    r->GetLight(k).AppendKey(signature); // each light view's type, view and intensity
+    std::vector<double> points = { static_cast<double>(im.Points->GetNumberOfBuilds()),
+      static_cast<double>(im.Points->GetNumberOfPoints()), im.Points->HasClipPlanes() ? 1.0 : 0.0 };
+    points.insert(points.end(), origin, origin + 3);
+    graph->Import("points", points);
+    std::vector<double> view = { static_cast<double>(r->ViewportSize[0]),
+      static_cast<double>(r->ViewportSize[1]), static_cast<double>(r->Camera.Orthographic),
+      r->Camera.Near };
+    view.insert(view.end(), r->Camera.WorldToClip, r->Camera.WorldToClip + 16);
+    view.insert(view.end(), r->Camera.Eye, r->Camera.Eye + 3);
+    view.insert(view.end(), r->Camera.ViewDirection, r->Camera.ViewDirection + 3);
+    graph->Import("view", view);
+    for (int k = 0; k < r->GetNumberOfLights(); ++k)
+    {
+      std::vector<double> key;
+      r->GetLight(k).AppendKey(key); // the view's type, matrices and intensity
+      graph->Import("light/" + std::to_string(k), key);
+    }
   }
-  signature.push_back(static_cast<double>(im.SkyVersion)); // the sky's VPL sources
-
-  // The per-point indirect cache (vtkPointGIIndirectCachePass): valid while
-  // the light side, the point set and the camera-side settings the filtered
-  // indirect light depends on stay the same.
-  std::vector<double> indirectSignature = signature;
-  this->AppendSettings(indirectSignature, PGI_INDIRECT);
-  indirectSignature.push_back(static_cast<double>(im.Points->GetNumberOfPoints()));
-  // Everything the radiance depends on: a frame that keeps the camera G-buffer
-  // and replays the light side with the same shading settings only re-composes
-  // (exposure, tone mapping, other props, a window expose).
-  std::vector<double> radianceSignature = indirectSignature;
-  radianceSignature.insert(radianceSignature.end(), cameraSignature.begin(), cameraSignature.end());
-  this->AppendSettings(radianceSignature, PGI_SHADING);
 
   // Progressive still frames (ProgressiveFrames): the frame's sample s, the number of
-  // still frames with this radiance signature before it.
+  // still frames of this image (the radiance's stand key: all it depends on but the
+  // sample) before it.
   int sample = 0;
-  const bool progressive = this->ProgressiveFrames > 1 && !this->LastFrameInteractive;
-  if (progressive)
+  im.Progressive = this->ProgressiveFrames > 1 && !this->LastFrameInteractive;
+  if (im.Progressive)
   {
-    if (r->AccumulatedFrames <= 0 || radianceSignature != im.AccumulationKey)
+    const std::uint64_t stand = graph->PlanStandKey("radiance");
+    if (r->AccumulatedFrames <= 0 || stand != im.AccumulationStand)
     {
       r->AccumulatedFrames = 0;
-      im.AccumulationKey = radianceSignature;
+      im.AccumulationStand = stand;
     }
     if (r->AccumulatedFrames >= this->ProgressiveFrames)
     {
@@ -1768,19 +2024,17 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   else
   {
     r->AccumulatedFrames = 0;
-    im.AccumulationKey.clear();
+    im.AccumulationStand = 0;
   }
+  im.Sample = sample;
   r->ComposeAccumulated = false;
   // PGI_FAULT_PROGRESSIVE_SAMPLE: a planted fault (vtkPointGIFaults.h): every frame frame 0's sample.
   r->Frame.SampleIndex = vtkPointGIFaultActive("progressive-sample") ? 0 : sample;
   r->Frame.Jitter[0] = r->Frame.Jitter[1] = 0.0;
   if (sample > 0)
   {
-    // Its own caches' keys (frame 0's caches stay as they are), and a sub-pixel
-    // offset of the camera, Halton (2, 3) in [-1/2, 1/2) pixels.
-    cameraSignature.push_back(sample);
-    signature.push_back(sample);
-    indirectSignature.push_back(sample);
+    // A sub-pixel offset of the camera, Halton (2, 3) in [-1/2, 1/2) pixels (the view
+    // import above is the unjittered one; the stages declare the sample).
     const glm::vec2 h = r->Frame.SampleIndex > 0 ? pointgi::pgiHalton2D(r->Frame.SampleIndex)
                                                  : glm::vec2(0.5f, 0.5f); // Shaders/pointgi_formulas.glsl
     r->Frame.Jitter[0] = h.x - 0.5;
@@ -1794,215 +2048,22 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
       m[c * 4 + 1] += static_cast<float>(jy * m[c * 4 + 3]);
     }
   }
-
-  const bool cameraReused = this->CacheCameraGBuffer && im.CameraValid &&
-    cameraSignature == im.CameraSignature && r->CameraGBuffer.FBO;
-  this->LastFrameReusedCamera = cameraReused;
-  if (!cameraReused)
-  {
-    im.CameraGBuffer->Render(s);
-    im.CameraSignature = cameraSignature;
-    im.CameraValid = this->CacheCameraGBuffer;
-  }
-
-  const bool replay = this->CacheLightStages && im.CacheValid && signature == im.CacheSignature;
-  this->LastFrameReusedLight = replay;
-  const bool radianceReused =
-    cameraReused && replay && im.RadianceValid && radianceSignature == im.RadianceSignature;
-  this->LastFrameReusedRadiance = radianceReused;
-  // Without the light cache every frame fills it (mode 1): the image does not
-  // depend on CacheLightStages. Progressive frames s > 0 shade every pixel (mode 0)
-  // and leave frame 0's cache as it is.
-  const bool indirectCache = sample == 0 && this->CacheIndirectLight && this->Bounces > 0 &&
-    f.DiffuseOnly && r->CameraGBuffer.IdsValid;
   r->Frame.IndirectCacheMode = 0;
-  if (indirectCache)
-  {
-    r->EnsureIndirectCache(im.Points->GetNumberOfPoints());
-    if (replay && im.IndirectCacheValid && indirectSignature == im.IndirectCacheSignature)
-    {
-      r->Frame.IndirectCacheMode = 2;
-      if (!radianceReused)
-      {
-        im.IndirectCache->Render(s);
-      }
-    }
-    else
-    {
-      r->ClearIndirectCache();
-      r->Frame.IndirectCacheMode = 1;
-    }
-    im.IndirectCacheSignature = indirectSignature;
-    im.IndirectCacheValid = true;
-  }
-  else if (sample == 0)
-  {
-    im.IndirectCacheValid = false;
-  }
-  this->LastIndirectCacheMode = r->Frame.IndirectCacheMode;
+  im.LightSideStreamed = false;
 
-  if (replay && radianceReused)
+  graph->Execute();
+  if (!graph->GetErrors().empty() && !im.WarnedGraph)
   {
-    // Nothing the radiance depends on changed: it is composed as it was.
-  }
-  else if (replay)
-  {
-    // Camera-only change: shade from the cached sets.
-    for (size_t t = 0; t < r->CachedVPLs.size(); ++t)
+    im.WarnedGraph = true;
+    for (const std::string& e : graph->GetErrors())
     {
-      r->ShadingVPLs = &r->CachedVPLs[t];
-      r->ShadingISMOverride = &r->CachedISMs[t];
-      im.IndirectShading->SetAccumulate(t > 0);
-      im.IndirectShading->Render(s);
-    }
-    r->ShadingVPLs = nullptr;
-    r->ShadingISMOverride = nullptr;
-  }
-  else
-  {
-    this->LastBouncesRun = 0;
-    this->LastBounceFlux.clear();
-    // A progressive frame s > 0 computes its own light side and keeps frame 0's cache.
-    const bool ownSample = sample > 0;
-    if (!ownSample)
-    {
-      im.CacheValid = false;
-    }
-    // The cache holds one VPL set and one ISM atlas per shading pass; past
-    // CacheBudget bytes the light side is recomputed every frame instead.
-    const int tiles = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(f.NumberOfVPLs))));
-    const double atlasBytes = 4.0 * std::pow(static_cast<double>(tiles) * f.ISMResolution, 2.0);
-    const int shadings = this->PreviousVPLOnly ? this->Bounces : std::min(this->Bounces, 2);
-    const bool cacheable =
-      !ownSample && this->CacheLightStages && shadings * atlasBytes <= CacheBudget;
-    size_t slot = 0;
-    auto shade = [&](bool accumulate) {
-      im.IndirectShading->SetAccumulate(accumulate);
-      im.IndirectShading->Render(s);
-      if (cacheable)
-      {
-        if (r->CachedVPLs.size() <= slot)
-        {
-          r->CachedVPLs.resize(slot + 1);
-          r->CachedISMs.resize(slot + 1);
-        }
-        r->CopyTarget(r->VPLs, r->CachedVPLs[slot], GL_RGBA32F);
-        r->CopyTexture(r->GetShadingISM(), r->CachedISMs[slot].Atlas, GL_R32F);
-        r->CachedISMs[slot].Layout = r->ISMLayout;
-        ++slot;
-      }
-    };
-    // Each light view's G-buffer, kept while the view and what it draws stand, so that
-    // changing one light redraws only its own views (view 0 stays selected).
-    im.LightViewKeys.resize(static_cast<size_t>(r->GetNumberOfLights()));
-    for (int k = r->GetNumberOfLights() - 1; k >= 0; --k)
-    {
-      std::vector<double> key = { static_cast<double>(im.Points->GetNumberOfBuilds()),
-        static_cast<double>(f.ShadowMapResolution), this->Bounces > 0 ? 1.0 : 0.0,
-        static_cast<double>(f.LightGBufferStride), f.TwoSided ? 1.0 : 0.0, f.ClipSplats ? 1.0 : 0.0,
-        f.DiffuseOnly ? 1.0 : 0.0, f.ShadowBias, im.Points->HasClipPlanes() ? 1.0 : 0.0 };
-      key.insert(key.end(), origin, origin + 3);
-      r->GetLight(k).AppendKey(key);
-      r->SelectLight(k);
-      if (!this->CacheLightStages || key != im.LightViewKeys[static_cast<size_t>(k)] ||
-        !r->LightGBuffer.FBO)
-      {
-        im.LightGBuffer->Render(s);
-        im.LightViewKeys[static_cast<size_t>(k)] = key;
-      }
-    }
-    if (this->Bounces > 0)
-    {
-      // Bounce k: ISMs of set k, shading with set k (every set for the previous-
-      // VPL-only chain; the first and the last for full transport, see
-      // Shaders/pointgi_redistribute.glsl), then set k + 1 from set k.
-      // Several light views (point lights): the previous-VPL-only chain, whose VPLs pass on
-      // only their previous VPL's light (full transport's direct term knows one view).
-      const bool chain = this->PreviousVPLOnly || r->GetNumberOfLights() > 1;
-      im.VPLSeeding->Render(s);
-      this->LastBounceFlux.push_back(NewestFlux(r));
-      // The area calibration compares the light's own flux (the sky's VPLs left out).
-      // With several light views: the first view's own flux (the redistribution's direct
-      // term and its area calibration use view 0; see PreviousVPLOnly).
-      im.Redistribution->BeginFrame(r->GetNumberOfLights() > 1 && !r->SeededLightFlux.empty()
-          ? r->SeededLightFlux.front()
-          : std::max(0.0, this->LastBounceFlux.front() - r->SkyEmitters.SeededFlux));
-      int k = 1;
-      bool shadedLast = false;
-      for (;;)
-      {
-        im.ISM->Render(s);
-        im.PullPush->Render(s);
-        shadedLast = chain || k == 1;
-        if (shadedLast)
-        {
-          shade(k > 1);
-        }
-        // PGI_FAULT_BOUNCE: a planted fault (vtkPointGIFaults.h) drops the last bounce.
-        if (k >= this->Bounces - (this->Bounces > 1 && vtkPointGIFaultActive("bounce") ? 1 : 0))
-        {
-          break;
-        }
-        im.Redistribution->SetBounce(k);
-        im.Redistribution->SetCarryDirect(!chain);
-        im.Redistribution->Render(s);
-        std::swap(r->VPLs, r->NextVPLs);
-        const double flux = NewestFlux(r);
-        const double first = this->LastBounceFlux.front();
-        if (!(flux > 0.0) || !(first > 0.0) || flux < this->BounceThreshold * first)
-        {
-          std::swap(r->VPLs, r->NextVPLs); // the set that would add too little is dropped
-          break;
-        }
-        this->LastBounceFlux.push_back(flux);
-        ++k;
-      }
-      if (!shadedLast)
-      {
-        shade(true);
-      }
-      this->LastBouncesRun = k;
-    }
-    // Drop cached sets beyond this frame's (fewer bounces than before).
-    for (size_t t = slot; !ownSample && t < r->CachedVPLs.size(); ++t)
-    {
-      r->ReleaseTarget(r->CachedVPLs[t], r->Context);
-      r->ReleaseTarget(r->CachedISMs[t].Atlas, r->Context);
-    }
-    if (!ownSample)
-    {
-      r->CachedVPLs.resize(slot);
-      r->CachedISMs.resize(slot);
-    }
-    if (cacheable)
-    {
-      im.CacheSignature = signature;
-      im.CacheValid = true;
+      vtkErrorMacro("PointGI frame graph: " << e);
     }
   }
-  if (!radianceReused)
-  {
-    im.DirectLighting->Render(s);
-    if (this->Bounces > 0)
-    {
-      im.Filter->Render(s);
-      if (r->Frame.IndirectCacheMode > 0)
-      {
-        im.IndirectCache->Spread();
-        im.IndirectCache->Display();
-      }
-    }
-    im.RadianceSignature = radianceSignature;
-    im.RadianceValid = sample == 0; // a later frame 0 must not reuse sample s's radiance
-  }
-  if (progressive)
-  {
-    // Frame s + 1 of the mean; frame 0 shows its own radiance (the single frame's image).
-    im.Accumulate->SetFrame(sample + 1);
-    im.Accumulate->Render(s);
-    r->ComposeAccumulated = sample > 0;
-  }
-  im.Compose->Render(s);
+  this->LastFrameReusedCamera = graph->WasKept("camera-gbuffer");
+  this->LastFrameReusedLight = graph->WasKept("light-side");
+  this->LastFrameReusedRadiance = graph->WasKept("shading");
+  this->LastIndirectCacheMode = r->Frame.IndirectCacheMode;
 }
 
 //------------------------------------------------------------------------------
@@ -2078,11 +2139,8 @@ void vtkPointGIPass::ReleaseGraphicsResources(vtkWindow* w)
     this->DelegatePass->ReleaseGraphicsResources(w);
   }
   this->Impl->HaveHDR = false;
-  this->Impl->CacheValid = false;
-  this->Impl->CameraValid = false;
   this->Impl->SkyValid = false;
-  this->Impl->LightViewKeys.clear();
-  this->Impl->RadianceValid = false;
+  this->Impl->Graph->Forget(); // nothing it kept exists any more
   this->Impl->Context = nullptr;
 }
 
@@ -2201,4 +2259,15 @@ void vtkPointGIPass::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << indent << "EffectiveISMResolution: " << this->GetEffectiveISMResolution() << "\n";
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";
+  if (this->Impl->GraphBuilt)
+  {
+    os << indent << "FrameGraph:\n";
+    this->Impl->Graph->PrintSelf(os, indent.GetNextIndent());
+  }
+}
+
+//------------------------------------------------------------------------------
+const vtkPointGIFrameGraph* vtkPointGIPass::GetFrameGraph() const
+{
+  return this->Impl->Graph;
 }

@@ -8,13 +8,17 @@
  *  1. the delegate pass (default: a vtkRenderStepsPass) renders every other
  *     3D prop as usual, clearing the framebuffer and drawing the background;
  *  2. the GI stages run on the marked props' points, drawn by their own
- *     shader programs from one vtkPointGIPointBuffer:
- *       camera G-buffer -> light G-buffer (shadow map, importance) ->
- *       [VPL seeding -> per bounce k = 1..K: { imperfect shadow maps ->
- *       pull-push -> indirect shading (accumulating) -> redistribution (the
- *       set for bounce k + 1) }] -> direct lighting -> [merge + filter] ->
- *       compose (exposure, tone mapping, depth composite); the bracketed
- *       stages run with Bounces >= 1 (RenderStages() has the exact order);
+ *     shader programs from one vtkPointGIPointBuffer, as the nodes of a
+ *     frame graph (vtkPointGIFrameGraph; the list is BuildFrameGraph()):
+ *       sky -> camera G-buffer -> light G-buffer per light view (shadow map,
+ *       importance) -> light side [VPL seeding -> per bounce k = 1..K:
+ *       { imperfect shadow maps -> pull-push -> redistribution (the set for
+ *       bounce k + 1) }] -> shading [indirect shading of every kept set ->
+ *       direct lighting -> merge + filter] -> accumulate -> compose
+ *       (exposure, tone mapping, depth composite); the light side's stages
+ *       run with Bounces >= 1. Each stage declares what it reads and writes
+ *       (vtkPointGIStagePass::Declare) and a node whose declared inputs and
+ *       settings did not change keeps its outputs (the caches below);
  *  3. 2D props (vtkActor2D: text, scalar bars) are drawn last, on top.
  *
  * GI points are depth-composited with the delegate's props, never shaded by
@@ -56,6 +60,7 @@ class vtkInformationIntegerKey;
 class vtkInformationStringKey;
 class vtkMultiProcessController;
 class vtkPointGIFrameResources;
+class vtkPointGIFrameGraph;
 class vtkPointGIPointBuffer;
 class vtkProp;
 class vtkRenderer;
@@ -497,8 +502,8 @@ public:
   /**
    * The ISM tile side the current settings give: ISMResolution, or the
    * automatic choice for it, halved until the atlas of ceil(sqrt(VPLs)) tiles
-   * per row fits 8192 texels. The ISM stage and a replay of the cached light
-   * side both use this value.
+   * per row fits 8192 texels. The ISM stage uses this value; each atlas keeps
+   * it in its own layout, which the shading reads.
    */
   int GetEffectiveISMResolution() const;
 
@@ -929,6 +934,12 @@ public:
 
   /// Whether the last frame only re-composed the kept radiance (no shading stage ran; see CacheCameraGBuffer).
   bool GetLastFrameReusedRadiance() const { return this->LastFrameReusedRadiance; }
+  /**
+   * The frame as a graph of stages (vtkPointGIFrameGraph): what each node reads,
+   * writes and kept in the last frame, and any declaration errors. For tests and
+   * inspection; PrintSelf lists it.
+   */
+  const vtkPointGIFrameGraph* GetFrameGraph() const;
 
   /// Indirect bounces the last frame ran (<= Bounces; fewer when BounceThreshold stopped it).
   int GetLastBouncesRun() const { return this->LastBouncesRun; }
@@ -1004,6 +1015,12 @@ protected:
   void ComputeView(vtkRenderer* ren);
   /// Run the GI stages of one frame (bounce loop included).
   void RenderStages(const vtkRenderState* s);
+  /// The frame's node list (vtkPointGIFrameGraph), once.
+  void BuildFrameGraph();
+  /// The light side's stages (the "light-side" node): seeding, then per bounce ISM, pull-push, redistribution.
+  void RunLightSide();
+  /// Indirect shading with kept set `set` (set < 0: the set the light side just made).
+  void ShadeSet(int set, bool accumulate);
   void RenderDelegate(const vtkRenderState* s, vtkProp** props, int count);
 
   vtkRenderPass* DelegatePass = nullptr;

@@ -83,3 +83,13 @@ void vtkPointGIPullPushPass::Render(const vtkRenderState*)
   }
   r->EndStage(this->GetStageName());
 }
+
+//------------------------------------------------------------------------------
+void vtkPointGIPullPushPass::Declare(vtkPointGIFrameGraph::Builder& b)
+{
+  // The ISM atlas with its holes filled (levels as ISMLayout.FilledLevels records).
+  const vtkPointGIFrameResources::Settings& f = this->Resources->GetFrame();
+  b.Read("ism-levels");
+  b.Key(f.PullPushIterations);
+  b.Write("ism-filled");
+}

@@ -21,6 +21,7 @@ public:
 
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "pull-push"; }
+  void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
 protected:
   vtkPointGIPullPushPass() = default;

@@ -1,4 +1,5 @@
 #include "vtkPointGIRedistributionPass.h"
+#include "vtkPointGISettings.h"
 
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -181,4 +182,21 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
     r->VertexFetchBarrier(); // the next ISM and redistribution read the set in vertex shaders
   }
   r->EndStage(this->GetStageName());
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIRedistributionPass::Declare(vtkPointGIFrameGraph::Builder& b)
+{
+  // The next VPL set, chosen from the points the current set lights (depth test).
+  const vtkPointGIFrameResources::Settings& f = this->Resources->GetFrame();
+  b.Read("vpl-set");
+  b.Read("ism-filled");
+  b.ReadAll("light-gbuffer/");
+  b.Read("points");
+  b.Settings(PGI_LIGHT_SIDE);
+  b.Key(f.MeanSpacing);
+  b.Key(f.LightSideStride);
+  b.Key(f.DiffuseOnly ? 1.0 : 0.0);
+  b.Sample(f.SampleIndex);
+  b.Write("vpl-set-next", { static_cast<double>(f.NumberOfVPLs) });
 }

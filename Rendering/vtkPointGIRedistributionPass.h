@@ -26,6 +26,7 @@ public:
 
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "redistribution"; }
+  void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
   /// Which bounce's set is being drawn (1: the first set -> the second); seeds the hash.
   void SetBounce(int b) { this->Bounce = b; }

@@ -1,4 +1,5 @@
 #include "vtkPointGISkyPass.h"
+#include "vtkPointGISettings.h"
 
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
@@ -173,4 +174,31 @@ void vtkPointGISkyPass::Render(const vtkRenderState*)
     static_cast<int>((f.SkySamples.size() + batches - 1 - batch) / batches);
   this->BuildEmitters();
   r->EndStage(this->GetStageName());
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGISkyPass::Declare(vtkPointGIFrameGraph::Builder& b)
+{
+  // Each point's sky irradiance: the points, the sky's directions and weights, its maps.
+  const vtkPointGIFrameResources::Settings& f = this->Resources->GetFrame();
+  b.Read("points");
+  b.Key(f.Sky ? 1.0 : 0.0);
+  if (f.Sky)
+  {
+    b.Settings(PGI_SKY);
+    b.Key(f.SkyMapStride);
+    b.Key(f.SkyMapResolution);
+    b.Key(f.ShadowBias);
+    b.Key(f.LightSideStride);
+    b.Key(f.TwoSided ? 1.0 : 0.0);
+    b.Key(f.ClipSplats ? 1.0 : 0.0);
+    b.Key(f.PointSprites ? 1.0 : 0.0);
+    for (const vtkPointGISkyModel::Sample& k : f.SkySamples)
+    {
+      b.Key(k.Direction, 3);
+      b.Key(k.Weight);
+    }
+    b.Key(f.SkyColor, 3);
+  }
+  b.Write("sky-irradiance");
 }

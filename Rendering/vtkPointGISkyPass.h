@@ -54,6 +54,7 @@ public:
 
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "sky"; }
+  void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
   /// The next Render computes batch `batch` of `batches` (0 of 1: every direction; batch 0 starts anew).
   void SetBatch(int batch, int batches)

@@ -6,12 +6,18 @@
  * reads and writes only named resources of vtkPointGIFrameResources (set by the
  * root pass before the stage runs). A stage's Render() assumes the root has
  * filled the resources' frame state for this frame.
+ *
+ * Declare() says what the stage reads and writes, by resource name, and what
+ * its output depends on (settings-table groups, derived frame values, the
+ * progressive sample): vtkPointGIFrameGraph keys every resource by it and
+ * keeps a stage's output while those are unchanged.
  */
 #ifndef vtkPointGIStagePass_h
 #define vtkPointGIStagePass_h
 
 #include "vtkOpenGLRenderPass.h"
 #include "PointGIRenderingModule.h" // for export macro
+#include "vtkPointGIFrameGraph.h"    // for the Builder
 
 class vtkPointGIFrameResources;
 
@@ -27,6 +33,9 @@ public:
 
   /// The stage's name in timings and counters ("camera-gbuffer", ...).
   virtual const char* GetStageName() const = 0;
+
+  /// The stage's reads, writes and keys for this frame (the resources' frame state is set).
+  virtual void Declare(vtkPointGIFrameGraph::Builder& b) = 0;
 
 protected:
   vtkPointGIStagePass() = default;

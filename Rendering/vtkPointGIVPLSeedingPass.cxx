@@ -1,4 +1,5 @@
 #include "vtkPointGIVPLSeedingPass.h"
+#include "vtkPointGISettings.h"
 
 #include "vtkObjectFactory.h"
 #include "vtkPointGIFaults.h"
@@ -254,4 +255,21 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
   r->SkyEmitters.SeededFlux = WriteSkyVPLs(r, n - nSky, nSky);
   r->VertexFetchBarrier(); // the ISM stage reads the VPLs in its vertex shader
   r->EndStage(this->GetStageName());
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIVPLSeedingPass::Declare(vtkPointGIFrameGraph::Builder& b)
+{
+  // The first VPL set: Halton points warped over every light view's G-buffer, and the sky's VPLs.
+  const vtkPointGIFrameResources::Settings& f = this->Resources->GetFrame();
+  b.ReadAll("light-gbuffer/");
+  b.Read("sky-irradiance");
+  b.Read("points");
+  b.Settings(PGI_LIGHT_SIDE);
+  b.Key(f.Sky ? 1.0 : 0.0);
+  b.Key(static_cast<double>(f.SkySamples.size()));
+  b.Key(f.DiffuseOnly ? 1.0 : 0.0);
+  b.Key(f.LightSideStride);
+  b.Sample(f.SampleIndex);
+  b.Write("vpl-set", { static_cast<double>(f.NumberOfVPLs) });
 }

@@ -15,6 +15,7 @@ set(plain_tests
   TestPointGIPointLight
   TestPointGIFollowLights
   TestPointGIFormulas
+  TestPointGIFrameGraph
   TestPointGISceneAnalysis
   TestPointGISphereFurnace
   TestPointGIFurnaceBounces

@@ -19,6 +19,7 @@
 
 #include "vtkActor.h"
 #include "vtkNew.h"
+#include "vtkPointGIFrameGraph.h"
 #include "vtkPointGIPass.h"
 #include "vtkPointGISceneSource.h"
 #include "vtkPolyDataMapper.h"
@@ -30,6 +31,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -175,6 +177,23 @@ int TestPointGILightCache(int, char*[])
   actor->GetProperty()->SetDiffuseColor(0.9, 0.5, 0.5);
   step("material", true, true, true);
   step("nothing changed again", false, false, false);
+
+  // The stages' declarations (vtkPointGIFrameGraph): every read has an earlier writer,
+  // every resource one writer, and the frame lists each node with what it reads.
+  const vtkPointGIFrameGraph* graph = cached->GetFrameGraph();
+  std::ostringstream listing;
+  const_cast<vtkPointGIFrameGraph*>(graph)->Print(listing);
+  std::printf("%s: frame graph declarations (%zu errors)\n", graph->GetErrors().empty() ? "ok  " : "FAIL",
+    graph->GetErrors().size());
+  for (const std::string& e : graph->GetErrors())
+  {
+    std::printf("      %s\n", e.c_str());
+  }
+  ok = ok && graph->GetErrors().empty();
+  const bool listed = listing.str().find("light-side") != std::string::npos &&
+    listing.str().find("reads light-gbuffer/0") != std::string::npos;
+  std::printf("%s: the graph lists the light side and its reads\n", listed ? "ok  " : "FAIL");
+  ok = ok && listed;
 
   cached->ReleaseGraphicsResources(win);
   fresh->ReleaseGraphicsResources(win);

@@ -88,6 +88,11 @@ pointgi_mutation(NAME fault-filter.CornellGI-interleave4 FAULT filter SKIP "${_n
     -V "${_base}/TestPointGICornellGI-interleave4.png")
 pointgi_mutation(NAME fault-cache-key.LightCache FAULT cache-key SKIP "${_no_faults}"
   REGEX "FAIL" COMMAND ${_cxx} TestPointGILightCache)
+# The frame graph keying nodes without their reads: its own test, and the light cache's.
+pointgi_mutation(NAME fault-graph-reads.FrameGraph FAULT graph-reads SKIP "${_no_faults}"
+  REGEX "FAIL" COMMAND ${_cxx} TestPointGIFrameGraph)
+pointgi_mutation(NAME fault-graph-reads.LightCache FAULT graph-reads SKIP "${_no_faults}"
+  REGEX "FAIL" COMMAND ${_cxx} TestPointGILightCache)
 pointgi_mutation(NAME fault-lobe.AnalyticPlane FAULT lobe SKIP "${_no_faults}"
   REGEX "FAIL" COMMAND ${_cxx} TestPointGIAnalyticPlane)
 pointgi_mutation(NAME fault-cosine.SunPlane FAULT cosine SKIP "${_no_faults}"
