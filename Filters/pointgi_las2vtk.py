@@ -1,7 +1,23 @@
 #!/usr/bin/env python3
-"""Convert a LAS/LAZ file to a binary legacy .vtk POLYDATA (PointGI, issue 7).
+"""Decode a LAS/LAZ file for VTK: streamed in chunks, or as a binary legacy .vtk POLYDATA.
 
+    pointgi_las2vtk.py --stream INPUT.las|.laz   (binary chunks on stdout)
     pointgi_las2vtk.py INPUT.las|.laz OUTPUT.vtk
+
+--stream is what vtkPointGILASReader runs: no temporary file, and the reader
+fills its arrays and ParaView's progress bar chunk by chunk as laspy decodes
+them (laspy's chunk_iterator, CHUNK points at a time). The stream, all little
+endian:
+  one line of JSON: {"count", "version", "point_format", "scales", "offsets",
+                     "rgb" (true for formats with colour), "crs", "crs_source"}
+  then per chunk: int64 n (> 0), then n x 3 float64 x y z, n uint16 intensity,
+                  n uint8 classification, n uint8 return number, n uint8
+                  number of returns, and with colour n x 3 uint16 red green blue
+                  (as stored: the reader shifts 16-bit colour to 8 bits once it
+                  has seen every point)
+  then int64 0.
+An error (also halfway) prints its "pointgi-las: error:" line on stderr and
+exits with status 1; the reader then drops what it read.
 
 Decoding is laspy's (LAS 1.0-1.4, point formats 0-10) with the lazrs backend for
 LAZ; this script only lays the result out for VTK, so that the C++ reader
@@ -105,6 +121,92 @@ def read_las(path):
     return out
 
 
+CHUNK = int(os.environ.get("POINTGI_LAS_CHUNK", "1000000"))  # points per chunk (tests: fewer)
+
+
+def open_las(path):
+    """(laspy reader, header, file size) of a LAS/LAZ file (raises LasError)."""
+    try:
+        import laspy
+    except ImportError as e:
+        raise LasError(
+            "laspy is not installed in this Python (%s): run ./pointgi setup (%s)"
+            % (sys.executable, e))
+    if not os.path.isfile(path):
+        raise LasError("cannot read '%s': no such file" % path)
+    size = os.path.getsize(path)
+    try:
+        f = laspy.open(path)
+    except Exception as e:
+        raise LasError(
+            "'%s' is not a readable LAS/LAZ file or is corrupt/truncated (%d bytes): %s: %s"
+            % (path, size, type(e).__name__, e))
+    header = f.header
+    expected = int(header.point_count)
+    if not header.are_points_compressed:
+        need = int(header.offset_to_point_data) + expected * int(header.point_format.size)
+        if size < need:
+            f.close()
+            raise LasError(
+                "'%s' is truncated: %d points of %d bytes after byte %d need %d bytes, "
+                "the file has %d" % (path, expected, header.point_format.size,
+                                     header.offset_to_point_data, need, size))
+    return f, header, size
+
+
+def stream_las(path, out):
+    """Write the --stream protocol for path to the binary file out (raises LasError)."""
+    import json
+    import struct
+    import numpy as np
+    f, header, size = open_las(path)
+    with f:
+        expected = int(header.point_count)
+        rgb = {"red", "green", "blue"} <= set(header.point_format.dimension_names)
+        crs, source = read_crs(header)
+        meta = {"count": expected, "version": str(header.version),
+                "point_format": int(header.point_format.id),
+                "scales": [float(v) for v in header.scales],
+                "offsets": [float(v) for v in header.offsets],
+                "rgb": bool(rgb), "crs": crs, "crs_source": source}
+        out.write(json.dumps(meta).encode("utf-8") + b"\n")
+        done = 0
+        try:
+            for chunk in f.chunk_iterator(CHUNK):
+                n = len(chunk)
+                if n == 0:
+                    continue
+                xyz = np.empty((n, 3), dtype="<f8")
+                xyz[:, 0] = chunk.x
+                xyz[:, 1] = chunk.y
+                xyz[:, 2] = chunk.z
+                parts = [struct.pack("<q", n), xyz.tobytes(),
+                         np.asarray(chunk.intensity, dtype="<u2").tobytes(),
+                         np.asarray(chunk.classification, dtype="u1").tobytes(),
+                         np.asarray(chunk.return_number, dtype="u1").tobytes(),
+                         np.asarray(chunk.number_of_returns, dtype="u1").tobytes()]
+                if rgb:
+                    c = np.empty((n, 3), dtype="<u2")
+                    c[:, 0] = chunk.red
+                    c[:, 1] = chunk.green
+                    c[:, 2] = chunk.blue
+                    parts.append(c.tobytes())
+                for p in parts:
+                    out.write(p)
+                done += n
+        except BrokenPipeError:
+            raise
+        except Exception as e:  # laspy/lazrs raise several types for bad data
+            raise LasError(
+                "'%s' is not a readable LAS/LAZ file or is corrupt/truncated (%d bytes): %s: %s"
+                % (path, size, type(e).__name__, e))
+        if done != expected:
+            raise LasError("'%s' is truncated: the header announces %d points, %d could be read"
+                           % (path, expected, done))
+        out.write(struct.pack("<q", 0))
+        out.flush()
+
+
 def read_crs(header):
     """(crs text, source) of a laspy header, or ("", "") when the file has none."""
     vlrs = list(header.vlrs) + list(getattr(header, "evlrs", None) or [])
@@ -182,8 +284,17 @@ def write_vtk(data, path):
 
 
 def main(argv):
+    if len(argv) == 3 and argv[1] == "--stream":
+        try:
+            stream_las(argv[2], sys.stdout.buffer)
+        except LasError as e:
+            fail(str(e))
+        except BrokenPipeError:
+            return 1  # the reader stopped (aborted)
+        return 0
     if len(argv) != 3 or argv[1] in ("-h", "--help"):
-        sys.stderr.write("usage: pointgi_las2vtk.py INPUT.las|.laz OUTPUT.vtk\n")
+        sys.stderr.write("usage: pointgi_las2vtk.py --stream INPUT.las|.laz\n"
+                         "       pointgi_las2vtk.py INPUT.las|.laz OUTPUT.vtk\n")
         return 2
     try:
         data = read_las(argv[1])

@@ -11,17 +11,22 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataReader.h"
+#include "vtkIntArray.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
+#include "vtkUnsignedShortArray.h"
 
+#include <vtk_nlohmannjson.h>
+#include VTK_NLOHMANN_JSON(json.hpp)
 #include <vtksys/Process.h>
 #include <vtksys/SystemTools.hxx>
 
-#include <atomic>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <string>
-#include <vector>
-
-#include <unistd.h> // getpid
 
 vtkStandardNewMacro(vtkPointGILASReader);
 
@@ -60,48 +65,136 @@ std::string EnvOr(const char* name, const char* fallback)
   return (v && *v) ? std::string(v) : std::string(fallback);
 }
 
-// Runs argv, returns the exit code (-1 when it could not run) and stderr+stdout.
-int RunProcess(const std::vector<std::string>& args, std::string& output)
+/**
+ * The decoder's stream (Filters/pointgi_las2vtk.py --stream), parsed as it
+ * arrives: a JSON line, then chunks of n points (int64 n, n x 3 float64 x y
+ * z, n uint16 intensity, n x 3 uint8 classification / return number / number
+ * of returns, with colour n x 3 uint16), then int64 0. Each chunk goes
+ * straight into the output's arrays.
+ */
+struct LASStream
 {
-  std::vector<const char*> argv;
-  for (const auto& a : args)
+  std::string Buffer;
+  size_t Used = 0;
+  bool HaveHeader = false;
+  bool Finished = false;
+  std::string Error;
+  nlohmann::json Meta;
+  bool RGB = false;
+  vtkIdType Announced = 0;
+  vtkIdType Count = 0;
+  vtkNew<vtkDoubleArray> Points;
+  vtkNew<vtkUnsignedShortArray> Intensity;
+  vtkNew<vtkUnsignedCharArray> Classification;
+  vtkNew<vtkUnsignedCharArray> ReturnNumber;
+  vtkNew<vtkUnsignedCharArray> NumberOfReturns;
+  vtkNew<vtkUnsignedShortArray> Color16;
+
+  size_t Available() const { return this->Buffer.size() - this->Used; }
+  const char* Head() const { return this->Buffer.data() + this->Used; }
+
+  void Reserve(vtkIdType n)
   {
-    argv.push_back(a.c_str());
-  }
-  argv.push_back(nullptr);
-  vtksysProcess* p = vtksysProcess_New();
-  vtksysProcess_SetCommand(p, argv.data());
-  vtksysProcess_SetOption(p, vtksysProcess_Option_HideWindow, 1);
-  vtksysProcess_Execute(p);
-  char* data = nullptr;
-  int length = 0;
-  int pipe;
-  while ((pipe = vtksysProcess_WaitForData(p, &data, &length, nullptr)) != 0)
-  {
-    if (pipe == vtksysProcess_Pipe_STDOUT || pipe == vtksysProcess_Pipe_STDERR)
+    this->Points->SetNumberOfComponents(3);
+    this->Points->Allocate(3 * n);
+    this->Intensity->Allocate(n);
+    this->Classification->Allocate(n);
+    this->ReturnNumber->Allocate(n);
+    this->NumberOfReturns->Allocate(n);
+    this->Color16->SetNumberOfComponents(3);
+    if (this->RGB)
     {
-      output.append(data, length);
+      this->Color16->Allocate(3 * n);
     }
   }
-  vtksysProcess_WaitForExit(p, nullptr);
-  int rc = -1;
-  switch (vtksysProcess_GetState(p))
+
+  // Consumes what it can of the buffer; false on a protocol error.
+  bool Parse()
   {
-    case vtksysProcess_State_Exited:
-      rc = vtksysProcess_GetExitValue(p);
-      break;
-    case vtksysProcess_State_Error:
-      output += vtksysProcess_GetErrorString(p);
-      break;
-    case vtksysProcess_State_Exception:
-      output += vtksysProcess_GetExceptionString(p);
-      break;
-    default:
-      break;
+    while (!this->Finished)
+    {
+      if (!this->HaveHeader)
+      {
+        const size_t eol = this->Buffer.find('\n', this->Used);
+        if (eol == std::string::npos)
+        {
+          return true;
+        }
+        try
+        {
+          this->Meta = nlohmann::json::parse(this->Buffer.substr(this->Used, eol - this->Used));
+          this->Announced = this->Meta.at("count").get<vtkIdType>();
+          this->RGB = this->Meta.at("rgb").get<bool>();
+        }
+        catch (const std::exception& e)
+        {
+          this->Error = std::string("the LAS/LAZ decoder's header is not valid: ") + e.what();
+          return false;
+        }
+        this->Used = eol + 1;
+        this->HaveHeader = true;
+        // Arrays for what the header announces (a corrupt count only up to 64M points ahead).
+        this->Reserve(std::min<vtkIdType>(std::max<vtkIdType>(this->Announced, 0), 64 << 20));
+        continue;
+      }
+      if (this->Available() < sizeof(std::int64_t))
+      {
+        return true;
+      }
+      std::int64_t n = 0;
+      std::memcpy(&n, this->Head(), sizeof(n));
+      if (n == 0)
+      {
+        this->Used += sizeof(n);
+        this->Finished = true;
+        break;
+      }
+      const size_t perPoint = 24 + 2 + 3 + (this->RGB ? 6 : 0);
+      if (n < 0 || static_cast<std::uint64_t>(n) > (std::uint64_t(1) << 40) / perPoint)
+      {
+        this->Error = "the LAS/LAZ decoder sent a chunk of " + std::to_string(n) + " points";
+        return false;
+      }
+      const size_t bytes = sizeof(n) + static_cast<size_t>(n) * perPoint;
+      if (this->Available() < bytes)
+      {
+        return true;
+      }
+      const char* p = this->Head() + sizeof(n);
+      const vtkIdType at = this->Count;
+      const vtkIdType m = static_cast<vtkIdType>(n);
+      auto append = [&](auto* array, int comps, size_t size) {
+        array->SetNumberOfComponents(comps);
+        array->SetNumberOfTuples(at + m);
+        std::memcpy(array->GetPointer(static_cast<vtkIdType>(at) * comps), p,
+          static_cast<size_t>(m) * comps * size);
+        p += static_cast<size_t>(m) * comps * size;
+      };
+      append(this->Points.Get(), 3, sizeof(double));
+      append(this->Intensity.Get(), 1, sizeof(unsigned short));
+      append(this->Classification.Get(), 1, 1);
+      append(this->ReturnNumber.Get(), 1, 1);
+      append(this->NumberOfReturns.Get(), 1, 1);
+      if (this->RGB)
+      {
+        append(this->Color16.Get(), 3, sizeof(unsigned short));
+      }
+      this->Count += m;
+      this->Used += bytes;
+    }
+    return true;
   }
-  vtksysProcess_Delete(p);
-  return rc;
-}
+
+  // Drops what was parsed from the buffer (keeps it small).
+  void Compact()
+  {
+    if (this->Used > 0)
+    {
+      this->Buffer.erase(0, this->Used);
+      this->Used = 0;
+    }
+  }
+};
 }
 
 int vtkPointGILASReader::RequestData(
@@ -130,21 +223,80 @@ int vtkPointGILASReader::RequestData(
     return fail("LAS/LAZ input needs the project's Python with laspy, '" + python +
       "' is missing: run ./pointgi setup (or set POINTGI_PYTHON)");
   }
-  static std::atomic<int> counter{ 0 };
-  const std::string tmp = vtksys::SystemTools::GetEnv("TMPDIR") ? vtksys::SystemTools::GetEnv("TMPDIR") : "/tmp";
-  const std::string tmpFile = tmp + "/pointgi-las-" + std::to_string(getpid()) + "-" +
-    std::to_string(counter++) + ".vtk";
 
-  this->UpdateProgress(0.05);
+  // laspy decodes in the project's Python and streams its chunks through a pipe;
+  // each chunk lands in the output's arrays and moves the progress bar.
+  this->UpdateProgress(0.0);
+  const char* argv[] = { python.c_str(), script.c_str(), "--stream", this->FileName, nullptr };
+  vtksysProcess* proc = vtksysProcess_New();
+  vtksysProcess_SetCommand(proc, argv);
+  vtksysProcess_SetOption(proc, vtksysProcess_Option_HideWindow, 1);
+  vtksysProcess_Execute(proc);
+  LASStream stream;
   std::string log;
-  const int rc = RunProcess({ python, script, this->FileName, tmpFile }, log);
+  bool aborted = false;
+  char* data = nullptr;
+  int length = 0;
+  int pipe;
+  while ((pipe = vtksysProcess_WaitForData(proc, &data, &length, nullptr)) != 0)
+  {
+    if (pipe == vtksysProcess_Pipe_STDERR)
+    {
+      log.append(data, static_cast<size_t>(length));
+      continue;
+    }
+    if (pipe != vtksysProcess_Pipe_STDOUT || !stream.Error.empty())
+    {
+      continue;
+    }
+    stream.Buffer.append(data, static_cast<size_t>(length));
+    const vtkIdType before = stream.Count;
+    if (!stream.Parse())
+    {
+      vtksysProcess_Kill(proc);
+    }
+    stream.Compact();
+    if (stream.Count != before && stream.Announced > 0)
+    {
+      this->UpdateProgress(0.95 * static_cast<double>(stream.Count) / static_cast<double>(stream.Announced));
+      if (this->GetAbortExecute())
+      {
+        aborted = true;
+        vtksysProcess_Kill(proc);
+      }
+    }
+  }
+  vtksysProcess_WaitForExit(proc, nullptr);
+  int rc = -1;
+  switch (vtksysProcess_GetState(proc))
+  {
+    case vtksysProcess_State_Exited:
+      rc = vtksysProcess_GetExitValue(proc);
+      break;
+    case vtksysProcess_State_Error:
+      log += vtksysProcess_GetErrorString(proc);
+      break;
+    case vtksysProcess_State_Exception:
+      log += vtksysProcess_GetExceptionString(proc);
+      break;
+    default:
+      break;
+  }
+  vtksysProcess_Delete(proc);
   while (!log.empty() && (log.back() == '\n' || log.back() == '\r'))
   {
     log.pop_back();
   }
-  if (rc != 0)
+  if (aborted)
   {
-    vtksys::SystemTools::RemoveFile(tmpFile);
+    return fail(std::string("reading '") + this->FileName + "' was aborted");
+  }
+  if (!stream.Error.empty())
+  {
+    return fail(stream.Error + " ('" + this->FileName + "')");
+  }
+  if (rc != 0 || !stream.Finished)
+  {
     const std::string prefix = "pointgi-las: error: ";
     const size_t at = log.rfind(prefix);
     std::string msg = at != std::string::npos ? log.substr(at + prefix.size()) : log;
@@ -154,39 +306,123 @@ int vtkPointGILASReader::RequestData(
     }
     return fail(msg);
   }
-  this->UpdateProgress(0.7);
-  vtkNew<vtkPolyDataReader> reader;
-  reader->SetFileName(tmpFile.c_str());
-  reader->Update();
-  vtksys::SystemTools::RemoveFile(tmpFile);
-  vtkPolyData* data = reader->GetOutput();
-  if (!data || !data->GetPoints())
+
+  const vtkIdType n = stream.Count;
+  if (n == 0)
   {
-    if (data && data->GetNumberOfPoints() == 0)
-    {
-      output->Initialize();
-      return 1; // a valid file without points
-    }
-    return fail(std::string("could not read back the decoded '") + this->FileName + "'");
+    output->Initialize();
+    this->UpdateProgress(1.0);
+    return 1; // a valid file without points
   }
-  // The CRS travels as UTF-8 bytes (legacy .vtk strings are fragile): make strings of them.
-  if (vtkFieldData* fd = data->GetFieldData())
+  const double* xyz = stream.Points->GetPointer(0);
+  for (vtkIdType i = 0; i < 3 * n; ++i)
   {
-    const char* names[2][2] = { { "CRSBytes", "CRS" }, { "CRSSourceBytes", "CRSSource" } };
-    for (const auto& n : names)
+    if (!std::isfinite(xyz[i]))
     {
-      if (auto bytes = vtkUnsignedCharArray::SafeDownCast(fd->GetAbstractArray(n[0])))
+      return fail(std::string("'") + this->FileName +
+        "' has non-finite coordinates (corrupt header scales/offsets?)");
+    }
+  }
+  vtkNew<vtkPoints> points;
+  points->SetData(stream.Points);
+  output->SetPoints(points);
+  // One vertex per point, in 32-bit storage where the count allows (8 bytes a point).
+  vtkNew<vtkCellArray> verts;
+  if (n < (vtkIdType(1) << 31) - 1)
+  {
+    vtkNew<vtkTypeInt32Array> offsets, connectivity;
+    offsets->SetNumberOfValues(n + 1);
+    connectivity->SetNumberOfValues(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      offsets->SetValue(i, static_cast<vtkTypeInt32>(i));
+      connectivity->SetValue(i, static_cast<vtkTypeInt32>(i));
+    }
+    offsets->SetValue(n, static_cast<vtkTypeInt32>(n));
+    verts->SetData(offsets, connectivity);
+  }
+  else
+  {
+    vtkNew<vtkTypeInt64Array> offsets, connectivity;
+    offsets->SetNumberOfValues(n + 1);
+    connectivity->SetNumberOfValues(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      offsets->SetValue(i, i);
+      connectivity->SetValue(i, i);
+    }
+    offsets->SetValue(n, n);
+    verts->SetData(offsets, connectivity);
+  }
+  output->SetVerts(verts);
+  vtkPointData* pd = output->GetPointData();
+  if (stream.RGB)
+  {
+    // LAS colour is 16-bit; files that store 8-bit values in it are kept as they are.
+    const unsigned short* c16 = stream.Color16->GetPointer(0);
+    const bool wide = std::any_of(c16, c16 + 3 * n, [](unsigned short v) { return v > 255; });
+    vtkNew<vtkUnsignedCharArray> rgb;
+    rgb->SetName("RGB");
+    rgb->SetNumberOfComponents(3);
+    rgb->SetNumberOfTuples(n);
+    unsigned char* c8 = rgb->GetPointer(0);
+    for (vtkIdType i = 0; i < 3 * n; ++i)
+    {
+      c8[i] = static_cast<unsigned char>(wide ? c16[i] >> 8 : c16[i]);
+    }
+    pd->AddArray(rgb);
+  }
+  stream.Intensity->SetName("Intensity");
+  stream.Classification->SetName("Classification");
+  stream.ReturnNumber->SetName("ReturnNumber");
+  stream.NumberOfReturns->SetName("NumberOfReturns");
+  pd->AddArray(stream.Intensity);
+  pd->AddArray(stream.Classification);
+  pd->AddArray(stream.ReturnNumber);
+  pd->AddArray(stream.NumberOfReturns);
+
+  // Field data: the file's scale, offset, point format, version and CRS.
+  vtkFieldData* fd = output->GetFieldData();
+  try
+  {
+    vtkNew<vtkDoubleArray> scale, offset;
+    scale->SetName("LASScale");
+    offset->SetName("LASOffset");
+    for (int k = 0; k < 3; ++k)
+    {
+      scale->InsertNextValue(stream.Meta.at("scales").at(k).get<double>());
+      offset->InsertNextValue(stream.Meta.at("offsets").at(k).get<double>());
+    }
+    fd->AddArray(scale);
+    fd->AddArray(offset);
+    vtkNew<vtkIntArray> format, version;
+    format->SetName("LASPointFormat");
+    format->InsertNextValue(stream.Meta.at("point_format").get<int>());
+    version->SetName("LASVersion");
+    const std::string v = stream.Meta.at("version").get<std::string>();
+    const size_t dot = v.find('.');
+    version->InsertNextValue(std::atoi(v.substr(0, dot).c_str()));
+    version->InsertNextValue(dot == std::string::npos ? 0 : std::atoi(v.substr(dot + 1).c_str()));
+    fd->AddArray(format);
+    fd->AddArray(version);
+    const std::pair<const char*, const char*> texts[] = { { "crs", "CRS" },
+      { "crs_source", "CRSSource" } };
+    for (const auto& t : texts)
+    {
+      const std::string text = stream.Meta.value(t.first, std::string());
+      if (!text.empty())
       {
-        vtkNew<vtkStringArray> text;
-        text->SetName(n[1]);
-        text->InsertNextValue(std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-          static_cast<size_t>(bytes->GetNumberOfValues())));
-        fd->RemoveArray(n[0]);
-        fd->AddArray(text);
+        vtkNew<vtkStringArray> a;
+        a->SetName(t.second);
+        a->InsertNextValue(text);
+        fd->AddArray(a);
       }
     }
   }
-  output->ShallowCopy(data);
+  catch (const std::exception& e)
+  {
+    return fail(std::string("the LAS/LAZ decoder's header is not valid: ") + e.what());
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

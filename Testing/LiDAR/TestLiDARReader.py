@@ -77,6 +77,29 @@ check(src is not None and "WKT VLR" in src.GetValue(0), "CRSSource names the WKT
       % (src.GetValue(0) if src is not None else None))
 check(fd.GetAbstractArray("CRSBytes") is None, "no leftover CRSBytes array")
 
+# Read in chunks through a pipe: the progress bar moves chunk by chunk, and no temporary
+# file is written (TMPDIR stays empty). Chunks of 20,000 points: 6 for this file.
+tmp = os.path.join(args.temp_dir, "tmpdir")
+os.makedirs(tmp, exist_ok=True)
+os.environ["TMPDIR"] = tmp
+os.environ["POINTGI_LAS_CHUNK"] = "20000"
+chunked = OpenDataFile(args.data)
+progress = []
+chunked.GetClientSideObject().AddObserver(
+    "ProgressEvent", lambda obj, ev: progress.append(obj.GetProgress()))
+chunked.UpdatePipeline()
+del os.environ["POINTGI_LAS_CHUNK"]
+inner = [v for v in progress if 0.0 < v < 1.0]
+check(len(inner) >= 5 and inner == sorted(inner),
+      "progress rises chunk by chunk (%d values inside (0, 1): %s)" % (len(inner), inner))
+check(os.listdir(tmp) == [], "no temporary file (TMPDIR holds %s)" % os.listdir(tmp))
+d2 = servermanager.Fetch(chunked)
+same = d2.GetNumberOfPoints() == 110000 and all(
+    d2.GetPoint(i) == d.GetPoint(i) for i in (0, 19999, 20000, 54321, 109999)) and all(
+    d2.GetPointData().GetArray("RGB").GetTuple3(i) == d.GetPointData().GetArray("RGB").GetTuple3(i)
+    for i in (0, 20000, 109999))
+check(same, "chunked read gives the same points and colours")
+
 # corrupt and truncated files: a clear error, no crash, empty output
 with open(args.data, "rb") as f:
     blob = f.read()
