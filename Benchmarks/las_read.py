@@ -8,7 +8,7 @@ side into one LAZ file (laspy + lazrs, cached in the build directory), then read
 in pvpython the way a user opens it (OpenDataFile + UpdatePipeline, the PointGI
 plugin's LAS/LAZ reader), in a fresh process each time, and, side by side, the
 way the reader worked before: the decoder writing a temporary binary .vtk that
-vtkPolyDataReader reads back. Both get the same file and print wall-clock seconds
+ParaView's legacy reader reads back (OpenDataFile on it, the same ParaView work after). Both get the same file and print wall-clock seconds
 and the process's peak resident memory. Results: Benchmarks/results/las_read.json.
 """
 import argparse
@@ -31,23 +31,26 @@ LoadPlugin(sys.argv[1], remote=False, ns=globals())
 t = time.time()
 r = OpenDataFile(sys.argv[2])
 r.UpdatePipeline()
+t1 = time.time()
 n = r.GetDataInformation().GetNumberOfPoints()
-print("RESULT %d %.3f %d" % (n, time.time() - t, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss))
+t2 = time.time()
+print("RESULT %d %.3f %d %.3f" % (n, t1 - t, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, t2 - t1))
 """
 
 READ_TEMP_VTK = r"""
 import os, resource, subprocess, sys, time
-from vtkmodules.vtkIOLegacy import vtkPolyDataReader
+from paraview.simple import OpenDataFile
 python, script, laz, tmp = sys.argv[1:5]
 t = time.time()
 subprocess.run([python, script, laz, tmp], check=True)
-r = vtkPolyDataReader()
-r.SetFileName(tmp)
-r.Update()
-n = r.GetOutput().GetNumberOfPoints()
+r = OpenDataFile(tmp)
+r.UpdatePipeline()
+t1 = time.time()
+n = r.GetDataInformation().GetNumberOfPoints()
+t2 = time.time()
 os.remove(tmp)
 child = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-print("RESULT %d %.3f %d" % (n, time.time() - t, max(child, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)))
+print("RESULT %d %.3f %d %.3f" % (n, t1 - t, max(child, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss), t2 - t1))
 """
 
 
@@ -86,8 +89,9 @@ def run(args):
     r = subprocess.run(args, capture_output=True, text=True)
     for line in r.stdout.splitlines():
         if line.startswith("RESULT "):
-            n, s, kb = line.split()[1:]
-            return {"points": int(n), "seconds": float(s), "peak_rss_mb": int(kb) / 1024.0}
+            n, s, kb, info = line.split()[1:]
+            return {"points": int(n), "seconds": float(s), "peak_rss_mb": int(kb) / 1024.0,
+                    "info_seconds": float(info)}
     sys.stderr.write(r.stdout + r.stderr)
     raise RuntimeError("read failed: %s" % " ".join(args))
 
@@ -109,6 +113,7 @@ def main():
         rows.append({"points": n, "laz_mb": os.path.getsize(laz) / 1e6,
                      "stream_s": stream["seconds"], "stream_peak_rss_mb": stream["peak_rss_mb"],
                      "temp_vtk_s": old["seconds"], "temp_vtk_peak_rss_mb": old["peak_rss_mb"],
+                     "paraview_info_s": stream["info_seconds"],
                      "stream_points_per_s": n / stream["seconds"]})
         print("%d points: stream %.1f s, temporary .vtk %.1f s (%.0f s for both)"
               % (n, stream["seconds"], old["seconds"], time.time() - t0), flush=True)
@@ -120,12 +125,13 @@ def main():
         rows = sorted([r for r in old_rows if r["points"] not in sizes] + rows, key=lambda r: r["points"])
     with open(out, "w") as f:
         json.dump({"rows": rows}, f, indent=2)
-    print("| points | LAZ (MB) | read, stream (s) | read, temporary .vtk (s) | stream / temporary | Mpoints/s | peak RSS, stream / temporary (MB) |")
-    print("|---|---|---|---|---|---|---|")
+    print("| points | LAZ (MB) | read, stream (s) | read, temporary .vtk (s) | stream / temporary | Mpoints/s | then ParaView's data information (s) | peak RSS, stream / temporary (MB) |")
+    print("|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print("| %s | %.0f | %.1f | %.1f | %.2f | %.2f | %.0f / %.0f |" % (
+        print("| %s | %.0f | %.1f | %.1f | %.2f | %.2f | %.1f | %.0f / %.0f |" % (
             "{:,}".format(r["points"]), r["laz_mb"], r["stream_s"], r["temp_vtk_s"],
             r["stream_s"] / r["temp_vtk_s"], r["stream_points_per_s"] / 1e6,
+            r.get("paraview_info_s", float("nan")),
             r["stream_peak_rss_mb"], r["temp_vtk_peak_rss_mb"]))
     print("\n(one run side by side, wall clock in a fresh pvpython each; JSON in %s)" % out)
 

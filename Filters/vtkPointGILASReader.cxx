@@ -18,15 +18,24 @@
 
 #include <vtk_nlohmannjson.h>
 #include VTK_NLOHMANN_JSON(json.hpp)
-#include <vtksys/Process.h>
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cerrno>
 #include <cstring>
 #include <string>
+#include <vector>
+
+#include <poll.h>     // poll
+#include <signal.h>   // kill
+#include <spawn.h>    // posix_spawn
+#include <sys/wait.h> // waitpid
+#include <unistd.h>   // pipe, read, close
+
+extern char** environ;
 
 vtkStandardNewMacro(vtkPointGILASReader);
 
@@ -225,64 +234,119 @@ int vtkPointGILASReader::RequestData(
   }
 
   // laspy decodes in the project's Python and streams its chunks through a pipe;
-  // each chunk lands in the output's arrays and moves the progress bar.
+  // each chunk lands in the output's arrays and moves the progress bar. (Read in
+  // 1 MiB blocks: vtksysProcess reads pipes 1 KiB at a time, which costs more than
+  // the decoding at LiDAR sizes.)
   this->UpdateProgress(0.0);
-  const char* argv[] = { python.c_str(), script.c_str(), "--stream", this->FileName, nullptr };
-  vtksysProcess* proc = vtksysProcess_New();
-  vtksysProcess_SetCommand(proc, argv);
-  vtksysProcess_SetOption(proc, vtksysProcess_Option_HideWindow, 1);
-  vtksysProcess_Execute(proc);
+  std::vector<std::string> args = { python, script, "--stream", this->FileName };
+  std::vector<char*> argv;
+  for (std::string& a : args)
+  {
+    argv.push_back(&a[0]);
+  }
+  argv.push_back(nullptr);
+  int out[2] = { -1, -1 }, err[2] = { -1, -1 };
+  if (::pipe(out) != 0 || ::pipe(err) != 0)
+  {
+    return fail(std::string("cannot start the LAS/LAZ decoder: pipe: ") + std::strerror(errno));
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out[1], 1);
+  posix_spawn_file_actions_adddup2(&actions, err[1], 2);
+  for (int fd : { out[0], out[1], err[0], err[1] })
+  {
+    posix_spawn_file_actions_addclose(&actions, fd);
+  }
+  pid_t pid = -1;
+  const int spawned = posix_spawn(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(out[1]);
+  ::close(err[1]);
+  if (spawned != 0)
+  {
+    ::close(out[0]);
+    ::close(err[0]);
+    return fail("cannot start the LAS/LAZ decoder '" + python + "': " + std::strerror(spawned));
+  }
   LASStream stream;
   std::string log;
   bool aborted = false;
-  char* data = nullptr;
-  int length = 0;
-  int pipe;
-  while ((pipe = vtksysProcess_WaitForData(proc, &data, &length, nullptr)) != 0)
+  std::vector<char> block(1 << 20);
+  pollfd fds[2] = { { out[0], POLLIN, 0 }, { err[0], POLLIN, 0 } };
+  int open = 2;
+  while (open > 0)
   {
-    if (pipe == vtksysProcess_Pipe_STDERR)
+    if (::poll(fds, 2, -1) < 0)
     {
-      log.append(data, static_cast<size_t>(length));
-      continue;
-    }
-    if (pipe != vtksysProcess_Pipe_STDOUT || !stream.Error.empty())
-    {
-      continue;
-    }
-    stream.Buffer.append(data, static_cast<size_t>(length));
-    const vtkIdType before = stream.Count;
-    if (!stream.Parse())
-    {
-      vtksysProcess_Kill(proc);
-    }
-    stream.Compact();
-    if (stream.Count != before && stream.Announced > 0)
-    {
-      this->UpdateProgress(0.95 * static_cast<double>(stream.Count) / static_cast<double>(stream.Announced));
-      if (this->GetAbortExecute())
+      if (errno == EINTR)
       {
-        aborted = true;
-        vtksysProcess_Kill(proc);
+        continue;
+      }
+      break;
+    }
+    for (int k = 0; k < 2; ++k)
+    {
+      if (fds[k].fd < 0 || !(fds[k].revents & (POLLIN | POLLHUP | POLLERR)))
+      {
+        continue;
+      }
+      const ssize_t got = ::read(fds[k].fd, block.data(), block.size());
+      if (got <= 0)
+      {
+        if (got < 0 && errno == EINTR)
+        {
+          continue;
+        }
+        ::close(fds[k].fd);
+        fds[k].fd = -1;
+        --open;
+        continue;
+      }
+      if (k == 1)
+      {
+        log.append(block.data(), static_cast<size_t>(got));
+        continue;
+      }
+      if (!stream.Error.empty() || aborted)
+      {
+        continue; // drain
+      }
+      stream.Buffer.append(block.data(), static_cast<size_t>(got));
+      const vtkIdType before = stream.Count;
+      if (!stream.Parse())
+      {
+        ::kill(pid, SIGTERM);
+      }
+      stream.Compact();
+      if (stream.Count != before && stream.Announced > 0)
+      {
+        this->UpdateProgress(
+          0.95 * static_cast<double>(stream.Count) / static_cast<double>(stream.Announced));
+        if (this->GetAbortExecute())
+        {
+          aborted = true;
+          ::kill(pid, SIGTERM);
+        }
       }
     }
   }
-  vtksysProcess_WaitForExit(proc, nullptr);
-  int rc = -1;
-  switch (vtksysProcess_GetState(proc))
+  for (const pollfd& f : fds)
   {
-    case vtksysProcess_State_Exited:
-      rc = vtksysProcess_GetExitValue(proc);
-      break;
-    case vtksysProcess_State_Error:
-      log += vtksysProcess_GetErrorString(proc);
-      break;
-    case vtksysProcess_State_Exception:
-      log += vtksysProcess_GetExceptionString(proc);
-      break;
-    default:
-      break;
+    if (f.fd >= 0)
+    {
+      ::close(f.fd);
+    }
   }
-  vtksysProcess_Delete(proc);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (WIFSIGNALED(status) && !aborted && stream.Error.empty())
+  {
+    log += "\nthe LAS/LAZ decoder was killed by signal " + std::to_string(WTERMSIG(status));
+  }
   while (!log.empty() && (log.back() == '\n' || log.back() == '\r'))
   {
     log.pop_back();

@@ -3,12 +3,16 @@
  * @brief   Reads ASPRS LAS/LAZ LiDAR files (LAS 1.0-1.4, point formats 0-10).
  *
  * Decoding is done by laspy (with the lazrs LAZ backend) in the project's venv:
- * the reader runs Filters/pointgi_las2vtk.py in that Python (POINTGI_PYTHON and
- * POINTGI_LAS2VTK override the build-time paths) into a temporary binary
- * legacy .vtk and reads it back. This keeps ParaView's own Python out of the
- * way (Debian's ParaView 5.11 Python-algorithm decorators fail under Python
- * 3.11: `inspect.getargspec` is gone) and works the same in the GUI, pvpython,
- * pvserver and the CLI.
+ * the reader runs Filters/pointgi_las2vtk.py --stream in that Python
+ * (POINTGI_PYTHON and POINTGI_LAS2VTK override the build-time paths), which
+ * sends the points in chunks of a million (laspy's chunk_iterator) through a
+ * pipe; each chunk goes straight into the output's arrays and moves the
+ * progress bar (ParaView's, for File > Open). No temporary file is written.
+ * The decoder is a separate process so that ParaView's own Python stays out of
+ * the way (Debian's ParaView 5.11 Python-algorithm decorators fail under
+ * Python 3.11: `inspect.getargspec` is gone); it works the same in the GUI,
+ * pvpython, pvserver and the CLI. Aborting the read (AbortExecute) stops the
+ * decoder.
  *
  * Output: vtkPolyData with double-precision points (the file's scaled
  * coordinates, georeferenced values kept), one vertex cell per point, point

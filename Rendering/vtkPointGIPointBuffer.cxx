@@ -33,6 +33,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <future>
 #ifdef __linux__
@@ -64,6 +65,7 @@ struct vtkPointGIPointBuffer::Internals
   GLuint Buffers[6] = { 0, 0, 0, 0, 0, 0 }; // bindings 0-3, the clip planes (binding 7), own points (10)
   std::vector<uint32_t> Own; // distributed: the buffer indices of this rank's own points
   double UploadedBytes = 0.0; // the GPU buffers' sizes after the last Upload
+  double PointBytes = 0.0;    // ... of bindings 0-3 (positions, packed normals and materials, areas)
   std::vector<float> Groups; // with a controller, during a build: each point's input (-1: own radius)
   vtkOpenGLRenderWindow* Context = nullptr;
   // UpdateClipPlanes(true): the planes computed by a background task (ClipTask: Clip, clipped).
@@ -1500,6 +1502,58 @@ int vtkPointGIPointBuffer::GetClipPlanes(vtkIdType i, double planes[2][4]) const
   return count;
 }
 
+namespace
+{
+// Octahedral unit normal in two snorm16 (GLSL unpackSnorm2x16 decodes it; pgiNormalKsAt),
+// 0x80008000 for none (a zero or NaN normal; -32768 is never written otherwise); the
+// second word is ks with the clip flag, as a float.
+void PackNormals(const std::vector<float>& n4, std::vector<uint32_t>& out)
+{
+  const size_t n = n4.size() / 4;
+  out.resize(2 * n);
+  auto snorm = [](float v) {
+    const float c = std::max(-1.0f, std::min(1.0f, v));
+    return static_cast<uint32_t>(static_cast<uint16_t>(static_cast<int16_t>(std::lround(c * 32767.0f))));
+  };
+  for (size_t i = 0; i < n; ++i)
+  {
+    const float* v = &n4[4 * i];
+    const float l1 = std::fabs(v[0]) + std::fabs(v[1]) + std::fabs(v[2]);
+    const float len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    uint32_t word = 0x80008000u;
+    if (len2 >= 0.25f && std::isfinite(l1))
+    {
+      float x = v[0] / l1, y = v[1] / l1;
+      if (v[2] < 0.0f)
+      {
+        const float ox = (1.0f - std::fabs(y)) * (x >= 0.0f ? 1.0f : -1.0f);
+        const float oy = (1.0f - std::fabs(x)) * (y >= 0.0f ? 1.0f : -1.0f);
+        x = ox;
+        y = oy;
+      }
+      word = snorm(x) | (snorm(y) << 16);
+    }
+    uint32_t ks;
+    std::memcpy(&ks, &v[3], sizeof(ks));
+    out[2 * i] = word;
+    out[2 * i + 1] = ks;
+  }
+}
+
+// Albedo and shininess as four half floats (shininess at most 65504, half's largest).
+void PackMaterials(const std::vector<float>& m4, std::vector<uint32_t>& out)
+{
+  const size_t n = m4.size() / 4;
+  out.resize(2 * n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    const float* m = &m4[4 * i];
+    out[2 * i] = glm::packHalf2x16(glm::vec2(m[0], m[1]));
+    out[2 * i + 1] = glm::packHalf2x16(glm::vec2(m[2], std::min(m[3], 65504.0f)));
+  }
+}
+}
+
 //------------------------------------------------------------------------------
 void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
 {
@@ -1518,16 +1572,24 @@ void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
   static const float zero[4] = { 0, 0, 0, 0 };
   if (im.CPUChanged)
   {
-    const std::vector<float>* arrays[4] = { &im.Positions, &im.Normals, &im.Materials, &im.Areas };
+    // Normals and materials packed to 8 bytes a point each (Shaders/pointgi_point_buffer.glsl).
+    std::vector<uint32_t> normals, materials;
+    PackNormals(im.Normals, normals);
+    PackMaterials(im.Materials, materials);
+    const void* data[4] = { im.Positions.data(), normals.data(), materials.data(), im.Areas.data() };
+    const size_t bytes[4] = { im.Positions.size() * sizeof(float), normals.size() * sizeof(uint32_t),
+      materials.size() * sizeof(uint32_t), im.Areas.size() * sizeof(float) };
+    double uploaded = 0.0;
     for (int b = 0; b < 4; ++b)
     {
       glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.Buffers[b]);
       // An empty buffer still gets 16 bytes so that binding it is valid.
-      const std::vector<float>& a = *arrays[b];
       glBufferData(GL_SHADER_STORAGE_BUFFER,
-        a.empty() ? sizeof(zero) : static_cast<GLsizeiptr>(a.size() * sizeof(float)),
-        a.empty() ? zero : a.data(), GL_STATIC_DRAW);
+        bytes[b] == 0 ? sizeof(zero) : static_cast<GLsizeiptr>(bytes[b]),
+        bytes[b] == 0 ? zero : data[b], GL_STATIC_DRAW);
+      uploaded += static_cast<double>(bytes[b]);
     }
+    im.PointBytes = uploaded;
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.Buffers[5]);
     glBufferData(GL_SHADER_STORAGE_BUFFER,
       im.Own.empty() ? sizeof(zero) : static_cast<GLsizeiptr>(im.Own.size() * sizeof(uint32_t)),
@@ -1543,8 +1605,8 @@ void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
       im.Clip.empty() ? static_cast<const void*>(zero) : im.Clip.data(), GL_STATIC_DRAW);
     im.ClipChanged = false;
   }
-  im.UploadedBytes = 4.0 * static_cast<double>(im.Positions.size() + im.Normals.size() +
-                       im.Materials.size() + im.Areas.size() + im.Own.size() + im.Clip.size());
+  im.UploadedBytes =
+    im.PointBytes + 4.0 * static_cast<double>(im.Own.size() + im.Clip.size());
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
 }
 
@@ -1736,6 +1798,14 @@ void vtkPointGIPointBuffer::SortCanonical()
 unsigned int vtkPointGIPointBuffer::GetBufferObject(int which) const
 {
   return (which >= 0 && which < 5) ? this->Impl->Buffers[which] : 0u;
+}
+
+//------------------------------------------------------------------------------
+const float* vtkPointGIPointBuffer::GetHostArray(int which) const
+{
+  const Internals& im = *this->Impl;
+  const std::vector<float>* arrays[4] = { &im.Positions, &im.Normals, &im.Materials, &im.Areas };
+  return (which >= 0 && which < 4 && !arrays[which]->empty()) ? arrays[which]->data() : nullptr;
 }
 
 //------------------------------------------------------------------------------

@@ -213,13 +213,19 @@ public:
   void Upload(vtkOpenGLRenderWindow* win);
 
   /**
-   * Bind the SSBOs: 0 position + radius, 1 normal + ks, 2 albedo + shininess,
+   * Bind the SSBOs: 0 position + radius, 1 normal + ks (packed), 2 albedo + shininess (packed),
    * 3 area per point, 7 edge clip planes (one zero entry until UpdateClipPlanes ran).
    */
   void Bind();
 
   /// The OpenGL buffer object of SSBO `which` (0-3 as in Bind, 4 the clip planes); 0 before Upload.
   unsigned int GetBufferObject(int which) const;
+  /**
+   * The CPU copy of buffer `which` (0 positions and radii, 1 normals and ks, 2 albedo and
+   * shininess: 4 floats a point, unpacked; 3 areas: 1 float a point), or nullptr before a
+   * build. The GPU holds 1 and 2 packed (Shaders/pointgi_point_buffer.glsl): read these here.
+   */
+  const float* GetHostArray(int which) const;
 
   /**
    * Point `id`'s entries of SSBOs 0-2 from the CPU copy (what the GPU holds:

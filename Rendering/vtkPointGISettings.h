@@ -185,7 +185,8 @@
   X(CacheIndirectLight, GICacheIndirectLight, int)                                                 \
   X(ClipSplatsAtEdges, GIClipSplatsAtEdges, int)                                                   \
   X(ProgressiveFrames, GIProgressiveFrames, int)                                                   \
-  X(InteractivePointBudget, GIInteractivePointBudget, int)
+  X(InteractivePointBudget, GIInteractivePointBudget, int)                                       \
+  X(RefinePoints, GIRefinePoints, int)
 
 /**
  * The three-component settings: X(Name, X0, Y0, Z0, KIND, Flag, Property,

@@ -26,27 +26,19 @@ void vtkPointGISkyPass::BuildEmitters()
   vtkPointGIFrameResources::SkyEmitterSet& em = r->SkyEmitters;
   em = vtkPointGIFrameResources::SkyEmitterSet();
   const vtkIdType count = r->Points ? r->Points->GetNumberOfPoints() : 0;
-  const unsigned int areaBuffer = r->Points ? r->Points->GetBufferObject(3) : 0;
-  const unsigned int normalBuffer = r->Points ? r->Points->GetBufferObject(1) : 0;
-  const unsigned int materialBuffer = r->Points ? r->Points->GetBufferObject(2) : 0;
-  if (count <= 0 || !areaBuffer || !normalBuffer || !materialBuffer)
+  // The points' areas, normals (w: ks) and materials from the point buffer's CPU copies.
+  const float* areas = r->Points ? r->Points->GetHostArray(3) : nullptr;
+  const float* normals = r->Points ? r->Points->GetHostArray(1) : nullptr;
+  const float* materials = r->Points ? r->Points->GetHostArray(2) : nullptr;
+  if (count <= 0 || !areas || !normals || !materials)
   {
     return;
   }
-  std::vector<float> sky(static_cast<size_t>(count) * 4), area(static_cast<size_t>(count));
-  std::vector<float> nk(static_cast<size_t>(count) * 4), mat(static_cast<size_t>(count) * 4);
+  std::vector<float> sky(static_cast<size_t>(count) * 4);
   if (!r->ReadSkyBuffer(0, count, sky.data()))
   {
     return;
   }
-  auto read = [](unsigned int buffer, size_t bytes, void* out) {
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
-    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(bytes), out);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-  };
-  read(areaBuffer, area.size() * sizeof(float), area.data());
-  read(normalBuffer, nk.size() * sizeof(float), nk.data());
-  read(materialBuffer, mat.size() * sizeof(float), mat.data());
   const int stride = std::max(1, r->GetFrame().LightSideStride);
   em.Stride = stride;
   double total = 0.0;
@@ -54,13 +46,13 @@ void vtkPointGISkyPass::BuildEmitters()
   {
     const float* e = &sky[4 * static_cast<size_t>(i)];
     const double lum = 0.2126 * e[0] + 0.7152 * e[1] + 0.0722 * e[2];
-    const double a = static_cast<double>(area[static_cast<size_t>(i)]) * stride;
+    const double a = static_cast<double>(areas[static_cast<size_t>(i)]) * stride;
     if (!(lum > 0.0) || !(a > 0.0) || !std::isfinite(lum * a))
     {
       continue;
     }
-    const float* m = &mat[4 * static_cast<size_t>(i)];
-    const float w4 = nk[4 * static_cast<size_t>(i) + 3];
+    const float* m = &materials[4 * static_cast<size_t>(i)];
+    const float w4 = normals[4 * static_cast<size_t>(i) + 3];
     const float ks = w4 >= 1.5f ? w4 - 2.0f : w4; // pgiSpecularAlbedo
     const double reflectivity = pointgi::pgiReflectivity(glm::vec3(m[0], m[1], m[2]), ks, m[3]);
     if (!(reflectivity > 0.0))
@@ -179,13 +171,14 @@ void vtkPointGISkyPass::Render(const vtkRenderState*)
 //------------------------------------------------------------------------------
 void vtkPointGISkyPass::Declare(vtkPointGIFrameGraph::Builder& b)
 {
-  // Each point's sky irradiance: the points, the sky's directions and weights, its maps.
+  // Each point's sky irradiance: the points, the sky's directions and weights, its maps;
+  // nothing else. So moving the sun leaves it (and the camera G-buffer that carries it)
+  // as it is, unless the sky's weights follow the sun (the CIE clear sky).
   const vtkPointGIFrameResources::Settings& f = this->Resources->GetFrame();
   b.Read("points");
   b.Key(f.Sky ? 1.0 : 0.0);
   if (f.Sky)
   {
-    b.Settings(PGI_SKY);
     b.Key(f.SkyMapStride);
     b.Key(f.SkyMapResolution);
     b.Key(f.ShadowBias);

@@ -60,7 +60,7 @@ void main()
   {
     return;
   }
-  vec3 n = pgiNormalKs[i].xyz;
+  vec3 n = pgiNormalKsAt(i).xyz;
   if (dot(n, n) >= 0.25)
   {
     vec3 toEye = (uOrtho == 1) ? -uViewDir : normalize(uEye - c);

@@ -81,7 +81,7 @@ bool pgiISMSplatOf(int id, out pgiISMSplat sp)
   vec2 m = pgiParaboloidProject(dir, sp.nY);
   sp.tile = vec2(float(j % uTilesPerRow), float(j / uTilesPerRow)) * uTileResolution;
   sp.pixel = sp.tile + (0.5 * m + 0.5) * uTileResolution;
-  vec3 nP = pgiNormalKs[i].xyz;
+  vec3 nP = pgiNormalKsAt(i).xyz;
   bool hasNormal = dot(nP, nP) > 0.25;
   sp.nP = hasNormal ? nP : vec3(0.0);
   float c = hasNormal ? max(abs(dot(nP, dir)), 0.25) : 1.0;

@@ -1,6 +1,7 @@
 // PointGI point buffer (vtkPointGIPointBuffer): the GI points as shader
-// storage buffers, one vec4 per point, positions float32 relative to the
-// buffer's double-precision origin. Prepended to every PointGI shader
+// storage buffers, positions float32 relative to the buffer's double-precision
+// origin (16 bytes a point), normals and materials packed (8 bytes each; read
+// them through pgiNormalKsAt and pgiAlbedoShininessAt). Prepended to every PointGI shader
 // (vtkPointGIFrameResources::ReadyProgram, ReadyComputeProgram), so each stage
 // that reads the points declares them once, here; blocks a stage does not use
 // are inactive. Binding 3 (the area per point) is declared where it is used
@@ -9,10 +10,44 @@
 #ifndef POINTGI_POINT_BUFFER_GLSL
 #define POINTGI_POINT_BUFFER_GLSL
 layout(std430, binding = 0) readonly buffer PointGIPositions { vec4 pgiPosRadius[]; };     // xyz, splat radius
-layout(std430, binding = 1) readonly buffer PointGINormals { vec4 pgiNormalKs[]; };       // unit normal (0: none), ks (+ 2: clip planes)
-layout(std430, binding = 2) readonly buffer PointGIMaterials { vec4 pgiAlbedoShininess[]; }; // linear albedo, shininess
+// x: the unit normal, octahedral, two snorm16 (0x80008000: none); y: ks (+ 2: clip planes), float32.
+layout(std430, binding = 1) readonly buffer PointGINormals { uvec2 pgiNormalPacked[]; };
+// Linear albedo and shininess, four half floats (vtkPointGIPointBuffer::Upload packs them).
+layout(std430, binding = 2) readonly buffer PointGIMaterials { uvec2 pgiMaterialPacked[]; };
 // Each point's sky irradiance, rgb W/m^2 (vtkPointGISkyPass writes it; vtkPointGIFrameResources::EnsureSkyBuffer).
 layout(std430, binding = 8) buffer PointGISky { vec4 pgiSkyIrradiance[]; };
+
+// Point i's unit normal (vec3(0): none) and, in w, its ks with the clip flag.
+vec4 pgiNormalKsAt(uint i)
+{
+  uvec2 p = pgiNormalPacked[i];
+  vec3 n = vec3(0.0);
+  if (p.x != 0x80008000u)
+  {
+    vec2 e = unpackSnorm2x16(p.x);
+    vec3 v = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+    if (v.z < 0.0)
+    {
+      v.xy = (1.0 - abs(v.yx)) * vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0);
+    }
+    n = normalize(v);
+  }
+  return vec4(n, uintBitsToFloat(p.y));
+}
+vec4 pgiNormalKsAt(int i)
+{
+  return pgiNormalKsAt(uint(i));
+}
+// Point i's linear albedo (rgb) and shininess (a).
+vec4 pgiAlbedoShininessAt(uint i)
+{
+  uvec2 p = pgiMaterialPacked[i];
+  return vec4(unpackHalf2x16(p.x), unpackHalf2x16(p.y));
+}
+vec4 pgiAlbedoShininessAt(int i)
+{
+  return pgiAlbedoShininessAt(uint(i));
+}
 
 // w of the normal buffer: the specular albedo ks, plus 2 where the point has
 // edge clip planes (vtkPointGIPointBuffer::ClipFlagOffset; the splat shaders

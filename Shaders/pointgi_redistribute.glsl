@@ -144,8 +144,8 @@ pgiCandidate pgiEvaluate(int i)
   {
     return c;
   }
-  vec4 nk = pgiNormalKs[i];
-  vec4 mat = pgiAlbedoShininess[i];
+  vec4 nk = pgiNormalKsAt(i);
+  vec4 mat = pgiAlbedoShininessAt(i);
   float reflectivity = pgiReflectivity(mat.rgb, pgiSpecularAlbedo(nk), mat.a);
   if (reflectivity <= 0.0)
   {

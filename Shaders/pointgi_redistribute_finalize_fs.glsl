@@ -27,8 +27,8 @@ void main()
   }
   float s = uAreaCalibration / q;
   vec4 pr = pgiPosRadius[i];
-  vec4 nk = pgiNormalKs[i];
-  vec4 mat = pgiAlbedoShininess[i];
+  vec4 nk = pgiNormalKsAt(i);
+  vec4 mat = pgiAlbedoShininessAt(i);
   vec3 Y = texelFetch(uVPLPosition, ivec2(j, 0), 0).xyz;
   vec3 toY = normalize(Y - pr.xyz);
   vec3 n = dot(nk.xyz, nk.xyz) > 0.25 ? nk.xyz : toY;

@@ -24,7 +24,7 @@ void main()
     return;
   }
   vec3 P = pgiPosRadius[i].xyz;
-  vec3 n = pgiNormalKs[i].xyz;
+  vec3 n = pgiNormalKsAt(i).xyz;
   n = dot(n, n) < 0.25 ? uSkyUp : normalize(n);
   float c = dot(n, uSkyDirection);
   if (uTwoSided == 1 && c < 0.0)

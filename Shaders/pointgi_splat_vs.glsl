@@ -139,7 +139,7 @@ void main()
   vec2 corner = pgiCorners[gl_VertexID - 6 * (gl_VertexID / 6)];
 #endif
   vec4 pr = pgiPosRadius[id];
-  vec4 nk = pgiNormalKs[id];
+  vec4 nk = pgiNormalKsAt(id);
 
   vec3 toEye = (uOrtho == 1) ? -uViewDir : normalize(uEye - pr.xyz);
   vec3 n = nk.xyz;
@@ -291,7 +291,7 @@ void main()
 #endif
 #ifndef PGI_ID_ONLY
   vNormal = n;
-  vAlbedoShininess = pgiAlbedoShininess[id];
+  vAlbedoShininess = pgiAlbedoShininessAt(id);
   vKs = pgiSpecularAlbedo(nk);
   vSky = uSkyTarget == 1 ? pgiSkyIrradiance[id].rgb : vec3(0.0);
 #endif

@@ -38,7 +38,7 @@ void main()
   }
   int id = int(id1 - 1u);
   vec4 pr = pgiPosRadius[id];
-  vec4 nk = pgiNormalKs[id];
+  vec4 nk = pgiNormalKsAt(id);
   vec3 toEye = (uOrtho == 1) ? -uViewDir : normalize(uEye - pr.xyz);
   vec3 n = nk.xyz;
   bool flipped = false;
@@ -85,6 +85,6 @@ void main()
       world = pr.xyz + uv.x * t1 + uv.y * t2;
     }
   }
-  pgiWriteGBuffer(world, n, pgiAlbedoShininess[id], pgiSpecularAlbedo(nk), flipped,
+  pgiWriteGBuffer(world, n, pgiAlbedoShininessAt(id), pgiSpecularAlbedo(nk), flipped,
     uSkyTarget == 1 ? pgiSkyIrradiance[id].rgb : vec3(0.0));
 }

@@ -1004,6 +1004,23 @@
           view: the most recently shown GI representation's applies.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="GIRefinePoints"
+                         label="Refine Points"
+                         command="SetGIRefinePoints"
+                         number_of_elements="1"
+                         default_values="500000"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000000000"/>
+        <Documentation>
+          Clouds of more points than this get a first picture in seconds and
+          are refined while nothing changes: the sky's per-point visibility
+          over 8 still renders, the edge clip planes computed in the
+          background (the view renders again by itself until the picture is
+          refined). 0: everything in the first render, which then takes
+          longer. Default 500,000. pvbatch always uses 0 (no client renders
+          again). One setting per view.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="GIInteractivePointBudget"
                          label="Interactive Point Budget"
                          command="SetGIInteractivePointBudget"
@@ -1147,6 +1164,7 @@
             <Property name="GIToneMapping"/>
             <Property name="GIProgressiveFrames"/>
             <Property name="GIInteractivePointBudget"/>
+            <Property name="GIRefinePoints"/>
             <Property name="GILastFrame"/>
             <Property name="GILastUpSource"/>
             <Property name="GILastAutomaticLight"/>
@@ -1253,6 +1271,7 @@
             <Property name="GIToneMapping"/>
             <Property name="GIProgressiveFrames"/>
             <Property name="GIInteractivePointBudget"/>
+            <Property name="GIRefinePoints"/>
             <Property name="GILastFrame"/>
             <Property name="GILastUpSource"/>
             <Property name="GILastAutomaticLight"/>
@@ -1359,6 +1378,7 @@
             <Property name="GIToneMapping"/>
             <Property name="GIProgressiveFrames"/>
             <Property name="GIInteractivePointBudget"/>
+            <Property name="GIRefinePoints"/>
             <Property name="GILastFrame"/>
             <Property name="GILastUpSource"/>
             <Property name="GILastAutomaticLight"/>

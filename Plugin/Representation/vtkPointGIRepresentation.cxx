@@ -261,10 +261,12 @@ struct vtkPointGIRepresentationRegistry
     PGI_SETTING_PROPERTIES(PGI_REP_APPLY)
 #undef PGI_REP_APPLY
     // pvbatch has no client that renders again: a large cloud's sky and clip planes come in
-    // its first frame (RefinePoints 0), so its screenshots are the refined picture.
-    pass->SetRefinePoints(vtkProcessModule::GetProcessType() == vtkProcessModule::PROCESS_BATCH
-        ? 0
-        : static_cast<vtkIdType>(PGI_SETTING_DEFAULT_VALUE(RefinePoints)));
+    // its first frame (RefinePoints 0, whatever GIRefinePoints says), so its screenshots are
+    // the refined picture.
+    if (vtkProcessModule::GetProcessType() == vtkProcessModule::PROCESS_BATCH)
+    {
+      pass->SetRefinePoints(0);
+    }
     if (toneAbove)
     {
       pass->SetToneMapping(vtkPointGIPass::TONEMAP_NONE); // the view tone-maps the linear values

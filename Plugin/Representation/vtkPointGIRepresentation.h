@@ -275,6 +275,9 @@ public:
   /// Interactive renders (mouse drags): the camera G-buffer draws a stratified subset of at most this many points, 0-1e9 (vtkPointGIPass::InteractivePointBudget). Default 1,000,000; 0: every point. Pass-level.
   void SetGIInteractivePointBudget(int v);
   vtkGetMacro(GIInteractivePointBudget, int);
+  /// Clouds of more points get a first picture fast, refined over still renders (pvbatch: always 0).
+  void SetGIRefinePoints(int v);
+  vtkGetMacro(GIRefinePoints, int);
   /// Diagnostics: [frames in the mean the view shows, 1 while another still render would refine the picture (a progressive frame, a large cloud's sky batch), 2 while that waits for background work (a large cloud's clip planes): render a little later, the pass's RefinePoints (0 in pvbatch: everything in the first frame)] (property GIAccumulation).
   int* GetGIAccumulation() VTK_SIZEHINT(3);
   //@}
@@ -533,6 +536,7 @@ protected:
   int GIClipSplatsAtEdges; // default: the settings table
   int GIProgressiveFrames; // default: the settings table
   int GIInteractivePointBudget; // default: the settings table
+  int GIRefinePoints;           // default: the settings table
   int GIAccumulation[3] = { 0, 0, 0 };
   int GIVPLs; // default: the settings table
   int GIISMResolution; // default: the settings table

@@ -28,6 +28,10 @@
 //     L0 + L1 within 8% (VPL noise and the trench's finite length), and L1
 //     must be at least half of what it should be (the sky's VPLs exist).
 //
+// (e) Per-light caching: moving the sun under a uniform sky keeps the sky's per-point
+//     visibility (no "sky" stage run; the image equals a fresh pass's), under the CIE
+//     clear sky (which follows the sun) it is recomputed.
+//
 // Measured (llvmpipe): see the printed lines.
 #include "PointGITestUtilities.h"
 #include "vtkActor.h"
@@ -236,6 +240,57 @@ int TestPointGISky(int, char*[])
     std::printf("the sky's light bounced: L - L0 = %.5f, L1 = %.5f (at least half)%s\n", s.Mean - L0,
       L1, bounced ? "" : "  <- FAIL");
     ok = ok && bounced;
+  }
+  {
+    // (e) Per-light caching: moving the sun under a uniform or overcast sky leaves the sky's
+    //     per-point visibility as it is (its directions and weights do not follow the sun),
+    //     and the image equals a fresh pass's; under the CIE clear sky, whose luminance
+    //     follows the sun, the same move recomputes it.
+    vtkSmartPointer<vtkPolyData> trench = PointGITestTrench(1.0, 1.0, 20.0, 0.05, Rho);
+    auto configure = [](vtkPointGIPass* gi, int model, double azimuth) {
+      gi->SetSunIrradiance(50.0);
+      gi->SetSunElevation(60.0);
+      gi->SetSunAzimuth(azimuth);
+      gi->SetSkyModel(model);
+    };
+    auto runs = [](vtkPointGIPass* gi, const char* stage) {
+      const auto& r = gi->GetStageRuns();
+      const auto it = r.find(stage);
+      return it == r.end() ? 0L : it->second;
+    };
+    Rig rig(trench, nullptr, 64);
+    const double eye[3] = { 0.0, 5.0, 0.001 };
+    configure(rig.GI, vtkPointGIPass::SKY_UNIFORM, 100.0);
+    rig.Render(eye, 0.05, 3.0);
+    const long sky0 = runs(rig.GI, "sky"), light0 = runs(rig.GI, "light-gbuffer");
+    configure(rig.GI, vtkPointGIPass::SKY_UNIFORM, 160.0);
+    rig.Render(eye, 0.05, 3.0);
+    const long sky1 = runs(rig.GI, "sky"), light1 = runs(rig.GI, "light-gbuffer");
+    std::vector<float> kept, fresh;
+    int w = 0, h = 0;
+    rig.GI->ReadHDRImage(rig.Ren, kept, w, h);
+    double diff = 1.0;
+    {
+      Rig other(trench, nullptr, 64);
+      configure(other.GI, vtkPointGIPass::SKY_UNIFORM, 160.0);
+      other.Render(eye, 0.05, 3.0);
+      other.GI->ReadHDRImage(other.Ren, fresh, w, h);
+      diff = PointGIRelRMSE(kept, fresh);
+    }
+    const bool keptSky = sky1 == sky0 && light1 > light0 && diff <= 1e-6;
+    std::printf("sun moved under a uniform sky: sky stage runs %ld -> %ld, light G-buffer %ld -> %ld, "
+                "relRMSE against a fresh pass %.3g%s\n",
+      sky0, sky1, light0, light1, diff, keptSky ? "" : "  <- FAIL");
+    configure(rig.GI, vtkPointGIPass::SKY_CIE_CLEAR, 160.0);
+    rig.Render(eye, 0.05, 3.0);
+    const long sky2 = runs(rig.GI, "sky");
+    configure(rig.GI, vtkPointGIPass::SKY_CIE_CLEAR, 220.0);
+    rig.Render(eye, 0.05, 3.0);
+    const long sky3 = runs(rig.GI, "sky");
+    const bool clear = sky2 == sky1 + 1 && sky3 == sky2 + 1;
+    std::printf("sun moved under the CIE clear sky: sky stage runs %ld -> %ld (it follows the sun)%s\n",
+      sky2, sky3, clear ? "" : "  <- FAIL");
+    ok = ok && keptSky && clear;
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

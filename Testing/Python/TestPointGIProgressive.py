@@ -38,6 +38,12 @@ t.check(accumulation() == (1, 0), "GIProgressiveFrames 1: one frame, nothing pen
 display.UpdatePropertyInformation()
 refine = int(display.GetPropertyValue("GIAccumulation")[2])
 t.check(refine == 500000, "pvpython: clouds above 500,000 points are refined after the first picture (%d)" % refine)
+display.GIRefinePoints = 123456
+Render(view)
+display.UpdatePropertyInformation()
+refine = int(display.GetPropertyValue("GIAccumulation")[2])
+t.check(refine == 123456, "GIRefinePoints reaches the pass (%d)" % refine)
+display.GIRefinePoints = 500000
 
 N = 6
 display.GIProgressiveFrames = N
