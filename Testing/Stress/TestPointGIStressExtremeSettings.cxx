@@ -7,7 +7,9 @@
 //   16384 wide and the tile shrinks to fit 8192); interleave 8 (also with 1
 //   VPL, where most sub-images get none); pull-push 0 and 8; shadow map 64 and
 //   2048; 8 bounces; splat scale 1e-3 and 100; images of 1 x 1 and 4096 x 4096
-//   (or the context's limit if smaller), the large one off-screen.
+//   (or the context's limit if smaller), the large one off-screen; progressive
+//   frames 1024 (the mean of 3 renders); RefinePoints 1 (refined to the
+//   RefinePoints-0 image); interactive point budgets 1 and 0.
 // A case may instead expect a clear error: then Setting::ExpectError names the
 // message and the case must end with no GI frame and that error. No case does
 // today: every extreme here is supported (out-of-range values are clamped by
@@ -321,6 +323,69 @@ int TestPointGIStressExtremeSettings(int, char*[])
         return f.W == big && f.H == big && r.GI->GetLastBouncesRun() == 1 && LitVPLs(r) == 4;
       },
       big, big, true, 20000, false },
+    // Progressive frames at their maximum: frames accumulate, the mean stays finite and lit.
+    { "progressive-1024", [](PointGIStressRig& r) { r.GI->SetProgressiveFrames(1024); }, 0.5, 0.15,
+      [](PointGIStressRig& r, const Frame&, const Frame& ref, std::ostream& os) {
+        r.Window->Render();
+        r.Window->Render();
+        Frame g;
+        g.Ran = r.GI->ReadHDRImage(r.Renderer, g.HDR, g.W, g.H);
+        g.Stats = PointGIStressImageStats(g.HDR);
+        const double e = PointGIStressRelRMSE(g.HDR, ref.HDR);
+        os << "frames in the mean " << r.GI->GetAccumulatedFrames() << " (want 3), pending "
+           << r.GI->GetAccumulationPending() << " (want 1), non-finite " << g.Stats.NonFinite
+           << ", relRMSE of the 3-frame mean to the single frame " << e << " (above 0, under 0.5)";
+        return r.GI->GetAccumulatedFrames() == 3 && r.GI->GetAccumulationPending() && g.Ran &&
+          g.Stats.NonFinite == 0 && e > 0.0 && e < 0.5;
+      } },
+    // Every cloud refined (RefinePoints 1): the first picture without the edge clip planes,
+    // which come in the background; once they are there the picture is the one a
+    // RefinePoints-0 pass draws in its first frame (the default rig: 20,000 < 500,000).
+    { "refine-points-1", [](PointGIStressRig& r) { r.GI->SetRefinePoints(1); }, 0.5, 0.15,
+      [](PointGIStressRig& r, const Frame& f, const Frame& ref, std::ostream& os) {
+        const double first = PointGIStressRelRMSE(f.HDR, ref.HDR);
+        r.GI->WaitForBackgroundWork();
+        int renders = 0;
+        do
+        {
+          r.Window->Render();
+          r.GI->WaitForBackgroundWork();
+        } while (r.GI->GetAccumulationPending() && ++renders < 12);
+        Frame g;
+        g.Ran = r.GI->ReadHDRImage(r.Renderer, g.HDR, g.W, g.H);
+        const double refined = PointGIStressRelRMSE(g.HDR, ref.HDR);
+        os << "first picture's relRMSE to the refined one " << first << " (above 0), after "
+           << renders + 1 << " more render(s) " << refined << " (at most 1e-5)";
+        return g.Ran && first > 0.0 && refined <= 1e-5;
+      } },
+    // Interactive renders with a budget of one point: one enlarged splat; with 0 (no
+    // budget): every point, the still frame's image.
+    { "interactive-budget-1",
+      [](PointGIStressRig& r) {
+        r.GI->SetInteractiveMode(vtkPointGIPass::INTERACTIVE_ALWAYS);
+        r.GI->SetInteractivePointBudget(1);
+      },
+      // lit 0.311, mean 0.0731
+      0.15, 0.036,
+      [](PointGIStressRig& r, const Frame& f, const Frame& ref, std::ostream& os) {
+        const double e = PointGIStressRelRMSE(f.HDR, ref.HDR);
+        os << "interactive " << r.GI->GetLastFrameInteractive() << ", lit fraction "
+           << f.LitFraction << " (default " << ref.LitFraction << "), relRMSE to the still frame "
+           << e << " (at least 0.3)";
+        return r.GI->GetLastFrameInteractive() && e >= 0.3;
+      } },
+    { "interactive-budget-0",
+      [](PointGIStressRig& r) {
+        r.GI->SetInteractiveMode(vtkPointGIPass::INTERACTIVE_ALWAYS);
+        r.GI->SetInteractivePointBudget(0);
+      },
+      0.5, 0.15,
+      [](PointGIStressRig& r, const Frame& f, const Frame& ref, std::ostream& os) {
+        const double e = PointGIStressRelRMSE(f.HDR, ref.HDR);
+        os << "interactive " << r.GI->GetLastFrameInteractive() << ", relRMSE to the still frame "
+           << e << " (at most 1e-6)";
+        return r.GI->GetLastFrameInteractive() && e <= 1e-6;
+      } },
   };
 
   // The same scene at the rig's defaults (bounces 1), per image size and point count.
