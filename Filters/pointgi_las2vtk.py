@@ -60,30 +60,12 @@ class LasError(Exception):
 
 def read_las(path):
     """Return a dict of numpy arrays read from a LAS/LAZ file (raises LasError)."""
+    import numpy as np
+    f, header, size = open_las(path)
+    expected = int(header.point_count)
     try:
-        import numpy as np
-        import laspy
-    except ImportError as e:
-        raise LasError(
-            "laspy is not installed in this Python (%s): run ./pointgi setup (%s)"
-            % (sys.executable, e))
-    if not os.path.isfile(path):
-        raise LasError("cannot read '%s': no such file" % path)
-    size = os.path.getsize(path)
-    try:
-        with laspy.open(path) as f:
-            header = f.header
-            expected = int(header.point_count)
-            if not header.are_points_compressed:
-                need = int(header.offset_to_point_data) + expected * int(header.point_format.size)
-                if size < need:
-                    raise LasError(
-                        "'%s' is truncated: %d points of %d bytes after byte %d need %d bytes, "
-                        "the file has %d" % (path, expected, header.point_format.size,
-                                             header.offset_to_point_data, need, size))
+        with f:
             las = f.read()
-    except LasError:
-        raise
     except Exception as e:  # laspy/lazrs raise several types for bad data
         kind = type(e).__name__
         raise LasError(
