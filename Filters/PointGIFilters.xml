@@ -14,6 +14,17 @@
         <FileListDomain name="files"/>
         <Documentation>The LAS or LAZ file.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="COPCMaxLevel" label="COPC Max Level" command="SetCOPCMaxLevel"
+                         number_of_elements="1" default_values="-1">
+        <IntRangeDomain name="range" min="-1" max="64"/>
+        <Documentation>
+          For COPC files (Cloud Optimized Point Cloud: LAZ in octree order), read the levels
+          of detail 0 to this one only, coarsest first: level 0 is a few points spread over
+          the whole cloud, each level about four to eight times more. -1 (default): every
+          level, the whole cloud. The output's COPCLevel array holds each point's level; its
+          field data COPCPoints the file's point count. Other LAS/LAZ files ignore it.
+        </Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" panel_visibility="never">
         <Documentation>Why the last read failed ("" after a success).</Documentation>
       </StringVectorProperty>

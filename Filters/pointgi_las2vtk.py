@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Decode a LAS/LAZ file for VTK: streamed in chunks, or as a binary legacy .vtk POLYDATA.
 
-    pointgi_las2vtk.py --stream INPUT.las|.laz   (binary chunks on stdout)
+    pointgi_las2vtk.py --stream INPUT.las|.laz [--max-level L]   (binary chunks on stdout)
     pointgi_las2vtk.py INPUT.las|.laz OUTPUT.vtk
 
 --stream is what vtkPointGILASReader runs: no temporary file, and the reader
@@ -12,10 +12,15 @@ endian:
                      "rgb" (true for formats with colour), "crs", "crs_source"}
   then per chunk: int64 n (> 0), then n x 3 float64 x y z, n uint16 intensity,
                   n uint8 classification, n uint8 return number, n uint8
-                  number of returns, and with colour n x 3 uint16 red green blue
+                  number of returns, for COPC files n uint8 octree level, and
+                  with colour n x 3 uint16 red green blue
                   (as stored: the reader shifts 16-bit colour to 8 bits once it
                   has seen every point)
   then int64 0.
+COPC files (Cloud Optimized Point Cloud: LAZ 1.4 in octree order, a "copc" info
+VLR) are read by level of detail through laspy's CopcReader, coarsest first, so
+the first points of the stream are an even subset of the cloud; --max-level L
+stops after level L.
 An error (also halfway) prints its "pointgi-las: error:" line on stderr and
 exits with status 1; the reader then drops what it read.
 
@@ -136,12 +141,21 @@ def open_las(path):
     return f, header, size
 
 
-def stream_las(path, out):
+def is_copc(header):
+    """Whether a LAS header has COPC's info VLR (user id "copc", record 1)."""
+    return any(getattr(v, "user_id", "") == "copc" and getattr(v, "record_id", -1) == 1
+               for v in header.vlrs)
+
+
+def stream_las(path, out, max_level=-1):
     """Write the --stream protocol for path to the binary file out (raises LasError)."""
     import json
     import struct
     import numpy as np
     f, header, size = open_las(path)
+    if is_copc(header):
+        f.close()
+        return stream_copc(path, header, size, out, max_level)
     with f:
         expected = int(header.point_count)
         rgb = {"red", "green", "blue"} <= set(header.point_format.dimension_names)
@@ -158,23 +172,7 @@ def stream_las(path, out):
                 n = len(chunk)
                 if n == 0:
                     continue
-                xyz = np.empty((n, 3), dtype="<f8")
-                xyz[:, 0] = chunk.x
-                xyz[:, 1] = chunk.y
-                xyz[:, 2] = chunk.z
-                parts = [struct.pack("<q", n), xyz.tobytes(),
-                         np.asarray(chunk.intensity, dtype="<u2").tobytes(),
-                         np.asarray(chunk.classification, dtype="u1").tobytes(),
-                         np.asarray(chunk.return_number, dtype="u1").tobytes(),
-                         np.asarray(chunk.number_of_returns, dtype="u1").tobytes()]
-                if rgb:
-                    c = np.empty((n, 3), dtype="<u2")
-                    c[:, 0] = chunk.red
-                    c[:, 1] = chunk.green
-                    c[:, 2] = chunk.blue
-                    parts.append(c.tobytes())
-                for p in parts:
-                    out.write(p)
+                write_chunk(out, chunk, rgb)
                 done += n
         except BrokenPipeError:
             raise
@@ -185,6 +183,77 @@ def stream_las(path, out):
         if done != expected:
             raise LasError("'%s' is truncated: the header announces %d points, %d could be read"
                            % (path, expected, done))
+        out.write(struct.pack("<q", 0))
+        out.flush()
+
+
+def write_chunk(out, chunk, rgb, level=None):
+    """One chunk of the --stream protocol (a laspy point record; level: COPC's, or None)."""
+    import struct
+    import numpy as np
+    n = len(chunk)
+    xyz = np.empty((n, 3), dtype="<f8")
+    xyz[:, 0] = chunk.x
+    xyz[:, 1] = chunk.y
+    xyz[:, 2] = chunk.z
+    parts = [struct.pack("<q", n), xyz.tobytes(),
+             np.asarray(chunk.intensity, dtype="<u2").tobytes(),
+             np.asarray(chunk.classification, dtype="u1").tobytes(),
+             np.asarray(chunk.return_number, dtype="u1").tobytes(),
+             np.asarray(chunk.number_of_returns, dtype="u1").tobytes()]
+    if level is not None:
+        parts.append(np.full(n, level, dtype="u1").tobytes())
+    if rgb:
+        c = np.empty((n, 3), dtype="<u2")
+        c[:, 0] = chunk.red
+        c[:, 1] = chunk.green
+        c[:, 2] = chunk.blue
+        parts.append(c.tobytes())
+    for p in parts:
+        out.write(p)
+
+
+def stream_copc(path, header, size, out, max_level):
+    """The --stream protocol for a COPC file, level by level, coarsest first: each level is
+    queried and sent before the next is decoded."""
+    import json
+    import struct
+    import laspy
+    try:
+        reader = laspy.CopcReader.open(path)
+    except Exception as e:
+        raise LasError("'%s' has a COPC info record but cannot be read as COPC: %s: %s"
+                       % (path, type(e).__name__, e))
+    with reader:
+        rgb = {"red", "green", "blue"} <= set(header.point_format.dimension_names)
+        crs, source = read_crs(header)
+        expected = int(header.point_count)
+        # count: what the reader reserves and its progress bar counts towards (unknown
+        # when only the coarse levels are read).
+        meta = {"count": expected if max_level < 0 else 0, "version": str(header.version),
+                "point_format": int(header.point_format.id),
+                "scales": [float(v) for v in header.scales],
+                "offsets": [float(v) for v in header.offsets],
+                "rgb": bool(rgb), "crs": crs, "crs_source": source,
+                "copc": True, "copc_points": expected}
+        out.write(json.dumps(meta).encode("utf-8") + b"\n")
+        total = 0
+        level = 0
+        while max_level < 0 or level <= max_level:
+            try:
+                points = reader.query(level=level)
+            except Exception as e:
+                raise LasError("'%s' is not a readable COPC file (level %d): %s: %s"
+                               % (path, level, type(e).__name__, e))
+            if len(points) == 0:
+                break  # the octree has no gaps: the first empty level ends it
+            for start in range(0, len(points), CHUNK):
+                write_chunk(out, points[start:start + CHUNK], rgb, level)
+            total += len(points)
+            level += 1
+        if max_level < 0 and total != expected:
+            raise LasError("'%s' is truncated: the header announces %d points, its COPC octree "
+                           "holds %d" % (path, expected, total))
         out.write(struct.pack("<q", 0))
         out.flush()
 
@@ -266,16 +335,16 @@ def write_vtk(data, path):
 
 
 def main(argv):
-    if len(argv) == 3 and argv[1] == "--stream":
+    if len(argv) in (3, 5) and argv[1] == "--stream" and (len(argv) == 3 or argv[3] == "--max-level"):
         try:
-            stream_las(argv[2], sys.stdout.buffer)
+            stream_las(argv[2], sys.stdout.buffer, int(argv[4]) if len(argv) == 5 else -1)
         except LasError as e:
             fail(str(e))
         except BrokenPipeError:
             return 1  # the reader stopped (aborted)
         return 0
     if len(argv) != 3 or argv[1] in ("-h", "--help"):
-        sys.stderr.write("usage: pointgi_las2vtk.py --stream INPUT.las|.laz\n"
+        sys.stderr.write("usage: pointgi_las2vtk.py --stream INPUT.las|.laz [--max-level L]\n"
                          "       pointgi_las2vtk.py INPUT.las|.laz OUTPUT.vtk\n")
         return 2
     try:

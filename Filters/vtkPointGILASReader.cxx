@@ -53,6 +53,7 @@ void vtkPointGILASReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "COPCMaxLevel: " << this->COPCMaxLevel << "\n";
 }
 
 int vtkPointGILASReader::CanReadFile(const char* fname)
@@ -90,6 +91,7 @@ struct LASStream
   std::string Error;
   nlohmann::json Meta;
   bool RGB = false;
+  bool COPC = false; ///< a COPC file: each point's octree level follows (coarsest first)
   vtkIdType Announced = 0;
   vtkIdType Count = 0;
   vtkNew<vtkDoubleArray> Points;
@@ -97,6 +99,7 @@ struct LASStream
   vtkNew<vtkUnsignedCharArray> Classification;
   vtkNew<vtkUnsignedCharArray> ReturnNumber;
   vtkNew<vtkUnsignedCharArray> NumberOfReturns;
+  vtkNew<vtkUnsignedCharArray> Level;
   vtkNew<vtkUnsignedShortArray> Color16;
 
   size_t Available() const { return this->Buffer.size() - this->Used; }
@@ -110,6 +113,10 @@ struct LASStream
     this->Classification->Allocate(n);
     this->ReturnNumber->Allocate(n);
     this->NumberOfReturns->Allocate(n);
+    if (this->COPC)
+    {
+      this->Level->Allocate(n);
+    }
     this->Color16->SetNumberOfComponents(3);
     if (this->RGB)
     {
@@ -134,6 +141,7 @@ struct LASStream
           this->Meta = nlohmann::json::parse(this->Buffer.substr(this->Used, eol - this->Used));
           this->Announced = this->Meta.at("count").get<vtkIdType>();
           this->RGB = this->Meta.at("rgb").get<bool>();
+          this->COPC = this->Meta.value("copc", false);
         }
         catch (const std::exception& e)
         {
@@ -158,7 +166,7 @@ struct LASStream
         this->Finished = true;
         break;
       }
-      const size_t perPoint = 24 + 2 + 3 + (this->RGB ? 6 : 0);
+      const size_t perPoint = 24 + 2 + 3 + (this->COPC ? 1 : 0) + (this->RGB ? 6 : 0);
       if (n < 0 || static_cast<std::uint64_t>(n) > (std::uint64_t(1) << 40) / perPoint)
       {
         this->Error = "the LAS/LAZ decoder sent a chunk of " + std::to_string(n) + " points";
@@ -172,8 +180,13 @@ struct LASStream
       const char* p = this->Head() + sizeof(n);
       const vtkIdType at = this->Count;
       const vtkIdType m = static_cast<vtkIdType>(n);
+      // Grown with Resize, which keeps the values (SetNumberOfTuples past the allocation does
+      // not, nor does setting the components again: VTK 9.2), to twice what is there.
       auto append = [&](auto* array, int comps, size_t size) {
-        array->SetNumberOfComponents(comps);
+        if (static_cast<vtkIdType>(at + m) * comps > array->GetSize())
+        {
+          array->Resize(std::max<vtkIdType>(at + m, 2 * at));
+        }
         array->SetNumberOfTuples(at + m);
         std::memcpy(array->GetPointer(static_cast<vtkIdType>(at) * comps), p,
           static_cast<size_t>(m) * comps * size);
@@ -184,6 +197,10 @@ struct LASStream
       append(this->Classification.Get(), 1, 1);
       append(this->ReturnNumber.Get(), 1, 1);
       append(this->NumberOfReturns.Get(), 1, 1);
+      if (this->COPC)
+      {
+        append(this->Level.Get(), 1, 1);
+      }
       if (this->RGB)
       {
         append(this->Color16.Get(), 3, sizeof(unsigned short));
@@ -239,6 +256,11 @@ int vtkPointGILASReader::RequestData(
   // the decoding at LiDAR sizes.)
   this->UpdateProgress(0.0);
   std::vector<std::string> args = { python, script, "--stream", this->FileName };
+  if (this->COPCMaxLevel >= 0)
+  {
+    args.push_back("--max-level");
+    args.push_back(std::to_string(this->COPCMaxLevel));
+  }
   std::vector<char*> argv;
   for (std::string& a : args)
   {
@@ -444,6 +466,11 @@ int vtkPointGILASReader::RequestData(
   pd->AddArray(stream.Classification);
   pd->AddArray(stream.ReturnNumber);
   pd->AddArray(stream.NumberOfReturns);
+  if (stream.COPC)
+  {
+    stream.Level->SetName("COPCLevel");
+    pd->AddArray(stream.Level);
+  }
 
   // Field data: the file's scale, offset, point format, version and CRS.
   vtkFieldData* fd = output->GetFieldData();
@@ -469,6 +496,14 @@ int vtkPointGILASReader::RequestData(
     version->InsertNextValue(dot == std::string::npos ? 0 : std::atoi(v.substr(dot + 1).c_str()));
     fd->AddArray(format);
     fd->AddArray(version);
+    if (stream.COPC)
+    {
+      // How many points the file holds (more than the output when COPCMaxLevel stops early).
+      vtkNew<vtkDoubleArray> all;
+      all->SetName("COPCPoints");
+      all->InsertNextValue(stream.Meta.value("copc_points", 0.0));
+      fd->AddArray(all);
+    }
     const std::pair<const char*, const char*> texts[] = { { "crs", "CRS" },
       { "crs_source", "CRSSource" } };
     for (const auto& t : texts)

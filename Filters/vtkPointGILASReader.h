@@ -12,7 +12,7 @@
  * the way (Debian's ParaView 5.11 Python-algorithm decorators fail under
  * Python 3.11: `inspect.getargspec` is gone); it works the same in the GUI,
  * pvpython, pvserver and the CLI. Aborting the read (AbortExecute) stops the
- * decoder.
+ * decoder. COPC files are read by level of detail, coarsest first (COPCMaxLevel).
  *
  * Output: vtkPolyData with double-precision points (the file's scaled
  * coordinates, georeferenced values kept), one vertex cell per point, point
@@ -44,6 +44,16 @@ public:
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
 
+  /**
+   * COPC files (Cloud Optimized Point Cloud, octree-ordered LAZ): read the levels of detail
+   * 0 .. COPCMaxLevel only, coarsest first (-1, the default: every level). The output then
+   * has a point array COPCLevel (each point's level; the points are in level order, so any
+   * first k are an even subset) and field data COPCPoints (the file's point count).
+   * Ignored for other LAS/LAZ files.
+   */
+  vtkSetClampMacro(COPCMaxLevel, int, -1, 64);
+  vtkGetMacro(COPCMaxLevel, int);
+
   /// 1 when the name ends in .las or .laz (case-insensitive).
   static int CanReadFile(const char* fname);
 
@@ -57,6 +67,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   char* FileName = nullptr;
+  int COPCMaxLevel = -1;
   std::string LastError;
 
 private:

@@ -33,6 +33,20 @@ foreach (_test IN ITEMS TestLiDARReader TestLiDARGroundNormals)
     FAIL_REGULAR_EXPRESSION "FAILED:;Traceback")
 endforeach ()
 
+# COPC input on laspy's own COPC test files (unpacked by ./pointgi setup into
+# .deps/laspy-testdata; the test prints SKIPPED, naming them, where they are missing).
+if (_skip)
+  pointgi_lidar_skipped_test(PointGI.LiDAR.TestLiDARCOPC "${_skip}")
+else ()
+  add_test(NAME PointGI.LiDAR.TestLiDARCOPC
+    COMMAND "${POINTGI_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestLiDARCOPC.py"
+      --plugin "$<TARGET_FILE:PointGI>" --data-dir "${PROJECT_SOURCE_DIR}/.deps/laspy-testdata"
+      --python "${POINTGI_LIDAR_PYTHON}")
+  set_tests_properties(PointGI.LiDAR.TestLiDARCOPC PROPERTIES
+    LABELS "lidar" TIMEOUT 120
+    FAIL_REGULAR_EXPRESSION "FAILED:;Traceback" SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endif ()
+
 # File > Open in the GUI: the GUI process's reader factory picks our reader.
 find_program(POINTGI_PARAVIEW NAMES paraview HINTS /usr/bin)
 if (NOT POINTGI_PARAVIEW OR NOT EXISTS "${POINTGI_PARAVIEW}")

@@ -49,4 +49,23 @@ if ! "$VENV/bin/python" -c 'import laspy, lazrs' >/dev/null 2>&1; then
   "$VENV/bin/python" -m pip install -q "laspy==2.7.0" "lazrs==0.8.2" \
     || log "lidar: warning: pip install laspy lazrs failed (no LAS/LAZ input)"
 fi
-unset _lidar_debs _lidar_missing _p _pcl_version _pcl_prefix _pcl_tmp
+# COPC test files (Testing/LiDAR/TestLiDARCOPC.py): laspy's own, from its source
+# distribution's tests/data (the same laspy 2.7.0), into $ROOT/.deps/laspy-testdata.
+_copc_dir="$ROOT/.deps/laspy-testdata"
+if [ ! -s "$_copc_dir/simple.copc.laz" ] || [ ! -s "$_copc_dir/simple_with_page.copc.laz" ]; then
+  log "lidar: unpacking laspy's COPC test files into $_copc_dir"
+  _copc_tmp="$(mktemp -d)"
+  if "$VENV/bin/python" -m pip download -q --disable-pip-version-check --no-binary :all: --no-deps \
+      -d "$_copc_tmp" "laspy==2.7.0" >/dev/null 2>&1; then
+    mkdir -p "$_copc_dir"
+    tar -xzf "$_copc_tmp"/laspy-2.7.0.tar.gz -C "$_copc_tmp" \
+        laspy-2.7.0/tests/data/simple.copc.laz laspy-2.7.0/tests/data/simple_with_page.copc.laz \
+        laspy-2.7.0/LICENSE.txt \
+      && cp "$_copc_tmp"/laspy-2.7.0/tests/data/simple*.copc.laz "$_copc_tmp"/laspy-2.7.0/LICENSE.txt "$_copc_dir"/ \
+      || log "lidar: warning: could not unpack laspy's COPC test files (PointGI.LiDAR.TestLiDARCOPC is skipped)"
+  else
+    log "lidar: warning: could not download laspy's source distribution (PointGI.LiDAR.TestLiDARCOPC is skipped)"
+  fi
+  rm -rf "$_copc_tmp"
+fi
+unset _lidar_debs _lidar_missing _p _pcl_version _pcl_prefix _pcl_tmp _copc_dir _copc_tmp
