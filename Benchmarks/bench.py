@@ -477,6 +477,17 @@ def hdr_relrmse(test, ref):
     return [float(v) for v in out.stdout.decode().split()]
 
 
+def merge_rows(path, rows):
+    """rows with those of other sizes ("points") from an earlier run in the JSON at path (a run
+    per size is one side-by-side run), sorted by size."""
+    if os.path.exists(path):
+        with open(path) as f:
+            old = json.load(f).get("rows", [])
+        sizes = {r["points"] for r in rows}
+        rows = [r for r in old if r["points"] not in sizes] + rows
+    return sorted(rows, key=lambda r: r["points"])
+
+
 def scale(opts):
     rows = []
     tmp = tempfile.mkdtemp(prefix="pointgi_scale_")
@@ -510,13 +521,8 @@ def scale(opts):
             "gi_host_bytes_per_point": gi_first.get("gi_host_bytes_per_point"),
             "plain_peak_rss_mb": plain_first.get("peak_rss_kb", 0) / 1024.0,
             "gi_peak_rss_mb": gi_first.get("peak_rss_kb", 0) / 1024.0})
-    # Rows of other sizes from an earlier run stay (a run per size is one side-by-side run).
     out = os.path.join(ROOT, "Benchmarks", "results", "scale.json")
-    if os.path.exists(out):
-        with open(out) as f:
-            old = json.load(f).get("rows", [])
-        sizes = {r["points"] for r in rows}
-        rows = sorted([r for r in old if r["points"] not in sizes] + rows, key=lambda r: r["points"])
+    rows = merge_rows(out, rows)
     print("| points | first picture, plain / GI (s) | ratio | GI refined (s) | clip planes (s) | frame: plain / still / interactive (ms) | still / plain | interactive / plain | interactive error, per pixel / 8x8 blocks (rel. RMSE) | GI bytes/point GPU, host | peak RSS plain / GI (MB) |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:

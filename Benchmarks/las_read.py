@@ -19,6 +19,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench import merge_rows  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.environ.get("POINTGI_BUILD_DIR", os.path.join(ROOT, "build"))
 PLUGIN = os.path.join(BUILD, "lib", "paraview-5.11", "plugins", "PointGI", "PointGI.so")
@@ -118,11 +121,7 @@ def main():
         print("%d points: stream %.1f s, temporary .vtk %.1f s (%.0f s for both)"
               % (n, stream["seconds"], old["seconds"], time.time() - t0), flush=True)
     out = os.path.join(ROOT, "Benchmarks", "results", "las_read.json")
-    if os.path.exists(out):
-        with open(out) as f:
-            old_rows = json.load(f).get("rows", [])
-        sizes = {r["points"] for r in rows}
-        rows = sorted([r for r in old_rows if r["points"] not in sizes] + rows, key=lambda r: r["points"])
+    rows = merge_rows(out, rows)
     with open(out, "w") as f:
         json.dump({"rows": rows}, f, indent=2)
     print("| points | LAZ (MB) | read, stream (s) | read, temporary .vtk (s) | stream / temporary | Mpoints/s | then ParaView's data information (s) | peak RSS, stream / temporary (MB) |")

@@ -223,6 +223,26 @@ struct LASStream
 };
 }
 
+namespace
+{
+// verts <- one vertex cell per point, offsets and connectivity in ArrayT.
+template <typename ArrayT>
+void SetVertices(vtkCellArray* verts, vtkIdType n)
+{
+  vtkNew<ArrayT> offsets, connectivity;
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(n);
+  using V = typename ArrayT::ValueType;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    offsets->SetValue(i, static_cast<V>(i));
+    connectivity->SetValue(i, static_cast<V>(i));
+  }
+  offsets->SetValue(n, static_cast<V>(n));
+  verts->SetData(offsets, connectivity);
+}
+}
+
 int vtkPointGILASReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -416,29 +436,11 @@ int vtkPointGILASReader::RequestData(
   vtkNew<vtkCellArray> verts;
   if (n < (vtkIdType(1) << 31) - 1)
   {
-    vtkNew<vtkTypeInt32Array> offsets, connectivity;
-    offsets->SetNumberOfValues(n + 1);
-    connectivity->SetNumberOfValues(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      offsets->SetValue(i, static_cast<vtkTypeInt32>(i));
-      connectivity->SetValue(i, static_cast<vtkTypeInt32>(i));
-    }
-    offsets->SetValue(n, static_cast<vtkTypeInt32>(n));
-    verts->SetData(offsets, connectivity);
+    SetVertices<vtkTypeInt32Array>(verts, n);
   }
   else
   {
-    vtkNew<vtkTypeInt64Array> offsets, connectivity;
-    offsets->SetNumberOfValues(n + 1);
-    connectivity->SetNumberOfValues(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      offsets->SetValue(i, i);
-      connectivity->SetValue(i, i);
-    }
-    offsets->SetValue(n, n);
-    verts->SetData(offsets, connectivity);
+    SetVertices<vtkTypeInt64Array>(verts, n);
   }
   output->SetVerts(verts);
   vtkPointData* pd = output->GetPointData();

@@ -225,7 +225,12 @@ std::uint64_t vtkPointGIFrameGraph::Walk(bool run, const std::string& stopAt)
     this->LastKept.clear();
   }
   std::map<std::string, Version> available = this->Imports;
-  std::map<std::string, Version> resources = this->Resources; // planning: a copy
+  std::map<std::string, Version> planned; // planning works on a copy of the content keys
+  if (!run)
+  {
+    planned = this->Resources;
+  }
+  std::map<std::string, Version>& resources = run ? this->Resources : planned;
   std::map<std::string, Record> plannedRecords;
   std::map<std::string, std::string> writers;
   std::uint64_t counter = this->Counter;
@@ -269,7 +274,6 @@ std::uint64_t vtkPointGIFrameGraph::Walk(bool run, const std::string& stopAt)
         if (run)
         {
           ++this->LastKept[node.Name];
-          this->Resources = resources;
         }
         continue;
       }
@@ -344,10 +348,6 @@ std::uint64_t vtkPointGIFrameGraph::Walk(bool run, const std::string& stopAt)
           rec.Valid = false;
           break;
       }
-      if (run)
-      {
-        this->Resources = resources;
-      }
     }
     if (!run && wrote)
     {
@@ -358,7 +358,6 @@ std::uint64_t vtkPointGIFrameGraph::Walk(bool run, const std::string& stopAt)
   if (run)
   {
     this->Counter = counter;
-    this->Resources = resources;
   }
   auto it = available.find(stopAt);
   return it == available.end() ? 0 : it->second.Stand;

@@ -13,6 +13,8 @@ import sys
 
 from paraview.simple import LoadPlugin, OpenDataFile, servermanager
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+
 ap = argparse.ArgumentParser()
 ap.add_argument("--plugin", required=True)
 ap.add_argument("--data-dir", required=True)
@@ -26,13 +28,7 @@ if not all(os.path.isfile(f) for f in files):
     sys.exit(0)
 
 LoadPlugin(args.plugin, remote=False, ns=globals())
-failures = []
-
-
-def check(cond, msg):
-    print(("ok: " if cond else "FAILED: ") + msg)
-    if not cond:
-        failures.append(msg)
+from pointgi_checks import check, finish  # noqa: E402
 
 
 # What laspy's CopcReader gives, level by level (the reference).
@@ -103,6 +99,4 @@ for path in files:
     check(servermanager.Fetch(reader).GetNumberOfPoints() == ref["count"],
           "%s: COPCMaxLevel -1 reads every level again" % name)
 
-if failures:
-    sys.exit(1)
-print("all COPC checks passed")
+finish("all COPC checks passed")

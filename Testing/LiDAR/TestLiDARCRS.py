@@ -25,13 +25,7 @@ spec = importlib.util.spec_from_file_location("las2vtk", args.script)
 las2vtk = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(las2vtk)
 
-failures = []
-
-
-def check(cond, msg):
-    print(("ok: " if cond else "FAILED: ") + msg)
-    if not cond:
-        failures.append(msg)
+from pointgi_checks import check, finish  # noqa: E402
 
 
 d = las2vtk.read_las(args.data)
@@ -68,4 +62,4 @@ las2vtk.write_vtk(n, out)
 with open(out, "rb") as f:
     head = f.read(200)
 check(b"FIELD FieldData 4" in head and b"CRSBytes" not in head, "no CRS arrays then")
-sys.exit(1 if failures else 0)
+finish("all CRS checks passed")

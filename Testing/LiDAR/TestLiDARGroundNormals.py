@@ -24,13 +24,7 @@ LoadPlugin(args.plugin, remote=False, ns=globals())
 from paraview.vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
 import numpy as np  # noqa: E402
 
-failures = []
-
-
-def check(cond, msg):
-    print(("ok: " if cond else "FAILED: ") + msg)
-    if not cond:
-        failures.append(msg)
+from pointgi_checks import check, finish  # noqa: E402
 
 
 reader = OpenDataFile(args.data)
@@ -58,6 +52,4 @@ for backend in ("PCL", "VTK PCA"):
           "%s: albedo linear RGB in [0,1] (mean %.3f)" % (backend, a.mean()))
     Delete(f)
 
-if failures:
-    sys.exit(1)
-print("all normal checks passed")
+finish("all normal checks passed")

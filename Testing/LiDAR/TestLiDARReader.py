@@ -22,13 +22,7 @@ from pointgi_tempdir import clean_temp_dir  # noqa: E402
 clean_temp_dir(args.temp_dir)
 LoadPlugin(args.plugin, remote=False, ns=globals())
 
-failures = []
-
-
-def check(cond, msg):
-    print(("ok: " if cond else "FAILED: ") + msg)
-    if not cond:
-        failures.append(msg)
+from pointgi_checks import check, finish  # noqa: E402
 
 
 reader = OpenDataFile(args.data)
@@ -118,6 +112,4 @@ for name, (content, needle) in cases.items():
     check(needle in msg and name in msg, "%s: clear error (%r)" % (name, msg))
     check(servermanager.Fetch(r).GetNumberOfPoints() == 0, "%s: empty output" % name)
 
-if failures:
-    sys.exit(1)
-print("all reader checks passed")
+finish("all reader checks passed")
