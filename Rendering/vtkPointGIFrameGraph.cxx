@@ -91,6 +91,11 @@ void vtkPointGIFrameGraph::Builder::Transient(bool transient)
   this->IsTransient = transient;
 }
 
+void vtkPointGIFrameGraph::Builder::Partial(const std::string& prefix)
+{
+  this->PartialPrefixes.push_back(prefix);
+}
+
 //------------------------------------------------------------------------------
 vtkPointGIFrameGraph::vtkPointGIFrameGraph() = default;
 vtkPointGIFrameGraph::~vtkPointGIFrameGraph() = default;
@@ -187,6 +192,7 @@ vtkPointGIFrameGraph::Planned vtkPointGIFrameGraph::Declare(
   key = HashValues(key, p.B.Samples);
   key = HashCount(key, static_cast<std::uint64_t>(instance));
   stand = HashCount(stand, static_cast<std::uint64_t>(instance));
+  std::uint64_t shared = key;
   // PGI_FAULT_GRAPH_READS: a planted fault (vtkPointGIFaults.h): what a node reads is left
   // out of its key, so a node keeps its outputs when only its inputs changed.
   const bool fault = vtkPointGIFaultActive("graph-reads");
@@ -203,14 +209,22 @@ vtkPointGIFrameGraph::Planned vtkPointGIFrameGraph::Declare(
     {
       key = HashCount(HashString(key, r), it->second.Key);
       stand = HashCount(HashString(stand, r), it->second.Stand);
+      const bool partial = std::any_of(p.B.PartialPrefixes.begin(), p.B.PartialPrefixes.end(),
+        [&r](const std::string& prefix) { return r.compare(0, prefix.size(), prefix) == 0; });
+      if (!partial)
+      {
+        shared = HashCount(HashString(shared, r), it->second.Key);
+      }
     }
   }
   for (const auto& w : p.B.Writes)
   {
     key = HashValues(HashString(key, w.first), w.second);
     stand = HashValues(HashString(stand, w.first), w.second);
+    shared = HashValues(HashString(shared, w.first), w.second);
   }
   p.Key = key;
+  p.Shared = shared;
   p.Stand = stand;
   return p;
 }
@@ -280,6 +294,7 @@ std::uint64_t vtkPointGIFrameGraph::Walk(bool run, const std::string& stopAt)
       Run info;
       info.Unchanged = unchanged;
       info.Instance = k;
+      info.Shared = p.Shared;
       Result result = Result::Done;
       if (run)
       {

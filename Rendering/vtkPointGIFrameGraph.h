@@ -76,6 +76,13 @@ public:
     void Retain(bool policy, bool available = true);
     /// Node policy: this frame's outputs are not kept; the kept ones stay for a later frame.
     void Transient(bool transient);
+    /**
+     * Reads (a name, or a prefix as in ReadAll) the node can follow in part: its
+     * Run::Shared key leaves them out, so a node that keeps one output per input
+     * (the light side: one range of VPL slots per light view) tells a change of
+     * those inputs, each with its own content key, from a change of anything else.
+     */
+    void Partial(const std::string& prefix);
     /// Which instance of the node this is (the light views).
     int GetInstance() const { return this->Instance; }
 
@@ -84,6 +91,7 @@ public:
     int Instance = 0;
     std::vector<std::string> Reads;
     std::vector<std::string> ReadPrefixes;
+    std::vector<std::string> PartialPrefixes;
     std::vector<std::pair<std::string, std::vector<double>>> Writes;
     std::vector<double> Keys;
     std::vector<double> Samples;
@@ -98,6 +106,8 @@ public:
   {
     bool Unchanged = false;
     int Instance = 0;
+    /// The node's key without its Partial reads (equal to the key when it has none).
+    std::uint64_t Shared = 0;
   };
 
   /**
@@ -192,6 +202,7 @@ private:
     std::vector<std::string> Reads; ///< external reads, prefixes expanded
     std::uint64_t Key = 0;
     std::uint64_t Stand = 0;
+    std::uint64_t Shared = 0; ///< the key without the Partial reads
   };
   Planned Declare(const Node& node, int instance, const std::map<std::string, Version>& available);
   int InstancesOf(const Node& node) const;

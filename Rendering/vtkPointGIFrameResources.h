@@ -262,6 +262,34 @@ public:
   const Light& GetLight(int k) const { return this->Lights[static_cast<size_t>(k)]; }
   /// Luminance flux [W] each light view's VPLs of the last first set carry (vtkPointGIVPLSeedingPass).
   std::vector<double> SeededLightFlux;
+  /// A range of VPL slots: texels First .. First + Count - 1 of every set (and their ISM tiles).
+  struct SlotRange
+  {
+    int First = 0;
+    int Count = 0;
+  };
+  /**
+   * The budget split of the last first set (vtkPointGIVPLSeedingPass::PlanRanges):
+   * one range per light view, then the sky's. Slot j's chain (its ISM tile, its
+   * successor in the redistribution) depends only on slot j's VPL in the
+   * previous-VPL-only chain, so one range can be made anew alone.
+   */
+  std::vector<SlotRange> SlotRanges;
+  /**
+   * A partial light-side update (vtkPointGIPass::RunLightSide): the stages start
+   * from kept outputs and make only the slots of Ranges (their VPLs, their ISM
+   * tiles) anew; the other slots are the kept ones. Inactive: the whole set.
+   */
+  struct PartialUpdate
+  {
+    bool Active = false;
+    std::vector<SlotRange> Ranges;
+    std::vector<bool> Views; ///< seeding: which light views' ranges are seeded anew
+    bool Sky = false;        ///< seeding: whether the sky's range is
+    Target* BaseVPLs = nullptr; ///< the kept set this stage's output starts from
+    Target* BaseISM = nullptr;  ///< the kept (filled) ISM atlas the ISM stage starts from
+  };
+  PartialUpdate Partial;
   //@}
   /// The frame's settings, read-only for the stages (the root pass fills them).
   const Settings& GetFrame() const { return this->Frame; }

@@ -16,6 +16,8 @@
 #include "pointgi_ism_vs.h"
 
 #include <algorithm>
+#include <array>
+#include <vector>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -29,6 +31,32 @@ namespace
 int OwnerOffset(int sample, int n)
 {
   return n > 0 ? static_cast<int>((static_cast<long long>(sample) * 7877) % n) : 0;
+}
+
+// The invocations that splat the points of `range` (count 0: every point of the
+// subset): count x ceil(points / n), see pgiSlotRangePoint.
+vtkIdType RangeInvocations(const vtkPointGIFrameResources::SlotRange& range, vtkIdType points, int n)
+{
+  return range.Count <= 0 ? points
+                          : static_cast<vtkIdType>(range.Count) * ((points + n - 1) / std::max(1, n));
+}
+
+// The atlas rectangles (texels: x, y, width, height) of the tiles of slots
+// first .. first + count - 1, row-major with `perRow` tiles of side `res` a row.
+std::vector<std::array<int, 4>> TileRects(int first, int count, int perRow, int res)
+{
+  std::vector<std::array<int, 4>> rects;
+  int j = first;
+  const int end = first + count;
+  while (j < end)
+  {
+    const int row = j / perRow;
+    const int col = j % perRow;
+    const int run = std::min(end - j, perRow - col);
+    rects.push_back({ col * res, row * res, run * res, res });
+    j += run;
+  }
+  return rects;
 }
 }
 
@@ -47,7 +75,8 @@ vtkPointGIISMPass::vtkPointGIISMPass()
 }
 
 //------------------------------------------------------------------------------
-bool vtkPointGIISMPass::SplatCompute(int tiles, int res, int atlas, double maxDistance)
+bool vtkPointGIISMPass::SplatCompute(
+  int tiles, int res, int atlas, double maxDistance, const vtkPointGIFrameResources::SlotRange& range)
 {
   vtkPointGIFrameResources* r = this->Resources;
   const GLuint prog = r->ReadyComputeProgram(pointgi_ism_cs, pointgi_ism_splat);
@@ -70,6 +99,8 @@ bool vtkPointGIISMPass::SplatCompute(int tiles, int res, int atlas, double maxDi
   glUniform1i(loc("uOffset"), OwnerOffset(r->GetFrame().SampleIndex, n));
   glUniform1i(loc("uStride"), stride);
   glUniform1i(loc("uCount"), static_cast<GLint>(invocations));
+  glUniform1i(loc("uRangeFirst"), range.First);
+  glUniform1i(loc("uRangeCount"), range.Count);
   glUniform1i(loc("uTilesPerRow"), tiles);
   glUniform1f(loc("uTileResolution"), static_cast<float>(res));
   glUniform1f(loc("uAtlasResolution"), static_cast<float>(atlas));
@@ -92,7 +123,7 @@ bool vtkPointGIISMPass::SplatCompute(int tiles, int res, int atlas, double maxDi
     glDispatchCompute(gx, gy, 1);
   };
   glUniform1i(loc("uMode"), 0);
-  dispatch(invocations);
+  dispatch(RangeInvocations(range, invocations, n));
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   glUniform1i(loc("uMode"), 1); // decode in place
   dispatch(static_cast<vtkIdType>(atlas) * atlas);
@@ -130,10 +161,40 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
   ostate->vtkglEnable(GL_DEPTH_TEST);
   ostate->vtkglDepthFunc(GL_LESS);
   ostate->vtkglDepthMask(GL_TRUE);
+  // A partial update (vtkPointGIFrameResources::Partial): the kept, filled atlas, and
+  // only its ranges' tiles cleared and splatted anew. Pull-push fills an atlas again
+  // exactly as it filled it (its filled texels are negative, and read as empty), so the
+  // kept tiles come out as they were.
+  const vtkPointGIFrameResources::PartialUpdate& partial = r->Partial;
+  const bool part = partial.Active && partial.BaseISM && partial.BaseISM->Textures.size() == 1 &&
+    partial.BaseISM->Size[0] == atlas && partial.BaseISM->Size[1] == atlas;
+  std::vector<vtkPointGIFrameResources::SlotRange> ranges(1);
+  if (part)
+  {
+    ranges = partial.Ranges;
+    glCopyImageSubData(partial.BaseISM->Textures[0]->GetHandle(), GL_TEXTURE_2D, 0, 0, 0, 0,
+      r->ISMLevels[0].Textures[0]->GetHandle(), GL_TEXTURE_2D, 0, 0, 0, 0, atlas, atlas, 1);
+  }
   r->BindTarget(r->ISMLevels[0]);
   ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   ostate->vtkglClearDepth(1.0);
-  ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (!part)
+  {
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+  else
+  {
+    vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+    ostate->vtkglEnable(GL_SCISSOR_TEST);
+    for (const auto& range : ranges)
+    {
+      for (const auto& rect : TileRects(range.First, range.Count, tiles, res))
+      {
+        ostate->vtkglScissor(rect[0], rect[1], rect[2], rect[3]);
+        ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      }
+    }
+  }
 
   vtkIdType count = r->Points ? r->Points->GetNumberOfPoints() : 0;
   double diag = 0.0;
@@ -152,12 +213,20 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
     compute = perMap >= 0.25 * res * res;
   }
   this->LastUsedCompute = false;
-  if (count > 0 && compute && this->SplatCompute(tiles, res, atlas, 1.01 * diag + 1e-6))
+  if (count > 0 && compute)
   {
-    this->LastUsedCompute = true;
-    // Which path ran, for tests (GetStageRuns(): "ism-compute" against "ism").
-    r->StageRuns["ism-compute"]++;
-    count = 0; // done
+    bool done = true;
+    for (const auto& range : ranges)
+    {
+      done = done && this->SplatCompute(tiles, res, atlas, 1.01 * diag + 1e-6, range);
+    }
+    if (done)
+    {
+      this->LastUsedCompute = true;
+      // Which path ran, for tests (GetStageRuns(): "ism-compute" against "ism").
+      r->StageRuns["ism-compute"]++;
+      count = 0; // done
+    }
   }
   vtkShaderProgram* p = count > 0 ? r->ReadyProgram(pointgi_ism_vs, pointgi_ism_fs, pointgi_ism_splat) : nullptr;
   if (p && count > 0)
@@ -177,9 +246,16 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
     p->SetUniformf("uAtlasResolution", static_cast<float>(atlas));
     p->SetUniformf("uMaxDistance", static_cast<float>(1.01 * diag + 1e-6));
     p->SetUniformf("uMaxPointSize", static_cast<float>(std::max(2, res / 16)));
+    const vtkIdType subset = (count + stride - 1) / stride;
+    p->SetUniformi("uCount", static_cast<int>(subset));
     glEnable(GL_PROGRAM_POINT_SIZE);
     r->Points->Bind();
-    r->DrawPoints((count + stride - 1) / stride);
+    for (const auto& range : ranges)
+    {
+      p->SetUniformi("uRangeFirst", range.First);
+      p->SetUniformi("uRangeCount", range.Count);
+      r->DrawPoints(RangeInvocations(range, subset, n));
+    }
     glDisable(GL_PROGRAM_POINT_SIZE);
     vnrm->Deactivate();
     vpos->Deactivate();

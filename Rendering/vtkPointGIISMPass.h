@@ -28,6 +28,7 @@
 #define vtkPointGIISMPass_h
 
 #include "PointGIRenderingModule.h" // for export macro
+#include "vtkPointGIFrameResources.h" // for SlotRange
 #include "vtkPointGIStagePass.h"
 
 class POINTGIRENDERING_EXPORT vtkPointGIISMPass : public vtkPointGIStagePass
@@ -61,7 +62,8 @@ protected:
   ~vtkPointGIISMPass() override = default;
 
   /// The compute path; false when its program is unavailable (then raster runs).
-  bool SplatCompute(int tiles, int res, int atlas, double maxDistance);
+  bool SplatCompute(int tiles, int res, int atlas, double maxDistance,
+    const vtkPointGIFrameResources::SlotRange& range);
 
   int SplatMode = SPLAT_AUTOMATIC;
   bool LastUsedCompute = false;

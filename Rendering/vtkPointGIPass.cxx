@@ -107,6 +107,16 @@ struct vtkPointGIPass::Internals
   int Sample = 0;           ///< its sample
   bool LightSideStreams = false;  ///< the light side shades each set as it is made (not kept)
   bool LightSideStreamed = false; ///< ... and did so this frame
+  /// What the kept light-side sets were made of, per range of VPL slots (PartialLightUpdates).
+  struct KeptSlots
+  {
+    bool Valid = false;
+    std::uint64_t Shared = 0; ///< the light-side node's key without the light views and the sky
+    std::vector<vtkPointGIFrameResources::SlotRange> Ranges;
+    std::vector<std::uint64_t> Keys; ///< per range: its light view's (the sky's) content key
+    double Calibration = 0.0;        ///< the area calibration (from light view 0)
+  };
+  KeptSlots Kept;
   /// LimitInputsToGPU's subsets: input -> (its MTime, stride, the subset).
   struct Subset
   {
@@ -302,6 +312,8 @@ double vtkPointGIPass::GetSetting(const char* name)
 //------------------------------------------------------------------------------
 void vtkPointGIPass::AppendSettings(std::vector<double>& key, unsigned groups) const
 {
+  const bool except = (groups & PGI_EXCEPT_LIGHT_VIEWS) != 0;
+  groups &= ~PGI_EXCEPT_LIGHT_VIEWS;
   for (int i = 0; i < pointgi::NumberOfSettings; ++i)
   {
     const pointgi::SettingId id = static_cast<pointgi::SettingId>(i);
@@ -309,13 +321,15 @@ void vtkPointGIPass::AppendSettings(std::vector<double>& key, unsigned groups) c
     {
       continue; // a planted fault (vtkPointGIFaults.h): the intensity left out of the keys
     }
-    if (pointgi::GetSettingInfo(id).Groups & groups)
+    const unsigned g = pointgi::GetSettingInfo(id).Groups;
+    if ((g & groups) && !(except && (g & PGI_LIGHT_VIEW)))
     {
       key.push_back(this->GetSettingValue(i));
     }
   }
 #define PGI_VECTOR_KEY(Name, ...)                                                                  \
-  if (pointgi::GetVectorSettingInfo(pointgi::VectorSettingId::Name).Groups & groups)               \
+  if ((pointgi::GetVectorSettingInfo(pointgi::VectorSettingId::Name).Groups & groups) &&          \
+    !(except && (pointgi::GetVectorSettingInfo(pointgi::VectorSettingId::Name).Groups & PGI_LIGHT_VIEW))) \
   {                                                                                                \
     key.insert(key.end(), this->Name, this->Name + 3);                                             \
   }
@@ -1736,6 +1750,9 @@ void vtkPointGIPass::BuildFrameGraph()
   side.Name = "light-side";
   side.Stages = { im.VPLSeeding, im.ISM, im.PullPush, im.Redistribution };
   side.Setup = [this, &im, r](Graph::Builder& b) {
+    // Each light view's (and the sky's) range of slots can be remade alone (RunLightSide).
+    b.Partial("light-gbuffer/");
+    b.Partial("sky-irradiance");
     const vtkPointGIFrameResources::Settings& f = r->GetFrame();
     const int tiles = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(f.NumberOfVPLs))));
     const double atlasBytes = 4.0 * std::pow(static_cast<double>(tiles) * f.ISMResolution, 2.0);
@@ -1747,8 +1764,8 @@ void vtkPointGIPass::BuildFrameGraph()
     b.Write("vpl-sets", { static_cast<double>(f.Bounces), static_cast<double>(f.NumberOfVPLs) });
     b.Write("ism-atlases", { static_cast<double>(tiles), static_cast<double>(f.ISMResolution) });
   };
-  side.Execute = [this](const Graph::Run&) {
-    this->RunLightSide();
+  side.Execute = [this](const Graph::Run& run) {
+    this->RunLightSide(run.Shared);
     return Graph::Result::Done;
   };
   nodes.push_back(side);
@@ -1867,7 +1884,7 @@ void vtkPointGIPass::ShadeSet(int set, bool accumulate)
 }
 
 //------------------------------------------------------------------------------
-void vtkPointGIPass::RunLightSide()
+void vtkPointGIPass::RunLightSide(std::uint64_t shared)
 {
   Internals& im = *this->Impl;
   vtkPointGIFrameResources* r = im.Resources;
@@ -1879,8 +1896,97 @@ void vtkPointGIPass::RunLightSide()
   const bool stream = im.LightSideStreams;
   const bool transient = r->GetFrame().SampleIndex > 0;
   im.LightSideStreamed = stream && this->Bounces > 0;
+  // Several light views (point lights): the previous-VPL-only chain, whose VPLs pass on
+  // only their previous VPL's light (full transport's direct term knows one view).
+  const bool chain = this->PreviousVPLOnly || r->GetNumberOfLights() > 1;
+  // PartialLightUpdates: in the chain slot j's sets depend only on slot j's first VPL,
+  // so the ranges of the light views (and of the sky) that did not change keep their
+  // slots of every kept set and ISM atlas.
+  const bool canPartial = chain && !stream && !transient && this->PartialLightUpdates &&
+    this->CacheLightStages && this->Bounces > 0;
+  std::vector<vtkPointGIFrameResources::SlotRange> ranges;
+  std::vector<std::uint64_t> keys;
+  std::vector<char> dirty;
+  bool partial = false;
+  bool view0Dirty = true;
+  const size_t keptSets = r->CachedVPLs.size();
+  if (this->Bounces > 0)
+  {
+    // The split is sticky while the chain's sets are kept (with or without partial
+    // updates: a full recompute then gives what a partial update gives).
+    im.VPLSeeding->PlanRanges(chain && !stream && !transient && this->CacheLightStages);
+    ranges = r->SlotRanges;
+    const int views = static_cast<int>(ranges.size()) - 1;
+    for (int v = 0; v <= views; ++v)
+    {
+      const std::uint64_t content = v < views
+        ? im.Graph->GetContentKey("light-gbuffer/" + std::to_string(v))
+        : (r->GetFrame().Sky ? im.Graph->GetContentKey("sky-irradiance") : 0);
+      const int where[2] = { ranges[v].First, ranges[v].Count };
+      keys.push_back(vtkPointGIFrameGraph::Hash(content, where, sizeof(where)));
+    }
+    const Internals::KeptSlots& kept = im.Kept;
+    partial = canPartial && kept.Valid && kept.Shared == shared && kept.Keys.size() == keys.size() &&
+      keptSets > 0 && r->CachedISMs.size() == keptSets;
+    dirty.assign(keys.size(), 1);
+    if (partial)
+    {
+      // PGI_FAULT_PARTIAL_STALE: a planted fault (vtkPointGIFaults.h) remakes no range.
+      const bool stale = vtkPointGIFaultActive("partial-stale");
+      bool any = false;
+      bool all = true;
+      for (size_t v = 0; v < keys.size(); ++v)
+      {
+        dirty[v] = keys[v] != kept.Keys[v] && !stale ? 1 : 0;
+        any = any || (dirty[v] && ranges[v].Count > 0);
+        all = all && (dirty[v] || ranges[v].Count == 0);
+      }
+      view0Dirty = dirty[0] != 0;
+      // Every range changed: the whole set, without the partial update's copies.
+      partial = !(all && any);
+      if (!partial)
+      {
+        dirty.assign(keys.size(), 1);
+        view0Dirty = true;
+      }
+    }
+  }
+  // The ranges a stage makes anew: those dirty (every range from the second set on when
+  // light view 0, whose flux calibrates the areas, changed).
+  auto dirtyRanges = [&](int set) {
+    std::vector<vtkPointGIFrameResources::SlotRange> out;
+    for (size_t v = 0; v < ranges.size(); ++v)
+    {
+      if ((dirty[v] || (set > 1 && view0Dirty)) && ranges[v].Count > 0)
+      {
+        out.push_back(ranges[v]);
+      }
+    }
+    return out;
+  };
+  // Set `set` (1-based) in part: only where its kept set exists and not everything changed.
+  auto beginPartial = [&](int set, vtkPointGIFrameResources::Target* vpls,
+                        vtkPointGIFrameResources::Target* ism) {
+    vtkPointGIFrameResources::PartialUpdate& u = r->Partial;
+    u = vtkPointGIFrameResources::PartialUpdate();
+    if (!partial || static_cast<size_t>(set) > keptSets || (set > 1 && view0Dirty))
+    {
+      return false;
+    }
+    u.Active = true;
+    u.Ranges = dirtyRanges(set);
+    u.BaseVPLs = vpls;
+    u.BaseISM = ism;
+    for (size_t v = 0; v + 1 < ranges.size(); ++v)
+    {
+      u.Views.push_back(dirty[v] != 0);
+    }
+    u.Sky = dirty.back() != 0;
+    return true;
+  };
+  auto endPartial = [r]() { r->Partial = vtkPointGIFrameResources::PartialUpdate(); };
   size_t slot = 0;
-  auto emit = [&](bool accumulate) {
+  auto emit = [&](bool accumulate, bool unchanged) {
     if (stream)
     {
       this->ShadeSet(-1, accumulate);
@@ -1891,9 +1997,12 @@ void vtkPointGIPass::RunLightSide()
       r->CachedVPLs.resize(slot + 1);
       r->CachedISMs.resize(slot + 1);
     }
-    r->CopyTarget(r->VPLs, r->CachedVPLs[slot], GL_RGBA32F);
-    r->CopyTexture(r->GetShadingISM(), r->CachedISMs[slot].Atlas, GL_R32F);
-    r->CachedISMs[slot].Layout = r->ISMLayout; // the atlas's own descriptor
+    if (!unchanged)
+    {
+      r->CopyTarget(r->VPLs, r->CachedVPLs[slot], GL_RGBA32F);
+      r->CopyTexture(r->GetShadingISM(), r->CachedISMs[slot].Atlas, GL_R32F);
+      r->CachedISMs[slot].Layout = r->ISMLayout; // the atlas's own descriptor
+    }
     ++slot;
   };
   if (this->Bounces > 0)
@@ -1901,10 +2010,10 @@ void vtkPointGIPass::RunLightSide()
     // Bounce k: ISMs of set k, shading with set k (every set for the previous-
     // VPL-only chain; the first and the last for full transport, see
     // Shaders/pointgi_redistribute.glsl), then set k + 1 from set k.
-    // Several light views (point lights): the previous-VPL-only chain, whose VPLs pass on
-    // only their previous VPL's light (full transport's direct term knows one view).
-    const bool chain = this->PreviousVPLOnly || r->GetNumberOfLights() > 1;
+    // The first set: seeded in part from the kept first set.
+    const bool seededInPart = beginPartial(1, keptSets > 0 ? &r->CachedVPLs[0] : nullptr, nullptr);
     im.VPLSeeding->Render(s);
+    endPartial();
     this->LastBounceFlux.push_back(NewestFlux(r));
     // The area calibration compares the light's own flux (the sky's VPLs left out).
     // With several light views: the first view's own flux (the redistribution's direct
@@ -1912,16 +2021,40 @@ void vtkPointGIPass::RunLightSide()
     im.Redistribution->BeginFrame(r->GetNumberOfLights() > 1 && !r->SeededLightFlux.empty()
         ? r->SeededLightFlux.front()
         : std::max(0.0, this->LastBounceFlux.front() - r->SkyEmitters.SeededFlux));
+    if (partial && !view0Dirty)
+    {
+      im.Redistribution->SetAreaCalibration(im.Kept.Calibration); // light view 0 stands
+    }
     int k = 1;
     bool shadedLast = false;
+    bool setInPart = seededInPart;
     for (;;)
     {
+      // Set k's ISMs: in part (from its kept atlas) where set k was made in part.
+      const bool ismInPart = setInPart &&
+        beginPartial(k, nullptr, &r->CachedISMs[static_cast<size_t>(k - 1)].Atlas);
+      const bool unchanged = ismInPart && r->Partial.Ranges.empty();
+      {
+        // Per set, the slots whose VPLs and ISM tiles are made anew, and those kept.
+        int made = r->GetFrame().NumberOfVPLs;
+        if (ismInPart)
+        {
+          made = 0;
+          for (const auto& range : r->Partial.Ranges)
+          {
+            made += range.Count;
+          }
+        }
+        r->StageRuns["light-side-slots"] += made;
+        r->StageRuns["light-side-slots-kept"] += r->GetFrame().NumberOfVPLs - made;
+      }
       im.ISM->Render(s);
+      endPartial();
       im.PullPush->Render(s);
       shadedLast = chain || k == 1;
       if (shadedLast)
       {
-        emit(k > 1);
+        emit(k > 1, unchanged);
       }
       // PGI_FAULT_BOUNCE: a planted fault (vtkPointGIFaults.h) drops the last bounce.
       if (k >= this->Bounces - (this->Bounces > 1 && vtkPointGIFaultActive("bounce") ? 1 : 0))
@@ -1930,7 +2063,12 @@ void vtkPointGIPass::RunLightSide()
       }
       im.Redistribution->SetBounce(k);
       im.Redistribution->SetCarryDirect(!chain);
+      // Set k + 1: in part (from its kept set) where set k was.
+      setInPart = ismInPart &&
+        beginPartial(k + 1, static_cast<size_t>(k) < keptSets ? &r->CachedVPLs[static_cast<size_t>(k)] : nullptr,
+          nullptr);
       im.Redistribution->Render(s);
+      endPartial();
       std::swap(r->VPLs, r->NextVPLs);
       const double flux = NewestFlux(r);
       const double first = this->LastBounceFlux.front();
@@ -1944,7 +2082,7 @@ void vtkPointGIPass::RunLightSide()
     }
     if (!shadedLast)
     {
-      emit(true);
+      emit(true, false);
     }
     this->LastBouncesRun = k;
   }
@@ -1959,6 +2097,12 @@ void vtkPointGIPass::RunLightSide()
     }
     r->CachedVPLs.resize(slot);
     r->CachedISMs.resize(slot);
+    // What the kept sets are made of, per range (for the next partial update).
+    im.Kept.Valid = canPartial && slot > 0;
+    im.Kept.Shared = shared;
+    im.Kept.Ranges = ranges;
+    im.Kept.Keys = keys;
+    im.Kept.Calibration = im.Redistribution->GetAreaCalibration();
   }
 }
 

@@ -48,6 +48,7 @@
 #include "vtkOpenGLRenderPass.h"
 #include "PointGIRenderingModule.h" // for export macro
 
+#include <cstdint> // for std::uint64_t
 #include <map>    // for std::map
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
@@ -735,6 +736,29 @@ public:
   vtkGetMacro(CacheLightStages, bool);
   vtkBooleanMacro(CacheLightStages, bool);
   //@}
+
+  //@{
+  /**
+   * With several light views (spots, point lights and the view's own lights
+   * together: the previous-VPL-only chain) the light side keeps its VPL sets
+   * and ISM atlases per light: each light view owns a range of the N VPL
+   * slots in every set (vtkPointGIFrameResources::SlotRanges), and slot j's
+   * chain depends only on slot j's VPL. A change of one light (moved, turned,
+   * another colour or intensity) seeds, splats and redistributes only its
+   * range; the other ranges are the kept ones, and the frame is the frame a
+   * full recompute with the same split gives (TestPointGIPartialLight).
+   * The split of the budget stays while it is within a factor 1.5 of the
+   * split by this frame's fluxes (vtkPointGIVPLSeedingPass::PlanRanges).
+   * A change of the first light view (which calibrates the point areas,
+   * Shaders/pointgi_redistribute.glsl) remakes every range from the second
+   * set on; points or other light-side settings remake everything.
+   * Default on; off: every light change remakes the whole light side.
+   * Needs CacheLightStages.
+   */
+  vtkSetMacro(PartialLightUpdates, bool);
+  vtkGetMacro(PartialLightUpdates, bool);
+  vtkBooleanMacro(PartialLightUpdates, bool);
+  //@}
   static constexpr double CacheBudget = 512.0 * 1024.0 * 1024.0;
 
   //@{
@@ -1018,7 +1042,7 @@ protected:
   /// The frame's node list (vtkPointGIFrameGraph), once.
   void BuildFrameGraph();
   /// The light side's stages (the "light-side" node): seeding, then per bounce ISM, pull-push, redistribution.
-  void RunLightSide();
+  void RunLightSide(std::uint64_t shared);
   /// Indirect shading with kept set `set` (set < 0: the set the light side just made).
   void ShadeSet(int set, bool accumulate);
   void RenderDelegate(const vtkRenderState* s, vtkProp** props, int count);
@@ -1088,6 +1112,7 @@ protected:
   double BounceThreshold;
   bool PreviousVPLOnly;
   bool CacheLightStages;
+  bool PartialLightUpdates;
   bool CacheIndirectLight;
   int LastIndirectCacheMode = 0;
   vtkIdType LightSidePointBudget;

@@ -105,12 +105,36 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
   vtkPointGIStageState guard(ostate);
   ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
 
+  // A partial update (vtkPointGIFrameResources::Partial): the kept next set, and only
+  // the slots of its ranges chosen anew (their points drawn, in the whole draw's order).
+  const vtkPointGIFrameResources::PartialUpdate& partial = r->Partial;
+  const bool part = partial.Active && partial.BaseVPLs && partial.BaseVPLs->Size[0] == n &&
+    this->AreaCalibration > 0.0;
+  std::vector<vtkPointGIFrameResources::SlotRange> ranges(1);
+  if (part)
+  {
+    ranges = partial.Ranges;
+    r->CopyTarget(*partial.BaseVPLs, r->NextVPLs, GL_RGBA32F);
+  }
+  const vtkIdType subset = Subset(r);
+  auto drawRanges = [&](vtkShaderProgram* prog) {
+    for (const auto& range : ranges)
+    {
+      prog->SetUniformi("uRangeFirst", range.First);
+      prog->SetUniformi("uRangeCount", range.Count);
+      r->DrawPoints(range.Count <= 0
+          ? subset
+          : static_cast<vtkIdType>(range.Count) * ((subset + n - 1) / n));
+    }
+  };
+
   vtkShaderProgram* p =
     r->ReadyProgram(pointgi_redistribute_vs, pointgi_redistribute_fs, pointgi_redistribute);
   if (p)
   {
     std::vector<vtkTextureObject*> active =
       SetCandidateUniforms(r, p, this->Bounce, this->CarryDirect);
+    p->SetUniformi("uSubsetPoints", static_cast<int>(subset));
     // Weights: W_j = sum of w_i over VPL j's points.
     r->BindTarget(r->RedistributionWeights);
     ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
@@ -119,7 +143,7 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
     ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
     p->SetUniformi("uPass", 0);
     glEnable(GL_PROGRAM_POINT_SIZE); // one texel per point (gl_PointSize = 1)
-    r->DrawPoints(Subset(r));
+    drawRanges(p);
     if (this->AreaCalibration <= 0.0)
     {
       // The spot's flux on the surfaces as the points see it (b, summed over all VPLs).
@@ -153,7 +177,7 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
     ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     ostate->vtkglClearDepth(1.0);
     p->SetUniformi("uPass", 1);
-    r->DrawPoints(Subset(r));
+    drawRanges(p);
     glDisable(GL_PROGRAM_POINT_SIZE);
     Deactivate(active);
   }
@@ -177,7 +201,15 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
     ostate->vtkglDisable(GL_DEPTH_TEST);
     ostate->vtkglDisable(GL_BLEND);
     r->Points->Bind();
-    r->DrawFullScreen();
+    for (const auto& range : ranges)
+    {
+      if (range.Count > 0)
+      {
+        ostate->vtkglViewport(range.First, 0, range.Count, 1); // only these slots' texels
+      }
+      r->DrawFullScreen();
+    }
+    ostate->vtkglViewport(0, 0, n, 1);
     Deactivate(active);
     r->VertexFetchBarrier(); // the next ISM and redistribution read the set in vertex shaders
   }
@@ -193,7 +225,7 @@ void vtkPointGIRedistributionPass::Declare(vtkPointGIFrameGraph::Builder& b)
   b.Read("ism-filled");
   b.ReadAll("light-gbuffer/");
   b.Read("points");
-  b.Settings(PGI_LIGHT_SIDE);
+  b.Settings(PGI_LIGHT_SIDE | PGI_EXCEPT_LIGHT_VIEWS); // the lights: through their views
   b.Key(f.MeanSpacing);
   b.Key(f.LightSideStride);
   b.Key(f.DiffuseOnly ? 1.0 : 0.0);

@@ -47,6 +47,12 @@ public:
   }
   /// The calibration factor of this frame (0 before the first Render()).
   double GetAreaCalibration() const { return this->AreaCalibration; }
+  /**
+   * A calibration measured before (a partial light-side update whose first light
+   * view, which the calibration compares against, is unchanged): the frame uses it
+   * instead of measuring.
+   */
+  void SetAreaCalibration(double k) { this->AreaCalibration = k; }
 
 protected:
   vtkPointGIRedistributionPass() = default;

@@ -33,7 +33,8 @@
  *   and the radiance; PGI_SHADING: the radiance (direct and indirect shading);
  *   PGI_DISPLAY: only the displayed image (compose); PGI_SKY: each point's sky
  *   irradiance (vtkPointGISkyPass), and so the camera G-buffer that carries it;
- *   0: nothing.
+ *   PGI_LIGHT_VIEW: besides PGI_LIGHT_SIDE, a light's own value, carried by its
+ *   light views' keys (see below); 0: nothing.
  */
 #ifndef vtkPointGISettings_h
 #define vtkPointGISettings_h
@@ -49,19 +50,27 @@
 #define PGI_SHADING 8u
 #define PGI_DISPLAY 16u
 #define PGI_SKY 32u
+/// A light's own value (its position, aim, cone, intensity, colour, the sun's direction
+/// and irradiance): it reaches the light side only through that light's views, whose
+/// records are imported with their values ("light/k"), so it is in their keys.
+#define PGI_LIGHT_VIEW 64u
+/// With a group in Builder::Settings: leave the PGI_LIGHT_VIEW settings out (a stage
+/// that reads the light views, whose content keys carry them: the light side keeps its
+/// slots per light view, vtkPointGIPass::PartialLightUpdates).
+#define PGI_EXCEPT_LIGHT_VIEWS (1u << 31)
 
 // clang-format off
 #define PGI_SETTINGS(X)                                                                                       \
   X(LightMode, ENUM, 1, 0, 6, "explicit,automatic,follow view's first spot light,sun and sky,point lights,follow view's lights,automatic spot", "", "", "light_mode", \
     PGI_LIGHT_SIDE | PGI_SKY, "the light: a spot as set, the light that fits the scene (sun and sky outdoors, a spot indoors), the view's first spot, the sun and the sky, point lights, all the view's lights, or a spot placed over the data") \
-  X(SunAzimuth, DOUBLE, 135, 0, 360, "", "--sun-azimuth", "", "sun_azimuth", PGI_LIGHT_SIDE | PGI_SKY,                 \
+  X(SunAzimuth, DOUBLE, 135, 0, 360, "", "--sun-azimuth", "", "sun_azimuth", PGI_LIGHT_SIDE | PGI_LIGHT_VIEW | PGI_SKY,                 \
     "sun azimuth in degrees, clockwise from north (+y projected on the ground) seen from above")             \
-  X(SunElevation, DOUBLE, 45, 0, 90, "", "--sun-elevation", "", "sun_elevation", PGI_LIGHT_SIDE | PGI_SKY,            \
+  X(SunElevation, DOUBLE, 45, 0, 90, "", "--sun-elevation", "", "sun_elevation", PGI_LIGHT_SIDE | PGI_LIGHT_VIEW | PGI_SKY,            \
     "sun elevation in degrees above the ground plane (normal to the up direction)")                          \
   X(SunAngularDiameter, DOUBLE, 0.53, 0, 10, "", "--sun-angular-diameter", "", "sun_angular_diameter", PGI_LIGHT_SIDE | PGI_SHADING, \
     "the sun's angular diameter in degrees: shadows whose penumbra widens with the distance to the occluder, 0.53 for the real sun (0: hard shadows)") \
   X(SunIrradiance, DOUBLE, 3.14159265358979, 0, 1e30, "", "--sun-irradiance", "", "sun_irradiance",           \
-    PGI_LIGHT_SIDE, "sun's direct normal irradiance (DNI) in W/m^2 on a surface facing it (negative values refused)") \
+    PGI_LIGHT_SIDE | PGI_LIGHT_VIEW, "sun's direct normal irradiance (DNI) in W/m^2 on a surface facing it (negative values refused)") \
   X(SkyIrradiance, DOUBLE, 0.8, 0, 1e30, "", "--sky-irradiance", "", "sky_irradiance",                         \
     PGI_SKY, "sky's diffuse horizontal irradiance (DHI) in W/m^2 on an open horizontal surface (0: no sky)") \
   X(SkyModel, ENUM, 2, 0, 2, "uniform,cie-overcast,cie-clear", "--sky-model", "", "sky_model",                  \
@@ -70,18 +79,18 @@
     "sky directions whose visibility each point gets, once per geometry or sky change: smoother sky shadows, cost linear") \
   X(SkyMapResolution, INT, 256, 64, 4096, "", "--sky-map-resolution", "", "sky_map_resolution",                  \
     PGI_SKY, "side in texels of each sky direction's depth map: finer sky occlusion, cost grows with its square") \
-  X(Latitude, DOUBLE, 0, -90, 90, "", "--latitude", "", "latitude", PGI_LIGHT_SIDE | PGI_SKY,                           \
+  X(Latitude, DOUBLE, 0, -90, 90, "", "--latitude", "", "latitude", PGI_LIGHT_SIDE | PGI_LIGHT_VIEW | PGI_SKY,                           \
     "the data's latitude in degrees (north positive), for the sun's position at --sun-date")                \
-  X(LocationFromCRS, BOOL, 1, 0, 1, "", "", "--no-crs-location", "location_from_crs", PGI_LIGHT_SIDE | PGI_SKY, \
+  X(LocationFromCRS, BOOL, 1, 0, 1, "", "", "--no-crs-location", "location_from_crs", PGI_LIGHT_SIDE | PGI_LIGHT_VIEW | PGI_SKY, \
     "with --sun-date: the place from the data's CRS (LAS/LAZ), through PROJ, where it has one (off: --latitude, --longitude)") \
-  X(Longitude, DOUBLE, 0, -180, 180, "", "--longitude", "", "longitude", PGI_LIGHT_SIDE | PGI_SKY,                       \
+  X(Longitude, DOUBLE, 0, -180, 180, "", "--longitude", "", "longitude", PGI_LIGHT_SIDE | PGI_LIGHT_VIEW | PGI_SKY,                       \
     "the data's longitude in degrees (east positive), for the sun's position at --sun-date")                \
-  X(LightCutoffAngle, DOUBLE, 45, 0.1, 89, "", "--light-cutoff-angle", "", "light_cutoff_angle", PGI_LIGHT_SIDE, \
+  X(LightCutoffAngle, DOUBLE, 45, 0.1, 89, "", "--light-cutoff-angle", "", "light_cutoff_angle", PGI_LIGHT_SIDE | PGI_LIGHT_VIEW, \
     "spot half-angle in degrees beyond which there is no light")                                            \
-  X(LightBeamAngle, DOUBLE, 35, 0, 89, "", "--light-beam-angle", "", "light_beam_angle", PGI_LIGHT_SIDE,      \
+  X(LightBeamAngle, DOUBLE, 35, 0, 89, "", "--light-beam-angle", "", "light_beam_angle", PGI_LIGHT_SIDE | PGI_LIGHT_VIEW,      \
     "spot half-angle in degrees of full intensity, linear in angle to 0 at the cutoff")                      \
   X(LightIntensity, DOUBLE, 3.14159265358979, 0, 1e30, "", "--light-intensity", "", "light_intensity",        \
-    PGI_LIGHT_SIDE, "spot radiant intensity in W/sr (negative values refused; automatic mode: irradiance in W/m^2 at the aim point)") \
+    PGI_LIGHT_SIDE | PGI_LIGHT_VIEW, "spot radiant intensity in W/sr (negative values refused; automatic mode: irradiance in W/m^2 at the aim point)") \
   X(Shadows, BOOL, 1, 0, 1, "", "", "--no-shadows", "shadows", PGI_LIGHT_SIDE,      \
     "shadows from the shadow map (the light G-buffer)")                                                       \
   X(ShadowMapResolution, INT, 1024, 64, 8192, "", "--shadow-map-resolution", "",      \
@@ -124,6 +133,9 @@
     "tone-mapping operator, then sRGB encoding (none: linear values for the view's own tone mapping)")       \
   X(CacheLightStages, BOOL, 1, 0, 1, "", "", "--no-light-cache", "cache_light_stages", 0u,                 \
     "keep the light side (light G-buffer, VPLs, ISMs) while the light, points and GI settings stand")        \
+  X(PartialLightUpdates, BOOL, 1, 0, 1, "", "", "--no-partial-light-updates",                            \
+    "partial_light_updates", 0u,                                                                             \
+    "several light views (previous-VPL-only chain): a light change remakes only that light's VPLs and ISMs, the other lights' kept") \
   X(CacheCameraGBuffer, BOOL, 1, 0, 1, "", "", "--no-camera-cache",                    \
     "cache_camera_gbuffer", 0u, "keep the camera G-buffer while the camera, viewport, points and splats stand") \
   X(CacheIndirectLight, BOOL, 1, 0, 1, "", "", "--no-indirect-cache",                  \
@@ -198,14 +210,14 @@
  */
 #define PGI_VECTOR_SETTINGS(X)                                                                     \
   X(LightPosition, 0, 0, 1, POINT, "--light-position", GILightPosition, "light_position",           \
-    PGI_LIGHT_SIDE, "spot position (explicit light mode), world coordinates")                        \
+    PGI_LIGHT_SIDE | PGI_LIGHT_VIEW, "spot position (explicit light mode), world coordinates")                        \
   X(LightFocalPoint, 0, 0, 0, POINT, "--light-focal-point", GILightFocalPoint, "light_focal_point", \
-    PGI_LIGHT_SIDE, "the point the spot aims at (explicit light mode), world coordinates")           \
-  X(LightColor, 1, 1, 1, COLOR, "--light-color", GILightColor, "light_color", PGI_LIGHT_SIDE,       \
+    PGI_LIGHT_SIDE | PGI_LIGHT_VIEW, "the point the spot aims at (explicit light mode), world coordinates")           \
+  X(LightColor, 1, 1, 1, COLOR, "--light-color", GILightColor, "light_color", PGI_LIGHT_SIDE | PGI_LIGHT_VIEW,       \
     "spot colour, linear RGB multiplying its intensity")                                              \
   X(SunDirection, 0, 0, 0, DIRECTION, "--sun-direction", GISunDirection, "sun_direction",           \
-    PGI_LIGHT_SIDE | PGI_SKY, "direction towards the sun, world (0,0,0: from the sun's azimuth and elevation)") \
-  X(SunColor, 1, 1, 1, COLOR, "--sun-color", GISunColor, "sun_color", PGI_LIGHT_SIDE,               \
+    PGI_LIGHT_SIDE | PGI_LIGHT_VIEW | PGI_SKY, "direction towards the sun, world (0,0,0: from the sun's azimuth and elevation)") \
+  X(SunColor, 1, 1, 1, COLOR, "--sun-color", GISunColor, "sun_color", PGI_LIGHT_SIDE | PGI_LIGHT_VIEW,               \
     "sun colour, linear RGB multiplying its irradiance")                                              \
   X(SkyColor, 1, 1, 1, COLOR, "--sky-color", GISkyColor, "sky_color", PGI_SKY,   \
     "sky colour, linear RGB multiplying its irradiance")                                              \

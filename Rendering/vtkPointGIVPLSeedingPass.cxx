@@ -149,34 +149,25 @@ double WriteSkyVPLs(vtkPointGIFrameResources* r, int first, int count)
 }
 
 //------------------------------------------------------------------------------
-void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
+namespace
+{
+int LevelsOf(const vtkPointGIFrameResources::GBuffer& g)
+{
+  int levels = 0;
+  while ((1 << levels) < g.Size[0])
+  {
+    ++levels;
+  }
+  return levels;
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIVPLSeedingPass::PlanRanges(bool sticky)
 {
   vtkPointGIFrameResources* r = this->Resources;
-  r->BeginStage(this->GetStageName());
   const int n = r->GetFrame().NumberOfVPLs;
-  r->EnsureTarget(
-    r->VPLs, n, 1, vtkPointGIFrameResources::NumberOfVPLTextures, GL_RGBA32F, false);
-
-  vtkOpenGLState* ostate = r->Context->GetState();
-  vtkPointGIStageState guard(ostate);
-  r->BindTarget(r->VPLs);
-  // Every texel empty first: a light view or the sky fills its range below.
-  {
-    vtkOpenGLState::ScopedglClearColor ccSaver(ostate);
-    ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
-  }
-  vtkShaderProgram* p = r->ReadyProgram(
-    pointgi_fullscreen_vs, pointgi_vpl_seed_fs, nullptr, pointgi_vpl_outputs);
   const int views = std::max(1, r->GetNumberOfLights());
-  auto levelsOf = [](const vtkPointGIFrameResources::GBuffer& g) {
-    int levels = 0;
-    while ((1 << levels) < g.Size[0])
-    {
-      ++levels;
-    }
-    return levels;
-  };
   // The budget split between the light views and the sky by the flux each
   // delivers to the surfaces (paper, 7: several lights): view k's VPLs at
   // texels start_k .. start_k + n_k - 1, the sky's after them.
@@ -189,15 +180,16 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
     for (int k = 0; k < views; ++k)
     {
       r->SelectLight(k);
-      flux[k] = r->LightGBuffer.Importance ? LightFlux(r, levelsOf(r->LightGBuffer)) : 0.0;
+      flux[k] = r->LightGBuffer.Importance ? LightFlux(r, LevelsOf(r->LightGBuffer)) : 0.0;
       total += flux[k];
     }
+    r->SelectLight(0);
   }
   else
   {
     total = 1.0;
   }
-  std::vector<int> counts(static_cast<size_t>(views), 0);
+  std::vector<int> counts(static_cast<size_t>(views) + 1, 0);
   int used = 0;
   double cumulative = 0.0;
   for (int k = 0; k < views; ++k)
@@ -213,16 +205,102 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
     counts[k] = std::min(counts[k], n - used);
     used += counts[k];
   }
-  const int nSky = skyFlux > 0.0 ? n - used : 0;
-  r->SeededLightFlux.assign(static_cast<size_t>(views), 0.0);
+  counts[views] = skyFlux > 0.0 ? n - used : 0;
+  // Sticky: the last split while it stays near this one (see the header).
+  const std::vector<vtkPointGIFrameResources::SlotRange>& last = r->SlotRanges;
+  if (sticky && last.size() == counts.size())
+  {
+    bool keep = true;
+    int sum = 0;
+    for (size_t k = 0; k < counts.size() && keep; ++k)
+    {
+      const double ideal = counts[k];
+      const double kept = last[k].Count;
+      sum += last[k].Count;
+      // A range whose light delivers nothing any more gives its slots back.
+      const double delivers = k < flux.size() ? flux[k] : skyFlux;
+      keep = (delivers > 0.0 || kept == 0) && kept <= 1.5 * ideal + 1.0 && ideal <= 1.5 * kept + 1.0;
+    }
+    if (keep && sum == n)
+    {
+      for (size_t k = 0; k < counts.size(); ++k)
+      {
+        counts[k] = last[k].Count;
+      }
+    }
+  }
+  r->SlotRanges.assign(counts.size(), vtkPointGIFrameResources::SlotRange());
   int start = 0;
+  for (size_t k = 0; k < counts.size(); ++k)
+  {
+    r->SlotRanges[k].First = start;
+    r->SlotRanges[k].Count = counts[k];
+    start += counts[k];
+  }
+  r->SeededLightFlux.assign(flux.begin(), flux.end());
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
+{
+  vtkPointGIFrameResources* r = this->Resources;
+  r->BeginStage(this->GetStageName());
+  const int n = r->GetFrame().NumberOfVPLs;
+  const int views = std::max(1, r->GetNumberOfLights());
+  if (r->SlotRanges.size() != static_cast<size_t>(views) + 1)
+  {
+    this->PlanRanges(false);
+  }
+  r->EnsureTarget(
+    r->VPLs, n, 1, vtkPointGIFrameResources::NumberOfVPLTextures, GL_RGBA32F, false);
+  const vtkPointGIFrameResources::PartialUpdate& partial = r->Partial;
+  const bool part = partial.Active && partial.BaseVPLs && partial.BaseVPLs->Size[0] == n;
+  auto seeds = [&](size_t k) {
+    return !part ||
+      (k < static_cast<size_t>(views) ? (k < partial.Views.size() && partial.Views[k]) : partial.Sky);
+  };
+
+  vtkOpenGLState* ostate = r->Context->GetState();
+  vtkPointGIStageState guard(ostate);
+  if (part)
+  {
+    // The kept set, then the ranges seeded anew (each cleared first).
+    r->CopyTarget(*partial.BaseVPLs, r->VPLs, GL_RGBA32F);
+  }
+  r->BindTarget(r->VPLs);
+  {
+    // Every texel empty first (a partial update: the texels of its ranges): a light
+    // view or the sky fills its range below.
+    vtkOpenGLState::ScopedglClearColor ccSaver(ostate);
+    ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    if (!part)
+    {
+      ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+    }
+    else
+    {
+      vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+      ostate->vtkglEnable(GL_SCISSOR_TEST);
+      for (size_t k = 0; k < r->SlotRanges.size(); ++k)
+      {
+        if (seeds(k) && r->SlotRanges[k].Count > 0)
+        {
+          ostate->vtkglScissor(r->SlotRanges[k].First, 0, r->SlotRanges[k].Count, 1);
+          ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+        }
+      }
+    }
+  }
+  vtkShaderProgram* p = r->ReadyProgram(
+    pointgi_fullscreen_vs, pointgi_vpl_seed_fs, nullptr, pointgi_vpl_outputs);
   for (int k = 0; k < views && p; ++k)
   {
+    const int start = r->SlotRanges[k].First;
+    const int count = r->SlotRanges[k].Count;
     r->SelectLight(k);
     vtkPointGIFrameResources::GBuffer& light = r->LightGBuffer;
-    if (!light.Importance || counts[k] <= 0)
+    if (!light.Importance || count <= 0 || !seeds(static_cast<size_t>(k)))
     {
-      start += counts[k];
       continue;
     }
     light.Importance->Activate();
@@ -233,26 +311,28 @@ void vtkPointGIVPLSeedingPass::Render(const vtkRenderState*)
     p->SetUniformi("uLightAlbedo", light.Albedo->GetTextureUnit());
     p->SetUniformi("uLightNormal", light.Normal->GetTextureUnit());
     p->SetUniformi("uLightPosition", light.Position->GetTextureUnit());
-    p->SetUniformi("uLevels", levelsOf(light));
-    p->SetUniformi("uNumberOfVPLs", counts[k]);
+    p->SetUniformi("uLevels", LevelsOf(light));
+    p->SetUniformi("uNumberOfVPLs", count);
     p->SetUniformi("uFirstVPL", start);
     // Progressive frame s continues the Halton sequence: points s n + 1 .. (s + 1) n.
-    p->SetUniformi("uHaltonOffset", r->GetFrame().SampleIndex * counts[k]);
+    p->SetUniformi("uHaltonOffset", r->GetFrame().SampleIndex * count);
     r->LightSource.SetUniforms(p);
     // Only this view's texels.
-    ostate->vtkglViewport(start, 0, counts[k], 1);
+    ostate->vtkglViewport(start, 0, count, 1);
     r->DrawFullScreen();
-    r->SeededLightFlux[k] = flux[k];
     light.Position->Deactivate();
     light.Normal->Deactivate();
     light.Albedo->Deactivate();
     light.Importance->Deactivate();
-    start += counts[k];
   }
   r->SelectLight(0);
   ostate->vtkglViewport(0, 0, n, 1);
-  r->SkyEmitters.SeededVPLs = nSky;
-  r->SkyEmitters.SeededFlux = WriteSkyVPLs(r, n - nSky, nSky);
+  const vtkPointGIFrameResources::SlotRange& sky = r->SlotRanges.back();
+  if (seeds(r->SlotRanges.size() - 1))
+  {
+    r->SkyEmitters.SeededVPLs = sky.Count;
+    r->SkyEmitters.SeededFlux = WriteSkyVPLs(r, sky.First, sky.Count);
+  }
   r->VertexFetchBarrier(); // the ISM stage reads the VPLs in its vertex shader
   r->EndStage(this->GetStageName());
 }
@@ -265,7 +345,7 @@ void vtkPointGIVPLSeedingPass::Declare(vtkPointGIFrameGraph::Builder& b)
   b.ReadAll("light-gbuffer/");
   b.Read("sky-irradiance");
   b.Read("points");
-  b.Settings(PGI_LIGHT_SIDE);
+  b.Settings(PGI_LIGHT_SIDE | PGI_EXCEPT_LIGHT_VIEWS); // the lights: through their views
   b.Key(f.Sky ? 1.0 : 0.0);
   b.Key(static_cast<double>(f.SkySamples.size()));
   b.Key(f.DiffuseOnly ? 1.0 : 0.0);

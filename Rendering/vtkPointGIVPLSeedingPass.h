@@ -29,6 +29,16 @@ public:
 
   void Render(const vtkRenderState* s) override;
   const char* GetStageName() const override { return "vpl-seeding"; }
+
+  /**
+   * The budget split (vtkPointGIFrameResources::SlotRanges, SeededLightFlux),
+   * before Render. Sticky (the light side keeps its sets per range): the last
+   * split stays while every range's count is within a factor 1.5 (plus one VPL)
+   * of the split by this frame's fluxes and no range's light stopped
+   * delivering light, so a change of one light does not move the other lights' ranges.
+   * Otherwise, and when not sticky, the split by flux.
+   */
+  void PlanRanges(bool sticky);
   void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
 protected:

@@ -19,7 +19,6 @@ layout(local_size_x = 64) in;
 layout(r32ui, binding = 0) uniform coherent uimage2D uAtlas;
 
 uniform int uMode;          // 0: splat, 1: decode
-uniform int uCount;         // invocations of the splat (points after the stride)
 
 int pgiInvocation()
 {
@@ -35,6 +34,12 @@ void pgiDecode()
     return;
   }
   ivec2 p = ivec2(id % a, id / a);
+  int res = int(uTileResolution);
+  int tile = (p.y / res) * uTilesPerRow + p.x / res;
+  if (uRangeCount > 0 && (tile < uRangeFirst || tile >= uRangeFirst + uRangeCount))
+  {
+    return; // a kept tile (a partial update): already decoded
+  }
   uint v = imageLoad(uAtlas, p).r;
   imageStore(uAtlas, p, uvec4(v == 0u ? 0u : ~v, 0u, 0u, 0u));
 }
@@ -46,8 +51,8 @@ void main()
     pgiDecode();
     return;
   }
-  int id = pgiInvocation();
-  if (id >= uCount)
+  int id = pgiSlotRangePoint(pgiInvocation(), uRangeFirst, uRangeCount, uOffset, uNumberOfVPLs, uCount);
+  if (id < 0)
   {
     return;
   }

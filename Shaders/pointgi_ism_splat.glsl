@@ -41,6 +41,9 @@ uniform int uStride;         // light-side subset: every uStride-th point (1: al
 uniform float uAtlasResolution;
 uniform float uMaxDistance;
 uniform float uMaxPointSize;
+uniform int uCount;          // points of the light-side subset (after the stride)
+uniform int uRangeFirst;     // a partial update: only the points of slots uRangeFirst ..
+uniform int uRangeCount;     //   uRangeFirst + uRangeCount - 1 (0: every point; pgiSlotRangePoint)
 
 struct pgiISMSplat
 {

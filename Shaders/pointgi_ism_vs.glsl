@@ -12,7 +12,8 @@ flat out vec2 vDiskSize; // disk radius, sprite side
 void main()
 {
   pgiISMSplat sp;
-  if (!pgiISMSplatOf(gl_VertexID, sp))
+  int id = pgiSlotRangePoint(gl_VertexID, uRangeFirst, uRangeCount, uOffset, uNumberOfVPLs, uCount);
+  if (id < 0 || !pgiISMSplatOf(id, sp))
   {
     gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // culled
     gl_PointSize = 1.0;

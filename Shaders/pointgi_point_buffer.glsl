@@ -62,4 +62,22 @@ bool pgiHasClipPlanes(vec4 nk)
 {
   return nk.w >= 1.5;
 }
+
+// The light side deals point id of its subset to VPL slot (id + offset) mod N
+// (the ISM splat, Shaders/pointgi_ism_splat.glsl, and the redistribution,
+// Shaders/pointgi_redistribute.glsl). A partial update (one light view's range
+// of slots, vtkPointGIPass::RunLightSide) enumerates only the points of slots
+// first .. first + count - 1: invocation v is the (v / count)-th point of slot
+// first + v mod count, in increasing id per slot (the order of the whole draw).
+// count 0: every point, id = v. Returns -1 past the subset's `points`.
+int pgiSlotRangePoint(int v, int first, int count, int offset, int n, int points)
+{
+  if (count <= 0)
+  {
+    return v < points ? v : -1;
+  }
+  int slot = first + v % count;
+  int id = ((slot - offset) % n + n) % n + (v / count) * n;
+  return id < points ? id : -1;
+}
 #endif

@@ -85,6 +85,9 @@ uniform int uVisibility;      // 0: every VPL sees every point (reference compar
 uniform float uMinDistance2;  // geometry-term clamp, as in indirect shading
 uniform int uShadows;
 uniform float uAreaCalibration; // finalize: scales the areas (see above)
+uniform int uSubsetPoints;    // points of the light-side subset (after the stride)
+uniform int uRangeFirst;      // a partial update: only the points of slots uRangeFirst ..
+uniform int uRangeCount;      //   uRangeFirst + uRangeCount - 1 (0: every point; pgiSlotRangePoint)
 
 struct pgiCandidate
 {

@@ -13,7 +13,16 @@ flat out int vIndex;
 
 void main()
 {
-  int i = gl_VertexID * uStride;
+  int id = pgiSlotRangePoint(gl_VertexID, uRangeFirst, uRangeCount, uOffset, uNumberOfVPLs, uSubsetPoints);
+  if (id < 0)
+  {
+    gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // past the subset: culled
+    gl_PointSize = 1.0;
+    vWeight = vec3(0.0);
+    vIndex = 0;
+    return;
+  }
+  int i = id * uStride;
   pgiCandidate c = pgiEvaluate(i);
   int j = pgiOwner(i);
   vWeight = vec3(c.wP, c.wD, pgiLuminance(c.D));

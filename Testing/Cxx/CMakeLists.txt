@@ -21,6 +21,7 @@ set(plain_tests
   TestPointGIFurnaceBounces
   TestPointGICornellBounces
   TestPointGILightCache
+  TestPointGIPartialLight
   TestPointGICacheSweep
   TestPointGITwoSided
   TestPointGIIndirectCache
@@ -75,7 +76,7 @@ foreach (s IN ITEMS 1 4)
   set_tests_properties(PointGI.TestPointGICornellGI-interleave${s} PROPERTIES LABELS "rendering")
 endforeach ()
 # The compute-shader ISM path (chosen automatically only for large clouds) on the ISM tests.
-foreach (t IN ITEMS TestPointGIISMUnits TestPointGIIndirectShadow TestPointGISphereFurnace)
+foreach (t IN ITEMS TestPointGIISMUnits TestPointGIIndirectShadow TestPointGISphereFurnace TestPointGIPartialLight)
   add_test(NAME PointGI.${t}-compute COMMAND PointGICxxTests ${t} -T "${POINTGI_TEST_TEMP_DIR}")
   set_tests_properties(PointGI.${t}-compute PROPERTIES LABELS "rendering"
     ENVIRONMENT "POINTGI_ISM_SPLATTING=compute")

@@ -93,6 +93,9 @@ pointgi_mutation(NAME fault-graph-reads.FrameGraph FAULT graph-reads SKIP "${_no
   REGEX "FAIL" COMMAND ${_cxx} TestPointGIFrameGraph)
 pointgi_mutation(NAME fault-graph-reads.LightCache FAULT graph-reads SKIP "${_no_faults}"
   REGEX "FAIL" COMMAND ${_cxx} TestPointGILightCache)
+# A partial light-side update that keeps a changed light's old range.
+pointgi_mutation(NAME fault-partial-stale.PartialLight FAULT partial-stale SKIP "${_no_faults}"
+  REGEX "FAIL" COMMAND ${_cxx} TestPointGIPartialLight)
 pointgi_mutation(NAME fault-lobe.AnalyticPlane FAULT lobe SKIP "${_no_faults}"
   REGEX "FAIL" COMMAND ${_cxx} TestPointGIAnalyticPlane)
 pointgi_mutation(NAME fault-cosine.SunPlane FAULT cosine SKIP "${_no_faults}"
