@@ -38,6 +38,15 @@ is paid there, once per change of the points or the sky) and camera-only frames 
 median after the first), whose cost must not grow with the sky. Writes a Markdown table and
 Benchmarks/results/lights.json.
 
+lights-partial (issue 17): one of several lights changes. The Cornell scene at
+--points (default 1M), its spot plus two point lights (13 light views: the
+previous-VPL-only chain), 3 bounces, 256 VPLs: the median frame time while one point light
+moves (--point-light-step) and while the spot moves (--light-orbit; it calibrates the point
+areas, so every range is redistributed from the second set on), each with per-light updates
+(PartialLightUpdates, the default) and without (--no-partial-light-updates), against a
+camera-only GI frame and a plain frame of the same cloud, side by side in one run, alternating
+the orders --repeats times. Writes Benchmarks/results/lights_partial.json.
+
 direct: for 100k and 1M points of the Cornell scene at 1280x720, the median
 frame time of VTK's plain point mapper (--plain) and of PointGI direct lighting,
 measured side by side in one run, and their ratio. Writes a Markdown table to
@@ -542,9 +551,57 @@ def scale(opts):
           "%dx%d, 1 bounce; JSON in %s)" % (opts.frames - 1, opts.orbit, opts.width, opts.height, out))
 
 
+def lights_partial(opts):
+    rows = {}
+    for n in opts.points:
+        common = ["--scene", "cornell", "--points", str(n), "--width", str(opts.width),
+                  "--height", str(opts.height), "--bounces", "3", "--vpls", "256",
+                  "--point-light-position", "0.25,0.35,-0.1", "--point-light-intensity", "1",
+                  "--point-light-position", "-0.3,0.5,0.2", "--point-light-intensity", "1",
+                  "--lights", "spot,point"]
+        cases = {
+            "plain (camera moves)": ["--plain", "--orbit", str(opts.orbit)],
+            "GI, camera moves": ["--orbit", str(opts.orbit)],
+            "point light moves, per-light updates": ["--point-light-step", "0.01,0,0"],
+            "point light moves, whole light side": ["--point-light-step", "0.01,0,0",
+                                                    "--no-partial-light-updates"],
+            "spot moves, per-light updates": ["--light-orbit", str(opts.light_orbit)],
+            "spot moves, whole light side": ["--light-orbit", str(opts.light_orbit),
+                                             "--no-partial-light-updates"],
+        }
+        times = {k: [] for k in cases}
+        stages = {}
+        for rep in range(opts.repeats):
+            order = list(cases.items())
+            if rep % 2:
+                order.reverse()
+            for name, flags in order:
+                run = render(common + flags, opts.frames)
+                times[name].append(after_first(run))
+                stages[name] = run.get("stages_gpu_ms", {})
+        plain = median(times["plain (camera moves)"])
+        rows[n] = [{"case": k, "frame_ms": median(v), "runs_ms": v, "per_plain": median(v) / plain,
+                    "stages_gpu_ms": stages[k]} for k, v in times.items()]
+    print("| points | case | frame (ms) | / plain | light-side stages (GPU ms: seeding, ISM, pull-push, redistribution) |")
+    print("|---|---|---|---|---|")
+    for n, rs in rows.items():
+        for r in rs:
+            st = r["stages_gpu_ms"]
+            print("| %s | %s | %.0f | %.2f | %.0f, %.0f, %.0f, %.0f |" % (
+                "{:,}".format(n), r["case"], r["frame_ms"], r["per_plain"], st.get("vpl-seeding", 0.0),
+                st.get("ism", 0.0), st.get("pull-push", 0.0), st.get("redistribution", 0.0)))
+    out = os.path.join(ROOT, "Benchmarks", "results", "lights_partial.json")
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    with open(out, "w") as f:
+        json.dump({"width": opts.width, "height": opts.height, "frames": opts.frames,
+                   "repeats": opts.repeats, "rows": {str(k): v for k, v in rows.items()}}, f, indent=2)
+    print("\n(median of the %d frames after the first, median over %d runs; %dx%d; JSON in %s)" % (
+        opts.frames - 1, opts.repeats, opts.width, opts.height, out))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("suite", nargs="?", default="direct", choices=["direct", "indirect", "bounces", "speed", "lights", "scale"])
+    ap.add_argument("suite", nargs="?", default="direct", choices=["direct", "indirect", "bounces", "speed", "lights", "lights-partial", "scale"])
     ap.add_argument("--points", type=int, nargs="+", default=None,
                     help="point counts (default 100000 1000000; speed: 100000 1000000 4000000)")
     ap.add_argument("--orbit", type=float, default=2.0, help="speed: camera degrees per frame (b)")
@@ -562,6 +619,12 @@ def main():
     if opts.suite == "lights":
         opts.points = opts.points or [1000000]
         lights(opts)
+        return
+    if opts.suite == "lights-partial":
+        opts.points = opts.points or [1000000]
+        if "--width" not in sys.argv:
+            opts.width, opts.height = 640, 480
+        lights_partial(opts)
         return
     if opts.suite == "scale":
         opts.points = opts.points or [1000000, 4000000, 10000000]

@@ -120,6 +120,9 @@ Image
                              the camera's view-up, or about the camera's right axis
                              when the spot lies on that line), for timing frames
                              after a light change (default 0; [-360, 360])
+  --point-light-step x,y,z   before each frame after the first, move the last
+                             --point-light-position by x,y,z (world), for timing
+                             frames after one of several lights changes
 
 Camera (defaults: the scene's camera, or outside the data looking at it)
   --camera-position x,y,z  --camera-focal-point x,y,z  --camera-view-up x,y,z
@@ -181,6 +184,8 @@ struct Options
   double PlainPointSize = 2.0;
   double Orbit = 0.0;      // camera azimuth per frame, degrees
   double LightOrbit = 0.0; // spot position rotation per frame, degrees
+  double PointLightStep[3] = { 0.0, 0.0, 0.0 }; // the last point light's move per frame
+  bool PointLightSteps = false;
   bool HasCamPos = false, HasCamFocal = false, HasCamUp = false, HasCamAngle = false;
   double CamPos[3], CamFocal[3], CamUp[3], CamAngle = 30;
   std::string AlbedoArray;
@@ -602,6 +607,11 @@ Options Parse(int argc, char* argv[])
     {
       o.LightOrbit = num(i, a, -360.0, 360.0);
     }
+    else if (a == "--point-light-step")
+    {
+      vec3(i, a, o.PointLightStep);
+      o.PointLightSteps = true;
+    }
     else if (a == "--camera-position")
     {
       vec3(i, a, o.CamPos);
@@ -736,6 +746,10 @@ Options Parse(int argc, char* argv[])
   if (o.PointIntensities.size() > o.PointPositions.size() || o.PointColors.size() > o.PointPositions.size())
   {
     throw UsageError{ "each --point-light-intensity and --point-light-color needs a --point-light-position" };
+  }
+  if (o.PointLightSteps && o.PointPositions.empty())
+  {
+    throw UsageError{ "--point-light-step moves the last --point-light-position; none was given" };
   }
   const bool pointListed = std::find(o.Lights.begin(), o.Lights.end(), "point") != o.Lights.end();
   if (pointListed && o.PointPositions.empty())
@@ -1273,14 +1287,25 @@ int Run(const Options& o)
                              : (sun ? vtkPointGIPass::LIGHT_SUN
                                     : (automatic ? vtkPointGIPass::LIGHT_AUTOMATIC
                                                  : vtkPointGIPass::LIGHT_EXPLICIT)));
-  gi->RemoveAllPointLights();
-  for (size_t k = 0; k < o.PointPositions.size(); ++k)
-  {
-    const double white[3] = { 1.0, 1.0, 1.0 };
-    gi->AddPointLight(o.PointPositions[k].data(),
-      k < o.PointIntensities.size() ? o.PointIntensities[k] : 1.0,
-      k < o.PointColors.size() ? o.PointColors[k].data() : white);
-  }
+  // The point lights; at frame f (--point-light-step) the last one moved by f steps.
+  auto addPointLights = [&](int frame) {
+    gi->RemoveAllPointLights();
+    for (size_t k = 0; k < o.PointPositions.size(); ++k)
+    {
+      const double white[3] = { 1.0, 1.0, 1.0 };
+      std::array<double, 3> p = o.PointPositions[k];
+      if (k + 1 == o.PointPositions.size())
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          p[c] += frame * o.PointLightStep[c];
+        }
+      }
+      gi->AddPointLight(p.data(), k < o.PointIntensities.size() ? o.PointIntensities[k] : 1.0,
+        k < o.PointColors.size() ? o.PointColors[k].data() : white);
+    }
+  };
+  addPointLights(0);
   gi->SetLightPosition(lp);
   gi->SetLightFocalPoint(lf);
   gi->SetLightCutoffAngle(cutoff);
@@ -1349,6 +1374,10 @@ int Run(const Options& o)
       cam->Azimuth(o.Orbit); // about the view-up through the focal point
       cam->OrthogonalizeViewUp();
       ren->ResetCameraClippingRange(finiteBounds);
+    }
+    if (f > 0 && o.PointLightSteps && !o.PointPositions.empty())
+    {
+      addPointLights(f);
     }
     if (f > 0 && o.LightOrbit != 0.0)
     {
@@ -1485,6 +1514,8 @@ int Run(const Options& o)
     }
     js << "  \"orbit_deg\": " << o.Orbit << ",\n";
     js << "  \"light_orbit_deg\": " << o.LightOrbit << ",\n";
+    js << "  \"point_light_step\": [" << o.PointLightStep[0] << ", " << o.PointLightStep[1] << ", "
+       << o.PointLightStep[2] << "],\n";
     js << "  \"indirect_cache_mode\": " << (o.Plain ? 0 : gi->GetLastIndirectCacheMode()) << ",\n";
     {
       // Fraction of the covered pixels whose indirect light the last frame

@@ -1902,7 +1902,11 @@ void vtkPointGIPass::RunLightSide(std::uint64_t shared)
   // PartialLightUpdates: in the chain slot j's sets depend only on slot j's first VPL,
   // so the ranges of the light views (and of the sky) that did not change keep their
   // slots of every kept set and ISM atlas.
-  const bool canPartial = chain && !stream && !transient && this->PartialLightUpdates &&
+  // Several light views only: one view and the sky gain little (the view calibrates
+  // every range past the first set), and their split then follows each frame's fluxes
+  // exactly (the sky's batches of RefinePoints converge to the one-frame image).
+  const bool several = chain && r->GetNumberOfLights() > 1;
+  const bool canPartial = several && !stream && !transient && this->PartialLightUpdates &&
     this->CacheLightStages && this->Bounces > 0;
   std::vector<vtkPointGIFrameResources::SlotRange> ranges;
   std::vector<std::uint64_t> keys;
@@ -1914,7 +1918,8 @@ void vtkPointGIPass::RunLightSide(std::uint64_t shared)
   {
     // The split is sticky while the chain's sets are kept (with or without partial
     // updates: a full recompute then gives what a partial update gives).
-    im.VPLSeeding->PlanRanges(chain && !stream && !transient && this->CacheLightStages);
+    // (Progressive frames s > 0 keep frame 0's split.)
+    im.VPLSeeding->PlanRanges(several && !stream && this->CacheLightStages);
     ranges = r->SlotRanges;
     const int views = static_cast<int>(ranges.size()) - 1;
     for (int v = 0; v <= views; ++v)

@@ -747,8 +747,11 @@ public:
    * another colour or intensity) seeds, splats and redistributes only its
    * range; the other ranges are the kept ones, and the frame is the frame a
    * full recompute with the same split gives (TestPointGIPartialLight).
-   * The split of the budget stays while it is within a factor 1.5 of the
-   * split by this frame's fluxes (vtkPointGIVPLSeedingPass::PlanRanges).
+   * With several light views and CacheLightStages the split of the budget
+   * stays while it is within a factor 1.5 of the split by this frame's fluxes
+   * (vtkPointGIVPLSeedingPass::PlanRanges; with this setting off too, so both
+   * give the same frame); one light view and the sky are split by each
+   * frame's fluxes and remade whole.
    * A change of the first light view (which calibrates the point areas,
    * Shaders/pointgi_redistribute.glsl) remakes every range from the second
    * set on; points or other light-side settings remake everything.

@@ -76,6 +76,8 @@ pointgi_cli_test(LightsUnknown 2 "--lights: unknown light 'moon' \\(choose spot,
   ${cli} --lights sun,moon)
 pointgi_cli_test(PointLightNeedsPosition 2 "--lights point needs a --point-light-position"
   ${cli} --lights point)
+pointgi_cli_test(PointLightStepNeedsPosition 2 "--point-light-step moves the last --point-light-position; none was given"
+  ${cli} --point-light-step 0.1,0,0)
 pointgi_cli_test(UnknownScene 2 "unknown --scene 'nope' \\(choose cornell, sphere, plane, cornell-glossy, street\\)"
   ${cli} --scene nope)
 
