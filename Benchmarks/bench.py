@@ -578,18 +578,20 @@ def lights_partial(opts):
             for name, flags in order:
                 run = render(common + flags, opts.frames)
                 times[name].append(after_first(run))
-                stages[name] = run.get("stages_gpu_ms", {})
+                stages[name] = run.get("later_stages_gpu_ms", {})
         plain = median(times["plain (camera moves)"])
         rows[n] = [{"case": k, "frame_ms": median(v), "runs_ms": v, "per_plain": median(v) / plain,
                     "stages_gpu_ms": stages[k]} for k, v in times.items()]
-    print("| points | case | frame (ms) | / plain | light-side stages (GPU ms: seeding, ISM, pull-push, redistribution) |")
+    print("| points | case | frame (ms) | / plain | stages (GPU ms: light G-buffer; seeding, ISM, pull-push, redistribution; camera G-buffer; shading) |")
     print("|---|---|---|---|---|")
     for n, rs in rows.items():
         for r in rs:
             st = r["stages_gpu_ms"]
-            print("| %s | %s | %.0f | %.2f | %.0f, %.0f, %.0f, %.0f |" % (
-                "{:,}".format(n), r["case"], r["frame_ms"], r["per_plain"], st.get("vpl-seeding", 0.0),
-                st.get("ism", 0.0), st.get("pull-push", 0.0), st.get("redistribution", 0.0)))
+            shading = sum(st.get(k, 0.0) for k in ("indirect-shading", "direct-lighting", "merge-filter"))
+            print("| %s | %s | %.0f | %.2f | %.0f; %.0f, %.0f, %.0f, %.0f; %.0f; %.0f |" % (
+                "{:,}".format(n), r["case"], r["frame_ms"], r["per_plain"], st.get("light-gbuffer", 0.0),
+                st.get("vpl-seeding", 0.0), st.get("ism", 0.0), st.get("pull-push", 0.0),
+                st.get("redistribution", 0.0), st.get("camera-gbuffer", 0.0), shading))
     out = os.path.join(ROOT, "Benchmarks", "results", "lights_partial.json")
     os.makedirs(os.path.dirname(out), exist_ok=True)
     with open(out, "w") as f:

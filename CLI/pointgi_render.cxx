@@ -1367,6 +1367,7 @@ int Run(const Options& o)
   int accumulated = 0;
   double firstPictureS = 0.0, refinedPictureS = 0.0; // since the process started
   std::map<std::string, std::vector<double>> stageMs;
+  std::map<std::string, std::vector<double>> laterStageMs; // the frames after the first
   for (int f = 0; f < o.Frames; ++f)
   {
     if (f > 0 && o.Orbit != 0.0)
@@ -1408,6 +1409,10 @@ int Run(const Options& o)
       for (const auto& st : gi->GetLastStageTimes())
       {
         stageMs[st.first].push_back(st.second);
+        if (f > 0)
+        {
+          laterStageMs[st.first].push_back(st.second);
+        }
       }
       // --accumulate N, and a large cloud's sky refined over frames (RefinePoints):
       // render again, nothing changed, while that refines the image.
@@ -1644,6 +1649,13 @@ int Run(const Options& o)
     js << "],\n  \"stages_gpu_ms\": {";
     bool first = true;
     for (const auto& st : stageMs)
+    {
+      js << (first ? "" : ",") << "\n    \"" << st.first << "\": " << Median(st.second);
+      first = false;
+    }
+    js << (first ? "" : "\n  ") << "},\n  \"later_stages_gpu_ms\": {";
+    first = true;
+    for (const auto& st : laterStageMs)
     {
       js << (first ? "" : ",") << "\n    \"" << st.first << "\": " << Median(st.second);
       first = false;

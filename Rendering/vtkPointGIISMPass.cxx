@@ -125,8 +125,16 @@ bool vtkPointGIISMPass::SplatCompute(
   glUniform1i(loc("uMode"), 0);
   dispatch(RangeInvocations(range, invocations, n));
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-  glUniform1i(loc("uMode"), 1); // decode in place
-  dispatch(static_cast<vtkIdType>(atlas) * atlas);
+  // Decode in place: the rows of the range's tiles (every row for the whole set).
+  int firstRow = 0, rows = atlas;
+  if (range.Count > 0)
+  {
+    firstRow = (range.First / tiles) * res;
+    rows = std::min(atlas - firstRow, ((range.First + range.Count - 1) / tiles + 1) * res - firstRow);
+  }
+  glUniform1i(loc("uMode"), 1);
+  glUniform1i(loc("uDecodeFirstRow"), firstRow);
+  dispatch(static_cast<vtkIdType>(atlas) * rows);
   // Pull-push samples the atlas; tests read it back.
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
     GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);

@@ -1913,6 +1913,9 @@ void vtkPointGIPass::RunLightSide(std::uint64_t shared)
   std::vector<char> dirty;
   bool partial = false;
   bool view0Dirty = true;
+  // Whether the area calibration (from light view 0; rounded, so a small move of that
+  // light keeps it) differs from the kept sets': then every range from the second set on.
+  bool recalibrated = true;
   const size_t keptSets = r->CachedVPLs.size();
   if (this->Bounces > 0)
   {
@@ -1957,14 +1960,21 @@ void vtkPointGIPass::RunLightSide(std::uint64_t shared)
     }
   }
   // The ranges a stage makes anew: those dirty (every range from the second set on when
-  // light view 0, whose flux calibrates the areas, changed).
+  // the calibration from light view 0 changed), neighbours merged (a point light's six).
   auto dirtyRanges = [&](int set) {
     std::vector<vtkPointGIFrameResources::SlotRange> out;
     for (size_t v = 0; v < ranges.size(); ++v)
     {
-      if ((dirty[v] || (set > 1 && view0Dirty)) && ranges[v].Count > 0)
+      if ((dirty[v] || (set > 1 && recalibrated)) && ranges[v].Count > 0)
       {
-        out.push_back(ranges[v]);
+        if (!out.empty() && out.back().First + out.back().Count == ranges[v].First)
+        {
+          out.back().Count += ranges[v].Count;
+        }
+        else
+        {
+          out.push_back(ranges[v]);
+        }
       }
     }
     return out;
@@ -1974,7 +1984,7 @@ void vtkPointGIPass::RunLightSide(std::uint64_t shared)
                         vtkPointGIFrameResources::Target* ism) {
     vtkPointGIFrameResources::PartialUpdate& u = r->Partial;
     u = vtkPointGIFrameResources::PartialUpdate();
-    if (!partial || static_cast<size_t>(set) > keptSets || (set > 1 && view0Dirty))
+    if (!partial || static_cast<size_t>(set) > keptSets || (set > 1 && recalibrated))
     {
       return false;
     }
@@ -2029,6 +2039,7 @@ void vtkPointGIPass::RunLightSide(std::uint64_t shared)
     if (partial && !view0Dirty)
     {
       im.Redistribution->SetAreaCalibration(im.Kept.Calibration); // light view 0 stands
+      recalibrated = false;
     }
     int k = 1;
     bool shadedLast = false;
@@ -2068,6 +2079,12 @@ void vtkPointGIPass::RunLightSide(std::uint64_t shared)
       }
       im.Redistribution->SetBounce(k);
       im.Redistribution->SetCarryDirect(!chain);
+      if (k == 1 && ismInPart && view0Dirty)
+      {
+        // Light view 0 changed: its calibration, measured now, decides whether the other
+        // ranges keep their later sets.
+        recalibrated = im.Redistribution->MeasureAreaCalibration(s) != im.Kept.Calibration;
+      }
       // Set k + 1: in part (from its kept set) where set k was.
       setInPart = ismInPart &&
         beginPartial(k + 1, static_cast<size_t>(k) < keptSets ? &r->CachedVPLs[static_cast<size_t>(k)] : nullptr,

@@ -109,7 +109,7 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
   // the slots of its ranges chosen anew (their points drawn, in the whole draw's order).
   const vtkPointGIFrameResources::PartialUpdate& partial = r->Partial;
   const bool part = partial.Active && partial.BaseVPLs && partial.BaseVPLs->Size[0] == n &&
-    this->AreaCalibration > 0.0;
+    !this->MeasureOnly;
   std::vector<vtkPointGIFrameResources::SlotRange> ranges(1);
   if (part)
   {
@@ -143,8 +143,20 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
     ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
     p->SetUniformi("uPass", 0);
     glEnable(GL_PROGRAM_POINT_SIZE); // one texel per point (gl_PointSize = 1)
-    drawRanges(p);
-    if (this->AreaCalibration <= 0.0)
+    const bool measure = this->AreaCalibration <= 0.0;
+    if (measure && part)
+    {
+      // The calibration sums over every point: a whole draw first, then the ranges'.
+      const std::vector<vtkPointGIFrameResources::SlotRange> own = ranges;
+      ranges.assign(1, vtkPointGIFrameResources::SlotRange());
+      drawRanges(p);
+      ranges = own;
+    }
+    else
+    {
+      drawRanges(p);
+    }
+    if (measure)
     {
       // The spot's flux on the surfaces as the points see it (b, summed over all VPLs).
       std::vector<float> texels(static_cast<size_t>(n) * 4, 0.0f);
@@ -158,8 +170,23 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
       }
       // Bounded: a wildly different estimate means the lit area is not typical
       // of the cloud (or nothing is lit); keep the density estimate then.
+      // Rounded to 1/128 (at most 0.4% off): a light change that barely moves it (the first
+      // light view moved a little) keeps the value, and so the other lights' kept ranges
+      // (vtkPointGIPass::PartialLightUpdates).
       const double k = (points > 0.0 && this->SeededFlux > 0.0) ? this->SeededFlux / points : 1.0;
-      this->AreaCalibration = (k >= 0.5 && k <= 2.0) ? k : 1.0;
+      this->AreaCalibration = (k >= 0.5 && k <= 2.0) ? std::round(k * 128.0) / 128.0 : 1.0;
+      if (this->MeasureOnly)
+      {
+        glDisable(GL_PROGRAM_POINT_SIZE);
+        Deactivate(active);
+        r->EndStage(this->GetStageName());
+        return;
+      }
+      if (part)
+      {
+        ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+        drawRanges(p);
+      }
     }
 
     // Choice: the exponential race on the depth test.
@@ -214,6 +241,18 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
     r->VertexFetchBarrier(); // the next ISM and redistribution read the set in vertex shaders
   }
   r->EndStage(this->GetStageName());
+}
+
+//------------------------------------------------------------------------------
+double vtkPointGIRedistributionPass::MeasureAreaCalibration(const vtkRenderState* s)
+{
+  if (this->AreaCalibration <= 0.0)
+  {
+    this->MeasureOnly = true;
+    this->Render(s);
+    this->MeasureOnly = false;
+  }
+  return this->AreaCalibration;
 }
 
 //------------------------------------------------------------------------------

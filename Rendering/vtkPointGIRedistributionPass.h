@@ -53,6 +53,12 @@ public:
    * instead of measuring.
    */
   void SetAreaCalibration(double k) { this->AreaCalibration = k; }
+  /**
+   * Measures this frame's calibration now, from the current set (the first) and all
+   * points, without drawing the next set (the light side compares it with the kept
+   * one before a partial update); returns it. Render() then reuses it.
+   */
+  double MeasureAreaCalibration(const vtkRenderState* s);
 
 protected:
   vtkPointGIRedistributionPass() = default;
@@ -62,6 +68,7 @@ protected:
   bool CarryDirect = true;
   double SeededFlux = 0.0;
   double AreaCalibration = 0.0;
+  bool MeasureOnly = false;
 
 private:
   vtkPointGIRedistributionPass(const vtkPointGIRedistributionPass&) = delete;

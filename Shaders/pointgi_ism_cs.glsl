@@ -19,6 +19,7 @@ layout(local_size_x = 64) in;
 layout(r32ui, binding = 0) uniform coherent uimage2D uAtlas;
 
 uniform int uMode;          // 0: splat, 1: decode
+uniform int uDecodeFirstRow; // decode: the first atlas row (0: all)
 
 int pgiInvocation()
 {
@@ -29,11 +30,11 @@ void pgiDecode()
 {
   int a = int(uAtlasResolution);
   int id = pgiInvocation();
-  if (id >= a * a)
+  if (id >= a * (a - uDecodeFirstRow))
   {
     return;
   }
-  ivec2 p = ivec2(id % a, id / a);
+  ivec2 p = ivec2(id % a, id / a + uDecodeFirstRow); // rows from uDecodeFirstRow (a range's tiles)
   int res = int(uTileResolution);
   int tile = (p.y / res) * uTilesPerRow + p.x / res;
   if (uRangeCount > 0 && (tile < uRangeFirst || tile >= uRangeFirst + uRangeCount))

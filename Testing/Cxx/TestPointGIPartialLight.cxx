@@ -16,8 +16,10 @@
 //   of this frame's fluxes, not the kept one), the image is within the VPL noise:
 //   mean within 3%, relative RMSE <= 0.08.
 // Changes: spot B moved, point light C 1.5x brighter and warmer, the first spot
-// moved (it calibrates the point areas: its range is seeded alone, every range is
-// redistributed from the second set on), nothing (the light side is kept).
+// moved a little (it calibrates the point areas; the calibration, rounded to 1/128,
+// stands: only its range is remade), the first spot moved far (the calibration
+// changes: its range of the first set, then every range of the later sets), nothing
+// (the light side is kept).
 #include "PointGITestUtilities.h"
 
 #include "vtkActor.h"
@@ -171,13 +173,18 @@ int TestPointGIPartialLight(int, char*[])
     lights.CColor[2] = 0.7;
   }, -1);
   const auto s = step("the first spot moved", [&] { spotShift = 0.05; }, -1);
+  const auto far = step("the first spot moved far", [&] { spotShift = -0.4; }, -1);
   step("nothing changed again", [] {}, 0);
-  // Spot B and point light C: their own ranges, under half of the slots; the first
-  // spot: its range in the first set, every slot of the later sets.
-  const bool shares = b.first < n * sets / 2 && c.first < n * sets / 2 && s.first > 2 * n && s.first < 3 * n;
+  // Spot B and point light C: their own ranges, under half of the slots. The first spot,
+  // moved a little: its own range in each set (the rounded calibration stands: 3 x its
+  // count); moved far: its range of set 1, then every slot of sets 2 and 3 (recalibrated).
+  const long first = s.first / 3;
+  const bool shares = b.first < n * sets / 2 && c.first < n * sets / 2 && s.first % 3 == 0 &&
+    first > 0 && first < n && far.first == first + (sets - 1) * n;
   std::printf("%s what each change made anew: spot B %ld slots, point light C %ld (six views), "
-              "first spot %ld (its range of set 1, then every slot of sets 2 and 3)\n",
-    shares ? "ok  " : "FAIL", b.first, c.first, s.first);
+              "first spot %ld (its range in each set), moved far %ld (its range of set 1, then "
+              "every slot of the later sets: the calibration changed)\n",
+    shares ? "ok  " : "FAIL", b.first, c.first, s.first, far.first);
   ok = ok && shares;
 
   part->ReleaseGraphicsResources(win);
