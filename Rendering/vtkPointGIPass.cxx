@@ -2033,6 +2033,7 @@ void vtkPointGIPass::RunLightSide(std::uint64_t shared)
     // The area calibration compares the light's own flux (the sky's VPLs left out).
     // With several light views: the first view's own flux (the redistribution's direct
     // term and its area calibration use view 0; see PreviousVPLOnly).
+    im.Redistribution->SetCalibrationStep(several ? 1.0 / 128.0 : 0.0);
     im.Redistribution->BeginFrame(r->GetNumberOfLights() > 1 && !r->SeededLightFlux.empty()
         ? r->SeededLightFlux.front()
         : std::max(0.0, this->LastBounceFlux.front() - r->SkyEmitters.SeededFlux));

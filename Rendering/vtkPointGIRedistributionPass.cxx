@@ -170,11 +170,14 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
       }
       // Bounded: a wildly different estimate means the lit area is not typical
       // of the cloud (or nothing is lit); keep the density estimate then.
-      // Rounded to 1/128 (at most 0.4% off): a light change that barely moves it (the first
-      // light view moved a little) keeps the value, and so the other lights' kept ranges
-      // (vtkPointGIPass::PartialLightUpdates).
+      // Rounded to CalibrationStep (several light views: 1/128, at most 0.4% off): a light
+      // change that barely moves it (the first light view moved a little) keeps the value,
+      // and so the other lights' kept ranges (vtkPointGIPass::PartialLightUpdates).
       const double k = (points > 0.0 && this->SeededFlux > 0.0) ? this->SeededFlux / points : 1.0;
-      this->AreaCalibration = (k >= 0.5 && k <= 2.0) ? std::round(k * 128.0) / 128.0 : 1.0;
+      const double step = this->CalibrationStep;
+      this->AreaCalibration = (k >= 0.5 && k <= 2.0)
+        ? (step > 0.0 ? std::round(k / step) * step : k)
+        : 1.0;
       if (this->MeasureOnly)
       {
         glDisable(GL_PROGRAM_POINT_SIZE);

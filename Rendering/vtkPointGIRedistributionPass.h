@@ -59,6 +59,9 @@ public:
    * one before a partial update); returns it. Render() then reuses it.
    */
   double MeasureAreaCalibration(const vtkRenderState* s);
+  /// The calibration's rounding step (0, the default: exact; the light side sets 1/128 with
+  /// several light views, so a small change of the first keeps it).
+  void SetCalibrationStep(double step) { this->CalibrationStep = step; }
 
 protected:
   vtkPointGIRedistributionPass() = default;
@@ -69,6 +72,7 @@ protected:
   double SeededFlux = 0.0;
   double AreaCalibration = 0.0;
   bool MeasureOnly = false;
+  double CalibrationStep = 0.0;
 
 private:
   vtkPointGIRedistributionPass(const vtkPointGIRedistributionPass&) = delete;
