@@ -508,10 +508,13 @@ def scale(opts):
         gi_first = timed_render(common, 1)
         still = render(common + ["--orbit", str(opts.orbit)], opts.frames)
         inter = render(common + ["--interactive", "--orbit", str(opts.orbit)], opts.frames)
-        whole_sky = common + ["--refine-points", "0"]
-        render(whole_sky + ["--hdr", os.path.join(tmp, "still.exr")], 1)
-        render(whole_sky + ["--interactive", "--hdr", os.path.join(tmp, "interactive.exr")], 1)
-        err = hdr_relrmse(os.path.join(tmp, "interactive.exr"), os.path.join(tmp, "still.exr"))
+        err = None
+        if not opts.skip_interactive_error:
+            # The interactive frame's error against the still one, both with the whole sky.
+            whole_sky = common + ["--refine-points", "0"]
+            render(whole_sky + ["--hdr", os.path.join(tmp, "still.exr")], 1)
+            render(whole_sky + ["--interactive", "--hdr", os.path.join(tmp, "interactive.exr")], 1)
+            err = hdr_relrmse(os.path.join(tmp, "interactive.exr"), os.path.join(tmp, "still.exr"))
         p_ms, s_ms, i_ms = after_first(plain), after_first(still), after_first(inter)
         rows.append({
             "points": n, "plain_first_picture_s": plain_first["first_picture_s"],
@@ -612,6 +615,9 @@ def main():
     ap.add_argument("--height", type=int, default=720)
     ap.add_argument("--frames", type=int, default=5)
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--skip-interactive-error", action="store_true",
+                    help="scale: skip the interactive frame's error against the still frame (two "
+                         "renders with the whole sky in one frame, the longest part at 30M points)")
     opts = ap.parse_args()
     if not os.path.exists(RENDER):
         sys.exit("pointgi bench: %s is not built; run ./pointgi setup" % RENDER)
