@@ -22,11 +22,9 @@
 // (the light side is kept).
 #include "PointGITestUtilities.h"
 
-#include "vtkActor.h"
 #include "vtkNew.h"
 #include "vtkPointGIPass.h"
 #include "vtkPointGISceneSource.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
@@ -80,21 +78,10 @@ void Apply(vtkPointGISceneSource* scene, vtkPointGIPass* gi, const Lights& l, do
 
 int TestPointGIPartialLight(int, char*[])
 {
-  vtkNew<vtkPointGISceneSource> scene;
-  scene->SetScene(vtkPointGISceneSource::CORNELL);
-  scene->SetNumberOfPoints(30000);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(scene->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  vtkPointGIPass::MarkGIProp(actor);
-  vtkNew<vtkRenderer> ren;
-  ren->AddActor(actor);
-  PointGIUseSceneCamera(scene, ren->GetActiveCamera());
-  vtkNew<vtkRenderWindow> win;
-  win->SetMultiSamples(0);
-  win->SetSize(96, 72);
-  win->AddRenderer(ren);
+  PointGISceneView v = PointGIMakeSceneView(vtkPointGISceneSource::CORNELL, 30000, 96, 72);
+  vtkPointGISceneSource* scene = v.Scene;
+  vtkRenderer* ren = v.Renderer;
+  vtkRenderWindow* win = v.Window;
 
   auto setup = [](vtkPointGIPass* gi) {
     gi->SetNumberOfVPLs(128);
@@ -102,7 +89,8 @@ int TestPointGIPartialLight(int, char*[])
     gi->SetBounceThreshold(0.0);
     gi->SetCacheIndirectLight(false);
   };
-  vtkNew<vtkPointGIPass> part, full;
+  vtkPointGIPass* part = v.GI;
+  vtkNew<vtkPointGIPass> full;
   setup(part);
   setup(full);
   full->SetPartialLightUpdates(false);
