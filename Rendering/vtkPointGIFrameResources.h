@@ -276,6 +276,17 @@ public:
    */
   std::vector<SlotRange> SlotRanges;
   /**
+   * The invocations a light-side stage draws for the points of `range` among `points`
+   * dealt to `n` slots (Count 0: every point): Count x ceil(points / n), each mapped to
+   * its point by pgiSlotRangePoint (Shaders/pointgi_point_buffer.glsl).
+   */
+  static vtkIdType SlotRangeInvocations(const SlotRange& range, vtkIdType points, int n)
+  {
+    return range.Count <= 0
+      ? points
+      : static_cast<vtkIdType>(range.Count) * ((points + n - 1) / (n > 0 ? n : 1));
+  }
+  /**
    * A partial light-side update (vtkPointGIPass::RunLightSide): the stages start
    * from kept outputs and make only the slots of Ranges (their VPLs, their ISM
    * tiles) anew; the other slots are the kept ones. Inactive: the whole set.

@@ -33,14 +33,6 @@ int OwnerOffset(int sample, int n)
   return n > 0 ? static_cast<int>((static_cast<long long>(sample) * 7877) % n) : 0;
 }
 
-// The invocations that splat the points of `range` (count 0: every point of the
-// subset): count x ceil(points / n), see pgiSlotRangePoint.
-vtkIdType RangeInvocations(const vtkPointGIFrameResources::SlotRange& range, vtkIdType points, int n)
-{
-  return range.Count <= 0 ? points
-                          : static_cast<vtkIdType>(range.Count) * ((points + n - 1) / std::max(1, n));
-}
-
 // The atlas rectangles (texels: x, y, width, height) of the tiles of slots
 // first .. first + count - 1, row-major with `perRow` tiles of side `res` a row.
 std::vector<std::array<int, 4>> TileRects(int first, int count, int perRow, int res)
@@ -123,7 +115,7 @@ bool vtkPointGIISMPass::SplatCompute(
     glDispatchCompute(gx, gy, 1);
   };
   glUniform1i(loc("uMode"), 0);
-  dispatch(RangeInvocations(range, invocations, n));
+  dispatch(vtkPointGIFrameResources::SlotRangeInvocations(range, invocations, n));
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   // Decode in place: the rows of the range's tiles (every row for the whole set).
   int firstRow = 0, rows = atlas;
@@ -262,7 +254,7 @@ void vtkPointGIISMPass::Render(const vtkRenderState*)
     {
       p->SetUniformi("uRangeFirst", range.First);
       p->SetUniformi("uRangeCount", range.Count);
-      r->DrawPoints(RangeInvocations(range, subset, n));
+      r->DrawPoints(vtkPointGIFrameResources::SlotRangeInvocations(range, subset, n));
     }
     glDisable(GL_PROGRAM_POINT_SIZE);
     vnrm->Deactivate();

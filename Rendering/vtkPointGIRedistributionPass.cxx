@@ -122,9 +122,7 @@ void vtkPointGIRedistributionPass::Render(const vtkRenderState*)
     {
       prog->SetUniformi("uRangeFirst", range.First);
       prog->SetUniformi("uRangeCount", range.Count);
-      r->DrawPoints(range.Count <= 0
-          ? subset
-          : static_cast<vtkIdType>(range.Count) * ((subset + n - 1) / n));
+      r->DrawPoints(vtkPointGIFrameResources::SlotRangeInvocations(range, subset, n));
     }
   };
 
