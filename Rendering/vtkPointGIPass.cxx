@@ -9,7 +9,8 @@
 
 #include "vtkPointGIAccumulatePass.h"
 #include "vtkPointGIFormulas.h"
-#include "vtkMaskPoints.h"
+#include "vtkSMPTools.h"
+#include <cstring>
 #include <cstdio>
 #include <sstream>
 #include "vtkPointData.h"
@@ -139,6 +140,8 @@ struct vtkPointGIPass::Internals
   bool GeoValid = false;
   int SkyBatch = 0;   ///< the sky's batches done (of SkyBatches) for the sky's key
   int SkyBatches = 1;
+  std::vector<int> SkyPlan; ///< the directions of each batch (vtkPointGISkyPass::PlanBatches)
+  int SkyTaken = 0;         ///< directions taken so far
   // The scene analysis (up direction, enclosure), once per data and UpDirection change.
   bool AnalysisValid = false;
   double AnalysisUpKey[3] = { 0.0, 0.0, 0.0 };
@@ -554,6 +557,77 @@ int vtkPointGIPass::GatherGIProps(
   return count;
 }
 
+namespace
+{
+/// Every stride-th point of `in` (from the first) with its point data, no cells: what
+/// vtkMaskPoints(OnRatio = stride) gives, copied tuple-block by tuple-block in parallel
+/// (vtkMaskPoints copies through vtkDataSetAttributes::CopyData, one tuple at a time: seconds
+/// at 10M points).
+vtkSmartPointer<vtkPolyData> StridedSubset(vtkPointSet* in, int stride)
+{
+  const vtkIdType n = in->GetNumberOfPoints();
+  const vtkIdType m = stride > 0 ? (n + stride - 1) / stride : 0;
+  auto copy = [n, m, stride](vtkAbstractArray* src) -> vtkSmartPointer<vtkAbstractArray> {
+    vtkSmartPointer<vtkAbstractArray> dst;
+    dst.TakeReference(src->NewInstance());
+    dst->SetName(src->GetName());
+    dst->SetNumberOfComponents(src->GetNumberOfComponents());
+    dst->SetNumberOfTuples(m);
+    auto* from = vtkDataArray::SafeDownCast(src);
+    if (from && src->GetNumberOfTuples() >= n)
+    {
+      const size_t bytes =
+        static_cast<size_t>(from->GetDataTypeSize()) * static_cast<size_t>(from->GetNumberOfComponents());
+      const auto* s = static_cast<const unsigned char*>(from->GetVoidPointer(0));
+      auto* d = static_cast<unsigned char*>(vtkDataArray::SafeDownCast(dst)->GetVoidPointer(0));
+      vtkSMPTools::For(0, m, [&](vtkIdType b, vtkIdType e) {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          std::memcpy(d + static_cast<size_t>(i) * bytes, s + static_cast<size_t>(i * stride) * bytes, bytes);
+        }
+      });
+    }
+    else
+    {
+      for (vtkIdType i = 0; i < m; ++i)
+      {
+        dst->SetTuple(i, i * stride, src);
+      }
+    }
+    return dst;
+  };
+  vtkNew<vtkPolyData> out;
+  if (in->GetPoints())
+  {
+    vtkNew<vtkPoints> pts;
+    pts->SetData(vtkDataArray::SafeDownCast(copy(in->GetPoints()->GetData())));
+    out->SetPoints(pts);
+  }
+  vtkPointData* from = in->GetPointData();
+  vtkPointData* to = out->GetPointData();
+  for (int a = 0; a < from->GetNumberOfArrays(); ++a)
+  {
+    if (vtkAbstractArray* array = from->GetAbstractArray(a))
+    {
+      to->AddArray(copy(array));
+    }
+  }
+  for (int t = 0; t < vtkDataSetAttributes::NUM_ATTRIBUTES; ++t)
+  {
+    vtkAbstractArray* active = from->GetAbstractAttribute(t);
+    for (int a = 0; active && a < from->GetNumberOfArrays(); ++a)
+    {
+      if (from->GetAbstractArray(a) == active)
+      {
+        to->SetActiveAttribute(a, t);
+      }
+    }
+  }
+  out->SetFieldData(in->GetFieldData());
+  return out;
+}
+}
+
 //------------------------------------------------------------------------------
 void vtkPointGIPass::LimitInputsToGPU()
 {
@@ -607,16 +681,9 @@ void vtkPointGIPass::LimitInputsToGPU()
     }
     else
     {
-      vtkNew<vtkMaskPoints> mask; // every stride-th point, the point data with them
-      mask->SetInputData(in.Data);
-      mask->SetOnRatio(stride);
-      mask->SetMaximumNumberOfPoints(VTK_ID_MAX);
-      mask->RandomModeOff();
-      mask->GenerateVerticesOff();
-      mask->Update();
       sub.MTime = in.Data->GetMTime();
       sub.Stride = stride;
-      sub.Data = mask->GetOutput();
+      sub.Data = StridedSubset(in.Data, stride);
     }
     kept[in.Data] = sub;
     in.Data = sub.Data;
@@ -1699,14 +1766,19 @@ void vtkPointGIPass::BuildFrameGraph()
     if (!run.Unchanged)
     {
       const vtkIdType n = im.Points->GetNumberOfPoints();
-      im.SkyBatches = (on && this->RefinePoints > 0 && n > this->RefinePoints) ? 8 : 1;
+      const int k = static_cast<int>(r->GetFrame().SkySamples.size());
+      im.SkyPlan = on ? vtkPointGISkyPass::PlanBatches(n, this->RefinePoints, k) : std::vector<int>{ k };
+      im.SkyBatches = static_cast<int>(im.SkyPlan.size());
       im.SkyBatch = 0;
+      im.SkyTaken = 0;
     }
+    const int take = im.SkyBatch < im.SkyBatches ? im.SkyPlan[static_cast<size_t>(im.SkyBatch)] : 0;
     if (on)
     {
-      im.Sky->SetBatch(im.SkyBatch, im.SkyBatches);
+      im.Sky->SetBatch(im.SkyTaken, im.SkyTaken + take);
       im.Sky->Render(im.State);
     }
+    im.SkyTaken += take;
     ++im.SkyBatch;
     im.SkyValid = true;
     return Graph::Result::Changed;

@@ -898,10 +898,13 @@ public:
    * Large clouds: above this many points (default 500,000; 0: never) the
    * first picture leaves out what costs most once per data change, and still
    * renders refine it:
-   * - the sky's per-point visibility (vtkPointGISkyPass) is computed over 8
-   *   still frames, a stratified eighth of the directions each, its estimate
-   *   scaled to stay unbiased (at 1M LiDAR points on llvmpipe the whole sky
-   *   is about 9 s of a 14 s first frame);
+   * - the sky's per-point visibility (vtkPointGISkyPass) is computed in
+   *   batches of directions, one per still frame (vtkPointGISkyPass::PlanBatches:
+   *   8 batches of 8 up to 1.5M points; for larger clouds a smaller first batch,
+   *   one direction from 12M points on, and then doubling), each prefix a
+   *   stratified share of the hemisphere, its estimate scaled to be exact on open
+   *   ground (at 1M LiDAR points on llvmpipe the whole sky is about 9 s of a
+   *   14 s first frame);
    * - the edge clip planes (ClipSplatsAtEdges) are computed by a background
    *   task (vtkPointGIPointBuffer::UpdateClipPlanes(true)); frames draw whole
    *   disks until they are ready.

@@ -149,7 +149,7 @@
   X(ProgressiveFrames, INT, 1, 1, 1024, "", "--accumulate", "", "progressive_frames", 0u,                 \
     "still frames averaged while nothing changes, each with new VPLs, interleave pattern and sub-pixel offset: the image converges and its edges are anti-aliased; each costs one full frame (1: no accumulation)") \
   X(RefinePoints, BIGINT, 500000, 0, 1e9, "", "--refine-points", "", "refine_points", 0u, \
-    "clouds of more points get a first picture in seconds, refined while nothing changes: the sky's per-point visibility over 8 still frames, the edge clip planes computed in the background (0: everything in the first frame)") \
+    "clouds of more points get a first picture in seconds, refined while nothing changes: the sky's per-point visibility in batches of directions over still frames (vtkPointGISkyPass::PlanBatches), the edge clip planes computed in the background (0: everything in the first frame)") \
   X(InteractivePointBudget, BIGINT, 1000000, 0, 1e9, "", "--interactive-budget", "", "interactive_point_budget", 0u, \
     "while the camera moves (interactive renders): the camera G-buffer draws a stratified subset of at most this many points with larger splats; still renders draw every point (0: all points always)")
 // clang-format on

@@ -55,6 +55,7 @@ std::vector<vtkPointGISkyModel::Sample> vtkPointGISkyModel::MakeSamples(
     }
     const double chi = std::acos(std::max(-1.0, std::min(1.0, vtkMath::Dot(s.Direction, towardSun))));
     s.Weight = RelativeLuminance(model, std::acos(ct), chi) * 2.0 * vtkMath::Pi() / count;
+    s.Cosine = ct;
     horizontal += s.Weight * ct;
   }
   double scale = horizontal > 0.0 ? dhi / horizontal : 0.0;

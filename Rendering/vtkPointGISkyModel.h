@@ -50,6 +50,7 @@ public:
   {
     double Direction[3]; ///< unit, towards the sky (world)
     double Weight;       ///< W/m^2 per unit cosine: E = sum Weight V max(0, n . Direction)
+    double Cosine;       ///< cos(theta), the direction's cosine to up: sum Weight Cosine = DHI
   };
 
   /**

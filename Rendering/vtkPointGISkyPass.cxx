@@ -68,15 +68,64 @@ void vtkPointGISkyPass::BuildEmitters()
 }
 
 //------------------------------------------------------------------------------
+std::vector<int> vtkPointGISkyPass::PlanBatches(long long points, long long refinePoints, int directions)
+{
+  directions = std::max(1, directions);
+  if (refinePoints <= 0 || points <= refinePoints)
+  {
+    return { directions };
+  }
+  const int eighth = (directions + 7) / 8;
+  const double share = std::floor(24.0 * static_cast<double>(refinePoints) / static_cast<double>(points));
+  const int d = static_cast<int>(std::min(static_cast<double>(eighth), std::max(1.0, share)));
+  const int most = std::max(d, eighth);
+  std::vector<int> plan;
+  int done = 0;
+  while (done < directions)
+  {
+    const int next = std::min(directions - done, done == 0 ? d : std::min(done, most));
+    plan.push_back(next);
+    done += next;
+  }
+  return plan;
+}
+
+//------------------------------------------------------------------------------
+std::vector<int> vtkPointGISkyPass::ProgressiveOrder(int directions)
+{
+  int bits = 0;
+  while ((1 << bits) < directions)
+  {
+    ++bits;
+  }
+  std::vector<int> order;
+  order.reserve(static_cast<size_t>(std::max(0, directions)));
+  for (int i = 0; i < (1 << bits); ++i)
+  {
+    int r = 0;
+    for (int b = 0; b < bits; ++b)
+    {
+      r |= ((i >> b) & 1) << (bits - 1 - b);
+    }
+    if (r < directions)
+    {
+      order.push_back(r);
+    }
+  }
+  return order;
+}
+
+//------------------------------------------------------------------------------
 void vtkPointGISkyPass::Render(const vtkRenderState*)
 {
   vtkPointGIFrameResources* r = this->Resources;
   const vtkPointGIFrameResources::Settings& f = r->GetFrame();
   const vtkIdType count = r->Points ? r->Points->GetNumberOfPoints() : 0;
   r->BeginStage(this->GetStageName());
-  const int batches = std::max(1, this->Batches);
-  const int batch = std::min(std::max(0, this->Batch), batches - 1);
-  if (batch == 0 || !r->HasSkyBuffer(count))
+  const int directions = static_cast<int>(f.SkySamples.size());
+  const int first = std::min(std::max(0, this->First), directions);
+  const int end = (this->End <= 0 || this->End > directions) ? directions : std::max(first, this->End);
+  if (first == 0 || !r->HasSkyBuffer(count))
   {
     r->EnsureSkyBuffer(count); // cleared: a new sum
   }
@@ -91,14 +140,17 @@ void vtkPointGISkyPass::Render(const vtkRenderState*)
   const double* origin = r->Points->GetOrigin();
   const double white[3] = { 1.0, 1.0, 1.0 };
   const int stride = std::max(1, f.SkyMapStride); // at most two points per map texel
-  // Batches: the weight fraction F of the directions taken before this batch and after it.
+  // Batches: the fraction F of an open horizontal surface's irradiance (sum w_k cos) in
+  // the directions taken before this batch and after it (positions of the progressive order).
+  const std::vector<int> order = ProgressiveOrder(directions);
   double all = 0.0, before = 0.0, after = 0.0;
-  for (size_t k = 0; k < f.SkySamples.size(); ++k)
+  for (int i = 0; i < directions; ++i)
   {
-    const double w = std::max(0.0, f.SkySamples[k].Weight);
+    const vtkPointGISkyModel::Sample& sample = f.SkySamples[static_cast<size_t>(order[i])];
+    const double w = std::max(0.0, sample.Weight) * std::max(0.0, sample.Cosine);
     all += w;
-    before += (static_cast<int>(k % batches) < batch) ? w : 0.0;
-    after += (static_cast<int>(k % batches) <= batch) ? w : 0.0;
+    before += i < first ? w : 0.0;
+    after += i < end ? w : 0.0;
   }
   if (!(after > 0.0))
   {
@@ -107,10 +159,10 @@ void vtkPointGISkyPass::Render(const vtkRenderState*)
   }
   const double scale = all / after;            // this batch's directions over F_after
   float rescale = before > 0.0 ? static_cast<float>(before / after) : 1.0f; // F_before / F_after, once
-  for (size_t k = 0; k < f.SkySamples.size(); ++k)
+  for (int i = first; i < end; ++i)
   {
-    const vtkPointGISkyModel::Sample& sample = f.SkySamples[k];
-    if (!(sample.Weight > 0.0) || static_cast<int>(k % batches) != batch)
+    const vtkPointGISkyModel::Sample& sample = f.SkySamples[static_cast<size_t>(order[i])];
+    if (!(sample.Weight > 0.0))
     {
       continue;
     }
@@ -162,8 +214,7 @@ void vtkPointGISkyPass::Render(const vtkRenderState*)
     glUseProgram(0);
     map->Deactivate();
   }
-  r->StageRuns["sky-directions"] +=
-    static_cast<int>((f.SkySamples.size() + batches - 1 - batch) / batches);
+  r->StageRuns["sky-directions"] += end - first;
   this->BuildEmitters();
   r->EndStage(this->GetStageName());
 }

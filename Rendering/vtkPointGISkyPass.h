@@ -30,12 +30,16 @@
  * normal's sign is ignored.
  *
  * Large clouds (vtkPointGIPass::RefinePoints) get their sky over several
- * frames: SetBatch(b, B) takes the directions k with k mod B = b (a
- * stratified share of the hemisphere) and keeps the estimate unbiased in
- * between: with S the directions taken so far and F = sum_S w_k / sum_all w_k,
- * the buffer holds sum_S w_k V_k max(0, n . d_k) / F (each batch rescales what
- * is there by F_before / F_after and adds its own directions over F_after);
- * after the last batch it is the full sum.
+ * frames (PlanBatches): the directions are taken in a progressive order
+ * (ProgressiveOrder: bit-reversed indices, so that every prefix of 2^j
+ * directions is a stratified share of the hemisphere, every K/2^j-th one), a
+ * batch at a time; the first batch is small for very large clouds (its cost
+ * bounds the first picture), later ones double up to an eighth of the
+ * directions. In between, the buffer holds an estimate that is exact for an
+ * open horizontal surface: with S the directions taken so far and
+ * F = sum_S w_k cos(theta_k) / DHI, it holds sum_S w_k V_k max(0, n . d_k) / F
+ * (each batch rescales what is there by F_before / F_after and adds its own
+ * directions over F_after); after the last batch it is the full sum.
  *
  * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
  * reads and writes.
@@ -45,6 +49,8 @@
 
 #include "PointGIRenderingModule.h" // for export macro
 #include "vtkPointGIStagePass.h"
+
+#include <vector> // for PlanBatches
 
 class POINTGIRENDERING_EXPORT vtkPointGISkyPass : public vtkPointGIStagePass
 {
@@ -56,20 +62,39 @@ public:
   const char* GetStageName() const override { return "sky"; }
   void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
-  /// The next Render computes batch `batch` of `batches` (0 of 1: every direction; batch 0 starts anew).
-  void SetBatch(int batch, int batches)
+  /**
+   * The next Render takes the directions at positions [first, end) of
+   * ProgressiveOrder (0, K or end <= 0: every direction; first 0 starts anew).
+   */
+  void SetBatch(int first, int end)
   {
-    this->Batch = batch;
-    this->Batches = batches < 1 ? 1 : batches;
+    this->First = first;
+    this->End = end;
   }
+
+  /**
+   * The sky's batches for a cloud of `points` points, RefinePoints `refinePoints`
+   * and K = `directions` directions: the number of directions of each batch, in
+   * order (their sum is K). One batch of K when refinePoints <= 0 or points <=
+   * refinePoints. Otherwise the first batch takes
+   *   D = clamp(floor(24 refinePoints / points), 1, ceil(K / 8))
+   * directions (K/8 = 8 with the defaults up to 1.5M points; one direction from
+   * 12M points on), and each later batch min(what is done, max(D, ceil(K / 8))):
+   * the directions done double (a stratified prefix of ProgressiveOrder) up to batches
+   * of an eighth.
+   */
+  static std::vector<int> PlanBatches(long long points, long long refinePoints, int directions);
+
+  /// The order in which batches take the K directions: k in bit-reversed order (those < K).
+  static std::vector<int> ProgressiveOrder(int directions);
 
 protected:
   vtkPointGISkyPass() = default;
   /// The sky's emitters for the first VPL set (vtkPointGIFrameResources::SkyEmitters).
   void BuildEmitters();
   ~vtkPointGISkyPass() override = default;
-  int Batch = 0;
-  int Batches = 1;
+  int First = 0;
+  int End = 0;
 
 private:
   vtkPointGISkyPass(const vtkPointGISkyPass&) = delete;

@@ -1014,7 +1014,8 @@
         <Documentation>
           Clouds of more points than this get a first picture in seconds and
           are refined while nothing changes: the sky's per-point visibility
-          over 8 still renders, the edge clip planes computed in the
+          in batches of directions over still renders (8 up to 1.5M points,
+          more, with a smaller first one, above), the edge clip planes computed in the
           background (the view renders again by itself until the picture is
           refined). 0: everything in the first render, which then takes
           longer. Default 500,000. pvbatch always uses 0 (no client renders

@@ -18,6 +18,7 @@
 #include "vtkCamera.h"
 #include "vtkNew.h"
 #include "vtkPointGIPass.h"
+#include "vtkPointGISkyPass.h"
 #include "vtkPointGISceneSource.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -151,9 +152,10 @@ int TestPointGIProgressive(int, char*[])
     "anti-aliasing: edge pixels with fractional coverage", partial);
   plane.GI->ReleaseGraphicsResources(plane.Window);
 
-  // A large cloud's sky over 8 frames (RefinePoints): the first frame takes an eighth of
-  // the directions, renders while pending add the rest, and the result is the sky computed
-  // in one frame (the batches' estimate rescaled each time: unbiased in between).
+  // A large cloud's sky over several frames (RefinePoints): the first frame takes the first
+  // batch of vtkPointGISkyPass::PlanBatches (one direction here: 20,000 points are 20 x
+  // RefinePoints), renders while pending add the rest, and the result is the sky computed
+  // in one frame (the batches' estimate rescaled each time: exact on open ground in between).
   std::vector<float> once, firstBatch, refined;
   auto street = [&](vtkIdType refine, std::vector<float>& firstImage, std::vector<float>& lastImage,
                   long& directionsFirst, int& frames) {
@@ -180,14 +182,16 @@ int TestPointGIProgressive(int, char*[])
   std::vector<float> onceLast;
   street(0, once, onceLast, dirsOnce, framesOnce);
   street(1000, firstBatch, refined, dirsFirst, framesRefined);
+  const std::vector<int> plan = vtkPointGISkyPass::PlanBatches(20000, 1000, static_cast<int>(dirsOnce));
   const double firstError = PointGIRelRMSE(firstBatch, once);
   const double refinedError = PointGIRelRMSE(refined, once);
-  std::printf("      sky in 8 batches: first frame %ld of %ld directions, relative RMSE %.4f; after %d "
-              "frames %.2g\n", dirsFirst, dirsOnce, firstError, framesRefined, refinedError);
-  expect(framesOnce == 1 && framesRefined == 9 && dirsFirst * 8 == dirsOnce,
-    "a large cloud's sky: an eighth of the directions per frame, 8 frames after the clip planes", framesRefined);
+  std::printf("      sky in %zu batches: first frame %ld of %ld directions, relative RMSE %.4f; after %d "
+              "frames %.2g\n", plan.size(), dirsFirst, dirsOnce, firstError, framesRefined, refinedError);
+  expect(framesOnce == 1 && plan.size() > 8 && dirsFirst == 1 && plan.front() == 1 &&
+      framesRefined == static_cast<int>(plan.size()) + 1,
+    "a large cloud's sky: the batches of PlanBatches, one per frame after the clip planes", framesRefined);
   expect(firstError > 1e-4 && firstError < 0.35 && refinedError < 1e-3,
-    "the first picture (an eighth of the sky, no clip planes) approximates the refined one, which equals the one-frame image (relative RMSE)", refinedError);
+    "the first picture (one sky direction, no clip planes) approximates the refined one, which equals the one-frame image (relative RMSE)", refinedError);
 
   // A large cloud's edge clip planes in the background: the first frame draws whole disks,
   // the frame after the task finished has them and equals the frame computed with them.
