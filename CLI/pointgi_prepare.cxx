@@ -47,6 +47,8 @@ needs and writes a binary legacy .vtk with double-precision points.
                                write "albedo" (linear RGB) from that attribute
   --radius-scale S             splat radius = S x local spacing (default 1.3)
   --no-radius                  do not write the per-point "radius" array
+  --copc-max-level L           COPC input: read the levels of detail 0 .. L only,
+                               coarsest first (an even subset; default: every level)
   -h, --help                   this text
 )";
 
@@ -68,6 +70,7 @@ int main(int argc, char* argv[])
   std::string input, output, albedoFrom, orientation = "up", backend = "pcl";
   bool estimate = false, radius = true;
   int k = 16;
+  int copcMaxLevel = -1;
   double searchRadius = 0, radiusScale = 1.3, viewPoint[3] = { 0, 0, 0 };
   try
   {
@@ -132,6 +135,14 @@ int main(int argc, char* argv[])
       }
       else if (a == "--no-radius")
         radius = false;
+      else if (a == "--copc-max-level")
+      {
+        const std::string v = value("a level");
+        if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 2 ||
+          std::atoi(v.c_str()) > 64)
+          throw UsageError{ "--copc-max-level needs a level in [0, 64]" };
+        copcMaxLevel = std::atoi(v.c_str());
+      }
       else if (!a.empty() && a[0] == '-')
         throw UsageError{ "unknown option '" + a + "'" };
       else if (input.empty())
@@ -166,6 +177,7 @@ int main(int argc, char* argv[])
   {
     vtkNew<vtkPointGILASReader> reader;
     reader->SetFileName(input.c_str());
+    reader->SetCOPCMaxLevel(copcMaxLevel);
     vtkObject::GlobalWarningDisplayOff(); // the message is printed below, once
     reader->Update();
     vtkObject::GlobalWarningDisplayOn();
@@ -175,6 +187,18 @@ int main(int argc, char* argv[])
       return 1;
     }
     data = reader->GetOutput();
+    if (copcMaxLevel >= 0 && !data->GetPointData()->GetArray("COPCLevel"))
+    {
+      std::cerr << "pointgi-prepare: --copc-max-level: '" << input
+                << "' is not a COPC file (no COPC info VLR); every point was read, nothing written\n";
+      return 1;
+    }
+  }
+  else if (copcMaxLevel >= 0)
+  {
+    std::cerr << "pointgi-prepare: --copc-max-level applies to COPC .laz input only, not '" << input
+              << "'\n";
+    return 1;
   }
   else if (ext == ".vtp" || ext == ".vtu")
   {

@@ -94,6 +94,7 @@ one of these is given; see pointgi-prepare --help)
   --estimate-normals [K]     estimate normals from K nearest neighbours (default 16)
   --search-radius R  --normals-backend pcl|vtk  --orientation up|none|x,y,z
   --albedo-from rgb|intensity|classification  --radius-scale S  --no-radius
+  --copc-max-level L         COPC input: only the levels of detail 0 .. L
 
 Image
   --width W  --height H      image size in pixels (default 800 x 600)
@@ -542,7 +543,7 @@ Options Parse(int argc, char* argv[])
       }
     }
     else if (a == "--search-radius" || a == "--normals-backend" || a == "--orientation" ||
-      a == "--albedo-from" || a == "--radius-scale")
+      a == "--albedo-from" || a == "--radius-scale" || a == "--copc-max-level")
     {
       o.Prepare.push_back(a);
       o.Prepare.push_back(need(i, a));

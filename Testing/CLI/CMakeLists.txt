@@ -202,6 +202,20 @@ pointgi_prepare_test(RadiusScale - "${tmp}/prepare_radius_scale.vtk" 4964
   --radius-band 3 6 -- "${_prep_sdata}/nonormals.vtk" --estimate-normals --radius-scale 2.6)
 set_tests_properties(PointGI.CLI.Prepare.NoNormals PointGI.CLI.Prepare.RadiusScale PROPERTIES
   FIXTURES_REQUIRED stress_data)
+# COPC input, coarse levels only (--copc-max-level): laspy's simple.copc.laz has
+# 24 / 66 / 197 / 778 points in levels 0-3, so levels 0-1 are 90 points (the
+# reader's level order: TestLiDARCOPC). The file comes from laspy's sdist
+# (./pointgi setup unpacks it); without it the test says so and is skipped.
+set(_prep_copc "${PROJECT_SOURCE_DIR}/.deps/laspy-testdata/simple.copc.laz")
+if (EXISTS "${_prep_copc}")
+  pointgi_prepare_test(COPCMaxLevel "${POINTGI_LIDAR_PYTHON}" "${tmp}/prepare_copc.vtk" 90
+    --radius-band 0.5 4 -- "${_prep_copc}" --estimate-normals --copc-max-level 1)
+else ()
+  add_test(NAME PointGI.CLI.Prepare.COPCMaxLevel COMMAND ${CMAKE_COMMAND} -E echo
+    "SKIPPED: laspy's COPC test file ${_prep_copc} is missing (./pointgi setup unpacks it)")
+  set_tests_properties(PointGI.CLI.Prepare.COPCMaxLevel PROPERTIES LABELS "cli"
+    SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endif ()
 # Bad input: one clear message, a non-zero exit code, no output written.
 function (pointgi_prepare_bad name rc regex)
   add_test(NAME PointGI.CLI.Prepare.${name}
@@ -226,6 +240,12 @@ pointgi_prepare_bad(UnsupportedType 1 "unsupported file type '.xyz'"
 pointgi_prepare_bad(AlbedoWithoutRGB 1 "--albedo-from rgb: '.*nonormals.vtk' has no point array 'RGB'"
   ${prepare} "${_prep_sdata}/nonormals.vtk" --albedo-from rgb --output "${tmp}/prepare_bad.vtk")
 set_tests_properties(PointGI.CLI.Prepare.AlbedoWithoutRGB PROPERTIES FIXTURES_REQUIRED stress_data)
+pointgi_prepare_bad(BadCOPCMaxLevel 2 "--copc-max-level needs a level in \\[0, 64\\]"
+  ${prepare} "${_prep_tile}" --copc-max-level -1 --output "${tmp}/prepare_bad.vtk")
+pointgi_prepare_bad(COPCMaxLevelNotCOPC 1 "--copc-max-level: '.*autzen_trim.laz' is not a COPC file"
+  ${prepare} "${_prep_tile}" --copc-max-level 1 --output "${tmp}/prepare_bad.vtk")
+pointgi_prepare_bad(COPCMaxLevelNotLAZ 1 "--copc-max-level applies to COPC .laz input only"
+  ${prepare} "${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake" --copc-max-level 1 --output "${tmp}/prepare_bad.vtk")
 # The LAS decoder's Python missing: one clear message naming it (needs no venv).
 pointgi_prepare_bad(NoPython 1 "LAS/LAZ input needs the project's Python with laspy, '/nonexistent/python' is missing"
   ${CMAKE_COMMAND} -E env POINTGI_PYTHON=/nonexistent/python
