@@ -11,6 +11,15 @@
  * sub-pixel offset), so the mean converges towards the method's expected
  * image and edges are anti-aliased. Compose then shows the mean.
  *
+ * On several ranks (SetController, the distributed pass's controller) each
+ * frame is composited across the ranks before it is added: the ranks reduce
+ * the view depth by minimum, each keeps its radiance only where its point is
+ * the nearest, and the ranks sum that (MPI all-reduce of 4 + 16 bytes a pixel
+ * per progressive frame). Every rank then holds the same mean and nearest
+ * depth, so IceT's depth composite of the means is the mean of the composited
+ * frames, as in one process. Without this a jittered edge pixel whose nearest
+ * rank changes from frame to frame would average in that rank's background.
+ *
  * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
  * reads and writes.
  */
@@ -20,6 +29,11 @@
 #include "PointGIRenderingModule.h" // for export macro
 #include "vtkPointGIStagePass.h"
 
+#include <vector> // for the reduction buffers
+
+class vtkMultiProcessController;
+class vtkTextureObject;
+
 class POINTGIRENDERING_EXPORT vtkPointGIAccumulatePass : public vtkPointGIStagePass
 {
 public:
@@ -28,14 +42,27 @@ public:
 
   /// Adds the frame's radiance as frame `frame` (1-based; 1 starts a new mean).
   void SetFrame(int frame) { this->Frame = frame; }
+  /// Distributed rendering: the ranks' controller (nullptr or one rank: no compositing).
+  void SetController(vtkMultiProcessController* c) { this->Controller = c; }
+  /// Bytes each rank sent in the last frame's compositing (0: none).
+  double GetLastReduceBytes() const { return this->LastReduceBytes; }
   void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
   const char* GetStageName() const override { return "accumulate"; }
   void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
 protected:
   vtkPointGIAccumulatePass() = default;
-  ~vtkPointGIAccumulatePass() override = default;
+  ~vtkPointGIAccumulatePass() override;
   int Frame = 1;
+  vtkMultiProcessController* Controller = nullptr; // not owned
+  double LastReduceBytes = 0.0;
+  vtkTextureObject* CompositedRadiance = nullptr; // this frame composited across the ranks
+  vtkTextureObject* CompositedDepth = nullptr;
+  std::vector<float> Radiance, Depth, Reduced;
+
+  /// Reduces this frame over the ranks into CompositedRadiance and CompositedDepth.
+  bool Composite(int width, int height);
 
 private:
   vtkPointGIAccumulatePass(const vtkPointGIAccumulatePass&) = delete;

@@ -2270,6 +2270,9 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   // PGI_FAULT_PROGRESSIVE_SAMPLE: a planted fault (vtkPointGIFaults.h): every frame frame 0's sample.
   r->Frame.SampleIndex = vtkPointGIFaultActive("progressive-sample") ? 0 : sample;
   r->Frame.Jitter[0] = r->Frame.Jitter[1] = 0.0;
+  // On several ranks the accumulation composites each frame across them first (a jittered
+  // edge pixel's nearest rank changes from frame to frame; vtkPointGIAccumulatePass).
+  im.Accumulate->SetController(im.Points->IsDistributed() ? this->GetController() : nullptr);
   if (sample > 0)
   {
     // A sub-pixel offset of the camera, Halton (2, 3) in [-1/2, 1/2) pixels (the view

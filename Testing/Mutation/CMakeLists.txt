@@ -207,6 +207,10 @@ pointgi_mutation(NAME fault-empty-images.Distributed FAULT empty-images SKIP "${
   REGEX "FAILED: pvbatch on 2 rank.*did not finish within"
   COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_mpi_test}" --plugin "$<TARGET_FILE:PointGI>"
     --ranks 2 --bounces 1 --session-timeout 60 --temp-dir "${_mut_tmp}/mpi-empty")
+pointgi_mutation(NAME fault-distributed-accumulate.Distributed FAULT distributed-accumulate SKIP "${_mpi_skip}"
+  REGEX "FAILED: pvbatch on 3 ranks, mean of 4 progressive frames, 1 bounce\\(s\\): HDR relative RMSE"
+  COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_mpi_test}" --plugin "$<TARGET_FILE:PointGI>"
+    --ranks 3 --bounces 1 --temp-dir "${_mut_tmp}/mpi-accumulate")
 pointgi_mutation(NAME fault-progressive-sample.AccuracyProgressive FAULT progressive-sample SKIP "${_acc_skip}"
   REGEX "failed: relMSE ratio" COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${PROJECT_SOURCE_DIR}"
     "POINTGI_BUILD_DIR=${CMAKE_BINARY_DIR}" PYTHONDONTWRITEBYTECODE=1

@@ -22,6 +22,11 @@ room). For 0, 1 and 3 bounces the test checks against the reference:
   - the LDR screenshot: mean absolute difference under 1% (of 255, over all pixels);
   - the HDR radiance (GIWriteHDR: each rank's linear radiance and view depth, composited
     here by depth): relative RMSE under 3% over the covered pixels.
+Progressive still frames: 4 still renders with GIProgressiveFrames 4 (1 bounce) give a mean
+whose HDR radiance is within 1% (relative RMSE) of one process's mean: each frame is
+composited across the ranks before it is added (vtkPointGIAccumulatePass), so jittered edge
+pixels average the right rank's radiance (mutation fault-distributed-accumulate: each rank
+adds its own image). pvbatch also reports a complete mean of 4 frames (GIAccumulation).
 A close view of one corner leaves some ranks with no point in view: the frame must finish
 (a hang fails the session timeout) and match. A rectangle selection while GI is shown must
 pick about what the Points representation picks in the same session, and GI must render the
@@ -49,6 +54,12 @@ HDR_LIMIT = 0.03
 SIZE = [200, 150]
 # Close to the floor's corner under the red wall (x = -1, z = 1.45 is the room's open side).
 SELECT_RECT = [60, 40, 140, 110]  # display pixels of the 200 x 150 view: the back wall, the box
+PROGRESSIVE_FRAMES = 4
+# The mean of the progressive frames: measured 0.0013-0.0014 on 2 and 3 ranks, where each
+# frame is composited across the ranks before it is added; 0.005 / 0.028 when each rank adds
+# its own image (mutation fault-distributed-accumulate), since a jittered edge pixel's
+# nearest rank changes from frame to frame.
+PROGRESSIVE_HDR_LIMIT = 0.01
 CORNER_CAMERA = dict(position=[-0.55, 0.45, 0.2], focal=[-1.0, 0.0, -0.4], angle=35.0)
 
 
@@ -148,6 +159,24 @@ def render(args):
               % refine)
         log("RESULT bounces=%d ran_gi=%d ranks=%d local=%d whole=%d gather_bytes=%d"
             % (b, state[1], dist[0], dist[1], dist[2], dist[3]))
+    # Progressive still frames (GIProgressiveFrames): PROGRESSIVE_FRAMES still renders with
+    # nothing changed accumulate their mean on every rank in step (each frame's VPL set,
+    # interleave pattern and jitter from its index), as in one process.
+    d.GIBounces = 1
+    d.GIProgressiveFrames = PROGRESSIVE_FRAMES
+    for _ in range(PROGRESSIVE_FRAMES):
+        pvs.Render(view)
+    d.UpdatePropertyInformation()
+    frames, pending = [int(v) for v in d.GetProperty("GIAccumulation").GetData()[:2]]
+    # The HDR mean first: a screenshot at a size other than the view's (the GUI's layout)
+    # renders anew and starts a new mean.
+    d.GIWriteHDR = "%s.prog" % args.out
+    d.UpdateVTKObjects()
+    d.GIWriteHDR = ""
+    d.UpdateVTKObjects()
+    pvs.SaveScreenshot("%s.prog.png" % args.out, view, ImageResolution=SIZE, TransparentBackground=0)
+    d.GIProgressiveFrames = 1
+    log("PROGRESSIVE frames=%d pending=%d" % (frames, pending))
     # A close view of one corner: some ranks have no point in view. IceT must still call
     # the pass there (RENDER_EMPTY_IMAGES), or their missing collective steps hang the frame.
     d.GIBounces = 1
@@ -231,6 +260,9 @@ def run(cmd, what, env=None, result_file=None):
             fields = dict(kv.split("=") for kv in line.split()[1:])
             if int(fields["bounces"]) >= 0:
                 results[int(fields["bounces"])] = {k: int(v) for k, v in fields.items()}
+        if line.startswith("PROGRESSIVE "):
+            results["progressive"] = {k: int(v) for k, v in
+                                      (kv.split("=") for kv in line.split()[1:])}
         if line.startswith("SELECTED "):
             results["selected"] = [int(v) for v in line.split()[1:3]]
     for line in out.splitlines():
@@ -301,7 +333,7 @@ def render_pvserver(args, n, out, remote, gui=False):
         server.wait()
 
 
-def compare(ref, test, bounces, what, hdr_ranks, tag=None):
+def compare(ref, test, bounces, what, hdr_ranks, tag=None, hdr_limit=HDR_LIMIT):
     tag = tag or "b%d" % bounces
     a = read_png("%s.%s.png" % (ref, tag))
     b = read_png("%s.%s.png" % (test, tag))
@@ -316,8 +348,8 @@ def compare(ref, test, bounces, what, hdr_ranks, tag=None):
         diff = np.sqrt(np.mean((h1[covered] - h0[covered]) ** 2))
         norm = np.sqrt(np.mean(h0[covered] ** 2))
         rel = float(diff / max(norm, 1e-30))
-        check(rel < HDR_LIMIT, "%s, %d bounce(s): HDR relative RMSE %.4f < %.2f (ranks' images "
-              "composited by depth)" % (what, bounces, rel, HDR_LIMIT))
+        check(rel < hdr_limit, "%s, %d bounce(s): HDR relative RMSE %.4f < %.2f (ranks' images "
+              "composited by depth)" % (what, bounces, rel, hdr_limit))
 
 
 def select_checks(ref_res, res, out, ref, what):
@@ -336,6 +368,19 @@ def select_checks(ref_res, res, out, ref, what):
           "difference %.4f to one process's)" % (what, mad))
 
 
+def progressive_checks(ref, out, res, what, hdr_ranks):
+    """The mean of PROGRESSIVE_FRAMES still frames equals one process's mean. pvbatch reports
+    the frames in it (GIAccumulation); a client's representation does not render, so there the
+    images tell."""
+    if res is not None:
+        got = res.get("progressive", {})
+        check(got.get("frames") == PROGRESSIVE_FRAMES and got.get("pending") == 0,
+              "%s: %d still renders give a complete mean of %d frames (%s)"
+              % (what, PROGRESSIVE_FRAMES, PROGRESSIVE_FRAMES, got))
+    compare(ref, out, 1, "%s, mean of %d progressive frames" % (what, PROGRESSIVE_FRAMES),
+            hdr_ranks, tag="prog", hdr_limit=PROGRESSIVE_HDR_LIMIT)
+
+
 def drive(args):
     missing = [t for t in ("mpiexec",) if shutil.which(t) is None]
     if missing:
@@ -352,6 +397,13 @@ def drive(args):
         ref = os.path.join(tmp, "np1")
         ref_res = res = render_pvbatch(args, 1, ref)
         check(all(res[b]["ran_gi"] == 1 for b in bounces), "one process: GI ran")
+        progressive_checks(ref, ref, res, "one process", 0)
+        # The mean is new samples, not the single frame again.
+        h1, m1 = composite_hdr("%s.prog" % ref, 1)
+        h0, m0 = composite_hdr("%s.b1" % ref, 1)
+        moved = float(np.sqrt(np.mean((h1[m0] - h0[m0]) ** 2)) / max(np.sqrt(np.mean(h0[m0] ** 2)), 1e-30))
+        check(moved > 1e-3, "one process: the progressive mean differs from the single frame "
+              "(HDR relative RMSE %.4f)" % moved)
         for n in ranks:
             out = os.path.join(tmp, "np%d" % n)
             res = render_pvbatch(args, n, out)
@@ -367,6 +419,7 @@ def drive(args):
             check(len(empty) > 0, "pvbatch on %d ranks, corner view: rank(s) %s have no point in view "
                   "and the frame finished" % (n, empty))
             compare(ref, out, 1, "pvbatch on %d ranks, corner view" % n, n, tag="corner")
+            progressive_checks(ref, out, res, "pvbatch on %d ranks" % n, n)
             select_checks(ref_res, res, out, ref, "pvbatch on %d ranks" % n)
             check(0 < r["local"] < r["whole"], "pvbatch on %d ranks: the points are spread and every "
                   "rank holds the whole cloud (rank 0 draws %d of %d)" % (n, r["local"], r["whole"]))
@@ -391,6 +444,7 @@ def drive(args):
                           "%s: the client ran GI on the delivered points" % what)
                 for b in bounces:
                     compare(ref, out, b, what, n if remote else 1)
+                progressive_checks(ref, out, None if remote else res, what, n if remote else 1)
                 select_checks(ref_res, res, out, ref, what)
             # The ParaView GUI connected to the same kind of server, remote rendering.
             if not shutil.which(args.paraview):
@@ -404,6 +458,10 @@ def drive(args):
                 check(got == list(range(n)), "%s, %d bounce(s): every server rank ran GI (ranks %s "
                       "wrote their HDR frame)" % (what, b, got))
                 compare(ref, out, b, what, n)
+            # (No progressive check here: the GUI's view has its layout's size, and a
+            # screenshot at SIZE renders anew, starting a new mean. The servers' accumulation
+            # is the pvpython client's check above; the GUI's own progressive renders are
+            # TestPointGIProgressiveGUI's.)
     log("PASSED")
 
 
