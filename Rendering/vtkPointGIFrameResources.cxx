@@ -44,6 +44,10 @@ struct vtkPointGIFrameResources::Internals
   GLuint IndirectCache = 0;
   GLuint Sky = 0;           ///< each point's sky irradiance (SSBO binding 8; 7 holds the clip planes)
   vtkIdType SkySize = -1;
+  GLuint SkyScratch = 0; ///< the other sky buffer (SelectSkyScratch), with its size and emitters
+  vtkIdType SkyScratchSize = -1;
+  SkyEmitterSet SkyScratchEmitters;
+  bool SkyScratchSelected = false;
   vtkIdType IndirectCacheSize = 0;
   GLuint LargeSplatList = 0;
   vtkIdType LargeSplatListSize = 0;
@@ -905,14 +909,21 @@ double vtkPointGIFrameResources::GetPerPointGPUBytes() const
   const Internals& im = *this->Impl;
   return 16.0 * static_cast<double>(im.IndirectCacheSize) +
     16.0 * static_cast<double>(std::max<vtkIdType>(im.SkySize, 0)) +
+    16.0 * static_cast<double>(std::max<vtkIdType>(im.SkyScratchSize, 0)) +
     4.0 * static_cast<double>(im.LargeSplatListSize);
 }
 
 //------------------------------------------------------------------------------
 double vtkPointGIFrameResources::GetPerPointHostBytes() const
 {
-  return 4.0 * static_cast<double>(this->SkyEmitters.Irradiance.capacity()) +
-    8.0 * static_cast<double>(this->SkyEmitters.Ids.capacity() + this->SkyEmitters.CDF.capacity());
+  double bytes = 0.0;
+  const SkyEmitterSet* sets[2] = { &this->SkyEmitters, &this->Impl->SkyScratchEmitters };
+  for (const SkyEmitterSet* e : sets)
+  {
+    bytes += 4.0 * static_cast<double>(e->Irradiance.capacity()) +
+      8.0 * static_cast<double>(e->Ids.capacity() + e->CDF.capacity());
+  }
+  return bytes;
 }
 
 //------------------------------------------------------------------------------
@@ -994,6 +1005,19 @@ bool vtkPointGIFrameResources::ReadSkyBuffer(vtkIdType first, vtkIdType count, f
     static_cast<GLsizeiptr>(count * 4 * sizeof(float)), rgba);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFrameResources::SelectSkyScratch(bool scratch)
+{
+  Internals& im = *this->Impl;
+  if (scratch != im.SkyScratchSelected)
+  {
+    std::swap(im.Sky, im.SkyScratch);
+    std::swap(im.SkySize, im.SkyScratchSize);
+    std::swap(this->SkyEmitters, im.SkyScratchEmitters);
+    im.SkyScratchSelected = scratch;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -1140,12 +1164,17 @@ void vtkPointGIFrameResources::ReleaseGraphicsResources(vtkWindow* win)
   {
     this->ReleaseGBuffer(g, win);
   }
-  if (this->Impl->Sky)
+  this->SelectSkyScratch(false);
+  for (GLuint* b : { &this->Impl->Sky, &this->Impl->SkyScratch })
   {
-    glDeleteBuffers(1, &this->Impl->Sky);
-    this->Impl->Sky = 0;
-    this->Impl->SkySize = -1;
+    if (*b)
+    {
+      glDeleteBuffers(1, b);
+      *b = 0;
+    }
   }
+  this->Impl->SkySize = this->Impl->SkyScratchSize = -1;
+  this->Impl->SkyScratchEmitters = SkyEmitterSet();
   if (this->RadianceFBO)
   {
     this->RadianceFBO->ReleaseGraphicsResources(win);

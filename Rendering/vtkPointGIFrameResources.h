@@ -410,6 +410,13 @@ public:
   bool HasSkyBuffer(vtkIdType points) const;
   /// Read `count` vec4 of the sky buffer from element `first` (false when it is smaller).
   bool ReadSkyBuffer(vtkIdType first, vtkIdType count, float* rgba);
+  /**
+   * Progressive still frames s > 0 sample the sky with their own directions
+   * (vtkPointGISkyModel::MakeSamples): SelectSkyScratch(true) swaps in a second
+   * sky buffer and SkyEmitters set, so that frame 0's sky stays for the frames
+   * after the mean (a camera move keeps it); false swaps frame 0's back.
+   */
+  void SelectSkyScratch(bool scratch);
   //@}
 
   /**

@@ -106,6 +106,15 @@ struct vtkPointGIPass::Internals
   std::uint64_t AccumulationStand = 0;
   bool Progressive = false; ///< this frame is one of a progressive mean
   int Sample = 0;           ///< its sample
+  /// The sky's directions' arguments (ComputeSunAndSky), for progressive frames' own sets.
+  struct SkyArguments
+  {
+    int Model = 0;
+    double Up[3] = { 0, 0, 1 };
+    double Toward[3] = { 0, 0, 1 };
+    int Count = 0;
+    double DHI = 0.0;
+  } SkyArgs;
   bool LightSideStreams = false;  ///< the light side shades each set as it is made (not kept)
   bool LightSideStreamed = false; ///< ... and did so this frame
   /// What the kept light-side sets were made of, per range of VPL slots (PartialLightUpdates).
@@ -1094,6 +1103,12 @@ void vtkPointGIPass::ComputeSunAndSky(vtkRenderer* ren, const double upDirection
   r->Frame.SkySamples = r->Frame.Sky
     ? vtkPointGISkyModel::MakeSamples(this->SkyModel, up, toward, this->SkySamples, this->SkyIrradiance)
     : std::vector<vtkPointGISkyModel::Sample>();
+  Internals::SkyArguments& args = this->Impl->SkyArgs;
+  args.Model = this->SkyModel;
+  std::copy_n(up, 3, args.Up);
+  std::copy_n(toward, 3, args.Toward);
+  args.Count = this->SkySamples;
+  args.DHI = this->SkyIrradiance;
   for (int i = 0; i < 3; ++i)
   {
     r->Frame.SkyColor[i] = skyColorOk ? std::max(0.0, this->SkyColor[i]) : 1.0;
@@ -1757,6 +1772,26 @@ void vtkPointGIPass::BuildFrameGraph()
     return (!run.Unchanged || skyPending(run)) ? Graph::Result::Changed : Graph::Result::Kept;
   };
   sky.Execute = [this, &im, r, skyPending](const Graph::Run& run) {
+    // Progressive still frame s > 0 of a sky taken in one batch: its own directions
+    // (vtkPointGISkyModel::MakeSamples), into the scratch buffer; frame 0's sky stays the
+    // node's output (Skipped) for the frames after the mean. Large clouds, whose sky comes
+    // in batches, keep frame 0's directions.
+    // PGI_FAULT_SKY_RESAMPLE: a planted fault (vtkPointGIFaults.h): every frame frame 0's.
+    const int s = r->GetFrame().SampleIndex;
+    const bool resample = s > 0 && run.Unchanged && r->GetFrame().Sky && im.SkyPlan.size() == 1 &&
+      im.SkyBatch >= im.SkyBatches && !vtkPointGIFaultActive("sky-resample");
+    r->SelectSkyScratch(resample);
+    if (resample)
+    {
+      const Internals::SkyArguments& a = im.SkyArgs;
+      std::vector<vtkPointGISkyModel::Sample> own =
+        vtkPointGISkyModel::MakeSamples(a.Model, a.Up, a.Toward, a.Count, a.DHI, s);
+      r->Frame.SkySamples.swap(own);
+      im.Sky->SetBatch(0, 0);
+      im.Sky->Render(im.State);
+      r->Frame.SkySamples.swap(own);
+      return Graph::Result::Skipped;
+    }
     const bool refine = skyPending(run);
     if (run.Unchanged && !refine)
     {

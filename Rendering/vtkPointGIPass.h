@@ -876,9 +876,13 @@ public:
    * covered them). Frame 0 is the single frame's image, so N > 1 changes
    * nothing until the application renders again. Any change restarts the
    * mean; frames past N only re-compose it (no stage runs). Frames s > 0 run
-   * every stage but the sky (each costs a full frame with the light side) and
-   * leave the light-side and indirect caches of frame 0 intact, so the next
-   * camera move shades from them. Interactive renders never accumulate.
+   * every stage (each costs a full frame with the light side) and leave the
+   * light-side, sky and indirect caches of frame 0 intact, so the next camera
+   * move shades from them. Their sky takes its own stratified directions
+   * (vtkPointGISkyModel::MakeSamples) into a second buffer, unless the cloud
+   * is above RefinePoints (its sky comes in batches; frames keep frame 0's).
+   * On several ranks each frame is composited across them before it is added
+   * (vtkPointGIAccumulatePass). Interactive renders never accumulate.
    * An application renders again while GetAccumulationPending() (ParaView's
    * "Point Cloud GI" representation does so after each still render).
    * Default 1 (no accumulation); range 1..1024.

@@ -29,7 +29,7 @@ double vtkPointGISkyModel::RelativeLuminance(int model, double zenithRad, double
 }
 
 std::vector<vtkPointGISkyModel::Sample> vtkPointGISkyModel::MakeSamples(
-  int model, const double upIn[3], const double towardSun[3], int count, double dhi)
+  int model, const double upIn[3], const double towardSun[3], int count, double dhi, int sample)
 {
   double up[3] = { upIn[0], upIn[1], upIn[2] };
   if (!(vtkMath::Normalize(up) > 0.0))
@@ -42,12 +42,16 @@ std::vector<vtkPointGISkyModel::Sample> vtkPointGISkyModel::MakeSamples(
   count = std::max(1, count);
   const double golden = vtkMath::Pi() * (3.0 - std::sqrt(5.0)); // radians
   std::vector<Sample> samples(static_cast<size_t>(count));
+  // Progressive frame s: another place in each stratum and a turn of every azimuth.
+  const double shift = sample <= 0 ? 0.5 : std::fmod(0.5 + sample * 0.6180339887498949, 1.0);
+  const double turn =
+    sample <= 0 ? 0.0 : 2.0 * vtkMath::Pi() * std::fmod(sample * 0.7548776662466927, 1.0);
   double horizontal = 0.0;
   for (int k = 0; k < count; ++k)
   {
-    const double ct = 1.0 - (k + 0.5) / count;
+    const double ct = 1.0 - (k + shift) / count;
     const double st = std::sqrt(std::max(0.0, 1.0 - ct * ct));
-    const double ph = golden * k;
+    const double ph = golden * k + turn;
     Sample& s = samples[static_cast<size_t>(k)];
     for (int i = 0; i < 3; ++i)
     {

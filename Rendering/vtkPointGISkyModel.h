@@ -25,6 +25,12 @@
  *   E_sky = sum_k w_k V_k max(0, n . d_k)
  * (V_k its visibility along d_k); so an open horizontal surface gets DHI
  * exactly, for every K.
+ *
+ * Progressive still frame s > 0 (vtkPointGIPass::ProgressiveFrames) takes
+ * another stratified set: cos(theta_k) = 1 - (k + u_s) / K with u_s the
+ * fractional part of 1/2 + s / golden ratio, and every azimuth turned by
+ * 2 pi times the fractional part of s / 1.32471795724 (the plastic number), so
+ * the frames' mean samples the sky with K times the frames' directions.
  */
 #ifndef vtkPointGISkyModel_h
 #define vtkPointGISkyModel_h
@@ -56,10 +62,10 @@ public:
   /**
    * The K stratified directions about `up` (unit) with their weights for a sky
    * of irradiance `dhi` (see the file's description); `towardSun` (unit) for
-   * the clear sky's sun term.
+   * the clear sky's sun term; `sample` the progressive frame (0: the set above).
    */
   static std::vector<Sample> MakeSamples(
-    int model, const double up[3], const double towardSun[3], int count, double dhi);
+    int model, const double up[3], const double towardSun[3], int count, double dhi, int sample = 0);
 };
 
 #endif

@@ -994,7 +994,8 @@
         <Documentation>
           Progressive still frames. 1 (default): each render is one frame.
           Above 1: while nothing changes, each still render adds a frame with
-          new virtual point lights, interleave pattern and sub-pixel offset to
+          new virtual point lights, interleave pattern, sub-pixel offset and
+          sky directions to
           a running mean that the view shows, up to this many frames; ParaView
           renders again by itself after you stop interacting until the mean is
           complete. The picture converges (Cornell scene against a path-traced

@@ -222,5 +222,92 @@ int TestPointGIProgressive(int, char*[])
     expect(syncClip && earlyNoClip && lateClip && before > 1e-4 && after < 1e-6,
       "large clouds: the clip planes come in the background, then the image is the clipped one", after);
   }
+  // Progressive frames take their own sky directions (vtkPointGISkyModel::MakeSamples): on
+  // the street lit by the sky alone (direct light only), the mean of 16 frames of a
+  // 16-direction sky comes closer to a 1024-direction sky than one frame does. Compared
+  // over 8 x 8 pixel blocks, so that the frames' sub-pixel offsets weigh little. With the
+  // planted fault sky-resample every frame repeats frame 0's directions.
+  {
+    auto blockError = [&](const std::vector<float>& a, const std::vector<float>& b) {
+      const int B = 8;
+      double num = 0.0, den = 0.0;
+      for (int by = 0; by + B <= h; by += B)
+      {
+        for (int bx = 0; bx + B <= w; bx += B)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            double sa = 0.0, sb = 0.0;
+            for (int y = by; y < by + B; ++y)
+            {
+              for (int x = bx; x < bx + B; ++x)
+              {
+                const size_t i = (static_cast<size_t>(y) * w + x) * 3 + c;
+                sa += a[i];
+                sb += b[i];
+              }
+            }
+            num += (sa - sb) * (sa - sb);
+            den += sb * sb;
+          }
+        }
+      }
+      return den > 0.0 ? std::sqrt(num / den) : 1.0;
+    };
+    auto skyOnly = [&](PointGISceneView& v, int directions, int frames) {
+      v.GI->SetLightMode(vtkPointGIPass::LIGHT_SUN);
+      v.GI->SetSunIrradiance(0.0);
+      v.GI->SetSkyIrradiance(100.0);
+      v.GI->SetSkySamples(directions);
+      v.GI->SetBounces(0);
+      v.GI->SetRefinePoints(0);
+      v.GI->SetProgressiveFrames(frames);
+      v.Window->Render();
+      int n = 1;
+      while (v.GI->GetAccumulationPending() && n < 2 * frames)
+      {
+        v.Window->Render();
+        ++n;
+      }
+    };
+    std::vector<float> reference, one, sixteen, moved, movedFresh;
+    PointGISceneView ref = PointGIMakeSceneView(vtkPointGISceneSource::STREET, 20000, 96, 72);
+    skyOnly(ref, 1024, 1);
+    ref.GI->ReadHDRImage(ref.Renderer, reference, w, h);
+    ref.GI->ReleaseGraphicsResources(ref.Window);
+    PointGISceneView a = PointGIMakeSceneView(vtkPointGISceneSource::STREET, 20000, 96, 72);
+    skyOnly(a, 16, 1);
+    a.GI->ReadHDRImage(a.Renderer, one, w, h);
+    a.GI->ReleaseGraphicsResources(a.Window);
+    PointGISceneView m = PointGIMakeSceneView(vtkPointGISceneSource::STREET, 20000, 96, 72);
+    skyOnly(m, 16, 16);
+    m.GI->ReadHDRImage(m.Renderer, sixteen, w, h);
+    const long runs = m.GI->GetStageRuns().at("sky-directions");
+    // A camera move after the mean: frame 0's sky is kept (no sky stage) and is the one a
+    // new pass computes.
+    m.Renderer->GetActiveCamera()->Azimuth(2.0);
+    m.Window->Render();
+    m.GI->ReadHDRImage(m.Renderer, moved, w, h);
+    const long runsAfter = m.GI->GetStageRuns().at("sky-directions");
+    PointGISceneView f = PointGIMakeSceneView(vtkPointGISceneSource::STREET, 20000, 96, 72);
+    f.Renderer->GetActiveCamera()->Azimuth(2.0);
+    skyOnly(f, 16, 1);
+    f.GI->ReadHDRImage(f.Renderer, movedFresh, w, h);
+    f.GI->ReleaseGraphicsResources(f.Window);
+    m.GI->ReleaseGraphicsResources(m.Window);
+    const double e1 = blockError(one, reference);
+    const double e16 = blockError(sixteen, reference);
+    std::printf("      sky alone, 16 directions against 1024 (8x8 blocks): one frame %.4f, mean of "
+                "16 frames %.4f (ratio %.2f); sky directions run %ld\n", e1, e16, e16 / e1, runs);
+    expect(e1 > 0.01 && e16 < 0.6 * e1,
+      "progressive frames resample the sky: the mean of 16 frames of 16 directions has at most 0.6x one frame's error against 1024 directions (ratio)",
+      e16 / e1);
+    expect(runs == 16 * 16, "each of the 16 frames ran its own 16 sky directions", static_cast<double>(runs));
+    const double keptError = PointGIRelRMSE(moved, movedFresh);
+    expect(runsAfter == runs && keptError < 1e-5,
+      "a camera move after the mean keeps frame 0's sky (no sky stage; as a new pass computes it, relative RMSE)",
+      keptError);
+  }
+
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -122,6 +122,8 @@ pointgi_mutation(NAME fault-up-default.SceneAnalysis FAULT up-default SKIP "${_n
   REGEX "FAILED: .a. terrain with normals" COMMAND ${_cxx} TestPointGISceneAnalysis)
 pointgi_mutation(NAME fault-progressive-sample.Progressive FAULT progressive-sample SKIP "${_no_faults}"
   REGEX "FAIL: anti-aliasing" COMMAND ${_cxx} TestPointGIProgressive)
+pointgi_mutation(NAME fault-sky-resample.Progressive FAULT sky-resample SKIP "${_no_faults}"
+  REGEX "FAIL: progressive frames resample the sky" COMMAND ${_cxx} TestPointGIProgressive)
 # The sky's occlusion dropped, against the path tracer (the outdoor accuracy test).
 set(_acc_skip "${_no_faults}")
 if (NOT _acc_skip AND NOT EXISTS "${PROJECT_SOURCE_DIR}/.venv/bin/python")
