@@ -2280,7 +2280,17 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   if (im.Progressive)
   {
     const std::uint64_t stand = graph->PlanStandKey("radiance");
-    if (r->AccumulatedFrames <= 0 || stand != im.AccumulationStand)
+    bool restart = r->AccumulatedFrames <= 0 || stand != im.AccumulationStand;
+    if (im.Points->IsDistributed())
+    {
+      // The ranks add their frames together (vtkPointGIAccumulatePass composites each one
+      // across them): they restart together, e.g. when one rank's background clip planes
+      // arrive, so that none finishes its mean, and leaves the compositing, before another.
+      int mine = restart ? 1 : 0, any = 0;
+      im.Points->GetController()->AllReduce(&mine, &any, 1, vtkCommunicator::MAX_OP);
+      restart = any != 0;
+    }
+    if (restart)
     {
       r->AccumulatedFrames = 0;
       im.AccumulationStand = stand;
