@@ -1551,6 +1551,8 @@ int Run(const Options& o)
       js << "  \"clipped_points\": " << (o.Plain ? 0 : pb->GetNumberOfClippedPoints()) << ",\n";
       js << "  \"clip_plane_seconds\": " << (o.Plain ? 0.0 : pb->GetLastClipPlaneSeconds())
          << ",\n";
+      js << "  \"build_seconds\": " << (o.Plain ? 0.0 : pb->GetLastBuildSeconds()) << ",\n";
+      js << "  \"upload_seconds\": " << (o.Plain ? 0.0 : pb->GetLastUploadSeconds()) << ",\n";
     }
     js << "  \"bounce_flux\": [";
     for (size_t b = 0; !o.Plain && b < gi->GetLastBounceFlux().size(); ++b)

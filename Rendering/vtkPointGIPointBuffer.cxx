@@ -641,7 +641,10 @@ bool vtkPointGIPointBuffer::Update(const std::vector<Input>& inputs, bool force)
     return false;
   }
   this->Impl->Signature = sig;
+  const auto t0 = std::chrono::steady_clock::now();
   this->Build(inputs);
+  this->LastBuildSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return true;
 }
 
@@ -1572,6 +1575,7 @@ void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
   static const float zero[4] = { 0, 0, 0, 0 };
   if (im.CPUChanged)
   {
+    const auto t0 = std::chrono::steady_clock::now();
     // Normals and materials packed to 8 bytes a point each (Shaders/pointgi_point_buffer.glsl).
     std::vector<uint32_t> normals, materials;
     PackNormals(im.Normals, normals);
@@ -1594,6 +1598,9 @@ void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
     glBufferData(GL_SHADER_STORAGE_BUFFER,
       im.Own.empty() ? sizeof(zero) : static_cast<GLsizeiptr>(im.Own.size() * sizeof(uint32_t)),
       im.Own.empty() ? static_cast<const void*>(zero) : im.Own.data(), GL_STATIC_DRAW);
+    glFinish(); // the copy done, for the timing (once per data change)
+    this->LastUploadSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     im.CPUChanged = false;
   }
   if (im.ClipChanged)

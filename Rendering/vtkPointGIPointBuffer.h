@@ -271,6 +271,10 @@ public:
 
   /// Wall-clock seconds the last UpdateClipPlanes computation took (locator + queries).
   double GetLastClipPlaneSeconds() const { return this->LastClipPlaneSeconds; }
+  /// Wall-clock seconds of the last build (Update that rebuilt: the inputs' arrays into the
+  /// buffer's layout, radii, areas) and of the last Upload that sent the points to the GPU.
+  double GetLastBuildSeconds() const { return this->LastBuildSeconds; }
+  double GetLastUploadSeconds() const { return this->LastUploadSeconds; }
 
   //@{
   /**
@@ -389,6 +393,8 @@ protected:
   vtkIdType NumberOfPointsWithoutNormals = 0;
   vtkIdType NumberOfClippedPoints = 0;
   double LastClipPlaneSeconds = 0.0;
+  double LastBuildSeconds = 0.0;
+  double LastUploadSeconds = 0.0;
   int NumberOfBuilds = 0;
   vtkIdType LocalFirst = 0;
   vtkIdType LocalCount = -1; ///< -1: every point (single-process)
