@@ -583,7 +583,10 @@ vtkSmartPointer<vtkPolyData> StridedSubset(vtkPointSet* in, int stride)
     dst->SetNumberOfComponents(src->GetNumberOfComponents());
     dst->SetNumberOfTuples(m);
     auto* from = vtkDataArray::SafeDownCast(src);
-    if (from && src->GetNumberOfTuples() >= n)
+    // Contiguous tuples (not, e.g., a struct-of-arrays layout, whose GetVoidPointer is a
+    // copy): a memcpy each.
+    if (from && src->GetNumberOfTuples() >= n && src->HasStandardMemoryLayout() &&
+      dst->HasStandardMemoryLayout())
     {
       const size_t bytes =
         static_cast<size_t>(from->GetDataTypeSize()) * static_cast<size_t>(from->GetNumberOfComponents());

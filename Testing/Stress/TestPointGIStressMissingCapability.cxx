@@ -5,9 +5,12 @@
 // Switching the setting off brings GI back.
 // A cloud larger than the GPU holds (simulated with SetSimulatedGPUPointLimit): one
 // warning with the numbers, a stratified subset drawn, an image close to the whole
-// cloud's, and the user's data untouched.
+// cloud's, and the user's data untouched (a struct-of-arrays array too: no GetVoidPointer,
+// which would convert it in place).
 #include "PointGIStressUtilities.h"
 
+#include "vtkPointData.h"
+#include "vtkSOADataArrayTemplate.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <cmath>
@@ -101,6 +104,50 @@ int TestPointGIStressMissingCapability(int, char*[])
     "expected one warning naming the GPU limit and the subset");
   POINTGI_STRESS_CHECK(PointGIStressImageStats(subset).Lit > 0 && e < 0.25, "the subset's image is far off");
   POINTGI_STRESS_CHECK(pd->GetNumberOfPoints() == before && pd->GetMTime() == mtime, "the user's data were modified");
+
+  // The same cloud with its albedo in a struct-of-arrays layout (as numpy-backed or some
+  // readers' arrays are): its subset is the same subset, so the same image.
+  {
+    vtkNew<vtkPolyData> soa;
+    soa->ShallowCopy(pd);
+    vtkDataArray* albedo = pd->GetPointData()->GetArray("albedo");
+    vtkNew<vtkSOADataArrayTemplate<float>> split;
+    split->SetName("albedo");
+    split->SetNumberOfComponents(3);
+    split->SetNumberOfTuples(before);
+    for (vtkIdType i = 0; albedo && i < before; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        split->SetTypedComponent(i, c, static_cast<float>(albedo->GetComponent(i, c)));
+      }
+    }
+    soa->GetPointData()->RemoveArray("albedo");
+    soa->GetPointData()->AddArray(split);
+    rig.SetData(soa);
+    caught.Messages->Reset();
+    std::vector<float> soaImage;
+    for (int f = 0; f < 3; ++f)
+    {
+      POINTGI_STRESS_CHECK(rig.Render(soaImage), "no GI frame with a struct-of-arrays albedo");
+    }
+    double n2 = 0.0, d2 = 0.0;
+    for (size_t i = 0; i < soaImage.size() && i < subset.size(); ++i)
+    {
+      n2 += (soaImage[i] - subset[i]) * (soaImage[i] - subset[i]);
+      d2 += subset[i] * subset[i];
+    }
+    const double e2 = std::sqrt(n2 / std::max(d2, 1e-30));
+    std::cout << "struct-of-arrays albedo, GPU point limit: relative RMSE to the same subset's image " << e2
+              << "\n";
+    caught.Dump("struct-of-arrays albedo");
+    POINTGI_STRESS_CHECK(albedo && soaImage.size() == subset.size() && e2 < 1e-6,
+      "a struct-of-arrays array's subset differs");
+    // GetVoidPointer on it would warn and turn the user's array into array-of-structs storage.
+    POINTGI_STRESS_CHECK(caught.Messages->Warnings == 0 && caught.Messages->Errors == 0,
+      "the struct-of-arrays array's subset warned (the user's array touched?)");
+    rig.SetData(pd);
+  }
   rig.GI->SetSimulatedGPUPointLimit(0);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
