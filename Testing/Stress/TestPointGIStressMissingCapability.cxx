@@ -14,6 +14,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <cmath>
+#include <vector>
 
 namespace
 {
@@ -111,16 +112,20 @@ int TestPointGIStressMissingCapability(int, char*[])
     vtkNew<vtkPolyData> soa;
     soa->ShallowCopy(pd);
     vtkDataArray* albedo = pd->GetPointData()->GetArray("albedo");
-    vtkNew<vtkSOADataArrayTemplate<float>> split;
-    split->SetName("albedo");
-    split->SetNumberOfComponents(3);
-    split->SetNumberOfTuples(before);
+    std::vector<std::vector<float>> planes(3, std::vector<float>(static_cast<size_t>(before)));
     for (vtkIdType i = 0; albedo && i < before; ++i)
     {
       for (int c = 0; c < 3; ++c)
       {
-        split->SetTypedComponent(i, c, static_cast<float>(albedo->GetComponent(i, c)));
+        planes[c][static_cast<size_t>(i)] = static_cast<float>(albedo->GetComponent(i, c));
       }
+    }
+    vtkNew<vtkSOADataArrayTemplate<float>> split;
+    split->SetName("albedo");
+    split->SetNumberOfComponents(3);
+    for (int c = 0; c < 3; ++c)
+    {
+      split->SetArray(c, planes[c].data(), before, true, true); // one buffer a component, kept here
     }
     soa->GetPointData()->RemoveArray("albedo");
     soa->GetPointData()->AddArray(split);
@@ -140,7 +145,11 @@ int TestPointGIStressMissingCapability(int, char*[])
     const double e2 = std::sqrt(n2 / std::max(d2, 1e-30));
     std::cout << "struct-of-arrays albedo, GPU point limit: relative RMSE to the same subset's image " << e2
               << "\n";
+    // The user's array is still in its own layout (GetVoidPointer would have converted it
+    // to array-of-structs storage in place: GetComponentArrayPointer then returns null).
+    const bool ownLayout = split->GetComponentArrayPointer(0) != nullptr;
     caught.Dump("struct-of-arrays albedo");
+    POINTGI_STRESS_CHECK(ownLayout, "the user's struct-of-arrays albedo was converted in place");
     POINTGI_STRESS_CHECK(albedo && soaImage.size() == subset.size() && e2 < 1e-6,
       "a struct-of-arrays array's subset differs");
     // GetVoidPointer on it would warn and turn the user's array into array-of-structs storage.
