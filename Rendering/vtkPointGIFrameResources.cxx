@@ -895,7 +895,7 @@ void vtkPointGIFrameResources::EnsureIndirectCache(vtkIdType points)
   {
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.IndirectCache);
     glBufferData(GL_SHADER_STORAGE_BUFFER,
-      static_cast<GLsizeiptr>(std::max<vtkIdType>(points, 1) * 3 * sizeof(float)), nullptr,
+      static_cast<GLsizeiptr>(std::max<vtkIdType>(points, 1) * 4 * sizeof(float)), nullptr,
       GL_DYNAMIC_COPY);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
     im.IndirectCacheSize = points;
@@ -908,8 +908,8 @@ double vtkPointGIFrameResources::GetPerPointGPUBytes() const
 {
   const Internals& im = *this->Impl;
   return 16.0 * static_cast<double>(im.IndirectCacheSize) +
-    12.0 * static_cast<double>(std::max<vtkIdType>(im.SkySize, 0)) +
-    12.0 * static_cast<double>(std::max<vtkIdType>(im.SkyScratchSize, 0)) +
+    16.0 * static_cast<double>(std::max<vtkIdType>(im.SkySize, 0)) +
+    16.0 * static_cast<double>(std::max<vtkIdType>(im.SkyScratchSize, 0)) +
     4.0 * static_cast<double>(im.LargeSplatListSize);
 }
 
@@ -992,7 +992,7 @@ void vtkPointGIFrameResources::SelectLight(int k)
 }
 
 //------------------------------------------------------------------------------
-bool vtkPointGIFrameResources::ReadSkyBuffer(vtkIdType first, vtkIdType count, float* rgb)
+bool vtkPointGIFrameResources::ReadSkyBuffer(vtkIdType first, vtkIdType count, float* rgba)
 {
   Internals& im = *this->Impl;
   if (!im.Sky || first < 0 || count < 0 || first + count > im.SkySize)
@@ -1001,8 +1001,8 @@ bool vtkPointGIFrameResources::ReadSkyBuffer(vtkIdType first, vtkIdType count, f
   }
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.Sky);
-  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(first * 3 * sizeof(float)),
-    static_cast<GLsizeiptr>(count * 3 * sizeof(float)), rgb);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(first * 4 * sizeof(float)),
+    static_cast<GLsizeiptr>(count * 4 * sizeof(float)), rgba);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   return true;
 }

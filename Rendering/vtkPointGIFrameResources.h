@@ -231,7 +231,7 @@ public:
   {
     std::vector<vtkIdType> Ids;
     std::vector<double> CDF;
-    /// Every point's sky irradiance (rgb, as SSBO 8), kept from the read-back that built the CDF.
+    /// Every point's sky irradiance (rgba, as SSBO 8), kept from the read-back that built the CDF.
     std::vector<float> Irradiance;
     double Flux = 0.0;
     int Stride = 1;
@@ -398,7 +398,7 @@ public:
 
   //@{
   /**
-   * Each point's sky irradiance: three floats per point (SSBO binding 8, rgb
+   * Each point's sky irradiance: one vec4 per point (SSBO binding 8, rgb
    * W/m^2), written by vtkPointGISkyPass, read by the camera G-buffer's splats
    * (Shaders/pointgi_point_buffer.glsl, pgiSkyIrradiance). EnsureSkyBuffer
    * (re)allocates it for `points` points and clears it; BindSkyBuffer binds it
@@ -408,8 +408,8 @@ public:
   void BindSkyBuffer();
   /// Whether the sky buffer exists for `points` points (its values kept).
   bool HasSkyBuffer(vtkIdType points) const;
-  /// Read `count` points' rgb of the sky buffer from point `first` (false when it is smaller).
-  bool ReadSkyBuffer(vtkIdType first, vtkIdType count, float* rgb);
+  /// Read `count` vec4 of the sky buffer from element `first` (false when it is smaller).
+  bool ReadSkyBuffer(vtkIdType first, vtkIdType count, float* rgba);
   /**
    * Progressive still frames s > 0 sample the sky with their own directions
    * (vtkPointGISkyModel::MakeSamples): SelectSkyScratch(true) swaps in a second
@@ -421,10 +421,9 @@ public:
 
   /**
    * Bytes of the per-point buffers the stages allocated (the indirect-light
-   * cache, 16 per point, and the sky irradiance, 12 per point and 12 more for
-   * progressive frames' own sky, where in use; the large-splat list, 4 per
-   * point), on the GPU, and of the CPU copy of the sky irradiance (12 per
-   * point with the sky) and its emitters.
+   * cache and the sky irradiance, 16 per point each where in use, the large-
+   * splat list, 4 per point), on the GPU, and of the CPU copy of the sky
+   * irradiance (16 per point with the sky).
    */
   double GetPerPointGPUBytes() const;
   double GetPerPointHostBytes() const;

@@ -34,7 +34,7 @@ void vtkPointGISkyPass::BuildEmitters()
   {
     return;
   }
-  std::vector<float> sky(static_cast<size_t>(count) * 3);
+  std::vector<float> sky(static_cast<size_t>(count) * 4);
   if (!r->ReadSkyBuffer(0, count, sky.data()))
   {
     return;
@@ -44,7 +44,7 @@ void vtkPointGISkyPass::BuildEmitters()
   double total = 0.0;
   for (vtkIdType i = 0; i < count; i += stride)
   {
-    const float* e = &sky[3 * static_cast<size_t>(i)];
+    const float* e = &sky[4 * static_cast<size_t>(i)];
     const double lum = 0.2126 * e[0] + 0.7152 * e[1] + 0.0722 * e[2];
     const double a = static_cast<double>(areas[static_cast<size_t>(i)]) * stride;
     if (!(lum > 0.0) || !(a > 0.0) || !std::isfinite(lum * a))

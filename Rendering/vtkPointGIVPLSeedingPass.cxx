@@ -89,13 +89,13 @@ double WriteSkyVPLs(vtkPointGIFrameResources* r, int first, int count)
     const vtkIdType id = em.Ids[k];
     // The point's entries from the CPU copies (the point buffer's, the sky irradiance
     // kept by vtkPointGISkyPass): no GPU read-back per VPL.
-    float pr[4], nk[4], am[4], sky[3];
-    const size_t s3 = 3 * static_cast<size_t>(id);
-    if (!r->Points->GetPointEntries(id, pr, nk, am) || s3 + 3 > em.Irradiance.size() || !(w > 0.0))
+    float pr[4], nk[4], am[4], sky[4];
+    const size_t s4 = 4 * static_cast<size_t>(id);
+    if (!r->Points->GetPointEntries(id, pr, nk, am) || s4 + 4 > em.Irradiance.size() || !(w > 0.0))
     {
       continue;
     }
-    std::copy_n(&em.Irradiance[s3], 3, sky);
+    std::copy_n(&em.Irradiance[s4], 4, sky);
     const double p = w / total;
     const float ks = nk[3] >= 1.5f ? nk[3] - 2.0f : nk[3];
     float n[3] = { nk[0], nk[1], nk[2] };

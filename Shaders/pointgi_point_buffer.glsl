@@ -14,21 +14,8 @@ layout(std430, binding = 0) readonly buffer PointGIPositions { vec4 pgiPosRadius
 layout(std430, binding = 1) readonly buffer PointGINormals { uvec2 pgiNormalPacked[]; };
 // Linear albedo and shininess, four half floats (vtkPointGIPointBuffer::Upload packs them).
 layout(std430, binding = 2) readonly buffer PointGIMaterials { uvec2 pgiMaterialPacked[]; };
-// Each point's sky irradiance, rgb W/m^2, three floats a point (vtkPointGISkyPass writes it;
-// vtkPointGIFrameResources::EnsureSkyBuffer). Read and write it through pgiSkyAt, pgiSetSky.
-layout(std430, binding = 8) buffer PointGISky { float pgiSkyIrradiance[]; };
-vec3 pgiSkyAt(int i)
-{
-  int b = 3 * i;
-  return vec3(pgiSkyIrradiance[b], pgiSkyIrradiance[b + 1], pgiSkyIrradiance[b + 2]);
-}
-void pgiSetSky(int i, vec3 e)
-{
-  int b = 3 * i;
-  pgiSkyIrradiance[b] = e.r;
-  pgiSkyIrradiance[b + 1] = e.g;
-  pgiSkyIrradiance[b + 2] = e.b;
-}
+// Each point's sky irradiance, rgb W/m^2 (vtkPointGISkyPass writes it; vtkPointGIFrameResources::EnsureSkyBuffer).
+layout(std430, binding = 8) buffer PointGISky { vec4 pgiSkyIrradiance[]; };
 
 // Point i's unit normal (vec3(0): none) and, in w, its ks with the clip flag.
 vec4 pgiNormalKsAt(uint i)

@@ -39,6 +39,6 @@ void main()
   }
   if (V > 0.0 || uRescale != 1.0)
   {
-    pgiSetSky(i, pgiSkyAt(i) * uRescale + uSkyWeight * (max(c, 0.0) * V));
+    pgiSkyIrradiance[i].rgb = pgiSkyIrradiance[i].rgb * uRescale + uSkyWeight * (max(c, 0.0) * V);
   }
 }
