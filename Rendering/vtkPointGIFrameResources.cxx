@@ -690,6 +690,12 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     program->SetUniformi("uTwoSided", twoSided ? 1 : 0);
     program->SetUniformi("uImportance", importance ? 1 : 0);
     program->SetUniformi("uSkyTarget", g.Sky ? 1 : 0);
+    if (g.Sky)
+    {
+      const float skyColor[3] = { static_cast<float>(this->Frame.SkyColor[0]),
+        static_cast<float>(this->Frame.SkyColor[1]), static_cast<float>(this->Frame.SkyColor[2]) };
+      program->SetUniform3f("uSkyColor", skyColor); // pgiSkyAt
+    }
     program->SetUniformi("uClipSplats", clipSplats ? 1 : 0);
     if (importanceOf)
     {
@@ -895,8 +901,8 @@ void vtkPointGIFrameResources::EnsureIndirectCache(vtkIdType points)
   {
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.IndirectCache);
     glBufferData(GL_SHADER_STORAGE_BUFFER,
-      static_cast<GLsizeiptr>(std::max<vtkIdType>(points, 1) * 4 * sizeof(float)), nullptr,
-      GL_DYNAMIC_COPY);
+      static_cast<GLsizeiptr>(std::max<vtkIdType>(points, 1) * sizeof(GLuint)), nullptr,
+      GL_DYNAMIC_COPY); // RGB9E5 (Shaders/pointgi_indirect_cache.glsl)
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
     im.IndirectCacheSize = points;
     this->ClearIndirectCache();
@@ -907,10 +913,25 @@ void vtkPointGIFrameResources::EnsureIndirectCache(vtkIdType points)
 double vtkPointGIFrameResources::GetPerPointGPUBytes() const
 {
   const Internals& im = *this->Impl;
-  return 16.0 * static_cast<double>(im.IndirectCacheSize) +
-    16.0 * static_cast<double>(std::max<vtkIdType>(im.SkySize, 0)) +
-    16.0 * static_cast<double>(std::max<vtkIdType>(im.SkyScratchSize, 0)) +
+  return 4.0 * static_cast<double>(im.IndirectCacheSize) +
+    4.0 * static_cast<double>(std::max<vtkIdType>(im.SkySize, 0)) +
+    4.0 * static_cast<double>(std::max<vtkIdType>(im.SkyScratchSize, 0)) +
     4.0 * static_cast<double>(im.LargeSplatListSize);
+}
+
+//------------------------------------------------------------------------------
+double vtkPointGIFrameResources::GetIndirectCacheScale() const
+{
+  double strength = 0.0;
+  for (const Light& l : this->Lights)
+  {
+    strength += std::max({ 0.0f, l.Intensity[0], l.Intensity[1], l.Intensity[2] });
+  }
+  if (this->Frame.Sky)
+  {
+    strength += std::max({ 0.0, this->Frame.SkyColor[0], this->Frame.SkyColor[1], this->Frame.SkyColor[2] });
+  }
+  return std::isfinite(strength) && strength > 1e-30 && strength < 1e37 ? 1.0 / strength : 1.0;
 }
 
 //------------------------------------------------------------------------------
@@ -944,12 +965,12 @@ void vtkPointGIFrameResources::EnsureSkyBuffer(vtkIdType points)
   if (im.SkySize != points)
   {
     glBufferData(GL_SHADER_STORAGE_BUFFER,
-      static_cast<GLsizeiptr>(std::max<vtkIdType>(points, 1) * 4 * sizeof(float)), nullptr,
+      static_cast<GLsizeiptr>(std::max<vtkIdType>(points, 1) * sizeof(float)), nullptr,
       GL_DYNAMIC_COPY);
     im.SkySize = points;
   }
-  const float zero = 0.0f;
-  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32F, GL_RED, GL_FLOAT, &zero);
+  const GLuint none = 0; // no point cached (Shaders/pointgi_indirect_cache.glsl)
+  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &none);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 }
@@ -992,7 +1013,7 @@ void vtkPointGIFrameResources::SelectLight(int k)
 }
 
 //------------------------------------------------------------------------------
-bool vtkPointGIFrameResources::ReadSkyBuffer(vtkIdType first, vtkIdType count, float* rgba)
+bool vtkPointGIFrameResources::ReadSkyBuffer(vtkIdType first, vtkIdType count, float* irradiance)
 {
   Internals& im = *this->Impl;
   if (!im.Sky || first < 0 || count < 0 || first + count > im.SkySize)
@@ -1001,8 +1022,8 @@ bool vtkPointGIFrameResources::ReadSkyBuffer(vtkIdType first, vtkIdType count, f
   }
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.Sky);
-  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(first * 4 * sizeof(float)),
-    static_cast<GLsizeiptr>(count * 4 * sizeof(float)), rgba);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(first * sizeof(float)),
+    static_cast<GLsizeiptr>(count * sizeof(float)), irradiance);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   return true;
 }
@@ -1038,8 +1059,8 @@ void vtkPointGIFrameResources::ClearIndirectCache()
     return;
   }
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Impl->IndirectCache);
-  const float zero = 0.0f;
-  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32F, GL_RED, GL_FLOAT, &zero);
+  const GLuint none = 0; // no point cached (Shaders/pointgi_indirect_cache.glsl)
+  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &none);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 }

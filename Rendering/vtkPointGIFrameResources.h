@@ -24,7 +24,7 @@
  * | ISMLevels[k]        | R32F     | ISM (k = 0), pull (k > 0) | pull-push            |
  * | ISMFilled[k]        | R32F     | push                  | indirect (k = 0)         |
  * | Indirect            | RGBA32F (a: view depth, 0 = not shaded) | indirect shading | merge + filter |
- * | IndirectCache (SSBO 6) | vec4 per point | indirect-cache (spread; diffuse scenes) | indirect-cache |
+ * | IndirectCache (SSBO 6) | uint per point (RGB9E5; 0: none) | indirect-cache (spread; diffuse scenes) | indirect-cache |
  * | IndirectNeed        | R32F, W/S x H/S | indirect-cache      | indirect shading         |
  * | FilteredIndirect    | RGBA32F  | merge + filter (with the cache) | indirect-cache (spread, display) |
  * | Radiance            | RGBA32F  | direct, + filter (additive) | compose, HDR read-back, accumulate |
@@ -231,7 +231,7 @@ public:
   {
     std::vector<vtkIdType> Ids;
     std::vector<double> CDF;
-    /// Every point's sky irradiance (rgba, as SSBO 8), kept from the read-back that built the CDF.
+    /// Every point's white-sky irradiance (as SSBO 8; times Settings::SkyColor), kept from the read-back that built the CDF.
     std::vector<float> Irradiance;
     double Flux = 0.0;
     int Stride = 1;
@@ -250,6 +250,15 @@ public:
    * reads LightSource and LightGBuffer works on it unchanged.
    */
   void SetLights(const std::vector<Light>& lights);
+
+  /**
+   * What the indirect cache multiplies the radiance by before it stores it
+   * (Shaders/pointgi_indirect_cache.glsl): one over the sum of the light views'
+   * largest intensity component and, with the sky, its colour's largest; 1
+   * without light. Proportional to the lights, so the cache's fixed range and
+   * rounding follow them.
+   */
+  double GetIndirectCacheScale() const;
   void SelectLight(int k);
   int GetNumberOfLights() const { return static_cast<int>(this->Lights.size()); }
   /// Whether light view k's G-buffer exists (it may be parked in LightGBuffers).
@@ -386,8 +395,9 @@ public:
 
   //@{
   /**
-   * The per-point indirect-light cache: one vec4 per point (SSBO binding 6;
-   * rgb filtered indirect radiance, a = 1 when stored). EnsureIndirectCache
+   * The per-point indirect-light cache: one uint per point (SSBO binding 6;
+   * the filtered indirect radiance in the shared-exponent RGB9E5 format, 0
+   * where none is stored: Shaders/pointgi_indirect_cache.glsl). EnsureIndirectCache
    * (re)allocates it for `points` points, cleared; ClearIndirectCache zeroes
    * it; BindIndirectCache binds it. Released with the other resources.
    */
@@ -398,9 +408,10 @@ public:
 
   //@{
   /**
-   * Each point's sky irradiance: one vec4 per point (SSBO binding 8, rgb
-   * W/m^2), written by vtkPointGISkyPass, read by the camera G-buffer's splats
-   * (Shaders/pointgi_point_buffer.glsl, pgiSkyIrradiance). EnsureSkyBuffer
+   * Each point's sky irradiance: one float per point (SSBO binding 8, W/m^2
+   * under a white sky: the sky has one colour, Settings::SkyColor, which its
+   * readers multiply in), written by vtkPointGISkyPass, read by the camera
+   * G-buffer's splats (Shaders/pointgi_point_buffer.glsl, pgiSkyAt). EnsureSkyBuffer
    * (re)allocates it for `points` points and clears it; BindSkyBuffer binds it
    * (a one-element zero buffer before the first EnsureSkyBuffer).
    */
@@ -408,8 +419,8 @@ public:
   void BindSkyBuffer();
   /// Whether the sky buffer exists for `points` points (its values kept).
   bool HasSkyBuffer(vtkIdType points) const;
-  /// Read `count` vec4 of the sky buffer from element `first` (false when it is smaller).
-  bool ReadSkyBuffer(vtkIdType first, vtkIdType count, float* rgba);
+  /// Read `count` floats of the sky buffer from element `first` (false when it is smaller).
+  bool ReadSkyBuffer(vtkIdType first, vtkIdType count, float* irradiance);
   /**
    * Progressive still frames s > 0 sample the sky with their own directions
    * (vtkPointGISkyModel::MakeSamples): SelectSkyScratch(true) swaps in a second

@@ -87,6 +87,7 @@ void vtkPointGIIndirectCachePass::Spread()
     glUniform1i(loc("uCount"), static_cast<GLint>(count));
     glUniform1f(loc("uDepthTolerance"), vtkPointGIFilterPass::DepthTolerance);
     glUniform1f(loc("uNormalTolerance"), vtkPointGIFilterPass::NormalTolerance);
+    glUniform1f(loc("uIndirectCacheScale"), static_cast<float>(r->GetIndirectCacheScale()));
     r->Points->Bind();
     r->BindIndirectCache();
     glMemoryBarrier(GL_ALL_BARRIER_BITS); // the filter's stores and the G-buffer
@@ -129,6 +130,7 @@ void vtkPointGIIndirectCachePass::Display()
     cam.Ids->Activate();
     p->SetUniformi("uFiltered", filtered->GetTextureUnit());
     p->SetUniformi("uIds", cam.Ids->GetTextureUnit());
+    p->SetUniformf("uIndirectCacheScale", static_cast<float>(r->GetIndirectCacheScale()));
     r->BindIndirectCache();
     r->DrawFullScreen();
     cam.Ids->Deactivate();

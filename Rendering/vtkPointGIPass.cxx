@@ -1890,6 +1890,7 @@ void vtkPointGIPass::BuildFrameGraph()
     b.Read("ism-atlases");
     b.Read("points");
     b.Settings(PGI_INDIRECT);
+    b.Key(r->GetIndirectCacheScale()); // what the cached values are scaled by
     b.Write("indirect-cache", { static_cast<double>(r->Points ? r->Points->GetNumberOfPoints() : 0) });
   };
   cache.Execute = [this, &im, r](const Graph::Run& run) {

@@ -30,12 +30,14 @@
 
 #include <algorithm>
 #include <array>
+#include <bitset>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <functional>
 #include <future>
+#include <limits>
 #ifdef __linux__
 #include <sys/resource.h> // setpriority: the background clip-plane task
 #include <sys/syscall.h>
@@ -51,7 +53,7 @@ struct vtkPointGIPointBuffer::Internals
   std::vector<float> Normals;   // 4 per point
   std::vector<float> Materials; // 4 per point
   std::vector<float> Areas;     // 1 per point: surface area it stands for
-  std::vector<uint32_t> Clip;   // 4 per point: edge clip planes (6 half floats, w = count)
+  std::vector<uint32_t> Clip;   // edge clip planes: the table of CompactClipPlanes (index, then clipped points)
   bool ClipValid = false;       // Clip holds the planes of the current points
   bool ClipIgnoresSign = false; // SetClipIgnoresNormalSign
   bool ClipChanged = false;     // Clip is newer than its GPU copy
@@ -1273,8 +1275,71 @@ bool vtkPointGIPointBuffer::HasClipPlanes() const
 //------------------------------------------------------------------------------
 namespace
 {
-// The edge clip planes of `n` points (positions and normals, 4 floats each): 4 words per
-// point, and how many points got a plane. `threads`: with vtkSMPTools (the main thread);
+// The clip-plane table, on the host and in SSBO 7 (Shaders/pointgi_splat_clip.glsl,
+// pgiClipPlanesWorld): most points have no plane, so only those with one have an
+// entry. The table starts with ceil(B / 2) uvec4 of index, B = ceil(n / 32) blocks
+// of 32 points: block b's (mask, first) in the xy (b even) or zw (b odd) of index
+// entry b / 2, mask bit j set when point 32 b + j has planes, first the table
+// entry of the block's first such point. Then one uvec4 per point with planes
+// (6 half floats, w = their count), in id order: point i's entry is
+// first + bitCount(mask & ((1 << j) - 1)). 0.25 bytes a point plus 16 a clipped point.
+size_t ClipIndexEntries(vtkIdType n)
+{
+  const size_t blocks = (static_cast<size_t>(std::max<vtkIdType>(n, 0)) + 31) / 32;
+  return (blocks + 1) / 2;
+}
+
+// Point i's entry in the table `clip` of `n` points, or -1 when it has no planes.
+std::ptrdiff_t ClipEntry(const std::vector<uint32_t>& clip, vtkIdType n, vtkIdType i)
+{
+  if (i < 0 || i >= n || clip.size() < 4 * ClipIndexEntries(n))
+  {
+    return -1;
+  }
+  const size_t b = static_cast<size_t>(i) / 32;
+  const uint32_t mask = clip[2 * b];
+  const uint32_t first = clip[2 * b + 1];
+  const uint32_t bit = static_cast<uint32_t>(i) & 31u;
+  if (!(mask & (1u << bit)))
+  {
+    return -1;
+  }
+  const uint32_t below = mask & ((1u << bit) - 1u);
+  const size_t e = first + static_cast<size_t>(std::bitset<32>(below).count());
+  return 4 * e + 4 <= clip.size() ? static_cast<std::ptrdiff_t>(e) : -1;
+}
+
+// The table from the planes of every point (4 words each, w = count; 0: none).
+std::vector<uint32_t> CompactClipPlanes(const std::vector<uint32_t>& dense, vtkIdType n)
+{
+  const size_t index = ClipIndexEntries(n);
+  size_t clipped = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    clipped += dense[4 * static_cast<size_t>(i) + 3] > 0 ? 1 : 0;
+  }
+  std::vector<uint32_t> table(4 * (index + clipped), 0u);
+  size_t next = index;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const size_t b = static_cast<size_t>(i) / 32;
+    if ((i & 31) == 0)
+    {
+      table[2 * b + 1] = static_cast<uint32_t>(next);
+    }
+    const uint32_t* c = &dense[4 * static_cast<size_t>(i)];
+    if (c[3] > 0)
+    {
+      table[2 * b] |= 1u << (static_cast<uint32_t>(i) & 31u);
+      std::copy_n(c, 4, &table[4 * next]);
+      ++next;
+    }
+  }
+  return table;
+}
+
+// The edge clip planes of `n` points (positions and normals, 4 floats each): their
+// table (CompactClipPlanes), and how many points got a plane. `threads`: with vtkSMPTools (the main thread);
 // otherwise on the calling thread alone (a background task).
 std::pair<std::vector<uint32_t>, vtkIdType> ComputeClipPlanes(
   const float* positions, const float* normals, vtkIdType n, bool ignoreSign, bool threads)
@@ -1376,6 +1441,7 @@ std::pair<std::vector<uint32_t>, vtkIdType> ComputeClipPlanes(
       run(false); // a background task: this thread alone (the SMP configuration is global)
     }
   }
+  clip = CompactClipPlanes(clip, n);
   return result;
 }
 }
@@ -1408,7 +1474,8 @@ void vtkPointGIPointBuffer::UpdateClipPlanes(bool background)
     }
     auto result = im.ClipTask.get();
     im.ClipTask = {};
-    if (im.ClipTaskSign == im.ClipIgnoresSign && result.first.size() == static_cast<size_t>(4 * n))
+    if (im.ClipTaskSign == im.ClipIgnoresSign &&
+      result.first.size() >= 4 * ClipIndexEntries(n) + 4 * static_cast<size_t>(result.second))
     {
       take(result, im.ClipTaskStart);
       return;
@@ -1460,14 +1527,14 @@ void vtkPointGIPointBuffer::MarkClippedNormals()
   // splat shaders fetch the clip buffer only for those points.
   Internals& im = *this->Impl;
   const vtkIdType n = this->GetNumberOfPoints();
-  if (!im.ClipValid || im.Clip.size() < static_cast<size_t>(4 * n) || im.Normals.size() < static_cast<size_t>(4 * n))
+  if (!im.ClipValid || im.Clip.size() < 4 * ClipIndexEntries(n) || im.Normals.size() < static_cast<size_t>(4 * n))
   {
     return;
   }
   for (vtkIdType i = 0; i < n; ++i)
   {
     float& w = im.Normals[static_cast<size_t>(4 * i + 3)];
-    const bool has = im.Clip[static_cast<size_t>(4 * i + 3)] > 0;
+    const bool has = ClipEntry(im.Clip, n, i) >= 0;
     const bool marked = w >= ClipFlagOffset - 0.5f;
     if (has != marked)
     {
@@ -1485,7 +1552,12 @@ int vtkPointGIPointBuffer::GetClipPlanes(vtkIdType i, double planes[2][4]) const
   {
     return 0;
   }
-  const uint32_t* c = &im.Clip[static_cast<size_t>(4 * i)];
+  const std::ptrdiff_t e = ClipEntry(im.Clip, this->GetNumberOfPoints(), i);
+  if (e < 0)
+  {
+    return 0;
+  }
+  const uint32_t* c = &im.Clip[4 * static_cast<size_t>(e)];
   const int count = static_cast<int>(std::min<uint32_t>(c[3], 2));
   const glm::vec2 h0 = glm::unpackHalf2x16(c[0]);
   const glm::vec2 h1 = glm::unpackHalf2x16(c[1]);
@@ -1508,9 +1580,23 @@ int vtkPointGIPointBuffer::GetClipPlanes(vtkIdType i, double planes[2][4]) const
 namespace
 {
 // Octahedral unit normal in two snorm16 (GLSL unpackSnorm2x16 decodes it; pgiNormalKsAt),
-// 0x80008000 for none (a zero or NaN normal; -32768 is never written otherwise); the
-// second word is ks with the clip flag, as a float.
-void PackNormals(const std::vector<float>& n4, std::vector<uint32_t>& out)
+// 0x80008000 for none (a zero or NaN normal; -32768 is never written otherwise). The
+// second word holds, from bit 0: ks as a 12-bit unorm, the clip flag (bit 12), and
+// the point's area as the top 19 bits of its float (8 exponent and 11 mantissa bits,
+// rounded: 0.02% relative; pgiNormalKsAt, pgiAreaAt of Shaders/pointgi_point_buffer.glsl).
+uint32_t PackKsArea(float w, float area)
+{
+  const bool flag = w >= vtkPointGIPointBuffer::ClipFlagOffset - 0.5f;
+  const float ks = std::max(0.0f, std::min(1.0f, flag ? w - vtkPointGIPointBuffer::ClipFlagOffset : w));
+  const uint32_t k = static_cast<uint32_t>(std::lround((ks == ks ? ks : 0.0f) * 4095.0f));
+  const float a = area > 0.0f ? std::min(area, std::numeric_limits<float>::max()) : 0.0f;
+  uint32_t bits;
+  std::memcpy(&bits, &a, sizeof(bits));
+  const uint32_t a19 = std::min<uint32_t>((bits + 0x800u) >> 12, 0x7ffffu);
+  return k | (flag ? 1u << 12 : 0u) | (a19 << 13);
+}
+
+void PackNormals(const std::vector<float>& n4, const std::vector<float>& areas, std::vector<uint32_t>& out)
 {
   const size_t n = n4.size() / 4;
   out.resize(2 * n);
@@ -1536,10 +1622,8 @@ void PackNormals(const std::vector<float>& n4, std::vector<uint32_t>& out)
       }
       word = snorm(x) | (snorm(y) << 16);
     }
-    uint32_t ks;
-    std::memcpy(&ks, &v[3], sizeof(ks));
     out[2 * i] = word;
-    out[2 * i + 1] = ks;
+    out[2 * i + 1] = PackKsArea(v[3], i < areas.size() ? areas[i] : 0.0f);
   }
 }
 
@@ -1578,13 +1662,14 @@ void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
     const auto t0 = std::chrono::steady_clock::now();
     // Normals and materials packed to 8 bytes a point each (Shaders/pointgi_point_buffer.glsl).
     std::vector<uint32_t> normals, materials;
-    PackNormals(im.Normals, normals);
+    // The areas go in the normals' second word (PackKsArea).
+    PackNormals(im.Normals, im.Areas, normals);
     PackMaterials(im.Materials, materials);
-    const void* data[4] = { im.Positions.data(), normals.data(), materials.data(), im.Areas.data() };
-    const size_t bytes[4] = { im.Positions.size() * sizeof(float), normals.size() * sizeof(uint32_t),
-      materials.size() * sizeof(uint32_t), im.Areas.size() * sizeof(float) };
+    const void* data[3] = { im.Positions.data(), normals.data(), materials.data() };
+    const size_t bytes[3] = { im.Positions.size() * sizeof(float), normals.size() * sizeof(uint32_t),
+      materials.size() * sizeof(uint32_t) };
     double uploaded = 0.0;
-    for (int b = 0; b < 4; ++b)
+    for (int b = 0; b < 3; ++b)
     {
       glBindBuffer(GL_SHADER_STORAGE_BUFFER, im.Buffers[b]);
       // An empty buffer still gets 16 bytes so that binding it is valid.
@@ -1635,7 +1720,7 @@ double vtkPointGIPointBuffer::GetHostBytes() const
 //------------------------------------------------------------------------------
 void vtkPointGIPointBuffer::Bind()
 {
-  for (int b = 0; b < 4; ++b)
+  for (int b = 0; b < 3; ++b)
   {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b, this->Impl->Buffers[b]);
   }

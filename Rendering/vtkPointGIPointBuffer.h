@@ -7,9 +7,12 @@
  * Shaders/pointgi_splat_vs.glsl):
  *
  *   0  vec4 position.xyz (float32, world, relative to GetOrigin()), w = splat radius
- *   1  vec4 normal.xyz (unit, or 0 when the point has none), w = specular albedo ks
- *      (+ ClipFlagOffset where the point has edge clip planes)
- *   2  vec4 albedo.rgb (linear, [0,1]), w = shininess
+ *   1  normal.xyz (unit, or 0 when the point has none), specular albedo ks
+ *      (+ ClipFlagOffset where the point has edge clip planes) and the point's area
+ *   2  albedo.rgb (linear, [0,1]), shininess
+ * The CPU copy holds 1 and 2 as 4 floats a point; the GPU packs each into 8
+ * bytes (Shaders/pointgi_point_buffer.glsl): 32 bytes a point on the GPU, plus
+ * the edge clip planes of the points that have them (16 bytes each).
  *
  * Positions are converted in double precision: world = actor matrix * point,
  * then the origin (the centre of the world bounds) is subtracted before the
@@ -213,17 +216,19 @@ public:
   void Upload(vtkOpenGLRenderWindow* win);
 
   /**
-   * Bind the SSBOs: 0 position + radius, 1 normal + ks (packed), 2 albedo + shininess (packed),
-   * 3 area per point, 7 edge clip planes (one zero entry until UpdateClipPlanes ran).
+   * Bind the SSBOs: 0 position + radius, 1 normal, ks and area (packed), 2 albedo + shininess
+   * (packed), 7 edge clip planes (their table; one zero entry until UpdateClipPlanes ran), 10
+   * the rank's own points.
    */
   void Bind();
 
-  /// The OpenGL buffer object of SSBO `which` (0-3 as in Bind, 4 the clip planes); 0 before Upload.
+  /// The OpenGL buffer object of SSBO `which` (0-2 as in Bind, 4 the clip planes); 0 before Upload.
   unsigned int GetBufferObject(int which) const;
   /**
    * The CPU copy of buffer `which` (0 positions and radii, 1 normals and ks, 2 albedo and
    * shininess: 4 floats a point, unpacked; 3 areas: 1 float a point), or nullptr before a
-   * build. The GPU holds 1 and 2 packed (Shaders/pointgi_point_buffer.glsl): read these here.
+   * build. The GPU holds 1 and 2 packed, the areas inside 1 (Shaders/pointgi_point_buffer.glsl):
+   * read these here.
    */
   const float* GetHostArray(int which) const;
 

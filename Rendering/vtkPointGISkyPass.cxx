@@ -34,18 +34,19 @@ void vtkPointGISkyPass::BuildEmitters()
   {
     return;
   }
-  std::vector<float> sky(static_cast<size_t>(count) * 4);
+  std::vector<float> sky(static_cast<size_t>(count)); // white-sky irradiance, W/m^2
   if (!r->ReadSkyBuffer(0, count, sky.data()))
   {
     return;
   }
+  const double* c = r->GetFrame().SkyColor;
+  const double colourLum = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
   const int stride = std::max(1, r->GetFrame().LightSideStride);
   em.Stride = stride;
   double total = 0.0;
   for (vtkIdType i = 0; i < count; i += stride)
   {
-    const float* e = &sky[4 * static_cast<size_t>(i)];
-    const double lum = 0.2126 * e[0] + 0.7152 * e[1] + 0.0722 * e[2];
+    const double lum = colourLum * sky[static_cast<size_t>(i)];
     const double a = static_cast<double>(areas[static_cast<size_t>(i)]) * stride;
     if (!(lum > 0.0) || !(a > 0.0) || !std::isfinite(lum * a))
     {
@@ -191,10 +192,8 @@ void vtkPointGISkyPass::Render(const vtkRenderState*)
     const float d[3] = { static_cast<float>(sample.Direction[0]),
       static_cast<float>(sample.Direction[1]), static_cast<float>(sample.Direction[2]) };
     glUniform3fv(loc("uSkyDirection"), 1, d);
-    const float w[3] = { static_cast<float>(scale * sample.Weight * f.SkyColor[0]),
-      static_cast<float>(scale * sample.Weight * f.SkyColor[1]),
-      static_cast<float>(scale * sample.Weight * f.SkyColor[2]) };
-    glUniform3fv(loc("uSkyWeight"), 1, w);
+    // A white sky's weight: the buffer's readers multiply by the colour (pgiSkyAt).
+    glUniform1f(loc("uSkyWeight"), static_cast<float>(scale * sample.Weight));
     glUniform1f(loc("uRescale"), rescale); // the first direction of a later batch rescales the sum
     rescale = 1.0f;
     const float up[3] = { static_cast<float>(f.SkySamples.front().Direction[0]),

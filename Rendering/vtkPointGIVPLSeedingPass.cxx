@@ -89,13 +89,17 @@ double WriteSkyVPLs(vtkPointGIFrameResources* r, int first, int count)
     const vtkIdType id = em.Ids[k];
     // The point's entries from the CPU copies (the point buffer's, the sky irradiance
     // kept by vtkPointGISkyPass): no GPU read-back per VPL.
-    float pr[4], nk[4], am[4], sky[4];
-    const size_t s4 = 4 * static_cast<size_t>(id);
-    if (!r->Points->GetPointEntries(id, pr, nk, am) || s4 + 4 > em.Irradiance.size() || !(w > 0.0))
+    float pr[4], nk[4], am[4], sky[3];
+    if (!r->Points->GetPointEntries(id, pr, nk, am) || static_cast<size_t>(id) >= em.Irradiance.size() ||
+      !(w > 0.0))
     {
       continue;
     }
-    std::copy_n(&em.Irradiance[s4], 4, sky);
+    for (int q = 0; q < 3; ++q)
+    {
+      // The sky buffer holds a white sky's irradiance (pgiSkyAt).
+      sky[q] = static_cast<float>(r->GetFrame().SkyColor[q] * em.Irradiance[static_cast<size_t>(id)]);
+    }
     const double p = w / total;
     const float ks = nk[3] >= 1.5f ? nk[3] - 2.0f : nk[3];
     float n[3] = { nk[0], nk[1], nk[2] };

@@ -17,6 +17,5 @@ void main()
     outRadiance = vec4(0.0);
     return;
   }
-  vec4 c = pgiIndirectCache[id];
-  outRadiance = vec4(c.a > 0.0 ? c.rgb : texelFetch(uFiltered, p, 0).rgb, 0.0);
+  outRadiance = vec4(pgiIndirectCached(id) ? pgiCachedIndirect(id) : texelFetch(uFiltered, p, 0).rgb, 0.0);
 }

@@ -23,7 +23,7 @@ void main()
       if (p.x < uImageSize.x && p.y < uImageSize.y)
       {
         int id = pgiPixelPoint(p);
-        if (id >= 0 && pgiIndirectCache[id].a <= 0.0)
+        if (id >= 0 && !pgiIndirectCached(id))
         {
           need = 1.0;
         }

@@ -30,7 +30,7 @@ uniform float uNormalTolerance;
 void main()
 {
   int i = int(gl_GlobalInvocationID.x + gl_GlobalInvocationID.y * (gl_NumWorkGroups.x * gl_WorkGroupSize.x));
-  if (i >= uCount || pgiIndirectCache[i].a > 0.0)
+  if (i >= uCount || pgiIndirectCached(i))
   {
     return;
   }
@@ -77,5 +77,5 @@ void main()
       return;
     }
   }
-  pgiIndirectCache[i] = vec4(f.rgb, 1.0);
+  pgiStoreIndirect(i, f.rgb);
 }

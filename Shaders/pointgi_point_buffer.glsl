@@ -1,21 +1,30 @@
 // PointGI point buffer (vtkPointGIPointBuffer): the GI points as shader
 // storage buffers, positions float32 relative to the buffer's double-precision
 // origin (16 bytes a point), normals and materials packed (8 bytes each; read
-// them through pgiNormalKsAt and pgiAlbedoShininessAt). Prepended to every PointGI shader
-// (vtkPointGIFrameResources::ReadyProgram, ReadyComputeProgram), so each stage
-// that reads the points declares them once, here; blocks a stage does not use
-// are inactive. Binding 3 (the area per point) is declared where it is used
-// (Shaders/pointgi_redistribute.glsl); 4-5 are the large-splat list, 6 the
-// indirect cache, 7 the clip planes, 8 the sky irradiance (below).
+// them through pgiNormalKsAt, pgiAreaAt and pgiAlbedoShininessAt). Prepended to every
+// PointGI shader (vtkPointGIFrameResources::ReadyProgram, ReadyComputeProgram), so each
+// stage that reads the points declares them once, here; blocks a stage does not use
+// are inactive. 4-5 are the large-splat list, 6 the indirect cache, 7 the clip planes,
+// 8 the sky irradiance (below).
 #ifndef POINTGI_POINT_BUFFER_GLSL
 #define POINTGI_POINT_BUFFER_GLSL
 layout(std430, binding = 0) readonly buffer PointGIPositions { vec4 pgiPosRadius[]; };     // xyz, splat radius
-// x: the unit normal, octahedral, two snorm16 (0x80008000: none); y: ks (+ 2: clip planes), float32.
+// x: the unit normal, octahedral, two snorm16 (0x80008000: none); y: from bit 0, ks as a
+// 12-bit unorm, the clip flag (bit 12), the point's area (bits 13-31: the top 19 bits of
+// its float32). vtkPointGIPointBuffer.cxx, PackKsArea, writes it.
 layout(std430, binding = 1) readonly buffer PointGINormals { uvec2 pgiNormalPacked[]; };
 // Linear albedo and shininess, four half floats (vtkPointGIPointBuffer::Upload packs them).
 layout(std430, binding = 2) readonly buffer PointGIMaterials { uvec2 pgiMaterialPacked[]; };
-// Each point's sky irradiance, rgb W/m^2 (vtkPointGISkyPass writes it; vtkPointGIFrameResources::EnsureSkyBuffer).
-layout(std430, binding = 8) buffer PointGISky { vec4 pgiSkyIrradiance[]; };
+// Each point's sky irradiance under a white sky, W/m^2, one float a point (vtkPointGISkyPass
+// writes it; vtkPointGIFrameResources::EnsureSkyBuffer). The sky has one colour over all its
+// directions (vtkPointGIPass::SkyColor), so a point's rgb irradiance is that colour times this
+// sum: read it through pgiSkyAt.
+layout(std430, binding = 8) buffer PointGISky { float pgiSkyIrradiance[]; };
+uniform vec3 uSkyColor; // the sky's linear colour (vtkPointGIFrameResources::Settings::SkyColor)
+vec3 pgiSkyAt(uint i)
+{
+  return uSkyColor * pgiSkyIrradiance[i];
+}
 
 // Point i's unit normal (vec3(0): none) and, in w, its ks with the clip flag.
 vec4 pgiNormalKsAt(uint i)
@@ -32,7 +41,12 @@ vec4 pgiNormalKsAt(uint i)
     }
     n = normalize(v);
   }
-  return vec4(n, uintBitsToFloat(p.y));
+  return vec4(n, float(p.y & 0xfffu) / 4095.0 + ((p.y & 0x1000u) != 0u ? 2.0 : 0.0));
+}
+// Point i's area (world units squared; the splat's share of its surface).
+float pgiAreaAt(uint i)
+{
+  return uintBitsToFloat((pgiNormalPacked[i].y >> 13) << 12);
 }
 vec4 pgiNormalKsAt(int i)
 {

@@ -66,8 +66,7 @@
 // Phi_P(j)'s newest order, newest_j / lum(Phi_P(j)), of what VPL j passes on
 // from its Phi_P. The pass sums it per set to stop bouncing (BounceThreshold).
 
-// The points: Shaders/pointgi_point_buffer.glsl (SSBO bindings 0-2).
-layout(std430, binding = 3) readonly buffer PointGIAreas { float pgiArea[]; };
+// The points: Shaders/pointgi_point_buffer.glsl (SSBO bindings 0-2; the areas: pgiAreaAt).
 
 uniform sampler2D uVPLPosition;
 uniform sampler2D uVPLNormal;
@@ -155,7 +154,7 @@ pgiCandidate pgiEvaluate(int i)
     return c; // a black point passes nothing on
   }
   bool hasNormal = dot(nk.xyz, nk.xyz) > 0.25;
-  float area = pgiArea[i] * float(uStride);
+  float area = pgiAreaAt(uint(i)) * float(uStride);
 
   vec3 dv = pr.xyz - Y.xyz;
   float d2 = dot(dv, dv);

@@ -1,8 +1,9 @@
 // PointGI sky stage (vtkPointGISkyPass): one sky direction d, every point.
 //
-// Adds to each point's sky irradiance (pgiSkyIrradiance, Shaders/pointgi_point_buffer.glsl)
+// Adds to each point's white-sky irradiance (pgiSkyIrradiance, Shaders/pointgi_point_buffer.glsl;
+// its readers multiply by the sky's colour)
 //   w * V * max(0, n . d)
-// w: the direction's weight times the sky's colour (vtkPointGISkyModel), V: the
+// w: the direction's weight (vtkPointGISkyModel), V: the
 // point's visibility along d from the direction's depth map, tested as the sun's
 // shadow (pgiShadowVisibility of Shaders/pointgi_visibility.glsl; the light
 // uniforms are the direction's sun record). A point without a normal counts as
@@ -10,7 +11,7 @@
 layout(local_size_x = 64) in;
 
 uniform vec3 uSkyDirection; // unit, towards the sky
-uniform vec3 uSkyWeight;    // W/m^2 per unit cosine, RGB
+uniform float uSkyWeight;   // W/m^2 per unit cosine, a white sky
 uniform vec3 uSkyUp;
 uniform int uTwoSided;
 uniform int uCount;
@@ -39,6 +40,6 @@ void main()
   }
   if (V > 0.0 || uRescale != 1.0)
   {
-    pgiSkyIrradiance[i].rgb = pgiSkyIrradiance[i].rgb * uRescale + uSkyWeight * (max(c, 0.0) * V);
+    pgiSkyIrradiance[i] = pgiSkyIrradiance[i] * uRescale + uSkyWeight * (max(c, 0.0) * V);
   }
 }

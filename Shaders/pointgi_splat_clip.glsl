@@ -5,7 +5,9 @@
 // (POINTGI_GBUFFER=direct). The ISMs do not clip.
 //
 // Each point has up to two clip planes (vtkPointGIPointBuffer::UpdateClipPlanes,
-// SSBO binding 7, 6 half floats + a count per point): plane k as the world
+// SSBO binding 7, 6 half floats + a count for each point that has planes; an
+// index of 32-point blocks finds a point's entry: CompactClipPlanes in
+// Rendering/vtkPointGIPointBuffer.cxx describes the table): plane k as the world
 // vector l = m r0 / o (m: unit normal pointing out of the kept side, o: the
 // distance from the point p to the plane, r0: the point's stored radius), so a
 // point x of the splat is kept iff dot(l, x - p) <= r0. Every path writes that
@@ -38,7 +40,16 @@ bool pgiClipPlanesWorld(int id, vec4 nk, float r0, out vec3 l1, out vec3 l2)
   {
     return false; // no fetch: most points have no planes
   }
-  uvec4 c = pgiClipPlanes[id];
+  // The block's (mask, first entry) from the index, then the point's entry.
+  uint u = uint(id);
+  uvec4 h = pgiClipPlanes[u >> 6];
+  uvec2 block = (u & 32u) == 0u ? h.xy : h.zw;
+  uint bit = 1u << (u & 31u);
+  if ((block.x & bit) == 0u)
+  {
+    return false;
+  }
+  uvec4 c = pgiClipPlanes[block.y + uint(bitCount(block.x & (bit - 1u)))];
   if (c.w == 0u || !(r0 > 0.0))
   {
     return false;

@@ -293,6 +293,6 @@ void main()
   vNormal = n;
   vAlbedoShininess = pgiAlbedoShininessAt(id);
   vKs = pgiSpecularAlbedo(nk);
-  vSky = uSkyTarget == 1 ? pgiSkyIrradiance[id].rgb : vec3(0.0);
+  vSky = uSkyTarget == 1 ? pgiSkyAt(uint(id)) : vec3(0.0);
 #endif
 }

@@ -86,5 +86,5 @@ void main()
     }
   }
   pgiWriteGBuffer(world, n, pgiAlbedoShininessAt(id), pgiSpecularAlbedo(nk), flipped,
-    uSkyTarget == 1 ? pgiSkyIrradiance[id].rgb : vec3(0.0));
+    uSkyTarget == 1 ? pgiSkyAt(uint(id)) : vec3(0.0));
 }
