@@ -25,6 +25,31 @@
           field data COPCPoints the file's point count. Other LAS/LAZ files ignore it.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="COPCFirstPoints" label="COPC First Points" command="SetCOPCFirstPoints"
+                         number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>
+          For COPC files with more points than this: output the coarsest levels that hold at
+          least this many points as soon as they are read, for a first picture in seconds, and
+          read the other levels in the background; the picture is then refined with every
+          level. 0 (default in scripts): read every level before the first update. The ParaView
+          GUI sets 1,000,000 on the LAS/LAZ readers it opens and refines by itself; a pvpython
+          script refines with RefineCOPC (see COPCRefinementState).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="COPCRefinementState" command="GetCOPCRefinementState" information_only="1"
+                         number_of_elements="1" default_values="0" panel_visibility="never">
+        <Documentation>
+          0: the output holds every level asked for; 1: it holds the coarse levels (COPCFirstPoints)
+          and the rest is being read; 2: the rest is read: RefineCOPC outputs it on the next update.
+        </Documentation>
+      </IntVectorProperty>
+      <Property name="RefineCOPC" command="RefineCOPC" panel_visibility="never">
+        <Documentation>
+          Wait for the remaining COPC levels (COPCFirstPoints) and make the next update output them.
+          pvpython: reader.SMProxy.InvokeCommand('RefineCOPC'), then reader.UpdatePipeline().
+        </Documentation>
+      </Property>
       <StringVectorProperty name="LastErrorMessage" command="GetLastErrorMessage" information_only="1" panel_visibility="never">
         <Documentation>Why the last read failed ("" after a success).</Documentation>
       </StringVectorProperty>

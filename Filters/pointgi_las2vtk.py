@@ -16,6 +16,9 @@ endian:
                   with colour n x 3 uint16 red green blue
                   (as stored: the reader shifts 16-bit colour to 8 bits once it
                   has seen every point)
+                  For COPC files, int64 -1 after each level's last chunk (the
+                  reader can stop at a level's end: vtkPointGILASReader's
+                  COPCFirstPoints).
   then int64 0.
 COPC files (Cloud Optimized Point Cloud: LAZ 1.4 in octree order, a "copc" info
 VLR) are read by level of detail through laspy's CopcReader, coarsest first, so
@@ -249,6 +252,8 @@ def stream_copc(path, header, size, out, max_level):
                 break  # the octree has no gaps: the first empty level ends it
             for start in range(0, len(points), CHUNK):
                 write_chunk(out, points[start:start + CHUNK], rgb, level)
+            out.write(struct.pack("<q", -1))  # the level is complete
+            out.flush()
             total += len(points)
             level += 1
         if max_level < 0 and total != expected:

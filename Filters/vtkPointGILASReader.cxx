@@ -11,6 +11,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkIntArray.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
@@ -21,12 +22,17 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cerrno>
 #include <cstring>
+#include <functional>
+#include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <poll.h>     // poll
@@ -39,21 +45,12 @@ extern char** environ;
 
 vtkStandardNewMacro(vtkPointGILASReader);
 
-vtkPointGILASReader::vtkPointGILASReader()
-{
-  this->SetNumberOfInputPorts(0);
-}
-
-vtkPointGILASReader::~vtkPointGILASReader()
-{
-  this->SetFileName(nullptr);
-}
-
 void vtkPointGILASReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "COPCMaxLevel: " << this->COPCMaxLevel << "\n";
+  os << indent << "COPCFirstPoints: " << this->COPCFirstPoints << "\n";
 }
 
 int vtkPointGILASReader::CanReadFile(const char* fname)
@@ -92,6 +89,9 @@ struct LASStream
   nlohmann::json Meta;
   bool RGB = false;
   bool COPC = false; ///< a COPC file: each point's octree level follows (coarsest first)
+  vtkIdType PauseAfter = 0; ///< COPC: stop at the first level end with at least this many points (0: never)
+  bool Paused = false;      ///< stopped there (Parse goes on once it is cleared)
+  int Levels = 0;           ///< COPC: the levels complete so far
   vtkIdType Announced = 0;
   vtkIdType Count = 0;
   vtkNew<vtkDoubleArray> Points;
@@ -127,7 +127,7 @@ struct LASStream
   // Consumes what it can of the buffer; false on a protocol error.
   bool Parse()
   {
-    while (!this->Finished)
+    while (!this->Finished && !this->Paused)
     {
       if (!this->HaveHeader)
       {
@@ -165,6 +165,14 @@ struct LASStream
         this->Used += sizeof(n);
         this->Finished = true;
         break;
+      }
+      if (n == -1 && this->COPC)
+      {
+        // A level is complete: the points so far are the coarse levels, an even subset.
+        this->Used += sizeof(n);
+        ++this->Levels;
+        this->Paused = this->PauseAfter > 0 && this->Count >= this->PauseAfter;
+        continue;
       }
       const size_t perPoint = 24 + 2 + 3 + (this->COPC ? 1 : 0) + (this->RGB ? 6 : 0);
       if (n < 0 || static_cast<std::uint64_t>(n) > (std::uint64_t(1) << 40) / perPoint)
@@ -243,190 +251,225 @@ void SetVertices(vtkCellArray* verts, vtkIdType n)
 }
 }
 
-int vtkPointGILASReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  this->LastError.clear();
-  auto fail = [&](const std::string& msg) {
-    this->LastError = msg;
-    vtkErrorMacro(<< msg);
-    output->Initialize();
-    return 1;
-  };
-  if (!this->FileName || !*this->FileName)
+/**
+ * The decoder process (Filters/pointgi_las2vtk.py --stream) and its stream.
+ * Start, then Pump until the stream ends or pauses (a COPC level end past
+ * LASStream::PauseAfter; Pump again after clearing Paused goes on), then
+ * Finish. The destructor stops a decoder still running.
+ */
+struct LASDecoder
+{
+  pid_t Pid = -1;
+  int Out = -1;
+  int Err = -1;
+  LASStream Stream;
+  std::string Log;
+  bool Aborted = false;
+  std::string Command;
+
+  ~LASDecoder()
   {
-    return fail("no FileName set");
-  }
-  if (!vtksys::SystemTools::FileExists(this->FileName, true))
-  {
-    return fail(std::string("cannot read '") + this->FileName + "': no such file");
-  }
-  const std::string python = EnvOr("POINTGI_PYTHON", POINTGI_LIDAR_PYTHON);
-  const std::string script = EnvOr("POINTGI_LAS2VTK", POINTGI_LAS2VTK_SCRIPT);
-  if (!vtksys::SystemTools::FileExists(python, true))
-  {
-    return fail("LAS/LAZ input needs the project's Python with laspy, '" + python +
-      "' is missing: run ./pointgi setup (or set POINTGI_PYTHON)");
+    if (this->Pid > 0)
+    {
+      ::kill(this->Pid, SIGTERM);
+    }
+    this->Close();
+    this->Wait();
   }
 
-  // laspy decodes in the project's Python and streams its chunks through a pipe;
-  // each chunk lands in the output's arrays and moves the progress bar. (Read in
-  // 1 MiB blocks: vtksysProcess reads pipes 1 KiB at a time, which costs more than
-  // the decoding at LiDAR sizes.)
-  this->UpdateProgress(0.0);
-  std::vector<std::string> args = { python, script, "--stream", this->FileName };
-  if (this->COPCMaxLevel >= 0)
+  void Close()
   {
-    args.push_back("--max-level");
-    args.push_back(std::to_string(this->COPCMaxLevel));
-  }
-  std::vector<char*> argv;
-  for (std::string& a : args)
-  {
-    argv.push_back(&a[0]);
-  }
-  argv.push_back(nullptr);
-  int out[2] = { -1, -1 }, err[2] = { -1, -1 };
-  if (::pipe(out) != 0 || ::pipe(err) != 0)
-  {
-    return fail(std::string("cannot start the LAS/LAZ decoder: pipe: ") + std::strerror(errno));
-  }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, out[1], 1);
-  posix_spawn_file_actions_adddup2(&actions, err[1], 2);
-  for (int fd : { out[0], out[1], err[0], err[1] })
-  {
-    posix_spawn_file_actions_addclose(&actions, fd);
-  }
-  pid_t pid = -1;
-  const int spawned = posix_spawn(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(out[1]);
-  ::close(err[1]);
-  if (spawned != 0)
-  {
-    ::close(out[0]);
-    ::close(err[0]);
-    return fail("cannot start the LAS/LAZ decoder '" + python + "': " + std::strerror(spawned));
-  }
-  LASStream stream;
-  std::string log;
-  bool aborted = false;
-  std::vector<char> block(1 << 20);
-  pollfd fds[2] = { { out[0], POLLIN, 0 }, { err[0], POLLIN, 0 } };
-  int open = 2;
-  while (open > 0)
-  {
-    if (::poll(fds, 2, -1) < 0)
+    for (int* fd : { &this->Out, &this->Err })
     {
-      if (errno == EINTR)
+      if (*fd >= 0)
       {
-        continue;
+        ::close(*fd);
+        *fd = -1;
       }
-      break;
     }
-    for (int k = 0; k < 2; ++k)
+  }
+
+  int Wait()
+  {
+    int status = 0;
+    if (this->Pid > 0)
     {
-      if (fds[k].fd < 0 || !(fds[k].revents & (POLLIN | POLLHUP | POLLERR)))
+      while (::waitpid(this->Pid, &status, 0) < 0 && errno == EINTR)
       {
-        continue;
       }
-      const ssize_t got = ::read(fds[k].fd, block.data(), block.size());
-      if (got <= 0)
+      this->Pid = -1;
+    }
+    return status;
+  }
+
+  // "" once running, else why not.
+  std::string Start(std::vector<std::string> args)
+  {
+    this->Command = args[0] + " " + args[1];
+    std::vector<char*> argv;
+    for (std::string& a : args)
+    {
+      argv.push_back(&a[0]);
+    }
+    argv.push_back(nullptr);
+    int out[2] = { -1, -1 }, err[2] = { -1, -1 };
+    if (::pipe(out) != 0 || ::pipe(err) != 0)
+    {
+      return std::string("cannot start the LAS/LAZ decoder: pipe: ") + std::strerror(errno);
+    }
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, out[1], 1);
+    posix_spawn_file_actions_adddup2(&actions, err[1], 2);
+    for (int fd : { out[0], out[1], err[0], err[1] })
+    {
+      posix_spawn_file_actions_addclose(&actions, fd);
+    }
+    pid_t pid = -1;
+    const int spawned = posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(out[1]);
+    ::close(err[1]);
+    if (spawned != 0)
+    {
+      ::close(out[0]);
+      ::close(err[0]);
+      return "cannot start the LAS/LAZ decoder '" + args[0] + "': " + std::strerror(spawned);
+    }
+    this->Pid = pid;
+    this->Out = out[0];
+    this->Err = err[0];
+    return "";
+  }
+
+  // Reads and parses until the stream has ended (both pipes closed) or paused.
+  // progress(): after each chunk, false to abort; cancel: stop at once (a
+  // background read that is no longer wanted). Read in 1 MiB blocks
+  // (vtksysProcess reads pipes 1 KiB at a time, which costs more than the
+  // decoding at LiDAR sizes).
+  void Pump(const std::function<bool()>& progress, const std::atomic<bool>* cancel)
+  {
+    if (this->Stream.Error.empty() && !this->Aborted && !this->Stream.Parse())
+    {
+      ::kill(this->Pid, SIGTERM);
+    }
+    this->Stream.Compact();
+    std::vector<char> block(1 << 20);
+    while ((this->Out >= 0 || this->Err >= 0) && !this->Stream.Paused)
+    {
+      if (cancel && cancel->load())
       {
-        if (got < 0 && errno == EINTR)
+        return;
+      }
+      pollfd fds[2] = { { this->Out, POLLIN, 0 }, { this->Err, POLLIN, 0 } };
+      const int ready = ::poll(fds, 2, cancel ? 100 : -1);
+      if (ready < 0)
+      {
+        if (errno == EINTR)
         {
           continue;
         }
-        ::close(fds[k].fd);
-        fds[k].fd = -1;
-        --open;
-        continue;
+        break;
       }
-      if (k == 1)
+      for (int k = 0; k < 2 && !this->Stream.Paused; ++k)
       {
-        log.append(block.data(), static_cast<size_t>(got));
-        continue;
-      }
-      if (!stream.Error.empty() || aborted)
-      {
-        continue; // drain
-      }
-      stream.Buffer.append(block.data(), static_cast<size_t>(got));
-      const vtkIdType before = stream.Count;
-      if (!stream.Parse())
-      {
-        ::kill(pid, SIGTERM);
-      }
-      stream.Compact();
-      if (stream.Count != before && stream.Announced > 0)
-      {
-        this->UpdateProgress(
-          0.95 * static_cast<double>(stream.Count) / static_cast<double>(stream.Announced));
-        if (this->GetAbortExecute())
+        if (fds[k].fd < 0 || !(fds[k].revents & (POLLIN | POLLHUP | POLLERR)))
         {
-          aborted = true;
-          ::kill(pid, SIGTERM);
+          continue;
+        }
+        int& fd = k == 0 ? this->Out : this->Err;
+        const ssize_t got = ::read(fd, block.data(), block.size());
+        if (got <= 0)
+        {
+          if (got < 0 && errno == EINTR)
+          {
+            continue;
+          }
+          ::close(fd);
+          fd = -1;
+          continue;
+        }
+        if (k == 1)
+        {
+          this->Log.append(block.data(), static_cast<size_t>(got));
+          continue;
+        }
+        if (!this->Stream.Error.empty() || this->Aborted)
+        {
+          continue; // drain
+        }
+        this->Stream.Buffer.append(block.data(), static_cast<size_t>(got));
+        const vtkIdType before = this->Stream.Count;
+        if (!this->Stream.Parse())
+        {
+          ::kill(this->Pid, SIGTERM);
+        }
+        this->Stream.Compact();
+        if (this->Stream.Count != before && progress && !progress())
+        {
+          this->Aborted = true;
+          ::kill(this->Pid, SIGTERM);
         }
       }
     }
   }
-  for (const pollfd& f : fds)
-  {
-    if (f.fd >= 0)
-    {
-      ::close(f.fd);
-    }
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
-  {
-  }
-  const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  if (WIFSIGNALED(status) && !aborted && stream.Error.empty())
-  {
-    log += "\nthe LAS/LAZ decoder was killed by signal " + std::to_string(WTERMSIG(status));
-  }
-  while (!log.empty() && (log.back() == '\n' || log.back() == '\r'))
-  {
-    log.pop_back();
-  }
-  if (aborted)
-  {
-    return fail(std::string("reading '") + this->FileName + "' was aborted");
-  }
-  if (!stream.Error.empty())
-  {
-    return fail(stream.Error + " ('" + this->FileName + "')");
-  }
-  if (rc != 0 || !stream.Finished)
-  {
-    const std::string prefix = "pointgi-las: error: ";
-    const size_t at = log.rfind(prefix);
-    std::string msg = at != std::string::npos ? log.substr(at + prefix.size()) : log;
-    if (msg.empty())
-    {
-      msg = "the LAS/LAZ decoder (" + python + " " + script + ") failed";
-    }
-    return fail(msg);
-  }
 
+  // After Pump has seen the stream end: waits for the decoder; "" or the error.
+  std::string Finish(const std::string& fileName)
+  {
+    this->Close();
+    const int status = this->Wait();
+    const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::string log = this->Log;
+    if (WIFSIGNALED(status) && !this->Aborted && this->Stream.Error.empty())
+    {
+      log += "\nthe LAS/LAZ decoder was killed by signal " + std::to_string(WTERMSIG(status));
+    }
+    while (!log.empty() && (log.back() == '\n' || log.back() == '\r'))
+    {
+      log.pop_back();
+    }
+    if (this->Aborted)
+    {
+      return "reading '" + fileName + "' was aborted";
+    }
+    if (!this->Stream.Error.empty())
+    {
+      return this->Stream.Error + " ('" + fileName + "')";
+    }
+    if (rc != 0 || !this->Stream.Finished)
+    {
+      const std::string prefix = "pointgi-las: error: ";
+      const size_t at = log.rfind(prefix);
+      std::string msg = at != std::string::npos ? log.substr(at + prefix.size()) : log;
+      if (msg.empty())
+      {
+        msg = "the LAS/LAZ decoder (" + this->Command + ") failed";
+      }
+      return msg;
+    }
+    return "";
+  }
+};
+
+// The reader's output from the stream's Count points: "" or the error.
+std::string BuildOutput(LASStream& stream, vtkPolyData* output, const std::string& fileName)
+{
   const vtkIdType n = stream.Count;
   if (n == 0)
   {
     output->Initialize();
-    this->UpdateProgress(1.0);
-    return 1; // a valid file without points
+    return ""; // a valid file without points
   }
   const double* xyz = stream.Points->GetPointer(0);
   for (vtkIdType i = 0; i < 3 * n; ++i)
   {
     if (!std::isfinite(xyz[i]))
     {
-      return fail(std::string("'") + this->FileName +
-        "' has non-finite coordinates (corrupt header scales/offsets?)");
+      return std::string("'") + fileName +
+        "' has non-finite coordinates (corrupt header scales/offsets?)";
     }
   }
   vtkNew<vtkPoints> points;
@@ -522,8 +565,203 @@ int vtkPointGILASReader::RequestData(
   }
   catch (const std::exception& e)
   {
-    return fail(std::string("the LAS/LAZ decoder's header is not valid: ") + e.what());
+    return std::string("the LAS/LAZ decoder's header is not valid: ") + e.what();
   }
+  return "";
+}
+}
+
+//------------------------------------------------------------------------------
+// A COPC file's remaining levels, read by a background thread after the first
+// update has output the coarse ones (COPCFirstPoints).
+struct vtkPointGILASReader::Refinement
+{
+  std::string Key; // the settings it was started for (FileName, COPCMaxLevel, COPCFirstPoints)
+  std::unique_ptr<LASDecoder> Decoder;
+  std::thread Thread;
+  std::atomic<bool> Done{ false };
+  std::atomic<bool> Cancel{ false };
+  std::string Error; // the decoder's, once Done
+  vtkSmartPointer<vtkPolyData> Coarse; // what the first update output
+  int CoarseLevels = 0;
+
+  ~Refinement()
+  {
+    this->Cancel = true;
+    if (this->Thread.joinable())
+    {
+      this->Thread.join();
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+int vtkPointGILASReader::GetCOPCRefinementState()
+{
+  return !this->Pending ? 0 : (this->Pending->Done.load() ? 2 : 1);
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGILASReader::RefineCOPC()
+{
+  if (this->Pending)
+  {
+    if (this->Pending->Thread.joinable())
+    {
+      this->Pending->Thread.join(); // the rest of the file
+    }
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPointGILASReader::SettingsKey() const
+{
+  return std::string(this->FileName ? this->FileName : "") + "|" +
+    std::to_string(this->COPCMaxLevel) + "|" + std::to_string(this->COPCFirstPoints);
+}
+
+//------------------------------------------------------------------------------
+int vtkPointGILASReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->LastError.clear();
+  auto fail = [&](const std::string& msg) {
+    this->LastError = msg;
+    vtkErrorMacro(<< msg);
+    output->Initialize();
+    return 1;
+  };
+  const std::string fileName = this->FileName ? this->FileName : "";
+
+  // A COPC file whose coarse levels came first: the same coarse output while the rest
+  // is read, every level once it is there.
+  if (this->Pending && this->Pending->Key != this->SettingsKey())
+  {
+    this->Pending.reset(); // other settings: stop that read
+  }
+  if (this->Pending)
+  {
+    Refinement& r = *this->Pending;
+    if (!r.Done.load())
+    {
+      output->ShallowCopy(r.Coarse);
+      return 1;
+    }
+    if (r.Thread.joinable())
+    {
+      r.Thread.join();
+    }
+    std::unique_ptr<Refinement> done = std::move(this->Pending);
+    if (!done->Error.empty())
+    {
+      return fail(done->Error);
+    }
+    const std::string error = BuildOutput(done->Decoder->Stream, output, fileName);
+    this->UpdateProgress(1.0);
+    return error.empty() ? 1 : fail(error);
+  }
+
+  if (fileName.empty())
+  {
+    return fail("no FileName set");
+  }
+  if (!vtksys::SystemTools::FileExists(fileName, true))
+  {
+    return fail("cannot read '" + fileName + "': no such file");
+  }
+  const std::string python = EnvOr("POINTGI_PYTHON", POINTGI_LIDAR_PYTHON);
+  const std::string script = EnvOr("POINTGI_LAS2VTK", POINTGI_LAS2VTK_SCRIPT);
+  if (!vtksys::SystemTools::FileExists(python, true))
+  {
+    return fail("LAS/LAZ input needs the project's Python with laspy, '" + python +
+      "' is missing: run ./pointgi setup (or set POINTGI_PYTHON)");
+  }
+
+  // laspy decodes in the project's Python and streams its chunks through a pipe;
+  // each chunk lands in the output's arrays and moves the progress bar.
+  this->UpdateProgress(0.0);
+  std::vector<std::string> args = { python, script, "--stream", fileName };
+  if (this->COPCMaxLevel >= 0)
+  {
+    args.push_back("--max-level");
+    args.push_back(std::to_string(this->COPCMaxLevel));
+  }
+  auto decoder = std::make_unique<LASDecoder>();
+  const std::string started = decoder->Start(args);
+  if (!started.empty())
+  {
+    return fail(started);
+  }
+  LASStream& stream = decoder->Stream;
+  stream.PauseAfter = this->COPCFirstPoints;
+  decoder->Pump(
+    [&]() {
+      // Towards the announced count, or the first levels when only they come now.
+      const vtkIdType towards = stream.COPC && stream.PauseAfter > 0
+        ? std::min(stream.Announced, stream.PauseAfter)
+        : stream.Announced;
+      if (towards > 0)
+      {
+        this->UpdateProgress(0.95 *
+          std::min(1.0, static_cast<double>(stream.Count) / static_cast<double>(towards)));
+      }
+      return !this->GetAbortExecute();
+    },
+    nullptr);
+
+  if (stream.Paused)
+  {
+    // The coarse levels are here and more follow: output a copy of these (the stream's
+    // arrays grow on), and read the rest in the background.
+    vtkNew<vtkPolyData> coarse;
+    const std::string error = BuildOutput(stream, coarse, fileName);
+    if (!error.empty())
+    {
+      return fail(error);
+    }
+    auto r = std::make_unique<Refinement>();
+    r->Key = this->SettingsKey();
+    r->Coarse = vtkSmartPointer<vtkPolyData>::New();
+    r->Coarse->DeepCopy(coarse);
+    r->CoarseLevels = stream.Levels;
+    stream.PauseAfter = 0;
+    stream.Paused = false;
+    r->Decoder = std::move(decoder);
+    Refinement* raw = r.get();
+    r->Thread = std::thread([raw, fileName]() {
+      raw->Decoder->Pump(nullptr, &raw->Cancel);
+      if (!raw->Cancel.load())
+      {
+        raw->Error = raw->Decoder->Finish(fileName);
+      }
+      raw->Done = true;
+    });
+    output->ShallowCopy(r->Coarse);
+    this->Pending = std::move(r);
+    this->UpdateProgress(1.0);
+    return 1;
+  }
+
+  const std::string error = decoder->Finish(fileName);
+  if (!error.empty())
+  {
+    return fail(error);
+  }
+  const std::string built = BuildOutput(stream, output, fileName);
   this->UpdateProgress(1.0);
-  return 1;
+  return built.empty() ? 1 : fail(built);
+}
+
+//------------------------------------------------------------------------------
+vtkPointGILASReader::vtkPointGILASReader()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+vtkPointGILASReader::~vtkPointGILASReader()
+{
+  this->Pending.reset(); // stops a background read
+  this->SetFileName(nullptr);
 }

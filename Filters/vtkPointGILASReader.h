@@ -12,7 +12,8 @@
  * the way (Debian's ParaView 5.11 Python-algorithm decorators fail under
  * Python 3.11: `inspect.getargspec` is gone); it works the same in the GUI,
  * pvpython, pvserver and the CLI. Aborting the read (AbortExecute) stops the
- * decoder. COPC files are read by level of detail, coarsest first (COPCMaxLevel).
+ * decoder. COPC files are read by level of detail, coarsest first (COPCMaxLevel), and
+ * can give their coarse levels first and the rest later (COPCFirstPoints).
  *
  * Output: vtkPolyData with double-precision points (the file's scaled
  * coordinates, georeferenced values kept), one vertex cell per point, point
@@ -32,6 +33,7 @@
 #include "PointGIFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // for the background read
 #include <string> // for error message
 
 class POINTGIFILTERS_EXPORT vtkPointGILASReader : public vtkPolyDataAlgorithm
@@ -54,6 +56,32 @@ public:
   vtkSetClampMacro(COPCMaxLevel, int, -1, 64);
   vtkGetMacro(COPCMaxLevel, int);
 
+  /**
+   * COPC files: the first picture from the coarse levels. Above this many points (0, the
+   * default here: never), an update outputs the coarsest levels that hold at least this
+   * many points as soon as they are decoded, and the remaining levels are read by a
+   * background thread; GetCOPCRefinementState() says how far it is, and RefineCOPC()
+   * makes the next update output every level. ParaView's GUI sets 1,000,000 on the
+   * readers it creates and refines by itself (pqPointGIProgressiveBehavior); pvpython
+   * scripts get the whole file unless they set it. Changing FileName, COPCMaxLevel or
+   * this stops a background read. Ignored for other LAS/LAZ files.
+   */
+  vtkSetClampMacro(COPCFirstPoints, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(COPCFirstPoints, vtkIdType);
+
+  /**
+   * 0: the output holds every level that was asked for (nothing pending); 1: it holds the
+   * coarse levels and the rest is being read; 2: the rest is read (or failed): RefineCOPC.
+   */
+  int GetCOPCRefinementState();
+
+  /**
+   * Waits for the background read of the remaining COPC levels, if any, and marks the
+   * reader modified so that the next update outputs them (or reports why they failed).
+   * Nothing when nothing is pending.
+   */
+  void RefineCOPC();
+
   /// 1 when the name ends in .las or .laz (case-insensitive).
   static int CanReadFile(const char* fname);
 
@@ -68,7 +96,12 @@ protected:
 
   char* FileName = nullptr;
   int COPCMaxLevel = -1;
+  vtkIdType COPCFirstPoints = 0;
   std::string LastError;
+
+  struct Refinement; // a COPC file's remaining levels, read in the background
+  std::unique_ptr<Refinement> Pending;
+  std::string SettingsKey() const;
 
 private:
   vtkPointGILASReader(const vtkPointGILASReader&) = delete;

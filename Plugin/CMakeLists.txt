@@ -13,9 +13,21 @@ if (PARAVIEW_USE_QT)
     SHUTDOWN shutdown
     INTERFACES _pointgi_ui_interfaces
     SOURCES _pointgi_ui_sources)
+  # ... and one that reads a COPC file's coarse levels first and refines (pqPointGICOPCBehavior).
+  # (each call sets its INTERFACES and SOURCES variables: one pair per auto-start)
+  paraview_plugin_add_auto_start(
+    CLASS_NAME pqPointGICOPCBehavior
+    STARTUP startup
+    SHUTDOWN shutdown
+    INTERFACES _pointgi_copc_interfaces
+    SOURCES _pointgi_copc_sources)
+  list(APPEND _pointgi_ui_interfaces ${_pointgi_copc_interfaces})
+  list(APPEND _pointgi_ui_sources ${_pointgi_copc_sources})
   list(APPEND _pointgi_ui_sources
     "${CMAKE_CURRENT_SOURCE_DIR}/pqPointGIProgressiveBehavior.cxx"
-    "${CMAKE_CURRENT_SOURCE_DIR}/pqPointGIProgressiveBehavior.h")
+    "${CMAKE_CURRENT_SOURCE_DIR}/pqPointGIProgressiveBehavior.h"
+    "${CMAKE_CURRENT_SOURCE_DIR}/pqPointGICOPCBehavior.cxx"
+    "${CMAKE_CURRENT_SOURCE_DIR}/pqPointGICOPCBehavior.h")
 endif ()
 paraview_add_plugin(PointGI
   VERSION "${PointGI_VERSION}"

@@ -48,7 +48,8 @@
   X(DISTRIBUTED_ACCUMULATE, "distributed-accumulate", "progressive frames on several ranks: each rank adds its own image (not the frame composited across the ranks)") \
   X(GRAPH_READS, "graph-reads", "the frame graph leaves what a node reads out of its key (a node keeps its outputs when only its inputs changed)") \
   X(PARTIAL_STALE, "partial-stale", "a partial light-side update remakes no range (a changed light keeps its old VPLs and ISMs)") \
-  X(PROGRESSIVE_CLIENT, "progressive-client", "the ParaView client does not render again while progressive frames are pending")
+  X(PROGRESSIVE_CLIENT, "progressive-client", "the ParaView client does not render again while progressive frames are pending") \
+  X(COPC_CLIENT, "copc-client", "the ParaView client never refines a COPC file's coarse first levels")
 
 /// True when POINTGI_FAULT names this fault (read once per process).
 inline bool vtkPointGIFaultActive(const char* name)

@@ -63,6 +63,25 @@ else ()
     LABELS "lidar" TIMEOUT 180 FAIL_REGULAR_EXPRESSION "FAILED:")
 endif ()
 
+# A COPC file in the GUI: its coarse levels first, refined by the client behaviour
+# (pqPointGICOPCBehavior) with nothing else asking (TestLiDARCOPCGUI.py).
+if (NOT _skip AND NOT PARAVIEW_USE_QT)
+  set(_skip "the ParaView GUI (paraview, Qt) is absent")
+endif ()
+if (_skip)
+  pointgi_lidar_skipped_test(PointGI.LiDAR.TestLiDARCOPCGUI "${_skip}")
+else ()
+  add_test(NAME PointGI.LiDAR.TestLiDARCOPCGUI
+    COMMAND "${POINTGI_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestLiDARCOPCGUI.py"
+      --plugin "$<TARGET_FILE:PointGI>" --paraview "${POINTGI_PARAVIEW}"
+      --data "${PROJECT_SOURCE_DIR}/.deps/laspy-testdata/simple.copc.laz"
+      --temp-dir "${_tmp}/copc_gui")
+  set_tests_properties(PointGI.LiDAR.TestLiDARCOPCGUI PROPERTIES
+    LABELS "lidar;paraview" TIMEOUT 300 RUN_SERIAL TRUE
+    SKIP_REGULAR_EXPRESSION "SKIPPED:"
+    FAIL_REGULAR_EXPRESSION "FAILED:;GLXBadContext;Traceback")
+endif ()
+
 # CRS extraction (WKT VLR, GeoTIFF keys, none) in the venv Python that decodes LAS.
 set(_lidar_python "${PROJECT_SOURCE_DIR}/.venv/bin/python")
 if (NOT EXISTS "${_lidar_python}")

@@ -4,12 +4,15 @@ unpacked into .deps/laspy-testdata by ./pointgi setup). Opened the way a user do
 (OpenDataFile). Checks, against laspy's CopcReader read directly in the project's Python:
 every point, in level order (coarsest first), with its level in COPCLevel; COPCMaxLevel
 reads only the coarse levels, and they are an even subset of the cloud (their bounds span
-most of the whole cloud's)."""
+most of the whole cloud's); COPCFirstPoints gives the coarsest levels that hold that many
+points at once and the rest after RefineCOPC (COPCRefinementState 1, then 2, then 0), equal
+to a whole read; changing the file stops a background read."""
 import argparse
 import json
 import os
 import subprocess
 import sys
+import time
 
 from paraview.simple import LoadPlugin, OpenDataFile, servermanager
 
@@ -98,5 +101,51 @@ for path in files:
     reader.UpdatePipeline()
     check(servermanager.Fetch(reader).GetNumberOfPoints() == ref["count"],
           "%s: COPCMaxLevel -1 reads every level again" % name)
+
+    # Coarse levels first: the first update stops at the first level end with at least
+    # COPCFirstPoints points; the rest is read in the background and comes with RefineCOPC.
+    def state():
+        reader.UpdatePropertyInformation()
+        return int(reader.GetPropertyValue("COPCRefinementState"))
+
+    first_points = ref["levels"][0] + ref["levels"][1] + 1
+    want = ref["levels"][0] + ref["levels"][1] + ref["levels"][2]
+    reader.COPCFirstPoints = first_points
+    reader.UpdatePipeline()
+    f = servermanager.Fetch(reader)
+    check(f.GetNumberOfPoints() == want and state() in (1, 2),
+          "%s: COPCFirstPoints %d: the first update has levels 0-2 (%d points, want %d; state %d)"
+          % (name, first_points, f.GetNumberOfPoints(), want, state()))
+    check(all(tuple(f.GetPoint(i)) == head[i] for i in range(min(want, len(head)))),
+          "%s: those are the whole read's first points" % name)
+    t0 = time.time()
+    while state() == 1 and time.time() - t0 < 60:
+        time.sleep(0.05)
+    check(state() == 2, "%s: the rest is read in the background (state 2 after %.2f s)"
+          % (name, time.time() - t0))
+    reader.UpdatePipeline()
+    check(servermanager.Fetch(reader).GetNumberOfPoints() == want,
+          "%s: before RefineCOPC an update keeps the coarse levels" % name)
+    reader.SMProxy.InvokeCommand("RefineCOPC")
+    reader.UpdatePipeline()
+    full = servermanager.Fetch(reader)
+    lv = full.GetPointData().GetArray("COPCLevel")
+    check(full.GetNumberOfPoints() == ref["count"] and state() == 0 and
+          [int(lv.GetValue(i)) for i in range(full.GetNumberOfPoints())] == values and
+          tuple(full.GetBounds()) == fb,
+          "%s: after RefineCOPC every level (%d points, state %d), as a whole read"
+          % (name, full.GetNumberOfPoints(), state()))
+    # A new file while the rest of one is read: that read stops, the new one starts over.
+    other = files[1] if path == files[0] else files[0]
+    reader.FileName = other
+    reader.UpdatePipeline()
+    reader.FileName = path
+    reader.UpdatePipeline()
+    check(servermanager.Fetch(reader).GetNumberOfPoints() == want and state() in (1, 2),
+          "%s: another file and back: its coarse levels again" % name)
+    reader.COPCFirstPoints = 0
+    reader.UpdatePipeline()
+    check(servermanager.Fetch(reader).GetNumberOfPoints() == ref["count"] and state() == 0,
+          "%s: COPCFirstPoints 0 reads every level at once" % name)
 
 finish("all COPC checks passed")

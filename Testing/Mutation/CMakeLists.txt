@@ -230,3 +230,8 @@ pointgi_mutation(NAME fault-progressive-client.ProgressiveGUI FAULT progressive-
   REGEX "FAILED: the GUI rendered again by itself"
   COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Testing/Python/TestPointGIProgressiveGUI.py"
     --plugin "$<TARGET_FILE:PointGI>" --paraview "${POINTGI_PARAVIEW}" --temp-dir "${_mut_tmp}/progressive-gui")
+pointgi_mutation(NAME fault-copc-client.LiDARCOPCGUI FAULT copc-client SKIP "${_gui_mut_skip}"
+  REGEX "FAILED: the GUI refined the COPC picture by itself"
+  COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Testing/LiDAR/TestLiDARCOPCGUI.py"
+    --plugin "$<TARGET_FILE:PointGI>" --paraview "${POINTGI_PARAVIEW}"
+    --data "${PROJECT_SOURCE_DIR}/.deps/laspy-testdata/simple.copc.laz" --temp-dir "${_mut_tmp}/copc-gui")
