@@ -1495,6 +1495,13 @@ int Run(const Options& o)
     js << "  \"width\": " << o.Width << ",\n  \"height\": " << o.Height << ",\n";
     js << "  \"frames\": " << o.Frames << ",\n";
     js << "  \"interactive\": " << (!o.Plain && gi->GetLastFrameInteractive() ? "true" : "false") << ",\n";
+    if (!o.Plain && gi->GetLastCameraLODPoints() > 0)
+    {
+      // A COPC cloud's interactive level of detail (vtkPointGILevelOfDetail).
+      js << "  \"camera_lod_points\": " << gi->GetLastCameraLODPoints() << ",\n";
+      js << "  \"camera_lod_visible\": " << gi->GetLastCameraLODVisible() << ",\n";
+      js << "  \"camera_lod_pixel_spacing\": " << gi->GetLastCameraLODPixelSpacing() << ",\n";
+    }
     js << "  \"accumulated_frames\": " << accumulated << ",\n";
     // The first picture (end of the first frame) and the refined one (pending refinement and
     // --accumulate done), in seconds since the process started: read, preparation, upload included.

@@ -30,6 +30,7 @@ set(private_headers
   vtkPointGIGeoLocation.h
   vtkPointGISceneAnalysis.h
   vtkPointGIView.h
+  vtkPointGILevelOfDetail.h
   vtkPointGIFormulas.h
   vtkPointGIStageState.h)
 
@@ -88,7 +89,7 @@ vtk_module_add_module(PointGI::Rendering
   CLASSES ${classes}
   SOURCES ${sources} vtkPointGILightRecord.cxx vtkPointGISettings.cxx vtkPointGISolarPosition.cxx
     vtkPointGISkyModel.cxx vtkPointGIGeoLocation.cxx vtkPointGISceneAnalysis.cxx
-    vtkPointGIView.cxx
+    vtkPointGIView.cxx vtkPointGILevelOfDetail.cxx
   PRIVATE_HEADERS ${private_headers})
 vtk_module_include(PointGI::Rendering PUBLIC
   "$<BUILD_INTERFACE:${POINTGI_SHADER_DIR}>")

@@ -32,6 +32,7 @@ void vtkPointGICameraGBufferPass::Declare(vtkPointGIFrameGraph::Builder& b)
   b.Settings(PGI_CAMERA);
   b.Key(f.Sky ? 1.0 : 0.0);
   b.Key(f.CameraStride);
+  b.Key(static_cast<double>(f.CameraLOD));
   b.Key(f.PointSprites ? 1.0 : 0.0);
   b.Key(f.ClipSplats ? 1.0 : 0.0);
   b.Key(f.TwoSided ? 1.0 : 0.0);

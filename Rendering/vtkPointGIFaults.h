@@ -49,7 +49,8 @@
   X(GRAPH_READS, "graph-reads", "the frame graph leaves what a node reads out of its key (a node keeps its outputs when only its inputs changed)") \
   X(PARTIAL_STALE, "partial-stale", "a partial light-side update remakes no range (a changed light keeps its old VPLs and ISMs)") \
   X(PROGRESSIVE_CLIENT, "progressive-client", "the ParaView client does not render again while progressive frames are pending") \
-  X(COPC_CLIENT, "copc-client", "the ParaView client never refines a COPC file's coarse first levels")
+  X(COPC_CLIENT, "copc-client", "the ParaView client never refines a COPC file's coarse first levels") \
+  X(COPC_LOD_STATIC, "copc-lod-static", "interactive frames of a COPC cloud take its coarsest points whatever the view")
 
 /// True when POINTGI_FAULT names this fault (read once per process).
 inline bool vtkPointGIFaultActive(const char* name)

@@ -51,6 +51,8 @@ struct vtkPointGIFrameResources::Internals
   vtkIdType IndirectCacheSize = 0;
   GLuint LargeSplatList = 0;
   vtkIdType LargeSplatListSize = 0;
+  GLuint CameraLOD = 0;      ///< the interactive level of detail's list (SetCameraLOD)
+  bool CameraLODBound = false; ///< BindPoints binds it at 10 (a camera G-buffer drawing through it)
   /// One query per run of the stage in a frame (stages of bounces run several times).
   struct Timer
   {
@@ -491,7 +493,7 @@ void vtkPointGIFrameResources::DrawSplats(int stride, vtkIdType count)
   {
     return;
   }
-  this->Points->Bind();
+  this->BindPoints();
   glBindVertexArray(this->Impl->EmptyVAO);
   // Draw in chunks so that 6 * n never overflows a GLsizei.
   const vtkIdType chunk = 1 << 24;
@@ -586,10 +588,18 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
   GLfloat sizeRange[2] = { 1.0f, 1.0f };
   glGetFloatv(GL_POINT_SIZE_RANGE, sizeRange);
   const float maxPointSize = std::min(sizeRange[1], static_cast<float>(SpriteLimit()));
-  const bool ownList = ownPoints && this->Points && this->Points->HasOwnPointList();
+  // The camera's interactive level of detail draws through its list (SetCameraLOD).
+  const bool lod = ownPoints && this->Frame.CameraLOD > 0 && this->Impl->CameraLOD != 0;
+  const bool ownList = lod || (ownPoints && this->Points && this->Points->HasOwnPointList());
   const vtkIdType n = !this->Points ? 0
+    : lod ? this->Frame.CameraLOD
     : (ownPoints && this->Points->GetLocalCount() >= 0 ? this->Points->GetLocalCount()
                                                         : this->Points->GetNumberOfPoints());
+  this->Impl->CameraLODBound = lod;
+  if (lod)
+  {
+    stride = 1;
+  }
   const bool useSprites = spritesWanted && this->Frame.PointSprites && maxPointSize >= 2.0f && n > 0;
   // Visibility buffer: the sprite and large-splat passes write point ids, a resolve the targets.
   // The light G-buffer uses sprites only through it (its direct sprites were slower than quads),
@@ -679,6 +689,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     program->SetUniformf("uRadiusScale", static_cast<float>(std::sqrt(static_cast<double>(stride))));
     program->SetUniformi("uStride", stride);
     program->SetUniformi("uOwnList", ownList ? 1 : 0);
+    program->SetUniformi("uLODList", lod ? 1 : 0);
     program->SetUniformf("uTargetHeight", static_cast<float>(g.Size[1]));
     float viewport[2] = { static_cast<float>(g.Size[0]), static_cast<float>(g.Size[1]) };
     program->SetUniform2f("uViewportSize", viewport);
@@ -757,7 +768,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
           pointgi_splat_vs, pointgi_gbuffer_fs, large.c_str(), pointgi_gbuffer_outputs))
     {
       setUniforms(program, -1.0f);
-      this->Points->Bind();
+      this->BindPoints();
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, im.LargeSplatCommand);
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, im.LargeSplatList);
       if (!im.EmptyVAO)
@@ -783,7 +794,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
         setUniforms(program, -1.0f); // the view, depth mode, two-sided rule and importance
         g.Ids->Activate();
         program->SetUniformi("uIds", g.Ids->GetTextureUnit());
-        this->Points->Bind();
+        this->BindPoints();
         this->DrawFullScreen();
         g.Ids->Deactivate();
       }
@@ -797,6 +808,7 @@ void vtkPointGIFrameResources::RasterizeGBuffer(GBuffer& g, const View& view, in
     this->DrawSplats(stride, n);
   }
   ostate->PopFramebufferBindings();
+  this->Impl->CameraLODBound = false;
   if (importanceOf && g.Importance)
   {
     g.Importance->Bind();
@@ -883,7 +895,7 @@ void vtkPointGIFrameResources::DrawPoints(vtkIdType count)
   {
     return;
   }
-  this->Points->Bind();
+  this->BindPoints();
   glBindVertexArray(this->Impl->EmptyVAO);
   glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
   glBindVertexArray(0);
@@ -917,6 +929,30 @@ double vtkPointGIFrameResources::GetPerPointGPUBytes() const
     4.0 * static_cast<double>(std::max<vtkIdType>(im.SkySize, 0)) +
     4.0 * static_cast<double>(std::max<vtkIdType>(im.SkyScratchSize, 0)) +
     4.0 * static_cast<double>(im.LargeSplatListSize);
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFrameResources::SetCameraLOD(const std::vector<uint32_t>& list)
+{
+  if (!this->Impl->CameraLOD)
+  {
+    glGenBuffers(1, &this->Impl->CameraLOD);
+  }
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Impl->CameraLOD);
+  glBufferData(GL_SHADER_STORAGE_BUFFER,
+    static_cast<GLsizeiptr>(std::max<size_t>(list.size(), 4) * sizeof(uint32_t)),
+    list.empty() ? nullptr : list.data(), GL_STREAM_DRAW);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFrameResources::BindPoints()
+{
+  this->Points->Bind();
+  if (this->Impl->CameraLODBound)
+  {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 10, this->Impl->CameraLOD);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -1196,6 +1232,11 @@ void vtkPointGIFrameResources::ReleaseGraphicsResources(vtkWindow* win)
   }
   this->Impl->SkySize = this->Impl->SkyScratchSize = -1;
   this->Impl->SkyScratchEmitters = SkyEmitterSet();
+  if (this->Impl->CameraLOD)
+  {
+    glDeleteBuffers(1, &this->Impl->CameraLOD);
+    this->Impl->CameraLOD = 0;
+  }
   if (this->RadianceFBO)
   {
     this->RadianceFBO->ReleaseGraphicsResources(win);

@@ -206,6 +206,12 @@ public:
      * 1 = all points.
      */
     int CameraStride = 1;
+    /**
+     * Interactive renders of a COPC cloud: the camera G-buffer draws the CameraLOD
+     * points of the view's level of detail (vtkPointGILevelOfDetail, SetCameraLOD)
+     * instead; 0 = not.
+     */
+    vtkIdType CameraLOD = 0;
     std::vector<vtkPointGISkyModel::Sample> SkySamples;
     double SkyColor[3] = { 1.0, 1.0, 1.0 };
     int SkyMapResolution = 256;
@@ -259,6 +265,16 @@ public:
    * rounding follow them.
    */
   double GetIndirectCacheScale() const;
+
+  /**
+   * The interactive level of detail's list (vtkPointGILevelOfDetail::Selection::List):
+   * uploaded for the camera G-buffer, which draws through it while
+   * Settings::CameraLOD is its length.
+   */
+  void SetCameraLOD(const std::vector<uint32_t>& list);
+  /// The point buffer's bindings (vtkPointGIPointBuffer::Bind) and, while a camera G-buffer
+  /// draws through it, the level of detail's list at binding 10.
+  void BindPoints();
   void SelectLight(int k);
   int GetNumberOfLights() const { return static_cast<int>(this->Lights.size()); }
   /// Whether light view k's G-buffer exists (it may be parked in LightGBuffers).

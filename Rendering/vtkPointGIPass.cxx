@@ -52,6 +52,7 @@
 #include "vtkPointGIVPLSeedingPass.h"
 #include "vtkPointGIFrameGraph.h"
 #include "vtkPointGIFrameResources.h"
+#include "vtkPointGILevelOfDetail.h"
 #include "vtkPointGILightGBufferPass.h"
 #include "vtkPointGISkyPass.h"
 #include "vtkPointGIPointBuffer.h"
@@ -1687,6 +1688,30 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
       : 1;
     r->CollectTimings = this->CollectTimings;
     this->ComputeView(ren);
+    // A COPC cloud's interactive frames: the level of detail of the view (vtkPointGILevelOfDetail).
+    r->Frame.CameraLOD = 0;
+    this->LastCameraLODPoints = this->LastCameraLODVisible = 0;
+    this->LastCameraLODPixelSpacing = 0.0;
+    if (this->LastFrameInteractive && pts->GetLevels() && ibudget > 0)
+    {
+      vtkPointGILevelOfDetail::Options o;
+      o.Budget = ibudget;
+      o.ViewportHeight = r->ViewportSize[1];
+      o.Spacing = r->Frame.MeanSpacing;
+      vtkPointGILevelOfDetail::Selection sel;
+      const uint32_t* own = pts->GetOwnPointList();
+      if (vtkPointGILevelOfDetail::Select(pts->GetHostArray(0), pts->GetLevels(), own,
+            own ? pts->GetLocalCount() : pts->GetNumberOfPoints(), r->Camera, o, sel) &&
+        !sel.List.empty())
+      {
+        r->SetCameraLOD(sel.List);
+        r->Frame.CameraLOD = static_cast<vtkIdType>(sel.List.size());
+        r->Frame.CameraStride = 1;
+        this->LastCameraLODPoints = r->Frame.CameraLOD;
+        this->LastCameraLODVisible = sel.Visible;
+        this->LastCameraLODPixelSpacing = sel.PixelSpacing;
+      }
+    }
     this->ComputeLight(ren);
 
     this->RenderStages(s);

@@ -932,6 +932,10 @@ public:
    * from a stratified subset of at most InteractivePointBudget points (every
    * s-th point, s = ceil(points / budget), radii times sqrt(s)) and never
    * accumulates; the light side and the caches are those of still frames.
+   * A COPC cloud (its points carry their octree level, COPCLevel) is drawn by
+   * the view instead: the points in the view, each at the coarsest level whose
+   * spacing projects to at most 1.5 pixels at its depth, at most the budget
+   * (vtkPointGILevelOfDetail), so the level follows the camera.
    */
   enum InteractiveModes
   {
@@ -946,6 +950,11 @@ public:
   /// Default 1,000,000 points (0: every point, interactive or not).
   virtual void SetInteractivePointBudget(vtkIdType value); ///< clamped to its range (vtkPointGISettings.h)
   vtkGetMacro(InteractivePointBudget, vtkIdType);
+  /// The last interactive frame's level of detail (a COPC cloud): points drawn, points in
+  /// the view, and the projected spacing the budget allowed (pixels); 0 when none.
+  vtkIdType GetLastCameraLODPoints() const { return this->LastCameraLODPoints; }
+  vtkIdType GetLastCameraLODVisible() const { return this->LastCameraLODVisible; }
+  double GetLastCameraLODPixelSpacing() const { return this->LastCameraLODPixelSpacing; }
   //@}
 
   //@{
@@ -1154,6 +1163,9 @@ protected:
   vtkIdType InteractivePointBudget;
   int InteractiveMode = INTERACTIVE_AUTOMATIC;
   bool LastFrameInteractive = false;
+  vtkIdType LastCameraLODPoints = 0;
+  vtkIdType LastCameraLODVisible = 0;
+  double LastCameraLODPixelSpacing = 0.0;
   bool CollectTimings = false;
   bool SimulateMissingCapability = false;
   vtkIdType MaximumGPUPoints = 0;

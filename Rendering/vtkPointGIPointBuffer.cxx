@@ -53,6 +53,7 @@ struct vtkPointGIPointBuffer::Internals
   std::vector<float> Normals;   // 4 per point
   std::vector<float> Materials; // 4 per point
   std::vector<float> Areas;     // 1 per point: surface area it stands for
+  std::vector<float> Levels;    // 1 per point: its COPC octree level (empty: no input has COPCLevel)
   std::vector<uint32_t> Clip;   // edge clip planes: the table of CompactClipPlanes (index, then clipped points)
   bool ClipValid = false;       // Clip holds the planes of the current points
   bool ClipIgnoresSign = false; // SetClipIgnoresNormalSign
@@ -826,6 +827,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
   im.Normals.clear();
   im.Materials.clear();
   im.Areas.clear();
+  im.Levels.clear();
   im.Clip.clear();
   im.ClipValid = false;
   im.ClipChanged = true;
@@ -980,6 +982,14 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     }
   }
   im.Groups.clear();
+  // COPC input (vtkPointGILASReader's COPCLevel): each point's octree level, for the
+  // interactive level of detail (vtkPointGILevelOfDetail); points of other inputs: level 0.
+  auto levelArray = [](const Input& in) -> vtkDataArray* {
+    vtkDataArray* a = in.Data ? in.Data->GetPointData()->GetArray("COPCLevel") : nullptr;
+    return (a && a->GetNumberOfComponents() == 1) ? a : nullptr;
+  };
+  const bool anyLevels = std::any_of(inputs.begin(), inputs.end(),
+    [&](const Input& in) { return levelArray(in) != nullptr; });
 
   // Pass 2: the arrays.
   for (const Input& in : inputs)
@@ -1071,6 +1081,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     };
     vtkDataArray* ksArray = scalarArray(in.SpecularArray);
     vtkDataArray* shininessArray = scalarArray(in.ShininessArray);
+    vtkDataArray* levels = levelArray(in);
 
     for (vtkIdType i = 0; i < n; ++i)
     {
@@ -1098,6 +1109,11 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
       }
       const double h = r / (1.3 * in.SplatScale);
       im.Areas.push_back(static_cast<float>(radius ? h * h : areaPerPoint));
+      if (anyLevels)
+      {
+        const double lv = levels ? levels->GetComponent(i, 0) : 0.0;
+        im.Levels.push_back(static_cast<float>(std::isfinite(lv) ? std::max(0.0, std::min(lv, 31.0)) : 0.0));
+      }
       im.Positions.push_back(static_cast<float>(w[0] - this->Origin[0]));
       im.Positions.push_back(static_cast<float>(w[1] - this->Origin[1]));
       im.Positions.push_back(static_cast<float>(w[2] - this->Origin[2]));
@@ -1203,6 +1219,10 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     gather(im.Materials, 4);
     gather(im.Areas, 1);
     gather(im.Groups, 1);
+    if (!im.Levels.empty())
+    {
+      gather(im.Levels, 1); // every rank holds every point's level (the ranks that had none: 0)
+    }
     this->LastGatherSeconds = collectiveSeconds;
   }
   im.Own.clear();
@@ -1713,7 +1733,7 @@ double vtkPointGIPointBuffer::GetHostBytes() const
 {
   const Internals& im = *this->Impl;
   return 4.0 * static_cast<double>(im.Positions.capacity() + im.Normals.capacity() +
-           im.Materials.capacity() + im.Areas.capacity() + im.Clip.capacity() + im.Own.capacity() +
+           im.Materials.capacity() + im.Areas.capacity() + im.Levels.capacity() + im.Clip.capacity() + im.Own.capacity() +
            im.Groups.capacity());
 }
 
@@ -1726,6 +1746,21 @@ void vtkPointGIPointBuffer::Bind()
   }
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, this->Impl->Buffers[4]);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 10, this->Impl->Buffers[5]);
+}
+
+//------------------------------------------------------------------------------
+const float* vtkPointGIPointBuffer::GetLevels() const
+{
+  const Internals& im = *this->Impl;
+  return im.Levels.size() == static_cast<size_t>(this->GetNumberOfPoints()) && !im.Levels.empty()
+    ? im.Levels.data()
+    : nullptr;
+}
+
+//------------------------------------------------------------------------------
+const uint32_t* vtkPointGIPointBuffer::GetOwnPointList() const
+{
+  return this->HasOwnPointList() ? this->Impl->Own.data() : nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -1866,6 +1901,10 @@ void vtkPointGIPointBuffer::SortCanonical()
   permute(im.Normals, 4);
   permute(im.Materials, 4);
   permute(im.Areas, 1);
+  if (im.Levels.size() == n)
+  {
+    permute(im.Levels, 1);
+  }
   if (im.Groups.size() == n)
   {
     permute(im.Groups, 1);

@@ -106,6 +106,7 @@
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
 #include <vector> // for std::vector
+#include <cstdint> // for uint32_t
 
 class vtkMatrix4x4;
 class vtkMultiProcessController;
@@ -206,6 +207,15 @@ public:
    * of them).
    */
   bool HasOwnPointList() const;
+  /// The own points' indices (GetLocalCount() of them), nullptr without a list.
+  const uint32_t* GetOwnPointList() const;
+
+  /**
+   * Each point's COPC octree level (one float a point, by index), when an input has a
+   * COPCLevel point array (vtkPointGILASReader; other inputs' points: 0); nullptr
+   * otherwise. Interactive frames draw by it (vtkPointGILevelOfDetail).
+   */
+  const float* GetLevels() const;
   /// Bytes this rank received in the last build's gather (0 single-process).
   double GetLastGatherBytes() const { return this->LastGatherBytes; }
   /// Wall-clock seconds of the last build's collective steps (reductions and gather).

@@ -32,6 +32,8 @@ uniform int uSkyTarget;      // 1: pass each point's sky irradiance on (vSky)
 uniform float uRadiusScale;  // radius scale: sqrt(uStride), so a subset covers the same area
 uniform int uStride;         // every uStride-th point (1: all; the light G-buffer's light-side subset, interactive camera frames)
 uniform int uOwnList;        // 1: the points are those of pgiOwn (distributed: this rank's own, for the camera)
+uniform int uLODList;        // 1: pgiOwn is the interactive level of detail's list (vtkPointGILevelOfDetail):
+                             // index in bits 0-26, radius exponent above (radius x 2^e)
 uniform float uTargetHeight; // target height in pixels (0: no minimum splat size)
 uniform int uTwoSided;       // 1: flip back-facing splats, 0: cull them
 uniform vec2 uViewportSize;  // target size in pixels
@@ -124,7 +126,7 @@ void pgiCullSplat(vec3 n)
 void main()
 {
 #ifdef PGI_POINT_SPRITES
-  int id = uOwnList != 0 ? int(pgiOwn[gl_VertexID * uStride]) : gl_VertexID * uStride;
+  uint entry = uOwnList != 0 ? pgiOwn[gl_VertexID * uStride] : uint(gl_VertexID * uStride);
   vec2 corner = vec2(0.0);
 #elif defined(PGI_LARGE_SPLATS)
   if (gl_VertexID / 6 >= pgiLargeList.length())
@@ -132,12 +134,14 @@ void main()
     pgiCullSplat(vec3(0.0, 0.0, 1.0));
     return;
   }
-  int id = int(pgiLargeList[gl_VertexID / 6]);
+  uint entry = pgiLargeList[gl_VertexID / 6]; // as the sprite pass read it
   vec2 corner = pgiCorners[gl_VertexID - 6 * (gl_VertexID / 6)];
 #else
-  int id = uOwnList != 0 ? int(pgiOwn[(gl_VertexID / 6) * uStride]) : (gl_VertexID / 6) * uStride;
+  uint entry = uOwnList != 0 ? pgiOwn[(gl_VertexID / 6) * uStride] : uint((gl_VertexID / 6) * uStride);
   vec2 corner = pgiCorners[gl_VertexID - 6 * (gl_VertexID / 6)];
 #endif
+  int id = uLODList != 0 ? int(entry & 0x07ffffffu) : int(entry);
+  float lodScale = uLODList != 0 ? exp2(float(entry >> 27)) : 1.0;
   vec4 pr = pgiPosRadius[id];
   vec4 nk = pgiNormalKsAt(id);
 
@@ -169,7 +173,7 @@ void main()
   vec3 t1 = vec3(1.0 + s * n.x * n.x * a, s * b, -s * n.x);
   vec3 t2 = vec3(b, s + n.y * n.y * a, -n.y);
 
-  float r = pr.w * uRadiusScale;
+  float r = pr.w * uRadiusScale * lodScale;
   if (uTargetHeight > 0.0)
   {
     // A splat under about a pixel covers no pixel centre and vanishes (a tiny
@@ -202,7 +206,7 @@ void main()
     uint slot = atomicAdd(pgiLargeVertexCount, 6u) / 6u;
     if (slot < uint(pgiLargeList.length()))
     {
-      pgiLargeList[slot] = uint(id);
+      pgiLargeList[slot] = entry;
     }
     pgiCullSplat(n); // the quad pass draws it
     return;

@@ -97,6 +97,22 @@ else ()
     LABELS "lidar" TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAILED:;Traceback")
 endif ()
 
+# The interactive level of detail of a COPC cloud (vtkPointGILevelOfDetail) on laspy's
+# simple.copc.laz: it follows the view (TestLiDARLevelOfDetail.cxx).
+add_executable(pointgi-lidar-check-lod TestLiDARLevelOfDetail.cxx)
+target_link_libraries(pointgi-lidar-check-lod PRIVATE
+  PointGI::Filters PointGI::Rendering VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore)
+set(_copc "${PROJECT_SOURCE_DIR}/.deps/laspy-testdata/simple.copc.laz")
+if (NOT EXISTS "${_lidar_python}")
+  pointgi_lidar_skipped_test(PointGI.LiDAR.TestLiDARLevelOfDetail
+    "the project's venv Python (${_lidar_python}, with laspy) is missing; run ./pointgi setup")
+else ()
+  add_test(NAME PointGI.LiDAR.TestLiDARLevelOfDetail
+    COMMAND pointgi-lidar-check-lod "${_copc}")
+  set_tests_properties(PointGI.LiDAR.TestLiDARLevelOfDetail PROPERTIES
+    LABELS "lidar" TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAILED")
+endif ()
+
 add_executable(pointgi-lidar-check-image pointgi_lidar_check_image.cxx)
 target_link_libraries(pointgi-lidar-check-image PRIVATE
   PointGITestImage VTK::CommonCore VTK::IOImage VTK::ImagingCore OpenEXR::OpenEXR)

@@ -235,3 +235,7 @@ pointgi_mutation(NAME fault-copc-client.LiDARCOPCGUI FAULT copc-client SKIP "${_
   COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Testing/LiDAR/TestLiDARCOPCGUI.py"
     --plugin "$<TARGET_FILE:PointGI>" --paraview "${POINTGI_PARAVIEW}"
     --data "${PROJECT_SOURCE_DIR}/.deps/laspy-testdata/simple.copc.laz" --temp-dir "${_mut_tmp}/copc-gui")
+# A COPC cloud's interactive frames ignoring the view (its coarsest points whatever the camera).
+pointgi_mutation(NAME fault-copc-lod-static.LiDARLevelOfDetail FAULT copc-lod-static SKIP "${_no_faults}"
+  REGEX "FAILED: the near half keeps a larger share"
+  COMMAND "$<TARGET_FILE:pointgi-lidar-check-lod>" "${PROJECT_SOURCE_DIR}/.deps/laspy-testdata/simple.copc.laz")
