@@ -958,10 +958,22 @@ void vtkPointGIFrameResources::BindPoints()
 //------------------------------------------------------------------------------
 double vtkPointGIFrameResources::GetIndirectCacheScale() const
 {
+  // An irradiance scale of the lights: the sun's W/m^2 as it is, a spot's or point
+  // light's W/sr over the squared size of the cloud (so that scaling the scene by k and
+  // the intensities by k^2 leaves the cached numbers as they are).
+  double size2 = 1.0;
+  if (this->Points)
+  {
+    const double* b = this->Points->GetSplatBounds();
+    const double d2 = (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]);
+    size2 = std::isfinite(d2) && d2 > 0.0 ? d2 : 1.0;
+  }
   double strength = 0.0;
   for (const Light& l : this->Lights)
   {
-    strength += std::max({ 0.0f, l.Intensity[0], l.Intensity[1], l.Intensity[2] });
+    const double m = std::max({ 0.0f, l.Intensity[0], l.Intensity[1], l.Intensity[2] });
+    strength += l.Type == Light::SUN ? m : m / size2;
   }
   if (this->Frame.Sky)
   {

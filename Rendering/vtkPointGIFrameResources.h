@@ -259,10 +259,13 @@ public:
 
   /**
    * What the indirect cache multiplies the radiance by before it stores it
-   * (Shaders/pointgi_indirect_cache.glsl): one over the sum of the light views'
-   * largest intensity component and, with the sky, its colour's largest; 1
-   * without light. Proportional to the lights, so the cache's fixed range and
-   * rounding follow them.
+   * (Shaders/pointgi_indirect_cache.glsl): one over the lights' irradiance
+   * scale, the sum over the light views of the largest intensity component (a
+   * sun's W/m^2; a spot's or point light's W/sr over the cloud's squared
+   * diagonal) and, with the sky, its colour's largest; 1 without light.
+   * Proportional to the lights and unchanged when the scene and its
+   * intensities scale together, so the cache's fixed range and rounding follow
+   * the light: the picture stays linear in the intensities.
    */
   double GetIndirectCacheScale() const;
 
