@@ -30,7 +30,8 @@
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
           For COPC files with more points than this: output the coarsest levels that hold at
-          least this many points as soon as they are read, for a first picture in seconds, and
+          most this many points (at least level 0) as soon as they are read, for a first
+          picture in seconds, and
           read the other levels in the background; the picture is then refined with every
           level. 0 (default in scripts): read every level before the first update. The ParaView
           GUI sets 1,000,000 on the LAS/LAZ readers it opens and refines by itself; a pvpython

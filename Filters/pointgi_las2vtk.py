@@ -9,7 +9,9 @@ fills its arrays and ParaView's progress bar chunk by chunk as laspy decodes
 them (laspy's chunk_iterator, CHUNK points at a time). The stream, all little
 endian:
   one line of JSON: {"count", "version", "point_format", "scales", "offsets",
-                     "rgb" (true for formats with colour), "crs", "crs_source"}
+                     "rgb" (true for formats with colour), "crs", "crs_source";
+                     COPC files also "copc", "copc_points" and "level_counts",
+                     the points per level from the octree's hierarchy}
   then per chunk: int64 n (> 0), then n x 3 float64 x y z, n uint16 intensity,
                   n uint8 classification, n uint8 return number, n uint8
                   number of returns, for COPC files n uint8 octree level, and
@@ -238,7 +240,8 @@ def stream_copc(path, header, size, out, max_level):
                 "scales": [float(v) for v in header.scales],
                 "offsets": [float(v) for v in header.offsets],
                 "rgb": bool(rgb), "crs": crs, "crs_source": source,
-                "copc": True, "copc_points": expected}
+                "copc": True, "copc_points": expected,
+                "level_counts": level_counts(reader)}
         out.write(json.dumps(meta).encode("utf-8") + b"\n")
         total = 0
         level = 0
@@ -261,6 +264,20 @@ def stream_copc(path, header, size, out, max_level):
                            "holds %d" % (path, expected, total))
         out.write(struct.pack("<q", 0))
         out.flush()
+
+
+def level_counts(reader):
+    """Points per octree level of a COPC file from its hierarchy alone (no point is
+    decoded), or [] when laspy's hierarchy cannot be walked."""
+    try:
+        from laspy.copc import load_octree_for_query
+        nodes = load_octree_for_query(reader.source, reader.copc_info, reader.root_page)
+        counts = {}
+        for node in nodes:
+            counts[node.key.level] = counts.get(node.key.level, 0) + int(node.point_count)
+        return [counts.get(k, 0) for k in range(max(counts) + 1)] if counts else []
+    except Exception:  # an older or newer laspy: the reader then pauses by count
+        return []
 
 
 def read_crs(header):

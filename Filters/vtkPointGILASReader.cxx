@@ -89,7 +89,8 @@ struct LASStream
   nlohmann::json Meta;
   bool RGB = false;
   bool COPC = false; ///< a COPC file: each point's octree level follows (coarsest first)
-  vtkIdType PauseAfter = 0; ///< COPC: stop at the first level end with at least this many points (0: never)
+  vtkIdType PauseAfter = 0; ///< COPC: stop after the coarsest levels that hold at most this many (0: never)
+  int PauseLevels = 0;      ///< ... that is, after this many levels (from the header's level_counts; 0: by count)
   bool Paused = false;      ///< stopped there (Parse goes on once it is cleared)
   int Levels = 0;           ///< COPC: the levels complete so far
   vtkIdType Announced = 0;
@@ -142,6 +143,20 @@ struct LASStream
           this->Announced = this->Meta.at("count").get<vtkIdType>();
           this->RGB = this->Meta.at("rgb").get<bool>();
           this->COPC = this->Meta.value("copc", false);
+          // The first levels to output at once: the coarsest that hold at most PauseAfter
+          // points, at least level 0 (by the hierarchy's counts, known before any decoding).
+          const std::vector<vtkIdType> counts =
+            this->Meta.value("level_counts", std::vector<vtkIdType>());
+          if (this->COPC && this->PauseAfter > 0 && !counts.empty())
+          {
+            vtkIdType sum = 0;
+            size_t k = 0;
+            for (; k < counts.size() && (k == 0 || sum + counts[k] <= this->PauseAfter); ++k)
+            {
+              sum += counts[k];
+            }
+            this->PauseLevels = k < counts.size() ? static_cast<int>(k) : -1; // -1: all fit
+          }
         }
         catch (const std::exception& e)
         {
@@ -171,7 +186,9 @@ struct LASStream
         // A level is complete: the points so far are the coarse levels, an even subset.
         this->Used += sizeof(n);
         ++this->Levels;
-        this->Paused = this->PauseAfter > 0 && this->Count >= this->PauseAfter;
+        this->Paused = this->PauseAfter > 0 &&
+          (this->PauseLevels != 0 ? this->Levels == this->PauseLevels
+                                  : this->Count >= this->PauseAfter);
         continue;
       }
       const size_t perPoint = 24 + 2 + 3 + (this->COPC ? 1 : 0) + (this->RGB ? 6 : 0);

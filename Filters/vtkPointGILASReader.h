@@ -58,8 +58,9 @@ public:
 
   /**
    * COPC files: the first picture from the coarse levels. Above this many points (0, the
-   * default here: never), an update outputs the coarsest levels that hold at least this
-   * many points as soon as they are decoded, and the remaining levels are read by a
+   * default here: never), an update outputs the coarsest levels that hold at most this
+   * many points (at least level 0; the counts come from the octree's hierarchy before
+   * any point is decoded) as soon as they are decoded, and the remaining levels are read by a
    * background thread; GetCOPCRefinementState() says how far it is, and RefineCOPC()
    * makes the next update output every level. ParaView's GUI sets 1,000,000 on the
    * readers it creates and refines by itself (pqPointGIProgressiveBehavior); pvpython

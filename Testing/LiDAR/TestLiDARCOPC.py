@@ -4,8 +4,8 @@ unpacked into .deps/laspy-testdata by ./pointgi setup). Opened the way a user do
 (OpenDataFile). Checks, against laspy's CopcReader read directly in the project's Python:
 every point, in level order (coarsest first), with its level in COPCLevel; COPCMaxLevel
 reads only the coarse levels, and they are an even subset of the cloud (their bounds span
-most of the whole cloud's); COPCFirstPoints gives the coarsest levels that hold that many
-points at once and the rest after RefineCOPC (COPCRefinementState 1, then 2, then 0), equal
+most of the whole cloud's); COPCFirstPoints gives the coarsest levels that hold at most that
+many points at once and the rest after RefineCOPC (COPCRefinementState 1, then 2, then 0), equal
 to a whole read; changing the file stops a background read."""
 import argparse
 import json
@@ -102,14 +102,14 @@ for path in files:
     check(servermanager.Fetch(reader).GetNumberOfPoints() == ref["count"],
           "%s: COPCMaxLevel -1 reads every level again" % name)
 
-    # Coarse levels first: the first update stops at the first level end with at least
-    # COPCFirstPoints points; the rest is read in the background and comes with RefineCOPC.
+    # Coarse levels first: the first update stops after the coarsest levels that hold at
+    # most COPCFirstPoints points; the rest is read in the background and comes with RefineCOPC.
     def state():
         reader.UpdatePropertyInformation()
         return int(reader.GetPropertyValue("COPCRefinementState"))
 
-    first_points = ref["levels"][0] + ref["levels"][1] + 1
     want = ref["levels"][0] + ref["levels"][1] + ref["levels"][2]
+    first_points = want + ref["levels"][3] - 1  # levels 0-2 fit, level 3 would not
     reader.COPCFirstPoints = first_points
     reader.UpdatePipeline()
     f = servermanager.Fetch(reader)

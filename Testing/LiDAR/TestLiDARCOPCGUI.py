@@ -9,7 +9,7 @@ gave the new reader; it then lowers it to 100 (the file has 1065 points in 4 lev
 window (the points the view shows, logged) and renders once. Nothing else updates or
 renders: the behaviour must notice that the rest of the file is read, refine the reader and
 render the view again. The driver checks the log: the behaviour's default 1,000,000, a
-first render of the coarse levels 0-2 (287 points), then a render of all 1065.
+first render of the coarse levels 0-1 (90 points: at most 100), then a render of all 1065.
 """
 import argparse
 import json
@@ -23,7 +23,7 @@ HERE = os.environ.get("POINTGI_COPC_HERE") or os.path.dirname(os.path.abspath(__
 SCRIPT = os.path.join(HERE, "TestLiDARCOPCGUI.py")
 PAUSE_MS = 12000
 TIMEOUT = 240
-COARSE, ALL = 287, 1065
+COARSE, ALL = 90, 1065
 
 
 def log(msg):
