@@ -989,8 +989,8 @@ double vtkPointGIFrameResources::GetPerPointHostBytes() const
   const SkyEmitterSet* sets[2] = { &this->SkyEmitters, &this->Impl->SkyScratchEmitters };
   for (const SkyEmitterSet* e : sets)
   {
-    bytes += 4.0 * static_cast<double>(e->Irradiance.capacity()) +
-      8.0 * static_cast<double>(e->Ids.capacity() + e->CDF.capacity());
+    bytes += 4.0 * static_cast<double>(e->Irradiance.capacity() + e->Ids.capacity()) +
+      8.0 * static_cast<double>(e->CDF.capacity());
   }
   return bytes;
 }

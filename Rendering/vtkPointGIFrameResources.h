@@ -235,7 +235,7 @@ public:
    */
   struct SkyEmitterSet
   {
-    std::vector<vtkIdType> Ids;
+    std::vector<uint32_t> Ids; ///< point indices (the buffer holds fewer than 2^32 points)
     std::vector<double> CDF;
     /// Every point's white-sky irradiance (as SSBO 8; times Settings::SkyColor), kept from the read-back that built the CDF.
     std::vector<float> Irradiance;

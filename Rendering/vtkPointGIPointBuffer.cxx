@@ -51,7 +51,8 @@ struct vtkPointGIPointBuffer::Internals
 {
   std::vector<float> Positions; // 4 per point
   std::vector<float> Normals;   // 4 per point
-  std::vector<float> Materials; // 4 per point
+  std::vector<float> Materials; // 4 per point while a build lasts; then packed (PackedMaterials)
+  std::vector<uint32_t> PackedMaterials; // 2 per point after a build: albedo and shininess, half floats (PackMaterials)
   std::vector<float> Areas;     // 1 per point: surface area it stands for
   std::vector<float> Levels;    // 1 per point: its COPC octree level (empty: no input has COPCLevel)
   std::vector<uint32_t> Clip;   // edge clip planes: the table of CompactClipPlanes (index, then clipped points)
@@ -577,13 +578,21 @@ bool vtkPointGIPointBuffer::GetPointEntries(
 {
   const Internals& im = *this->Impl;
   const size_t k = 4 * static_cast<size_t>(id);
-  if (id < 0 || k + 4 > im.Positions.size() || k + 4 > im.Normals.size() || k + 4 > im.Materials.size())
+  if (id < 0 || k + 4 > im.Positions.size() || k + 4 > im.Normals.size() ||
+    (k + 4 > im.Materials.size() && static_cast<size_t>(2 * id + 2) > im.PackedMaterials.size()))
   {
     return false;
   }
   std::copy_n(&im.Positions[k], 4, position);
   std::copy_n(&im.Normals[k], 4, normal);
-  std::copy_n(&im.Materials[k], 4, material);
+  if (k + 4 <= im.Materials.size())
+  {
+    std::copy_n(&im.Materials[k], 4, material);
+  }
+  else
+  {
+    this->GetAlbedoShininess(id, material);
+  }
   return true;
 }
 
@@ -804,6 +813,12 @@ double vtkPointGIPointBuffer::EstimateAreaPerPoint(vtkPointSet* data, double spa
   return a[a.size() / 2];
 }
 
+namespace
+{
+// Albedo and shininess as four half floats, 8 bytes a point (defined with the upload).
+void PackMaterials(const std::vector<float>& m4, std::vector<uint32_t>& out);
+}
+
 //------------------------------------------------------------------------------
 void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
 {
@@ -826,6 +841,7 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
   im.Positions.clear();
   im.Normals.clear();
   im.Materials.clear();
+  im.PackedMaterials.clear();
   im.Areas.clear();
   im.Levels.clear();
   im.Clip.clear();
@@ -1266,6 +1282,9 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
     this->SplatBounds[2 * a] = this->Bounds[2 * a + 1] >= this->Bounds[2 * a] ? c - half : this->Bounds[2 * a];
     this->SplatBounds[2 * a + 1] = this->Bounds[2 * a + 1] >= this->Bounds[2 * a] ? c + half : this->Bounds[2 * a + 1];
   }
+  // The materials as the GPU holds them, 8 bytes a point instead of 16 (GetAlbedoShininess).
+  PackMaterials(im.Materials, im.PackedMaterials);
+  std::vector<float>().swap(im.Materials);
 }
 
 //------------------------------------------------------------------------------
@@ -1684,7 +1703,14 @@ void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
     std::vector<uint32_t> normals, materials;
     // The areas go in the normals' second word (PackKsArea).
     PackNormals(im.Normals, im.Areas, normals);
-    PackMaterials(im.Materials, materials);
+    if (im.PackedMaterials.size() == 2 * im.Positions.size() / 4)
+    {
+      materials = im.PackedMaterials;
+    }
+    else
+    {
+      PackMaterials(im.Materials, materials);
+    }
     const void* data[3] = { im.Positions.data(), normals.data(), materials.data() };
     const size_t bytes[3] = { im.Positions.size() * sizeof(float), normals.size() * sizeof(uint32_t),
       materials.size() * sizeof(uint32_t) };
@@ -1733,7 +1759,7 @@ double vtkPointGIPointBuffer::GetHostBytes() const
 {
   const Internals& im = *this->Impl;
   return 4.0 * static_cast<double>(im.Positions.capacity() + im.Normals.capacity() +
-           im.Materials.capacity() + im.Areas.capacity() + im.Levels.capacity() + im.Clip.capacity() + im.Own.capacity() +
+           im.Materials.capacity() + im.PackedMaterials.capacity() + im.Areas.capacity() + im.Levels.capacity() + im.Clip.capacity() + im.Own.capacity() +
            im.Groups.capacity());
 }
 
@@ -1746,6 +1772,23 @@ void vtkPointGIPointBuffer::Bind()
   }
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, this->Impl->Buffers[4]);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 10, this->Impl->Buffers[5]);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGIPointBuffer::GetAlbedoShininess(vtkIdType i, float m[4]) const
+{
+  const Internals& im = *this->Impl;
+  if (i < 0 || static_cast<size_t>(2 * i + 2) > im.PackedMaterials.size())
+  {
+    return false;
+  }
+  const glm::vec2 a = glm::unpackHalf2x16(im.PackedMaterials[2 * static_cast<size_t>(i)]);
+  const glm::vec2 b = glm::unpackHalf2x16(im.PackedMaterials[2 * static_cast<size_t>(i) + 1]);
+  m[0] = a.x;
+  m[1] = a.y;
+  m[2] = b.x;
+  m[3] = b.y;
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -1936,6 +1979,10 @@ const float* vtkPointGIPointBuffer::GetHostArray(int which) const
 {
   const Internals& im = *this->Impl;
   const std::vector<float>* arrays[4] = { &im.Positions, &im.Normals, &im.Materials, &im.Areas };
+  if (which == 2 && im.Materials.empty())
+  {
+    return nullptr; // packed after the build: GetAlbedoShininess
+  }
   return (which >= 0 && which < 4 && !arrays[which]->empty()) ? arrays[which]->data() : nullptr;
 }
 

@@ -235,12 +235,16 @@ public:
   /// The OpenGL buffer object of SSBO `which` (0-2 as in Bind, 4 the clip planes); 0 before Upload.
   unsigned int GetBufferObject(int which) const;
   /**
-   * The CPU copy of buffer `which` (0 positions and radii, 1 normals and ks, 2 albedo and
-   * shininess: 4 floats a point, unpacked; 3 areas: 1 float a point), or nullptr before a
-   * build. The GPU holds 1 and 2 packed, the areas inside 1 (Shaders/pointgi_point_buffer.glsl):
-   * read these here.
+   * The CPU copy of buffer `which` (0 positions and radii, 1 normals and ks: 4 floats a
+   * point, unpacked; 3 areas: 1 float a point), or nullptr before a build. The GPU holds 1
+   * packed, the areas inside 1 (Shaders/pointgi_point_buffer.glsl): read these here. The
+   * materials (2) are kept packed after a build, as the GPU holds them: read them through
+   * GetAlbedoShininess (GetHostArray(2) is nullptr then).
    */
   const float* GetHostArray(int which) const;
+  /// Point i's linear albedo (rgb) and shininess, from the packed copy (half floats); false
+  /// before a build or for an index out of range.
+  bool GetAlbedoShininess(vtkIdType i, float m[4]) const;
 
   /**
    * Point `id`'s entries of SSBOs 0-2 from the CPU copy (what the GPU holds:

@@ -29,8 +29,8 @@ void vtkPointGISkyPass::BuildEmitters()
   // The points' areas, normals (w: ks) and materials from the point buffer's CPU copies.
   const float* areas = r->Points ? r->Points->GetHostArray(3) : nullptr;
   const float* normals = r->Points ? r->Points->GetHostArray(1) : nullptr;
-  const float* materials = r->Points ? r->Points->GetHostArray(2) : nullptr;
-  if (count <= 0 || !areas || !normals || !materials)
+  float probe[4];
+  if (count <= 0 || !areas || !normals || !r->Points->GetAlbedoShininess(0, probe))
   {
     return;
   }
@@ -52,7 +52,8 @@ void vtkPointGISkyPass::BuildEmitters()
     {
       continue;
     }
-    const float* m = &materials[4 * static_cast<size_t>(i)];
+    float m[4];
+    r->Points->GetAlbedoShininess(i, m); // the packed copy, as the GPU reads it
     const float w4 = normals[4 * static_cast<size_t>(i) + 3];
     const float ks = w4 >= 1.5f ? w4 - 2.0f : w4; // pgiSpecularAlbedo
     const double reflectivity = pointgi::pgiReflectivity(glm::vec3(m[0], m[1], m[2]), ks, m[3]);
@@ -62,7 +63,7 @@ void vtkPointGISkyPass::BuildEmitters()
     }
     em.Flux += lum * a;
     total += lum * a * reflectivity;
-    em.Ids.push_back(i);
+    em.Ids.push_back(static_cast<uint32_t>(i));
     em.CDF.push_back(total);
   }
   em.Irradiance.swap(sky); // for the sky's VPLs (vtkPointGIVPLSeedingPass): no per-VPL read-back
