@@ -15,7 +15,6 @@ import argparse
 import json
 import os
 import shutil
-import subprocess
 import sys
 import time
 
@@ -77,33 +76,10 @@ def drive(args):
     if not os.path.isfile(args["data"]):
         log("SKIPPED: laspy's COPC test file %s is missing (./pointgi setup unpacks it)" % args["data"])
         return
-    tmp = args["temp_dir"]
-    shutil.rmtree(tmp, ignore_errors=True)
-    os.makedirs(os.path.join(tmp, "config", "ParaView"))
-    with open(os.path.join(tmp, "config", "ParaView", "ParaView5.11.0.ini"), "w") as f:
-        f.write("[General]\nGeneralSettings.ShowWelcomeDialog=0\n")
-    pause = os.path.join(tmp, "pause.xml")
-    with open(pause, "w") as f:
-        f.write('<?xml version="1.0" ?>\n<pqevents>\n' +
-                '  <pqevent object="pqClientMainWindow" command="pause" arguments="100" />\n'
-                * (PAUSE_MS // 100) + '</pqevents>\n')
-    result = os.path.join(tmp, "renders.log")
-    env = dict(os.environ)
-    env.update(POINTGI_COPC_ARGS=json.dumps(args), POINTGI_COPC_RESULT=result, POINTGI_COPC_HERE=HERE,
-               XDG_CONFIG_HOME=os.path.join(tmp, "config"))
-    cmd = [paraview, "--script=" + SCRIPT, "--test-script=" + pause, "--exit"]
-    log("running: " + " ".join(cmd))
-    try:
-        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, timeout=TIMEOUT)
-        out = p.stdout.decode(errors="replace")
-    except subprocess.TimeoutExpired as e:
-        out = (e.output or b"").decode(errors="replace")
-        log(out[-3000:])
-        fail("the ParaView GUI did not exit within %d s" % TIMEOUT)
-    lines = open(result).read().splitlines() if os.path.exists(result) else []
-    if "SCRIPT DONE" not in lines:
-        log(out[-4000:])
-        fail("the GUI's script did not run to its end (log: %s)" % lines)
+    sys.path.insert(0, os.path.join(HERE, "..", "Python"))
+    from pointgi_guitest import run_gui
+    lines = run_gui(paraview, SCRIPT, args["temp_dir"], "POINTGI_COPC_RESULT",
+                    {"POINTGI_COPC_ARGS": json.dumps(args), "POINTGI_COPC_HERE": HERE}, PAUSE_MS, TIMEOUT)
     first = [int(l.split()[1]) for l in lines if l.startswith("FIRSTPOINTS")]
     renders = [int(l.split()[1]) for l in lines if l.startswith("RENDER")]
     log("COPCFirstPoints given by the GUI: %s; points per render: %s" % (first, renders))
