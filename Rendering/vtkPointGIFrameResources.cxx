@@ -983,14 +983,57 @@ double vtkPointGIFrameResources::GetIndirectCacheScale() const
 }
 
 //------------------------------------------------------------------------------
+void vtkPointGIFrameResources::SkyEmitterSet::Add(uint32_t id, double weight)
+{
+  // The sums add the weights as stored (float), so that Find's walk meets them.
+  const float w = static_cast<float>(weight);
+  if (this->Weights.size() % BlockSize == 0)
+  {
+    this->BlockSums.push_back(this->Total() + w);
+  }
+  else
+  {
+    this->BlockSums.back() += w;
+  }
+  this->Ids.push_back(id);
+  this->Weights.push_back(w);
+}
+
+size_t vtkPointGIFrameResources::SkyEmitterSet::Find(double u, double* weight) const
+{
+  const size_t n = this->Weights.size();
+  if (n == 0)
+  {
+    *weight = 0.0;
+    return 0;
+  }
+  const size_t b = std::min(this->BlockSums.size() - 1,
+    static_cast<size_t>(std::lower_bound(this->BlockSums.begin(), this->BlockSums.end(), u) -
+      this->BlockSums.begin()));
+  double sum = b > 0 ? this->BlockSums[b - 1] : 0.0;
+  const size_t end = std::min(n, (b + 1) * BlockSize);
+  size_t k = b * BlockSize;
+  for (; k + 1 < end; ++k)
+  {
+    sum += this->Weights[k];
+    if (sum >= u)
+    {
+      break;
+    }
+  }
+  *weight = this->Weights[k];
+  return k;
+}
+
+//------------------------------------------------------------------------------
 double vtkPointGIFrameResources::GetPerPointHostBytes() const
 {
   double bytes = 0.0;
   const SkyEmitterSet* sets[2] = { &this->SkyEmitters, &this->Impl->SkyScratchEmitters };
   for (const SkyEmitterSet* e : sets)
   {
-    bytes += 4.0 * static_cast<double>(e->Irradiance.capacity() + e->Ids.capacity()) +
-      8.0 * static_cast<double>(e->CDF.capacity());
+    bytes += 4.0 * static_cast<double>(e->Irradiance.capacity() + e->Ids.capacity() + e->Weights.capacity()) +
+      8.0 * static_cast<double>(e->BlockSums.capacity());
   }
   return bytes;
 }

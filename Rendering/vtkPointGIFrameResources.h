@@ -229,14 +229,27 @@ public:
   /**
    * The sky's light as a source of the first VPL set (vtkPointGISkyPass fills
    * it, vtkPointGIVPLSeedingPass draws from it): the candidate points (the
-   * light-side subset), the cumulative sampling weight lum(E_sky) a
-   * reflectivity over them, the luminance flux [W] the sky delivers to the
-   * points (sum of lum(E_sky) a), and its share of the last seeded set.
+   * light-side subset), each one's sampling weight lum(E_sky) a reflectivity,
+   * the luminance flux [W] the sky delivers to the points (sum of
+   * lum(E_sky) a), and its share of the last seeded set.
    */
   struct SkyEmitterSet
   {
     std::vector<uint32_t> Ids; ///< point indices (the buffer holds fewer than 2^32 points)
-    std::vector<double> CDF;
+    std::vector<float> Weights; ///< each candidate's sampling weight
+    /// The weights' running sum (double) at the end of each block of BlockSize candidates.
+    std::vector<double> BlockSums;
+    static constexpr size_t BlockSize = 64;
+    /// Appends a candidate (weight > 0).
+    void Add(uint32_t id, double weight);
+    /// The sum of every weight.
+    double Total() const { return this->BlockSums.empty() ? 0.0 : this->BlockSums.back(); }
+    /**
+     * The candidate k where the running sum first reaches u (0 <= u <= Total()):
+     * the block by binary search on BlockSums, then a walk through its weights in
+     * double; its weight in *weight.
+     */
+    size_t Find(double u, double* weight) const;
     /// Every point's white-sky irradiance (as SSBO 8; times Settings::SkyColor), kept from the read-back that built the CDF.
     std::vector<float> Irradiance;
     double Flux = 0.0;
@@ -410,6 +423,15 @@ public:
   Target IndirectNeed;
   /// With the indirect-light cache: the merge-filter's output (a = 1: complete window).
   Target FilteredIndirect;
+  /**
+   * Distributed rendering: this frame's camera G-buffer position and normal composited
+   * across the ranks (vtkPointGIDepthComposite), which the merge-filter read and the
+   * indirect cache's spread reads; nullptr when the filter ran on this rank's own image.
+   * Set by vtkPointGIFilterPass each frame; owned by it.
+   */
+  vtkTextureObject* CompositedPosition = nullptr;
+  vtkTextureObject* CompositedNormal = nullptr;
+  vtkTextureObject* CompositedDepth = nullptr; ///< the nearest depth over the ranks (the exposure counts this rank's nearest pixels)
   //@}
 
   //@{

@@ -50,10 +50,11 @@ vtkStandardNewMacro(vtkPointGIPointBuffer);
 struct vtkPointGIPointBuffer::Internals
 {
   std::vector<float> Positions; // 4 per point
-  std::vector<float> Normals;   // 4 per point
+  std::vector<float> Normals;   // 4 per point while a build lasts; then packed (PackedNormals)
+  std::vector<uint32_t> PackedNormals; // 2 per point after a build: normal, ks, clip flag, area (PackNormals)
   std::vector<float> Materials; // 4 per point while a build lasts; then packed (PackedMaterials)
   std::vector<uint32_t> PackedMaterials; // 2 per point after a build: albedo and shininess, half floats (PackMaterials)
-  std::vector<float> Areas;     // 1 per point: surface area it stands for
+  std::vector<float> Areas;     // 1 per point while a build lasts: surface area it stands for (then in PackedNormals)
   std::vector<float> Levels;    // 1 per point: its COPC octree level (empty: no input has COPCLevel)
   std::vector<uint32_t> Clip;   // edge clip planes: the table of CompactClipPlanes (index, then clipped points)
   bool ClipValid = false;       // Clip holds the planes of the current points
@@ -578,13 +579,26 @@ bool vtkPointGIPointBuffer::GetPointEntries(
 {
   const Internals& im = *this->Impl;
   const size_t k = 4 * static_cast<size_t>(id);
-  if (id < 0 || k + 4 > im.Positions.size() || k + 4 > im.Normals.size() ||
+  if (id < 0 || k + 4 > im.Positions.size() ||
+    (k + 4 > im.Normals.size() && static_cast<size_t>(2 * id + 2) > im.PackedNormals.size()) ||
     (k + 4 > im.Materials.size() && static_cast<size_t>(2 * id + 2) > im.PackedMaterials.size()))
   {
     return false;
   }
   std::copy_n(&im.Positions[k], 4, position);
-  std::copy_n(&im.Normals[k], 4, normal);
+  if (k + 4 <= im.Normals.size())
+  {
+    std::copy_n(&im.Normals[k], 4, normal);
+  }
+  else
+  {
+    float area;
+    this->GetNormalKsArea(id, normal, &normal[3], &area);
+    if (im.PackedNormals[2 * static_cast<size_t>(id) + 1] & (1u << 12))
+    {
+      normal[3] += ClipFlagOffset;
+    }
+  }
   if (k + 4 <= im.Materials.size())
   {
     std::copy_n(&im.Materials[k], 4, material);
@@ -817,6 +831,10 @@ namespace
 {
 // Albedo and shininess as four half floats, 8 bytes a point (defined with the upload).
 void PackMaterials(const std::vector<float>& m4, std::vector<uint32_t>& out);
+// Normal, ks (+ clip flag) and area in two words a point (defined with the upload).
+void PackNormals(const std::vector<float>& n4, const std::vector<float>& areas, std::vector<uint32_t>& out);
+// The unit normal of a packed normal word (0 for none), as pgiNormalKsAt decodes it.
+void DecodeNormal(uint32_t word, float n[3]);
 }
 
 //------------------------------------------------------------------------------
@@ -828,18 +846,19 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
   // The clip planes depend on the geometry only (positions, radii, normals):
   // kept below when a rebuild (a colour, albedo or material change) leaves it
   // as it was, so only a change of the points pays for them again.
-  std::vector<float> oldPositions, oldNormals;
-  std::vector<uint32_t> oldClip;
+  std::vector<float> oldPositions;
+  std::vector<uint32_t> oldNormals, oldClip;
   const bool hadClip = im.ClipValid;
   const vtkIdType oldClipped = this->NumberOfClippedPoints;
   if (hadClip)
   {
     oldPositions.swap(im.Positions);
-    oldNormals.swap(im.Normals);
+    oldNormals.swap(im.PackedNormals);
     oldClip.swap(im.Clip);
   }
   im.Positions.clear();
   im.Normals.clear();
+  im.PackedNormals.clear();
   im.Materials.clear();
   im.PackedMaterials.clear();
   im.Areas.clear();
@@ -1258,13 +1277,16 @@ void vtkPointGIPointBuffer::Build(const std::vector<Input>& inputs)
   {
     this->EstimateGroupSpacings(inputs, diagonal);
   }
-  if (hadClip && im.Positions == oldPositions && im.Normals.size() == oldNormals.size())
+  // The normals, ks and areas as the GPU holds them, 8 bytes a point instead of 20.
+  PackNormals(im.Normals, im.Areas, im.PackedNormals);
+  std::vector<float>().swap(im.Normals);
+  std::vector<float>().swap(im.Areas);
+  if (hadClip && im.Positions == oldPositions && im.PackedNormals.size() == oldNormals.size())
   {
     bool sameNormals = true;
-    for (size_t k = 0; k < oldNormals.size() && sameNormals; k += 4)
+    for (size_t k = 0; k < oldNormals.size() && sameNormals; k += 2)
     {
-      sameNormals = im.Normals[k] == oldNormals[k] && im.Normals[k + 1] == oldNormals[k + 1] &&
-        im.Normals[k + 2] == oldNormals[k + 2]; // w (ks) is a material
+      sameNormals = im.PackedNormals[k] == oldNormals[k]; // the second word (ks, area) is a material
     }
     if (sameNormals)
     {
@@ -1380,6 +1402,17 @@ std::vector<uint32_t> CompactClipPlanes(const std::vector<uint32_t>& dense, vtkI
 // The edge clip planes of `n` points (positions and normals, 4 floats each): their
 // table (CompactClipPlanes), and how many points got a plane. `threads`: with vtkSMPTools (the main thread);
 // otherwise on the calling thread alone (a background task).
+// The unit normals of n packed normal words (4 floats a point, w 0): what the clip planes read.
+std::vector<float> UnpackNormals(const uint32_t* packed, vtkIdType n)
+{
+  std::vector<float> out(4 * static_cast<size_t>(std::max<vtkIdType>(n, 0)), 0.0f);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    DecodeNormal(packed[2 * i], &out[4 * static_cast<size_t>(i)]);
+  }
+  return out;
+}
+
 std::pair<std::vector<uint32_t>, vtkIdType> ComputeClipPlanes(
   const float* positions, const float* normals, vtkIdType n, bool ignoreSign, bool threads)
 {
@@ -1528,18 +1561,20 @@ void vtkPointGIPointBuffer::UpdateClipPlanes(bool background)
     im.ClipTaskSign = im.ClipIgnoresSign;
     im.ClipTaskStart = start;
     const float* positions = im.Positions.data();
-    const float* normals = im.Normals.data();
+    const uint32_t* packed = im.PackedNormals.data();
     const bool sign = im.ClipIgnoresSign;
-    im.ClipTask = std::async(std::launch::async, [positions, normals, n, sign]() {
+    im.ClipTask = std::async(std::launch::async, [positions, packed, n, sign]() {
 #ifdef __linux__
       // Below the rendering threads (Mesa's llvmpipe renders on the same cores).
       setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
 #endif
-      return ComputeClipPlanes(positions, normals, n, sign, false);
+      const std::vector<float> normals = UnpackNormals(packed, n); // while the task lasts
+      return ComputeClipPlanes(positions, normals.data(), n, sign, false);
     });
     return;
   }
-  auto result = ComputeClipPlanes(im.Positions.data(), im.Normals.data(), n, im.ClipIgnoresSign, true);
+  const std::vector<float> normals = UnpackNormals(im.PackedNormals.data(), n);
+  auto result = ComputeClipPlanes(im.Positions.data(), normals.data(), n, im.ClipIgnoresSign, true);
   take(result, start);
 }
 
@@ -1566,18 +1601,19 @@ void vtkPointGIPointBuffer::MarkClippedNormals()
   // splat shaders fetch the clip buffer only for those points.
   Internals& im = *this->Impl;
   const vtkIdType n = this->GetNumberOfPoints();
-  if (!im.ClipValid || im.Clip.size() < 4 * ClipIndexEntries(n) || im.Normals.size() < static_cast<size_t>(4 * n))
+  if (!im.ClipValid || im.Clip.size() < 4 * ClipIndexEntries(n) ||
+    im.PackedNormals.size() < static_cast<size_t>(2 * n))
   {
     return;
   }
   for (vtkIdType i = 0; i < n; ++i)
   {
-    float& w = im.Normals[static_cast<size_t>(4 * i + 3)];
+    uint32_t& w = im.PackedNormals[static_cast<size_t>(2 * i + 1)]; // bit 12: the clip flag (PackKsArea)
     const bool has = ClipEntry(im.Clip, n, i) >= 0;
-    const bool marked = w >= ClipFlagOffset - 0.5f;
+    const bool marked = (w & (1u << 12)) != 0;
     if (has != marked)
     {
-      w += has ? ClipFlagOffset : -ClipFlagOffset;
+      w ^= 1u << 12;
       im.CPUChanged = true;
     }
   }
@@ -1666,6 +1702,29 @@ void PackNormals(const std::vector<float>& n4, const std::vector<float>& areas, 
   }
 }
 
+void DecodeNormal(uint32_t word, float n[3])
+{
+  n[0] = n[1] = n[2] = 0.0f;
+  if (word == 0x80008000u)
+  {
+    return;
+  }
+  const glm::vec2 e = glm::unpackSnorm2x16(word);
+  float v[3] = { e.x, e.y, 1.0f - std::fabs(e.x) - std::fabs(e.y) };
+  if (v[2] < 0.0f)
+  {
+    const float x = (1.0f - std::fabs(v[1])) * (v[0] >= 0.0f ? 1.0f : -1.0f);
+    const float y = (1.0f - std::fabs(v[0])) * (v[1] >= 0.0f ? 1.0f : -1.0f);
+    v[0] = x;
+    v[1] = y;
+  }
+  const float len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  for (int c = 0; c < 3; ++c)
+  {
+    n[c] = len > 0.0f ? v[c] / len : 0.0f;
+  }
+}
+
 // Albedo and shininess as four half floats (shininess at most 65504, half's largest).
 void PackMaterials(const std::vector<float>& m4, std::vector<uint32_t>& out)
 {
@@ -1702,7 +1761,14 @@ void vtkPointGIPointBuffer::Upload(vtkOpenGLRenderWindow* win)
     // Normals and materials packed to 8 bytes a point each (Shaders/pointgi_point_buffer.glsl).
     std::vector<uint32_t> normals, materials;
     // The areas go in the normals' second word (PackKsArea).
-    PackNormals(im.Normals, im.Areas, normals);
+    if (im.PackedNormals.size() == 2 * im.Positions.size() / 4)
+    {
+      normals = im.PackedNormals;
+    }
+    else
+    {
+      PackNormals(im.Normals, im.Areas, normals);
+    }
     if (im.PackedMaterials.size() == 2 * im.Positions.size() / 4)
     {
       materials = im.PackedMaterials;
@@ -1758,7 +1824,7 @@ double vtkPointGIPointBuffer::GetGPUBytes() const
 double vtkPointGIPointBuffer::GetHostBytes() const
 {
   const Internals& im = *this->Impl;
-  return 4.0 * static_cast<double>(im.Positions.capacity() + im.Normals.capacity() +
+  return 4.0 * static_cast<double>(im.Positions.capacity() + im.Normals.capacity() + im.PackedNormals.capacity() +
            im.Materials.capacity() + im.PackedMaterials.capacity() + im.Areas.capacity() + im.Levels.capacity() + im.Clip.capacity() + im.Own.capacity() +
            im.Groups.capacity());
 }
@@ -1772,6 +1838,22 @@ void vtkPointGIPointBuffer::Bind()
   }
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, this->Impl->Buffers[4]);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 10, this->Impl->Buffers[5]);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGIPointBuffer::GetNormalKsArea(vtkIdType i, float normal[3], float* ks, float* area) const
+{
+  const Internals& im = *this->Impl;
+  if (i < 0 || static_cast<size_t>(2 * i + 2) > im.PackedNormals.size())
+  {
+    return false;
+  }
+  const uint32_t w = im.PackedNormals[2 * static_cast<size_t>(i) + 1];
+  DecodeNormal(im.PackedNormals[2 * static_cast<size_t>(i)], normal);
+  *ks = static_cast<float>(w & 0xfffu) / 4095.0f; // pgiNormalKsAt
+  const uint32_t bits = (w >> 13) << 12;          // pgiAreaAt
+  std::memcpy(area, &bits, sizeof(bits));
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -1979,9 +2061,10 @@ const float* vtkPointGIPointBuffer::GetHostArray(int which) const
 {
   const Internals& im = *this->Impl;
   const std::vector<float>* arrays[4] = { &im.Positions, &im.Normals, &im.Materials, &im.Areas };
-  if (which == 2 && im.Materials.empty())
+  if ((which == 2 && im.Materials.empty()) || (which == 1 && im.Normals.empty()) ||
+    (which == 3 && im.Areas.empty()))
   {
-    return nullptr; // packed after the build: GetAlbedoShininess
+    return nullptr; // packed after the build: GetAlbedoShininess, GetNormalKsArea
   }
   return (which >= 0 && which < 4 && !arrays[which]->empty()) ? arrays[which]->data() : nullptr;
 }

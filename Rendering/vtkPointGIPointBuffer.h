@@ -10,9 +10,10 @@
  *   1  normal.xyz (unit, or 0 when the point has none), specular albedo ks
  *      (+ ClipFlagOffset where the point has edge clip planes) and the point's area
  *   2  albedo.rgb (linear, [0,1]), shininess
- * The CPU copy holds 1 and 2 as 4 floats a point; the GPU packs each into 8
- * bytes (Shaders/pointgi_point_buffer.glsl): 32 bytes a point on the GPU, plus
- * the edge clip planes of the points that have them (16 bytes each).
+ * Both copies hold 1 and 2 packed into 8 bytes a point each
+ * (Shaders/pointgi_point_buffer.glsl; the CPU copy holds them as 4 floats while a
+ * build lasts): 32 bytes a point, plus the edge clip planes of the points that have
+ * them (16 bytes each).
  *
  * Positions are converted in double precision: world = actor matrix * point,
  * then the origin (the centre of the world bounds) is subtracted before the
@@ -235,13 +236,16 @@ public:
   /// The OpenGL buffer object of SSBO `which` (0-2 as in Bind, 4 the clip planes); 0 before Upload.
   unsigned int GetBufferObject(int which) const;
   /**
-   * The CPU copy of buffer `which` (0 positions and radii, 1 normals and ks: 4 floats a
-   * point, unpacked; 3 areas: 1 float a point), or nullptr before a build. The GPU holds 1
-   * packed, the areas inside 1 (Shaders/pointgi_point_buffer.glsl): read these here. The
-   * materials (2) are kept packed after a build, as the GPU holds them: read them through
-   * GetAlbedoShininess (GetHostArray(2) is nullptr then).
+   * The CPU copy of buffer `which` (0 positions and radii: 4 floats a point), or nullptr
+   * before a build. The normals, areas (1, 3) and materials (2) are kept packed after a
+   * build, as the GPU holds them: read them through GetNormalKsArea and
+   * GetAlbedoShininess (GetHostArray(1), (2) and (3) are nullptr then).
    */
   const float* GetHostArray(int which) const;
+  /// Point i's unit normal (0 where it has none), specular albedo ks and area, from the
+  /// packed copy (octahedral snorm16, a 12-bit ks, the area to 0.02%: what the GPU reads);
+  /// false before a build or for an index out of range.
+  bool GetNormalKsArea(vtkIdType i, float normal[3], float* ks, float* area) const;
   /// Point i's linear albedo (rgb) and shininess, from the packed copy (half floats); false
   /// before a build or for an index out of range.
   bool GetAlbedoShininess(vtkIdType i, float m[4]) const;

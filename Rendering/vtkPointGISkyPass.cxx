@@ -26,11 +26,11 @@ void vtkPointGISkyPass::BuildEmitters()
   vtkPointGIFrameResources::SkyEmitterSet& em = r->SkyEmitters;
   em = vtkPointGIFrameResources::SkyEmitterSet();
   const vtkIdType count = r->Points ? r->Points->GetNumberOfPoints() : 0;
-  // The points' areas, normals (w: ks) and materials from the point buffer's CPU copies.
-  const float* areas = r->Points ? r->Points->GetHostArray(3) : nullptr;
-  const float* normals = r->Points ? r->Points->GetHostArray(1) : nullptr;
-  float probe[4];
-  if (count <= 0 || !areas || !normals || !r->Points->GetAlbedoShininess(0, probe))
+  // The points' areas, ks and materials from the point buffer's CPU copies (packed, as
+  // the GPU reads them).
+  float probe[4], pn[3], pks, parea;
+  if (count <= 0 || !r->Points->GetAlbedoShininess(0, probe) ||
+    !r->Points->GetNormalKsArea(0, pn, &pks, &parea))
   {
     return;
   }
@@ -43,28 +43,24 @@ void vtkPointGISkyPass::BuildEmitters()
   const double colourLum = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
   const int stride = std::max(1, r->GetFrame().LightSideStride);
   em.Stride = stride;
-  double total = 0.0;
   for (vtkIdType i = 0; i < count; i += stride)
   {
     const double lum = colourLum * sky[static_cast<size_t>(i)];
-    const double a = static_cast<double>(areas[static_cast<size_t>(i)]) * stride;
+    float m[4], nrm[3], ks, area;
+    r->Points->GetNormalKsArea(i, nrm, &ks, &area);
+    const double a = static_cast<double>(area) * stride;
     if (!(lum > 0.0) || !(a > 0.0) || !std::isfinite(lum * a))
     {
       continue;
     }
-    float m[4];
-    r->Points->GetAlbedoShininess(i, m); // the packed copy, as the GPU reads it
-    const float w4 = normals[4 * static_cast<size_t>(i) + 3];
-    const float ks = w4 >= 1.5f ? w4 - 2.0f : w4; // pgiSpecularAlbedo
+    r->Points->GetAlbedoShininess(i, m);
     const double reflectivity = pointgi::pgiReflectivity(glm::vec3(m[0], m[1], m[2]), ks, m[3]);
     if (!(reflectivity > 0.0))
     {
       continue;
     }
     em.Flux += lum * a;
-    total += lum * a * reflectivity;
-    em.Ids.push_back(static_cast<uint32_t>(i));
-    em.CDF.push_back(total);
+    em.Add(static_cast<uint32_t>(i), lum * a * reflectivity);
   }
   em.Irradiance.swap(sky); // for the sky's VPLs (vtkPointGIVPLSeedingPass): no per-VPL read-back
 }

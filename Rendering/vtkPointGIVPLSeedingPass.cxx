@@ -56,11 +56,11 @@ double LightFlux(vtkPointGIFrameResources* r, int levels)
 double WriteSkyVPLs(vtkPointGIFrameResources* r, int first, int count)
 {
   const vtkPointGIFrameResources::SkyEmitterSet& em = r->SkyEmitters;
-  if (count <= 0 || em.CDF.empty() || !(em.CDF.back() > 0.0))
+  const double total = em.Total();
+  if (count <= 0 || !(total > 0.0))
   {
     return 0.0;
   }
-  const double total = em.CDF.back();
   const auto& samples = r->GetFrame().SkySamples;
   float up[3] = { 0.0f, 0.0f, 1.0f };
   if (!samples.empty())
@@ -83,9 +83,8 @@ double WriteSkyVPLs(vtkPointGIFrameResources* r, int first, int count)
   for (int j = 0; j < count; ++j)
   {
     const double u = (j + shift) / count * total;
-    const size_t k = std::min(em.CDF.size() - 1,
-      static_cast<size_t>(std::lower_bound(em.CDF.begin(), em.CDF.end(), u) - em.CDF.begin()));
-    const double w = em.CDF[k] - (k > 0 ? em.CDF[k - 1] : 0.0);
+    double w = 0.0;
+    const size_t k = em.Find(u, &w);
     const vtkIdType id = em.Ids[k];
     // The point's entries from the CPU copies (the point buffer's, the sky irradiance
     // kept by vtkPointGISkyPass): no GPU read-back per VPL.
