@@ -135,12 +135,14 @@ def drive(args):
             "whole_points": first_ranks[0]["whole_points"],
             "gather_bytes_per_rank": [r["gather_bytes"] for r in first_ranks],
             "gather_ms_per_rank": [1000.0 * r["gather_seconds"] for r in first_ranks],
-            # Camera-only frames: one 8-byte reduction (flags) and the automatic exposure's
-            # 256-bin histogram (256 doubles) per rank; no gather (builds stay at 1).
-            "camera_frame_bytes_per_rank": (8 + 256 * 8) if n > 1 else 0,
+            # Camera-only frames (no gather: builds stay at 1), as each rank counted them
+            # (vtkPointGIPass::GetLastFrameCommunicationBytes): the per-frame flags, the
+            # automatic exposure's histogram and the merge-filter's depth composite.
+            "camera_frame_bytes_per_rank": [r.get("frame_comm_bytes", 0) for r in cam_ranks],
             "builds_after_camera_frames": [r["builds"] for r in cam_ranks],
             "rss_mb_per_rank": [r["rss_kb"] / 1024.0 for r in cam_ranks],
             "point_buffer_mb_per_rank": [r["point_buffer_bytes"] / 2 ** 20 for r in cam_ranks],
+            "point_host_mb_per_rank": [r.get("point_host_bytes", 0) / 2 ** 20 for r in cam_ranks],
             "camera_gbuffer_ms_per_rank": [r["stages_ms"].get("camera-gbuffer", 0.0) for r in cam_ranks],
             "stages_first_ms_rank0": first_ranks[0]["stages_ms"],
             "stages_camera_ms_rank0": cam_ranks[0]["stages_ms"],
@@ -154,12 +156,12 @@ def drive(args):
           "| camera G-buffer GPU ms per rank |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in summary:
-        print("| %d | %.0f | %.0f | %.0f | %.1f | %s | %s | %d | %s | %s |" % (
+        print("| %d | %.0f | %.0f | %.0f | %.1f | %s | %s | %s | %s | %s |" % (
             r["ranks"], r["first_frame_ms"], r["camera_frame_ms"], r["plain_frame_ms"],
             r["gi_over_plain"], ", ".join(str(v) for v in r["own_points"]),
             ", ".join("%.0f, %.0f" % (b / 2 ** 20, m) for b, m in
                       zip(r["gather_bytes_per_rank"], r["gather_ms_per_rank"])),
-            r["camera_frame_bytes_per_rank"],
+            ", ".join("%.0f" % v for v in r["camera_frame_bytes_per_rank"]),
             ", ".join("%.0f" % v for v in r["rss_mb_per_rank"]),
             ", ".join("%.1f" % v for v in r["camera_gbuffer_ms_per_rank"])))
 

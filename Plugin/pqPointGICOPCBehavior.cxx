@@ -23,6 +23,10 @@ void pqPointGICOPCBehavior::startup()
   pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
   QObject::connect(
     model, &pqServerManagerModel::sourceAdded, this, &pqPointGICOPCBehavior::onSourceAdded);
+  QObject::connect(model, &pqServerManagerModel::sourceRemoved, this, [this](pqPipelineSource* s) {
+    this->Updated.remove(s);
+    this->Settled.remove(s);
+  });
   // A reader's first update comes with a render: look then, and again while one reads.
   QObject::connect(model, &pqServerManagerModel::viewAdded, this, [this](pqView* view) {
     QObject::connect(view, &pqView::endRender, this, &pqPointGICOPCBehavior::onPoll);
@@ -48,6 +52,11 @@ void pqPointGICOPCBehavior::onSourceAdded(pqPipelineSource* source)
     // A new LAS/LAZ reader, before its first update: coarse levels first.
     vtkSMPropertyHelper(proxy, "COPCFirstPoints").Set(FirstPoints);
     proxy->UpdateVTKObjects();
+    // Each update (a first read, a new file, a refinement) may start a background read.
+    QObject::connect(source, QOverload<pqPipelineSource*>::of(&pqPipelineSource::dataUpdated), this, [this](pqPipelineSource* s) {
+      this->Updated.insert(s);
+      this->Settled.remove(s);
+    });
   }
 }
 
@@ -65,7 +74,7 @@ void pqPointGICOPCBehavior::onPoll()
   {
     auto* proxy = vtkSMSourceProxy::SafeDownCast(source ? source->getProxy() : nullptr);
     vtkSMProperty* state = proxy ? proxy->GetProperty("COPCRefinementState") : nullptr;
-    if (!state)
+    if (!state || this->Settled.contains(source))
     {
       continue;
     }
@@ -79,6 +88,10 @@ void pqPointGICOPCBehavior::onPoll()
       source->renderAllViews();
     }
     reading = reading || s == 1;
+    if (s == 0 && this->Updated.contains(source))
+    {
+      this->Settled.insert(source); // nothing pending: not asked again until it updates
+    }
   }
   if (reading && !this->Timer.isActive())
   {

@@ -11,13 +11,16 @@
  * some reader is still reading, it asks each reader how far it is (information
  * property COPCRefinementState) and, once the rest is read, invokes RefineCOPC, updates
  * the reader and renders the views that show it: the picture is refined with
- * every level while the user waits. Scripts (pvpython, pvbatch) are not
+ * every level while the user waits. A reader with nothing pending after an
+ * update (whole, or refined) is not asked again until it updates again, so
+ * renders cost no information round trip once every file is read. Scripts (pvpython, pvbatch) are not
  * touched: their readers read every level unless they set COPCFirstPoints.
  */
 #ifndef pqPointGICOPCBehavior_h
 #define pqPointGICOPCBehavior_h
 
 #include <QObject>
+#include <QSet>
 #include <QTimer>
 
 class pqPipelineSource;
@@ -42,6 +45,8 @@ private Q_SLOTS:
 
 private:
   QTimer Timer;
+  QSet<pqPipelineSource*> Updated; ///< readers that have updated at least once
+  QSet<pqPipelineSource*> Settled; ///< readers with nothing pending since their last update
 };
 
 #endif

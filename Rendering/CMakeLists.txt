@@ -2,6 +2,7 @@ set(classes
   vtkPointGIAccumulatePass
   vtkPointGICameraGBufferPass
   vtkPointGIComposePass
+  vtkPointGIDepthComposite
   vtkPointGIDirectLightingPass
   vtkPointGIFilterPass
   vtkPointGIFrameGraph

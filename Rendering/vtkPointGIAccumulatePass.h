@@ -12,10 +12,8 @@
  * image and edges are anti-aliased. Compose then shows the mean.
  *
  * On several ranks (SetController, the distributed pass's controller) each
- * frame is composited across the ranks before it is added: the ranks reduce
- * the view depth by minimum, each keeps its radiance only where its point is
- * the nearest, and the ranks sum that (MPI all-reduce of 4 + 16 bytes a pixel
- * per progressive frame). Every rank then holds the same mean and nearest
+ * frame is composited across the ranks before it is added (vtkPointGIDepthComposite:
+ * 4 + 16 + 8 bytes a pixel all-reduced per progressive frame). Every rank then holds the same mean and nearest
  * depth, so IceT's depth composite of the means is the mean of the composited
  * frames, as in one process. Without this a jittered edge pixel whose nearest
  * rank changes from frame to frame would average in that rank's background.
@@ -27,12 +25,11 @@
 #define vtkPointGIAccumulatePass_h
 
 #include "PointGIRenderingModule.h" // for export macro
+#include "vtkNew.h"                    // for vtkNew
+#include "vtkPointGIDepthComposite.h" // for the compositor
 #include "vtkPointGIStagePass.h"
 
-#include <vector> // for the reduction buffers
-
 class vtkMultiProcessController;
-class vtkTextureObject;
 
 class POINTGIRENDERING_EXPORT vtkPointGIAccumulatePass : public vtkPointGIStagePass
 {
@@ -43,7 +40,7 @@ public:
   /// Adds the frame's radiance as frame `frame` (1-based; 1 starts a new mean).
   void SetFrame(int frame) { this->Frame = frame; }
   /// Distributed rendering: the ranks' controller (nullptr or one rank: no compositing).
-  void SetController(vtkMultiProcessController* c) { this->Controller = c; }
+  void SetController(vtkMultiProcessController* c) { this->Compositor->SetController(c); }
   /// Bytes each rank sent in the last frame's compositing (0: none).
   double GetLastReduceBytes() const { return this->LastReduceBytes; }
   void Render(const vtkRenderState* s) override;
@@ -55,14 +52,8 @@ protected:
   vtkPointGIAccumulatePass() = default;
   ~vtkPointGIAccumulatePass() override;
   int Frame = 1;
-  vtkMultiProcessController* Controller = nullptr; // not owned
   double LastReduceBytes = 0.0;
-  vtkTextureObject* CompositedRadiance = nullptr; // this frame composited across the ranks
-  vtkTextureObject* CompositedDepth = nullptr;
-  std::vector<float> Radiance, Depth, Reduced;
-
-  /// Reduces this frame over the ranks into CompositedRadiance and CompositedDepth.
-  bool Composite(int width, int height);
+  vtkNew<vtkPointGIDepthComposite> Compositor; // this frame composited across the ranks
 
 private:
   vtkPointGIAccumulatePass(const vtkPointGIAccumulatePass&) = delete;

@@ -42,6 +42,7 @@ void vtkPointGIComposePass::Render(const vtkRenderState*)
   ostate->vtkglDepthMask(GL_TRUE);
   ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
+  this->LastReduceBytes = 0.0;
   double exposure = r->GetFrame().Exposure;
   if (!(exposure > 0.0))
   {
@@ -127,6 +128,7 @@ double vtkPointGIComposePass::ComputeAutomaticExposure()
     return 1.0;
   }
   r->BeginStage("exposure");
+  this->LastReduceBytes = 0.0;
   const GLuint prog = r->ReadyComputeProgram(pointgi_exposure_cs, nullptr);
   double exposure = 1.0;
   if (prog)
@@ -149,6 +151,14 @@ double vtkPointGIComposePass::ComputeAutomaticExposure()
     glUniform1i(glGetUniformLocation(prog, "uRadiance"), radiance->GetTextureUnit());
     glUniform1i(glGetUniformLocation(prog, "uDepth"), depth->GetTextureUnit());
     glUniform1i(glGetUniformLocation(prog, "uAccumulated"), accumulated ? 1 : 0);
+    // Several ranks, the filter's inputs composited: this rank's nearest pixels only.
+    vtkTextureObject* nearest = !accumulated ? r->CompositedDepth : nullptr;
+    if (nearest)
+    {
+      nearest->Activate();
+      glUniform1i(glGetUniformLocation(prog, "uNearest"), nearest->GetTextureUnit());
+    }
+    glUniform1i(glGetUniformLocation(prog, "uUseNearest"), nearest ? 1 : 0);
     const int* sz = r->ViewportSize;
     glUniform2i(glGetUniformLocation(prog, "uSize"), sz[0], sz[1]);
     glMemoryBarrier(GL_ALL_BARRIER_BITS); // the radiance and depth just written
@@ -160,6 +170,10 @@ double vtkPointGIComposePass::ComputeAutomaticExposure()
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, 0);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
     glUseProgram(0);
+    if (nearest)
+    {
+      nearest->Deactivate();
+    }
     depth->Deactivate();
     radiance->Deactivate();
     if (r->Points && r->Points->IsDistributed())
@@ -169,6 +183,7 @@ double vtkPointGIComposePass::ComputeAutomaticExposure()
       double local[256], global[256];
       std::copy(bins, bins + 256, local);
       r->Points->GetController()->AllReduce(local, global, 256, vtkCommunicator::SUM_OP);
+      this->LastReduceBytes = sizeof(local);
       for (int b = 0; b < 256; ++b)
       {
         bins[b] = static_cast<unsigned int>(std::min(global[b], 4.0e9));

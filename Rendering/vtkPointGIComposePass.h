@@ -41,6 +41,8 @@ public:
 
   /// The exposure the last frame applied (the setting, or the automatic one).
   double GetLastExposure() const { return this->LastExposure; }
+  /// Bytes this rank all-reduced for the last frame's exposure (the histogram on several ranks; 0: none).
+  double GetLastReduceBytes() const { return this->LastReduceBytes; }
 
   /// Middle grey: the log-average luminance of the lit pixels maps to it.
   static constexpr double ExposureKey = 0.18;
@@ -64,6 +66,7 @@ protected:
   bool Inputs(vtkTextureObject*& radiance, vtkTextureObject*& depth);
 
   double LastExposure = 1.0;
+  double LastReduceBytes = 0.0;
   double LastAutomaticExposure = 1.0; ///< kept for the tiles of a tiled render
   bool HaveAutomaticExposure = false;
   unsigned int HistogramBuffer = 0; ///< SSBO, binding 9, 256 uints

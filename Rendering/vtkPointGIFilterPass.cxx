@@ -5,7 +5,9 @@
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkPointGIFaults.h"
 #include "vtkPointGIFrameResources.h"
+#include "vtkPointGIPointBuffer.h"
 #include "vtkPointGIStageState.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -20,13 +22,45 @@ vtkStandardNewMacro(vtkPointGIFilterPass);
 void vtkPointGIFilterPass::Render(const vtkRenderState*)
 {
   vtkPointGIFrameResources* r = this->Resources;
-  if (r->Indirect.Textures.empty())
+  r->CompositedPosition = nullptr;
+  r->CompositedNormal = nullptr;
+  r->CompositedDepth = nullptr;
+  const int w = r->ViewportSize[0];
+  const int h = r->ViewportSize[1];
+  // Distributed: the inputs composited across the ranks first (every rank takes part,
+  // with or without an image of its own). PGI_FAULT_DISTRIBUTED_FILTER: a planted fault
+  // (vtkPointGIFaults.h) filters each rank's own image.
+  const bool distributed = r->Points && r->Points->IsDistributed() &&
+    r->GetFrame().Filter && r->GetFrame().Interleave > 1 &&
+    !vtkPointGIFaultActive("distributed-filter");
+  this->Compositor->SetController(distributed ? r->Points->GetController() : nullptr);
+  vtkTextureObject* ind = r->Indirect.Textures.empty() ? nullptr : r->Indirect.Textures[0];
+  vtkTextureObject* normal = r->CameraGBuffer.Normal;
+  vtkTextureObject* position = r->CameraGBuffer.Position;
+  if (distributed)
+  {
+    r->BeginStage("filter-composite");
+    const bool done = this->Compositor->Composite(
+      r->Context, r->CameraGBuffer.Depth, { ind, normal, position }, w, h);
+    r->EndStage("filter-composite");
+    if (done && ind)
+    {
+      ind = this->Compositor->GetOutput(0);
+      normal = r->CompositedNormal = this->Compositor->GetOutput(1);
+      position = r->CompositedPosition = this->Compositor->GetOutput(2);
+      r->CompositedDepth = this->Compositor->GetDepth();
+    }
+    else if (!done)
+    {
+      vtkErrorMacro("PointGI: compositing the filter's inputs across the ranks failed; each "
+                    "rank filters its own image.");
+    }
+  }
+  if (!ind || !normal || !position)
   {
     return;
   }
   r->BeginStage(this->GetStageName());
-  const int w = r->ViewportSize[0];
-  const int h = r->ViewportSize[1];
   vtkOpenGLState* ostate = r->Context->GetState();
   vtkPointGIStageState guard(ostate);
   const int cacheMode = r->GetFrame().IndirectCacheMode;
@@ -50,13 +84,12 @@ void vtkPointGIFilterPass::Render(const vtkRenderState*)
   if (p)
   {
     p->SetUniformi("uCacheMode", cacheMode);
-    vtkTextureObject* ind = r->Indirect.Textures[0];
     ind->Activate();
-    r->CameraGBuffer.Normal->Activate();
-    r->CameraGBuffer.Position->Activate();
+    normal->Activate();
+    position->Activate();
     p->SetUniformi("uIndirect", ind->GetTextureUnit());
-    p->SetUniformi("uNormal", r->CameraGBuffer.Normal->GetTextureUnit());
-    p->SetUniformi("uPosition", r->CameraGBuffer.Position->GetTextureUnit());
+    p->SetUniformi("uNormal", normal->GetTextureUnit());
+    p->SetUniformi("uPosition", position->GetTextureUnit());
     p->SetUniformi("uInterleave", r->GetFrame().Interleave);
     p->SetUniformi("uFilter", r->GetFrame().Filter ? 1 : 0);
     p->SetUniformf("uDepthTolerance", DepthTolerance);
@@ -64,11 +97,24 @@ void vtkPointGIFilterPass::Render(const vtkRenderState*)
     float size[2] = { static_cast<float>(w), static_cast<float>(h) };
     p->SetUniform2f("uSize", size);
     r->DrawFullScreen();
-    r->CameraGBuffer.Position->Deactivate();
-    r->CameraGBuffer.Normal->Deactivate();
+    position->Deactivate();
+    normal->Deactivate();
     ind->Deactivate();
   }
   r->EndStage(this->GetStageName());
+}
+
+//------------------------------------------------------------------------------
+vtkPointGIFilterPass::~vtkPointGIFilterPass()
+{
+  this->Compositor->ReleaseGraphicsResources(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFilterPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  this->Compositor->ReleaseGraphicsResources(w); // CompositedPosition, CompositedNormal: reset by Render
+  this->Superclass::ReleaseGraphicsResources(w);
 }
 
 //------------------------------------------------------------------------------

@@ -4,6 +4,15 @@
  *
  * Merges the interleaved sub-images with the geometry-aware filter and adds the result to the Radiance target (Shaders/pointgi_filter_fs.glsl).
  *
+ * Distributed rendering (the point buffer's controller has several ranks): the filter
+ * reads neighbouring pixels, which may belong to another rank's points, so its inputs
+ * (the interleaved indirect light, the camera G-buffer's normal and position) are first
+ * composited across the ranks by depth (vtkPointGIDepthComposite: 56 bytes a pixel
+ * all-reduced per frame). Every rank then filters the image one process would have, and
+ * keeps the result where its own point is the nearest (IceT's composite drops the rest).
+ * Only with the filter on and an interleave above 1 (otherwise it reads one pixel).
+ * GetLastCompositeBytes reports the bytes.
+ *
  * Run by vtkPointGIPass; see vtkPointGIFrameResources for the resources it
  * reads and writes.
  */
@@ -11,6 +20,8 @@
 #define vtkPointGIFilterPass_h
 
 #include "PointGIRenderingModule.h" // for export macro
+#include "vtkNew.h"                    // for vtkNew
+#include "vtkPointGIDepthComposite.h" // for the compositor
 #include "vtkPointGIStagePass.h"
 
 class POINTGIRENDERING_EXPORT vtkPointGIFilterPass : public vtkPointGIStagePass
@@ -20,7 +31,10 @@ public:
   vtkTypeMacro(vtkPointGIFilterPass, vtkPointGIStagePass);
 
   void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
   const char* GetStageName() const override { return "merge-filter"; }
+  /// Bytes this rank all-reduced to composite the last frame's filter inputs (0: none).
+  double GetLastCompositeBytes() const { return this->Compositor->GetLastBytes(); }
   void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
   //@{
@@ -35,7 +49,8 @@ public:
 
 protected:
   vtkPointGIFilterPass() = default;
-  ~vtkPointGIFilterPass() override = default;
+  ~vtkPointGIFilterPass() override;
+  vtkNew<vtkPointGIDepthComposite> Compositor;
 
 private:
   vtkPointGIFilterPass(const vtkPointGIFilterPass&) = delete;

@@ -73,12 +73,16 @@ void vtkPointGIIndirectCachePass::Spread()
   {
     auto loc = [prog](const char* name) { return glGetUniformLocation(prog, name); };
     vtkTextureObject* filtered = r->FilteredIndirect.Textures[0];
+    // What the filter read: on several ranks the G-buffer composited across them, so a
+    // point hidden by another rank's takes no light from that rank's surface.
+    vtkTextureObject* position = r->CompositedPosition ? r->CompositedPosition : cam.Position;
+    vtkTextureObject* normal = r->CompositedNormal ? r->CompositedNormal : cam.Normal;
     filtered->Activate();
-    cam.Position->Activate();
-    cam.Normal->Activate();
+    position->Activate();
+    normal->Activate();
     glUniform1i(loc("uFiltered"), filtered->GetTextureUnit());
-    glUniform1i(loc("uPosition"), cam.Position->GetTextureUnit());
-    glUniform1i(loc("uNormal"), cam.Normal->GetTextureUnit());
+    glUniform1i(loc("uPosition"), position->GetTextureUnit());
+    glUniform1i(loc("uNormal"), normal->GetTextureUnit());
     glUniformMatrix4fv(loc("uWorldToClip"), 1, GL_FALSE, r->Camera.WorldToClip);
     glUniform3fv(loc("uEye"), 1, r->Camera.Eye);
     glUniform3fv(loc("uViewDir"), 1, r->Camera.ViewDirection);
@@ -97,8 +101,8 @@ void vtkPointGIIndirectCachePass::Spread()
     glDispatchCompute(gx, gy, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     glUseProgram(0);
-    cam.Normal->Deactivate();
-    cam.Position->Deactivate();
+    normal->Deactivate();
+    position->Deactivate();
     filtered->Deactivate();
   }
   r->EndStage("indirect-cache-spread");

@@ -12,7 +12,10 @@ bool vtkPointGILevelOfDetail::Select(const float* positions, const float* levels
   const uint32_t* ids, vtkIdType count, const vtkPointGIView& view, const Options& o,
   Selection& out)
 {
-  out = Selection();
+  out.List.clear(); // the vectors keep their capacity
+  out.Visible = 0;
+  out.MaxLevel = 0;
+  out.PixelSpacing = 0.0;
   const float* M = view.WorldToClip; // column-major
   // Pixels per world unit at view depth w: f / w (f = the projection's y scale x H / 2).
   const double p11 = std::sqrt(double(M[1]) * M[1] + double(M[5]) * M[5] + double(M[9]) * M[9]);
@@ -45,7 +48,8 @@ bool vtkPointGILevelOfDetail::Select(const float* positions, const float* levels
   // the point is kept iff t < maxLevel - log2(T) (its level is at most the cut
   // ceil(maxLevel - log2(T) - log2(w / (spacing f)))). Outside the view: +inf.
   const float inf = std::numeric_limits<float>::infinity();
-  std::vector<float> t(static_cast<size_t>(count));
+  std::vector<float>& t = out.Thresholds;
+  t.resize(static_cast<size_t>(count));
   const double margin = 1.1; // splats whose centre is just outside still reach in
   // PGI_FAULT_COPC_LOD_STATIC: a planted fault (vtkPointGIFaults.h): ignore the view.
   const bool blind = vtkPointGIFaultActive("copc-lod-static");
@@ -81,7 +85,8 @@ bool vtkPointGILevelOfDetail::Select(const float* positions, const float* levels
   double X = maxLevel - std::log2(o.PixelSpacing);
   if (o.Budget > 0 && visible > o.Budget)
   {
-    std::vector<float> sorted(t);
+    std::vector<float>& sorted = out.Sorted;
+    sorted.assign(t.begin(), t.end());
     std::nth_element(sorted.begin(), sorted.begin() + o.Budget, sorted.end());
     X = std::min(X, static_cast<double>(sorted[static_cast<size_t>(o.Budget)]));
   }

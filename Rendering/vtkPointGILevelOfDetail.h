@@ -49,6 +49,9 @@ public:
     vtkIdType Visible = 0;      ///< candidates in the view
     int MaxLevel = 0;           ///< the deepest level among the candidates
     double PixelSpacing = 0.0;  ///< the target the budget allowed (>= Options::PixelSpacing)
+    /// Work arrays (a threshold per candidate, a copy for the budget's cut): kept by a caller
+    /// that keeps the Selection, so that interactive frames allocate nothing per point.
+    std::vector<float> Thresholds, Sorted;
   };
 
   /**

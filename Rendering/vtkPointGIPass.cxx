@@ -96,6 +96,8 @@ struct vtkPointGIPass::Internals
   vtkNew<vtkPointGIRedistributionPass> Redistribution;
   vtkNew<vtkPointGIFilterPass> Filter;
   vtkNew<vtkPointGIAccumulatePass> Accumulate;
+  vtkPointGILevelOfDetail::Selection CameraLODSelection; // the last interactive COPC frame's, with its work arrays
+  bool LastFrameBuilt = false; // the last frame rebuilt the point buffer (GetLastFrameCommunicationBytes)
   vtkNew<vtkPointGIComposePass> Compose;
   std::vector<vtkPointGIPointBuffer::Input> Inputs;
   /// The frame as a graph of stages (BuildFrameGraph), and what it keeps.
@@ -1572,6 +1574,7 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
   // Distributed, the agreement above already compared the inputs: rebuild only on its word.
   const bool built =
     pts->IsDistributed() ? (rebuild && pts->Update(this->Impl->Inputs, true)) : pts->Update(this->Impl->Inputs);
+  this->Impl->LastFrameBuilt = built;
   if (built)
   {
     this->Impl->AnalysisValid = false; // the up direction and the automatic light are found again
@@ -1692,13 +1695,18 @@ void vtkPointGIPass::Render(const vtkRenderState* s)
     r->Frame.CameraLOD = 0;
     this->LastCameraLODPoints = this->LastCameraLODVisible = 0;
     this->LastCameraLODPixelSpacing = 0.0;
+    if (!this->LastFrameInteractive)
+    {
+      // A still frame ends the interaction: its work arrays go (kept only while it lasts).
+      this->Impl->CameraLODSelection = vtkPointGILevelOfDetail::Selection();
+    }
     if (this->LastFrameInteractive && pts->GetLevels() && ibudget > 0)
     {
       vtkPointGILevelOfDetail::Options o;
       o.Budget = ibudget;
       o.ViewportHeight = r->ViewportSize[1];
       o.Spacing = r->Frame.MeanSpacing;
-      vtkPointGILevelOfDetail::Selection sel;
+      vtkPointGILevelOfDetail::Selection& sel = this->Impl->CameraLODSelection; // kept: no per-frame allocation
       const uint32_t* own = pts->GetOwnPointList();
       if (vtkPointGILevelOfDetail::Select(pts->GetHostArray(0), pts->GetLevels(), own,
             own ? pts->GetLocalCount() : pts->GetNumberOfPoints(), r->Camera, o, sel) &&
@@ -2272,6 +2280,8 @@ void vtkPointGIPass::RenderStages(const vtkRenderState* s)
   vtkPointGIFrameResources* r = im.Resources;
   const double* origin = im.Points->GetOrigin();
   im.State = s;
+  // Set by this frame's merge-filter where it composites across the ranks.
+  r->CompositedPosition = r->CompositedNormal = r->CompositedDepth = nullptr;
   if (!im.GraphBuilt)
   {
     this->BuildFrameGraph();
@@ -2487,9 +2497,23 @@ long vtkPointGIPass::GetProcessMemoryKB(const char* field)
 }
 
 //------------------------------------------------------------------------------
+double vtkPointGIPass::GetLastFrameCommunicationBytes() const
+{
+  const Internals& im = *this->Impl;
+  if (!im.Points->IsDistributed())
+  {
+    return 0.0;
+  }
+  return 2.0 * sizeof(int) + im.Compose->GetLastReduceBytes() + im.Filter->GetLastCompositeBytes() +
+    im.Accumulate->GetLastReduceBytes() + (im.LastFrameBuilt ? im.Points->GetLastGatherBytes() : 0.0);
+}
+
+//------------------------------------------------------------------------------
 double vtkPointGIPass::GetPointHostBytes() const
 {
-  return this->Impl->Points->GetHostBytes() + this->Impl->Resources->GetPerPointHostBytes();
+  const vtkPointGILevelOfDetail::Selection& lod = this->Impl->CameraLODSelection;
+  return this->Impl->Points->GetHostBytes() + this->Impl->Resources->GetPerPointHostBytes() +
+    4.0 * static_cast<double>(lod.List.capacity() + lod.Thresholds.capacity() + lod.Sorted.capacity());
 }
 
 //------------------------------------------------------------------------------

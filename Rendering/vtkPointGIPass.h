@@ -676,12 +676,20 @@ public:
    * The memory the GI data take beyond what VTK holds, for the points (not the
    * per-pixel targets): GPU bytes (the point buffer's vertex-pulling buffers,
    * the indirect-light cache, the sky irradiance, the large-splat list) and
-   * host bytes (the point buffer's CPU copies, the sky's per-point data). The
+   * host bytes (the point buffer's CPU copies, the sky's per-point data, and while
+   * the camera moves over a COPC cloud the level of detail's work arrays). The
    * per-point figures divide by GetNumberOfGIPoints(); pointgi-render
    * --timings writes them, the scale benchmark reports them.
    */
   double GetPointGPUBytes() const;
   double GetPointHostBytes() const;
+  /**
+   * Distributed rendering: the bytes this rank passed to collective steps in the last
+   * frame (the per-frame agreement, the exposure histogram, the filter's and the
+   * progressive mean's depth composites, and the point gather of a data change); 0
+   * in one process.
+   */
+  double GetLastFrameCommunicationBytes() const;
   /// A memory figure of this process in kB from /proc/self/status ("VmRSS", "VmHWM"); 0 where there is none.
   static long GetProcessMemoryKB(const char* field);
   //@}

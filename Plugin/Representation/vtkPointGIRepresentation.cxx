@@ -812,16 +812,16 @@ void vtkPointGIRepresentation::WriteGIStats(const char* path)
     vtkErrorMacro("WriteGIStats: cannot write " << name);
     return;
   }
-  // The point buffer's GPU bytes: 4 x vec4 + area per point, the own-point list.
-  const double bufferBytes = 52.0 * static_cast<double>(b->GetNumberOfPoints()) +
-    (b->HasOwnPointList() ? 4.0 * static_cast<double>(b->GetLocalCount()) : 0.0);
+  // The GI data's bytes for the points, on the GPU and in RAM (vtkPointGIPass::GetPointGPUBytes).
   std::fprintf(f,
     "{\"rank\": %d, \"ranks\": %d, \"own_points\": %lld, \"whole_points\": %lld, "
     "\"gather_bytes\": %.0f, \"gather_seconds\": %.6f, \"builds\": %d, \"rss_kb\": %ld, "
-    "\"point_buffer_bytes\": %.0f, \"stages_ms\": {",
+    "\"point_buffer_bytes\": %.0f, \"point_host_bytes\": %.0f, \"frame_comm_bytes\": %.0f, "
+    "\"stages_ms\": {",
     rank, c ? c->GetNumberOfProcesses() : 1, static_cast<long long>(b->GetLocalCount()),
     static_cast<long long>(b->GetNumberOfPoints()), b->GetLastGatherBytes(),
-    b->GetLastGatherSeconds(), b->GetNumberOfBuilds(), rssKB, bufferBytes);
+    b->GetLastGatherSeconds(), b->GetNumberOfBuilds(), rssKB, p->GetPointGPUBytes(),
+    p->GetPointHostBytes(), p->GetLastFrameCommunicationBytes());
   bool first = true;
   for (const auto& kv : p->GetLastStageTimes())
   {

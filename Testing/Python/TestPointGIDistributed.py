@@ -27,6 +27,9 @@ whose HDR radiance is within 1% (relative RMSE) of one process's mean: each fram
 composited across the ranks before it is added (vtkPointGIAccumulatePass), so jittered edge
 pixels average the right rank's radiance (mutation fault-distributed-accumulate: each rank
 adds its own image). pvbatch also reports a complete mean of 4 frames (GIAccumulation).
+With 1 bounce and no per-point indirect cache the HDR radiance must be exact (relative RMSE
+under 0.1%): the merge-filter reads its inputs composited across the ranks (mutation
+fault-distributed-filter: each rank filters its own image).
 A close view of one corner leaves some ranks with no point in view: the frame must finish
 (a hang fails the session timeout) and match. A rectangle selection while GI is shown must
 pick about what the Points representation picks in the same session, and GI must render the
@@ -60,6 +63,10 @@ PROGRESSIVE_FRAMES = 4
 # its own image (mutation fault-distributed-accumulate), since a jittered edge pixel's
 # nearest rank changes from frame to frame.
 PROGRESSIVE_HDR_LIMIT = 0.01
+# One bounce without the indirect cache: measured 0.0000 on 2 and 3 ranks, where the
+# merge-filter reads its inputs composited across the ranks (vtkPointGIFilterPass); 0.0082 on
+# 2 ranks when each rank filters its own image (mutation fault-distributed-filter).
+FILTER_HDR_LIMIT = 0.001
 CORNER_CAMERA = dict(position=[-0.55, 0.45, 0.2], focal=[-1.0, 0.0, -0.4], angle=35.0)
 
 
@@ -159,6 +166,18 @@ def render(args):
               % refine)
         log("RESULT bounces=%d ran_gi=%d ranks=%d local=%d whole=%d gather_bytes=%d"
             % (b, state[1], dist[0], dist[1], dist[2], dist[3]))
+    # The merge-filter on the image composited across the ranks: without the per-point
+    # indirect cache (whose block mask each rank decides from its own points), 1 bounce is
+    # exact (FILTER_HDR_LIMIT).
+    d.GIBounces = 1
+    d.GICacheIndirectLight = 0
+    pvs.Render(view)
+    pvs.SaveScreenshot("%s.filter.png" % args.out, view, ImageResolution=SIZE, TransparentBackground=0)
+    d.GIWriteHDR = "%s.filter" % args.out
+    d.UpdateVTKObjects()
+    d.GIWriteHDR = ""
+    d.GICacheIndirectLight = 1
+    d.UpdateVTKObjects()
     # Progressive still frames (GIProgressiveFrames): PROGRESSIVE_FRAMES still renders with
     # nothing changed accumulate their mean on every rank in step (each frame's VPL set,
     # interleave pattern and jitter from its index), as in one process.
@@ -348,7 +367,7 @@ def compare(ref, test, bounces, what, hdr_ranks, tag=None, hdr_limit=HDR_LIMIT):
         diff = np.sqrt(np.mean((h1[covered] - h0[covered]) ** 2))
         norm = np.sqrt(np.mean(h0[covered] ** 2))
         rel = float(diff / max(norm, 1e-30))
-        check(rel < hdr_limit, "%s, %d bounce(s): HDR relative RMSE %.4f < %.2f (ranks' images "
+        check(rel < hdr_limit, "%s, %d bounce(s): HDR relative RMSE %.4f < %g (ranks' images "
               "composited by depth)" % (what, bounces, rel, hdr_limit))
 
 
@@ -419,6 +438,8 @@ def drive(args):
             check(len(empty) > 0, "pvbatch on %d ranks, corner view: rank(s) %s have no point in view "
                   "and the frame finished" % (n, empty))
             compare(ref, out, 1, "pvbatch on %d ranks, corner view" % n, n, tag="corner")
+            compare(ref, out, 1, "pvbatch on %d ranks, filter on the composited image" % n, n,
+                    tag="filter", hdr_limit=FILTER_HDR_LIMIT)
             progressive_checks(ref, out, res, "pvbatch on %d ranks" % n, n)
             select_checks(ref_res, res, out, ref, "pvbatch on %d ranks" % n)
             check(0 < r["local"] < r["whole"], "pvbatch on %d ranks: the points are spread and every "
@@ -444,6 +465,8 @@ def drive(args):
                           "%s: the client ran GI on the delivered points" % what)
                 for b in bounces:
                     compare(ref, out, b, what, n if remote else 1)
+                compare(ref, out, 1, what + ", filter on the composited image", n if remote else 1,
+                        tag="filter", hdr_limit=FILTER_HDR_LIMIT)
                 progressive_checks(ref, out, None if remote else res, what, n if remote else 1)
                 select_checks(ref_res, res, out, ref, what)
             # The ParaView GUI connected to the same kind of server, remote rendering.
