@@ -139,6 +139,7 @@ def drive(args):
             # (vtkPointGIPass::GetLastFrameCommunicationBytes): the per-frame flags, the
             # automatic exposure's histogram and the merge-filter's depth composite.
             "camera_frame_bytes_per_rank": [r.get("frame_comm_bytes", 0) for r in cam_ranks],
+            "camera_frame_composite_ms_per_rank": [r.get("frame_composite_ms", 0) for r in cam_ranks],
             "builds_after_camera_frames": [r["builds"] for r in cam_ranks],
             "rss_mb_per_rank": [r["rss_kb"] / 1024.0 for r in cam_ranks],
             "point_buffer_mb_per_rank": [r["point_buffer_bytes"] / 2 ** 20 for r in cam_ranks],

@@ -62,7 +62,7 @@ void vtkPointGIAccumulatePass::Render(const vtkRenderState*)
   // its own image.
   if (this->Compositor->IsActive() && !vtkPointGIFaultActive("distributed-accumulate"))
   {
-    if (!this->Compositor->Composite(r->Context, depth, { radiance }, w, h))
+    if (!this->Compositor->Composite(r->Context, depth, { radiance }, w, h, { 0x7 })) // rgb
     {
       vtkErrorMacro("PointGI: compositing a progressive frame across the ranks failed; each "
                     "rank adds its own image.");

@@ -13,7 +13,7 @@
  *
  * On several ranks (SetController, the distributed pass's controller) each
  * frame is composited across the ranks before it is added (vtkPointGIDepthComposite:
- * 4 + 16 + 8 bytes a pixel all-reduced per progressive frame). Every rank then holds the same mean and nearest
+ * 4 + 12 + 4 bytes a pixel all-reduced per progressive frame: depth, rgb, a count). Every rank then holds the same mean and nearest
  * depth, so IceT's depth composite of the means is the mean of the composited
  * frames, as in one process. Without this a jittered edge pixel whose nearest
  * rank changes from frame to frame would average in that rank's background.
@@ -43,6 +43,8 @@ public:
   void SetController(vtkMultiProcessController* c) { this->Compositor->SetController(c); }
   /// Bytes each rank sent in the last frame's compositing (0: none).
   double GetLastReduceBytes() const { return this->LastReduceBytes; }
+  /// Wall-clock seconds of that compositing (0: none).
+  double GetLastReduceSeconds() const { return this->LastReduceBytes > 0.0 ? this->Compositor->GetLastSeconds() : 0.0; }
   void Render(const vtkRenderState* s) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;
   const char* GetStageName() const override { return "accumulate"; }

@@ -8,6 +8,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <chrono>
 
 vtkStandardNewMacro(vtkPointGIDepthComposite);
 
@@ -55,41 +56,118 @@ vtkTextureObject* vtkPointGIDepthComposite::GetOutput(int k) const
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+bool Upload(vtkOpenGLRenderWindow* context, vtkTextureObject*& t, int w, int h, int comps,
+  const float* data)
+{
+  if (!t)
+  {
+    t = vtkTextureObject::New();
+    t->SetContext(context);
+    t->SetMinificationFilter(vtkTextureObject::Nearest);
+    t->SetMagnificationFilter(vtkTextureObject::Nearest);
+    t->SetWrapS(vtkTextureObject::ClampToEdge);
+    t->SetWrapT(vtkTextureObject::ClampToEdge);
+  }
+  if (static_cast<int>(t->GetWidth()) == w && static_cast<int>(t->GetHeight()) == h &&
+    t->GetComponents() == comps && t->GetHandle() != 0)
+  {
+    t->Bind();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, comps == 4 ? GL_RGBA : GL_RED, GL_FLOAT, data);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return true;
+  }
+  return t->Create2DFromRaw(static_cast<unsigned int>(w), static_cast<unsigned int>(h), comps,
+    VTK_FLOAT, const_cast<float*>(data));
+}
+}
+
+//------------------------------------------------------------------------------
 bool vtkPointGIDepthComposite::Composite(vtkOpenGLRenderWindow* context, vtkTextureObject* depth,
-  const std::vector<vtkTextureObject*>& inputs, int w, int h)
+  const std::vector<vtkTextureObject*>& inputs, int w, int h, const std::vector<int>& channels)
+{
+  return this->ReduceDepth(context, depth, w, h) && this->CompositeTextures(context, inputs, channels);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGIDepthComposite::ReduceDepth(
+  vtkOpenGLRenderWindow* context, vtkTextureObject* depth, int w, int h)
 {
   this->LastBytes = 0.0;
-  if (!this->IsActive() || !depth || w <= 0 || h <= 0)
+  this->LastSeconds = 0.0;
+  this->DepthReduced = false;
+  if (!this->IsActive() || w <= 0 || h <= 0)
   {
     return false;
   }
+  const auto t0 = std::chrono::steady_clock::now();
+  this->Width = w;
+  this->Height = h;
   const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
-  const size_t k = inputs.size();
-  const size_t stride = 4 * k + 1; // every input's rgba, then the count of nearest ranks
-  this->LocalDepth.resize(n);
+  this->LocalDepth.assign(n, 1.0f);
   this->ReducedDepth.resize(n);
-  this->Local.assign(stride * n, 0.0f);
-  this->Reduced.resize(stride * n);
   this->Nearest.assign(n, 0);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  depth->Bind();
-  glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, this->LocalDepth.data());
+  if (depth && static_cast<int>(depth->GetWidth()) == w && static_cast<int>(depth->GetHeight()) == h)
+  {
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    depth->Bind();
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, this->LocalDepth.data());
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
   if (!this->Controller->AllReduce(this->LocalDepth.data(), this->ReducedDepth.data(),
         static_cast<vtkIdType>(n), vtkCommunicator::MIN_OP))
   {
-    glBindTexture(GL_TEXTURE_2D, 0);
     return false;
   }
+  this->LastBytes += 4.0 * static_cast<double>(n);
   for (size_t i = 0; i < n; ++i)
   {
     this->Nearest[i] = this->LocalDepth[i] < 1.0f && this->LocalDepth[i] <= this->ReducedDepth[i];
   }
-  std::vector<float> texels(4 * n);
+  this->DepthReduced = Upload(context, this->Depth, w, h, 1, this->ReducedDepth.data());
+  this->LastSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return this->DepthReduced;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPointGIDepthComposite::CompositeTextures(vtkOpenGLRenderWindow* context,
+  const std::vector<vtkTextureObject*>& inputs, const std::vector<int>& channels)
+{
+  if (!this->DepthReduced)
+  {
+    return false;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const int w = this->Width;
+  const int h = this->Height;
+  const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
+  const size_t k = inputs.size();
+  // Each input's channels (bit c: channel c; all four by default), packed one after another.
+  std::vector<int> mask(k, 0xf);
+  std::vector<size_t> offset(k + 1, 0);
   for (size_t t = 0; t < k; ++t)
   {
-    if (!inputs[t])
+    mask[t] = t < channels.size() ? (channels[t] & 0xf) : 0xf;
+    int bits = 0;
+    for (int c = 0; c < 4; ++c)
     {
-      continue;
+      bits += (mask[t] >> c) & 1;
+    }
+    offset[t + 1] = offset[t] + static_cast<size_t>(bits);
+  }
+  const size_t stride = offset[k] + 1; // the inputs' channels, then the count of nearest ranks
+  this->Local.assign(stride * n, 0.0f);
+  this->Reduced.resize(stride * n);
+  std::vector<float> texels(4 * n);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  for (size_t t = 0; t < k; ++t)
+  {
+    if (!inputs[t] || static_cast<int>(inputs[t]->GetWidth()) != w ||
+      static_cast<int>(inputs[t]->GetHeight()) != h)
+    {
+      continue; // takes part with zeros
     }
     inputs[t]->Bind();
     glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, texels.data());
@@ -97,44 +175,28 @@ bool vtkPointGIDepthComposite::Composite(vtkOpenGLRenderWindow* context, vtkText
     {
       if (this->Nearest[i])
       {
-        std::copy_n(&texels[4 * i], 4, &this->Local[stride * i + 4 * t]);
+        float* dst = &this->Local[stride * i + offset[t]];
+        for (int c = 0; c < 4; ++c)
+        {
+          if ((mask[t] >> c) & 1)
+          {
+            *dst++ = texels[4 * i + static_cast<size_t>(c)];
+          }
+        }
       }
     }
   }
   glBindTexture(GL_TEXTURE_2D, 0);
   for (size_t i = 0; i < n; ++i)
   {
-    this->Local[stride * i + 4 * k] = this->Nearest[i] ? 1.0f : 0.0f;
+    this->Local[stride * i + offset[k]] = this->Nearest[i] ? 1.0f : 0.0f;
   }
   if (!this->Controller->AllReduce(this->Local.data(), this->Reduced.data(),
         static_cast<vtkIdType>(stride * n), vtkCommunicator::SUM_OP))
   {
     return false;
   }
-  this->LastBytes = 4.0 * static_cast<double>(n) * static_cast<double>(stride + 1);
-
-  auto upload = [&](vtkTextureObject*& t, int comps, const float* data) {
-    if (!t)
-    {
-      t = vtkTextureObject::New();
-      t->SetContext(context);
-      t->SetMinificationFilter(vtkTextureObject::Nearest);
-      t->SetMagnificationFilter(vtkTextureObject::Nearest);
-      t->SetWrapS(vtkTextureObject::ClampToEdge);
-      t->SetWrapT(vtkTextureObject::ClampToEdge);
-    }
-    if (static_cast<int>(t->GetWidth()) == w && static_cast<int>(t->GetHeight()) == h &&
-      t->GetComponents() == comps && t->GetHandle() != 0)
-    {
-      t->Bind();
-      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, comps == 4 ? GL_RGBA : GL_RED, GL_FLOAT, data);
-      glBindTexture(GL_TEXTURE_2D, 0);
-      return true;
-    }
-    return t->Create2DFromRaw(static_cast<unsigned int>(w), static_cast<unsigned int>(h), comps,
-      VTK_FLOAT, const_cast<float*>(data));
-  };
+  this->LastBytes += 4.0 * static_cast<double>(n) * static_cast<double>(stride);
   if (this->Outputs.size() < k)
   {
     this->Outputs.resize(k, nullptr);
@@ -143,17 +205,20 @@ bool vtkPointGIDepthComposite::Composite(vtkOpenGLRenderWindow* context, vtkText
   {
     for (size_t i = 0; i < n; ++i)
     {
-      const float count = this->Reduced[stride * i + 4 * k];
+      const float count = std::max(1.0f, this->Reduced[stride * i + offset[k]]);
+      const float* src = &this->Reduced[stride * i + offset[t]];
       for (int c = 0; c < 4; ++c)
       {
-        // Two ranks at exactly the same depth (a point on both): their mean.
-        texels[4 * i + c] = this->Reduced[stride * i + 4 * t + c] / std::max(1.0f, count);
+        // Two ranks at exactly the same depth (a point on both): their mean. A channel
+        // left out is 0.
+        texels[4 * i + static_cast<size_t>(c)] = ((mask[t] >> c) & 1) ? *src++ / count : 0.0f;
       }
     }
-    if (!upload(this->Outputs[t], 4, texels.data()))
+    if (!Upload(context, this->Outputs[t], w, h, 4, texels.data()))
     {
       return false;
     }
   }
-  return upload(this->Depth, 1, this->ReducedDepth.data());
+  this->LastSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return true;
 }

@@ -11,8 +11,8 @@
  * nearest (0 elsewhere), and sums that over the ranks; where several ranks are at
  * exactly the nearest depth (a point on both) the texel is their mean. Every rank
  * then holds the same composited textures and nearest depth, as one process would
- * have drawn them. Cost per call: 4 + 16 k + 4 bytes a pixel all-reduced for k
- * textures (depth, the textures as RGBA floats, a count).
+ * have drawn them. Cost per call: 4 + 4 c + 4 bytes a pixel all-reduced for c
+ * channels in all (depth, the textures' channels as floats, a count).
  *
  * Without a controller of more than one rank Composite does nothing and returns
  * false. The textures it makes are released in ReleaseGraphicsResources.
@@ -45,11 +45,26 @@ public:
   /**
    * Composites `inputs` (textures of width x height, read as RGBA floats) by `depth`
    * (this rank's view depth; 1: no point) across the ranks. Every rank must call it
-   * with the same size and number of inputs. False (and the outputs untouched) when
-   * inactive or when a collective step fails.
+   * with the same size and number of inputs. `channels` (optional, one per input): bit c
+   * set where channel c (r, g, b, a) is needed; the others are not sent and read 0 in the
+   * output (default: all four). False (and the outputs untouched) when inactive or when a
+   * collective step fails.
    */
   bool Composite(vtkOpenGLRenderWindow* context, vtkTextureObject* depth,
-    const std::vector<vtkTextureObject*>& inputs, int width, int height);
+    const std::vector<vtkTextureObject*>& inputs, int width, int height,
+    const std::vector<int>& channels = {});
+  //@{
+  /**
+   * Composite in two steps, for a frame that needs the nearest depth before its
+   * textures are made: ReduceDepth (the depth's all-reduce; GetDepth, IsNearest), then
+   * CompositeTextures with the same size. A null `depth` takes part as all background.
+   */
+  bool ReduceDepth(vtkOpenGLRenderWindow* context, vtkTextureObject* depth, int width, int height);
+  bool CompositeTextures(vtkOpenGLRenderWindow* context, const std::vector<vtkTextureObject*>& inputs,
+    const std::vector<int>& channels = {});
+  /// Whether the last ReduceDepth succeeded (CompositeTextures may follow).
+  bool HasDepth() const { return this->DepthReduced; }
+  //@}
   /// Input k composited (RGBA32F), after a Composite that returned true.
   vtkTextureObject* GetOutput(int k) const;
   /// The nearest depth over the ranks (R32F), after a Composite that returned true.
@@ -58,6 +73,9 @@ public:
   bool IsNearest(size_t i) const { return i < this->Nearest.size() && this->Nearest[i] != 0; }
   /// Bytes this rank passed to the all-reduces in the last Composite (0: none).
   double GetLastBytes() const { return this->LastBytes; }
+  /// Wall-clock seconds of the last Composite (or ReduceDepth + CompositeTextures): read-back,
+  /// all-reduces (waiting for the other ranks included) and upload.
+  double GetLastSeconds() const { return this->LastSeconds; }
 
   void ReleaseGraphicsResources(vtkWindow* w);
 
@@ -71,6 +89,10 @@ protected:
   std::vector<float> Local, Reduced, LocalDepth, ReducedDepth;
   std::vector<char> Nearest;
   double LastBytes = 0.0;
+  double LastSeconds = 0.0;
+  bool DepthReduced = false;
+  int Width = 0;
+  int Height = 0;
 
 private:
   vtkPointGIDepthComposite(const vtkPointGIDepthComposite&) = delete;

@@ -19,36 +19,59 @@
 vtkStandardNewMacro(vtkPointGIFilterPass);
 
 //------------------------------------------------------------------------------
-void vtkPointGIFilterPass::Render(const vtkRenderState*)
+bool vtkPointGIFilterPass::BeginFrame()
 {
   vtkPointGIFrameResources* r = this->Resources;
   r->CompositedPosition = nullptr;
   r->CompositedNormal = nullptr;
   r->CompositedDepth = nullptr;
+  // PGI_FAULT_DISTRIBUTED_FILTER: a planted fault (vtkPointGIFaults.h) filters each
+  // rank's own image.
+  const bool distributed = r->Points && r->Points->IsDistributed() && r->GetFrame().Filter &&
+    r->GetFrame().Interleave > 1 && !vtkPointGIFaultActive("distributed-filter");
+  this->Compositor->SetController(distributed ? r->Points->GetController() : nullptr);
+  if (!distributed)
+  {
+    return false;
+  }
+  // Every rank takes part, with or without an image of its own.
+  r->BeginStage("depth-composite");
+  const bool done = this->Compositor->ReduceDepth(
+    r->Context, r->CameraGBuffer.Depth, r->ViewportSize[0], r->ViewportSize[1]);
+  r->EndStage("depth-composite");
+  if (!done)
+  {
+    vtkErrorMacro("PointGI: reducing the view depth across the ranks failed; each rank "
+                  "filters its own image.");
+    return false;
+  }
+  r->CompositedDepth = this->Compositor->GetDepth();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPointGIFilterPass::Render(const vtkRenderState*)
+{
+  vtkPointGIFrameResources* r = this->Resources;
   const int w = r->ViewportSize[0];
   const int h = r->ViewportSize[1];
-  // Distributed: the inputs composited across the ranks first (every rank takes part,
-  // with or without an image of its own). PGI_FAULT_DISTRIBUTED_FILTER: a planted fault
-  // (vtkPointGIFaults.h) filters each rank's own image.
-  const bool distributed = r->Points && r->Points->IsDistributed() &&
-    r->GetFrame().Filter && r->GetFrame().Interleave > 1 &&
-    !vtkPointGIFaultActive("distributed-filter");
-  this->Compositor->SetController(distributed ? r->Points->GetController() : nullptr);
   vtkTextureObject* ind = r->Indirect.Textures.empty() ? nullptr : r->Indirect.Textures[0];
   vtkTextureObject* normal = r->CameraGBuffer.Normal;
   vtkTextureObject* position = r->CameraGBuffer.Position;
-  if (distributed)
+  if (r->CompositedDepth && this->Compositor->HasDepth())
   {
+    // Distributed (BeginFrame reduced the depth): the inputs composited across the ranks.
     r->BeginStage("filter-composite");
-    const bool done = this->Compositor->Composite(
-      r->Context, r->CameraGBuffer.Depth, { ind, normal, position }, w, h);
+    // What the filter and the cache's spread read: the indirect light and its depth (rgba),
+    // the normal (rgb) and the position's view depth (a).
+    const bool done =
+      this->Compositor->CompositeTextures(r->Context, { ind, normal, position }, { 0xf, 0x7, 0x8 });
     r->EndStage("filter-composite");
     if (done && ind)
     {
       ind = this->Compositor->GetOutput(0);
       normal = r->CompositedNormal = this->Compositor->GetOutput(1);
       position = r->CompositedPosition = this->Compositor->GetOutput(2);
-      r->CompositedDepth = this->Compositor->GetDepth();
     }
     else if (!done)
     {

@@ -7,8 +7,8 @@
  * Distributed rendering (the point buffer's controller has several ranks): the filter
  * reads neighbouring pixels, which may belong to another rank's points, so its inputs
  * (the interleaved indirect light, the camera G-buffer's normal and position) are first
- * composited across the ranks by depth (vtkPointGIDepthComposite: 56 bytes a pixel
- * all-reduced per frame). Every rank then filters the image one process would have, and
+ * composited across the ranks by depth (vtkPointGIDepthComposite: 40 bytes a pixel
+ * all-reduced per frame; the depth first, in BeginFrame). Every rank then filters the image one process would have, and
  * keeps the result where its own point is the nearest (IceT's composite drops the rest).
  * Only with the filter on and an interleave above 1 (otherwise it reads one pixel).
  * GetLastCompositeBytes reports the bytes.
@@ -30,11 +30,21 @@ public:
   static vtkPointGIFilterPass* New();
   vtkTypeMacro(vtkPointGIFilterPass, vtkPointGIStagePass);
 
+  /**
+   * Called before the frame's indirect stages: on several ranks (with the filter on
+   * and an interleave above 1) reduces the view depth across them, so that the
+   * indirect cache's block mask (vtkPointGIIndirectCachePass) and the exposure count
+   * this rank's nearest pixels only (FrameResources::CompositedDepth). True when it did.
+   * Every rank must call it in the same frames.
+   */
+  bool BeginFrame();
   void Render(const vtkRenderState* s) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;
   const char* GetStageName() const override { return "merge-filter"; }
   /// Bytes this rank all-reduced to composite the last frame's filter inputs (0: none).
   double GetLastCompositeBytes() const { return this->Compositor->GetLastBytes(); }
+  /// Wall-clock seconds of that composite (vtkPointGIDepthComposite::GetLastSeconds).
+  double GetLastCompositeSeconds() const { return this->Compositor->GetLastSeconds(); }
   void Declare(vtkPointGIFrameGraph::Builder& b) override;
 
   //@{

@@ -3,6 +3,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
 #include "vtkPointGIFrameResources.h"
 #include "vtkPointGIStageState.h"
 #include "vtkShaderProgram.h"
@@ -19,6 +21,7 @@
 #include "vtkPointGIPointBuffer.h"
 
 #include <algorithm>
+#include <vector>
 
 vtkStandardNewMacro(vtkPointGIIndirectCachePass);
 
@@ -50,9 +53,45 @@ void vtkPointGIIndirectCachePass::Render(const vtkRenderState*)
     p->SetUniformi("uInterleave", S);
     const int size[2] = { w, h };
     p->SetUniform2i("uImageSize", size);
+    // Several ranks (the depth composited by vtkPointGIFilterPass::BeginFrame): only the
+    // pixels where this rank's point is the nearest, then the blocks any rank needs.
+    vtkTextureObject* nearest = r->CompositedDepth;
+    if (nearest)
+    {
+      cam.Depth->Activate();
+      nearest->Activate();
+      p->SetUniformi("uDepth", cam.Depth->GetTextureUnit());
+      p->SetUniformi("uNearest", nearest->GetTextureUnit());
+    }
+    p->SetUniformi("uUseNearest", nearest ? 1 : 0);
     r->BindIndirectCache();
     r->DrawFullScreen();
+    if (nearest)
+    {
+      nearest->Deactivate();
+      cam.Depth->Deactivate();
+    }
     cam.Ids->Deactivate();
+  }
+  this->LastReduceBytes = 0.0;
+  if (r->CompositedDepth && r->Points && r->Points->IsDistributed() && !r->IndirectNeed.Textures.empty())
+  {
+    // One process's mask: a block is shaded wherever any rank's nearest pixel needs it.
+    vtkTextureObject* need = r->IndirectNeed.Textures[0];
+    const int bw = static_cast<int>(need->GetWidth());
+    const int bh = static_cast<int>(need->GetHeight());
+    std::vector<float> local(static_cast<size_t>(bw) * bh), global(local.size());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    need->Bind();
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RED, GL_FLOAT, local.data());
+    if (r->Points->GetController()->AllReduce(
+          local.data(), global.data(), static_cast<vtkIdType>(local.size()), vtkCommunicator::MAX_OP))
+    {
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, bw, bh, GL_RED, GL_FLOAT, global.data());
+      this->LastReduceBytes = 4.0 * static_cast<double>(local.size());
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
   }
   r->EndStage(this->GetStageName());
 }

@@ -42,8 +42,15 @@ public:
   static vtkPointGIIndirectCachePass* New();
   vtkTypeMacro(vtkPointGIIndirectCachePass, vtkPointGIStagePass);
 
-  /// Builds the block mask of uncached points (frames that reuse the cache).
+  /**
+   * Builds the block mask of uncached points (frames that reuse the cache). On several
+   * ranks (FrameResources::CompositedDepth set) each rank looks at the pixels where its
+   * point is the nearest, and the ranks' masks are combined (MPI all-reduce, maximum:
+   * 4 bytes a block), so every rank shades the blocks one process would.
+   */
   void Render(const vtkRenderState* s) override;
+  /// Bytes this rank all-reduced for the last mask (0: none).
+  double GetLastReduceBytes() const { return this->LastReduceBytes; }
 
   /**
    * After the merge-filter (which then writes FilteredIndirect): every
@@ -64,6 +71,7 @@ public:
 protected:
   vtkPointGIIndirectCachePass() = default;
   ~vtkPointGIIndirectCachePass() override = default;
+  double LastReduceBytes = 0.0;
 
 private:
   vtkPointGIIndirectCachePass(const vtkPointGIIndirectCachePass&) = delete;

@@ -1954,6 +1954,10 @@ void vtkPointGIPass::BuildFrameGraph()
   shading.Name = "shading";
   shading.Stages = { im.IndirectCache, im.IndirectShading, im.DirectLighting, im.Filter };
   shading.Execute = [this, &im, r](const Graph::Run&) {
+    if (this->Bounces > 0)
+    {
+      im.Filter->BeginFrame(); // several ranks: the nearest depth over them, first
+    }
     if (r->GetFrame().IndirectCacheMode == 2)
     {
       im.IndirectCache->Render(im.State); // the blocks whose points have no cached light
@@ -2504,8 +2508,26 @@ double vtkPointGIPass::GetLastFrameCommunicationBytes() const
   {
     return 0.0;
   }
-  return 2.0 * sizeof(int) + im.Compose->GetLastReduceBytes() + im.Filter->GetLastCompositeBytes() +
-    im.Accumulate->GetLastReduceBytes() + (im.LastFrameBuilt ? im.Points->GetLastGatherBytes() : 0.0);
+  // Each part only where this frame ran it (the depth composite: the merge-filter's, set
+  // for the frame; the mask: frames that reuse the cache; the mean: progressive frames).
+  const bool composited = im.Resources->CompositedDepth != nullptr;
+  return 2.0 * sizeof(int) + im.Compose->GetLastReduceBytes() +
+    (composited ? im.Filter->GetLastCompositeBytes() : 0.0) +
+    (composited && im.Resources->GetFrame().IndirectCacheMode == 2 ? im.IndirectCache->GetLastReduceBytes() : 0.0) +
+    (im.Progressive ? im.Accumulate->GetLastReduceBytes() : 0.0) +
+    (im.LastFrameBuilt ? im.Points->GetLastGatherBytes() : 0.0);
+}
+
+//------------------------------------------------------------------------------
+double vtkPointGIPass::GetLastFrameCompositeSeconds() const
+{
+  const Internals& im = *this->Impl;
+  if (!im.Points->IsDistributed())
+  {
+    return 0.0;
+  }
+  return (im.Resources->CompositedDepth ? im.Filter->GetLastCompositeSeconds() : 0.0) +
+    (im.Progressive ? im.Accumulate->GetLastReduceSeconds() : 0.0);
 }
 
 //------------------------------------------------------------------------------

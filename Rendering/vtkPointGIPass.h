@@ -690,6 +690,9 @@ public:
    * in one process.
    */
   double GetLastFrameCommunicationBytes() const;
+  /// The wall-clock seconds of the last frame's per-pixel composites (the filter's inputs, the
+  /// progressive mean): read-back, all-reduce and upload; 0 in one process.
+  double GetLastFrameCompositeSeconds() const;
   /// A memory figure of this process in kB from /proc/self/status ("VmRSS", "VmHWM"); 0 where there is none.
   static long GetProcessMemoryKB(const char* field);
   //@}

@@ -6,8 +6,14 @@
 // 0. The indirect-shading stage shades a pixel only when a block overlapping
 // the pixels whose filter windows hold it is 1 (pgiIndirectNeeded in
 // Shaders/pointgi_indirect_fs.glsl), so every filter window of an uncached
-// pixel is shaded exactly as without the cache.
+// pixel is shaded exactly as without the cache. On several ranks (uUseNearest) a
+// rank looks only at the pixels where its point is the nearest over the ranks
+// (uDepth <= uNearest, the depth composited by vtkPointGIFilterPass); the ranks'
+// masks are then combined (vtkPointGIIndirectCachePass::Render).
 uniform int uInterleave;
+uniform sampler2D uDepth;
+uniform sampler2D uNearest;
+uniform int uUseNearest;
 uniform ivec2 uImageSize;
 layout(location = 0) out vec4 outNeed;
 void main()
@@ -23,7 +29,8 @@ void main()
       if (p.x < uImageSize.x && p.y < uImageSize.y)
       {
         int id = pgiPixelPoint(p);
-        if (id >= 0 && !pgiIndirectCached(id))
+        bool mine = uUseNearest == 0 || texelFetch(uDepth, p, 0).r <= texelFetch(uNearest, p, 0).r;
+        if (id >= 0 && mine && !pgiIndirectCached(id))
         {
           need = 1.0;
         }

@@ -58,8 +58,9 @@ SIZE = [200, 150]
 # Close to the floor's corner under the red wall (x = -1, z = 1.45 is the room's open side).
 SELECT_RECT = [60, 40, 140, 110]  # display pixels of the 200 x 150 view: the back wall, the box
 PROGRESSIVE_FRAMES = 4
-# The mean of the progressive frames: measured 0.0013-0.0014 on 2 and 3 ranks, where each
-# frame is composited across the ranks before it is added; 0.005 / 0.028 when each rank adds
+# The mean of the progressive frames: measured 0.0000 on 2 and 3 ranks, where each frame is
+# composited across the ranks before it is added (and filtered on the composited image; frames
+# after the first do not use the indirect cache); 0.005 / 0.028 when each rank adds
 # its own image (mutation fault-distributed-accumulate), since a jittered edge pixel's
 # nearest rank changes from frame to frame.
 PROGRESSIVE_HDR_LIMIT = 0.01
