@@ -12,7 +12,10 @@ fresh pvpython, the way a newcomer opens it (OpenDataFile, Show, "Point Cloud GI
               (RefineCOPC, as the GUI's behaviour does once the rest is read) every level;
   plain       the Points representation of the whole file, for scale.
 Each prints the seconds from OpenDataFile to the end of the first Render (and, coarse, to
-the refined one) and the points drawn. Results: Benchmarks/results/copc_first.json.
+the refined one) and the points drawn. Then (coarse, once refined, and plain) --frames
+camera-only frames with the camera turning 2 degrees a frame, first as the view's interactive
+renders (while the mouse drags: GI draws the view's level of detail), then as still renders
+(median after the first). Results: Benchmarks/results/copc_first.json.
 """
 import argparse
 import json
@@ -53,11 +56,29 @@ if mode == 'coarse':
     Render(view)
     t3 = time.time()
     print("REFINED %.3f %.3f %d" % (t2 - t0, t3 - t0, r.GetDataInformation().GetNumberOfPoints()))
+frames = int(sys.argv[5])
+if frames > 0 and mode != 'whole':
+    # Camera-only frames of the whole file, the camera turning 2 degrees a frame: as while
+    # the mouse drags (the view's interactive render: GI takes the level of detail of the
+    # view) and still renders.
+    cam = GetActiveCamera()
+    for kind in ('interactive', 'still'):
+        ms = []
+        for i in range(frames):
+            cam.Azimuth(2.0)
+            t = time.time()
+            if kind == 'interactive':
+                view.SMProxy.InteractiveRender()
+            else:
+                Render(view)
+            ms.append(1000.0 * (time.time() - t))
+        print("FRAMES %s %s" % (kind, " ".join("%.1f" % v for v in ms)))
 """
 
 
-def run(pvpython, mode, path, first):
-    p = subprocess.run([pvpython, "-c", RUN, PLUGIN, mode, path, str(first)], capture_output=True, text=True)
+def run(pvpython, mode, path, first, frames=0):
+    p = subprocess.run([pvpython, "-c", RUN, PLUGIN, mode, path, str(first), str(frames)],
+                       capture_output=True, text=True)
     out = {}
     for line in p.stdout.splitlines():
         f = line.split()
@@ -65,6 +86,9 @@ def run(pvpython, mode, path, first):
             out.update(first_s=float(f[1]), first_points=int(f[2]))
         elif f and f[0] == "REFINED":
             out.update(rest_read_s=float(f[1]), refined_s=float(f[2]), refined_points=int(f[3]))
+        elif f and f[0] == "FRAMES":
+            ms = sorted(float(v) for v in f[2:][1:])  # the median after the first
+            out[f[1] + "_frame_ms"] = ms[len(ms) // 2] if ms else None
     if "first_s" not in out:
         sys.stderr.write(p.stdout[-3000:] + p.stderr[-3000:])
         raise RuntimeError("%s run failed" % mode)
@@ -76,6 +100,8 @@ def main():
     ap.add_argument("--points", type=int, nargs="+", default=[10000000])
     ap.add_argument("--first-points", type=int, default=1000000)
     ap.add_argument("--pvpython", default="pvpython")
+    ap.add_argument("--frames", type=int, default=6,
+                    help="camera-only frames after the whole file is shown (interactive, then still; 0: none)")
     opts = ap.parse_args()
     rows = []
     for want in opts.points:
@@ -85,14 +111,23 @@ def main():
             subprocess.run([sys.executable, os.path.join(ROOT, "Benchmarks", "make_copc.py"), laz, copc],
                            check=True)
         whole = run(opts.pvpython, "whole", copc, 0)
-        coarse = run(opts.pvpython, "coarse", copc, opts.first_points)
-        plain = run(opts.pvpython, "plain", copc, 0)
+        coarse = run(opts.pvpython, "coarse", copc, opts.first_points, opts.frames)
+        plain = run(opts.pvpython, "plain", copc, 0, opts.frames)
         row = {"points": n, "first_points_setting": opts.first_points,
                "whole_first_picture_s": whole["first_s"], "whole_points": whole["first_points"],
                "coarse_first_picture_s": coarse["first_s"], "coarse_points": coarse["first_points"],
                "coarse_rest_read_s": coarse["rest_read_s"], "coarse_refined_picture_s": coarse["refined_s"],
                "refined_points": coarse["refined_points"], "plain_first_picture_s": plain["first_s"]}
         row["first_picture_ratio"] = row["coarse_first_picture_s"] / row["whole_first_picture_s"]
+        if opts.frames > 0:
+            # GI's interactive (level of detail) and still frames against plain still frames.
+            row.update(gi_interactive_frame_ms=coarse.get("interactive_frame_ms"),
+                       gi_still_frame_ms=coarse.get("still_frame_ms"),
+                       plain_frame_ms=plain.get("still_frame_ms"),
+                       plain_interactive_frame_ms=plain.get("interactive_frame_ms"))
+            if row["plain_frame_ms"]:
+                row["interactive_ratio"] = row["gi_interactive_frame_ms"] / row["plain_frame_ms"]
+                row["still_ratio"] = row["gi_still_frame_ms"] / row["plain_frame_ms"]
         rows.append(row)
     out = os.path.join(ROOT, "Benchmarks", "results", "copc_first.json")
     rows = merge_rows(out, rows)
@@ -105,6 +140,13 @@ def main():
             "{:,}".format(r["points"]), r["whole_first_picture_s"], r["coarse_first_picture_s"],
             "{:,}".format(r["coarse_points"]), r["coarse_rest_read_s"], r["coarse_refined_picture_s"],
             r["plain_first_picture_s"]))
+    for r in rows:
+        if r.get("interactive_ratio"):
+            print("%s points, camera-only frames (ms): GI interactive %.0f, GI still %.0f, plain %.0f "
+                  "(plain interactive %.0f): interactive / plain %.2f, still / plain %.2f" % (
+                      "{:,}".format(r["points"]), r["gi_interactive_frame_ms"], r["gi_still_frame_ms"],
+                      r["plain_frame_ms"], r["plain_interactive_frame_ms"], r["interactive_ratio"],
+                      r["still_ratio"]))
     print("\n(JSON in %s)" % out)
 
 

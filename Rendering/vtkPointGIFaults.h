@@ -45,6 +45,7 @@
   X(EMPTY_IMAGES, "empty-images", "distributed: the representation does not ask IceT to render ranks with nothing in view") \
   X(PROGRESSIVE_SAMPLE, "progressive-sample", "progressive frames all use frame 0's sample (the same VPLs, pattern and pixel position)") \
   X(SKY_RESAMPLE, "sky-resample", "progressive frames all take frame 0's sky directions") \
+  X(CLIP_SHARE, "clip-share", "several ranks: each rank keeps the edge clip planes of its own share of the points (no exchange)") \
   X(DISTRIBUTED_FILTER, "distributed-filter", "several ranks: the merge-filter reads each rank's own image (not the inputs composited across the ranks)") \
   X(DISTRIBUTED_ACCUMULATE, "distributed-accumulate", "progressive frames on several ranks: each rank adds its own image (not the frame composited across the ranks)") \
   X(GRAPH_READS, "graph-reads", "the frame graph leaves what a node reads out of its key (a node keeps its outputs when only its inputs changed)") \

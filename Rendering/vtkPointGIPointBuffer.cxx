@@ -1413,9 +1413,20 @@ std::vector<float> UnpackNormals(const uint32_t* packed, vtkIdType n)
   return out;
 }
 
-std::pair<std::vector<uint32_t>, vtkIdType> ComputeClipPlanes(
-  const float* positions, const float* normals, vtkIdType n, bool ignoreSign, bool threads)
+// The clip planes of points [first, last) (all: -1, -1), with every point of the buffer
+// as their neighbours: the table (CompactClipPlanes), or with `entries` the points that
+// have planes as five words each (id, then its four) for MergeClipEntries.
+std::pair<std::vector<uint32_t>, vtkIdType> ComputeClipPlanes(const float* positions,
+  const float* normals, vtkIdType n, bool ignoreSign, bool threads, vtkIdType first = -1,
+  vtkIdType last = -1, bool entries = false)
 {
+  if (first < 0 || last < 0)
+  {
+    first = 0;
+    last = n;
+  }
+  first = std::max<vtkIdType>(0, std::min(first, n));
+  last = std::max(first, std::min(last, n));
   std::pair<std::vector<uint32_t>, vtkIdType> result;
   std::vector<uint32_t>& clip = result.first;
   vtkIdType& clippedTotal = result.second;
@@ -1487,12 +1498,12 @@ std::pair<std::vector<uint32_t>, vtkIdType> ComputeClipPlanes(
       worker.IgnoreSign = ignoreSign;
       if (parallel)
       {
-        vtkSMPTools::For(0, n, 256, worker);
+        vtkSMPTools::For(first, last, 256, worker);
       }
       else
       {
         worker.Initialize();
-        worker(0, n);
+        worker(first, last);
       }
       for (vtkIdType c : worker.Clipped)
       {
@@ -1513,8 +1524,76 @@ std::pair<std::vector<uint32_t>, vtkIdType> ComputeClipPlanes(
       run(false); // a background task: this thread alone (the SMP configuration is global)
     }
   }
+  if (entries)
+  {
+    std::vector<uint32_t> list;
+    for (vtkIdType i = first; i < last; ++i)
+    {
+      const uint32_t* c = &clip[4 * static_cast<size_t>(i)];
+      if (c[3] > 0)
+      {
+        list.push_back(static_cast<uint32_t>(i));
+        list.insert(list.end(), c, c + 4);
+      }
+    }
+    clip.swap(list);
+    return result;
+  }
   clip = CompactClipPlanes(clip, n);
   return result;
+}
+
+// The table of n points from the entries (ComputeClipPlanes with `entries`) of every
+// rank: each rank computed a share of the points, every rank gets the whole table.
+bool MergeClipEntries(vtkMultiProcessController* ctrl, std::pair<std::vector<uint32_t>, vtkIdType>& result,
+  vtkIdType n, double* bytes)
+{
+  const int ranks = ctrl->GetNumberOfProcesses();
+  // PGI_FAULT_CLIP_SHARE: a planted fault (vtkPointGIFaults.h): each rank sends nothing, so
+  // it keeps the planes of its own share alone.
+  const bool fault = vtkPointGIFaultActive("clip-share");
+  const vtkIdType mine = fault ? 0 : static_cast<vtkIdType>(result.first.size());
+  std::vector<vtkIdType> counts(static_cast<size_t>(ranks), 0), offsets(static_cast<size_t>(ranks), 0);
+  if (!ctrl->AllGather(&mine, counts.data(), 1))
+  {
+    return false;
+  }
+  vtkIdType all = 0;
+  for (int q = 0; q < ranks; ++q)
+  {
+    offsets[static_cast<size_t>(q)] = all;
+    all += counts[static_cast<size_t>(q)];
+  }
+  std::vector<int> gathered(static_cast<size_t>(std::max<vtkIdType>(all, 1)));
+  std::vector<int> local(result.first.begin(), result.first.end());
+  local.resize(std::max<size_t>(local.size(), 1));
+  if (!ctrl->AllGatherV(local.data(), gathered.data(), mine, counts.data(), offsets.data()))
+  {
+    return false;
+  }
+  *bytes = 4.0 * static_cast<double>(all - mine);
+  if (fault)
+  {
+    gathered.assign(result.first.begin(), result.first.end());
+    all = static_cast<vtkIdType>(gathered.size());
+  }
+  std::vector<uint32_t> dense(4 * static_cast<size_t>(n), 0u);
+  vtkIdType clipped = 0;
+  for (vtkIdType k = 0; k + 5 <= all; k += 5)
+  {
+    const uint32_t i = static_cast<uint32_t>(gathered[static_cast<size_t>(k)]);
+    if (static_cast<vtkIdType>(i) < n)
+    {
+      for (int w = 0; w < 4; ++w)
+      {
+        dense[4 * static_cast<size_t>(i) + w] = static_cast<uint32_t>(gathered[static_cast<size_t>(k + 1 + w)]);
+      }
+      ++clipped;
+    }
+  }
+  result.first = CompactClipPlanes(dense, n);
+  result.second = clipped;
+  return true;
 }
 }
 
@@ -1538,6 +1617,54 @@ void vtkPointGIPointBuffer::UpdateClipPlanes(bool background)
     this->LastClipPlaneSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
   };
+  // Distributed: each rank computes the planes of its share of the points (a range of the
+  // canonical order) with the whole cloud as neighbours, and the ranks merge their shares
+  // when all are done. PGI_FAULT_LOCAL_LIGHT_SIDE leaves nothing to share.
+  vtkMultiProcessController* ctrl =
+    (im.Distributed() && !vtkPointGIFaultActive("local-light-side")) ? im.Controller.Get() : nullptr;
+  if (ctrl && n >= 2)
+  {
+    const int ranks = ctrl->GetNumberOfProcesses();
+    const int me = ctrl->GetLocalProcessId();
+    const vtkIdType first = n * me / ranks;
+    const vtkIdType last = n * (me + 1) / ranks;
+    if (!im.ClipTask.valid())
+    {
+      im.ClipTaskSign = im.ClipIgnoresSign;
+      im.ClipTaskStart = std::chrono::steady_clock::now();
+      const float* positions = im.Positions.data();
+      const uint32_t* packed = im.PackedNormals.data();
+      const bool sign = im.ClipIgnoresSign;
+      const bool threads = !background;
+      im.ClipTask = std::async(background ? std::launch::async : std::launch::deferred,
+        [positions, packed, n, sign, threads, first, last]() {
+#ifdef __linux__
+          if (!threads)
+          {
+            setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+          }
+#endif
+          const std::vector<float> normals = UnpackNormals(packed, n);
+          return ComputeClipPlanes(positions, normals.data(), n, sign, threads, first, last, true);
+        });
+    }
+    // One agreement per frame while they are computed: whether every rank's share is done.
+    int ready = (!background || im.ClipTask.wait_for(std::chrono::seconds(0)) == std::future_status::ready) ? 1 : 0;
+    int all = 0;
+    if (!ctrl->AllReduce(&ready, &all, 1, vtkCommunicator::MIN_OP) || !all)
+    {
+      return; // still computing somewhere: the frame goes without them
+    }
+    auto result = im.ClipTask.get();
+    im.ClipTask = {};
+    double bytes = 0.0;
+    if (MergeClipEntries(ctrl, result, n, &bytes))
+    {
+      this->LastClipGatherBytes = bytes;
+      take(result, im.ClipTaskStart);
+    }
+    return;
+  }
   if (im.ClipTask.valid())
   {
     if (im.ClipTask.wait_for(std::chrono::seconds(0)) != std::future_status::ready && background)

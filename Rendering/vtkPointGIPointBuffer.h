@@ -221,6 +221,13 @@ public:
   double GetLastGatherBytes() const { return this->LastGatherBytes; }
   /// Wall-clock seconds of the last build's collective steps (reductions and gather).
   double GetLastGatherSeconds() const { return this->LastGatherSeconds; }
+  /**
+   * Distributed: each rank computes the edge clip planes of its share of the points (a
+   * range of the canonical order, the whole cloud as neighbours) and the ranks exchange
+   * their shares (5 words a clipped point) once all are done; the bytes this rank received
+   * in that exchange (0 single-process or before it).
+   */
+  double GetLastClipGatherBytes() const { return this->LastClipGatherBytes; }
   //@}
 
   /// Upload to the GPU if the CPU copy is newer than the GPU copy.
@@ -423,6 +430,7 @@ protected:
   vtkIdType LocalCount = -1; ///< -1: every point (single-process)
   double LastGatherBytes = 0.0;
   double LastGatherSeconds = 0.0;
+  double LastClipGatherBytes = 0.0;
 
   struct Internals;
   std::unique_ptr<Internals> Impl;

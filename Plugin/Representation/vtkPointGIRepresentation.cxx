@@ -817,12 +817,14 @@ void vtkPointGIRepresentation::WriteGIStats(const char* path)
     "{\"rank\": %d, \"ranks\": %d, \"own_points\": %lld, \"whole_points\": %lld, "
     "\"gather_bytes\": %.0f, \"gather_seconds\": %.6f, \"builds\": %d, \"rss_kb\": %ld, "
     "\"point_buffer_bytes\": %.0f, \"point_host_bytes\": %.0f, \"frame_comm_bytes\": %.0f, "
-    "\"frame_composite_ms\": %.3f, \"stages_ms\": {",
+    "\"frame_composite_ms\": %.3f, \"clip_plane_seconds\": %.3f, \"clip_gather_bytes\": %.0f, "
+    "\"stages_ms\": {",
     rank, c ? c->GetNumberOfProcesses() : 1, static_cast<long long>(b->GetLocalCount()),
     static_cast<long long>(b->GetNumberOfPoints()), b->GetLastGatherBytes(),
     b->GetLastGatherSeconds(), b->GetNumberOfBuilds(), rssKB, p->GetPointGPUBytes(),
     p->GetPointHostBytes(), p->GetLastFrameCommunicationBytes(),
-    1000.0 * p->GetLastFrameCompositeSeconds());
+    1000.0 * p->GetLastFrameCompositeSeconds(), b->GetLastClipPlaneSeconds(),
+    b->GetLastClipGatherBytes());
   bool first = true;
   for (const auto& kv : p->GetLastStageTimes())
   {

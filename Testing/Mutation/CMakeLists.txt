@@ -209,6 +209,10 @@ pointgi_mutation(NAME fault-empty-images.Distributed FAULT empty-images SKIP "${
   REGEX "FAILED: pvbatch on 2 rank.*did not finish within"
   COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_mpi_test}" --plugin "$<TARGET_FILE:PointGI>"
     --ranks 2 --bounces 1 --session-timeout 60 --temp-dir "${_mut_tmp}/mpi-empty")
+pointgi_mutation(NAME fault-clip-share.Distributed FAULT clip-share SKIP "${_mpi_skip}"
+  REGEX "FAILED: pvbatch on 2 ranks, .*(HDR relative RMSE|LDR mean absolute)"
+  COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_mpi_test}" --plugin "$<TARGET_FILE:PointGI>"
+    --ranks 2 --bounces 1 --temp-dir "${_mut_tmp}/mpi-clip")
 pointgi_mutation(NAME fault-distributed-filter.Distributed FAULT distributed-filter SKIP "${_mpi_skip}"
   REGEX "FAILED: pvbatch on 2 ranks, filter on the composited image, 1 bounce\\(s\\): HDR relative RMSE"
   COMMAND ${_pv_env} "${POINTGI_PVPYTHON}" "${_mpi_test}" --plugin "$<TARGET_FILE:PointGI>"
