@@ -15,7 +15,8 @@ Each prints the seconds from OpenDataFile to the end of the first Render (and, c
 the refined one) and the points drawn. Then (coarse, once refined, and plain) --frames
 camera-only frames with the camera turning 2 degrees a frame, first as the view's interactive
 renders (while the mouse drags: GI draws the view's level of detail), then as still renders
-(median after the first). Results: Benchmarks/results/copc_first.json.
+(median after the first); GI first renders until its refinement (the sky's batches, the clip
+planes) is done, so that its frames are steady ones. Results: Benchmarks/results/copc_first.json.
 """
 import argparse
 import json
@@ -62,6 +63,16 @@ if frames > 0 and mode != 'whole':
     # the mouse drags (the view's interactive render: GI takes the level of detail of the
     # view) and still renders.
     cam = GetActiveCamera()
+    if mode != 'plain':
+        # First the refinement a large cloud's still renders carry (the sky's batches, the
+        # clip planes: GIAccumulation[1] pending), so that the frames below are steady ones.
+        settle = 0
+        for settle in range(200):
+            d.UpdatePropertyInformation()
+            if int(d.GetProperty('GIAccumulation').GetData()[1]) == 0:
+                break
+            Render(view)
+        print("SETTLED %d" % settle)
     for kind in ('interactive', 'still'):
         ms = []
         for i in range(frames):
