@@ -37,6 +37,7 @@ void vtkPointGIDepthComposite::ReleaseGraphicsResources(vtkWindow* w)
   this->Depth = nullptr;
   this->Local = std::vector<float>();
   this->Reduced = std::vector<float>();
+  this->Texels = std::vector<float>();
   this->LocalDepth = std::vector<float>();
   this->ReducedDepth = std::vector<float>();
   this->Nearest = std::vector<char>();
@@ -160,7 +161,8 @@ bool vtkPointGIDepthComposite::CompositeTextures(vtkOpenGLRenderWindow* context,
   const size_t stride = offset[k] + 1; // the inputs' channels, then the count of nearest ranks
   this->Local.assign(stride * n, 0.0f);
   this->Reduced.resize(stride * n);
-  std::vector<float> texels(4 * n);
+  std::vector<float>& texels = this->Texels; // kept: no per-frame allocation
+  texels.resize(4 * n);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   for (size_t t = 0; t < k; ++t)
   {

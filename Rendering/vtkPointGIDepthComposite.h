@@ -86,7 +86,7 @@ protected:
   vtkMultiProcessController* Controller = nullptr;
   std::vector<vtkTextureObject*> Outputs;
   vtkTextureObject* Depth = nullptr;
-  std::vector<float> Local, Reduced, LocalDepth, ReducedDepth;
+  std::vector<float> Local, Reduced, LocalDepth, ReducedDepth, Texels;
   std::vector<char> Nearest;
   double LastBytes = 0.0;
   double LastSeconds = 0.0;

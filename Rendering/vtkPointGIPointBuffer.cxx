@@ -1976,7 +1976,10 @@ bool vtkPointGIPointBuffer::GetNormalKsArea(vtkIdType i, float normal[3], float*
     return false;
   }
   const uint32_t w = im.PackedNormals[2 * static_cast<size_t>(i) + 1];
-  DecodeNormal(im.PackedNormals[2 * static_cast<size_t>(i)], normal);
+  if (normal)
+  {
+    DecodeNormal(im.PackedNormals[2 * static_cast<size_t>(i)], normal);
+  }
   *ks = static_cast<float>(w & 0xfffu) / 4095.0f; // pgiNormalKsAt
   const uint32_t bits = (w >> 13) << 12;          // pgiAreaAt
   std::memcpy(area, &bits, sizeof(bits));

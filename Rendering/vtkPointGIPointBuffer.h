@@ -251,7 +251,7 @@ public:
   const float* GetHostArray(int which) const;
   /// Point i's unit normal (0 where it has none), specular albedo ks and area, from the
   /// packed copy (octahedral snorm16, a 12-bit ks, the area to 0.02%: what the GPU reads);
-  /// false before a build or for an index out of range.
+  /// false before a build or for an index out of range. `normal` may be nullptr (not decoded).
   bool GetNormalKsArea(vtkIdType i, float normal[3], float* ks, float* area) const;
   /// Point i's linear albedo (rgb) and shininess, from the packed copy (half floats); false
   /// before a build or for an index out of range.

@@ -28,9 +28,9 @@ void vtkPointGISkyPass::BuildEmitters()
   const vtkIdType count = r->Points ? r->Points->GetNumberOfPoints() : 0;
   // The points' areas, ks and materials from the point buffer's CPU copies (packed, as
   // the GPU reads them).
-  float probe[4], pn[3], pks, parea;
+  float probe[4], pks, parea;
   if (count <= 0 || !r->Points->GetAlbedoShininess(0, probe) ||
-    !r->Points->GetNormalKsArea(0, pn, &pks, &parea))
+    !r->Points->GetNormalKsArea(0, nullptr, &pks, &parea))
   {
     return;
   }
@@ -46,8 +46,8 @@ void vtkPointGISkyPass::BuildEmitters()
   for (vtkIdType i = 0; i < count; i += stride)
   {
     const double lum = colourLum * sky[static_cast<size_t>(i)];
-    float m[4], nrm[3], ks, area;
-    r->Points->GetNormalKsArea(i, nrm, &ks, &area);
+    float m[4], ks, area;
+    r->Points->GetNormalKsArea(i, nullptr, &ks, &area); // the normal is not needed here
     const double a = static_cast<double>(area) * stride;
     if (!(lum > 0.0) || !(a > 0.0) || !std::isfinite(lum * a))
     {
